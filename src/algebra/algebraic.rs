@@ -1,0 +1,533 @@
+//! Real algebraic numbers: a square-free integer polynomial and an isolating interval.
+//!
+//! Equality is decided by a gcd and a sign change on the overlap of the two intervals, never by
+//! refining alone (which does not terminate on equal numbers). Refinement jumps to f64 precision
+//! with a certified Newton step — an f64 guess whose bracket is checked exactly — and bisects
+//! from there.
+
+use std::cmp::Ordering;
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Signed;
+
+use super::interval::Interval;
+use super::rational::{ceil_f64, f64_to_rational, floor_f64, limit_denominator};
+use super::roots::{count_roots_in, isolate_real_roots, RootInterval};
+use super::{Sign, ZPoly};
+
+/// A real algebraic number, held exactly.
+///
+/// ```
+/// use twopalm::algebra::{Algebraic, ZPoly};
+/// let roots = Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1])); // ±√2
+/// let sqrt2 = &roots[1];
+/// assert!((sqrt2.to_f64() - 2f64.sqrt()).abs() <= f64::EPSILON * 2.0);
+/// let also = Algebraic::real_roots(&ZPoly::from_i64s(&[4, 0, -6, 0, 2]))[3].clone(); // roots ±1, ±√2
+/// assert_eq!(sqrt2, &also);
+/// assert!(Algebraic::from_i64(1) < *sqrt2);
+/// ```
+#[derive(Clone)]
+pub struct Algebraic {
+    repr: Repr,
+}
+
+#[derive(Clone)]
+enum Repr {
+    Rational(BigRational),
+    Root(Root),
+}
+
+/// The unique root of the square-free `poly` in the open interval `(lo, hi)`, where `poly` is
+/// nonzero at both ends and has sign `sign_lo` at `lo`.
+#[derive(Clone)]
+struct Root {
+    poly: ZPoly,
+    lo: BigRational,
+    hi: BigRational,
+    sign_lo: Sign,
+}
+
+/// What a refinement step found.
+enum Step {
+    /// The interval shrank.
+    Narrower,
+    /// The root turned out to be exactly this rational.
+    Exact(BigRational),
+    /// The step could not improve the interval.
+    Stuck,
+}
+
+impl Root {
+    fn new(poly: ZPoly, lo: BigRational, hi: BigRational) -> Root {
+        let sign_lo = poly.sign_at(&lo);
+        Root {
+            poly,
+            lo,
+            hi,
+            sign_lo,
+        }
+    }
+
+    fn width(&self) -> BigRational {
+        &self.hi - &self.lo
+    }
+
+    /// Halves the interval.
+    fn bisect(&mut self) -> Step {
+        let m = (&self.lo + &self.hi) / BigRational::from_integer(2.into());
+        self.split_at(m)
+    }
+
+    fn split_at(&mut self, m: BigRational) -> Step {
+        match self.poly.sign_at(&m) {
+            Sign::Zero => Step::Exact(m),
+            s if s == self.sign_lo => {
+                self.lo = m;
+                Step::Narrower
+            }
+            _ => {
+                self.hi = m;
+                Step::Narrower
+            }
+        }
+    }
+
+    /// Jumps to f64 precision: locate the root in f64, then check exactly that a bracket a few
+    /// ulps wide around the guess still changes sign.
+    fn tighten(&mut self) -> Step {
+        let (mut a, mut b) = (floor_f64(&self.lo), ceil_f64(&self.hi));
+        if !(a.is_finite() && b.is_finite()) {
+            return Step::Stuck;
+        }
+        let sa = self.sign_lo.to_i32() as f64;
+        for _ in 0..1100 {
+            let m = 0.5 * a + 0.5 * b;
+            if m <= a || m >= b {
+                break;
+            }
+            let v = self.poly.eval_f64(m);
+            if !v.is_finite() {
+                return Step::Stuck;
+            }
+            if v * sa > 0.0 {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        let guess = 0.5 * a + 0.5 * b;
+        let ulp = (guess.abs().next_up() - guess.abs()).max(f64::MIN_POSITIVE);
+        for spread in [2.0, 64.0, 4096.0] {
+            let (Some(lo), Some(hi)) = (
+                f64_to_rational(guess - spread * ulp),
+                f64_to_rational(guess + spread * ulp),
+            ) else {
+                return Step::Stuck;
+            };
+            if lo <= self.lo || hi >= self.hi {
+                return Step::Stuck;
+            }
+            let (s_lo, s_hi) = (self.poly.sign_at(&lo), self.poly.sign_at(&hi));
+            if s_lo.is_zero() {
+                return Step::Exact(lo);
+            }
+            if s_hi.is_zero() {
+                return Step::Exact(hi);
+            }
+            if s_lo == self.sign_lo && s_hi == -self.sign_lo {
+                self.lo = lo;
+                self.hi = hi;
+                return Step::Narrower;
+            }
+        }
+        Step::Stuck
+    }
+
+    /// An f64 interval containing the root.
+    fn enclosure(&self) -> Interval {
+        Interval::new(floor_f64(&self.lo), ceil_f64(&self.hi))
+    }
+
+    /// Compares the root with a rational.
+    fn cmp_rational(&self, r: &BigRational) -> Ordering {
+        if r <= &self.lo {
+            return Ordering::Greater;
+        }
+        if r >= &self.hi {
+            return Ordering::Less;
+        }
+        match self.poly.sign_at(r) {
+            Sign::Zero => Ordering::Equal,
+            // Same sign as at lo: r lies between lo and the root.
+            s if s == self.sign_lo => Ordering::Greater,
+            _ => Ordering::Less,
+        }
+    }
+}
+
+impl Algebraic {
+    /// The rational `r`.
+    pub fn from_rational(r: BigRational) -> Self {
+        Algebraic {
+            repr: Repr::Rational(r),
+        }
+    }
+
+    /// The integer `n`.
+    pub fn from_i64(n: i64) -> Self {
+        Self::from_rational(BigRational::from_integer(n.into()))
+    }
+
+    /// Every real root of `p`, in increasing order.
+    pub fn real_roots(p: &ZPoly) -> Vec<Algebraic> {
+        let sf = p.square_free_part();
+        isolate_real_roots(&sf)
+            .into_iter()
+            .map(|r| Self::from_isolated(&sf, r))
+            .collect()
+    }
+
+    /// The root of `p` in the open interval `(lo, hi)`, if it has exactly one there.
+    pub fn root_in(p: &ZPoly, lo: &BigRational, hi: &BigRational) -> Option<Algebraic> {
+        let sf = p.square_free_part();
+        let roots = super::roots::isolate_roots_in(&sf, lo, hi);
+        match <[RootInterval; 1]>::try_from(roots) {
+            Ok([r]) => Some(Self::from_isolated(&sf, r)),
+            Err(_) => None,
+        }
+    }
+
+    /// From an isolating interval of the square-free `sf`.
+    pub(crate) fn from_isolated(sf: &ZPoly, r: RootInterval) -> Self {
+        match r {
+            RootInterval::Exact(x) => Self::from_rational(x),
+            RootInterval::Open(..) if sf.degree() == Some(1) => {
+                Self::from_rational(BigRational::new(-sf.coeff(0), sf.coeff(1)))
+            }
+            RootInterval::Open(lo, hi) => Algebraic {
+                repr: Repr::Root(Root::new(sf.clone(), lo, hi)),
+            },
+        }
+    }
+
+    /// The defining square-free polynomial, or `None` when the number is held as a rational.
+    pub fn poly(&self) -> Option<&ZPoly> {
+        match &self.repr {
+            Repr::Rational(_) => None,
+            Repr::Root(r) => Some(&r.poly),
+        }
+    }
+
+    /// The current isolating interval `(lo, hi)`; for a rational both ends are the value.
+    pub fn bounds(&self) -> (BigRational, BigRational) {
+        match &self.repr {
+            Repr::Rational(r) => (r.clone(), r.clone()),
+            Repr::Root(r) => (r.lo.clone(), r.hi.clone()),
+        }
+    }
+
+    /// The value, if it is held as a rational. See [`Algebraic::to_rational`] to find out
+    /// whether a root is rational.
+    pub fn as_rational(&self) -> Option<&BigRational> {
+        match &self.repr {
+            Repr::Rational(r) => Some(r),
+            Repr::Root(_) => None,
+        }
+    }
+
+    /// The value as a rational, if it is one (decided exactly by the rational root theorem).
+    pub fn to_rational(&self) -> Option<BigRational> {
+        let root = match &self.repr {
+            Repr::Rational(r) => return Some(r.clone()),
+            Repr::Root(r) => r,
+        };
+        // A rational root a/b of a primitive polynomial has b | lc. Distinct rationals with
+        // denominators ≤ L are 1/L² apart, so once the interval is narrower than that, the
+        // best approximation with denominator ≤ L of any point inside is the only candidate.
+        let l = root.poly.leading().abs();
+        let width = BigRational::new(1.into(), 2 * &l * &l);
+        let mut me = self.clone();
+        me.refine(&width);
+        let (lo, hi) = match &me.repr {
+            Repr::Rational(r) => return Some(r.clone()),
+            Repr::Root(r) => (r.lo.clone(), r.hi.clone()),
+        };
+        let mid = (&lo + &hi) / BigRational::from_integer(2.into());
+        let cand = limit_denominator(&mid, &l);
+        (cand > lo && cand < hi && root.poly.sign_at(&cand).is_zero()).then_some(cand)
+    }
+
+    /// Narrows the isolating interval below `width` (a positive rational).
+    pub fn refine(&mut self, width: &BigRational) {
+        let Repr::Root(root) = &mut self.repr else {
+            return;
+        };
+        let mut jumped = false;
+        while &root.width() >= width {
+            let step = refine_step(root, jumped);
+            jumped = true;
+            if let Step::Exact(x) = step {
+                self.repr = Repr::Rational(x);
+                return;
+            }
+        }
+    }
+
+    /// The sign of the number.
+    pub fn sign(&self) -> Sign {
+        Sign::from_ordering(self.cmp(&Algebraic::from_i64(0)))
+    }
+
+    /// An f64 interval containing the number.
+    pub fn enclosure(&self) -> Interval {
+        match &self.repr {
+            Repr::Rational(r) => Interval::new(floor_f64(r), ceil_f64(r)),
+            Repr::Root(r) => r.enclosure(),
+        }
+    }
+
+    /// An f64 within one ulp of the exact value (the nearest f64 for rationals).
+    pub fn to_f64(&self) -> f64 {
+        let mut me = self.clone();
+        loop {
+            let root = match &mut me.repr {
+                Repr::Rational(r) => {
+                    return num_traits::ToPrimitive::to_f64(r).unwrap_or(f64::NAN);
+                }
+                Repr::Root(root) => root,
+            };
+            let (a, b) = (floor_f64(&root.lo), ceil_f64(&root.hi));
+            if b <= a.next_up() {
+                // The root lies in [a, next_up(a)]: a is within one ulp of it.
+                return a;
+            }
+            if b == a.next_up().next_up() {
+                // Two ulps: the root may be exactly the float in the middle.
+                let m = a.next_up();
+                if let Some(mq) = f64_to_rational(m) {
+                    if root.poly.sign_at(&mq).is_zero() {
+                        return m;
+                    }
+                    if let Step::Exact(x) = root.split_at(mq) {
+                        me.repr = Repr::Rational(x);
+                    }
+                    continue;
+                }
+            }
+            if let Step::Exact(x) = refine_step(root, false) {
+                me.repr = Repr::Rational(x);
+            }
+        }
+    }
+
+    /// The exact sign of `q` at this number.
+    pub fn sign_of(&self, q: &ZPoly) -> Sign {
+        let root = match &self.repr {
+            Repr::Rational(r) => return q.sign_at(r),
+            Repr::Root(r) => r,
+        };
+        if let Some(s) = q.eval_interval(root.enclosure()).sign() {
+            return s;
+        }
+        // Zero exactly when q shares the root: the gcd changes sign on the interval. (The gcd
+        // divides the defining polynomial, which is nonzero at both ends.)
+        let g = q.gcd(&root.poly);
+        if !g.is_constant() && g.sign_at(&root.lo) != g.sign_at(&root.hi) {
+            return Sign::Zero;
+        }
+        let mut root = root.clone();
+        if let Step::Exact(x) = root.tighten() {
+            return q.sign_at(&x);
+        }
+        let mut i = 0u32;
+        loop {
+            i += 1;
+            if let Some(s) = q.eval_interval(root.enclosure()).sign() {
+                return s;
+            }
+            // Past f64 resolution only exact root counting can tell.
+            if i % 4 == 0 {
+                let s_lo = q.sign_at(&root.lo);
+                if !s_lo.is_zero()
+                    && q.sign_at(&root.hi) == s_lo
+                    && count_roots_in(q, &root.lo, &root.hi) == 0
+                {
+                    return s_lo;
+                }
+            }
+            if let Step::Exact(x) = root.bisect() {
+                return q.sign_at(&x);
+            }
+        }
+    }
+}
+
+/// Compares two roots known to be distinct or equal only through their polynomials.
+fn cmp_roots(a: &Root, b: &Root) -> Ordering {
+    if a.hi <= b.lo {
+        return Ordering::Less;
+    }
+    if b.hi <= a.lo {
+        return Ordering::Greater;
+    }
+    let (mut a, mut b) = (a.clone(), b.clone());
+    let g = a.poly.gcd(&b.poly);
+    if !g.is_constant() {
+        let lo = (&a.lo).max(&b.lo);
+        let hi = (&a.hi).min(&b.hi);
+        // Neither end of the overlap is a root of g: each end is an end of one of the intervals.
+        if g.sign_at(lo) != g.sign_at(hi) {
+            return Ordering::Equal;
+        }
+    }
+    let mut jumped = false;
+    loop {
+        // A step that lands exactly on a root turns that side into a rational.
+        match refine_step(&mut a, jumped) {
+            Step::Exact(x) => return b.cmp_rational(&x).reverse(),
+            Step::Narrower | Step::Stuck => {}
+        }
+        match refine_step(&mut b, jumped) {
+            Step::Exact(y) => return a.cmp_rational(&y),
+            Step::Narrower | Step::Stuck => {}
+        }
+        jumped = true;
+        if a.hi <= b.lo {
+            return Ordering::Less;
+        }
+        if b.hi <= a.lo {
+            return Ordering::Greater;
+        }
+    }
+}
+
+/// One refinement step: the certified Newton jump the first time, bisection afterwards.
+fn refine_step(r: &mut Root, jumped: bool) -> Step {
+    if !jumped {
+        match r.tighten() {
+            Step::Stuck => {}
+            s => return s,
+        }
+    }
+    r.bisect()
+}
+
+impl Ord for Algebraic {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (&self.repr, &other.repr) {
+            (Repr::Rational(a), Repr::Rational(b)) => a.cmp(b),
+            (Repr::Root(a), Repr::Rational(b)) => a.cmp_rational(b),
+            (Repr::Rational(a), Repr::Root(b)) => b.cmp_rational(a).reverse(),
+            (Repr::Root(a), Repr::Root(b)) => cmp_roots(a, b),
+        }
+    }
+}
+
+impl PartialOrd for Algebraic {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for Algebraic {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for Algebraic {}
+
+impl From<BigRational> for Algebraic {
+    fn from(r: BigRational) -> Self {
+        Self::from_rational(r)
+    }
+}
+
+impl From<BigInt> for Algebraic {
+    fn from(n: BigInt) -> Self {
+        Self::from_rational(BigRational::from_integer(n))
+    }
+}
+
+impl fmt::Display for Algebraic {
+    /// `p/q` when the number is rational; otherwise `root of P in (lo, hi)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(r) = self.to_rational() {
+            return write!(f, "{r}");
+        }
+        match &self.repr {
+            Repr::Rational(r) => write!(f, "{r}"),
+            Repr::Root(r) => write!(f, "root of {} in ({}, {})", r.poly, r.lo, r.hi),
+        }
+    }
+}
+
+impl fmt::Debug for Algebraic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{self} ≈ {}", self.to_f64())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> BigRational {
+        BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn rational_roots_display_as_fractions() {
+        // (3x − 1)(x² − 3): the rational root is found although bisection never lands on 1/3.
+        let p = &ZPoly::from_i64s(&[-1, 3]) * &ZPoly::from_i64s(&[-3, 0, 1]);
+        let roots = Algebraic::real_roots(&p);
+        assert_eq!(roots.len(), 3);
+        let shown: Vec<String> = roots.iter().map(|r| r.to_string()).collect();
+        assert_eq!(shown[1], "1/3");
+        assert!(shown[0].starts_with("root of 3x^3 - x^2 - 9x + 3 in ("), "{}", shown[0]);
+        assert_eq!(roots[1].to_rational(), Some(q(1, 3)));
+        assert_eq!(roots[2].to_rational(), None);
+    }
+
+    #[test]
+    fn equality_by_gcd() {
+        let a = Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1]))[1].clone();
+        // x⁴ − 5x² + 6 = (x² − 2)(x² − 3): its second-largest root is √2.
+        let b = Algebraic::real_roots(&ZPoly::from_i64s(&[6, 0, -5, 0, 1]))[2].clone();
+        let c = Algebraic::real_roots(&ZPoly::from_i64s(&[6, 0, -5, 0, 1]))[3].clone();
+        assert_eq!(a, b);
+        assert!(a < c);
+        assert_eq!(a.sign_of(&ZPoly::from_i64s(&[-2, 0, 1])), Sign::Zero);
+        assert_eq!(a.sign_of(&ZPoly::from_i64s(&[-3, 0, 1])), Sign::Negative);
+    }
+
+    #[test]
+    fn close_roots_compare() {
+        // √2 and a rational 1e-20 above it.
+        let sqrt2 = Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1]))[1].clone();
+        let mut near = sqrt2.clone();
+        near.refine(&q(1, 10i64.pow(18)));
+        let (_, hi) = near.bounds();
+        let r = Algebraic::from_rational(hi.clone());
+        assert!(sqrt2 < r);
+        assert!(r > sqrt2);
+        // A second quadratic with a root just above √2: 2·10^20 x² − … built from hi.
+        let p = ZPoly::from_roots(&[hi.clone(), q(-7, 1)]);
+        let other = Algebraic::real_roots(&p)[1].clone();
+        assert!(sqrt2 < other);
+    }
+
+    #[test]
+    fn to_f64_is_within_an_ulp() {
+        for n in [2i64, 3, 5, 1_000_003] {
+            let r = Algebraic::real_roots(&ZPoly::from_i64s(&[-n, 0, 1]))[1].to_f64();
+            let exact = (n as f64).sqrt();
+            assert!((r - exact).abs() <= exact.next_up() - exact, "√{n}: {r} vs {exact}");
+        }
+        // A root that is exactly an f64.
+        let p = &ZPoly::from_i64s(&[-3, 8]) * &ZPoly::from_i64s(&[-5, 0, 1]);
+        assert_eq!(Algebraic::real_roots(&p)[1].to_f64(), 0.375);
+    }
+}

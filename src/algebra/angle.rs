@@ -1,0 +1,292 @@
+//! Exact angles, held as tan-half-angles.
+//!
+//! An angle φ in (−180°, 180°] is stored as `t = tan(φ/2)`, with `t = ∞` for 180°. The map is
+//! monotone, so angles compare around the circle by comparing `t`, with 180° last. For rational
+//! `t` the unit vector and the rotation are rational:
+//! `(cos φ, sin φ) = ((1 − t²), 2t) / (1 + t²)`.
+
+use std::cmp::Ordering;
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+use super::rational::{f64_to_rational, limit_denominator};
+use super::Algebraic;
+
+/// The default bound on the denominator of a tan-half-angle made from degrees. A best
+/// approximation `p/q` with `q ≤ N` is within `1/(qN)` of `tan(φ/2)`, so the angle moves by at
+/// most `2/N` radians (1.2·10⁻⁴ degrees for N = 10⁶) and usually by far less; the error is
+/// always reported.
+pub const DEFAULT_MAX_DENOMINATOR: u64 = 1_000_000;
+
+/// An exact angle.
+///
+/// ```
+/// use twopalm::algebra::Angle;
+/// let right = Angle::from_degrees(90.0).angle;
+/// assert_eq!(right.to_string(), "tan(φ/2) = 1");
+/// assert!(Angle::from_degrees(-170.0).angle < right);
+/// assert!(right < Angle::HalfTurn);
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Angle {
+    /// An angle in (−180°, 180°), given by `t = tan(φ/2)`.
+    TanHalf(Algebraic),
+    /// 180°, where `tan(φ/2)` is infinite.
+    HalfTurn,
+}
+
+/// An angle made from a request in degrees, with how far it is from the request.
+#[derive(Clone, Debug)]
+pub struct ApproxAngle {
+    /// The exact angle used from here on.
+    pub angle: Angle,
+    /// The request, normalised to (−180°, 180°].
+    pub requested_deg: f64,
+    /// `exact − requested`, in degrees (computed in f64).
+    pub error_deg: f64,
+}
+
+/// An exact rotation by a rational-tan-half angle: `[[cos, −sin], [sin, cos]]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rotation {
+    /// cos φ, rational.
+    pub cos: BigRational,
+    /// sin φ, rational.
+    pub sin: BigRational,
+}
+
+impl Rotation {
+    /// Rotates the vector `(x, y)`.
+    pub fn apply(&self, x: &BigRational, y: &BigRational) -> (BigRational, BigRational) {
+        (
+            &self.cos * x - &self.sin * y,
+            &self.sin * x + &self.cos * y,
+        )
+    }
+}
+
+impl Angle {
+    /// The zero angle.
+    pub fn zero() -> Self {
+        Angle::TanHalf(Algebraic::from_i64(0))
+    }
+
+    /// The angle with `tan(φ/2) = t`.
+    pub fn from_tan_half(t: BigRational) -> Self {
+        Angle::TanHalf(Algebraic::from_rational(t))
+    }
+
+    /// The nearest angle to `deg` degrees whose tan-half is a rational with denominator at most
+    /// [`DEFAULT_MAX_DENOMINATOR`].
+    pub fn from_degrees(deg: f64) -> ApproxAngle {
+        Self::from_degrees_bounded(deg, DEFAULT_MAX_DENOMINATOR)
+    }
+
+    /// The nearest angle to `deg` degrees whose tan-half is a rational with denominator at most
+    /// `max_den`. Non-finite requests give the zero angle with a NaN error.
+    pub fn from_degrees_bounded(deg: f64, max_den: u64) -> ApproxAngle {
+        let requested = normalise_degrees(deg);
+        if requested == 180.0 {
+            return ApproxAngle {
+                angle: Angle::HalfTurn,
+                requested_deg: requested,
+                error_deg: 0.0,
+            };
+        }
+        let t = (requested.to_radians() / 2.0).tan();
+        let Some(t_exact) = f64_to_rational(t) else {
+            return ApproxAngle {
+                angle: Angle::zero(),
+                requested_deg: requested,
+                error_deg: f64::NAN,
+            };
+        };
+        let t = limit_denominator(&t_exact, &BigInt::from(max_den.max(1)));
+        let angle = Angle::from_tan_half(t);
+        let error_deg = angle.to_degrees() - requested;
+        ApproxAngle {
+            angle,
+            requested_deg: requested,
+            error_deg,
+        }
+    }
+
+    /// The tan-half-angle, or `None` for 180°.
+    pub fn tan_half(&self) -> Option<&Algebraic> {
+        match self {
+            Angle::TanHalf(t) => Some(t),
+            Angle::HalfTurn => None,
+        }
+    }
+
+    /// The tan-half-angle if it is a rational (or `None` for 180° or an irrational one).
+    pub fn rational_tan_half(&self) -> Option<&BigRational> {
+        self.tan_half().and_then(Algebraic::as_rational)
+    }
+
+    /// The angle in degrees, in (−180, 180], rounded to f64.
+    pub fn to_degrees(&self) -> f64 {
+        self.to_radians().to_degrees()
+    }
+
+    /// The angle in radians, in (−π, π], rounded to f64.
+    pub fn to_radians(&self) -> f64 {
+        match self {
+            Angle::TanHalf(t) => 2.0 * t.to_f64().atan(),
+            Angle::HalfTurn => std::f64::consts::PI,
+        }
+    }
+
+    /// The direction `(1 − t², 2t)`: a positive multiple of `(cos φ, sin φ)`, rational whenever
+    /// `t` is. `(−1, 0)` for 180°.
+    pub fn direction(&self) -> Option<(BigRational, BigRational)> {
+        match self {
+            Angle::HalfTurn => Some((-BigRational::one(), BigRational::zero())),
+            Angle::TanHalf(_) => {
+                let t = self.rational_tan_half()?;
+                Some((BigRational::one() - t * t, t * BigRational::from_integer(2.into())))
+            }
+        }
+    }
+
+    /// The exact rotation by this angle, when its tan-half is rational (or it is 180°).
+    pub fn rotation(&self) -> Option<Rotation> {
+        let (c, s) = self.direction()?;
+        let norm = match self {
+            Angle::HalfTurn => BigRational::one(),
+            Angle::TanHalf(_) => {
+                let t = self.rational_tan_half()?;
+                BigRational::one() + t * t
+            }
+        };
+        Some(Rotation {
+            cos: c / &norm,
+            sin: s / &norm,
+        })
+    }
+
+    /// Whether this angle lies strictly inside the counter-clockwise arc from `from` to `to`.
+    /// When `from == to` the arc is the whole circle but that point.
+    pub fn is_strictly_between_ccw(&self, from: &Angle, to: &Angle) -> bool {
+        if self == from || self == to {
+            return false;
+        }
+        match from.cmp(to) {
+            Ordering::Less => from < self && self < to,
+            // The arc wraps through 180°/−180°.
+            _ => self > from || self < to,
+        }
+    }
+}
+
+/// `deg` reduced to (−180, 180].
+fn normalise_degrees(deg: f64) -> f64 {
+    let r = deg.rem_euclid(360.0);
+    if r > 180.0 {
+        r - 360.0
+    } else {
+        r
+    }
+}
+
+impl Ord for Angle {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (Angle::TanHalf(a), Angle::TanHalf(b)) => a.cmp(b),
+            (Angle::TanHalf(_), Angle::HalfTurn) => Ordering::Less,
+            (Angle::HalfTurn, Angle::TanHalf(_)) => Ordering::Greater,
+            (Angle::HalfTurn, Angle::HalfTurn) => Ordering::Equal,
+        }
+    }
+}
+
+impl PartialOrd for Angle {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl fmt::Display for Angle {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Angle::TanHalf(t) => write!(f, "tan(φ/2) = {t}"),
+            Angle::HalfTurn => write!(f, "tan(φ/2) = ∞"),
+        }
+    }
+}
+
+impl ApproxAngle {
+    /// The exact angle's degrees, for reports.
+    pub fn exact_deg(&self) -> f64 {
+        self.angle.to_degrees()
+    }
+
+    /// The tan-half-angle as text (`p/q`, or `∞`).
+    pub fn tan_half_text(&self) -> String {
+        match &self.angle {
+            Angle::TanHalf(t) => t.to_string(),
+            Angle::HalfTurn => "∞".to_string(),
+        }
+    }
+
+    /// The absolute error in degrees, finite or NaN.
+    pub fn abs_error_deg(&self) -> f64 {
+        self.error_deg.abs()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn special_angles_are_exact() {
+        assert_eq!(Angle::from_degrees(0.0).angle, Angle::zero());
+        let r = Angle::from_degrees(90.0);
+        assert_eq!(r.angle, Angle::from_tan_half(BigRational::one()));
+        assert_eq!(r.error_deg, 0.0);
+        assert_eq!(Angle::from_degrees(-90.0).angle, Angle::from_tan_half(-BigRational::one()));
+        assert_eq!(Angle::from_degrees(180.0).angle, Angle::HalfTurn);
+        assert_eq!(Angle::from_degrees(-180.0).angle, Angle::HalfTurn);
+        assert_eq!(Angle::from_degrees(540.0).angle, Angle::HalfTurn);
+    }
+
+    #[test]
+    fn degrees_round_trip_within_the_reported_error() {
+        let bound = (2.0 / DEFAULT_MAX_DENOMINATOR as f64).to_degrees();
+        for deg in [20.0, -37.5, 123.456, 179.99, -179.99, 1e-7] {
+            let a = Angle::from_degrees(deg);
+            assert!(a.abs_error_deg() <= bound, "{deg}: error {}", a.error_deg);
+            assert!((a.exact_deg() - deg).abs() <= a.abs_error_deg() + 1e-12);
+            let t = a.angle.rational_tan_half().unwrap();
+            assert!(t.denom() <= &BigInt::from(DEFAULT_MAX_DENOMINATOR));
+        }
+    }
+
+    #[test]
+    fn rotations_are_exact_and_orthonormal() {
+        let a = Angle::from_degrees(20.0).angle;
+        let r = a.rotation().unwrap();
+        assert_eq!(&r.cos * &r.cos + &r.sin * &r.sin, BigRational::one());
+        let half = Angle::HalfTurn.rotation().unwrap();
+        assert_eq!(half.cos, -BigRational::one());
+        let (x, y) = half.apply(&BigRational::one(), &BigRational::zero());
+        assert_eq!((x, y), (-BigRational::one(), BigRational::zero()));
+    }
+
+    #[test]
+    fn circular_order() {
+        let d = |x: f64| Angle::from_degrees(x).angle;
+        assert!(d(-179.0) < d(-90.0) && d(-90.0) < d(0.0) && d(0.0) < d(179.0));
+        assert!(d(179.0) < Angle::HalfTurn);
+        assert!(d(10.0).is_strictly_between_ccw(&d(0.0), &d(20.0)));
+        assert!(!d(30.0).is_strictly_between_ccw(&d(0.0), &d(20.0)));
+        // The arc from 170° to −170° passes through 180°.
+        assert!(Angle::HalfTurn.is_strictly_between_ccw(&d(170.0), &d(-170.0)));
+        assert!(d(175.0).is_strictly_between_ccw(&d(170.0), &d(-170.0)));
+        assert!(!d(0.0).is_strictly_between_ccw(&d(170.0), &d(-170.0)));
+    }
+}

@@ -1,0 +1,244 @@
+//! Bivariate integer polynomials: the critical curves of a slice live in (t₁, t₂) as such
+//! polynomials, biquadratic at most (DESIGN section 3).
+
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+use super::linalg::bareiss_det;
+use super::{Algebraic, Sign, ZPoly};
+
+/// A polynomial `Σⱼ cⱼ(x)·yʲ` with integer coefficients, stored as its coefficients in `y`, each
+/// a [`ZPoly`] in `x`, low degree first with no trailing zeros.
+///
+/// ```
+/// use twopalm::algebra::{BiPoly, ZPoly};
+/// // y − x and y² − 2: the resultant in y is x² − 2.
+/// let p = BiPoly::from_terms(&[(0, 1, 1), (1, 0, -1)]);
+/// let q = BiPoly::from_terms(&[(0, 2, 1), (0, 0, -2)]);
+/// assert_eq!(p.resultant_y(&q), ZPoly::from_i64s(&[-2, 0, 1]));
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash, Default)]
+pub struct BiPoly {
+    by_y: Vec<ZPoly>,
+}
+
+impl BiPoly {
+    /// The polynomial with these coefficients in `y` (each a polynomial in `x`), low degree first.
+    pub fn new(mut by_y: Vec<ZPoly>) -> Self {
+        while by_y.last().is_some_and(ZPoly::is_zero) {
+            by_y.pop();
+        }
+        BiPoly { by_y }
+    }
+
+    /// The sum of the terms `c·xⁱ·yʲ` given as `(i, j, c)`.
+    pub fn from_terms(terms: &[(usize, usize, i64)]) -> Self {
+        let dy = terms.iter().map(|t| t.1).max().map_or(0, |d| d + 1);
+        let mut rows: Vec<Vec<BigInt>> = vec![Vec::new(); dy];
+        for &(i, j, c) in terms {
+            if rows[j].len() <= i {
+                rows[j].resize(i + 1, BigInt::zero());
+            }
+            rows[j][i] += c;
+        }
+        Self::new(rows.into_iter().map(ZPoly::new).collect())
+    }
+
+    /// The coefficient of `yʲ`, a polynomial in `x`.
+    pub fn coeff_y(&self, j: usize) -> ZPoly {
+        self.by_y.get(j).cloned().unwrap_or_default()
+    }
+
+    /// Whether this is the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.by_y.is_empty()
+    }
+
+    /// Degree in `y`, or `None` for the zero polynomial.
+    pub fn degree_y(&self) -> Option<usize> {
+        self.by_y.len().checked_sub(1)
+    }
+
+    /// Degree in `x`, or `None` for the zero polynomial.
+    pub fn degree_x(&self) -> Option<usize> {
+        self.by_y.iter().filter_map(ZPoly::degree).max()
+    }
+
+    /// The same polynomial with `x` and `y` exchanged.
+    pub fn swap(&self) -> BiPoly {
+        let dx = self.degree_x().map_or(0, |d| d + 1);
+        let rows: Vec<ZPoly> = (0..dx)
+            .map(|i| ZPoly::new(self.by_y.iter().map(|c| c.coeff(i)).collect()))
+            .collect();
+        BiPoly::new(rows)
+    }
+
+    /// `∂/∂y`.
+    pub fn derivative_y(&self) -> BiPoly {
+        BiPoly::new(
+            self.by_y
+                .iter()
+                .enumerate()
+                .skip(1)
+                .map(|(j, c)| c.scale(&BigInt::from(j)))
+                .collect(),
+        )
+    }
+
+    /// The polynomial in `y` obtained at the rational `x = r`, made primitive (it has the same
+    /// roots in `y` as `P(r, y)`).
+    pub fn eval_x(&self, r: &BigRational) -> ZPoly {
+        let dx = self.degree_x().unwrap_or(0);
+        // Each coefficient, homogenised to the common degree dx, is an integer multiple of
+        // its exact value by den^dx > 0.
+        let den_pad = |c: &ZPoly| {
+            let pad = dx - c.degree().unwrap_or(0);
+            c.eval_homogeneous(r) * num_traits::pow(r.denom().clone(), pad)
+        };
+        ZPoly::new(
+            self.by_y
+                .iter()
+                .map(|c| if c.is_zero() { BigInt::zero() } else { den_pad(c) })
+                .collect(),
+        )
+        .primitive_part()
+    }
+
+    /// The polynomial in `x` obtained at the rational `y = r`, made primitive.
+    pub fn eval_y(&self, r: &BigRational) -> ZPoly {
+        self.swap().eval_x(r)
+    }
+
+    /// The exact sign of `P(x, y)` at an algebraic `x` and a rational `y`.
+    pub fn sign_at(&self, x: &Algebraic, y: &BigRational) -> Sign {
+        // P(x, p/q)·q^dy, an integer polynomial in x with the sign of P(x, y).
+        let mut acc = ZPoly::default();
+        let mut den_pow = BigInt::one();
+        for c in self.by_y.iter().rev() {
+            acc = &acc.scale(y.numer()) + &c.scale(&den_pow);
+            den_pow *= y.denom();
+        }
+        x.sign_of(&acc)
+    }
+
+    /// The exact sign at a rational point.
+    pub fn sign_at_rational(&self, x: &BigRational, y: &BigRational) -> Sign {
+        self.sign_at(&Algebraic::from_rational(x.clone()), y)
+    }
+
+    /// The resultant with respect to `y`, a polynomial in `x` that vanishes wherever the two
+    /// curves meet (or both leading coefficients vanish).
+    pub fn resultant_y(&self, other: &BiPoly) -> ZPoly {
+        let (Some(m), Some(n)) = (self.degree_y(), other.degree_y()) else {
+            return ZPoly::default();
+        };
+        if m == 0 && n == 0 {
+            return ZPoly::one();
+        }
+        let size = m + n;
+        let mut rows = vec![vec![ZPoly::default(); size]; size];
+        // n shifted rows of self's coefficients, then m of other's, highest power first.
+        for (r, row) in rows.iter_mut().enumerate().take(n) {
+            for j in 0..=m {
+                row[r + j] = self.coeff_y(m - j);
+            }
+        }
+        for (r, row) in rows.iter_mut().skip(n).enumerate() {
+            for j in 0..=n {
+                row[r + j] = other.coeff_y(n - j);
+            }
+        }
+        bareiss_det(rows)
+    }
+
+    /// The discriminant-like polynomial `Res_y(P, ∂P/∂y)` in `x`: it vanishes where a branch of
+    /// the curve is vertical in `y` or two branches meet. (It is the discriminant times the
+    /// leading coefficient, which has the same roots plus those where the degree drops.)
+    pub fn discriminant_y(&self) -> ZPoly {
+        self.resultant_y(&self.derivative_y())
+    }
+}
+
+impl fmt::Display for BiPoly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_zero() {
+            return write!(f, "0");
+        }
+        let mut first = true;
+        for (j, c) in self.by_y.iter().enumerate().rev() {
+            if c.is_zero() {
+                continue;
+            }
+            if !first {
+                write!(f, " + ")?;
+            }
+            first = false;
+            match j {
+                0 => write!(f, "({c})")?,
+                1 => write!(f, "({c})·y")?,
+                _ => write!(f, "({c})·y^{j}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for BiPoly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "BiPoly({self})")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> BigRational {
+        BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn evaluation_in_either_variable() {
+        // P = x²y − 3xy² + 2
+        let p = BiPoly::from_terms(&[(2, 1, 1), (1, 2, -3), (0, 0, 2)]);
+        let at_x = p.eval_x(&q(1, 2)); // y/4 − 3y²/2 + 2 → primitive: −6y² + y + 8 → 6y² − y − 8
+        assert_eq!(at_x, ZPoly::from_i64s(&[-8, -1, 6]));
+        for (x, y) in [(q(1, 2), q(3, 1)), (q(-2, 3), q(5, 7)), (q(0, 1), q(1, 1))] {
+            let exact = &x * &x * &y - BigRational::from_integer(3.into()) * &x * &y * &y
+                + BigRational::from_integer(2.into());
+            assert_eq!(p.sign_at_rational(&x, &y), Sign::from(&exact));
+            assert_eq!(p.eval_y(&y).sign_at(&x), Sign::from(&exact));
+        }
+    }
+
+    #[test]
+    fn resultant_and_discriminant() {
+        // Circle x² + y² − 1 against the line y − x: meet where 2x² − 1 = 0.
+        let circle = BiPoly::from_terms(&[(2, 0, 1), (0, 2, 1), (0, 0, -1)]);
+        let line = BiPoly::from_terms(&[(0, 1, 1), (1, 0, -1)]);
+        let r = circle.resultant_y(&line);
+        assert_eq!(r.primitive_part(), ZPoly::from_i64s(&[-1, 0, 2]));
+        // The circle is vertical in y at x = ±1.
+        let d = circle.discriminant_y().primitive_part();
+        assert_eq!(d, ZPoly::from_i64s(&[1, 0, -1]).primitive_part());
+    }
+
+    #[test]
+    fn swap_twice_is_identity() {
+        let p = BiPoly::from_terms(&[(2, 1, 1), (1, 2, -3), (0, 0, 2), (3, 0, 5)]);
+        assert_eq!(p.swap().swap(), p);
+        assert_eq!(p.swap().degree_y(), p.degree_x());
+    }
+
+    #[test]
+    fn sign_at_an_algebraic_point() {
+        // y − x² at x = √2, y = 2 is exactly zero; at y = 3 it is positive.
+        let p = BiPoly::from_terms(&[(0, 1, 1), (2, 0, -1)]);
+        let sqrt2 = Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1]))[1].clone();
+        assert_eq!(p.sign_at(&sqrt2, &q(2, 1)), Sign::Zero);
+        assert_eq!(p.sign_at(&sqrt2, &q(3, 1)), Sign::Positive);
+    }
+}

@@ -1,0 +1,355 @@
+//! The arithmetic kernels: one exact (filtered), one plain f64.
+//!
+//! A predicate is written once, generically over a [`Scalar`], and a [`Kernel`] decides it:
+//!
+//! - [`ExactKernel`] evaluates it first in f64 interval arithmetic ([`Interval`], rounded
+//!   outward). When every sign it reads is decided, that is the answer; otherwise it evaluates the
+//!   predicate again in exact rationals. Its answers are always the exact ones.
+//! - [`F64Kernel`] evaluates it once in plain f64 and trusts every sign. It is the numeric
+//!   planner that the exact one is compared against, and it can be wrong near degeneracies.
+//!
+//! The shape follows geo's `Kernel` with `RobustKernel` and `SimpleKernel`.
+//!
+//! ```
+//! use twopalm::algebra::{ExactKernel, F64Kernel, Kernel, Predicate, Rat, Scalar, Sign};
+//!
+//! /// The sign of a·b − c·d.
+//! struct Cross([Rat; 4]);
+//! impl Predicate for Cross {
+//!     type Output = Sign;
+//!     fn eval<S: Scalar>(&self) -> Option<Sign> {
+//!         let [a, b, c, d] = self.0.each_ref().map(S::from_rat);
+//!         (a * b - c * d).sign()
+//!     }
+//! }
+//! let p = Cross([3, 4, 6, 2].map(Rat::from_i64));
+//! assert_eq!(ExactKernel::decide(&p), Sign::Zero);
+//! assert_eq!(F64Kernel::decide(&p), Sign::Zero);
+//! ```
+
+use std::cell::Cell;
+use std::cmp::Ordering;
+use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::ops::{Add, Mul, Neg, Sub};
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::ToPrimitive;
+
+use super::interval::Interval;
+use super::poly::bigint_to_f64;
+use super::Sign;
+
+/// A number type that predicates can be evaluated in.
+pub trait Scalar:
+    Clone + fmt::Debug + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// This representation of a filtered rational input.
+    fn from_rat(x: &Rat) -> Self;
+    /// This representation of an integer.
+    fn from_integer(x: &BigInt) -> Self;
+    /// This representation of a small integer.
+    fn from_i64(x: i64) -> Self {
+        Self::from_integer(&BigInt::from(x))
+    }
+    /// The sign, or `None` when this representation cannot decide it.
+    fn sign(&self) -> Option<Sign>;
+}
+
+impl Scalar for BigRational {
+    fn from_rat(x: &Rat) -> Self {
+        x.exact.clone()
+    }
+    fn from_integer(x: &BigInt) -> Self {
+        BigRational::from_integer(x.clone())
+    }
+    fn sign(&self) -> Option<Sign> {
+        Some(Sign::from(self))
+    }
+}
+
+impl Scalar for Interval {
+    fn from_rat(x: &Rat) -> Self {
+        x.enclosure
+    }
+    fn from_integer(x: &BigInt) -> Self {
+        Interval::from_bigint(x)
+    }
+    fn sign(&self) -> Option<Sign> {
+        Interval::sign(self)
+    }
+}
+
+impl Scalar for f64 {
+    fn from_rat(x: &Rat) -> Self {
+        x.approx
+    }
+    fn from_integer(x: &BigInt) -> Self {
+        bigint_to_f64(x)
+    }
+    /// Plain f64 trusts the computed value; NaN counts as zero.
+    fn sign(&self) -> Option<Sign> {
+        Some(if *self > 0.0 {
+            Sign::Positive
+        } else if *self < 0.0 {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        })
+    }
+}
+
+/// An exact rational input together with its f64 enclosure and nearest f64, computed once so
+/// that the filtered kernel's fast path costs no big-number work.
+#[derive(Clone)]
+pub struct Rat {
+    exact: BigRational,
+    enclosure: Interval,
+    approx: f64,
+}
+
+impl Rat {
+    /// Wraps an exact rational.
+    pub fn new(exact: BigRational) -> Self {
+        let enclosure = Interval::from_rational(&exact);
+        let approx = exact.to_f64().unwrap_or(f64::NAN);
+        Rat {
+            exact,
+            enclosure,
+            approx,
+        }
+    }
+
+    /// The integer `x`.
+    pub fn from_i64(x: i64) -> Self {
+        Self::new(BigRational::from_integer(x.into()))
+    }
+
+    /// The exact value.
+    pub fn exact(&self) -> &BigRational {
+        &self.exact
+    }
+
+    /// An f64 interval containing the exact value.
+    pub fn enclosure(&self) -> Interval {
+        self.enclosure
+    }
+
+    /// The nearest f64, for drawing and for the plain-f64 kernel.
+    pub fn to_f64(&self) -> f64 {
+        self.approx
+    }
+}
+
+impl From<BigRational> for Rat {
+    fn from(exact: BigRational) -> Self {
+        Rat::new(exact)
+    }
+}
+
+impl PartialEq for Rat {
+    fn eq(&self, other: &Self) -> bool {
+        self.exact == other.exact
+    }
+}
+
+impl Eq for Rat {}
+
+impl PartialOrd for Rat {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Rat {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.exact.cmp(&other.exact)
+    }
+}
+
+impl Hash for Rat {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.exact.hash(state);
+    }
+}
+
+impl fmt::Debug for Rat {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.exact)
+    }
+}
+
+impl fmt::Display for Rat {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.exact)
+    }
+}
+
+/// A predicate: a computation over some [`Scalar`] that reads signs. It returns `None` as soon
+/// as a sign it needs is undecided in that scalar.
+pub trait Predicate {
+    /// What the predicate decides.
+    type Output;
+    /// Evaluates in the scalar `S`.
+    fn eval<S: Scalar>(&self) -> Option<Self::Output>;
+}
+
+/// A way of deciding predicates.
+pub trait Kernel: Copy + Default + fmt::Debug + Send + Sync + 'static {
+    /// A short name for reports: `"exact"` or `"f64"`.
+    const NAME: &'static str;
+    /// Decides the predicate.
+    fn decide<P: Predicate>(p: &P) -> P::Output;
+}
+
+/// The exact kernel: f64 intervals first, exact rationals when they cannot decide.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ExactKernel;
+
+/// The plain f64 kernel: fast, and wrong near degeneracies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct F64Kernel;
+
+impl Kernel for ExactKernel {
+    const NAME: &'static str = "exact";
+    fn decide<P: Predicate>(p: &P) -> P::Output {
+        if let Some(out) = p.eval::<Interval>() {
+            record(Outcome::Filtered);
+            return out;
+        }
+        record(Outcome::Exact);
+        p.eval::<BigRational>()
+            .expect("exact rational signs are always decided")
+    }
+}
+
+impl Kernel for F64Kernel {
+    const NAME: &'static str = "f64";
+    fn decide<P: Predicate>(p: &P) -> P::Output {
+        // f64 signs are always "decided"; the exact fallback only guards against a predicate
+        // that returns None for its own reasons.
+        p.eval::<f64>()
+            .or_else(|| p.eval::<BigRational>())
+            .expect("exact rational signs are always decided")
+    }
+}
+
+/// How a filtered decision was reached.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Outcome {
+    /// The f64 interval pass decided.
+    Filtered,
+    /// Exact arithmetic was needed.
+    Exact,
+}
+
+thread_local! {
+    static FILTERED: Cell<u64> = const { Cell::new(0) };
+    static EXACT: Cell<u64> = const { Cell::new(0) };
+}
+
+pub(crate) fn record(outcome: Outcome) {
+    let counter = match outcome {
+        Outcome::Filtered => &FILTERED,
+        Outcome::Exact => &EXACT,
+    };
+    counter.with(|c| c.set(c.get() + 1));
+}
+
+/// How often the interval filter decided on this thread, since the last reset.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FilterStats {
+    /// Decisions made by f64 interval arithmetic alone.
+    pub filtered: u64,
+    /// Decisions that needed exact arithmetic.
+    pub exact: u64,
+}
+
+impl FilterStats {
+    /// The fraction of decisions the filter made, or 1 when there were none.
+    pub fn filter_rate(&self) -> f64 {
+        let total = self.filtered + self.exact;
+        if total == 0 {
+            1.0
+        } else {
+            self.filtered as f64 / total as f64
+        }
+    }
+}
+
+/// The filter counters of this thread.
+pub fn filter_stats() -> FilterStats {
+    FilterStats {
+        filtered: FILTERED.with(Cell::get),
+        exact: EXACT.with(Cell::get),
+    }
+}
+
+/// Resets this thread's filter counters.
+pub fn reset_filter_stats() {
+    FILTERED.with(|c| c.set(0));
+    EXACT.with(|c| c.set(0));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::linalg::orient2d;
+
+    fn rat(x: f64) -> Rat {
+        Rat::new(BigRational::from_float(x).unwrap())
+    }
+
+    /// The classic near-collinear orientation test (after Kettner et al., "Classroom examples
+    /// of robustness problems in geometric computations"): points near (0.5, 0.5) against
+    /// (12, 12) and (24, 24). The inputs are exact f64 values, so both kernels see the same
+    /// numbers; only the arithmetic differs.
+    #[test]
+    fn f64_kernel_gets_a_near_degenerate_sign_wrong() {
+        let ulp = 0.5f64.next_up() - 0.5;
+        let q = [rat(12.0), rat(12.0)];
+        let r = [rat(24.0), rat(24.0)];
+        let mut wrong = None;
+        'search: for i in 0..64 {
+            for j in 0..64 {
+                let p = [rat(0.5 + i as f64 * ulp), rat(0.5 + j as f64 * ulp)];
+                let exact = {
+                    let [px, py] = p.each_ref().map(|x| x.exact().clone());
+                    let [qx, qy] = q.each_ref().map(|x| x.exact().clone());
+                    let [rx, ry] = r.each_ref().map(|x| x.exact().clone());
+                    Sign::from(&((&qx - &px) * (&ry - &py) - (&qy - &py) * (&rx - &px)))
+                };
+                let pred = orient2d(p.clone(), q.clone(), r.clone());
+                assert_eq!(ExactKernel::decide(&pred), exact, "exact kernel at ({i}, {j})");
+                if F64Kernel::decide(&pred) != exact {
+                    wrong = Some((i, j, exact, F64Kernel::decide(&pred)));
+                    break 'search;
+                }
+            }
+        }
+        let (i, j, exact, f) = wrong.expect("the f64 kernel should fail somewhere on this grid");
+        println!("p = (0.5 + {i} ulp, 0.5 + {j} ulp): exact {exact:?}, f64 {f:?}");
+        assert_ne!(exact, f);
+    }
+
+    #[test]
+    fn counters_count() {
+        reset_filter_stats();
+        let p = orient2d(
+            [Rat::from_i64(0), Rat::from_i64(0)],
+            [Rat::from_i64(1), Rat::from_i64(0)],
+            [Rat::from_i64(0), Rat::from_i64(1)],
+        );
+        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
+        assert_eq!(filter_stats().filtered, 1);
+        let third = Rat::new(BigRational::new(1.into(), 3.into()));
+        let collinear = orient2d(
+            [Rat::from_i64(0), Rat::from_i64(0)],
+            [third.clone(), third],
+            [Rat::from_i64(1), Rat::from_i64(1)],
+        );
+        assert_eq!(ExactKernel::decide(&collinear), Sign::Zero);
+        assert_eq!(filter_stats().exact, 1);
+    }
+}

@@ -1,0 +1,535 @@
+//! Univariate polynomials with integer coefficients.
+//!
+//! Every event of a slice (DESIGN section 3) is a root of such a polynomial, of degree at most four
+//! in a tan-half-angle. Coefficients are [`BigInt`]s; rationals appear only at the boundary, where
+//! [`ZPoly::from_rational_coeffs`] clears denominators.
+
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+
+use super::interval::Interval;
+use super::kernel::{self, Outcome};
+use super::Sign;
+
+/// A polynomial `c₀ + c₁x + … + cₙxⁿ` over ℤ, stored low degree first with no trailing zeros.
+///
+/// ```
+/// use twopalm::algebra::ZPoly;
+/// let p = ZPoly::from_i64s(&[-2, 0, 1]); // x² − 2
+/// assert_eq!(p.to_string(), "x^2 - 2");
+/// assert_eq!(p.degree(), Some(2));
+/// ```
+#[derive(Clone, PartialEq, Eq, Hash, Default)]
+pub struct ZPoly {
+    coeffs: Vec<BigInt>,
+}
+
+impl ZPoly {
+    /// The polynomial with these coefficients, low degree first.
+    pub fn new(mut coeffs: Vec<BigInt>) -> Self {
+        while coeffs.last().is_some_and(Zero::is_zero) {
+            coeffs.pop();
+        }
+        ZPoly { coeffs }
+    }
+
+    /// The polynomial with these small coefficients, low degree first.
+    pub fn from_i64s(coeffs: &[i64]) -> Self {
+        Self::new(coeffs.iter().map(|&c| BigInt::from(c)).collect())
+    }
+
+    /// The primitive integer polynomial with the same roots as one with rational coefficients
+    /// (low degree first): denominators are cleared and the content divided out.
+    pub fn from_rational_coeffs(coeffs: &[BigRational]) -> Self {
+        let l = coeffs
+            .iter()
+            .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        Self::new(
+            coeffs
+                .iter()
+                .map(|c| c.numer() * (&l / c.denom()))
+                .collect(),
+        )
+        .primitive_part()
+    }
+
+    /// The constant polynomial `c`.
+    pub fn constant(c: BigInt) -> Self {
+        Self::new(vec![c])
+    }
+
+    /// The polynomial `x`.
+    pub fn x() -> Self {
+        Self::from_i64s(&[0, 1])
+    }
+
+    /// The linear polynomial `q·x − p`, whose root is `p/q`.
+    pub fn linear_root(r: &BigRational) -> Self {
+        Self::new(vec![-r.numer().clone(), r.denom().clone()])
+    }
+
+    /// Coefficients, low degree first.
+    pub fn coeffs(&self) -> &[BigInt] {
+        &self.coeffs
+    }
+
+    /// The coefficient of `xⁱ` (zero beyond the degree).
+    pub fn coeff(&self, i: usize) -> BigInt {
+        self.coeffs.get(i).cloned().unwrap_or_default()
+    }
+
+    /// The degree, or `None` for the zero polynomial.
+    pub fn degree(&self) -> Option<usize> {
+        self.coeffs.len().checked_sub(1)
+    }
+
+    /// Whether this is the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.coeffs.is_empty()
+    }
+
+    /// Whether this is a nonzero constant.
+    pub fn is_constant(&self) -> bool {
+        self.coeffs.len() == 1
+    }
+
+    /// The leading coefficient (zero for the zero polynomial).
+    pub fn leading(&self) -> BigInt {
+        self.coeffs.last().cloned().unwrap_or_default()
+    }
+
+    /// The gcd of the coefficients, non-negative.
+    pub fn content(&self) -> BigInt {
+        self.coeffs
+            .iter()
+            .fold(BigInt::zero(), |g, c| g.gcd(c))
+    }
+
+    /// The polynomial divided by its content, with a positive leading coefficient.
+    pub fn primitive_part(&self) -> ZPoly {
+        if self.is_zero() {
+            return self.clone();
+        }
+        let mut c = self.content();
+        if self.leading().is_negative() {
+            c = -c;
+        }
+        ZPoly::new(self.coeffs.iter().map(|a| a / &c).collect())
+    }
+
+    /// Multiplies every coefficient by `k`.
+    pub fn scale(&self, k: &BigInt) -> ZPoly {
+        ZPoly::new(self.coeffs.iter().map(|a| a * k).collect())
+    }
+
+    /// The derivative.
+    pub fn derivative(&self) -> ZPoly {
+        ZPoly::new(
+            self.coeffs
+                .iter()
+                .enumerate()
+                .skip(1)
+                .map(|(i, a)| a * BigInt::from(i))
+                .collect(),
+        )
+    }
+
+    /// `p(−x)`.
+    pub fn reflect(&self) -> ZPoly {
+        ZPoly::new(
+            self.coeffs
+                .iter()
+                .enumerate()
+                .map(|(i, a)| if i % 2 == 1 { -a } else { a.clone() })
+                .collect(),
+        )
+    }
+
+    /// `xⁿ·p(1/x)` for `n` the degree: the roots are inverted. This is the chart at infinity of a
+    /// tan-half-angle: `t = ∞` is a root of `p` "at infinity" exactly when 0 is a root of this.
+    pub fn reverse(&self) -> ZPoly {
+        let mut c = self.coeffs.clone();
+        c.reverse();
+        ZPoly::new(c)
+    }
+
+    /// Pseudo-remainder of `self` by `d`: `lc(d)^k · self mod d`, with integer coefficients.
+    fn pseudo_rem(&self, d: &ZPoly) -> ZPoly {
+        let (Some(dd), Some(_)) = (d.degree(), self.degree()) else {
+            return self.clone();
+        };
+        let lc = d.leading();
+        let mut r = self.coeffs.clone();
+        while r.len() > dd && !r.is_empty() {
+            let top = r.len() - 1;
+            let q = r[top].clone();
+            for c in r.iter_mut() {
+                *c *= &lc;
+            }
+            let shift = top - dd;
+            for (j, dc) in d.coeffs.iter().enumerate() {
+                r[shift + j] -= &q * dc;
+            }
+            while r.last().is_some_and(Zero::is_zero) {
+                r.pop();
+            }
+        }
+        ZPoly::new(r)
+    }
+
+    /// Divides exactly by `d`, or returns `None` when `d` does not divide `self` in ℤ\[x\].
+    pub fn div_exact(&self, d: &ZPoly) -> Option<ZPoly> {
+        let dd = d.degree()?;
+        if self.is_zero() {
+            return Some(ZPoly::default());
+        }
+        let lc = d.leading();
+        let mut r = self.coeffs.clone();
+        if r.len() <= dd {
+            return None;
+        }
+        let mut q = vec![BigInt::zero(); r.len() - dd];
+        for top in (dd..r.len()).rev() {
+            if r[top].is_zero() {
+                continue;
+            }
+            let (c, rem) = r[top].div_rem(&lc);
+            if !rem.is_zero() {
+                return None;
+            }
+            let shift = top - dd;
+            for (j, dc) in d.coeffs.iter().enumerate() {
+                r[shift + j] -= &c * dc;
+            }
+            q[shift] = c;
+        }
+        r.iter().all(Zero::is_zero).then(|| ZPoly::new(q))
+    }
+
+    /// The greatest common divisor, primitive with positive leading coefficient (primitive PRS).
+    pub fn gcd(&self, other: &ZPoly) -> ZPoly {
+        let (mut a, mut b) = (self.primitive_part(), other.primitive_part());
+        if a.degree() < b.degree() {
+            std::mem::swap(&mut a, &mut b);
+        }
+        while !b.is_zero() {
+            let r = a.pseudo_rem(&b).primitive_part();
+            a = b;
+            b = r;
+        }
+        a
+    }
+
+    /// The square-free part: the primitive product of the distinct irreducible factors.
+    pub fn square_free_part(&self) -> ZPoly {
+        if self.degree().unwrap_or(0) == 0 {
+            return self.primitive_part();
+        }
+        let g = self.gcd(&self.derivative());
+        if g.is_constant() {
+            return self.primitive_part();
+        }
+        // Gauss's lemma: the primitive gcd of p and p' divides the primitive part of p over ℤ.
+        self.primitive_part()
+            .div_exact(&g)
+            .expect("gcd(p, p') divides p")
+            .primitive_part()
+    }
+
+    /// Exact value at a rational point.
+    pub fn eval_rational(&self, x: &BigRational) -> BigRational {
+        self.coeffs
+            .iter()
+            .rev()
+            .fold(BigRational::zero(), |acc, c| acc * x + BigRational::from_integer(c.clone()))
+    }
+
+    /// `qⁿ·p(p/q)` for `x = p/q` in lowest terms with `q > 0`: an integer with the sign of `p(x)`.
+    pub fn eval_homogeneous(&self, x: &BigRational) -> BigInt {
+        let (num, den) = (x.numer(), x.denom());
+        let mut acc = BigInt::zero();
+        let mut den_pow = BigInt::one();
+        for c in self.coeffs.iter().rev() {
+            acc = acc * num + c * &den_pow;
+            den_pow *= den;
+        }
+        // Horner from the top: the coefficient cᵢ ends up multiplied by numⁱ·den^(n−i).
+        acc
+    }
+
+    /// An enclosure of the value over an interval (Horner in interval arithmetic).
+    pub fn eval_interval(&self, x: Interval) -> Interval {
+        self.coeffs
+            .iter()
+            .rev()
+            .fold(Interval::zero(), |acc, c| acc * x + Interval::from_bigint(c))
+    }
+
+    /// The exact sign at a rational point: interval arithmetic first, big integers when the
+    /// interval cannot decide.
+    pub fn sign_at(&self, x: &BigRational) -> Sign {
+        if let Some(s) = self.eval_interval(Interval::from_rational(x)).sign() {
+            kernel::record(Outcome::Filtered);
+            return s;
+        }
+        kernel::record(Outcome::Exact);
+        Sign::from(&self.eval_homogeneous(x))
+    }
+
+    /// Value at an f64 point in plain f64 arithmetic, for drawing and root polishing.
+    pub fn eval_f64(&self, x: f64) -> f64 {
+        self.coeffs
+            .iter()
+            .rev()
+            .fold(0.0, |acc, c| acc * x + bigint_to_f64(c))
+    }
+
+    /// `p(a + b·x)` made primitive, for rational `a` and `b ≠ 0`: moves the interval `(a, a + b)`
+    /// onto `(0, 1)`.
+    pub fn compose_affine(&self, a: &BigRational, b: &BigRational) -> ZPoly {
+        // Horner over ℚ[x]: acc ← acc·(a + b x) + c.
+        let mut acc: Vec<BigRational> = Vec::new();
+        for c in self.coeffs.iter().rev() {
+            let mut next = vec![BigRational::zero(); acc.len() + 1];
+            for (i, v) in acc.iter().enumerate() {
+                next[i] += v * a;
+                next[i + 1] += v * b;
+            }
+            next[0] += BigRational::from_integer(c.clone());
+            acc = next;
+        }
+        ZPoly::from_rational_coeffs(&acc)
+    }
+
+    /// Number of sign changes in the coefficient sequence, zeros skipped (Descartes' bound on the
+    /// number of positive roots).
+    pub fn sign_variations(&self) -> usize {
+        sign_variations(self.coeffs.iter().map(Sign::from))
+    }
+
+    /// The product of the linear factors `qᵢ·x − pᵢ` for the given roots `pᵢ/qᵢ`.
+    pub fn from_roots(roots: &[BigRational]) -> ZPoly {
+        roots
+            .iter()
+            .fold(ZPoly::constant(BigInt::one()), |acc, r| &acc * &ZPoly::linear_root(r))
+    }
+
+    /// Displays with the given variable name.
+    pub fn display_in<'a>(&'a self, var: &'a str) -> impl fmt::Display + 'a {
+        struct D<'a>(&'a ZPoly, &'a str);
+        impl fmt::Display for D<'_> {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                self.0.fmt_with(f, self.1)
+            }
+        }
+        D(self, var)
+    }
+
+    fn fmt_with(&self, f: &mut fmt::Formatter<'_>, var: &str) -> fmt::Result {
+        if self.is_zero() {
+            return write!(f, "0");
+        }
+        let mut first = true;
+        for (i, c) in self.coeffs.iter().enumerate().rev() {
+            if c.is_zero() {
+                continue;
+            }
+            let mag = c.abs();
+            match (first, c.is_negative()) {
+                (true, true) => write!(f, "-")?,
+                (true, false) => {}
+                (false, true) => write!(f, " - ")?,
+                (false, false) => write!(f, " + ")?,
+            }
+            first = false;
+            let show_mag = i == 0 || !mag.is_one();
+            if show_mag {
+                write!(f, "{mag}")?;
+            }
+            match i {
+                0 => {}
+                1 => write!(f, "{var}")?,
+                _ => write!(f, "{var}^{i}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+/// f64 nearest to an integer (infinite beyond the f64 range).
+pub(crate) fn bigint_to_f64(c: &BigInt) -> f64 {
+    num_traits::ToPrimitive::to_f64(c).unwrap_or(if c.is_negative() {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
+    })
+}
+
+/// Sign changes in a sequence of signs, zeros skipped.
+pub(crate) fn sign_variations(signs: impl Iterator<Item = Sign>) -> usize {
+    let mut last = Sign::Zero;
+    let mut count = 0;
+    for s in signs.filter(|s| !s.is_zero()) {
+        if last != Sign::Zero && s != last {
+            count += 1;
+        }
+        last = s;
+    }
+    count
+}
+
+impl fmt::Display for ZPoly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.fmt_with(f, "x")
+    }
+}
+
+impl fmt::Debug for ZPoly {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "ZPoly({self})")
+    }
+}
+
+impl Add for &ZPoly {
+    type Output = ZPoly;
+    fn add(self, rhs: &ZPoly) -> ZPoly {
+        let n = self.coeffs.len().max(rhs.coeffs.len());
+        ZPoly::new((0..n).map(|i| self.coeff(i) + rhs.coeff(i)).collect())
+    }
+}
+
+impl Sub for &ZPoly {
+    type Output = ZPoly;
+    fn sub(self, rhs: &ZPoly) -> ZPoly {
+        let n = self.coeffs.len().max(rhs.coeffs.len());
+        ZPoly::new((0..n).map(|i| self.coeff(i) - rhs.coeff(i)).collect())
+    }
+}
+
+impl Neg for &ZPoly {
+    type Output = ZPoly;
+    fn neg(self) -> ZPoly {
+        ZPoly::new(self.coeffs.iter().map(|c| -c).collect())
+    }
+}
+
+impl Mul for &ZPoly {
+    type Output = ZPoly;
+    fn mul(self, rhs: &ZPoly) -> ZPoly {
+        if self.is_zero() || rhs.is_zero() {
+            return ZPoly::default();
+        }
+        let mut out = vec![BigInt::zero(); self.coeffs.len() + rhs.coeffs.len() - 1];
+        for (i, a) in self.coeffs.iter().enumerate() {
+            for (j, b) in rhs.coeffs.iter().enumerate() {
+                out[i + j] += a * b;
+            }
+        }
+        ZPoly::new(out)
+    }
+}
+
+impl Zero for ZPoly {
+    fn zero() -> Self {
+        ZPoly::default()
+    }
+    fn is_zero(&self) -> bool {
+        self.coeffs.is_empty()
+    }
+}
+
+impl One for ZPoly {
+    fn one() -> Self {
+        ZPoly::constant(BigInt::one())
+    }
+}
+
+impl Add for ZPoly {
+    type Output = ZPoly;
+    fn add(self, rhs: ZPoly) -> ZPoly {
+        &self + &rhs
+    }
+}
+
+impl Sub for ZPoly {
+    type Output = ZPoly;
+    fn sub(self, rhs: ZPoly) -> ZPoly {
+        &self - &rhs
+    }
+}
+
+impl Mul for ZPoly {
+    type Output = ZPoly;
+    fn mul(self, rhs: ZPoly) -> ZPoly {
+        &self * &rhs
+    }
+}
+
+impl Neg for ZPoly {
+    type Output = ZPoly;
+    fn neg(self) -> ZPoly {
+        -&self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> BigRational {
+        BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn gcd_and_square_free() {
+        // (x − 1)²(x + 2)(2x − 3)
+        let p = ZPoly::from_roots(&[q(1, 1), q(1, 1), q(-2, 1), q(3, 2)]);
+        let sf = p.square_free_part();
+        assert_eq!(sf, ZPoly::from_roots(&[q(1, 1), q(-2, 1), q(3, 2)]));
+        let g = p.gcd(&ZPoly::from_roots(&[q(1, 1), q(5, 1)]));
+        assert_eq!(g, ZPoly::from_i64s(&[-1, 1]));
+        assert!(p.gcd(&ZPoly::from_i64s(&[7, 1])).is_constant());
+    }
+
+    #[test]
+    fn exact_division() {
+        let a = ZPoly::from_i64s(&[1, 2, 3]);
+        let b = ZPoly::from_i64s(&[-5, 0, 2]);
+        let ab = &a * &b;
+        assert_eq!(ab.div_exact(&b), Some(a.clone()));
+        assert_eq!(ab.div_exact(&ZPoly::from_i64s(&[1, 1])), None);
+    }
+
+    #[test]
+    fn homogeneous_evaluation_matches_rational() {
+        let p = ZPoly::from_i64s(&[3, -7, 0, 2, -1]);
+        for x in [q(0, 1), q(5, 3), q(-7, 2), q(1, 1000)] {
+            let den_pow = BigRational::from_integer(x.denom().pow(4));
+            assert_eq!(
+                BigRational::from_integer(p.eval_homogeneous(&x)),
+                p.eval_rational(&x) * den_pow
+            );
+            assert_eq!(p.sign_at(&x), Sign::from(&p.eval_rational(&x)));
+        }
+    }
+
+    #[test]
+    fn affine_composition() {
+        let p = ZPoly::from_roots(&[q(1, 3), q(2, 1)]);
+        // p(1/3 + 5/3 x) has roots 0 and 1.
+        let c = p.compose_affine(&q(1, 3), &q(5, 3));
+        assert_eq!(c, ZPoly::from_roots(&[q(0, 1), q(1, 1)]));
+    }
+
+    #[test]
+    fn display() {
+        assert_eq!(ZPoly::from_i64s(&[1, -1, 0, -3]).to_string(), "-3x^3 - x + 1");
+        assert_eq!(ZPoly::default().to_string(), "0");
+        assert_eq!(ZPoly::from_i64s(&[0, 2]).display_in("t").to_string(), "2t");
+    }
+}

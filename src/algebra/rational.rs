@@ -1,0 +1,164 @@
+//! Conversions between exact rationals and f64: directed rounding, and best rational
+//! approximations with a bounded denominator.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// The exact rational value of a finite f64, or `None` for NaN and infinities.
+pub fn f64_to_rational(x: f64) -> Option<BigRational> {
+    BigRational::from_float(x)
+}
+
+/// The largest f64 that is `≤ r` (−∞ when there is none).
+pub fn floor_f64(r: &BigRational) -> f64 {
+    let mut f = r.to_f64().unwrap_or(f64::NAN);
+    if f.is_nan() {
+        f = if r.is_negative() { f64::NEG_INFINITY } else { f64::MAX };
+    }
+    if f == f64::INFINITY {
+        f = f64::MAX;
+    }
+    // `to_f64` is within half an ulp, so at most one step either way fixes the direction.
+    while f64_to_rational(f).is_some_and(|x| &x > r) {
+        f = f.next_down();
+    }
+    while f64_to_rational(f.next_up()).is_some_and(|x| &x <= r) {
+        f = f.next_up();
+    }
+    f
+}
+
+/// The smallest f64 that is `≥ r` (+∞ when there is none).
+pub fn ceil_f64(r: &BigRational) -> f64 {
+    -floor_f64(&-r)
+}
+
+/// The rational closest to `r` whose denominator is at most `max_den` (≥ 1), by continued
+/// fractions; ties go to the smaller denominator.
+///
+/// ```
+/// use num_rational::BigRational;
+/// use twopalm::algebra::limit_denominator;
+/// let pi = BigRational::from_float(std::f64::consts::PI).unwrap();
+/// assert_eq!(limit_denominator(&pi, &1000u32.into()).to_string(), "355/113");
+/// ```
+pub fn limit_denominator(r: &BigRational, max_den: &BigInt) -> BigRational {
+    if r.denom() <= max_den {
+        return r.clone();
+    }
+    let (mut p0, mut q0, mut p1, mut q1) = (BigInt::zero(), BigInt::one(), BigInt::one(), BigInt::zero());
+    let (mut n, mut d) = (r.numer().clone(), r.denom().clone());
+    loop {
+        let a = n.div_floor(&d);
+        let q2 = &q0 + &a * &q1;
+        if &q2 > max_den {
+            break;
+        }
+        let p2 = &p0 + &a * &p1;
+        (p0, q0, p1, q1) = (p1, q1, p2, q2);
+        let rem = &n - &a * &d;
+        (n, d) = (d, rem);
+    }
+    let k = (max_den - &q0).div_floor(&q1);
+    let bound1 = BigRational::new(&p0 + &k * &p1, &q0 + &k * &q1);
+    let bound2 = BigRational::new(p1, q1);
+    if (&bound2 - r).abs() <= (&bound1 - r).abs() {
+        bound2
+    } else {
+        bound1
+    }
+}
+
+/// Parses exact decimal text such as `-12.5e-3` into a rational.
+///
+/// The exponent may be at most `max_exponent` in magnitude, so hostile input such as `1e999999999`
+/// is rejected before any big number is built.
+pub fn parse_decimal(text: &str, max_exponent: u32) -> Result<BigRational, String> {
+    let (mantissa, exponent) = match text.find(['e', 'E']) {
+        Some(i) => (&text[..i], &text[i + 1..]),
+        None => (text, ""),
+    };
+    let exponent: i64 = if exponent.is_empty() {
+        0
+    } else {
+        exponent
+            .parse()
+            .map_err(|_| format!("`{text}` has a malformed exponent"))?
+    };
+    let (negative, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (int_part, frac_part) = digits.split_once('.').unwrap_or((digits, ""));
+    if int_part.is_empty() && frac_part.is_empty()
+        || !int_part.bytes().chain(frac_part.bytes()).all(|b| b.is_ascii_digit())
+    {
+        return Err(format!("`{text}` is not a decimal number"));
+    }
+    let scale = exponent - frac_part.len() as i64;
+    if scale.unsigned_abs() > u64::from(max_exponent) {
+        return Err(format!(
+            "`{text}` is out of range: twopalm reads numbers exactly and accepts powers of ten up to 10^±{max_exponent}"
+        ));
+    }
+    let all_digits = format!("{int_part}{frac_part}");
+    let m: BigInt = all_digits
+        .trim_start_matches('0')
+        .parse()
+        .unwrap_or_else(|_| BigInt::zero());
+    let m = if negative { -m } else { m };
+    let ten = BigInt::from(10);
+    let pow = num_traits::pow(ten, scale.unsigned_abs() as usize);
+    Ok(if scale >= 0 {
+        BigRational::from_integer(m * pow)
+    } else {
+        BigRational::new(m, pow)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(n: i64, d: i64) -> BigRational {
+        BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn directed_rounding() {
+        let third = q(1, 3);
+        let lo = floor_f64(&third);
+        let hi = ceil_f64(&third);
+        assert!(f64_to_rational(lo).unwrap() < third);
+        assert!(f64_to_rational(hi).unwrap() > third);
+        assert_eq!(lo.next_up(), hi);
+        assert_eq!(floor_f64(&q(3, 4)), 0.75);
+        assert_eq!(ceil_f64(&q(-3, 4)), -0.75);
+    }
+
+    #[test]
+    fn decimals_parse_exactly() {
+        assert_eq!(parse_decimal("0.287", 30).unwrap(), q(287, 1000));
+        assert_eq!(parse_decimal("-12.5e-1", 30).unwrap(), q(-5, 4));
+        assert_eq!(parse_decimal("83", 30).unwrap(), q(83, 1));
+        assert_eq!(parse_decimal("1E2", 30).unwrap(), q(100, 1));
+        assert_eq!(parse_decimal("0.000", 30).unwrap(), q(0, 1));
+        assert!(parse_decimal("1e300", 30).is_err());
+        assert!(parse_decimal("1e-999999999999", 30).is_err());
+        assert!(parse_decimal("NaN", 30).is_err());
+        assert!(parse_decimal("1.2.3", 30).is_err());
+        assert!(parse_decimal(".", 30).is_err());
+    }
+
+    #[test]
+    fn best_approximations() {
+        assert_eq!(limit_denominator(&q(3, 7), &BigInt::from(10)), q(3, 7));
+        assert_eq!(limit_denominator(&q(-1001, 1000), &BigInt::from(10)), q(-1, 1));
+        let x = f64_to_rational(0.1f64.tan()).unwrap();
+        let r = limit_denominator(&x, &BigInt::from(1_000_000));
+        assert!(r.denom() <= &BigInt::from(1_000_000));
+        assert!((r.to_f64().unwrap() - 0.1f64.tan()).abs() < 1e-11);
+    }
+}

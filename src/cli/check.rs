@@ -1,0 +1,163 @@
+//! `twopalm check`: validate a task and describe its part.
+
+use std::path::Path;
+
+use num_rational::BigRational;
+use num_traits::ToPrimitive;
+use serde_json::json;
+
+use twopalm::task::{Task, TaskError};
+
+fn f(x: &BigRational) -> f64 {
+    x.to_f64().unwrap_or(f64::NAN)
+}
+
+/// Friction angle atan μ in degrees.
+fn friction_angle_deg(mu: &BigRational) -> f64 {
+    f(mu).atan().to_degrees()
+}
+
+pub(crate) fn run(path: &Path, as_json: bool) -> Result<(), TaskError> {
+    let task = Task::load(path)?;
+    if as_json {
+        println!("{}", serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default());
+    } else {
+        print!("{}", report_text(&task));
+    }
+    Ok(())
+}
+
+fn role(task: &Task, k: usize) -> &'static str {
+    if k == task.start_edge {
+        "  <- start"
+    } else if k == task.goal_edge {
+        "  <- goal"
+    } else {
+        ""
+    }
+}
+
+fn report_text(task: &Task) -> String {
+    use std::fmt::Write;
+    let part = &task.part;
+    let mut s = String::new();
+    let _ = writeln!(s, "task {}: valid", task.name);
+    if let Some(d) = &task.description {
+        let _ = writeln!(s, "  {d}");
+    }
+    let [c, g] = [part.input_center_of_mass(), part.centroid()];
+    let _ = writeln!(
+        s,
+        "part: {} vertices, area {:.3} mm² (exact {})",
+        part.len(),
+        f(part.area()),
+        part.area()
+    );
+    let _ = writeln!(
+        s,
+        "  centroid ({:.3}, {:.3}) mm (exact ({}, {}))",
+        f(&g[0]),
+        f(&g[1]),
+        g[0],
+        g[1]
+    );
+    if c == g {
+        let _ = writeln!(s, "  centre of mass = centroid (uniform density)");
+    } else {
+        let _ = writeln!(s, "  centre of mass ({:.3}, {:.3}) mm (exact ({}, {}))", f(&c[0]), f(&c[1]), c[0], c[1]);
+    }
+    let _ = writeln!(
+        s,
+        "  inertia about the centre of mass, per unit mass: {:.3} mm² ({})",
+        f(part.inertia()),
+        if part.inertia_given() { "given" } else { "uniform density" }
+    );
+    for (i, mu) in task.friction.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "friction at palm {}: μ = {} (exact {}), friction angle {:.3}°",
+            i + 1,
+            f(mu),
+            mu,
+            friction_angle_deg(mu)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "usable palm lengths: {} mm and {} mm",
+        f(&task.palm_length_mm[0]),
+        f(&task.palm_length_mm[1])
+    );
+    let _ = writeln!(s, "edges (resting on a horizontal palm):");
+    let verts = part.input_vertices();
+    for st in part.stabilities() {
+        let k = st.edge;
+        let (a, b) = (&verts[k], &verts[(k + 1) % verts.len()]);
+        let detail = if st.stable {
+            format!(
+                "tipping margin {:.2}° (the centre of mass is {:.3} mm inside the nearer end, {:.3} mm up)",
+                st.margin_deg, st.margin_mm, st.height_mm
+            )
+        } else {
+            format!(
+                "the centre of mass projects {:.3} mm beyond the edge",
+                -st.margin_mm
+            )
+        };
+        let _ = writeln!(
+            s,
+            "  edge {k}: ({}, {}) -> ({}, {}), {:.3} mm, {}: {}{}",
+            f(&a[0]),
+            f(&a[1]),
+            f(&b[0]),
+            f(&b[1]),
+            st.length_mm,
+            st.class(),
+            detail,
+            role(task, k)
+        );
+    }
+    let m = &task.margins;
+    let _ = writeln!(
+        s,
+        "margins: tilt {}° past the friction angle, boundary {}°, friction factor {}",
+        f(&m.tilt_deg),
+        f(&m.boundary_deg),
+        f(&m.friction_factor)
+    );
+    s
+}
+
+fn report_json(task: &Task) -> serde_json::Value {
+    let part = &task.part;
+    let pt = |p: &[BigRational; 2]| json!({"x": f(&p[0]), "y": f(&p[1]), "exact": [p[0].to_string(), p[1].to_string()]});
+    let edges: Vec<_> = part
+        .stabilities()
+        .into_iter()
+        .map(|st| {
+            json!({
+                "edge": st.edge,
+                "class": st.class(),
+                "stable": st.stable,
+                "foot": {"fraction": f(&st.foot), "exact": st.foot.to_string()},
+                "length_mm": st.length_mm,
+                "height_mm": st.height_mm,
+                "margin_mm": st.margin_mm,
+                "margin_deg": st.margin_deg,
+            })
+        })
+        .collect();
+    json!({
+        "name": task.name,
+        "vertices": part.len(),
+        "area_mm2": {"value": f(part.area()), "exact": part.area().to_string()},
+        "centroid_mm": pt(part.centroid()),
+        "center_of_mass_mm": pt(part.input_center_of_mass()),
+        "inertia_mm2": {"value": f(part.inertia()), "exact": part.inertia().to_string(), "given": part.inertia_given()},
+        "friction": task.friction.iter().map(|mu| json!({"mu": mu.to_string(), "angle_deg": friction_angle_deg(mu)})).collect::<Vec<_>>(),
+        "palm_length_mm": task.palm_length_mm.iter().map(f).collect::<Vec<_>>(),
+        "start_edge": task.start_edge,
+        "goal_edge": task.goal_edge,
+        "edges": edges,
+    })
+}

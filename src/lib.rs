@@ -1,0 +1,32 @@
+//! # twopalm
+//!
+//! Certified planning of nonprehensile two-palm manipulation, after Erdmann's "An Exploration of
+//! Nonprehensile Two-Palm Manipulation": two flat palms, gravity and Coulomb friction reorient a
+//! convex polygonal part from one resting edge to another, with every decision made in exact
+//! arithmetic.
+//!
+//! ## Conventions
+//!
+//! - World frame: x to the right, y up, gravity `(0, −g)`. Lengths are millimetres and angles
+//!   degrees at the interface; inside, angles are tan-half-angles ([`algebra::Angle`]).
+//! - Part frame: vertices counter-clockwise; the pose `(x, y, θ)` maps a part point `v` to
+//!   `R(θ)·v + (x, y)`, where `(x, y)` is the centre of mass. [`task::Part`] stores vertices
+//!   relative to the centre of mass.
+//! - Palm `i ∈ {1, 2}` has orientation `φᵢ`, the angle of its contact normal
+//!   `nᵢ = (cos φᵢ, sin φᵢ)`, which points from the palm into the part: a horizontal palm under the
+//!   part has φ = 90°. Palm 1 is the left palm, palm 2 the right one.
+//! - Edge `k` of the part runs from vertex `k` to vertex `k + 1`.
+//!
+//! ## Stages
+//!
+//! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → mechanics → [`arrangement`] → [`search`] →
+//! execution and the [`zebra`] executive.
+
+#![forbid(unsafe_code)]
+#![deny(rustdoc::broken_intra_doc_links)]
+
+pub mod algebra;
+pub mod arrangement;
+pub mod search;
+pub mod task;
+pub mod zebra;

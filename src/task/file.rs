@@ -1,0 +1,101 @@
+//! The task file as written on disk (JSON), before validation.
+//!
+//! Numbers are read exactly from their decimal text: serde_json keeps the text of every number
+//! (its `arbitrary_precision` feature) and [`Decimal`] parses it into a rational, so `0.287` is
+//! `287/1000`, never the nearest f64.
+
+use num_rational::BigRational;
+use serde::{Deserialize, Deserializer, Serialize};
+
+use crate::algebra::parse_decimal;
+
+/// The largest power of ten a task number may carry (`1e30`, `1e-30`). Larger ones are
+/// rejected while parsing, before any big number is built.
+pub const MAX_DECIMAL_EXPONENT: u32 = 30;
+
+/// An exact decimal number read from its JSON text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Decimal(pub BigRational);
+
+impl<'de> Deserialize<'de> for Decimal {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let n = serde_json::Number::deserialize(d)?;
+        parse_decimal(&n.to_string(), MAX_DECIMAL_EXPONENT)
+            .map(Decimal)
+            .map_err(serde::de::Error::custom)
+    }
+}
+
+impl Serialize for Decimal {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.0.to_string())
+    }
+}
+
+/// The top level of a task file. Unknown fields are errors.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskFile {
+    /// A short name for reports; defaults to the file name.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Free text, echoed in reports.
+    #[serde(default)]
+    pub description: Option<String>,
+    /// The part.
+    pub part: PartFile,
+    /// Coulomb friction between the part and each palm.
+    pub friction: PerPalm,
+    /// Usable length of each palm's surface, mm. Default 100 mm each.
+    #[serde(default)]
+    pub palm_length_mm: Option<PerPalm>,
+    /// The edge the part starts resting on, on palm 1.
+    pub start_edge: usize,
+    /// The edge the part should end resting on, on palm 1.
+    pub goal_edge: usize,
+    /// Planning margins.
+    #[serde(default)]
+    pub margins: Option<MarginsFile>,
+}
+
+/// The part: a convex polygon and its mass properties.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartFile {
+    /// Vertices `[x, y]` in mm, counter-clockwise.
+    pub vertices_mm: Vec<[Decimal; 2]>,
+    /// The centre of mass in mm, in the same frame. Default: the centroid (uniform density).
+    #[serde(default)]
+    pub center_of_mass_mm: Option<[Decimal; 2]>,
+    /// Moment of inertia about the centre of mass per unit mass, mm². Default: that of the
+    /// uniform polygon.
+    #[serde(default)]
+    pub inertia_mm2: Option<Decimal>,
+}
+
+/// One value per palm.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerPalm {
+    /// Palm 1 (the left palm).
+    pub palm1: Decimal,
+    /// Palm 2 (the right palm).
+    pub palm2: Decimal,
+}
+
+/// Planning margins; every field is optional.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarginsFile {
+    /// How far past palm 1's friction angle the TILT goes, degrees. Default 3.
+    #[serde(default)]
+    pub tilt_deg: Option<Decimal>,
+    /// Angular distance every planned configuration keeps from a label boundary, degrees.
+    /// Default 0.
+    #[serde(default)]
+    pub boundary_deg: Option<Decimal>,
+    /// Every planned configuration must keep its label for friction coefficients between
+    /// `μ / f` and `μ · f`. Default 1 (no margin).
+    #[serde(default)]
+    pub friction_factor: Option<Decimal>,
+}

@@ -1,0 +1,414 @@
+//! The task: a part, the friction at each palm, the palms' usable lengths, and the start and
+//! goal resting edges (DESIGN section 9), read exactly from JSON and validated.
+//!
+//! ```
+//! use twopalm::task::Task;
+//! let json = r#"{
+//!   "part": { "vertices_mm": [[0, 0], [83, 0], [83, 18], [0, 18]] },
+//!   "friction": { "palm1": 0.287, "palm2": 0.810 },
+//!   "start_edge": 0,
+//!   "goal_edge": 3
+//! }"#;
+//! let task = Task::from_json(json, "block").unwrap();
+//! assert_eq!(task.friction[0].to_string(), "287/1000");
+//! assert!(task.part.edge_stability(3).stable);
+//! assert!(Task::from_json(&json.replace("0.287", "-1"), "block").is_err());
+//! ```
+
+mod file;
+mod part;
+
+use std::path::Path;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT};
+pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
+
+/// The most vertices a part may have.
+pub const MAX_VERTICES: usize = 1000;
+/// The largest coordinate magnitude, mm (100 m).
+pub const MAX_COORDINATE_MM: i64 = 100_000;
+/// The largest friction coefficient accepted.
+pub const MAX_FRICTION: i64 = 10;
+/// The default usable palm length, mm (the paper gives no size).
+pub const DEFAULT_PALM_LENGTH_MM: i64 = 100;
+/// The default TILT margin past palm 1's friction angle, degrees (the paper's choice).
+pub const DEFAULT_TILT_MARGIN_DEG: i64 = 3;
+
+/// Why a task could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum TaskError {
+    /// The file could not be read.
+    #[error("cannot read {path}: {source}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// The JSON is malformed, or a field has the wrong type or an unreadable number.
+    #[error("{field}: {message}")]
+    Json {
+        /// The field's path, such as `part.vertices_mm[2][0]`, or `(document)`.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The JSON is well formed but the task is not valid.
+    #[error("{field}: {reason}")]
+    Invalid {
+        /// The field at fault.
+        field: String,
+        /// What is wrong, and what is expected.
+        reason: String,
+    },
+}
+
+impl TaskError {
+    /// The field the error names.
+    pub fn field(&self) -> &str {
+        match self {
+            TaskError::Io { .. } => "(file)",
+            TaskError::Json { field, .. } | TaskError::Invalid { field, .. } => field,
+        }
+    }
+
+    fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
+        TaskError::Invalid {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Planning margins, validated.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Margins {
+    /// How far past palm 1's friction angle the TILT goes, degrees.
+    pub tilt_deg: BigRational,
+    /// Angular distance every planned configuration keeps from a label boundary, degrees.
+    pub boundary_deg: BigRational,
+    /// Labels must hold for friction between `μ / f` and `μ · f`.
+    pub friction_factor: BigRational,
+}
+
+/// A validated task.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Task {
+    /// A short name for reports.
+    pub name: String,
+    /// Free text from the file.
+    pub description: Option<String>,
+    /// The part.
+    pub part: Part,
+    /// μ₁ and μ₂, the friction coefficients at palm 1 and palm 2. Exact.
+    pub friction: [BigRational; 2],
+    /// Usable length of each palm, mm. Exact.
+    pub palm_length_mm: [BigRational; 2],
+    /// The start edge: the part rests on palm 1 on it.
+    pub start_edge: usize,
+    /// The goal edge.
+    pub goal_edge: usize,
+    /// Planning margins.
+    pub margins: Margins,
+}
+
+fn int(n: i64) -> BigRational {
+    BigRational::from_integer(BigInt::from(n))
+}
+
+impl Task {
+    /// Reads and validates a task file.
+    pub fn load(path: &Path) -> Result<Task, TaskError> {
+        let text = std::fs::read_to_string(path).map_err(|source| TaskError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        let default_name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "task".to_string());
+        Task::from_json(&text, &default_name)
+    }
+
+    /// Parses and validates task JSON; `default_name` is used when the file has no `name`.
+    pub fn from_json(text: &str, default_name: &str) -> Result<Task, TaskError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let file: TaskFile = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let field = if inner.is_syntax() || inner.is_eof() || path == "." {
+                "(document)".to_string()
+            } else {
+                path
+            };
+            let message = if inner.is_eof() {
+                format!("the JSON ends too early ({inner}); is the file truncated?")
+            } else {
+                inner.to_string()
+            };
+            TaskError::Json { field, message }
+        })?;
+        Task::from_file(file, default_name)
+    }
+
+    /// Validates a parsed task file.
+    pub fn from_file(file: TaskFile, default_name: &str) -> Result<Task, TaskError> {
+        let vertices = validate_vertices(&file.part.vertices_mm)?;
+        let com = match &file.part.center_of_mass_mm {
+            Some([x, y]) => {
+                let c = [x.0.clone(), y.0.clone()];
+                check_coordinate("part.center_of_mass_mm", &c)?;
+                Some(c)
+            }
+            None => None,
+        };
+        if let Some(c) = &com {
+            check_inside(&vertices, c)?;
+        }
+        let inertia = match &file.part.inertia_mm2 {
+            Some(Decimal(i)) if !i.is_positive() => {
+                return Err(TaskError::invalid(
+                    "part.inertia_mm2",
+                    format!("must be positive, got {i}"),
+                ))
+            }
+            Some(Decimal(i)) => Some(i.clone()),
+            None => None,
+        };
+        let part = Part::new(vertices, com, inertia);
+        let friction = [
+            check_friction("friction.palm1", &file.friction.palm1.0)?,
+            check_friction("friction.palm2", &file.friction.palm2.0)?,
+        ];
+        let palm_length_mm = match &file.palm_length_mm {
+            Some(p) => [
+                check_length("palm_length_mm.palm1", &p.palm1.0)?,
+                check_length("palm_length_mm.palm2", &p.palm2.0)?,
+            ],
+            None => [int(DEFAULT_PALM_LENGTH_MM), int(DEFAULT_PALM_LENGTH_MM)],
+        };
+        let n = part.len();
+        for (field, k) in [("start_edge", file.start_edge), ("goal_edge", file.goal_edge)] {
+            if k >= n {
+                return Err(TaskError::invalid(
+                    field,
+                    format!("edge {k} does not exist: the part has edges 0 to {}", n - 1),
+                ));
+            }
+            let s = part.edge_stability(k);
+            if !s.stable {
+                return Err(TaskError::invalid(
+                    field,
+                    format!(
+                        "edge {k} is {}: the centre of mass projects {:.3} mm outside it, so the part cannot rest on it",
+                        s.class(),
+                        -s.margin_mm
+                    ),
+                ));
+            }
+        }
+        if file.start_edge == file.goal_edge {
+            return Err(TaskError::invalid(
+                "goal_edge",
+                format!("equals start_edge ({}): there is nothing to reorient", file.start_edge),
+            ));
+        }
+        let margins = validate_margins(file.margins.as_ref())?;
+        Ok(Task {
+            name: file.name.unwrap_or_else(|| default_name.to_string()),
+            description: file.description,
+            part,
+            friction,
+            palm_length_mm,
+            start_edge: file.start_edge,
+            goal_edge: file.goal_edge,
+            margins,
+        })
+    }
+}
+
+fn check_coordinate(field: &str, p: &Point) -> Result<(), TaskError> {
+    let bound = int(MAX_COORDINATE_MM);
+    for (axis, c) in ["x", "y"].iter().zip(p) {
+        if c.abs() > bound {
+            return Err(TaskError::invalid(
+                field,
+                format!("{axis} = {} mm exceeds the bound of {MAX_COORDINATE_MM} mm", decimal_text(c)),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A rational as short decimal text for messages.
+fn decimal_text(x: &BigRational) -> String {
+    let f = num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
+    if f.abs() >= 1e6 || (f != 0.0 && f.abs() < 1e-3) {
+        format!("{f:e}")
+    } else {
+        format!("{f}")
+    }
+}
+
+fn cross3(a: &Point, b: &Point, c: &Point) -> BigRational {
+    (&b[0] - &a[0]) * (&c[1] - &a[1]) - (&b[1] - &a[1]) * (&c[0] - &a[0])
+}
+
+/// The half-plane of a direction, for exact angular order: 0 for angles in [0, π), 1 otherwise.
+fn half(d: &Point) -> u8 {
+    if d[1].is_positive() || d[1].is_zero() && d[0].is_positive() {
+        0
+    } else {
+        1
+    }
+}
+
+fn validate_vertices(raw: &[[Decimal; 2]]) -> Result<Vec<Point>, TaskError> {
+    const FIELD: &str = "part.vertices_mm";
+    let n = raw.len();
+    if n < 3 {
+        return Err(TaskError::invalid(
+            FIELD,
+            format!("a part needs at least 3 vertices, got {n}"),
+        ));
+    }
+    if n > MAX_VERTICES {
+        return Err(TaskError::invalid(
+            FIELD,
+            format!("at most {MAX_VERTICES} vertices are accepted, got {n}"),
+        ));
+    }
+    let v: Vec<Point> = raw.iter().map(|[x, y]| [x.0.clone(), y.0.clone()]).collect();
+    for (i, p) in v.iter().enumerate() {
+        check_coordinate(&format!("{FIELD}[{i}]"), p)?;
+    }
+    for i in 0..n {
+        let j = (i + 1) % n;
+        if v[i] == v[j] {
+            return Err(TaskError::invalid(
+                format!("{FIELD}[{j}]"),
+                format!("repeats vertex {i}"),
+            ));
+        }
+    }
+    let turns: Vec<BigRational> = (0..n)
+        .map(|i| cross3(&v[(i + n - 1) % n], &v[i], &v[(i + 1) % n]))
+        .collect();
+    if let Some(i) = turns.iter().position(Zero::is_zero) {
+        return Err(TaskError::invalid(
+            format!("{FIELD}[{i}]"),
+            format!(
+                "is collinear with its neighbours {} and {}; remove it",
+                (i + n - 1) % n,
+                (i + 1) % n
+            ),
+        ));
+    }
+    if turns.iter().all(Signed::is_negative) {
+        return Err(TaskError::invalid(
+            FIELD,
+            "the vertices are clockwise; list them counter-clockwise",
+        ));
+    }
+    if let Some(i) = turns.iter().position(Signed::is_negative) {
+        return Err(TaskError::invalid(
+            format!("{FIELD}[{i}]"),
+            "the polygon is not convex: it turns clockwise at this vertex",
+        ));
+    }
+    // All turns are left turns; the polygon is simple exactly when the edge directions wind
+    // once around the circle, i.e. their angle wraps past 0 exactly once.
+    let edges: Vec<Point> = (0..n)
+        .map(|i| [&v[(i + 1) % n][0] - &v[i][0], &v[(i + 1) % n][1] - &v[i][1]])
+        .collect();
+    let wraps = (0..n)
+        .filter(|&i| {
+            let (a, b) = (&edges[i], &edges[(i + 1) % n]);
+            // b's angle in [0, 2π) is below a's: this left turn passed the 0 direction.
+            half(b) < half(a) || half(b) == half(a) && (&b[0] * &a[1] - &b[1] * &a[0]).is_positive()
+        })
+        .count();
+    if wraps != 1 {
+        return Err(TaskError::invalid(
+            FIELD,
+            format!("the polygon winds {wraps} times around its interior; it must be simple and convex"),
+        ));
+    }
+    Ok(v)
+}
+
+fn check_inside(v: &[Point], c: &Point) -> Result<(), TaskError> {
+    let n = v.len();
+    for i in 0..n {
+        if !cross3(&v[i], &v[(i + 1) % n], c).is_positive() {
+            return Err(TaskError::invalid(
+                "part.center_of_mass_mm",
+                format!("must lie strictly inside the part, but it is not strictly left of edge {i}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_friction(field: &str, mu: &BigRational) -> Result<BigRational, TaskError> {
+    if !mu.is_positive() {
+        return Err(TaskError::invalid(
+            field,
+            format!("friction must be positive, got {}", decimal_text(mu)),
+        ));
+    }
+    if mu > &int(MAX_FRICTION) {
+        return Err(TaskError::invalid(
+            field,
+            format!("friction {} is absurd: at most {MAX_FRICTION} is accepted", decimal_text(mu)),
+        ));
+    }
+    Ok(mu.clone())
+}
+
+fn check_length(field: &str, l: &BigRational) -> Result<BigRational, TaskError> {
+    if !l.is_positive() || l > &int(MAX_COORDINATE_MM) {
+        return Err(TaskError::invalid(
+            field,
+            format!(
+                "a palm length must be positive and at most {MAX_COORDINATE_MM} mm, got {}",
+                decimal_text(l)
+            ),
+        ));
+    }
+    Ok(l.clone())
+}
+
+fn validate_margins(m: Option<&MarginsFile>) -> Result<Margins, TaskError> {
+    let get = |x: Option<&Option<Decimal>>| x.and_then(|d| d.as_ref()).map(|d| d.0.clone());
+    let tilt = get(m.map(|m| &m.tilt_deg)).unwrap_or_else(|| int(DEFAULT_TILT_MARGIN_DEG));
+    let boundary = get(m.map(|m| &m.boundary_deg)).unwrap_or_else(BigRational::zero);
+    let factor = get(m.map(|m| &m.friction_factor)).unwrap_or_else(|| int(1));
+    if !tilt.is_positive() || tilt >= int(45) {
+        return Err(TaskError::invalid(
+            "margins.tilt_deg",
+            format!("must be between 0 and 45 degrees (exclusive), got {}", decimal_text(&tilt)),
+        ));
+    }
+    if boundary.is_negative() || boundary >= int(10) {
+        return Err(TaskError::invalid(
+            "margins.boundary_deg",
+            format!("must be at least 0 and below 10 degrees, got {}", decimal_text(&boundary)),
+        ));
+    }
+    if factor < int(1) || factor > int(2) {
+        return Err(TaskError::invalid(
+            "margins.friction_factor",
+            format!("must be between 1 and 2, got {}", decimal_text(&factor)),
+        ));
+    }
+    Ok(Margins {
+        tilt_deg: tilt,
+        boundary_deg: boundary,
+        friction_factor: factor,
+    })
+}
