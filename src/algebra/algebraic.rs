@@ -13,8 +13,9 @@ use num_rational::BigRational;
 use num_traits::Signed;
 
 use super::interval::Interval;
+use super::poly::bigint_to_f64;
 use super::rational::{ceil_f64, f64_to_rational, floor_f64, limit_denominator};
-use super::roots::{count_roots_in, isolate_real_roots, RootInterval};
+use super::roots::{count_roots_in, isolate_real, RootInterval};
 use super::{Sign, ZPoly};
 
 /// A real algebraic number, held exactly.
@@ -39,8 +40,9 @@ enum Repr {
     Root(Root),
 }
 
-/// The unique root of the square-free `poly` in the open interval `(lo, hi)`, where `poly` is
-/// nonzero at both ends and has sign `sign_lo` at `lo`.
+/// The unique root of `poly` in the open interval `(lo, hi)`, a simple root, where `poly` is
+/// nonzero at both ends and has sign `sign_lo` at `lo`. (`poly` is square-free in practice;
+/// only its roots inside the interval matter.)
 #[derive(Clone)]
 struct Root {
     poly: ZPoly,
@@ -101,23 +103,38 @@ impl Root {
         if !(a.is_finite() && b.is_finite()) {
             return Step::Stuck;
         }
+        // Newton's method kept inside a shrinking bracket, in plain f64.
+        let c: Vec<f64> = self.poly.coeffs().iter().map(bigint_to_f64).collect();
         let sa = self.sign_lo.to_i32() as f64;
-        for _ in 0..1100 {
-            let m = 0.5 * a + 0.5 * b;
-            if m <= a || m >= b {
-                break;
-            }
-            let v = self.poly.eval_f64(m);
+        let mut x = 0.5 * a + 0.5 * b;
+        for _ in 0..200 {
+            let (v, dv) = c
+                .iter()
+                .rev()
+                .fold((0.0, 0.0), |(v, dv), &ci| (v * x + ci, dv * x + v));
             if !v.is_finite() {
                 return Step::Stuck;
             }
-            if v * sa > 0.0 {
-                a = m;
-            } else {
-                b = m;
+            if v == 0.0 {
+                break;
             }
+            if v * sa > 0.0 {
+                a = x;
+            } else {
+                b = x;
+            }
+            let newton = x - v / dv;
+            let next = if newton > a && newton < b {
+                newton
+            } else {
+                0.5 * a + 0.5 * b
+            };
+            if next == x || b <= a.next_up() {
+                break;
+            }
+            x = next;
         }
-        let guess = 0.5 * a + 0.5 * b;
+        let guess = x;
         let ulp = (guess.abs().next_up() - guess.abs()).max(f64::MIN_POSITIVE);
         for spread in [2.0, 64.0, 4096.0] {
             let (Some(lo), Some(hi)) = (
@@ -182,10 +199,10 @@ impl Algebraic {
 
     /// Every real root of `p`, in increasing order.
     pub fn real_roots(p: &ZPoly) -> Vec<Algebraic> {
-        let sf = p.square_free_part();
-        isolate_real_roots(&sf)
+        let (q, roots) = isolate_real(p);
+        roots
             .into_iter()
-            .map(|r| Self::from_isolated(&sf, r))
+            .map(|r| Self::from_isolated(&q, r))
             .collect()
     }
 
@@ -199,7 +216,8 @@ impl Algebraic {
         }
     }
 
-    /// From an isolating interval of the square-free `sf`.
+    /// From an interval holding exactly one root of `sf`, a simple one, with `sf` nonzero at
+    /// both ends.
     pub(crate) fn from_isolated(sf: &ZPoly, r: RootInterval) -> Self {
         match r {
             RootInterval::Exact(x) => Self::from_rational(x),
@@ -486,7 +504,11 @@ mod tests {
         assert_eq!(roots.len(), 3);
         let shown: Vec<String> = roots.iter().map(|r| r.to_string()).collect();
         assert_eq!(shown[1], "1/3");
-        assert!(shown[0].starts_with("root of 3x^3 - x^2 - 9x + 3 in ("), "{}", shown[0]);
+        assert!(
+            shown[0].starts_with("root of 3x^3 - x^2 - 9x + 3 in ("),
+            "{}",
+            shown[0]
+        );
         assert_eq!(roots[1].to_rational(), Some(q(1, 3)));
         assert_eq!(roots[2].to_rational(), None);
     }
@@ -524,7 +546,10 @@ mod tests {
         for n in [2i64, 3, 5, 1_000_003] {
             let r = Algebraic::real_roots(&ZPoly::from_i64s(&[-n, 0, 1]))[1].to_f64();
             let exact = (n as f64).sqrt();
-            assert!((r - exact).abs() <= exact.next_up() - exact, "√{n}: {r} vs {exact}");
+            assert!(
+                (r - exact).abs() <= exact.next_up() - exact,
+                "√{n}: {r} vs {exact}"
+            );
         }
         // A root that is exactly an f64.
         let p = &ZPoly::from_i64s(&[-3, 8]) * &ZPoly::from_i64s(&[-5, 0, 1]);

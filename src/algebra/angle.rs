@@ -61,10 +61,7 @@ pub struct Rotation {
 impl Rotation {
     /// Rotates the vector `(x, y)`.
     pub fn apply(&self, x: &BigRational, y: &BigRational) -> (BigRational, BigRational) {
-        (
-            &self.cos * x - &self.sin * y,
-            &self.sin * x + &self.cos * y,
-        )
+        (&self.cos * x - &self.sin * y, &self.sin * x + &self.cos * y)
     }
 }
 
@@ -147,7 +144,10 @@ impl Angle {
             Angle::HalfTurn => Some((-BigRational::one(), BigRational::zero())),
             Angle::TanHalf(_) => {
                 let t = self.rational_tan_half()?;
-                Some((BigRational::one() - t * t, t * BigRational::from_integer(2.into())))
+                Some((
+                    BigRational::one() - t * t,
+                    t * BigRational::from_integer(2.into()),
+                ))
             }
         }
     }
@@ -248,7 +248,10 @@ mod tests {
         let r = Angle::from_degrees(90.0);
         assert_eq!(r.angle, Angle::from_tan_half(BigRational::one()));
         assert_eq!(r.error_deg, 0.0);
-        assert_eq!(Angle::from_degrees(-90.0).angle, Angle::from_tan_half(-BigRational::one()));
+        assert_eq!(
+            Angle::from_degrees(-90.0).angle,
+            Angle::from_tan_half(-BigRational::one())
+        );
         assert_eq!(Angle::from_degrees(180.0).angle, Angle::HalfTurn);
         assert_eq!(Angle::from_degrees(-180.0).angle, Angle::HalfTurn);
         assert_eq!(Angle::from_degrees(540.0).angle, Angle::HalfTurn);

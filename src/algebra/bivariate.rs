@@ -101,7 +101,13 @@ impl BiPoly {
         ZPoly::new(
             self.by_y
                 .iter()
-                .map(|c| if c.is_zero() { BigInt::zero() } else { den_pad(c) })
+                .map(|c| {
+                    if c.is_zero() {
+                        BigInt::zero()
+                    } else {
+                        den_pad(c)
+                    }
+                })
                 .collect(),
         )
         .primitive_part()

@@ -95,8 +95,17 @@ impl Interval {
     /// An interval that contains the rational `r`.
     pub fn from_rational(r: &BigRational) -> Self {
         let n = Self::from_bigint(r.numer());
-        if r.denom() == &BigInt::from(1) {
+        let d = r.denom();
+        if d == &BigInt::from(1) {
             return n;
+        }
+        // A dyadic rational with a short numerator is an f64, exactly.
+        let k = d.bits() - 1;
+        if n.lo == n.hi && d.trailing_zeros() == Some(k) && k < 1000 {
+            let x = n.lo * 2f64.powi(-(k as i32));
+            if x.is_normal() {
+                return Self::point(x);
+            }
         }
         n / Self::from_bigint(r.denom())
     }

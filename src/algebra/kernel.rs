@@ -43,7 +43,12 @@ use super::Sign;
 
 /// A number type that predicates can be evaluated in.
 pub trait Scalar:
-    Clone + fmt::Debug + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+    Clone
+    + fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
 {
     /// This representation of a filtered rational input.
     fn from_rat(x: &Rat) -> Self;
@@ -321,7 +326,11 @@ mod tests {
                     Sign::from(&((&qx - &px) * (&ry - &py) - (&qy - &py) * (&rx - &px)))
                 };
                 let pred = orient2d(p.clone(), q.clone(), r.clone());
-                assert_eq!(ExactKernel::decide(&pred), exact, "exact kernel at ({i}, {j})");
+                assert_eq!(
+                    ExactKernel::decide(&pred),
+                    exact,
+                    "exact kernel at ({i}, {j})"
+                );
                 if F64Kernel::decide(&pred) != exact {
                     wrong = Some((i, j, exact, F64Kernel::decide(&pred)));
                     break 'search;

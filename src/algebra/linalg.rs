@@ -42,7 +42,13 @@ impl Predicate for Orient2d {
         let [px, py] = self.p.each_ref().map(S::from_rat);
         let [qx, qy] = self.q.each_ref().map(S::from_rat);
         let [rx, ry] = self.r.each_ref().map(S::from_rat);
-        det2(&(qx - px.clone()), &(qy - py.clone()), &(rx - px), &(ry - py)).sign()
+        det2(
+            &(qx - px.clone()),
+            &(qy - py.clone()),
+            &(rx - px),
+            &(ry - py),
+        )
+        .sign()
     }
 }
 
@@ -112,7 +118,12 @@ mod tests {
 
     #[test]
     fn bareiss_matches_cofactors() {
-        let rows = [[2i64, -3, 5, 1], [0, 4, -1, 7], [3, 3, 0, -2], [1, -5, 6, 2]];
+        let rows = [
+            [2i64, -3, 5, 1],
+            [0, 4, -1, 7],
+            [3, 3, 0, -2],
+            [1, -5, 6, 2],
+        ];
         let m: Vec<Vec<BigInt>> = rows
             .iter()
             .map(|r| r.iter().map(|&x| BigInt::from(x)).collect())
@@ -131,7 +142,11 @@ mod tests {
                 .collect();
             let m3 = [minor[0].clone(), minor[1].clone(), minor[2].clone()];
             let term = q(rows[0][c]) * det3(&m3);
-            expect = if c % 2 == 0 { expect + term } else { expect - term };
+            expect = if c % 2 == 0 {
+                expect + term
+            } else {
+                expect - term
+            };
         }
         assert_eq!(BigRational::from_integer(d), expect);
     }

@@ -18,6 +18,7 @@ mod bivariate;
 mod interval;
 mod kernel;
 pub mod linalg;
+mod modular;
 mod poly;
 mod rational;
 mod roots;

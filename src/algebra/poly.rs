@@ -46,9 +46,7 @@ impl ZPoly {
     /// The primitive integer polynomial with the same roots as one with rational coefficients
     /// (low degree first): denominators are cleared and the content divided out.
     pub fn from_rational_coeffs(coeffs: &[BigRational]) -> Self {
-        let l = coeffs
-            .iter()
-            .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        let l = coeffs.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
         Self::new(
             coeffs
                 .iter()
@@ -105,9 +103,21 @@ impl ZPoly {
 
     /// The gcd of the coefficients, non-negative.
     pub fn content(&self) -> BigInt {
-        self.coeffs
-            .iter()
-            .fold(BigInt::zero(), |g, c| g.gcd(c))
+        let mut g = BigInt::zero();
+        for c in &self.coeffs {
+            // num-bigint's gcd is slow on word-sized values; most coefficients are.
+            g = match (
+                num_traits::ToPrimitive::to_u64(&g),
+                num_traits::ToPrimitive::to_u64(&c.abs()),
+            ) {
+                (Some(a), Some(b)) => BigInt::from(a.gcd(&b)),
+                _ => g.gcd(c),
+            };
+            if g.is_one() {
+                break;
+            }
+        }
+        g
     }
 
     /// The polynomial divided by its content, with a positive leading coefficient.
@@ -116,7 +126,11 @@ impl ZPoly {
             return self.clone();
         }
         let mut c = self.content();
-        if self.leading().is_negative() {
+        let negative = self.coeffs.last().is_some_and(Signed::is_negative);
+        if c.is_one() && !negative {
+            return self.clone();
+        }
+        if negative {
             c = -c;
         }
         ZPoly::new(self.coeffs.iter().map(|a| a / &c).collect())
@@ -213,6 +227,9 @@ impl ZPoly {
 
     /// The greatest common divisor, primitive with positive leading coefficient (primitive PRS).
     pub fn gcd(&self, other: &ZPoly) -> ZPoly {
+        if !self.is_zero() && !other.is_zero() && self.coprime_modular(other) {
+            return ZPoly::one();
+        }
         let (mut a, mut b) = (self.primitive_part(), other.primitive_part());
         if a.degree() < b.degree() {
             std::mem::swap(&mut a, &mut b);
@@ -225,12 +242,23 @@ impl ZPoly {
         a
     }
 
+    /// Whether `self` and `other` certainly have no common factor of positive degree, decided
+    /// cheaply modulo a prime: if `P ∤ lc(self)`, the gcd modulo `P` has at least the degree of
+    /// the gcd over ℤ, so a constant gcd modulo `P` proves coprimality. `false` means "unknown".
+    pub fn coprime_modular(&self, other: &ZPoly) -> bool {
+        super::modular::coprime(self, other)
+    }
+
     /// The square-free part: the primitive product of the distinct irreducible factors.
     pub fn square_free_part(&self) -> ZPoly {
         if self.degree().unwrap_or(0) == 0 {
             return self.primitive_part();
         }
-        let g = self.gcd(&self.derivative());
+        let d = self.derivative();
+        if self.coprime_modular(&d) {
+            return self.primitive_part();
+        }
+        let g = self.gcd(&d);
         if g.is_constant() {
             return self.primitive_part();
         }
@@ -246,7 +274,9 @@ impl ZPoly {
         self.coeffs
             .iter()
             .rev()
-            .fold(BigRational::zero(), |acc, c| acc * x + BigRational::from_integer(c.clone()))
+            .fold(BigRational::zero(), |acc, c| {
+                acc * x + BigRational::from_integer(c.clone())
+            })
     }
 
     /// `qⁿ·p(p/q)` for `x = p/q` in lowest terms with `q > 0`: an integer with the sign of `p(x)`.
@@ -264,10 +294,9 @@ impl ZPoly {
 
     /// An enclosure of the value over an interval (Horner in interval arithmetic).
     pub fn eval_interval(&self, x: Interval) -> Interval {
-        self.coeffs
-            .iter()
-            .rev()
-            .fold(Interval::zero(), |acc, c| acc * x + Interval::from_bigint(c))
+        self.coeffs.iter().rev().fold(Interval::zero(), |acc, c| {
+            acc * x + Interval::from_bigint(c)
+        })
     }
 
     /// The exact sign at a rational point: interval arithmetic first, big integers when the
@@ -289,21 +318,41 @@ impl ZPoly {
             .fold(0.0, |acc, c| acc * x + bigint_to_f64(c))
     }
 
-    /// `p(a + b·x)` made primitive, for rational `a` and `b ≠ 0`: moves the interval `(a, a + b)`
-    /// onto `(0, 1)`.
+    /// A positive integer multiple of `p(a + b·x)`, for rational `a` and `b ≠ 0`: moves the
+    /// interval `(a, a + b)` onto `(0, 1)`. (Not made primitive: the content's gcds cost more
+    /// than root isolation saves by them.)
     pub fn compose_affine(&self, a: &BigRational, b: &BigRational) -> ZPoly {
-        // Horner over ℚ[x]: acc ← acc·(a + b x) + c.
-        let mut acc: Vec<BigRational> = Vec::new();
-        for c in self.coeffs.iter().rev() {
-            let mut next = vec![BigRational::zero(); acc.len() + 1];
-            for (i, v) in acc.iter().enumerate() {
-                next[i] += v * a;
-                next[i + 1] += v * b;
+        let Some(n) = self.degree() else {
+            return ZPoly::default();
+        };
+        // a + b·x = (u + v·x)/D over a common denominator, and p((u + v·x)/D)·Dⁿ
+        // = Σ cᵢ (u + v·x)ⁱ D^(n−i) stays in ℤ[x].
+        let d = a.denom() * b.denom();
+        let u = a.numer() * b.denom();
+        let v = a.denom() * b.numer();
+        let d_pows: Vec<BigInt> = std::iter::successors(Some(BigInt::one()), |p| Some(p * &d))
+            .take(n + 1)
+            .collect();
+        if u.is_zero() {
+            let mut v_pow = BigInt::one();
+            let mut out = Vec::with_capacity(n + 1);
+            for (i, c) in self.coeffs.iter().enumerate() {
+                out.push(c * &v_pow * &d_pows[n - i]);
+                v_pow *= &v;
             }
-            next[0] += BigRational::from_integer(c.clone());
+            return ZPoly::new(out);
+        }
+        let mut acc: Vec<BigInt> = vec![self.coeffs[n].clone()];
+        for i in (0..n).rev() {
+            let mut next = vec![BigInt::zero(); acc.len() + 1];
+            for (j, x) in acc.iter().enumerate() {
+                next[j] += x * &u;
+                next[j + 1] += x * &v;
+            }
+            next[0] += &self.coeffs[i] * &d_pows[n - i];
             acc = next;
         }
-        ZPoly::from_rational_coeffs(&acc)
+        ZPoly::new(acc)
     }
 
     /// Number of sign changes in the coefficient sequence, zeros skipped (Descartes' bound on the
@@ -314,9 +363,9 @@ impl ZPoly {
 
     /// The product of the linear factors `qᵢ·x − pᵢ` for the given roots `pᵢ/qᵢ`.
     pub fn from_roots(roots: &[BigRational]) -> ZPoly {
-        roots
-            .iter()
-            .fold(ZPoly::constant(BigInt::one()), |acc, r| &acc * &ZPoly::linear_root(r))
+        roots.iter().fold(ZPoly::constant(BigInt::one()), |acc, r| {
+            &acc * &ZPoly::linear_root(r)
+        })
     }
 
     /// Displays with the given variable name.
@@ -523,12 +572,15 @@ mod tests {
         let p = ZPoly::from_roots(&[q(1, 3), q(2, 1)]);
         // p(1/3 + 5/3 x) has roots 0 and 1.
         let c = p.compose_affine(&q(1, 3), &q(5, 3));
-        assert_eq!(c, ZPoly::from_roots(&[q(0, 1), q(1, 1)]));
+        assert_eq!(c.primitive_part(), ZPoly::from_roots(&[q(0, 1), q(1, 1)]));
     }
 
     #[test]
     fn display() {
-        assert_eq!(ZPoly::from_i64s(&[1, -1, 0, -3]).to_string(), "-3x^3 - x + 1");
+        assert_eq!(
+            ZPoly::from_i64s(&[1, -1, 0, -3]).to_string(),
+            "-3x^3 - x + 1"
+        );
         assert_eq!(ZPoly::default().to_string(), "0");
         assert_eq!(ZPoly::from_i64s(&[0, 2]).display_in("t").to_string(), "2t");
     }

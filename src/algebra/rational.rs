@@ -6,25 +6,70 @@ use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+/// `m` and `e` with `x = m·2^e` exactly, for finite `x`.
+fn decompose(x: f64) -> Option<(BigInt, i64)> {
+    if !x.is_finite() {
+        return None;
+    }
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let frac = bits & ((1 << 52) - 1);
+    let (m, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1 << 52), exp - 1075)
+    };
+    let m = BigInt::from(m);
+    Some((if x < 0.0 { -m } else { m }, e))
+}
+
+/// `m·2^e` in lowest terms, without a gcd: only powers of two can cancel.
+pub(crate) fn dyadic(m: &BigInt, e: i64) -> BigRational {
+    if m.is_zero() {
+        return BigRational::zero();
+    }
+    if e >= 0 {
+        return BigRational::from_integer(m << e as u64);
+    }
+    let shift = m.trailing_zeros().unwrap_or(0).min(e.unsigned_abs());
+    BigRational::new_raw(m >> shift, BigInt::one() << (e.unsigned_abs() - shift))
+}
+
 /// The exact rational value of a finite f64, or `None` for NaN and infinities.
 pub fn f64_to_rational(x: f64) -> Option<BigRational> {
-    BigRational::from_float(x)
+    decompose(x).map(|(m, e)| dyadic(&m, e))
+}
+
+/// Compares a finite f64 with a rational exactly, in integers.
+fn cmp_f64(x: f64, r: &BigRational) -> Option<std::cmp::Ordering> {
+    let (m, e) = decompose(x)?;
+    let (n, d) = (r.numer(), r.denom());
+    Some(if e >= 0 {
+        ((m << e as u64) * d).cmp(n)
+    } else {
+        (m * d).cmp(&(n << e.unsigned_abs()))
+    })
 }
 
 /// The largest f64 that is `≤ r` (−∞ when there is none).
 pub fn floor_f64(r: &BigRational) -> f64 {
+    use std::cmp::Ordering::Greater;
     let mut f = r.to_f64().unwrap_or(f64::NAN);
     if f.is_nan() {
-        f = if r.is_negative() { f64::NEG_INFINITY } else { f64::MAX };
+        f = if r.is_negative() {
+            f64::NEG_INFINITY
+        } else {
+            f64::MAX
+        };
     }
     if f == f64::INFINITY {
         f = f64::MAX;
     }
     // `to_f64` is within half an ulp, so at most one step either way fixes the direction.
-    while f64_to_rational(f).is_some_and(|x| &x > r) {
+    while cmp_f64(f, r) == Some(Greater) {
         f = f.next_down();
     }
-    while f64_to_rational(f.next_up()).is_some_and(|x| &x <= r) {
+    while cmp_f64(f.next_up(), r).is_some_and(|o| o != Greater) && f.next_up().is_finite() {
         f = f.next_up();
     }
     f
@@ -48,7 +93,8 @@ pub fn limit_denominator(r: &BigRational, max_den: &BigInt) -> BigRational {
     if r.denom() <= max_den {
         return r.clone();
     }
-    let (mut p0, mut q0, mut p1, mut q1) = (BigInt::zero(), BigInt::one(), BigInt::one(), BigInt::zero());
+    let (mut p0, mut q0, mut p1, mut q1) =
+        (BigInt::zero(), BigInt::one(), BigInt::one(), BigInt::zero());
     let (mut n, mut d) = (r.numer().clone(), r.denom().clone());
     loop {
         let a = n.div_floor(&d);
@@ -93,7 +139,10 @@ pub fn parse_decimal(text: &str, max_exponent: u32) -> Result<BigRational, Strin
     };
     let (int_part, frac_part) = digits.split_once('.').unwrap_or((digits, ""));
     if int_part.is_empty() && frac_part.is_empty()
-        || !int_part.bytes().chain(frac_part.bytes()).all(|b| b.is_ascii_digit())
+        || !int_part
+            .bytes()
+            .chain(frac_part.bytes())
+            .all(|b| b.is_ascii_digit())
     {
         return Err(format!("`{text}` is not a decimal number"));
     }
@@ -155,7 +204,10 @@ mod tests {
     #[test]
     fn best_approximations() {
         assert_eq!(limit_denominator(&q(3, 7), &BigInt::from(10)), q(3, 7));
-        assert_eq!(limit_denominator(&q(-1001, 1000), &BigInt::from(10)), q(-1, 1));
+        assert_eq!(
+            limit_denominator(&q(-1001, 1000), &BigInt::from(10)),
+            q(-1, 1)
+        );
         let x = f64_to_rational(0.1f64.tan()).unwrap();
         let r = limit_denominator(&x, &BigInt::from(1_000_000));
         assert!(r.denom() <= &BigInt::from(1_000_000));

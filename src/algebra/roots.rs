@@ -14,6 +14,7 @@ use num_traits::{One, Zero};
 use super::interval::Interval;
 use super::kernel::{self, Outcome};
 use super::poly::sign_variations;
+use super::rational::dyadic;
 use super::{Sign, ZPoly};
 
 /// Where one real root of a polynomial lies.
@@ -54,48 +55,81 @@ impl RootInterval {
 /// assert_eq!(roots.len(), 2);
 /// ```
 pub fn isolate_real_roots(p: &ZPoly) -> Vec<RootInterval> {
-    let sf = p.square_free_part();
-    if sf.degree().unwrap_or(0) == 0 {
-        return Vec::new();
+    isolate_real(p).1
+}
+
+/// The real roots of `p`, with the polynomial their intervals are certified for: `p` itself
+/// when the filtered pass isolated them, its square-free part when the exact pass had to. Either
+/// way each open interval holds exactly one root of that polynomial, a simple one, and the
+/// polynomial is nonzero at both ends.
+pub(crate) fn isolate_real(p: &ZPoly) -> (ZPoly, Vec<RootInterval>) {
+    if p.degree().unwrap_or(0) == 0 {
+        return (p.clone(), Vec::new());
     }
+    let p = p.clone();
+    // Descartes' bisection cannot finish on a multiple real root (its count never drops to 1),
+    // so the filtered pass runs on p directly and fails over to the square-free part.
+    if let Some(roots) = isolate_real_with(&p, Pass::Filtered) {
+        kernel::record(Outcome::Filtered);
+        return (p, roots);
+    }
+    kernel::record(Outcome::Exact);
+    let sf = p.square_free_part();
+    let roots = isolate_real_with(&sf, Pass::Exact).expect("exact signs always decide");
+    (sf, roots)
+}
+
+fn isolate_real_with(p: &ZPoly, pass: Pass) -> Option<Vec<RootInterval>> {
     let mut out = Vec::new();
     // A root at 0 is reported here; the two half-line searches see it as a root at the end of
     // their interval and keep their isolating intervals clear of it.
-    if sf.coeff(0).is_zero() {
+    if p.coeff(0).is_zero() {
         out.push(RootInterval::Exact(BigRational::zero()));
     }
-    let b = root_bound_log2(&sf);
+    let b = root_bound_log2(p);
     let bound = pow2(b);
-    let neg: Vec<RootInterval> = isolate_scaled(&sf.reflect(), &bound)
-        .into_iter()
-        .map(|r| match r {
-            RootInterval::Exact(x) => RootInterval::Exact(-x),
-            RootInterval::Open(lo, hi) => RootInterval::Open(-hi, -lo),
-        })
-        .collect();
-    out.extend(neg);
-    out.extend(isolate_scaled(&sf, &bound));
+    for reflect in [true, false] {
+        let q = if reflect { p.reflect() } else { p.clone() };
+        let q = q.compose_affine(&BigRational::zero(), &bound);
+        for f in isolate_unit(&q, pass)? {
+            let (lo, hi) = (dyadic(&f.c, b - i64::from(f.k)), f.exact);
+            out.push(match (hi, reflect) {
+                (true, false) => RootInterval::Exact(lo),
+                (true, true) => RootInterval::Exact(-lo),
+                (false, r) => {
+                    let hi = dyadic(&(&f.c + 1u32), b - i64::from(f.k));
+                    if r {
+                        RootInterval::Open(-hi, -lo)
+                    } else {
+                        RootInterval::Open(lo, hi)
+                    }
+                }
+            });
+        }
+    }
     out.sort_by(|a, b| a.lo().cmp(b.lo()));
-    out
+    Some(out)
 }
 
 /// Isolates the roots of `p` in the open interval `(lo, hi)`, in increasing order.
 pub fn isolate_roots_in(p: &ZPoly, lo: &BigRational, hi: &BigRational) -> Vec<RootInterval> {
-    if lo >= hi {
-        return Vec::new();
-    }
-    let sf = p.square_free_part();
-    if sf.degree().unwrap_or(0) == 0 {
+    if lo >= hi || p.degree().unwrap_or(0) == 0 {
         return Vec::new();
     }
     let w = hi - lo;
-    let q = sf.compose_affine(lo, &w);
-    let mut out: Vec<RootInterval> = isolate_unit(&q)
-        .into_iter()
-        .map(|f| f.map(|x| lo + &w * x))
-        .collect();
-    out.sort_by(|a, b| a.lo().cmp(b.lo()));
-    out
+    let map = |found: Vec<Found>| {
+        let mut out: Vec<RootInterval> =
+            found.into_iter().map(|f| f.map(|x| lo + &w * x)).collect();
+        out.sort_by(|a, b| a.lo().cmp(b.lo()));
+        out
+    };
+    if let Some(found) = isolate_unit(&p.compose_affine(lo, &w), Pass::Filtered) {
+        kernel::record(Outcome::Filtered);
+        return map(found);
+    }
+    kernel::record(Outcome::Exact);
+    let sf = p.square_free_part();
+    map(isolate_unit(&sf.compose_affine(lo, &w), Pass::Exact).expect("exact signs always decide"))
 }
 
 /// The number of distinct real roots of `p` in the open interval `(lo, hi)`.
@@ -103,23 +137,9 @@ pub fn count_roots_in(p: &ZPoly, lo: &BigRational, hi: &BigRational) -> usize {
     isolate_roots_in(p, lo, hi).len()
 }
 
-/// Positive roots of the square-free `p`, all below `bound`.
-fn isolate_scaled(p: &ZPoly, bound: &BigRational) -> Vec<RootInterval> {
-    let q = p.compose_affine(&BigRational::zero(), bound);
-    isolate_unit(&q)
-        .into_iter()
-        .map(|f| f.map(|x| bound * x))
-        .collect()
-}
-
 /// `2^b` as a rational.
 fn pow2(b: i64) -> BigRational {
-    let p = BigInt::one() << b.unsigned_abs();
-    if b >= 0 {
-        BigRational::from_integer(p)
-    } else {
-        BigRational::new(BigInt::one(), p)
-    }
+    dyadic(&BigInt::one(), b)
 }
 
 /// `b` with every root of `p` (nonzero, degree ≥ 1) of modulus below `2^b`: Fujiwara's bound
@@ -154,33 +174,46 @@ struct Found {
 
 impl Found {
     fn map(self, f: impl Fn(BigRational) -> BigRational) -> RootInterval {
-        let scale = BigInt::one() << self.k;
-        let at = |c: BigInt| f(BigRational::new(c, scale.clone()));
+        let at = |c: &BigInt| f(dyadic(c, -i64::from(self.k)));
         if self.exact {
-            RootInterval::Exact(at(self.c))
+            RootInterval::Exact(at(&self.c))
         } else {
-            let hi = at(&self.c + 1u32);
-            RootInterval::Open(at(self.c), hi)
+            RootInterval::Open(at(&self.c), at(&(&self.c + 1u32)))
         }
     }
 }
 
-/// Roots of `q` in the open interval `(0, 1)`; `q` is square-free.
-fn isolate_unit(q: &ZPoly) -> Vec<Found> {
-    let mut q = q.clone();
-    let hi_root = q.coeffs().iter().fold(BigInt::zero(), |s, c| s + c).is_zero();
-    let lo_root = q.coeff(0).is_zero();
-    if lo_root {
-        q = q.div_exact(&ZPoly::x()).expect("x divides a polynomial without constant term");
+/// Which arithmetic a bisection runs in.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Pass {
+    /// f64 intervals; gives up on an undecided sign or past [`FILTERED_MAX_DEPTH`].
+    Filtered,
+    /// Big integers; always finishes on a square-free polynomial.
+    Exact,
+}
+
+/// How deep the filtered pass bisects before handing over to exact arithmetic: far beyond what
+/// distinct roots of moderate polynomials need, and a cut-off for multiple roots, which keep the
+/// sign count at 2 or more forever.
+const FILTERED_MAX_DEPTH: u32 = 96;
+
+/// Roots of `q` in the open interval `(0, 1)`, or `None` if the filtered pass gave up.
+fn isolate_unit(q: &ZPoly, pass: Pass) -> Option<Vec<Found>> {
+    let hi_root = q
+        .coeffs()
+        .iter()
+        .fold(BigInt::zero(), |s, c| s + c)
+        .is_zero();
+    let zeros = q.coeffs().iter().take_while(|c| c.is_zero()).count();
+    let lo_root = zeros > 0;
+    let q = &q.coeffs()[zeros..];
+    match pass {
+        Pass::Filtered => {
+            let intervals: Vec<Interval> = q.iter().map(Interval::from_bigint).collect();
+            descartes(intervals, lo_root, hi_root, FILTERED_MAX_DEPTH)
+        }
+        Pass::Exact => descartes(q.to_vec(), lo_root, hi_root, u32::MAX),
     }
-    let intervals: Vec<Interval> = q.coeffs().iter().map(Interval::from_bigint).collect();
-    if let Some(found) = descartes(intervals, lo_root, hi_root) {
-        kernel::record(Outcome::Filtered);
-        return found;
-    }
-    kernel::record(Outcome::Exact);
-    descartes(q.coeffs().to_vec(), lo_root, hi_root)
-        .expect("exact signs always decide")
 }
 
 /// Coefficient arithmetic the bisection needs: exact integers, or f64 intervals whose signs may
@@ -228,12 +261,28 @@ fn taylor_shift_1<C: Coeff>(c: &mut [C]) {
 
 /// Descartes' bound for the roots of `q` in `(0, 1)`, or `None` if a sign is undecided.
 fn descartes_bound<C: Coeff>(q: &[C]) -> Option<usize> {
-    let mut r: Vec<C> = q.iter().rev().cloned().collect();
-    let before = r.iter().map(C::sign).collect::<Option<Vec<_>>>()?;
-    if sign_variations(before.into_iter()) == 0 {
-        // A shift keeps a sign-constant coefficient sequence sign-constant.
-        return Some(0);
+    let signs = q.iter().map(C::sign).collect::<Option<Vec<_>>>()?;
+    match sign_variations(signs.iter().copied()) {
+        // No positive roots at all.
+        0 => return Some(0),
+        // Exactly one positive root: it is inside (0, 1) when q changes sign there, which
+        // costs a sum instead of a Taylor shift.
+        1 => {
+            let mut at_one = q[0].clone();
+            for c in &q[1..] {
+                at_one.add_assign(c);
+            }
+            let s1 = at_one.sign()?;
+            let s0 = signs
+                .iter()
+                .copied()
+                .find(|s| !s.is_zero())
+                .unwrap_or(Sign::Zero);
+            return Some(usize::from(!s1.is_zero() && s1 != s0));
+        }
+        _ => {}
     }
+    let mut r: Vec<C> = q.iter().rev().cloned().collect();
     taylor_shift_1(&mut r);
     let signs = r.iter().map(C::sign).collect::<Option<Vec<_>>>()?;
     Some(sign_variations(signs.into_iter()))
@@ -249,7 +298,12 @@ struct Node<C> {
 
 /// The bisection. `lo_root`/`hi_root` say that the ends of `(0, 1)` are roots of the original
 /// polynomial, so an interval touching them is split further until its ends are not roots.
-fn descartes<C: Coeff>(q: Vec<C>, lo_root: bool, hi_root: bool) -> Option<Vec<Found>> {
+fn descartes<C: Coeff>(
+    q: Vec<C>,
+    lo_root: bool,
+    hi_root: bool,
+    max_depth: u32,
+) -> Option<Vec<Found>> {
     let mut found = Vec::new();
     let mut stack = vec![Node {
         q,
@@ -270,6 +324,9 @@ fn descartes<C: Coeff>(q: Vec<C>, lo_root: bool, hi_root: bool) -> Option<Vec<Fo
                 exact: false,
             });
             continue;
+        }
+        if node.k >= max_depth {
+            return None;
         }
         let n = node.q.len() - 1;
         let mut left = node.q;

@@ -20,7 +20,10 @@ fn friction_angle_deg(mu: &BigRational) -> f64 {
 pub(crate) fn run(path: &Path, as_json: bool) -> Result<(), TaskError> {
     let task = Task::load(path)?;
     if as_json {
-        println!("{}", serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default());
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default()
+        );
     } else {
         print!("{}", report_text(&task));
     }
@@ -64,13 +67,24 @@ fn report_text(task: &Task) -> String {
     if c == g {
         let _ = writeln!(s, "  centre of mass = centroid (uniform density)");
     } else {
-        let _ = writeln!(s, "  centre of mass ({:.3}, {:.3}) mm (exact ({}, {}))", f(&c[0]), f(&c[1]), c[0], c[1]);
+        let _ = writeln!(
+            s,
+            "  centre of mass ({:.3}, {:.3}) mm (exact ({}, {}))",
+            f(&c[0]),
+            f(&c[1]),
+            c[0],
+            c[1]
+        );
     }
     let _ = writeln!(
         s,
         "  inertia about the centre of mass, per unit mass: {:.3} mm² ({})",
         f(part.inertia()),
-        if part.inertia_given() { "given" } else { "uniform density" }
+        if part.inertia_given() {
+            "given"
+        } else {
+            "uniform density"
+        }
     );
     for (i, mu) in task.friction.iter().enumerate() {
         let _ = writeln!(

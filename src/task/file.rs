@@ -32,6 +32,41 @@ impl Serialize for Decimal {
     }
 }
 
+/// A point `[x, y]` in mm.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct XY(pub [Decimal; 2]);
+
+impl<'de> Deserialize<'de> for XY {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = XY;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                write!(f, "a point [x, y] of two numbers")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<XY, A::Error> {
+                let mut xy = Vec::with_capacity(2);
+                while let Some(c) = seq.next_element::<Decimal>()? {
+                    xy.push(c);
+                    if xy.len() > 2 {
+                        return Err(serde::de::Error::custom(
+                            "a point is [x, y]: two numbers, but more were given",
+                        ));
+                    }
+                }
+                match <[Decimal; 2]>::try_from(xy) {
+                    Ok(a) => Ok(XY(a)),
+                    Err(v) => Err(serde::de::Error::custom(format!(
+                        "a point is [x, y]: two numbers, but {} were given",
+                        v.len()
+                    ))),
+                }
+            }
+        }
+        d.deserialize_seq(V)
+    }
+}
+
 /// The top level of a task file. Unknown fields are errors.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -63,10 +98,10 @@ pub struct TaskFile {
 #[serde(deny_unknown_fields)]
 pub struct PartFile {
     /// Vertices `[x, y]` in mm, counter-clockwise.
-    pub vertices_mm: Vec<[Decimal; 2]>,
+    pub vertices_mm: Vec<XY>,
     /// The centre of mass in mm, in the same frame. Default: the centroid (uniform density).
     #[serde(default)]
-    pub center_of_mass_mm: Option<[Decimal; 2]>,
+    pub center_of_mass_mm: Option<XY>,
     /// Moment of inertia about the centre of mass per unit mass, mm². Default: that of the
     /// uniform polygon.
     #[serde(default)]

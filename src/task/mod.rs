@@ -24,7 +24,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
-pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT};
+pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT, XY};
 pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
 
 /// The most vertices a part may have.
@@ -140,7 +140,8 @@ impl Task {
         let file: TaskFile = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
-            let field = if inner.is_syntax() || inner.is_eof() || path == "." {
+            // serde_path_to_error writes "?" for a key it could not read.
+            let field = if path == "." || path == "?" {
                 "(document)".to_string()
             } else {
                 path
@@ -159,7 +160,7 @@ impl Task {
     pub fn from_file(file: TaskFile, default_name: &str) -> Result<Task, TaskError> {
         let vertices = validate_vertices(&file.part.vertices_mm)?;
         let com = match &file.part.center_of_mass_mm {
-            Some([x, y]) => {
+            Some(XY([x, y])) => {
                 let c = [x.0.clone(), y.0.clone()];
                 check_coordinate("part.center_of_mass_mm", &c)?;
                 Some(c)
@@ -192,7 +193,10 @@ impl Task {
             None => [int(DEFAULT_PALM_LENGTH_MM), int(DEFAULT_PALM_LENGTH_MM)],
         };
         let n = part.len();
-        for (field, k) in [("start_edge", file.start_edge), ("goal_edge", file.goal_edge)] {
+        for (field, k) in [
+            ("start_edge", file.start_edge),
+            ("goal_edge", file.goal_edge),
+        ] {
             if k >= n {
                 return Err(TaskError::invalid(
                     field,
@@ -214,7 +218,10 @@ impl Task {
         if file.start_edge == file.goal_edge {
             return Err(TaskError::invalid(
                 "goal_edge",
-                format!("equals start_edge ({}): there is nothing to reorient", file.start_edge),
+                format!(
+                    "equals start_edge ({}): there is nothing to reorient",
+                    file.start_edge
+                ),
             ));
         }
         let margins = validate_margins(file.margins.as_ref())?;
@@ -237,7 +244,10 @@ fn check_coordinate(field: &str, p: &Point) -> Result<(), TaskError> {
         if c.abs() > bound {
             return Err(TaskError::invalid(
                 field,
-                format!("{axis} = {} mm exceeds the bound of {MAX_COORDINATE_MM} mm", decimal_text(c)),
+                format!(
+                    "{axis} = {} mm exceeds the bound of {MAX_COORDINATE_MM} mm",
+                    decimal_text(c)
+                ),
             ));
         }
     }
@@ -267,7 +277,7 @@ fn half(d: &Point) -> u8 {
     }
 }
 
-fn validate_vertices(raw: &[[Decimal; 2]]) -> Result<Vec<Point>, TaskError> {
+fn validate_vertices(raw: &[XY]) -> Result<Vec<Point>, TaskError> {
     const FIELD: &str = "part.vertices_mm";
     let n = raw.len();
     if n < 3 {
@@ -282,7 +292,10 @@ fn validate_vertices(raw: &[[Decimal; 2]]) -> Result<Vec<Point>, TaskError> {
             format!("at most {MAX_VERTICES} vertices are accepted, got {n}"),
         ));
     }
-    let v: Vec<Point> = raw.iter().map(|[x, y]| [x.0.clone(), y.0.clone()]).collect();
+    let v: Vec<Point> = raw
+        .iter()
+        .map(|XY([x, y])| [x.0.clone(), y.0.clone()])
+        .collect();
     for (i, p) in v.iter().enumerate() {
         check_coordinate(&format!("{FIELD}[{i}]"), p)?;
     }
@@ -335,7 +348,9 @@ fn validate_vertices(raw: &[[Decimal; 2]]) -> Result<Vec<Point>, TaskError> {
     if wraps != 1 {
         return Err(TaskError::invalid(
             FIELD,
-            format!("the polygon winds {wraps} times around its interior; it must be simple and convex"),
+            format!(
+                "the polygon winds {wraps} times around its interior; it must be simple and convex"
+            ),
         ));
     }
     Ok(v)
@@ -347,7 +362,9 @@ fn check_inside(v: &[Point], c: &Point) -> Result<(), TaskError> {
         if !cross3(&v[i], &v[(i + 1) % n], c).is_positive() {
             return Err(TaskError::invalid(
                 "part.center_of_mass_mm",
-                format!("must lie strictly inside the part, but it is not strictly left of edge {i}"),
+                format!(
+                    "must lie strictly inside the part, but it is not strictly left of edge {i}"
+                ),
             ));
         }
     }
@@ -364,7 +381,10 @@ fn check_friction(field: &str, mu: &BigRational) -> Result<BigRational, TaskErro
     if mu > &int(MAX_FRICTION) {
         return Err(TaskError::invalid(
             field,
-            format!("friction {} is absurd: at most {MAX_FRICTION} is accepted", decimal_text(mu)),
+            format!(
+                "friction {} is absurd: at most {MAX_FRICTION} is accepted",
+                decimal_text(mu)
+            ),
         ));
     }
     Ok(mu.clone())
@@ -391,13 +411,19 @@ fn validate_margins(m: Option<&MarginsFile>) -> Result<Margins, TaskError> {
     if !tilt.is_positive() || tilt >= int(45) {
         return Err(TaskError::invalid(
             "margins.tilt_deg",
-            format!("must be between 0 and 45 degrees (exclusive), got {}", decimal_text(&tilt)),
+            format!(
+                "must be between 0 and 45 degrees (exclusive), got {}",
+                decimal_text(&tilt)
+            ),
         ));
     }
     if boundary.is_negative() || boundary >= int(10) {
         return Err(TaskError::invalid(
             "margins.boundary_deg",
-            format!("must be at least 0 and below 10 degrees, got {}", decimal_text(&boundary)),
+            format!(
+                "must be at least 0 and below 10 degrees, got {}",
+                decimal_text(&boundary)
+            ),
         ));
     }
     if factor < int(1) || factor > int(2) {

@@ -98,7 +98,12 @@ fn mass_properties(v: &[Point]) -> (BigRational, Point, BigRational) {
         cx6 += &c * (&p[0] + &q[0]);
         cy6 += &c * (&p[1] + &q[1]);
         j12 += &c
-            * (&p[0] * &p[0] + &p[0] * &q[0] + &q[0] * &q[0] + &p[1] * &p[1] + &p[1] * &q[1] + &q[1] * &q[1]);
+            * (&p[0] * &p[0]
+                + &p[0] * &q[0]
+                + &q[0] * &q[0]
+                + &p[1] * &p[1]
+                + &p[1] * &q[1]
+                + &q[1] * &q[1]);
         a2 += c;
     }
     let area = &a2 / BigRational::from_integer(2.into());
@@ -110,14 +115,19 @@ fn mass_properties(v: &[Point]) -> (BigRational, Point, BigRational) {
 impl Part {
     /// Builds a part from vertices already checked to be a strictly convex counter-clockwise
     /// polygon with the centre of mass strictly inside (see [`super::Task::from_file`]).
-    pub(crate) fn new(vertices: Vec<Point>, com: Option<Point>, inertia: Option<BigRational>) -> Part {
+    pub(crate) fn new(
+        vertices: Vec<Point>,
+        com: Option<Point>,
+        inertia: Option<BigRational>,
+    ) -> Part {
         let (area, centroid, polar) = mass_properties(&vertices);
         let com = com.unwrap_or_else(|| centroid.clone());
         let inertia_given = inertia.is_some();
         // Uniform density about the centre of mass, per unit mass: ∫|r − c|² / A
         // = J₀/A − 2 c·g + |c|², with g the centroid (c = g for uniform density).
         let inertia = inertia.unwrap_or_else(|| {
-            &polar / &area - BigRational::from_integer(2.into()) * dot(&com, &centroid) + dot(&com, &com)
+            &polar / &area - BigRational::from_integer(2.into()) * dot(&com, &centroid)
+                + dot(&com, &com)
         });
         Part {
             vertices: vertices.iter().map(|p| sub(p, &com)).collect(),
@@ -153,7 +163,12 @@ impl Part {
     pub fn input_vertices(&self) -> Vec<Point> {
         self.vertices
             .iter()
-            .map(|v| [&v[0] + &self.input_center_of_mass[0], &v[1] + &self.input_center_of_mass[1]])
+            .map(|v| {
+                [
+                    &v[0] + &self.input_center_of_mass[0],
+                    &v[1] + &self.input_center_of_mass[1],
+                ]
+            })
             .collect()
     }
 
