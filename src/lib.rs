@@ -27,6 +27,7 @@
 
 pub mod algebra;
 pub mod arrangement;
+pub mod mechanics;
 pub mod search;
 pub mod task;
 pub mod zebra;

@@ -10,10 +10,10 @@ use std::fmt;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, Signed, Zero};
 
 use super::rational::{f64_to_rational, limit_denominator};
-use super::Algebraic;
+use super::{Algebraic, ZPoly};
 
 /// The default bound on the denominator of a tan-half-angle made from degrees. A best
 /// approximation `p/q` with `q ≤ N` is within `1/(qN)` of `tan(φ/2)`, so the angle moves by at
@@ -109,6 +109,28 @@ impl Angle {
             requested_deg: requested,
             error_deg,
         }
+    }
+
+    /// The angle of the nonzero direction `(x, y)`, exactly. Its tan-half is the root of
+    /// `y·t² + 2x·t − y` with the sign of `y`: rational when `x² + y²` is a rational square,
+    /// of degree 2 otherwise.
+    pub fn from_direction(x: &BigRational, y: &BigRational) -> Angle {
+        if y.is_zero() {
+            return if x.is_negative() {
+                Angle::HalfTurn
+            } else {
+                Angle::zero()
+            };
+        }
+        let two = BigRational::from_integer(2.into());
+        let p = ZPoly::from_rational_coeffs(&[-y.clone(), two * x, y.clone()]);
+        // The two roots multiply to −1: one has the sign of y.
+        let positive = y.is_positive();
+        let t = Algebraic::real_roots(&p)
+            .into_iter()
+            .find(|t| t.sign().is_positive() == positive)
+            .expect("y·t² + 2x·t − y has a root of each sign");
+        Angle::TanHalf(t)
     }
 
     /// The tan-half-angle, or `None` for 180°.
@@ -278,6 +300,29 @@ mod tests {
         assert_eq!(half.cos, -BigRational::one());
         let (x, y) = half.apply(&BigRational::one(), &BigRational::zero());
         assert_eq!((x, y), (-BigRational::one(), BigRational::zero()));
+    }
+
+    #[test]
+    fn directions() {
+        let q = |n: i64| BigRational::from_integer(n.into());
+        assert_eq!(
+            Angle::from_direction(&q(0), &q(5)),
+            Angle::from_tan_half(q(1))
+        );
+        assert_eq!(Angle::from_direction(&q(-2), &q(0)), Angle::HalfTurn);
+        assert_eq!(
+            Angle::from_direction(&q(3), &q(-4)).rational_tan_half(),
+            None
+        );
+        assert_eq!(
+            Angle::from_direction(&q(3), &q(-4))
+                .tan_half()
+                .unwrap()
+                .to_rational(),
+            Some(BigRational::new((-1).into(), 2.into()))
+        );
+        let a = Angle::from_direction(&q(1), &q(1));
+        assert!((a.to_degrees() - 45.0).abs() < 1e-12);
     }
 
     #[test]

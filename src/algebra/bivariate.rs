@@ -47,6 +47,36 @@ impl BiPoly {
         Self::new(rows.into_iter().map(ZPoly::new).collect())
     }
 
+    /// The polynomial `p(x)`, constant in `y`.
+    pub fn from_x(p: ZPoly) -> Self {
+        Self::new(vec![p])
+    }
+
+    /// The polynomial `p(y)`, constant in `x`.
+    pub fn from_y(p: &ZPoly) -> Self {
+        Self::new(
+            p.coeffs()
+                .iter()
+                .map(|c| ZPoly::constant(c.clone()))
+                .collect(),
+        )
+    }
+
+    /// The constant `c`.
+    pub fn constant(c: BigInt) -> Self {
+        Self::from_x(ZPoly::constant(c))
+    }
+
+    /// Whether the polynomial involves `x` only (a vertical line family in the (x, y) plane).
+    pub fn is_in_x_only(&self) -> bool {
+        self.by_y.len() <= 1
+    }
+
+    /// Whether the polynomial involves `y` only.
+    pub fn is_in_y_only(&self) -> bool {
+        self.by_y.iter().all(|c| c.degree().unwrap_or(0) == 0)
+    }
+
     /// The coefficient of `yʲ`, a polynomial in `x`.
     pub fn coeff_y(&self, j: usize) -> ZPoly {
         self.by_y.get(j).cloned().unwrap_or_default()
@@ -165,6 +195,45 @@ impl BiPoly {
     /// leading coefficient, which has the same roots plus those where the degree drops.)
     pub fn discriminant_y(&self) -> ZPoly {
         self.resultant_y(&self.derivative_y())
+    }
+}
+
+impl std::ops::Add for BiPoly {
+    type Output = BiPoly;
+    fn add(self, rhs: BiPoly) -> BiPoly {
+        let n = self.by_y.len().max(rhs.by_y.len());
+        BiPoly::new((0..n).map(|j| &self.coeff_y(j) + &rhs.coeff_y(j)).collect())
+    }
+}
+
+impl std::ops::Sub for BiPoly {
+    type Output = BiPoly;
+    fn sub(self, rhs: BiPoly) -> BiPoly {
+        let n = self.by_y.len().max(rhs.by_y.len());
+        BiPoly::new((0..n).map(|j| &self.coeff_y(j) - &rhs.coeff_y(j)).collect())
+    }
+}
+
+impl std::ops::Neg for BiPoly {
+    type Output = BiPoly;
+    fn neg(self) -> BiPoly {
+        BiPoly::new(self.by_y.iter().map(|c| -c).collect())
+    }
+}
+
+impl std::ops::Mul for BiPoly {
+    type Output = BiPoly;
+    fn mul(self, rhs: BiPoly) -> BiPoly {
+        if self.is_zero() || rhs.is_zero() {
+            return BiPoly::default();
+        }
+        let mut out = vec![ZPoly::default(); self.by_y.len() + rhs.by_y.len() - 1];
+        for (i, a) in self.by_y.iter().enumerate() {
+            for (j, b) in rhs.by_y.iter().enumerate() {
+                out[i + j] = &out[i + j] + &(a * b);
+            }
+        }
+        BiPoly::new(out)
     }
 }
 

@@ -2,9 +2,10 @@
 //!
 //! A predicate is written once, generically over a [`Scalar`], and a [`Kernel`] decides it:
 //!
-//! - [`ExactKernel`] evaluates it first in f64 interval arithmetic ([`Interval`], rounded
-//!   outward). When every sign it reads is decided, that is the answer; otherwise it evaluates the
-//!   predicate again in exact rationals. Its answers are always the exact ones.
+//! - [`ExactKernel`] evaluates it first in f64 with a certified error bound ([`Bounded`]), then,
+//!   if a sign was too close to call, in f64 interval arithmetic ([`Interval`], rounded
+//!   outward), and only then in exact rationals. Each stage either decides every sign it reads
+//!   or hands over, so the answers are always the exact ones.
 //! - [`F64Kernel`] evaluates it once in plain f64 and trusts every sign. It is the numeric
 //!   planner that the exact one is compared against, and it can be wrong near degeneracies.
 //!
@@ -37,8 +38,10 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::ToPrimitive;
 
+use super::bounded::Bounded;
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
+use super::rational::f64_to_rational;
 use super::Sign;
 
 /// A number type that predicates can be evaluated in.
@@ -71,6 +74,23 @@ impl Scalar for BigRational {
     }
     fn sign(&self) -> Option<Sign> {
         Some(Sign::from(self))
+    }
+}
+
+impl Scalar for Bounded {
+    fn from_rat(x: &Rat) -> Self {
+        Bounded::input(x.approx, x.approx_exact)
+    }
+    fn from_integer(x: &BigInt) -> Self {
+        let f = bigint_to_f64(x);
+        let exact = x.to_i64().is_some_and(|n| n.unsigned_abs() <= 1 << 53);
+        Bounded::input(f, exact)
+    }
+    fn from_i64(x: i64) -> Self {
+        Bounded::input(x as f64, x.unsigned_abs() <= 1 << 53)
+    }
+    fn sign(&self) -> Option<Sign> {
+        Bounded::sign(self)
     }
 }
 
@@ -112,6 +132,7 @@ pub struct Rat {
     exact: BigRational,
     enclosure: Interval,
     approx: f64,
+    approx_exact: bool,
 }
 
 impl Rat {
@@ -119,10 +140,12 @@ impl Rat {
     pub fn new(exact: BigRational) -> Self {
         let enclosure = Interval::from_rational(&exact);
         let approx = exact.to_f64().unwrap_or(f64::NAN);
+        let approx_exact = f64_to_rational(approx).is_some_and(|a| a == exact);
         Rat {
             exact,
             enclosure,
             approx,
+            approx_exact,
         }
     }
 
@@ -208,7 +231,7 @@ pub trait Kernel: Copy + Default + fmt::Debug + Send + Sync + 'static {
     fn decide<P: Predicate>(p: &P) -> P::Output;
 }
 
-/// The exact kernel: f64 intervals first, exact rationals when they cannot decide.
+/// The exact kernel: error-bounded f64, then f64 intervals, then exact rationals.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ExactKernel;
 
@@ -219,7 +242,7 @@ pub struct F64Kernel;
 impl Kernel for ExactKernel {
     const NAME: &'static str = "exact";
     fn decide<P: Predicate>(p: &P) -> P::Output {
-        if let Some(out) = p.eval::<Interval>() {
+        if let Some(out) = p.eval::<Bounded>().or_else(|| p.eval::<Interval>()) {
             record(Outcome::Filtered);
             return out;
         }

@@ -4,7 +4,7 @@
 //! nalgebra has no exact determinant for big rationals; these few functions are all the
 //! mechanics and the decomposition need.
 
-use std::ops::{Mul, Sub};
+use std::ops::{Add, Mul, Sub};
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -13,13 +13,19 @@ use num_traits::{One, Zero};
 use super::kernel::{Predicate, Rat, Scalar};
 use super::{Sign, ZPoly};
 
+/// What a determinant needs: a commutative ring's operations on owned values. Every
+/// [`Scalar`], [`BigInt`], [`ZPoly`] and [`super::BiPoly`] is one.
+pub trait Ring: Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {}
+
+impl<T: Clone + Add<Output = T> + Sub<Output = T> + Mul<Output = T>> Ring for T {}
+
 /// `a·d − b·c`.
-pub fn det2<S: Scalar>(a: &S, b: &S, c: &S, d: &S) -> S {
+pub fn det2<S: Ring>(a: &S, b: &S, c: &S, d: &S) -> S {
     a.clone() * d.clone() - b.clone() * c.clone()
 }
 
 /// The determinant of a 3×3 matrix given by rows, by cofactor expansion along the first row.
-pub fn det3<S: Scalar>(m: &[[S; 3]; 3]) -> S {
+pub fn det3<S: Ring>(m: &[[S; 3]; 3]) -> S {
     let minor = |c0: usize, c1: usize| det2(&m[1][c0], &m[1][c1], &m[2][c0], &m[2][c1]);
     m[0][0].clone() * minor(1, 2) - m[0][1].clone() * minor(0, 2) + m[0][2].clone() * minor(0, 1)
 }

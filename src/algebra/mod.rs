@@ -15,9 +15,11 @@
 mod algebraic;
 mod angle;
 mod bivariate;
+mod bounded;
 mod interval;
 mod kernel;
 pub mod linalg;
+pub mod lp;
 mod modular;
 mod poly;
 mod rational;
@@ -27,6 +29,7 @@ mod sign;
 pub use algebraic::Algebraic;
 pub use angle::{Angle, ApproxAngle, Rotation, DEFAULT_MAX_DENOMINATOR};
 pub use bivariate::BiPoly;
+pub use bounded::Bounded;
 pub use interval::Interval;
 pub use kernel::{
     filter_stats, reset_filter_stats, ExactKernel, F64Kernel, FilterStats, Kernel, Predicate, Rat,

@@ -2,6 +2,7 @@
 //! and turns errors into messages and exit codes.
 
 mod check;
+mod classify;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -31,6 +32,34 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Classify one configuration: the contacts, the label (the paper's one-letter code) and its
+    /// meaning, where each friction-cone edge crosses the centre-of-mass vertical, the sliding
+    /// key points (the paper's Figures 12, 14, 16), and, without equilibrium, how the part starts
+    /// to move.
+    ///
+    /// FILE is a task file, with the part orientation and palm angles given by --theta, --phi1
+    /// and --phi2, or a scene file (see fixtures/figure8.json) that gives its own angles and
+    /// surfaces. Angles are degrees; each becomes the nearest angle with a rational
+    /// tan-half-angle (denominator at most 10⁶), and the report says how far that is.
+    Classify {
+        /// A task file or a scene file.
+        file: PathBuf,
+        /// Part orientation θ, degrees (task files only).
+        #[arg(long, allow_hyphen_values = true)]
+        theta: Option<f64>,
+        /// Palm 1's contact-normal angle φ₁, degrees; 90 is horizontal under the part.
+        #[arg(long, allow_hyphen_values = true)]
+        phi1: Option<f64>,
+        /// Palm 2's contact-normal angle φ₂, degrees.
+        #[arg(long, allow_hyphen_values = true)]
+        phi2: Option<f64>,
+        /// Which kernel decides the statics.
+        #[arg(long, value_enum, default_value = "exact")]
+        kernel: classify::KernelChoice,
+        /// Print the classification as JSON.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 /// Runs the command line and returns the process exit code: 0 on success, 1 when the input is
@@ -39,6 +68,14 @@ pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Check { task, json } => check::run(&task, json),
+        Command::Classify {
+            file,
+            theta,
+            phi1,
+            phi2,
+            kernel,
+            json,
+        } => classify::run(&file, &classify::Angles { theta, phi1, phi2 }, kernel, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -76,7 +76,7 @@ impl TaskError {
         }
     }
 
-    fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
+    pub(crate) fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
         TaskError::Invalid {
             field: field.into(),
             reason: reason.into(),
@@ -123,10 +123,7 @@ fn int(n: i64) -> BigRational {
 impl Task {
     /// Reads and validates a task file.
     pub fn load(path: &Path) -> Result<Task, TaskError> {
-        let text = std::fs::read_to_string(path).map_err(|source| TaskError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = read_file(path)?;
         let default_name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -136,51 +133,13 @@ impl Task {
 
     /// Parses and validates task JSON; `default_name` is used when the file has no `name`.
     pub fn from_json(text: &str, default_name: &str) -> Result<Task, TaskError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let file: TaskFile = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            let inner = e.into_inner();
-            // serde_path_to_error writes "?" for a key it could not read.
-            let field = if path == "." || path == "?" {
-                "(document)".to_string()
-            } else {
-                path
-            };
-            let message = if inner.is_eof() {
-                format!("the JSON ends too early ({inner}); is the file truncated?")
-            } else {
-                inner.to_string()
-            };
-            TaskError::Json { field, message }
-        })?;
+        let file: TaskFile = parse_json(text)?;
         Task::from_file(file, default_name)
     }
 
     /// Validates a parsed task file.
     pub fn from_file(file: TaskFile, default_name: &str) -> Result<Task, TaskError> {
-        let vertices = validate_vertices(&file.part.vertices_mm)?;
-        let com = match &file.part.center_of_mass_mm {
-            Some(XY([x, y])) => {
-                let c = [x.0.clone(), y.0.clone()];
-                check_coordinate("part.center_of_mass_mm", &c)?;
-                Some(c)
-            }
-            None => None,
-        };
-        if let Some(c) = &com {
-            check_inside(&vertices, c)?;
-        }
-        let inertia = match &file.part.inertia_mm2 {
-            Some(Decimal(i)) if !i.is_positive() => {
-                return Err(TaskError::invalid(
-                    "part.inertia_mm2",
-                    format!("must be positive, got {i}"),
-                ))
-            }
-            Some(Decimal(i)) => Some(i.clone()),
-            None => None,
-        };
-        let part = Part::new(vertices, com, inertia);
+        let part = Part::from_file(&file.part)?;
         let friction = [
             check_friction("friction.palm1", &file.friction.palm1.0)?,
             check_friction("friction.palm2", &file.friction.palm2.0)?,
@@ -235,6 +194,64 @@ impl Task {
             goal_edge: file.goal_edge,
             margins,
         })
+    }
+}
+
+/// Parses JSON into `T`, naming the field of any error (`part.vertices_mm[2][0]`) or
+/// `(document)` for errors of the document as a whole.
+pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, TaskError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        // serde_path_to_error writes "?" for a key it could not read.
+        let field = if path == "." || path == "?" {
+            "(document)".to_string()
+        } else {
+            path
+        };
+        let message = if inner.is_eof() {
+            format!("the JSON ends too early ({inner}); is the file truncated?")
+        } else {
+            inner.to_string()
+        };
+        TaskError::Json { field, message }
+    })
+}
+
+/// Reads a file to text, with the path in the error.
+pub fn read_file(path: &Path) -> Result<String, TaskError> {
+    std::fs::read_to_string(path).map_err(|source| TaskError::Io {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+impl Part {
+    /// Validates a part as written in a file: a strictly convex counter-clockwise polygon, the
+    /// centre of mass strictly inside, a positive inertia. Errors name fields under `part.`.
+    pub fn from_file(file: &PartFile) -> Result<Part, TaskError> {
+        let vertices = validate_vertices(&file.vertices_mm)?;
+        let com = match &file.center_of_mass_mm {
+            Some(XY([x, y])) => {
+                let c = [x.0.clone(), y.0.clone()];
+                check_coordinate("part.center_of_mass_mm", &c)?;
+                check_inside(&vertices, &c)?;
+                Some(c)
+            }
+            None => None,
+        };
+        let inertia = match &file.inertia_mm2 {
+            Some(Decimal(i)) if !i.is_positive() => {
+                return Err(TaskError::invalid(
+                    "part.inertia_mm2",
+                    format!("must be positive, got {i}"),
+                ))
+            }
+            Some(Decimal(i)) => Some(i.clone()),
+            None => None,
+        };
+        Ok(Part::new(vertices, com, inertia))
     }
 }
 
@@ -371,7 +388,8 @@ fn check_inside(v: &[Point], c: &Point) -> Result<(), TaskError> {
     Ok(())
 }
 
-fn check_friction(field: &str, mu: &BigRational) -> Result<BigRational, TaskError> {
+/// Checks a friction coefficient: positive and at most [`MAX_FRICTION`].
+pub fn check_friction(field: &str, mu: &BigRational) -> Result<BigRational, TaskError> {
     if !mu.is_positive() {
         return Err(TaskError::invalid(
             field,

@@ -1,0 +1,219 @@
+//! The boundary set: for a vertex pair at a fixed part orientation, the polynomials in
+//! `(t₁, t₂) = (tan(φ₁/2), tan(φ₂/2))` whose zero sets are the only places the static label can
+//! change (DESIGN section 3).
+//!
+//! With palm 1 on vertex a and palm 2 on vertex b, the static label is a Boolean function of the
+//! signs of the 3×3 determinants among the weight wrench `g` and the four edge wrenches
+//! `w₁∓, w₂∓`. Up to factors without real zeros these are:
+//!
+//! - four **critical curves** `det(g, w₁^σ, w₂^τ)`: edge σ of cone 1 and edge τ of cone 2 meet on
+//!   the centre-of-mass vertical (the paper's section 6.1 curve);
+//! - four **axis-parallel lines**: an edge line of one cone passes through the other contact
+//!   point (`det(w₁⁻, w₁⁺, w₂^τ)` depends on t₂ alone, and symmetrically);
+//! - two constants, `det(g, wᵢ⁻, wᵢ⁺) ∝ pᵢₓ`: a contact on the centre-of-mass vertical, a θ event;
+//! - the rectangle's sides, where a palm's contact vertex changes.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use serde::Serialize;
+
+use crate::algebra::linalg::det3;
+use crate::algebra::{BiPoly, Sign, ZPoly};
+
+use super::scene::{tan_half_pair, Scene};
+use super::statics::ConeEdge;
+
+/// Which boundary a polynomial is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundaryKind {
+    /// Edge `edge1` of cone 1 and edge `edge2` of cone 2 meet on the centre-of-mass vertical.
+    CriticalCurve {
+        /// Palm 1's edge.
+        edge1: ConeEdge,
+        /// Palm 2's edge.
+        edge2: ConeEdge,
+    },
+    /// The edge line `edge` of surface `surface`'s cone passes through the other contact point:
+    /// a line of constant φ of that surface.
+    EdgeThroughOtherContact {
+        /// The surface whose cone edge it is (0 or 1).
+        surface: usize,
+        /// The edge.
+        edge: ConeEdge,
+    },
+    /// Surface `surface`'s contact point lies on the centre-of-mass vertical (constant in the
+    /// slice: a θ event).
+    ContactOnComVertical {
+        /// The surface.
+        surface: usize,
+    },
+    /// Surface `surface` lies flush on the edge towards vertex `neighbour`: its contact vertex
+    /// changes (a side of the vertex-pair rectangle).
+    ContactChange {
+        /// The surface.
+        surface: usize,
+        /// The neighbouring vertex that becomes the contact.
+        neighbour: usize,
+    },
+}
+
+/// One boundary polynomial `P(t₁, t₂)` (`x = t₁`, `y = t₂`) with its formal degrees, so that it
+/// can be evaluated at `t = ∞` (φ = 180°) in homogeneous form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Boundary {
+    /// What it is.
+    pub kind: BoundaryKind,
+    /// The polynomial, integer coefficients.
+    pub poly: BiPoly,
+    /// Its formal degrees in `t₁` and `t₂`.
+    pub degrees: (usize, usize),
+}
+
+/// Integer polynomials in one tan-half `t` for the direction and tangent of a surface:
+/// `n ∝ (1 − t², 2t)` and `t̂ ∝ (−2t, 1 − t²)`.
+fn normal_tangent() -> ([ZPoly; 2], [ZPoly; 2]) {
+    let n = [ZPoly::from_i64s(&[1, 0, -1]), ZPoly::from_i64s(&[0, 2])];
+    let t = [ZPoly::from_i64s(&[0, -2]), ZPoly::from_i64s(&[1, 0, -1])];
+    (n, t)
+}
+
+fn lift(p: &ZPoly, in_x: bool) -> BiPoly {
+    if in_x {
+        BiPoly::from_x(p.clone())
+    } else {
+        BiPoly::from_y(p)
+    }
+}
+
+fn constant(c: &BigInt) -> BiPoly {
+    BiPoly::constant(c.clone())
+}
+
+impl Boundary {
+    /// The exact sign at homogeneous tan-half pairs `(c₁, d₁)`, `(c₂, d₂)` (see
+    /// [`Angle`](crate::algebra::Angle): `(1, t)` or `(0, 1)` for 180°).
+    pub fn sign_at(&self, h1: &[BigRational; 2], h2: &[BigRational; 2]) -> Sign {
+        let (dx, dy) = self.degrees;
+        let mut total = BigRational::zero();
+        for j in 0..=dy {
+            let cj = self.poly.coeff_y(j);
+            let wy = h2[1].pow(j as i32) * h2[0].pow((dy - j) as i32);
+            if wy.is_zero() {
+                continue;
+            }
+            for i in 0..=dx {
+                let a = cj.coeff(i);
+                if a.is_zero() {
+                    continue;
+                }
+                let wx = h1[1].pow(i as i32) * h1[0].pow((dx - i) as i32);
+                total += BigRational::from_integer(a) * wx * &wy;
+            }
+        }
+        Sign::from(&total)
+    }
+
+    /// Whether the polynomial vanishes at the scene's palm angles.
+    pub fn vanishes_at(&self, scene: &Scene) -> bool {
+        let h = |i: usize| tan_half_pair(&scene.surfaces()[i].phi, "φ").ok();
+        match (h(0), h(1)) {
+            (Some(h1), Some(h2)) => self.sign_at(&h1, &h2).is_zero(),
+            _ => false,
+        }
+    }
+}
+
+impl Scene {
+    /// The boundary set of the vertex pair `(a, b)` (surface 1 on vertex `a`, surface 2 on `b`)
+    /// at this scene's θ and friction: see the module documentation.
+    pub fn boundary_set(&self, a: usize, b: usize) -> Vec<Boundary> {
+        let n_vertices = self.part().len();
+        let rot = |j: usize| self.world_offset(j);
+        // Scale both contact points by one positive integer so the wrenches have integer
+        // coefficients: a uniform scaling of the torque axis cannot change a cone test.
+        let pts = [rot(a), rot(b)];
+        let den = pts
+            .iter()
+            .flatten()
+            .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        let int = |x: &BigRational| (x * BigRational::from_integer(den.clone())).to_integer();
+        let p: Vec<[BigInt; 2]> = pts.iter().map(|q| [int(&q[0]), int(&q[1])]).collect();
+        let (n, t) = normal_tangent();
+        // q·e∓ = q·n ∓ m·t̂ for μ = m/q.
+        let edge = |surface: usize, e: ConeEdge| -> [BiPoly; 2] {
+            let mu = &self.surfaces()[surface].mu;
+            let (m, q) = (mu.numer().clone(), mu.denom().clone());
+            let m = if e == ConeEdge::Minus { -m } else { m };
+            let in_x = surface == 0;
+            [0, 1].map(|k| lift(&(&n[k].scale(&q) + &t[k].scale(&m)), in_x))
+        };
+        let wrench = |surface: usize, e: ConeEdge| -> [BiPoly; 3] {
+            let [dx, dy] = edge(surface, e);
+            let [px, py] = &p[surface];
+            let torque = constant(px) * dy.clone() - constant(py) * dx.clone();
+            [dx, dy, torque]
+        };
+        let g = [
+            BiPoly::default(),
+            BiPoly::constant(BigInt::one()),
+            BiPoly::default(),
+        ];
+        let mut out = Vec::new();
+        for e1 in ConeEdge::BOTH {
+            for e2 in ConeEdge::BOTH {
+                out.push(Boundary {
+                    kind: BoundaryKind::CriticalCurve {
+                        edge1: e1,
+                        edge2: e2,
+                    },
+                    poly: det3(&[g.clone(), wrench(0, e1), wrench(1, e2)]),
+                    degrees: (2, 2),
+                });
+            }
+        }
+        for surface in 0..2 {
+            let other = 1 - surface;
+            for e in ConeEdge::BOTH {
+                // The edge line through this contact passes through the other contact point.
+                let [dx, dy] = edge(surface, e);
+                let off = [&p[other][0] - &p[surface][0], &p[other][1] - &p[surface][1]];
+                let poly = dx * constant(&off[1]) - dy * constant(&off[0]);
+                out.push(Boundary {
+                    kind: BoundaryKind::EdgeThroughOtherContact { surface, edge: e },
+                    poly,
+                    degrees: if surface == 0 { (2, 0) } else { (0, 2) },
+                });
+            }
+            out.push(Boundary {
+                kind: BoundaryKind::ContactOnComVertical { surface },
+                poly: constant(&p[surface][0]),
+                degrees: (0, 0),
+            });
+            let v = if surface == 0 { a } else { b };
+            for nb in [(v + n_vertices - 1) % n_vertices, (v + 1) % n_vertices] {
+                let d = self.world_offset(nb);
+                let diff = [&pts[surface][0] - &d[0], &pts[surface][1] - &d[1]];
+                let poly = lift(
+                    &ZPoly::from_rational_coeffs(&[
+                        diff[0].clone(),
+                        &diff[1] * BigRational::from_integer(2.into()),
+                        -diff[0].clone(),
+                    ]),
+                    surface == 0,
+                );
+                out.push(Boundary {
+                    kind: BoundaryKind::ContactChange {
+                        surface,
+                        neighbour: nb,
+                    },
+                    poly,
+                    degrees: if surface == 0 { (2, 0) } else { (0, 2) },
+                });
+            }
+        }
+        out
+    }
+}

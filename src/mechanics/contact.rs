@@ -1,0 +1,131 @@
+//! Contacts: which vertex or edge of the part each surface touches, and the φ range over which a
+//! vertex stays the contact.
+
+use num_rational::BigRational;
+use serde::Serialize;
+
+use crate::algebra::{Angle, Scalar, Sign};
+
+use super::scene::Inputs;
+
+/// What a surface touches.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactKind {
+    /// A single vertex of the part.
+    Vertex(usize),
+    /// Edge `k`, from vertex `k` to vertex `k + 1`, lies flush on the surface (line contact).
+    Edge(usize),
+}
+
+impl ContactKind {
+    /// The part vertices in contact: one, or the two ends of the edge.
+    pub fn vertices(self, n: usize) -> Vec<usize> {
+        match self {
+            ContactKind::Vertex(j) => vec![j],
+            ContactKind::Edge(k) => vec![k, (k + 1) % n],
+        }
+    }
+}
+
+/// The scene's geometry in a scalar type: world offsets of the vertices and each surface's normal
+/// and tangent, all scaled by positive factors (which no cone or sign test can see).
+pub(crate) struct Frame<S> {
+    /// `(1 + s²)·R(θ)·vⱼ`.
+    pub(crate) p: Vec<[S; 2]>,
+    /// A positive multiple of each surface's contact normal `(cos φ, sin φ)`.
+    pub(crate) n: Vec<[S; 2]>,
+    /// The same multiple of each tangent `(−sin φ, cos φ)`.
+    pub(crate) t: Vec<[S; 2]>,
+    /// Each surface's μ.
+    pub(crate) mu: Vec<S>,
+}
+
+/// `(c² − d², 2cd)`: a positive multiple of `(cos φ, sin φ)` for `tan(φ/2) = d/c`.
+pub(crate) fn direction<S: Scalar>(h: &[S; 2]) -> [S; 2] {
+    let [c, d] = h;
+    let two = S::from_i64(2);
+    [
+        c.clone() * c.clone() - d.clone() * d.clone(),
+        two * c.clone() * d.clone(),
+    ]
+}
+
+pub(crate) fn dot<S: Scalar>(a: &[S; 2], b: &[S; 2]) -> S {
+    a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone()
+}
+
+impl<S: Scalar> Frame<S> {
+    pub(crate) fn new(inputs: &Inputs) -> Self {
+        let [c, s] = direction(&inputs.theta.each_ref().map(S::from_rat));
+        let p = inputs
+            .vertices
+            .iter()
+            .map(|v| {
+                let [x, y] = v.each_ref().map(S::from_rat);
+                [
+                    c.clone() * x.clone() - s.clone() * y.clone(),
+                    s.clone() * x + c.clone() * y,
+                ]
+            })
+            .collect();
+        let n: Vec<[S; 2]> = inputs
+            .phi
+            .iter()
+            .map(|h| direction(&h.each_ref().map(S::from_rat)))
+            .collect();
+        let t = n.iter().map(|[x, y]| [-y.clone(), x.clone()]).collect();
+        let mu = inputs.mu.iter().map(S::from_rat).collect();
+        Frame { p, n, t, mu }
+    }
+
+    /// What surface `i` touches: the vertex minimising `nᵢ·pⱼ`, or the edge when two tie.
+    pub(crate) fn contact(&self, i: usize) -> Option<ContactKind> {
+        let n = &self.n[i];
+        let heights: Vec<S> = self.p.iter().map(|p| dot(n, p)).collect();
+        let mut best = 0;
+        let mut ties = vec![0];
+        for j in 1..heights.len() {
+            match (heights[j].clone() - heights[best].clone()).sign()? {
+                Sign::Negative => {
+                    best = j;
+                    ties = vec![j];
+                }
+                Sign::Zero => ties.push(j),
+                Sign::Positive => {}
+            }
+        }
+        let m = self.p.len();
+        Some(match ties.as_slice() {
+            [j] => ContactKind::Vertex(*j),
+            // A strictly convex polygon has at most two vertices on a supporting line, and
+            // they are neighbours.
+            [a, b] if (a + 1) % m == *b => ContactKind::Edge(*a),
+            [a, b] if (b + 1) % m == *a => ContactKind::Edge(*b),
+            _ => return None,
+        })
+    }
+}
+
+/// The open range of contact-normal angles φ over which a surface touches vertex `j` alone when
+/// the part is at orientation θ: counter-clockwise from the inward normal of edge `j − 1` to the
+/// inward normal of edge `j`. At either end the surface lies flush on that edge.
+///
+/// The ends are exact: tan-halves of degree at most 2 (rational when the edge has a rational
+/// length).
+pub fn vertex_phi_range(
+    vertices: &[[BigRational; 2]],
+    theta: &Angle,
+    j: usize,
+) -> Option<(Angle, Angle)> {
+    let r = theta.rotation()?;
+    let n = vertices.len();
+    let inward = |k: usize| {
+        let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
+        // The edge vector turned a quarter left points into a counter-clockwise polygon.
+        let (ex, ey) = (&b[0] - &a[0], &b[1] - &a[1]);
+        let (x, y) = r.apply(&-ey, &ex);
+        Angle::from_direction(&x, &y)
+    };
+    Some((inward(j + n - 1), inward(j)))
+}

@@ -1,0 +1,388 @@
+//! How the part starts to move when it cannot be held: exact contact-mode enumeration.
+//!
+//! The part starts at rest (or with some contacts already sliding, when a surface moves along
+//! itself at constant speed). Each contact point separates, sticks, or slips one way. For every
+//! combination, Newton–Euler with the chosen forces and the kinematic constraints form a small
+//! linear system, and the mode is *consistent* when it has a solution with non-negative force
+//! magnitudes and strictly the motion the mode claims (a separating contact accelerates away, a
+//! slipping one slips the way its friction assumes). Consistency is decided by an exact linear
+//! program. Mass is 1 and gravity is 1, so accelerations are in units of g.
+
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
+use serde::Serialize;
+
+use crate::algebra::lp::{maximize, Constraint, LpOutcome, Relation};
+
+use super::contact::ContactKind;
+use super::scene::Scene;
+use super::statics::{ConeEdge, SlipDir};
+
+/// What one contact point does as the motion starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointMode {
+    /// The contact breaks: no force, the point accelerates away from the surface.
+    Separates,
+    /// The point stays fixed on the surface; the force lies anywhere in the friction cone.
+    Sticks,
+    /// The point slips along the surface; the force lies on the opposing cone edge.
+    Slips(SlipDir),
+}
+
+/// The relative motion at a surface's contact when the motion starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialMotion {
+    /// The part is at rest relative to the surface.
+    #[default]
+    AtRest,
+    /// The part is already sliding relative to the surface (the surface moves along itself).
+    Sliding(SlipDir),
+}
+
+/// One contact point of the dynamic analysis, in exact normalised geometry.
+#[derive(Clone, Debug)]
+struct Point {
+    surface: usize,
+    vertex: usize,
+    p: [BigRational; 2],
+    n: [BigRational; 2],
+    t: [BigRational; 2],
+    e: [[BigRational; 2]; 2],
+}
+
+/// A consistent start of motion.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Motion {
+    /// `(surface, vertex, mode)` for every contact point.
+    pub modes: Vec<(usize, usize, PointMode)>,
+    /// Acceleration of the centre of mass, in units of g. Exact.
+    #[serde(serialize_with = "ser_q2")]
+    pub accel: [BigRational; 2],
+    /// Angular acceleration times 1 mm, in units of g (positive counter-clockwise). Exact.
+    #[serde(serialize_with = "ser_q")]
+    pub alpha: BigRational,
+}
+
+fn ser_q<S: serde::Serializer>(x: &BigRational, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(&x.to_string())
+}
+
+fn ser_q2<S: serde::Serializer>(x: &[BigRational; 2], s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = s.serialize_seq(Some(2))?;
+    for v in x {
+        seq.serialize_element(&v.to_string())?;
+    }
+    seq.end()
+}
+
+/// How a surface's contact behaves in a [`Motion`], all its points taken together.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SurfaceMode {
+    Separates,
+    Sticks,
+    Slips,
+}
+
+/// The one-letter name of how a part starts to move. Letters avoid the hexadecimal digits,
+/// which name equilibrium labels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionCode {
+    /// `v`: every contact separates; the part falls without rotating.
+    FreeFall,
+    /// `r`: the part rotates about a sticking contact and leaves the other surface.
+    Pivots,
+    /// `s`: the part slides along one surface and leaves the other.
+    SlidesOff,
+    /// `w`: the part slides along both surfaces at once.
+    SlidesBoth,
+    /// `k`: the part pivots on one contact while slipping on the other.
+    PivotsAndSlides,
+    /// `t`: the part tracks the surfaces with zero acceleration (a quasi-static slide).
+    Tracks,
+    /// `m`: several different motions are consistent; the rigid-body model does not decide.
+    Ambiguous,
+    /// `n`: no motion is consistent (a Painlevé-type inconsistency).
+    Inconsistent,
+}
+
+impl MotionCode {
+    /// The letter.
+    pub fn letter(self) -> char {
+        match self {
+            MotionCode::FreeFall => 'v',
+            MotionCode::Pivots => 'r',
+            MotionCode::SlidesOff => 's',
+            MotionCode::SlidesBoth => 'w',
+            MotionCode::PivotsAndSlides => 'k',
+            MotionCode::Tracks => 't',
+            MotionCode::Ambiguous => 'm',
+            MotionCode::Inconsistent => 'n',
+        }
+    }
+
+    /// A sentence for reports.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            MotionCode::FreeFall => "falls without rotating: every contact separates",
+            MotionCode::Pivots => "rotates about a sticking contact and leaves the other surface",
+            MotionCode::SlidesOff => "slides along one surface and leaves the other",
+            MotionCode::SlidesBoth => "slides along both surfaces",
+            MotionCode::PivotsAndSlides => "pivots on one contact while slipping on the other",
+            MotionCode::Tracks => "tracks the surfaces without accelerating (quasi-static slide)",
+            MotionCode::Ambiguous => "ambiguous: several motions are consistent",
+            MotionCode::Inconsistent => "no consistent motion (Painlevé-type inconsistency)",
+        }
+    }
+
+    /// The code of one motion.
+    fn of(m: &Motion, surfaces: usize) -> MotionCode {
+        if m.accel.iter().all(Zero::is_zero) && m.alpha.is_zero() {
+            return MotionCode::Tracks;
+        }
+        let per: Vec<SurfaceMode> = (0..surfaces)
+            .map(|i| {
+                let modes: Vec<PointMode> =
+                    m.modes.iter().filter(|x| x.0 == i).map(|x| x.2).collect();
+                if modes.iter().any(|x| matches!(x, PointMode::Slips(_))) {
+                    SurfaceMode::Slips
+                } else if modes.contains(&PointMode::Sticks) {
+                    SurfaceMode::Sticks
+                } else {
+                    SurfaceMode::Separates
+                }
+            })
+            .collect();
+        let has = |s: SurfaceMode| per.contains(&s);
+        match (
+            has(SurfaceMode::Sticks),
+            has(SurfaceMode::Slips),
+            has(SurfaceMode::Separates),
+        ) {
+            (false, false, _) => MotionCode::FreeFall,
+            (true, false, _) => MotionCode::Pivots,
+            (false, true, true) => MotionCode::SlidesOff,
+            (false, true, false) => MotionCode::SlidesBoth,
+            (true, true, _) => MotionCode::PivotsAndSlides,
+        }
+    }
+
+    /// The code of a set of consistent motions.
+    pub fn of_all(motions: &[Motion], surfaces: usize) -> MotionCode {
+        let mut codes: Vec<MotionCode> = motions.iter().map(|m| Self::of(m, surfaces)).collect();
+        codes.sort();
+        codes.dedup();
+        match codes.as_slice() {
+            [] => MotionCode::Inconsistent,
+            [c] => *c,
+            _ => MotionCode::Ambiguous,
+        }
+    }
+}
+
+/// An affine function `c₀ + c·λ` of the force magnitudes.
+#[derive(Clone)]
+struct Affine {
+    c0: BigRational,
+    c: Vec<BigRational>,
+}
+
+impl Scene {
+    /// The contact points of this scene, in exact normalised geometry.
+    fn points(&self, contacts: &[ContactKind]) -> Vec<Point> {
+        let m = self.part().len();
+        let mut out = Vec::new();
+        for (i, (c, s)) in contacts.iter().zip(self.surfaces()).enumerate() {
+            let d = s.directions();
+            for j in c.vertices(m) {
+                out.push(Point {
+                    surface: i,
+                    vertex: j,
+                    p: self.world_offset(j),
+                    n: d.n.clone(),
+                    t: d.t.clone(),
+                    e: d.e.clone(),
+                });
+            }
+        }
+        out
+    }
+
+    /// Every consistent start of motion from rest (or from the given initial sliding, one entry
+    /// per surface), with the surfaces held still (or moving along themselves at constant
+    /// speed, which is the same in their frame).
+    pub fn consistent_motions(
+        &self,
+        contacts: &[ContactKind],
+        initial: &[InitialMotion],
+    ) -> Vec<Motion> {
+        let points = self.points(contacts);
+        let inertia = self.part().inertia().clone();
+        let options: Vec<Vec<PointMode>> = points
+            .iter()
+            .map(
+                |pt| match initial.get(pt.surface).copied().unwrap_or_default() {
+                    InitialMotion::AtRest => vec![
+                        PointMode::Separates,
+                        PointMode::Sticks,
+                        PointMode::Slips(SlipDir::Plus),
+                        PointMode::Slips(SlipDir::Minus),
+                    ],
+                    InitialMotion::Sliding(d) => vec![PointMode::Separates, PointMode::Slips(d)],
+                },
+            )
+            .collect();
+        let mut out = Vec::new();
+        let mut choice = vec![0usize; points.len()];
+        loop {
+            let modes: Vec<PointMode> = choice.iter().zip(&options).map(|(&c, o)| o[c]).collect();
+            let sliding_start: Vec<bool> = points
+                .iter()
+                .map(|pt| matches!(initial.get(pt.surface), Some(InitialMotion::Sliding(_))))
+                .collect();
+            if let Some(m) = solve_mode(&points, &modes, &sliding_start, &inertia) {
+                out.push(m);
+            }
+            // Next combination, odometer style.
+            let mut k = 0;
+            loop {
+                if k == choice.len() {
+                    return out;
+                }
+                choice[k] += 1;
+                if choice[k] < options[k].len() {
+                    break;
+                }
+                choice[k] = 0;
+                k += 1;
+            }
+        }
+    }
+}
+
+/// Solves one contact mode; `Some` when it is consistent.
+fn solve_mode(
+    points: &[Point],
+    modes: &[PointMode],
+    sliding_start: &[bool],
+    inertia: &BigRational,
+) -> Option<Motion> {
+    // One force magnitude per generator the mode allows.
+    let mut gens: Vec<(usize, [BigRational; 2])> = Vec::new();
+    for (k, (pt, mode)) in points.iter().zip(modes).enumerate() {
+        match mode {
+            PointMode::Separates => {}
+            PointMode::Sticks => {
+                gens.push((k, pt.e[0].clone()));
+                gens.push((k, pt.e[1].clone()));
+            }
+            PointMode::Slips(d) => {
+                let e = match d.opposing_edge() {
+                    ConeEdge::Minus => &pt.e[0],
+                    ConeEdge::Plus => &pt.e[1],
+                };
+                gens.push((k, e.clone()));
+            }
+        }
+    }
+    let nv = gens.len();
+    let zero = || vec![BigRational::zero(); nv];
+    // a = (0, −1) + Σ λ d;  α = Σ λ (p × d) / I.
+    let mut ax = Affine {
+        c0: BigRational::zero(),
+        c: zero(),
+    };
+    let mut ay = Affine {
+        c0: -BigRational::one(),
+        c: zero(),
+    };
+    let mut al = Affine {
+        c0: BigRational::zero(),
+        c: zero(),
+    };
+    for (v, (k, d)) in gens.iter().enumerate() {
+        let p = &points[*k].p;
+        ax.c[v] = d[0].clone();
+        ay.c[v] = d[1].clone();
+        al.c[v] = (&p[0] * &d[1] - &p[1] * &d[0]) / inertia;
+    }
+    // The acceleration of point p along direction u: u·a + α·u·(−p_y, pₓ).
+    let along = |p: &[BigRational; 2], u: &[BigRational; 2]| {
+        let w = &u[1] * &p[0] - &u[0] * &p[1];
+        Affine {
+            c0: &u[0] * &ax.c0 + &u[1] * &ay.c0 + &w * &al.c0,
+            c: (0..nv)
+                .map(|v| &u[0] * &ax.c[v] + &u[1] * &ay.c[v] + &w * &al.c[v])
+                .collect(),
+        }
+    };
+    let mut eqs: Vec<Affine> = Vec::new();
+    let mut strict: Vec<Affine> = Vec::new();
+    for ((pt, mode), &sliding) in points.iter().zip(modes).zip(sliding_start) {
+        let an = along(&pt.p, &pt.n);
+        let at = along(&pt.p, &pt.t);
+        match mode {
+            PointMode::Separates => strict.push(an),
+            PointMode::Sticks => {
+                eqs.push(an);
+                eqs.push(at);
+            }
+            PointMode::Slips(d) => {
+                eqs.push(an);
+                // Starting from rest, the slip must really happen in the assumed direction.
+                if !sliding {
+                    strict.push(match d {
+                        SlipDir::Plus => at,
+                        SlipDir::Minus => neg(&at),
+                    });
+                }
+            }
+        }
+    }
+    // Variables: λ (nv of them), then ε. Maximise ε with every strict row ≥ ε and ε ≤ 1.
+    let row = |a: &Affine, eps: i64, rel: Relation| {
+        let mut coeffs = a.c.clone();
+        coeffs.push(BigRational::from_integer(eps.into()));
+        Constraint {
+            coeffs,
+            relation: rel,
+            rhs: -a.c0.clone(),
+        }
+    };
+    let mut rows: Vec<Constraint> = eqs.iter().map(|a| row(a, 0, Relation::Eq)).collect();
+    rows.extend(strict.iter().map(|a| row(a, -1, Relation::Ge)));
+    let mut cap = vec![BigRational::zero(); nv];
+    cap.push(BigRational::one());
+    rows.push(Constraint {
+        coeffs: cap,
+        relation: Relation::Le,
+        rhs: BigRational::one(),
+    });
+    let mut obj = vec![BigRational::zero(); nv];
+    obj.push(BigRational::one());
+    let x = match maximize(&obj, &rows) {
+        LpOutcome::Optimal { value, x } if strict.is_empty() || value.is_positive() => x,
+        LpOutcome::Unbounded => return None,
+        _ => return None,
+    };
+    let eval = |a: &Affine| &a.c0 + a.c.iter().zip(&x).map(|(c, v)| c * v).sum::<BigRational>();
+    Some(Motion {
+        modes: points
+            .iter()
+            .zip(modes)
+            .map(|(pt, &m)| (pt.surface, pt.vertex, m))
+            .collect(),
+        accel: [eval(&ax), eval(&ay)],
+        alpha: eval(&al),
+    })
+}
+
+fn neg(a: &Affine) -> Affine {
+    Affine {
+        c0: -a.c0.clone(),
+        c: a.c.iter().map(|v| -v.clone()).collect(),
+    }
+}

@@ -1,0 +1,60 @@
+//! Exact contact mechanics: contacts, friction cones, equilibrium, sliding and falling labels
+//! (the paper's sections 5 and 6.1, DESIGN sections 2 and 3).
+//!
+//! A [`Scene`] is the part at an orientation θ touched by one or two flat surfaces: the palms, or
+//! a table and a palm. Each surface touches the vertex (or edge) that is extreme against its
+//! contact normal. From there:
+//!
+//! - [`Scene::static_outcome`] decides, with a [`Kernel`](crate::algebra::Kernel), whether the
+//!   weight can be balanced (the upward wrench lies in the cone of the friction-edge wrenches)
+//!   and which contacts can slip quasi-statically;
+//! - [`Scene::consistent_motions`] enumerates contact modes exactly when it cannot;
+//! - [`Scene::label`] and [`Scene::classify`] combine them into a [`Label`];
+//! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
+//!   label can change inside a vertex-pair rectangle.
+//!
+//! # Label codes
+//!
+//! A label prints as one character, as in the paper's Figure 20.
+//!
+//! | code | meaning |
+//! |---|---|
+//! | `0`–`f` | equilibrium is possible; the hexadecimal digit's bits are the quasi-static slips: bit 0 = the part slips `+t₁` on palm 1, bit 1 = `−t₁`, bit 2 = `+t₂` on palm 2, bit 3 = `−t₂` (`t = (−sin φ, cos φ)`). `0` = held, no slip possible. |
+//! | `v` | no equilibrium: every contact separates, the part falls without rotating |
+//! | `r` | no equilibrium: the part rotates about a sticking contact and leaves the other surface |
+//! | `s` | no equilibrium: the part slides along one surface and leaves the other |
+//! | `w` | no equilibrium: the part slides along both surfaces |
+//! | `k` | no equilibrium: the part pivots on one contact while slipping on the other |
+//! | `t` | the part tracks the surfaces without accelerating (with a contact already sliding) |
+//! | `m` | no equilibrium: several motions are consistent (the rigid-body model does not decide) |
+//! | `n` | no equilibrium: no motion is consistent (a Painlevé-type inconsistency) |
+//!
+//! With a table and a palm, "palm 1" reads "surface 1" (the table) and "palm 2" the palm.
+//!
+//! The hexadecimal part and the equilibrium/no-equilibrium split are certified by
+//! [`Scene::boundary_set`]. The motion letters are decided exactly at the configuration they are
+//! asked about; their own boundaries (where a contact mode's force or acceleration changes sign)
+//! are not in the boundary set.
+//!
+//! # Conventions
+//!
+//! A surface's contact normal `n = (cos φ, sin φ)` points into the part and its tangent is
+//! `t = (−sin φ, cos φ)`. Its friction-cone edges are `e⁻ = n − μt` (angle φ − atan μ, the paper's
+//! "right" edge of a palm under the part) and `e⁺ = n + μt` (the "left" edge). A part slipping
+//! along `+t` feels friction along `−t`, so its contact force lies on `e⁻`.
+
+mod boundary;
+mod contact;
+mod dynamics;
+mod file;
+mod label;
+mod scene;
+mod statics;
+
+pub use boundary::{Boundary, BoundaryKind};
+pub use contact::{vertex_phi_range, ContactKind};
+pub use dynamics::{InitialMotion, Motion, MotionCode, PointMode};
+pub use file::{load_scene, LoadedScene};
+pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
+pub use scene::{Scene, SceneError, Support, Surface};
+pub use statics::{ConeEdge, SlidingModes, SlipDir, StaticOutcome};

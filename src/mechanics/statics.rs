@@ -1,0 +1,264 @@
+//! Friction cones, contact wrenches, and the exact equilibrium and sliding tests.
+//!
+//! Equilibrium is possible exactly when the upward wrench `(0, 1, 0)` (the reaction that
+//! balances the part's weight, which acts through the centre of mass) lies in the convex cone
+//! spanned by the wrenches of the friction-cone edges at every contact point. This single test is
+//! the paper's force-focus test and positive-span test together. A sliding mode restricts the
+//! slipping contact to the one edge that opposes the slip.
+
+use serde::Serialize;
+
+use crate::algebra::linalg::det3;
+use crate::algebra::{Predicate, Scalar, Sign};
+
+use super::contact::{ContactKind, Frame};
+use super::scene::Inputs;
+
+/// The wrench `(dₓ, d_y, p × d)` of a force along `d` applied at `p` (relative to the centre of
+/// mass).
+pub(crate) fn wrench<S: Scalar>(p: &[S; 2], d: &[S; 2]) -> [S; 3] {
+    [
+        d[0].clone(),
+        d[1].clone(),
+        p[0].clone() * d[1].clone() - p[1].clone() * d[0].clone(),
+    ]
+}
+
+/// A friction-cone edge at a contact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum ConeEdge {
+    /// `e⁻ = n − μ·t`, at angle φ − atan μ: the paper's "right" edge of a palm below the part.
+    Minus,
+    /// `e⁺ = n + μ·t`, at angle φ + atan μ: the "left" edge.
+    Plus,
+}
+
+impl ConeEdge {
+    /// Both edges.
+    pub const BOTH: [ConeEdge; 2] = [ConeEdge::Minus, ConeEdge::Plus];
+
+    /// `"e⁻"` or `"e⁺"`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            ConeEdge::Minus => "e⁻",
+            ConeEdge::Plus => "e⁺",
+        }
+    }
+}
+
+/// The direction in which the part slips relative to a surface, along its tangent
+/// `t = (−sin φ, cos φ)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub enum SlipDir {
+    /// The part slips along `+t`; friction pushes it along `−t`, so its force lies on `e⁻`.
+    Plus,
+    /// The part slips along `−t`; its force lies on `e⁺`.
+    Minus,
+}
+
+impl SlipDir {
+    /// Both directions, `+t` first.
+    pub const BOTH: [SlipDir; 2] = [SlipDir::Plus, SlipDir::Minus];
+
+    /// The cone edge the contact force lies on while slipping this way.
+    pub fn opposing_edge(self) -> ConeEdge {
+        match self {
+            SlipDir::Plus => ConeEdge::Minus,
+            SlipDir::Minus => ConeEdge::Plus,
+        }
+    }
+
+    /// `"+t"` or `"−t"`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            SlipDir::Plus => "+t",
+            SlipDir::Minus => "-t",
+        }
+    }
+}
+
+/// The cone edge direction `n ∓ μ·t` of surface `i`.
+pub(crate) fn edge_dir<S: Scalar>(f: &Frame<S>, i: usize, e: ConeEdge) -> [S; 2] {
+    let (n, t, mu) = (&f.n[i], &f.t[i], &f.mu[i]);
+    let m = |k: usize| mu.clone() * t[k].clone();
+    match e {
+        ConeEdge::Minus => [n[0].clone() - m(0), n[1].clone() - m(1)],
+        ConeEdge::Plus => [n[0].clone() + m(0), n[1].clone() + m(1)],
+    }
+}
+
+/// The quasi-static sliding modes possible in equilibrium, as the paper's hexadecimal digit:
+/// bit 0 = the part slips `+t₁` on surface 1 (palm 1), bit 1 = slips `−t₁`, bit 2 = slips `+t₂`
+/// on surface 2, bit 3 = slips `−t₂`. Slipping on a surface while the other contact sticks
+/// covers both "the palm slides out from under the part" and "the other palm drags the part
+/// along this palm": only the relative slip matters.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct SlidingModes(pub u8);
+
+impl SlidingModes {
+    /// The bit of slipping `dir` on surface `surface` (0 or 1).
+    pub fn bit(surface: usize, dir: SlipDir) -> u8 {
+        1 << (2 * surface + usize::from(dir == SlipDir::Minus))
+    }
+
+    /// Whether the part can slip `dir` on `surface` quasi-statically.
+    pub fn allows(self, surface: usize, dir: SlipDir) -> bool {
+        self.0 & Self::bit(surface, dir) != 0
+    }
+
+    /// The hexadecimal digit.
+    pub fn digit(self) -> char {
+        char::from_digit(u32::from(self.0), 16).unwrap_or('?')
+    }
+}
+
+/// Whether `g` lies in the closed convex cone spanned by `gens`, or `None` when a sign is
+/// undecided in `S`.
+///
+/// By Carathéodory's theorem `g` is in the cone exactly when it is a non-negative combination of
+/// some linearly independent subset. If the generators span ℝ³, every independent subset extends
+/// to an independent triple (with zero weight on the extra generator), so triples decide by
+/// Cramer's rule; only a cone of rank ≤ 2 needs pairs and single rays.
+pub(crate) fn cone_contains<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bool> {
+    let k = gens.len();
+    let mut rank3 = false;
+    for a in 0..k {
+        for b in a + 1..k {
+            for c in b + 1..k {
+                let (wa, wb, wc) = (&gens[a], &gens[b], &gens[c]);
+                let d = det3(&[wa.clone(), wb.clone(), wc.clone()]).sign()?;
+                if d.is_zero() {
+                    continue;
+                }
+                rank3 = true;
+                let ok = |m: [[S; 3]; 3]| -> Option<bool> {
+                    let s = det3(&m).sign()?;
+                    Some(s.is_zero() || s == d)
+                };
+                if ok([g.clone(), wb.clone(), wc.clone()])?
+                    && ok([wa.clone(), g.clone(), wc.clone()])?
+                    && ok([wa.clone(), wb.clone(), g.clone()])?
+                {
+                    return Some(true);
+                }
+            }
+        }
+    }
+    if rank3 {
+        return Some(false);
+    }
+    let cross = |a: &[S; 3], b: &[S; 3]| {
+        [
+            a[1].clone() * b[2].clone() - a[2].clone() * b[1].clone(),
+            a[2].clone() * b[0].clone() - a[0].clone() * b[2].clone(),
+            a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone(),
+        ]
+    };
+    let dot3 = |a: &[S; 3], b: &[S; 3]| {
+        a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone() + a[2].clone() * b[2].clone()
+    };
+    let is_zero3 = |v: &[S; 3]| -> Option<bool> {
+        Some(v[0].sign()?.is_zero() && v[1].sign()?.is_zero() && v[2].sign()?.is_zero())
+    };
+    let mut rank2 = false;
+    for a in 0..k {
+        for b in a + 1..k {
+            let n = cross(&gens[a], &gens[b]);
+            if is_zero3(&n)? {
+                continue;
+            }
+            rank2 = true;
+            // g in the plane of a and b, with non-negative weights
+            // λa ∝ (g × b)·(a × b) and λb ∝ (a × g)·(a × b).
+            if !dot3(g, &n).sign()?.is_zero() {
+                continue;
+            }
+            let la = dot3(&cross(g, &gens[b]), &n).sign()?;
+            let lb = dot3(&cross(&gens[a], g), &n).sign()?;
+            if la != Sign::Negative && lb != Sign::Negative {
+                return Some(true);
+            }
+        }
+    }
+    if rank2 {
+        return Some(false);
+    }
+    for w in gens {
+        if is_zero3(&cross(g, w))? && dot3(g, w).sign()? == Sign::Positive {
+            return Some(true);
+        }
+    }
+    Some(is_zero3(g)?)
+}
+
+/// The static part of a label: the contacts, whether equilibrium is possible, and the sliding
+/// modes.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct StaticOutcome {
+    /// What each surface touches, in surface order.
+    pub contacts: Vec<ContactKind>,
+    /// Whether the contact forces can balance the weight.
+    pub equilibrium: bool,
+    /// Which surfaces the part can slip on quasi-statically (empty without equilibrium).
+    pub sliding: SlidingModes,
+}
+
+/// The generator wrenches of surface `i`'s contact: the given edges at each contact point.
+pub(crate) fn contact_wrenches<S: Scalar>(
+    f: &Frame<S>,
+    i: usize,
+    contact: ContactKind,
+    edges: &[ConeEdge],
+) -> Vec<[S; 3]> {
+    let m = f.p.len();
+    let mut out = Vec::new();
+    for j in contact.vertices(m) {
+        for &e in edges {
+            out.push(wrench(&f.p[j], &edge_dir(f, i, e)));
+        }
+    }
+    out
+}
+
+/// The predicate that computes a [`StaticOutcome`].
+pub(crate) struct StaticPredicate<'a> {
+    pub(crate) inputs: &'a Inputs,
+}
+
+impl Predicate for StaticPredicate<'_> {
+    type Output = StaticOutcome;
+
+    fn eval<S: Scalar>(&self) -> Option<StaticOutcome> {
+        let f = Frame::<S>::new(self.inputs);
+        let surfaces = f.n.len();
+        let contacts = (0..surfaces)
+            .map(|i| f.contact(i))
+            .collect::<Option<Vec<_>>>()?;
+        let g = [S::from_i64(0), S::from_i64(1), S::from_i64(0)];
+        let all: Vec<[S; 3]> = (0..surfaces)
+            .flat_map(|i| contact_wrenches(&f, i, contacts[i], &ConeEdge::BOTH))
+            .collect();
+        let equilibrium = cone_contains(&g, &all)?;
+        let mut sliding = 0u8;
+        if equilibrium {
+            for (i, &slipping) in contacts.iter().enumerate() {
+                for dir in SlipDir::BOTH {
+                    let mut gens = contact_wrenches(&f, i, slipping, &[dir.opposing_edge()]);
+                    for (j, &other) in contacts.iter().enumerate() {
+                        if j != i {
+                            gens.extend(contact_wrenches(&f, j, other, &ConeEdge::BOTH));
+                        }
+                    }
+                    if cone_contains(&g, &gens)? {
+                        sliding |= SlidingModes::bit(i, dir);
+                    }
+                }
+            }
+        }
+        Some(StaticOutcome {
+            contacts,
+            equilibrium,
+            sliding: SlidingModes(sliding),
+        })
+    }
+}
