@@ -1,22 +1,13 @@
 //! `twopalm check` on the paper's fixtures.
 
-use std::process::Command;
+mod common;
 
 use twopalm::task::Task;
 
 fn check(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .arg("check")
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
+    let mut all = vec!["check"];
+    all.extend_from_slice(args);
+    common::twopalm(&all)
 }
 
 fn edge_line(report: &str, k: usize) -> String {
@@ -83,25 +74,6 @@ fn figure3_block() {
 #[test]
 fn figure4_json_report() {
     let report = check(&["fixtures/figure4.json", "--json"]);
-    let v: serde_json::Value = serde_json::from_str(&report).unwrap();
     // Exact values are snapshotted as they are; f64 ones, from libm, to 9 significant digits.
-    insta::assert_snapshot!(
-        "check_figure4",
-        serde_json::to_string_pretty(&round_floats(v)).unwrap()
-    );
-}
-
-fn round_floats(v: serde_json::Value) -> serde_json::Value {
-    use serde_json::Value;
-    match v {
-        Value::Number(n) if !(n.is_i64() || n.is_u64()) => {
-            let x = n.as_f64().unwrap();
-            Value::String(format!("{x:.9e}"))
-        }
-        Value::Array(a) => Value::Array(a.into_iter().map(round_floats).collect()),
-        Value::Object(o) => {
-            Value::Object(o.into_iter().map(|(k, v)| (k, round_floats(v))).collect())
-        }
-        other => other,
-    }
+    insta::assert_snapshot!("check_figure4", common::snapshot_json(&report));
 }

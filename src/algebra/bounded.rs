@@ -51,10 +51,9 @@ impl Bounded {
 
     /// The certified bound on `|value − exact|`, or NaN when there is none.
     pub fn error_bound(&self) -> f64 {
-        let d = f64::from(self.d);
-        let gamma = d * U / (1.0 - d * U);
-        // The factor covers the roundings of perm and of this product themselves.
-        gamma * self.perm * (1.0 + 1e-12)
+        // γ_d = d·u/(1 − d·u) ≤ d·u·(1 + 2d·u), and d ≤ 2²⁰ keeps 2d·u below 3·10⁻¹⁰; the factor
+        // also covers the roundings of perm and of this product, without a division.
+        f64::from(self.d) * U * self.perm * (1.0 + 1e-9)
     }
 
     /// The sign, when the bound decides it.

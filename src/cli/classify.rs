@@ -214,8 +214,9 @@ fn report_text(l: &LoadedScene, c: &Classification) -> String {
             let modes: Vec<String> = m
                 .modes
                 .iter()
-                .map(|(i, j, mode)| {
-                    let what = match mode {
+                .map(|cm| {
+                    let (i, j) = (&cm.surface, cm.vertex);
+                    let what = match cm.mode {
                         PointMode::Separates => "separates".to_string(),
                         PointMode::Sticks => "sticks".to_string(),
                         PointMode::Slips(d) => format!("slips {}", d.symbol()),

@@ -52,11 +52,22 @@ struct Point {
     e: [[BigRational; 2]; 2],
 }
 
+/// What one contact point does in a [`Motion`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct ContactMode {
+    /// The surface (0 or 1).
+    pub surface: usize,
+    /// The part vertex.
+    pub vertex: usize,
+    /// What it does.
+    pub mode: PointMode,
+}
+
 /// A consistent start of motion.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Motion {
-    /// `(surface, vertex, mode)` for every contact point.
-    pub modes: Vec<(usize, usize, PointMode)>,
+    /// Every contact point's mode.
+    pub modes: Vec<ContactMode>,
     /// Acceleration of the centre of mass, in units of g. Exact.
     #[serde(serialize_with = "ser_q2")]
     pub accel: [BigRational; 2],
@@ -145,8 +156,12 @@ impl MotionCode {
         }
         let per: Vec<SurfaceMode> = (0..surfaces)
             .map(|i| {
-                let modes: Vec<PointMode> =
-                    m.modes.iter().filter(|x| x.0 == i).map(|x| x.2).collect();
+                let modes: Vec<PointMode> = m
+                    .modes
+                    .iter()
+                    .filter(|x| x.surface == i)
+                    .map(|x| x.mode)
+                    .collect();
                 if modes.iter().any(|x| matches!(x, PointMode::Slips(_))) {
                     SurfaceMode::Slips
                 } else if modes.contains(&PointMode::Sticks) {
@@ -373,7 +388,11 @@ fn solve_mode(
         modes: points
             .iter()
             .zip(modes)
-            .map(|(pt, &m)| (pt.surface, pt.vertex, m))
+            .map(|(pt, &mode)| ContactMode {
+                surface: pt.surface,
+                vertex: pt.vertex,
+                mode,
+            })
             .collect(),
         accel: [eval(&ax), eval(&ay)],
         alpha: eval(&al),

@@ -53,7 +53,7 @@ mod statics;
 
 pub use boundary::{Boundary, BoundaryKind};
 pub use contact::{vertex_phi_range, ContactKind};
-pub use dynamics::{InitialMotion, Motion, MotionCode, PointMode};
+pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
 pub use scene::{Scene, SceneError, Support, Surface};

@@ -112,14 +112,25 @@ impl SlidingModes {
     }
 }
 
-/// Whether `g` lies in the closed convex cone spanned by `gens`, or `None` when a sign is
-/// undecided in `S`.
+/// The upward weight-balancing wrench `g = (0, 1, 0)`.
+fn weight<S: Scalar>() -> [S; 3] {
+    [S::from_i64(0), S::from_i64(1), S::from_i64(0)]
+}
+
+/// `det(g, a, b)` for `g = (0, 1, 0)`: `−(a₀b₂ − a₂b₀)`.
+fn det_g<S: Scalar>(a: &[S; 3], b: &[S; 3]) -> S {
+    a[2].clone() * b[0].clone() - a[0].clone() * b[2].clone()
+}
+
+/// Whether `g = (0, 1, 0)` lies in the closed convex cone spanned by `gens`: whether these
+/// contact forces can balance the weight. `None` when a sign is undecided in `S`.
 ///
 /// By Carathéodory's theorem `g` is in the cone exactly when it is a non-negative combination of
 /// some linearly independent subset. If the generators span ℝ³, every independent subset extends
 /// to an independent triple (with zero weight on the extra generator), so triples decide by
-/// Cramer's rule; only a cone of rank ≤ 2 needs pairs and single rays.
-pub(crate) fn cone_contains<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bool> {
+/// Cramer's rule, with the determinants against `g` written out (this is the hot path). Only a
+/// cone of rank ≤ 2 needs pairs and single rays.
+pub(crate) fn holds_weight<S: Scalar>(gens: &[[S; 3]]) -> Option<bool> {
     let k = gens.len();
     let mut rank3 = false;
     for a in 0..k {
@@ -131,13 +142,12 @@ pub(crate) fn cone_contains<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bo
                     continue;
                 }
                 rank3 = true;
-                let ok = |m: [[S; 3]; 3]| -> Option<bool> {
-                    let s = det3(&m).sign()?;
-                    Some(s.is_zero() || s == d)
-                };
-                if ok([g.clone(), wb.clone(), wc.clone()])?
-                    && ok([wa.clone(), g.clone(), wc.clone()])?
-                    && ok([wa.clone(), wb.clone(), g.clone()])?
+                // Cramer: λa ∝ det(g, b, c), λb ∝ det(a, g, c) = −det(g, a, c),
+                // λc ∝ det(a, b, g) = det(g, a, b), each with the sign of d or zero.
+                let ok = |s: Sign| s.is_zero() || s == d;
+                if ok(det_g(wb, wc).sign()?)
+                    && ok((-det_g(wa, wc)).sign()?)
+                    && ok(det_g(wa, wb).sign()?)
                 {
                     return Some(true);
                 }
@@ -147,6 +157,12 @@ pub(crate) fn cone_contains<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bo
     if rank3 {
         return Some(false);
     }
+    cone_contains_low_rank(&weight(), gens)
+}
+
+/// Cone membership of `g` for generators spanning a plane or a line.
+fn cone_contains_low_rank<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bool> {
+    let k = gens.len();
     let cross = |a: &[S; 3], b: &[S; 3]| {
         [
             a[1].clone() * b[2].clone() - a[2].clone() * b[1].clone(),
@@ -188,7 +204,7 @@ pub(crate) fn cone_contains<S: Scalar>(g: &[S; 3], gens: &[[S; 3]]) -> Option<bo
             return Some(true);
         }
     }
-    Some(is_zero3(g)?)
+    is_zero3(g)
 }
 
 /// The static part of a label: the contacts, whether equilibrium is possible, and the sliding
@@ -234,11 +250,10 @@ impl Predicate for StaticPredicate<'_> {
         let contacts = (0..surfaces)
             .map(|i| f.contact(i))
             .collect::<Option<Vec<_>>>()?;
-        let g = [S::from_i64(0), S::from_i64(1), S::from_i64(0)];
         let all: Vec<[S; 3]> = (0..surfaces)
             .flat_map(|i| contact_wrenches(&f, i, contacts[i], &ConeEdge::BOTH))
             .collect();
-        let equilibrium = cone_contains(&g, &all)?;
+        let equilibrium = holds_weight(&all)?;
         let mut sliding = 0u8;
         if equilibrium {
             for (i, &slipping) in contacts.iter().enumerate() {
@@ -249,7 +264,7 @@ impl Predicate for StaticPredicate<'_> {
                             gens.extend(contact_wrenches(&f, j, other, &ConeEdge::BOTH));
                         }
                     }
-                    if cone_contains(&g, &gens)? {
+                    if holds_weight(&gens)? {
                         sliding |= SlidingModes::bit(i, dir);
                     }
                 }

@@ -231,27 +231,36 @@ impl Part {
     /// Validates a part as written in a file: a strictly convex counter-clockwise polygon, the
     /// centre of mass strictly inside, a positive inertia. Errors name fields under `part.`.
     pub fn from_file(file: &PartFile) -> Result<Part, TaskError> {
-        let vertices = validate_vertices(&file.vertices_mm)?;
-        let com = match &file.center_of_mass_mm {
-            Some(XY([x, y])) => {
-                let c = [x.0.clone(), y.0.clone()];
-                check_coordinate("part.center_of_mass_mm", &c)?;
-                check_inside(&vertices, &c)?;
-                Some(c)
-            }
-            None => None,
-        };
-        let inertia = match &file.inertia_mm2 {
-            Some(Decimal(i)) if !i.is_positive() => {
+        let xy = |XY([x, y]): &XY| [x.0.clone(), y.0.clone()];
+        Part::from_vertices(
+            file.vertices_mm.iter().map(xy).collect(),
+            file.center_of_mass_mm.as_ref().map(xy),
+            file.inertia_mm2.as_ref().map(|d| d.0.clone()),
+        )
+    }
+
+    /// Validates a part given exactly: vertices in mm, counter-clockwise and strictly convex;
+    /// the centre of mass (default: the centroid) strictly inside; the inertia about it per unit
+    /// mass (default: the uniform polygon's) positive.
+    pub fn from_vertices(
+        vertices: Vec<Point>,
+        center_of_mass: Option<Point>,
+        inertia_mm2: Option<BigRational>,
+    ) -> Result<Part, TaskError> {
+        validate_vertices(&vertices)?;
+        if let Some(c) = &center_of_mass {
+            check_coordinate("part.center_of_mass_mm", c)?;
+            check_inside(&vertices, c)?;
+        }
+        if let Some(i) = &inertia_mm2 {
+            if !i.is_positive() {
                 return Err(TaskError::invalid(
                     "part.inertia_mm2",
                     format!("must be positive, got {i}"),
-                ))
+                ));
             }
-            Some(Decimal(i)) => Some(i.clone()),
-            None => None,
-        };
-        Ok(Part::new(vertices, com, inertia))
+        }
+        Ok(Part::new(vertices, center_of_mass, inertia_mm2))
     }
 }
 
@@ -294,9 +303,9 @@ fn half(d: &Point) -> u8 {
     }
 }
 
-fn validate_vertices(raw: &[XY]) -> Result<Vec<Point>, TaskError> {
+fn validate_vertices(v: &[Point]) -> Result<(), TaskError> {
     const FIELD: &str = "part.vertices_mm";
-    let n = raw.len();
+    let n = v.len();
     if n < 3 {
         return Err(TaskError::invalid(
             FIELD,
@@ -309,10 +318,6 @@ fn validate_vertices(raw: &[XY]) -> Result<Vec<Point>, TaskError> {
             format!("at most {MAX_VERTICES} vertices are accepted, got {n}"),
         ));
     }
-    let v: Vec<Point> = raw
-        .iter()
-        .map(|XY([x, y])| [x.0.clone(), y.0.clone()])
-        .collect();
     for (i, p) in v.iter().enumerate() {
         check_coordinate(&format!("{FIELD}[{i}]"), p)?;
     }
@@ -370,7 +375,7 @@ fn validate_vertices(raw: &[XY]) -> Result<Vec<Point>, TaskError> {
             ),
         ));
     }
-    Ok(v)
+    Ok(())
 }
 
 fn check_inside(v: &[Point], c: &Point) -> Result<(), TaskError> {

@@ -1,0 +1,128 @@
+//! Boundary test: along random paths in (φ₁, φ₂) at random θ, every change of the static label
+//! between neighbouring exact samples is explained by a boundary polynomial changing sign there,
+//! or by a contact vertex changing. Without the axis-parallel lines this fails.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::One;
+use twopalm::algebra::{limit_denominator, Angle, ExactKernel};
+use twopalm::mechanics::{Boundary, BoundaryKind, ContactKind, Scene};
+use twopalm::task::Task;
+
+type Q = BigRational;
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() % 1_000_000) as f64 / 1_000_000.0
+    }
+}
+
+/// An exact tan-half near `deg` degrees (denominator at most 10⁹, so samples are dense).
+fn tan_half(deg: f64) -> Q {
+    let t = BigRational::from_float((deg.to_radians() / 2.0).tan()).unwrap();
+    limit_denominator(&t, &BigInt::from(1_000_000_000))
+}
+
+struct Sample {
+    h: [[Q; 2]; 2],
+    contacts: Vec<ContactKind>,
+    label: twopalm::mechanics::StaticLabel,
+}
+
+/// Counts label changes between neighbouring samples that no kept boundary explains.
+fn unexplained(
+    task: &Task,
+    seed: u64,
+    paths: usize,
+    steps: usize,
+    keep: &dyn Fn(&Boundary) -> bool,
+) -> (usize, usize) {
+    let mut rng = Rng(seed);
+    let (mut changes, mut bad) = (0, 0);
+    for _ in 0..paths {
+        let theta = Angle::from_tan_half(tan_half(rng.uniform(-179.0, 179.0)));
+        let (a1, a2) = (rng.uniform(-179.0, 179.0), rng.uniform(-179.0, 179.0));
+        let (b1, b2) = (rng.uniform(-179.0, 179.0), rng.uniform(-179.0, 179.0));
+        let mut prev: Option<Sample> = None;
+        for k in 0..=steps {
+            let f = k as f64 / steps as f64;
+            let t1 = tan_half(a1 + (b1 - a1) * f);
+            let t2 = tan_half(a2 + (b2 - a2) * f);
+            let scene = Scene::two_palms(
+                task,
+                theta.clone(),
+                Angle::from_tan_half(t1.clone()),
+                Angle::from_tan_half(t2.clone()),
+            )
+            .unwrap();
+            let out = scene.static_outcome::<ExactKernel>();
+            let label = if out.equilibrium {
+                twopalm::mechanics::StaticLabel::Equilibrium(out.sliding)
+            } else {
+                twopalm::mechanics::StaticLabel::NoEquilibrium
+            };
+            let cur = Sample {
+                h: [[Q::one(), t1], [Q::one(), t2]],
+                contacts: out.contacts.clone(),
+                label,
+            };
+            if let Some(p) = &prev {
+                if p.label != cur.label {
+                    changes += 1;
+                    let explained = p.contacts != cur.contacts
+                        || match cur.contacts.as_slice() {
+                            [ContactKind::Vertex(a), ContactKind::Vertex(b)] => scene
+                                .boundary_set(*a, *b)
+                                .iter()
+                                .filter(|b| keep(b))
+                                .any(|b| {
+                                    b.sign_at(&p.h[0], &p.h[1]) != b.sign_at(&cur.h[0], &cur.h[1])
+                                }),
+                            _ => true,
+                        };
+                    bad += usize::from(!explained);
+                }
+            }
+            prev = Some(cur);
+        }
+    }
+    (changes, bad)
+}
+
+fn is_axis_line(b: &Boundary) -> bool {
+    matches!(b.kind, BoundaryKind::EdgeThroughOtherContact { .. })
+}
+
+#[test]
+fn every_label_change_crosses_a_boundary() {
+    for (path, seed) in [("fixtures/figure3.json", 11), ("fixtures/figure4.json", 12)] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let (changes, bad) = unexplained(&task, seed, 40, 400, &|_| true);
+        println!("{path}: {changes} label changes along 40 paths, {bad} unexplained");
+        assert!(
+            changes > 50,
+            "too few label changes to test anything: {changes}"
+        );
+        assert_eq!(bad, 0);
+    }
+}
+
+#[test]
+fn dropping_the_axis_parallel_lines_breaks_it() {
+    let mut total_bad = 0;
+    for (path, seed) in [("fixtures/figure3.json", 11), ("fixtures/figure4.json", 12)] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let (changes, bad) = unexplained(&task, seed, 40, 400, &|b| !is_axis_line(b));
+        println!("{path}: without the axis-parallel lines, {bad} of {changes} label changes are unexplained");
+        total_bad += bad;
+    }
+    assert!(total_bad > 0, "the axis-parallel lines should be needed");
+}
