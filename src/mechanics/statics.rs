@@ -219,21 +219,69 @@ pub struct StaticOutcome {
     pub sliding: SlidingModes,
 }
 
-/// The generator wrenches of surface `i`'s contact: the given edges at each contact point.
-pub(crate) fn contact_wrenches<S: Scalar>(
+/// The force generators of surface `i`'s contact: `(vertex, direction)` for the given edges at
+/// each contact point.
+pub(crate) fn contact_forces<S: Scalar>(
     f: &Frame<S>,
     i: usize,
     contact: ContactKind,
     edges: &[ConeEdge],
-) -> Vec<[S; 3]> {
+) -> Vec<(usize, [S; 2])> {
     let m = f.p.len();
     let mut out = Vec::new();
     for j in contact.vertices(m) {
         for &e in edges {
-            out.push(wrench(&f.p[j], &edge_dir(f, i, e)));
+            out.push((j, edge_dir(f, i, e)));
         }
     }
     out
+}
+
+/// Whether forces along `gens` (each applied at a part vertex) can balance the weight.
+///
+/// Forces that all act at one point (both palms on one vertex, or one palm on one vertex) are
+/// decided directly: their torque about the centre of mass is zero exactly when the point is on
+/// the centre-of-mass vertical, and their sum must point straight up. This keeps the filters from
+/// meeting the structurally zero determinants of such rank-deficient cones.
+pub(crate) fn forces_hold_weight<S: Scalar>(
+    f: &Frame<S>,
+    gens: &[(usize, [S; 2])],
+) -> Option<bool> {
+    let Some(&(j, _)) = gens.first() else {
+        return Some(false);
+    };
+    if gens.iter().all(|(k, _)| *k == j) {
+        if !f.p[j][0].sign()?.is_zero() {
+            return Some(false);
+        }
+        let dirs: Vec<[S; 2]> = gens.iter().map(|(_, d)| d.clone()).collect();
+        return points_up(&dirs);
+    }
+    let wrenches: Vec<[S; 3]> = gens.iter().map(|(k, d)| wrench(&f.p[*k], d)).collect();
+    holds_weight(&wrenches)
+}
+
+/// Whether `(0, 1)` lies in the planar cone of `dirs`.
+fn points_up<S: Scalar>(dirs: &[[S; 2]]) -> Option<bool> {
+    // cross(a, up) = aₓ and cross(up, b) = −bₓ for up = (0, 1).
+    for (a, da) in dirs.iter().enumerate() {
+        if da[0].sign()?.is_zero() && da[1].sign()? == Sign::Positive {
+            return Some(true);
+        }
+        for db in &dirs[a + 1..] {
+            let c = (da[0].clone() * db[1].clone() - da[1].clone() * db[0].clone()).sign()?;
+            let (first, second) = match c {
+                Sign::Positive => (da, db),
+                Sign::Negative => (db, da),
+                Sign::Zero => continue,
+            };
+            // up lies between first and second (counter-clockwise, less than a half turn).
+            if first[0].sign()? != Sign::Negative && second[0].sign()? != Sign::Positive {
+                return Some(true);
+            }
+        }
+    }
+    Some(false)
 }
 
 /// The predicate that computes a [`StaticOutcome`].
@@ -250,21 +298,21 @@ impl Predicate for StaticPredicate<'_> {
         let contacts = (0..surfaces)
             .map(|i| f.contact(i))
             .collect::<Option<Vec<_>>>()?;
-        let all: Vec<[S; 3]> = (0..surfaces)
-            .flat_map(|i| contact_wrenches(&f, i, contacts[i], &ConeEdge::BOTH))
+        let all: Vec<(usize, [S; 2])> = (0..surfaces)
+            .flat_map(|i| contact_forces(&f, i, contacts[i], &ConeEdge::BOTH))
             .collect();
-        let equilibrium = holds_weight(&all)?;
+        let equilibrium = forces_hold_weight(&f, &all)?;
         let mut sliding = 0u8;
         if equilibrium {
             for (i, &slipping) in contacts.iter().enumerate() {
                 for dir in SlipDir::BOTH {
-                    let mut gens = contact_wrenches(&f, i, slipping, &[dir.opposing_edge()]);
+                    let mut gens = contact_forces(&f, i, slipping, &[dir.opposing_edge()]);
                     for (j, &other) in contacts.iter().enumerate() {
                         if j != i {
-                            gens.extend(contact_wrenches(&f, j, other, &ConeEdge::BOTH));
+                            gens.extend(contact_forces(&f, j, other, &ConeEdge::BOTH));
                         }
                     }
-                    if holds_weight(&gens)? {
+                    if forces_hold_weight(&f, &gens)? {
                         sliding |= SlidingModes::bit(i, dir);
                     }
                 }
