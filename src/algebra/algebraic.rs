@@ -7,10 +7,11 @@
 
 use std::cmp::Ordering;
 use std::fmt;
+use std::sync::Arc;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::Signed;
+use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
@@ -45,10 +46,12 @@ enum Repr {
 /// only its roots inside the interval matter.)
 #[derive(Clone)]
 struct Root {
-    poly: ZPoly,
+    poly: Arc<ZPoly>,
     lo: BigRational,
     hi: BigRational,
     sign_lo: Sign,
+    /// `[lo, hi]` rounded outward to f64: most comparisons end here.
+    enc: Interval,
 }
 
 /// What a refinement step found.
@@ -62,14 +65,27 @@ enum Step {
 }
 
 impl Root {
-    fn new(poly: ZPoly, lo: BigRational, hi: BigRational) -> Root {
+    fn new(poly: Arc<ZPoly>, lo: BigRational, hi: BigRational) -> Root {
         let sign_lo = poly.sign_at(&lo);
+        Self::with_sign(poly, lo, hi, sign_lo)
+    }
+
+    fn with_sign(poly: Arc<ZPoly>, lo: BigRational, hi: BigRational, sign_lo: Sign) -> Root {
+        let enc = Interval::new(floor_f64(&lo), ceil_f64(&hi));
         Root {
             poly,
             lo,
             hi,
             sign_lo,
+            enc,
         }
+    }
+
+    /// Narrows the interval to `(lo, hi)`.
+    fn set(&mut self, lo: BigRational, hi: BigRational) {
+        self.enc = Interval::new(floor_f64(&lo), ceil_f64(&hi));
+        self.lo = lo;
+        self.hi = hi;
     }
 
     fn width(&self) -> BigRational {
@@ -86,11 +102,13 @@ impl Root {
         match self.poly.sign_at(&m) {
             Sign::Zero => Step::Exact(m),
             s if s == self.sign_lo => {
-                self.lo = m;
+                let hi = self.hi.clone();
+                self.set(m, hi);
                 Step::Narrower
             }
             _ => {
-                self.hi = m;
+                let lo = self.lo.clone();
+                self.set(lo, m);
                 Step::Narrower
             }
         }
@@ -136,7 +154,8 @@ impl Root {
         }
         let guess = x;
         let ulp = (guess.abs().next_up() - guess.abs()).max(f64::MIN_POSITIVE);
-        for spread in [2.0, 64.0, 4096.0] {
+        // A bracket 2²⁴ ulps wide is still tight, and the filter decides its end signs.
+        for spread in [16_777_216.0, 4096.0, 64.0, 2.0] {
             let (Some(lo), Some(hi)) = (
                 f64_to_rational(guess - spread * ulp),
                 f64_to_rational(guess + spread * ulp),
@@ -144,7 +163,7 @@ impl Root {
                 return Step::Stuck;
             };
             if lo <= self.lo || hi >= self.hi {
-                return Step::Stuck;
+                continue;
             }
             let (s_lo, s_hi) = (self.poly.sign_at(&lo), self.poly.sign_at(&hi));
             if s_lo.is_zero() {
@@ -154,8 +173,7 @@ impl Root {
                 return Step::Exact(hi);
             }
             if s_lo == self.sign_lo && s_hi == -self.sign_lo {
-                self.lo = lo;
-                self.hi = hi;
+                self.set(lo, hi);
                 return Step::Narrower;
             }
         }
@@ -164,11 +182,18 @@ impl Root {
 
     /// An f64 interval containing the root.
     fn enclosure(&self) -> Interval {
-        Interval::new(floor_f64(&self.lo), ceil_f64(&self.hi))
+        self.enc
     }
 
     /// Compares the root with a rational.
     fn cmp_rational(&self, r: &BigRational) -> Ordering {
+        let ri = Interval::from_rational(r);
+        if ri.hi() < self.enc.lo() {
+            return Ordering::Greater;
+        }
+        if ri.lo() > self.enc.hi() {
+            return Ordering::Less;
+        }
         if r <= &self.lo {
             return Ordering::Greater;
         }
@@ -199,7 +224,13 @@ impl Algebraic {
 
     /// Every real root of `p`, in increasing order.
     pub fn real_roots(p: &ZPoly) -> Vec<Algebraic> {
+        if p.degree() == Some(2) {
+            if let Some(r) = quadratic_roots(p) {
+                return r;
+            }
+        }
         let (q, roots) = isolate_real(p);
+        let q = Arc::new(q);
         roots
             .into_iter()
             .map(|r| Self::from_isolated(&q, r))
@@ -211,22 +242,32 @@ impl Algebraic {
         let sf = p.square_free_part();
         let roots = super::roots::isolate_roots_in(&sf, lo, hi);
         match <[RootInterval; 1]>::try_from(roots) {
-            Ok([r]) => Some(Self::from_isolated(&sf, r)),
+            Ok([r]) => Some(Self::from_isolated(&Arc::new(sf), r)),
             Err(_) => None,
         }
     }
 
     /// From an interval holding exactly one root of `sf`, a simple one, with `sf` nonzero at
     /// both ends.
-    pub(crate) fn from_isolated(sf: &ZPoly, r: RootInterval) -> Self {
+    ///
+    /// The interval is tightened to f64 precision at once (a certified Newton step), so that
+    /// later comparisons between distinct numbers are decided by disjoint intervals without
+    /// refining copies again and again.
+    pub(crate) fn from_isolated(sf: &Arc<ZPoly>, r: RootInterval) -> Self {
         match r {
             RootInterval::Exact(x) => Self::from_rational(x),
             RootInterval::Open(..) if sf.degree() == Some(1) => {
                 Self::from_rational(BigRational::new(-sf.coeff(0), sf.coeff(1)))
             }
-            RootInterval::Open(lo, hi) => Algebraic {
-                repr: Repr::Root(Root::new(sf.clone(), lo, hi)),
-            },
+            RootInterval::Open(lo, hi) => {
+                let mut root = Root::new(Arc::clone(sf), lo, hi);
+                match root.tighten() {
+                    Step::Exact(x) => Self::from_rational(x),
+                    Step::Narrower | Step::Stuck => Algebraic {
+                        repr: Repr::Root(root),
+                    },
+                }
+            }
         }
     }
 
@@ -382,8 +423,76 @@ impl Algebraic {
     }
 }
 
+/// The real roots of a quadratic, in increasing order, without root isolation: the exact
+/// discriminant decides how many there are and whether they are rational; irrational roots get
+/// brackets a few thousand ulps wide around their f64 values, checked exactly. `None` when a
+/// bracket check fails (the caller then isolates the usual way).
+fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
+    let (c, b, a) = (p.coeff(0), p.coeff(1), p.coeff(2));
+    let disc = &b * &b - BigInt::from(4) * &a * &c;
+    let two_a = BigInt::from(2) * &a;
+    if disc.is_negative() {
+        return Some(Vec::new());
+    }
+    if disc.is_zero() {
+        return Some(vec![Algebraic::from_rational(BigRational::new(-b, two_a))]);
+    }
+    // Squares are 0, 1, 4 or 9 mod 16 and quadratic residues mod 63 and 65: most non-squares
+    // are rejected here without a square root.
+    let residue = |m: u32| (&disc % BigInt::from(m)).to_u32().unwrap_or(0);
+    let qr = |x: u32, m: u32| (0..m).any(|k| k * k % m == x);
+    if [0, 1, 4, 9].contains(&residue(16)) && qr(residue(63), 63) && qr(residue(65), 65) {
+        let r = disc.sqrt();
+        if &r * &r == disc {
+            let mut roots = vec![
+                BigRational::new(-&b - &r, two_a.clone()),
+                BigRational::new(-&b + &r, two_a),
+            ];
+            roots.sort();
+            return Some(roots.into_iter().map(Algebraic::from_rational).collect());
+        }
+    }
+    // Two irrational roots (−b ± √disc)/2a. Computed in f64 the stable way, then bracketed.
+    let f = |x: &BigInt| x.to_f64().unwrap_or(f64::NAN);
+    let (fa, fb, fd) = (f(&a), f(&b), f(&disc));
+    let q = -0.5 * (fb + fb.signum() * fd.sqrt());
+    let mut approx = [q / fa, f(&c) / q];
+    approx.sort_by(f64::total_cmp);
+    if !approx.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let poly = Arc::new(p.clone());
+    let mut out = Vec::new();
+    let mut prev_hi: Option<BigRational> = None;
+    for r in approx {
+        let ulp = (r.abs().next_up() - r.abs()).max(f64::MIN_POSITIVE);
+        let (lo, hi) = (
+            f64_to_rational(r - 4096.0 * ulp)?,
+            f64_to_rational(r + 4096.0 * ulp)?,
+        );
+        if prev_hi.as_ref().is_some_and(|h| &lo <= h) {
+            return None;
+        }
+        let (sl, sh) = (p.sign_at(&lo), p.sign_at(&hi));
+        if sl.is_zero() || sh.is_zero() || sl == sh {
+            return None;
+        }
+        prev_hi = Some(hi.clone());
+        out.push(Algebraic {
+            repr: Repr::Root(Root::with_sign(Arc::clone(&poly), lo, hi, sl)),
+        });
+    }
+    Some(out)
+}
+
 /// Compares two roots known to be distinct or equal only through their polynomials.
 fn cmp_roots(a: &Root, b: &Root) -> Ordering {
+    if a.enc.hi() < b.enc.lo() {
+        return Ordering::Less;
+    }
+    if b.enc.hi() < a.enc.lo() {
+        return Ordering::Greater;
+    }
     if a.hi <= b.lo {
         return Ordering::Less;
     }
@@ -391,7 +500,13 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
         return Ordering::Greater;
     }
     let (mut a, mut b) = (a.clone(), b.clone());
-    let g = a.poly.gcd(&b.poly);
+    // One polynomial (the common case: copies of one number) needs no gcd.
+    let same = Arc::ptr_eq(&a.poly, &b.poly) || a.poly == b.poly;
+    let g = if same {
+        (*a.poly).clone()
+    } else {
+        a.poly.gcd(&b.poly)
+    };
     if !g.is_constant() {
         let lo = (&a.lo).max(&b.lo);
         let hi = (&a.hi).min(&b.hi);

@@ -13,7 +13,7 @@ use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
 use super::rational::{f64_to_rational, limit_denominator};
-use super::{Algebraic, ZPoly};
+use super::{Algebraic, Sign, ZPoly};
 
 /// The default bound on the denominator of a tan-half-angle made from degrees. A best
 /// approximation `p/q` with `q ≤ N` is within `1/(qN)` of `tan(φ/2)`, so the angle moves by at
@@ -204,6 +204,124 @@ impl Angle {
     }
 }
 
+impl Angle {
+    /// The roots of `p` (a polynomial in `t = tan(φ/2)` of formal degree `formal`) as angles:
+    /// its real roots, and 180° when its degree falls short of the formal degree (a root at
+    /// `t = ∞`). Sorted around the circle from 0°.
+    pub fn roots_of(p: &ZPoly, formal: usize) -> Vec<Angle> {
+        if p.is_zero() {
+            return Vec::new();
+        }
+        let mut out: Vec<Angle> = Algebraic::real_roots(p)
+            .into_iter()
+            .map(Angle::TanHalf)
+            .collect();
+        if p.degree().unwrap_or(0) < formal {
+            out.push(Angle::HalfTurn);
+        }
+        out.sort_by(|a, b| a.cmp_from_zero(b));
+        out
+    }
+
+    /// The exact sign of `p` (formal degree `formal` in `t`) at this angle, in homogeneous
+    /// form: `c^formal · p(d/c)` for the tan-half pair `(c, d)`.
+    pub fn sign_of(&self, p: &ZPoly, formal: usize) -> Sign {
+        match self {
+            Angle::TanHalf(t) => t.sign_of(p),
+            Angle::HalfTurn => Sign::from(&p.coeff(formal)),
+        }
+    }
+
+    /// Compares two angles by their position counter-clockwise from 0° (so 0° ≤ φ < 360°).
+    pub fn cmp_from_zero(&self, other: &Angle) -> Ordering {
+        let key = |a: &Angle| match a {
+            Angle::TanHalf(t) if t.sign() != Sign::Negative => 0,
+            Angle::HalfTurn => 1,
+            Angle::TanHalf(_) => 2,
+        };
+        key(self).cmp(&key(other)).then_with(|| self.cmp(other))
+    }
+
+    /// The angle in degrees in [0, 360), for drawing.
+    pub fn to_degrees_from_zero(&self) -> f64 {
+        let d = self.to_degrees();
+        if d < 0.0 {
+            d + 360.0
+        } else {
+            d
+        }
+    }
+
+    /// A rational-tan-half angle strictly inside the counter-clockwise arc from `self` to `to`
+    /// (the whole circle but `self` when they are equal): the shortest dyadic rational in the
+    /// gap, which is exact in f64 and so cheap for the filtered kernel.
+    pub fn rational_between(&self, to: &Angle) -> Angle {
+        let one = BigRational::one();
+        let upper = |t: &Algebraic| t.bounds().1;
+        let lower = |t: &Algebraic| t.bounds().0;
+        match (self, to) {
+            // From 180° round to `to`: tan-halves below `to`.
+            (Angle::HalfTurn, Angle::TanHalf(b)) => Angle::from_tan_half(lower(b).floor() - &one),
+            // Up to 180°: tan-halves above `self`.
+            (Angle::TanHalf(a), Angle::HalfTurn) => Angle::from_tan_half(upper(a).ceil() + &one),
+            (Angle::HalfTurn, Angle::HalfTurn) => Angle::zero(),
+            (Angle::TanHalf(a), Angle::TanHalf(b)) => {
+                if a >= b {
+                    // The arc passes through 180°.
+                    return Angle::from_tan_half(upper(a).ceil() + &one);
+                }
+                let (mut a, mut b) = (a.clone(), b.clone());
+                loop {
+                    let (lo, hi) = (upper(&a), lower(&b));
+                    if lo < hi {
+                        return Angle::from_tan_half(shortest_dyadic_between(&lo, &hi));
+                    }
+                    // Not separated yet: halve both intervals.
+                    let wa = &a.bounds().1 - &a.bounds().0;
+                    let wb = &b.bounds().1 - &b.bounds().0;
+                    a.refine(&(wa / BigRational::from_integer(2.into())));
+                    b.refine(&(wb / BigRational::from_integer(2.into())));
+                }
+            }
+        }
+    }
+}
+
+/// The dyadic rational `m/2ᵏ` with the smallest `k ≥ 0` strictly between `lo < hi`.
+pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRational {
+    // In f64 when the gap holds several floats: scaling by powers of two is exact there.
+    let (lf, hf) = (super::ceil_f64(lo), super::floor_f64(hi));
+    if lf.is_finite() && hf.is_finite() && lf < hf && lf.abs() < 1e15 && hf.abs() < 1e15 {
+        let mut scale = 1.0f64;
+        for _ in 0..1000 {
+            let cand = ((lf * scale).floor() + 1.0) / scale;
+            if cand < hf && cand > lf {
+                if let Some(q) = f64_to_rational(cand) {
+                    return q;
+                }
+            }
+            scale *= 2.0;
+        }
+    }
+    // Grids coarser than half the gap's width rarely fit one; start just below that.
+    let width = num_traits::ToPrimitive::to_f64(&(hi - lo)).unwrap_or(1.0);
+    let start = if width > 0.0 && width < 1.0 {
+        (-width.log2()).floor().max(1.0) as u32 - 1
+    } else {
+        0
+    };
+    let mut scale = BigInt::one() << start;
+    loop {
+        let s = BigRational::from_integer(scale.clone());
+        let m = (lo * &s).floor() + BigRational::one();
+        let cand = m / &s;
+        if &cand < hi {
+            return cand;
+        }
+        scale <<= 1;
+    }
+}
+
 /// `deg` reduced to (−180, 180].
 fn normalise_degrees(deg: f64) -> f64 {
     let r = deg.rem_euclid(360.0);
@@ -303,6 +421,28 @@ mod tests {
     }
 
     #[test]
+    fn rationals_between_angles() {
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        assert_eq!(shortest_dyadic_between(&q(1, 3), &q(1, 2)), q(3, 8));
+        assert_eq!(shortest_dyadic_between(&q(0, 1), &q(1, 1)), q(1, 2));
+        assert_eq!(shortest_dyadic_between(&q(-7, 2), &q(10, 1)), q(-3, 1));
+        assert_eq!(shortest_dyadic_between(&q(3, 1), &q(7, 2)), q(13, 4));
+        let d = |x: f64| Angle::from_degrees(x).angle;
+        for (a, b) in [(10.0, 20.0), (170.0, -170.0), (-20.0, 10.0), (179.0, 181.0)] {
+            let m = d(a).rational_between(&d(b));
+            assert!(m.is_strictly_between_ccw(&d(a), &d(b)), "{a} {b}: {m}");
+        }
+        let sqrt2 =
+            Angle::TanHalf(Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1]))[1].clone());
+        let near = Angle::from_tan_half(q(141_422, 100_000));
+        let m = sqrt2.rational_between(&near);
+        assert!(m.is_strictly_between_ccw(&sqrt2, &near));
+        assert!(Angle::HalfTurn
+            .rational_between(&d(-170.0))
+            .is_strictly_between_ccw(&Angle::HalfTurn, &d(-170.0)));
+    }
+
+    #[test]
     fn directions() {
         let q = |n: i64| BigRational::from_integer(n.into());
         assert_eq!(
@@ -310,17 +450,16 @@ mod tests {
             Angle::from_tan_half(q(1))
         );
         assert_eq!(Angle::from_direction(&q(-2), &q(0)), Angle::HalfTurn);
+        // 3² + 4² is a square, so the tan-half is rational: exactly −1/2.
+        let r = Angle::from_direction(&q(3), &q(-4));
         assert_eq!(
-            Angle::from_direction(&q(3), &q(-4)).rational_tan_half(),
-            None
+            r.rational_tan_half(),
+            Some(&BigRational::new((-1).into(), 2.into()))
         );
-        assert_eq!(
-            Angle::from_direction(&q(3), &q(-4))
-                .tan_half()
-                .unwrap()
-                .to_rational(),
-            Some(BigRational::new((-1).into(), 2.into()))
-        );
+        // 1² + 2² is not: an irrational tan-half, −(√5 − 1)/2.
+        let i = Angle::from_direction(&q(1), &q(-2));
+        assert_eq!(i.rational_tan_half(), None);
+        assert!((i.tan_half().unwrap().to_f64() + (5f64.sqrt() - 1.0) / 2.0).abs() < 1e-15);
         let a = Angle::from_direction(&q(1), &q(1));
         assert!((a.to_degrees() - 45.0).abs() < 1e-12);
     }

@@ -118,8 +118,8 @@ impl BiPoly {
         )
     }
 
-    /// The polynomial in `y` obtained at the rational `x = r`, made primitive (it has the same
-    /// roots in `y` as `P(r, y)`).
+    /// The polynomial in `y` obtained at the rational `x = r`: a positive multiple of `P(r, y)`,
+    /// with integer coefficients (not made primitive, which costs more than it saves).
     pub fn eval_x(&self, r: &BigRational) -> ZPoly {
         let dx = self.degree_x().unwrap_or(0);
         // Each coefficient, homogenised to the common degree dx, is an integer multiple of
@@ -140,10 +140,9 @@ impl BiPoly {
                 })
                 .collect(),
         )
-        .primitive_part()
     }
 
-    /// The polynomial in `x` obtained at the rational `y = r`, made primitive.
+    /// The polynomial in `x` obtained at the rational `y = r`, as [`BiPoly::eval_x`].
     pub fn eval_y(&self, r: &BigRational) -> ZPoly {
         self.swap().eval_x(r)
     }
@@ -171,8 +170,25 @@ impl BiPoly {
         let (Some(m), Some(n)) = (self.degree_y(), other.degree_y()) else {
             return ZPoly::default();
         };
+        self.resultant_y_formal(other, m, n)
+    }
+
+    /// The resultant in `y` of the two polynomials read as binary forms of formal degrees `m` and
+    /// `n` (at least their degrees in `y`): it also vanishes where both have a root at `y = ∞`,
+    /// that is where both formal leading coefficients vanish. This is the resultant the
+    /// tan-half-angle circle needs, where `y = ∞` is the angle 180°.
+    pub fn resultant_y_formal(&self, other: &BiPoly, m: usize, n: usize) -> ZPoly {
         if m == 0 && n == 0 {
             return ZPoly::one();
+        }
+        if m == 2 && n == 2 {
+            // The 4×4 Sylvester determinant of two quadratics, written out.
+            let (a0, a1, a2) = (self.coeff_y(0), self.coeff_y(1), self.coeff_y(2));
+            let (b0, b1, b2) = (other.coeff_y(0), other.coeff_y(1), other.coeff_y(2));
+            let d20 = &(&a2 * &b0) - &(&a0 * &b2);
+            let d21 = &(&a2 * &b1) - &(&a1 * &b2);
+            let d10 = &(&a1 * &b0) - &(&a0 * &b1);
+            return &(&d20 * &d20) - &(&d21 * &d10);
         }
         let size = m + n;
         let mut rows = vec![vec![ZPoly::default(); size]; size];
@@ -188,6 +204,33 @@ impl BiPoly {
             }
         }
         bareiss_det(rows)
+    }
+
+    /// The gcd of the coefficients in `y`: a polynomial in `x` whose real roots are vertical
+    /// lines contained in the curve.
+    pub fn content_x(&self) -> ZPoly {
+        self.by_y.iter().fold(ZPoly::default(), |g, c| {
+            if g.is_zero() {
+                c.primitive_part()
+            } else {
+                g.gcd(c)
+            }
+        })
+    }
+
+    /// Divides every coefficient in `y` by the polynomial `d(x)`, which must divide them all.
+    pub fn div_x(&self, d: &ZPoly) -> Option<BiPoly> {
+        self.by_y
+            .iter()
+            .map(|c| c.div_exact(d))
+            .collect::<Option<Vec<_>>>()
+            .map(BiPoly::new)
+    }
+
+    /// The polynomial in `y` at `x = ∞` for formal degree `dx` in `x`: the coefficient of
+    /// `x^dx` in each coefficient in `y`.
+    pub fn at_x_infinity(&self, dx: usize) -> ZPoly {
+        ZPoly::new(self.by_y.iter().map(|c| c.coeff(dx)).collect())
     }
 
     /// The discriminant-like polynomial `Res_y(P, ∂P/∂y)` in `x`: it vanishes where a branch of
@@ -279,8 +322,8 @@ mod tests {
     fn evaluation_in_either_variable() {
         // P = x²y − 3xy² + 2
         let p = BiPoly::from_terms(&[(2, 1, 1), (1, 2, -3), (0, 0, 2)]);
-        let at_x = p.eval_x(&q(1, 2)); // y/4 − 3y²/2 + 2 → primitive: −6y² + y + 8 → 6y² − y − 8
-        assert_eq!(at_x, ZPoly::from_i64s(&[-8, -1, 6]));
+        let at_x = p.eval_x(&q(1, 2)); // y/4 − 3y²/2 + 2, times 4
+        assert_eq!(at_x, ZPoly::from_i64s(&[8, 1, -6]));
         for (x, y) in [(q(1, 2), q(3, 1)), (q(-2, 3), q(5, 7)), (q(0, 1), q(1, 1))] {
             let exact = &x * &x * &y - BigRational::from_integer(3.into()) * &x * &y * &y
                 + BigRational::from_integer(2.into());
@@ -299,6 +342,38 @@ mod tests {
         // The circle is vertical in y at x = ±1.
         let d = circle.discriminant_y().primitive_part();
         assert_eq!(d, ZPoly::from_i64s(&[1, 0, -1]).primitive_part());
+    }
+
+    #[test]
+    fn quadratic_resultant_matches_sylvester() {
+        let p = BiPoly::from_terms(&[(2, 2, 3), (0, 2, 1), (1, 1, -2), (0, 0, 5), (2, 0, -1)]);
+        let q = BiPoly::from_terms(&[(1, 2, 1), (0, 1, 7), (1, 0, -3), (2, 1, 2), (0, 2, 4)]);
+        let fast = p.resultant_y_formal(&q, 2, 2);
+        // The general Bareiss path, through formal degrees 3 and 2 with x·p (a zero-free factor
+        // changes nothing but a power of x): compare values at a few points instead.
+        let slow = {
+            let size = 4;
+            let mut rows = vec![vec![ZPoly::default(); size]; size];
+            for r in 0..2 {
+                for j in 0..=2 {
+                    rows[r][r + j] = p.coeff_y(2 - j);
+                    rows[2 + r][r + j] = q.coeff_y(2 - j);
+                }
+            }
+            crate::algebra::linalg::bareiss_det(rows)
+        };
+        assert_eq!(fast, slow);
+    }
+
+    #[test]
+    fn content_and_infinity() {
+        // (x − 1)(y² + x y) has the vertical line x = 1.
+        let p = BiPoly::from_terms(&[(1, 2, 1), (0, 2, -1), (2, 1, 1), (1, 1, -1)]);
+        assert_eq!(p.content_x(), ZPoly::from_i64s(&[-1, 1]));
+        let pp = p.div_x(&p.content_x()).unwrap();
+        assert_eq!(pp, BiPoly::from_terms(&[(0, 2, 1), (1, 1, 1)]));
+        // At x = ∞ with formal degree 1: only x·y survives.
+        assert_eq!(pp.at_x_infinity(1), ZPoly::from_i64s(&[0, 1]));
     }
 
     #[test]

@@ -27,7 +27,7 @@ mod roots;
 mod sign;
 
 pub use algebraic::Algebraic;
-pub use angle::{Angle, ApproxAngle, Rotation, DEFAULT_MAX_DENOMINATOR};
+pub use angle::{shortest_dyadic_between, Angle, ApproxAngle, Rotation, DEFAULT_MAX_DENOMINATOR};
 pub use bivariate::BiPoly;
 pub use bounded::Bounded;
 pub use interval::Interval;

@@ -1,5 +1,509 @@
-//! The certified slice decomposition of (φ₁, φ₂) space at a fixed part orientation
-//! (DESIGN section 5, the paper's Figure 20).
+//! The certified slice decomposition of (φ₁, φ₂) space at a fixed part orientation θ
+//! (DESIGN section 5, the paper's section 6.1 and Figure 20).
 //!
-//! Not built yet: this module is reserved by the design's layout and is filled by the
-//! decomposition issue.
+//! The torus of palm orientations is cut into vertex-pair rectangles: palm 1 touches vertex `a`
+//! for φ₁ in an open arc, palm 2 touches vertex `b` for φ₂ in another. Rectangles with `a = b`
+//! (both palms on one vertex) are invalid, the paper's white squares. Inside each valid rectangle
+//! the boundary set of the mechanics ([`Scene::boundary_set`]) gives the curves where the static
+//! label can change. The decomposition is cylindrical over φ₁:
+//!
+//! - **events** along φ₁, exact algebraic angles: vertical boundary lines, crossings of two
+//!   curves, curves meeting a side of the rectangle, and 180°;
+//! - **strips** between events, each with a rational sample φ₁, and the curves over it sorted
+//!   exactly along φ₂ (each curve is the graph of a continuous function of φ₁ in the rectangle);
+//! - **cells** between consecutive curves of a strip, each with an exact rational sample point
+//!   and the label decided there by the exact kernel;
+//! - **adjacency** in a `petgraph` graph: across a curve inside a strip, across an event (cells
+//!   whose intervals over the event stay open), and across the sides of rectangles; cells of
+//!   equal static label that touch are merged into **regions**.
+//!
+//! The static label ([`StaticLabel`]: equilibrium with its sliding modes, or none) is certified
+//! constant on every cell. The motion letter of a no-equilibrium region ([`Slice::region_letter`])
+//! is the one at its sample point: its own boundaries are not in the decomposition.
+
+mod curves;
+mod query;
+mod text;
+
+use num_rational::BigRational;
+use petgraph::graph::{NodeIndex, UnGraph};
+use serde::Serialize;
+
+use crate::algebra::{Angle, ExactKernel};
+use crate::mechanics::{vertex_phi_range, BoundaryKind, ContactKind, Label, Scene, StaticLabel};
+use crate::task::Task;
+
+pub use curves::{Bound, Curve, Vertical};
+pub use query::{Axis, Location};
+pub use text::angle_text;
+
+use curves::{cmp_along, RectCurves};
+
+/// Why a slice cannot be decomposed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DecompositionError {
+    /// The part orientation must have a rational tan-half angle.
+    #[error("θ must have a rational tan-half-angle")]
+    IrrationalTheta,
+    /// An exact computation met a case it does not handle.
+    #[error("exact algebra: {0}")]
+    Algebra(&'static str),
+    /// The cell structure on the two sides of an event does not match.
+    #[error("inconsistent cells across an event in rectangle ({a}, {b})")]
+    Inconsistent {
+        /// Palm 1's vertex.
+        a: usize,
+        /// Palm 2's vertex.
+        b: usize,
+    },
+}
+
+/// One strip of a rectangle: an open arc of φ₁ between two events.
+#[derive(Clone, Debug)]
+pub struct Strip {
+    /// The arc `(from, to)`, counter-clockwise.
+    pub x_range: (Angle, Angle),
+    /// A rational φ₁ strictly inside.
+    pub sample: Angle,
+    /// From the lower side up: `Lower`, the curves in order, `Upper`.
+    pub bounds: Vec<Bound>,
+    /// The curves' φ₂ over the sample, in the same order as the curves in `bounds`.
+    pub positions: Vec<Angle>,
+    /// The cells from the lower side up (`bounds.len() − 1` of them).
+    pub cells: Vec<usize>,
+}
+
+/// A valid vertex-pair rectangle: palm 1 on vertex `a`, palm 2 on vertex `b ≠ a`.
+#[derive(Clone, Debug)]
+pub struct Rectangle {
+    /// `(a, b)`.
+    pub pair: (usize, usize),
+    /// The φ₁ arc (open, counter-clockwise) where palm 1 touches vertex `a`.
+    pub x_arc: (Angle, Angle),
+    /// The φ₂ arc where palm 2 touches vertex `b`.
+    pub y_arc: (Angle, Angle),
+    pub(crate) curves: RectCurves,
+    /// The events strictly inside `x_arc`, in order.
+    pub events: Vec<Angle>,
+    /// The strips, in order along `x_arc`.
+    pub strips: Vec<Strip>,
+}
+
+impl Rectangle {
+    /// The curves that depend on φ₂ (critical curves and horizontal lines).
+    pub fn curves(&self) -> &[Curve] {
+        &self.curves.curves
+    }
+
+    /// The vertical boundary lines.
+    pub fn verticals(&self) -> &[Vertical] {
+        &self.curves.verticals
+    }
+}
+
+/// A 2-D cell of the decomposition.
+#[derive(Clone, Debug, Serialize)]
+pub struct Cell {
+    /// Its index in [`Slice::cells`].
+    pub id: usize,
+    /// Its rectangle's index in [`Slice::rectangles`].
+    pub rect: usize,
+    /// Its strip within the rectangle.
+    pub strip: usize,
+    /// Its place in the strip, from the lower side up.
+    pub index: usize,
+    /// An exact rational sample point `(t₁, t₂)`.
+    #[serde(serialize_with = "ser_angles")]
+    pub sample: (Angle, Angle),
+    /// The static label, constant on the cell.
+    pub label: StaticLabel,
+    /// The region the cell belongs to.
+    pub region: usize,
+}
+
+fn ser_angles<S: serde::Serializer>(a: &(Angle, Angle), s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = s.serialize_seq(Some(2))?;
+    for x in [&a.0, &a.1] {
+        seq.serialize_element(&text::angle_text(x))?;
+    }
+    seq.end()
+}
+
+/// Why two cells are adjacent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Adjacency {
+    /// They share a piece of this curve (a 1-D cell), inside one strip.
+    Curve(BoundaryKind),
+    /// They share a piece of the fibre over an event.
+    Event,
+    /// They lie in neighbouring rectangles and share a piece of the side between them.
+    RectangleSide,
+}
+
+/// A 1-D cell: a piece of a curve over one strip, with the labels on either side.
+#[derive(Clone, Debug, Serialize)]
+pub struct CurvePiece {
+    /// The rectangle.
+    pub rect: usize,
+    /// The strip.
+    pub strip: usize,
+    /// Which boundary.
+    pub kind: BoundaryKind,
+    /// The cell below (towards the lower side) and its label.
+    pub below: (usize, StaticLabel),
+    /// The cell above and its label.
+    pub above: (usize, StaticLabel),
+}
+
+/// A region: a maximal connected union of cells with the same static label.
+#[derive(Clone, Debug, Serialize)]
+pub struct Region {
+    /// Its index in [`Slice::regions`].
+    pub id: usize,
+    /// The static label.
+    pub label: StaticLabel,
+    /// Its cells, in increasing order.
+    pub cells: Vec<usize>,
+}
+
+/// The decomposition of one θ slice.
+#[derive(Clone, Debug)]
+pub struct Slice {
+    scene: Scene,
+    /// The φ arc of each vertex (the same for both palms).
+    pub arcs: Vec<(Angle, Angle)>,
+    /// The valid rectangles.
+    pub rectangles: Vec<Rectangle>,
+    /// The 2-D cells.
+    pub cells: Vec<Cell>,
+    /// The 1-D cells inside strips.
+    pub pieces: Vec<CurvePiece>,
+    /// The regions.
+    pub regions: Vec<Region>,
+    /// Cell adjacency; node `i` is cell `i`.
+    pub graph: UnGraph<usize, Adjacency>,
+}
+
+impl Slice {
+    /// Decomposes the slice of `task` at part orientation `theta` (rational tan-half).
+    pub fn new(task: &Task, theta: Angle) -> Result<Slice, DecompositionError> {
+        let phi = Angle::from_tan_half(BigRational::from_integer(1.into()));
+        let scene = Scene::two_palms(task, theta, phi.clone(), phi)
+            .map_err(|_| DecompositionError::IrrationalTheta)?;
+        Slice::from_scene(scene)
+    }
+
+    /// Decomposes the slice of a two-palm scene (its palm angles are ignored).
+    pub fn from_scene(scene: Scene) -> Result<Slice, DecompositionError> {
+        let n = scene.part().len();
+        let arcs: Vec<(Angle, Angle)> = (0..n)
+            .map(|j| vertex_phi_range(scene.part().vertices(), scene.theta(), j))
+            .collect::<Option<_>>()
+            .ok_or(DecompositionError::IrrationalTheta)?;
+        let mut slice = Slice {
+            scene,
+            arcs,
+            rectangles: Vec::new(),
+            cells: Vec::new(),
+            pieces: Vec::new(),
+            regions: Vec::new(),
+            graph: UnGraph::default(),
+        };
+        for a in 0..n {
+            for b in (0..n).filter(|&b| b != a) {
+                slice.add_rectangle(a, b)?;
+            }
+        }
+        slice.connect_within_rectangles()?;
+        slice.connect_rectangles()?;
+        slice.merge_regions();
+        Ok(slice)
+    }
+
+    /// The scene the slice labels with.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The part orientation θ.
+    pub fn theta(&self) -> &Angle {
+        self.scene.theta()
+    }
+
+    /// The static label at a rational point, decided directly by the mechanics, with the
+    /// contacts there.
+    pub fn label_at(&self, phi1: &Angle, phi2: &Angle) -> Option<(StaticLabel, Vec<ContactKind>)> {
+        let s = self.scene.with_phis(&[phi1.clone(), phi2.clone()]).ok()?;
+        let out = s.static_outcome::<ExactKernel>();
+        Some((out.label(), out.contacts))
+    }
+
+    /// The full label (with the motion letter when there is no equilibrium) at a region's
+    /// sample point, its first cell's. The motion classification runs exact linear programs, so
+    /// it is computed only on request.
+    pub fn region_letter(&self, region: usize) -> Label {
+        let c = &self.cells[self.regions[region].cells[0]];
+        self.scene
+            .with_phis(&[c.sample.0.clone(), c.sample.1.clone()])
+            .map(|s| s.label::<ExactKernel>())
+            .unwrap_or(Label::NoEquilibrium(
+                crate::mechanics::MotionCode::Inconsistent,
+            ))
+    }
+
+    fn add_rectangle(&mut self, a: usize, b: usize) -> Result<(), DecompositionError> {
+        let x_arc = self.arcs[a].clone();
+        let y_arc = self.arcs[b].clone();
+        let curves = RectCurves::new(&self.scene, a, b)?;
+        let events = curves.events(&x_arc, &y_arc);
+        let rect = self.rectangles.len();
+        let mut ends = vec![x_arc.0.clone()];
+        ends.extend(events.iter().cloned());
+        ends.push(x_arc.1.clone());
+        let mut strips = Vec::new();
+        for (j, w) in ends.windows(2).enumerate() {
+            let sample = w[0].rational_between(&w[1]);
+            let mut over: Vec<(Angle, usize)> = Vec::new();
+            for k in 0..curves.curves.len() {
+                if let Some(y) = curves.point_over(k, &sample, &y_arc)? {
+                    // A curve lying along a side over a whole strip is that side.
+                    if y != y_arc.0 && y != y_arc.1 {
+                        over.push((y, k));
+                    }
+                }
+            }
+            over.sort_by(|p, q| cmp_along(&y_arc.0, &p.0, &q.0));
+            over.dedup_by(|p, q| p.0 == q.0);
+            let mut bounds = vec![Bound::Lower];
+            bounds.extend(over.iter().map(|(_, k)| Bound::Curve(*k)));
+            bounds.push(Bound::Upper);
+            let positions: Vec<Angle> = over.into_iter().map(|(y, _)| y).collect();
+            let mut ys = vec![y_arc.0.clone()];
+            ys.extend(positions.iter().cloned());
+            ys.push(y_arc.1.clone());
+            let mut cells = Vec::new();
+            for (i, yw) in ys.windows(2).enumerate() {
+                let sy = yw[0].rational_between(&yw[1]);
+                let (label, contacts) =
+                    self.label_at(&sample, &sy)
+                        .ok_or(DecompositionError::Algebra(
+                            "a sample point is not rational",
+                        ))?;
+                if contacts != [ContactKind::Vertex(a), ContactKind::Vertex(b)] {
+                    return Err(DecompositionError::Inconsistent { a, b });
+                }
+                let id = self.cells.len();
+                self.cells.push(Cell {
+                    id,
+                    rect,
+                    strip: j,
+                    index: i,
+                    sample: (sample.clone(), sy),
+                    label,
+                    region: usize::MAX,
+                });
+                self.graph.add_node(id);
+                cells.push(id);
+            }
+            for i in 1..bounds.len() - 1 {
+                if let Bound::Curve(k) = bounds[i] {
+                    let (lo, hi) = (cells[i - 1], cells[i]);
+                    let kind = curves.curves[k].kind;
+                    self.graph.add_edge(
+                        NodeIndex::new(lo),
+                        NodeIndex::new(hi),
+                        Adjacency::Curve(kind),
+                    );
+                    self.pieces.push(CurvePiece {
+                        rect,
+                        strip: j,
+                        kind,
+                        below: (lo, self.cells[lo].label),
+                        above: (hi, self.cells[hi].label),
+                    });
+                }
+            }
+            strips.push(Strip {
+                x_range: (w[0].clone(), w[1].clone()),
+                sample,
+                bounds,
+                positions,
+                cells,
+            });
+        }
+        self.rectangles.push(Rectangle {
+            pair: (a, b),
+            x_arc,
+            y_arc,
+            curves,
+            events,
+            strips,
+        });
+        Ok(())
+    }
+
+    /// Cells on either side of an event inside a rectangle touch when their intervals over the
+    /// event stay open: a cell between two curves that meet there shrinks to a point.
+    fn connect_within_rectangles(&mut self) -> Result<(), DecompositionError> {
+        let mut edges = Vec::new();
+        for r in &self.rectangles {
+            for (j, e) in r.events.iter().enumerate() {
+                let open = |s: &Strip| -> Vec<usize> {
+                    (0..s.cells.len())
+                        .filter(|&i| !r.curves.meet(s.bounds[i], s.bounds[i + 1], e))
+                        .map(|i| s.cells[i])
+                        .collect()
+                };
+                let (left, right) = (open(&r.strips[j]), open(&r.strips[j + 1]));
+                if left.len() != right.len() {
+                    return Err(DecompositionError::Inconsistent {
+                        a: r.pair.0,
+                        b: r.pair.1,
+                    });
+                }
+                edges.extend(left.into_iter().zip(right));
+            }
+        }
+        for (u, v) in edges {
+            self.graph
+                .add_edge(NodeIndex::new(u), NodeIndex::new(v), Adjacency::Event);
+        }
+        Ok(())
+    }
+
+    /// Cells of neighbouring rectangles touch across the side between them when their
+    /// intervals along that side overlap.
+    fn connect_rectangles(&mut self) -> Result<(), DecompositionError> {
+        let n = self.arcs.len();
+        let index = |a: usize, b: usize| self.rectangles.iter().position(|r| r.pair == (a, b));
+        let mut edges = Vec::new();
+        for (ri, r) in self.rectangles.iter().enumerate() {
+            let (a, b) = r.pair;
+            // Across palm 1's side: φ₁ = the end of vertex a's arc, into vertex a + 1.
+            if let Some(rj) = index((a + 1) % n, b) {
+                let x = &r.x_arc.1;
+                let left = self.side_intervals(ri, r.strips.len() - 1, x)?;
+                let right = self.side_intervals(rj, 0, x)?;
+                for (lc, llo, lhi) in &left {
+                    for (rc, rlo, rhi) in &right {
+                        if overlaps(&r.y_arc.0, (llo, lhi), (rlo, rhi)) {
+                            edges.push((*lc, *rc));
+                        }
+                    }
+                }
+            }
+            // Across palm 2's side: φ₂ = the end of vertex b's arc, into vertex b + 1.
+            if let Some(rj) = index(a, (b + 1) % n) {
+                let other = &self.rectangles[rj];
+                for s in &r.strips {
+                    for t in &other.strips {
+                        if overlaps(
+                            &r.x_arc.0,
+                            (&s.x_range.0, &s.x_range.1),
+                            (&t.x_range.0, &t.x_range.1),
+                        ) {
+                            edges.push((*s.cells.last().unwrap_or(&0), t.cells[0]));
+                        }
+                    }
+                }
+            }
+        }
+        for (u, v) in edges {
+            self.graph.add_edge(
+                NodeIndex::new(u),
+                NodeIndex::new(v),
+                Adjacency::RectangleSide,
+            );
+        }
+        Ok(())
+    }
+
+    /// The cells of strip `j` of rectangle `ri` with their closed φ₂ intervals over `x` (the
+    /// strip's end), skipping cells that shrink to a point there.
+    fn side_intervals(
+        &self,
+        ri: usize,
+        j: usize,
+        x: &Angle,
+    ) -> Result<Vec<(usize, Angle, Angle)>, DecompositionError> {
+        let r = &self.rectangles[ri];
+        let s = &r.strips[j];
+        let mut ys = Vec::new();
+        for b in &s.bounds {
+            ys.push(match b {
+                Bound::Lower => r.y_arc.0.clone(),
+                Bound::Upper => r.y_arc.1.clone(),
+                Bound::Curve(k) => r.curves.point_over(*k, x, &r.y_arc)?.ok_or(
+                    DecompositionError::Inconsistent {
+                        a: r.pair.0,
+                        b: r.pair.1,
+                    },
+                )?,
+            });
+        }
+        Ok((0..s.cells.len())
+            .filter(|&i| ys[i] != ys[i + 1])
+            .map(|i| (s.cells[i], ys[i].clone(), ys[i + 1].clone()))
+            .collect())
+    }
+
+    fn merge_regions(&mut self) {
+        let n = self.cells.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut x: usize) -> usize {
+            while p[x] != x {
+                p[x] = p[p[x]];
+                x = p[x];
+            }
+            x
+        }
+        for e in self.graph.edge_indices() {
+            let (u, v) = self
+                .graph
+                .edge_endpoints(e)
+                .map(|(u, v)| (u.index(), v.index()))
+                .unwrap_or((0, 0));
+            if self.cells[u].label == self.cells[v].label {
+                let (ru, rv) = (find(&mut parent, u), find(&mut parent, v));
+                if ru != rv {
+                    parent[ru.max(rv)] = ru.min(rv);
+                }
+            }
+        }
+        let mut region_of_root = vec![usize::MAX; n];
+        self.regions.clear();
+        for c in 0..n {
+            let root = find(&mut parent, c);
+            if region_of_root[root] == usize::MAX {
+                region_of_root[root] = self.regions.len();
+                self.regions.push(Region {
+                    id: self.regions.len(),
+                    label: self.cells[c].label,
+                    cells: Vec::new(),
+                });
+            }
+            let r = region_of_root[root];
+            self.regions[r].cells.push(c);
+            self.cells[c].region = r;
+        }
+    }
+}
+
+/// Whether the open arcs `(p.0, p.1)` and `(q.0, q.1)`, both inside an arc starting at `start`,
+/// overlap.
+fn overlaps(start: &Angle, p: (&Angle, &Angle), q: (&Angle, &Angle)) -> bool {
+    use std::cmp::Ordering::Less;
+    let lo = if cmp_along(start, p.0, q.0) == Less {
+        q.0
+    } else {
+        p.0
+    };
+    let hi = if cmp_along(start, p.1, q.1) == Less {
+        p.1
+    } else {
+        q.1
+    };
+    cmp_along(start, lo, hi) == Less
+}

@@ -147,6 +147,27 @@ fn q2f(x: &BigRational) -> f64 {
     x.to_f64().unwrap_or(f64::NAN)
 }
 
+impl StaticOutcome {
+    /// The static label.
+    pub fn label(&self) -> StaticLabel {
+        if self.equilibrium {
+            StaticLabel::Equilibrium(self.sliding)
+        } else {
+            StaticLabel::NoEquilibrium
+        }
+    }
+}
+
+impl StaticLabel {
+    /// The one-letter code: the hexadecimal digit, or `-` without equilibrium.
+    pub fn letter(self) -> char {
+        match self {
+            StaticLabel::Equilibrium(s) => s.digit(),
+            StaticLabel::NoEquilibrium => '-',
+        }
+    }
+}
+
 impl Scene {
     /// The static outcome (contacts, equilibrium, sliding modes), decided by kernel `K`.
     pub fn static_outcome<K: Kernel>(&self) -> StaticOutcome {
@@ -158,12 +179,22 @@ impl Scene {
     /// The label, with the static part decided by `K` and the motion classification (when
     /// there is no equilibrium) decided exactly.
     pub fn label<K: Kernel>(&self) -> Label {
-        let s = self.static_outcome::<K>();
+        self.label_of(&self.static_outcome::<K>())
+    }
+
+    /// The label from an already decided static outcome: the motion classification (from rest,
+    /// decided exactly) is added when there is no equilibrium.
+    pub fn label_of(&self, s: &StaticOutcome) -> Label {
         if s.equilibrium {
             return Label::Equilibrium(s.sliding);
         }
         let motions = self.consistent_motions(&s.contacts, &[]);
         Label::NoEquilibrium(MotionCode::of_all(&motions, self.surfaces().len()))
+    }
+
+    /// The static label (equilibrium and sliding modes, or no equilibrium) decided by `K`.
+    pub fn static_label<K: Kernel>(&self) -> StaticLabel {
+        self.static_outcome::<K>().label()
     }
 
     /// The full classification, decided by `K` (statics) and exactly (motions, crossings and

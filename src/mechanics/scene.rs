@@ -2,6 +2,8 @@
 
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
+use std::sync::{Arc, OnceLock};
+
 use serde::Serialize;
 
 use crate::algebra::{Angle, Rat};
@@ -68,8 +70,8 @@ pub enum SceneError {
 /// The exact inputs of a scene, each with its f64 approximations cached for the filtered kernel.
 #[derive(Clone, Debug)]
 pub(crate) struct Inputs {
-    /// Part vertices relative to the centre of mass.
-    pub(crate) vertices: Vec<[Rat; 2]>,
+    /// Part vertices relative to the centre of mass (shared by scenes of one part).
+    pub(crate) vertices: Arc<Vec<[Rat; 2]>>,
     /// θ as a homogeneous tan-half pair `(c, d)` with `tan(θ/2) = d/c`.
     pub(crate) theta: [Rat; 2],
     /// Each surface's φ as a homogeneous tan-half pair.
@@ -112,8 +114,10 @@ pub(crate) fn tan_half_pair(a: &Angle, what: &str) -> Result<[BigRational; 2], S
 /// ```
 #[derive(Clone, Debug)]
 pub struct Scene {
-    part: Part,
+    part: Arc<Part>,
     theta: Angle,
+    /// `R(θ)·vⱼ` for every vertex, exact; computed on first use and shared by copies.
+    offsets: Arc<OnceLock<Vec<[BigRational; 2]>>>,
     surfaces: Vec<Surface>,
     pub(crate) inputs: Inputs,
 }
@@ -139,21 +143,35 @@ impl Scene {
             mu.push(Rat::new(s.mu.clone()));
         }
         let inputs = Inputs {
-            vertices: part
-                .vertices()
-                .iter()
-                .map(|v| [Rat::new(v[0].clone()), Rat::new(v[1].clone())])
-                .collect(),
+            vertices: Arc::new(
+                part.vertices()
+                    .iter()
+                    .map(|v| [Rat::new(v[0].clone()), Rat::new(v[1].clone())])
+                    .collect(),
+            ),
             theta: theta_pair.map(Rat::new),
             phi,
             mu,
         };
         Ok(Scene {
-            part,
+            part: Arc::new(part),
             theta,
+            offsets: Arc::default(),
             surfaces,
             inputs,
         })
+    }
+
+    /// The same part, orientation and friction with the surfaces at new angles: cheaper than a
+    /// new scene, since the part's exact inputs are shared.
+    pub fn with_phis(&self, phis: &[Angle]) -> Result<Scene, SceneError> {
+        let mut next = self.clone();
+        for (i, phi) in phis.iter().enumerate().take(next.surfaces.len()) {
+            let what = format!("φ of {}", next.surfaces[i].support.name());
+            next.inputs.phi[i] = tan_half_pair(phi, &what)?.map(Rat::new);
+            next.surfaces[i].phi = phi.clone();
+        }
+        Ok(next)
     }
 
     /// The task's part between palm 1 at `phi1` and palm 2 at `phi2`.
@@ -241,23 +259,24 @@ impl Scene {
         &self.surfaces
     }
 
-    /// The same scene with surface `i` at a different angle.
-    pub fn with_phi(&self, i: usize, phi: Angle) -> Result<Scene, SceneError> {
-        let mut surfaces = self.surfaces.clone();
-        surfaces[i].phi = phi;
-        Scene::new(self.part.clone(), self.theta.clone(), surfaces)
-    }
-
     /// The exact rotation `R(θ)` applied to part vertex `j`: its offset from the centre of mass
     /// in the world, mm.
     pub fn world_offset(&self, j: usize) -> [BigRational; 2] {
-        let r = self
-            .theta
-            .rotation()
-            .expect("scene angles are rational by construction");
-        let v = self.part.vertex(j);
-        let (x, y) = r.apply(&v[0], &v[1]);
-        [x, y]
+        let offsets = self.offsets.get_or_init(|| {
+            let r = self
+                .theta
+                .rotation()
+                .expect("scene angles are rational by construction");
+            self.part
+                .vertices()
+                .iter()
+                .map(|v| {
+                    let (x, y) = r.apply(&v[0], &v[1]);
+                    [x, y]
+                })
+                .collect()
+        });
+        offsets[j % offsets.len()].clone()
     }
 }
 

@@ -1,0 +1,456 @@
+//! The curves of one vertex-pair rectangle, and the exact questions the decomposition asks of
+//! them: where they cross, where they leave the rectangle, where they lie over a given φ₁.
+//!
+//! Every curve that depends on φ₂ is, over each φ₁, a pair of antipodal points of the φ₂ circle
+//! (a cone edge, or a palm normal, pointing along or against a fixed direction). A vertex's φ₂
+//! range is shorter than a half turn, so inside one rectangle such a curve is the graph of a
+//! continuous function of φ₁ where it is present at all.
+//!
+//! In `t₂ = tan(φ₂/2)` such a curve reads `c₂(t₁)·(t₂² − 1) + c₁(t₁)·t₂ = 0`: antipodal roots
+//! multiply to −1. In `u = tan φ₂ = 2t₂/(1 − t₂²)` it is the single Möbius relation
+//! `c₁·u − 2c₂ = 0`, so two curves meet (their antipodal pairs coincide) exactly where the 2×2
+//! determinant `c₁c₂' − c₂c₁'` vanishes: a polynomial of degree at most 4 in `t₁` with simple
+//! roots, where the resultant in `t₂` would be its square.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+use crate::algebra::{Algebraic, Angle, BiPoly, Interval, Sign, ZPoly};
+use crate::mechanics::{Boundary, BoundaryKind, Scene};
+
+use super::DecompositionError;
+
+/// A boundary curve that depends on φ₂: over each φ₁ it is at most one point of the
+/// rectangle's φ₂ range.
+#[derive(Clone, Debug)]
+pub struct Curve {
+    /// Which boundary it is.
+    pub kind: BoundaryKind,
+    /// The polynomial in `(t₁, t₂)` with vertical-line factors removed.
+    pub poly: BiPoly,
+    /// Formal degrees in `t₁` and `t₂`.
+    pub degrees: (usize, usize),
+}
+
+/// A vertical line: a polynomial in `t₁` alone whose roots are boundaries.
+#[derive(Clone, Debug)]
+pub struct Vertical {
+    /// Which boundary it comes from.
+    pub kind: BoundaryKind,
+    /// The polynomial in `t₁`.
+    pub poly: ZPoly,
+}
+
+/// One side of the rectangle in φ₂, as a polynomial in `t₂` (formal degree 2).
+#[derive(Clone, Debug)]
+pub(crate) struct Side {
+    pub(crate) poly: ZPoly,
+}
+
+/// All curves of one rectangle, with their pairwise meeting polynomials.
+#[derive(Clone, Debug)]
+pub(crate) struct RectCurves {
+    pub(crate) curves: Vec<Curve>,
+    pub(crate) verticals: Vec<Vertical>,
+    /// `pair[k][l]` (k < l): where curves k and l meet, with its formal degree in t₁.
+    pair: Vec<Vec<(ZPoly, usize)>>,
+    /// `side[k][s]`: where curve k meets side s, with its formal degree.
+    side: Vec<[(ZPoly, usize); 2]>,
+    /// Each curve's Möbius form `(c₁, c₂)`: over t₁ it points along `±(c₁, 2c₂)`.
+    forms: Vec<(ZPoly, ZPoly)>,
+}
+
+/// The Möbius form `(c₁, c₂)` of an antipodal polynomial `c₂·(y² − 1) + c₁·y` in `y`.
+fn mobius(p: &BiPoly) -> Result<(ZPoly, ZPoly), DecompositionError> {
+    let (c0, c1, c2) = (p.coeff_y(0), p.coeff_y(1), p.coeff_y(2));
+    if p.degree_y().unwrap_or(0) > 2 || &c0 + &c2 != ZPoly::default() {
+        return Err(DecompositionError::Algebra(
+            "a φ₂ curve without antipodal roots",
+        ));
+    }
+    Ok((c1, c2))
+}
+
+/// Where two antipodal curves meet: `c₁c₂' − c₂c₁'` (the resultant of their Möbius forms).
+fn meeting(p: &(ZPoly, ZPoly), q: &(ZPoly, ZPoly)) -> ZPoly {
+    &(&p.0 * &q.1) - &(&p.1 * &q.0)
+}
+
+/// Where something lies on the rectangle's φ₂ range: a side, or a curve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Bound {
+    /// The lower side (the surface starts touching this vertex).
+    Lower,
+    /// Curve `k` of the rectangle.
+    Curve(usize),
+    /// The upper side.
+    Upper,
+}
+
+fn y_only(b: &BiPoly) -> ZPoly {
+    ZPoly::new(
+        (0..=b.degree_y().unwrap_or(0))
+            .map(|j| b.coeff_y(j).coeff(0))
+            .collect(),
+    )
+}
+
+impl RectCurves {
+    /// The curves of rectangle `(a, b)`, from the scene's boundary set. `lower_neighbour` and
+    /// `upper_neighbour` are the vertices palm 2 moves to across the lower and upper sides.
+    pub(crate) fn new(scene: &Scene, a: usize, b: usize) -> Result<RectCurves, DecompositionError> {
+        let n = scene.part().len();
+        let mut curves = Vec::new();
+        let mut verticals = Vec::new();
+        let mut sides: [Option<Side>; 2] = [None, None];
+        for Boundary {
+            kind,
+            poly,
+            degrees,
+        } in scene.boundary_set(a, b)
+        {
+            match kind {
+                BoundaryKind::CriticalCurve { .. } => {
+                    let content = poly.content_x();
+                    if !content.is_constant() && !content.is_zero() {
+                        verticals.push(Vertical {
+                            kind,
+                            poly: content.clone(),
+                        });
+                    }
+                    let rest = if content.is_zero() {
+                        poly
+                    } else {
+                        poly.div_x(&content)
+                            .ok_or(DecompositionError::Algebra("content division"))?
+                    };
+                    // The factor c(t₁) takes its own degree; what vanishes at t₁ = ∞ stays here.
+                    let dx = degrees.0 - content.degree().unwrap_or(0).min(degrees.0);
+                    if rest.degree_y().unwrap_or(0) > 0 {
+                        curves.push(Curve {
+                            kind,
+                            poly: rest,
+                            degrees: (dx, degrees.1),
+                        });
+                    }
+                }
+                BoundaryKind::EdgeThroughOtherContact { surface: 0, .. } => {
+                    verticals.push(Vertical {
+                        kind,
+                        poly: poly.coeff_y(0),
+                    });
+                }
+                BoundaryKind::EdgeThroughOtherContact { .. } => {
+                    if !poly.is_zero() {
+                        curves.push(Curve {
+                            kind,
+                            poly,
+                            degrees,
+                        });
+                    }
+                }
+                BoundaryKind::ContactChange {
+                    surface: 1,
+                    neighbour,
+                } => {
+                    let s = Side {
+                        poly: y_only(&poly),
+                    };
+                    if neighbour == (b + n - 1) % n {
+                        sides[0] = Some(s);
+                    } else {
+                        sides[1] = Some(s);
+                    }
+                }
+                BoundaryKind::ContactChange { .. } | BoundaryKind::ContactOnComVertical { .. } => {}
+            }
+        }
+        let [Some(lower), Some(upper)] = sides else {
+            return Err(DecompositionError::Algebra("a rectangle side is missing"));
+        };
+        // Curves that coincide are one boundary: keep the first.
+        let mut kept: Vec<(Curve, (ZPoly, ZPoly))> = Vec::new();
+        for c in curves {
+            let m = mobius(&c.poly)?;
+            if !kept.iter().any(|(_, km)| meeting(km, &m).is_zero()) {
+                kept.push((c, m));
+            }
+        }
+        let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|(_, m)| m.clone()).collect();
+        let curves: Vec<Curve> = kept.into_iter().map(|(c, _)| c).collect();
+        let pair = (0..curves.len())
+            .map(|k| {
+                (0..curves.len())
+                    .map(|l| {
+                        if l > k {
+                            (
+                                meeting(&forms[k], &forms[l]),
+                                curves[k].degrees.0 + curves[l].degrees.0,
+                            )
+                        } else {
+                            (ZPoly::default(), 0)
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let side_forms = [
+            mobius(&BiPoly::from_y(&lower.poly))?,
+            mobius(&BiPoly::from_y(&upper.poly))?,
+        ];
+        let side = (0..curves.len())
+            .map(|k| [0, 1].map(|s| (meeting(&forms[k], &side_forms[s]), curves[k].degrees.0)))
+            .collect();
+        Ok(RectCurves {
+            curves,
+            verticals,
+            pair,
+            side,
+            forms,
+        })
+    }
+
+    /// Every φ₁ in the open arc `x_arc` where the rectangle's structure may change: vertical
+    /// lines, crossings of two curves, curves meeting a side, and 180°.
+    pub(crate) fn events(&self, x_arc: &(Angle, Angle), y_arc: &(Angle, Angle)) -> Vec<Angle> {
+        let mut out: Vec<Angle> = Vec::new();
+        let mut add = |p: &ZPoly, formal: usize, keep: &dyn Fn(&Angle) -> bool| {
+            for r in Angle::roots_of(p, formal) {
+                if r.is_strictly_between_ccw(&x_arc.0, &x_arc.1) && keep(&r) {
+                    out.push(r);
+                }
+            }
+        };
+        for v in &self.verticals {
+            add(&v.poly, 2, &|_| true);
+        }
+        let ends = [direction_enclosure(&y_arc.0), direction_enclosure(&y_arc.1)];
+        for (k, row) in self.pair.iter().enumerate() {
+            for (r, d) in row.iter().skip(k + 1) {
+                // Two curves whose antipodal pairs coincide outside the vertex's φ₂ range
+                // change nothing in the rectangle.
+                add(r, *d, &|x| !self.certainly_outside(k, x, &ends));
+            }
+        }
+        for pair in &self.side {
+            for (r, d) in pair {
+                add(r, *d, &|_| true);
+            }
+        }
+        if Angle::HalfTurn.is_strictly_between_ccw(&x_arc.0, &x_arc.1) {
+            out.push(Angle::HalfTurn);
+        }
+        sort_along(&mut out, &x_arc.0);
+        out.dedup();
+        out
+    }
+
+    /// Whether curve `k`'s antipodal pair over `x` certainly misses the closed φ₂ arc whose
+    /// ends point along `ends`: decided in f64 interval arithmetic, `false` when unsure.
+    fn certainly_outside(&self, k: usize, x: &Angle, ends: &[[Interval; 2]; 2]) -> bool {
+        let (c1, c2) = &self.forms[k];
+        let d = match x {
+            Angle::HalfTurn => [
+                Interval::from_bigint(&c1.coeff(self.curves[k].degrees.0)),
+                Interval::from_bigint(&c2.coeff(self.curves[k].degrees.0)),
+            ],
+            Angle::TanHalf(t) => {
+                let e = t.enclosure();
+                [c1.eval_interval(e), c2.eval_interval(e)]
+            }
+        };
+        let d = [d[0], d[1] * Interval::point(2.0)];
+        let cross = |a: &[Interval; 2], b: &[Interval; 2]| a[0] * b[1] - a[1] * b[0];
+        // Inside the closed arc (shorter than a half turn) from e₀ to e₁ means
+        // cross(e₀, v) ≥ 0 and cross(v, e₁) ≥ 0.
+        let misses = |v: &[Interval; 2]| {
+            cross(&ends[0], v).sign() == Some(Sign::Negative)
+                || cross(v, &ends[1]).sign() == Some(Sign::Negative)
+        };
+        misses(&d) && misses(&[-d[0], -d[1]])
+    }
+
+    /// Whether two bounds (sides or curves) meet over the φ₁ value `x`.
+    pub(crate) fn meet(&self, u: Bound, v: Bound, x: &Angle) -> bool {
+        let zero = |(r, d): &(ZPoly, usize)| x.sign_of(r, *d) == Sign::Zero;
+        match (u.min(v), u.max(v)) {
+            (Bound::Curve(k), Bound::Curve(l)) if k != l => zero(&self.pair[k][l]),
+            (Bound::Lower, Bound::Curve(k)) => zero(&self.side[k][0]),
+            (Bound::Curve(k), Bound::Upper) => zero(&self.side[k][1]),
+            (a, b) => a == b,
+        }
+    }
+
+    /// The point of curve `k` over the φ₁ value `x` inside the closed φ₂ arc, if there is one.
+    pub(crate) fn point_over(
+        &self,
+        k: usize,
+        x: &Angle,
+        y_arc: &(Angle, Angle),
+    ) -> Result<Option<Angle>, DecompositionError> {
+        let c = &self.curves[k];
+        let inside = |y: &Angle| {
+            y == &y_arc.0 || y == &y_arc.1 || y.is_strictly_between_ccw(&y_arc.0, &y_arc.1)
+        };
+        let exact_fibre = |p: ZPoly| -> Vec<Angle> {
+            Angle::roots_of(&p, c.degrees.1)
+                .into_iter()
+                .filter(inside)
+                .collect()
+        };
+        let found = match x {
+            Angle::HalfTurn => exact_fibre(c.poly.at_x_infinity(c.degrees.0)),
+            Angle::TanHalf(t) => match t.as_rational() {
+                Some(r) => exact_fibre(c.poly.eval_x(r)),
+                None => fibre_over_algebraic(c, t, inside)?,
+            },
+        };
+        match found.as_slice() {
+            [] => Ok(None),
+            [y] => Ok(Some(y.clone())),
+            _ => Err(DecompositionError::Algebra(
+                "a curve meets a vertex range twice over one φ₁",
+            )),
+        }
+    }
+}
+
+/// An f64 enclosure of a positive multiple of `(cos φ, sin φ)`.
+fn direction_enclosure(a: &Angle) -> [Interval; 2] {
+    match a {
+        Angle::HalfTurn => [Interval::point(-1.0), Interval::point(0.0)],
+        Angle::TanHalf(t) => {
+            let e = t.enclosure();
+            [Interval::point(1.0) - e * e, Interval::point(2.0) * e]
+        }
+    }
+}
+
+/// Sorts angles by their counter-clockwise offset from `start`.
+pub(crate) fn sort_along(v: &mut [Angle], start: &Angle) {
+    v.sort_by(|a, b| cmp_along(start, a, b));
+}
+
+/// Orders two angles by their counter-clockwise offset from `start`.
+pub(crate) fn cmp_along(start: &Angle, a: &Angle, b: &Angle) -> std::cmp::Ordering {
+    use std::cmp::Ordering;
+    if a == b {
+        Ordering::Equal
+    } else if a == start {
+        Ordering::Less
+    } else if b == start || b.is_strictly_between_ccw(start, a) {
+        Ordering::Greater
+    } else {
+        Ordering::Less
+    }
+}
+
+/// An exact rational interval, for certified range enclosures.
+#[derive(Clone, Debug)]
+struct QInterval {
+    lo: BigRational,
+    hi: BigRational,
+}
+
+impl QInterval {
+    fn point(x: BigRational) -> Self {
+        QInterval {
+            lo: x.clone(),
+            hi: x,
+        }
+    }
+    fn add(&self, o: &QInterval) -> QInterval {
+        QInterval {
+            lo: &self.lo + &o.lo,
+            hi: &self.hi + &o.hi,
+        }
+    }
+    fn mul(&self, o: &QInterval) -> QInterval {
+        let c = [
+            &self.lo * &o.lo,
+            &self.lo * &o.hi,
+            &self.hi * &o.lo,
+            &self.hi * &o.hi,
+        ];
+        let lo = c.iter().min().cloned().unwrap_or_default();
+        let hi = c.iter().max().cloned().unwrap_or_default();
+        QInterval { lo, hi }
+    }
+    fn contains_zero(&self) -> bool {
+        !self.lo.is_positive() && !self.hi.is_negative()
+    }
+}
+
+/// A range enclosure of `p` over the box `x × y`.
+fn enclose(p: &BiPoly, x: &QInterval, y: &QInterval) -> QInterval {
+    let horner = |c: &ZPoly, v: &QInterval| {
+        c.coeffs()
+            .iter()
+            .rev()
+            .fold(QInterval::point(BigRational::zero()), |acc, a| {
+                acc.mul(v)
+                    .add(&QInterval::point(BigRational::from_integer(a.clone())))
+            })
+    };
+    let deg = p.degree_y().unwrap_or(0);
+    (0..=deg)
+        .rev()
+        .fold(QInterval::point(BigRational::zero()), |acc, j| {
+            acc.mul(y).add(&horner(&p.coeff_y(j), x))
+        })
+}
+
+/// The points of curve `c` over an irrational `x = t` in the closed arc: the candidates are the
+/// roots of `Res_x(P, m)` for `m` the polynomial of `t` (which also carries the conjugates of
+/// `t`); those that are not roots over `t` itself are excluded by exact range enclosures on
+/// ever smaller boxes.
+fn fibre_over_algebraic(
+    c: &Curve,
+    t: &Algebraic,
+    inside: impl Fn(&Angle) -> bool,
+) -> Result<Vec<Angle>, DecompositionError> {
+    let m = t.poly().ok_or(DecompositionError::Algebra(
+        "an irrational number without a polynomial",
+    ))?;
+    let norm = c.poly.swap().resultant_y(&BiPoly::from_y(m));
+    let mut candidates: Vec<Angle> = Angle::roots_of(&norm, c.degrees.1)
+        .into_iter()
+        .filter(&inside)
+        .collect();
+    // A root at 180° is exact: the formal leading coefficient in t₂ vanishes at t.
+    candidates.retain(|y| match y {
+        Angle::HalfTurn => t.sign_of(&c.poly.coeff_y(c.degrees.1)).is_zero(),
+        Angle::TanHalf(_) => true,
+    });
+    let mut tx = t.clone();
+    let mut ys: Vec<Angle> = candidates;
+    for _ in 0..400 {
+        if ys.len() <= 1 {
+            return Ok(ys);
+        }
+        let (xl, xh) = tx.bounds();
+        let xi = QInterval {
+            lo: xl.clone(),
+            hi: xh.clone(),
+        };
+        ys.retain(|y| match y {
+            Angle::HalfTurn => true,
+            Angle::TanHalf(v) => {
+                let (yl, yh) = v.bounds();
+                enclose(&c.poly, &xi, &QInterval { lo: yl, hi: yh }).contains_zero()
+            }
+        });
+        let w = (&xh - &xl) / BigRational::from_integer(BigInt::from(16));
+        tx.refine(&w);
+        for y in ys.iter_mut() {
+            if let Angle::TanHalf(v) = y {
+                let (l, h) = v.bounds();
+                v.refine(&((h - l) / BigRational::from_integer(BigInt::from(16))));
+            }
+        }
+    }
+    Err(DecompositionError::Algebra(
+        "could not separate a fibre point from its conjugates",
+    ))
+}
