@@ -28,6 +28,7 @@
 pub mod algebra;
 pub mod arrangement;
 pub mod mechanics;
+pub mod render;
 pub mod search;
 pub mod task;
 pub mod zebra;

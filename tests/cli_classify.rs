@@ -103,3 +103,38 @@ fn classify_bad_input() {
     );
     fails(&["classify", "fixtures/nonexistent.json"], "cannot read");
 }
+
+#[test]
+fn decompose_the_figure20_slice() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let svg = dir.join("fig20.svg");
+    let json = dir.join("fig20.json");
+    let text = common::twopalm(&[
+        "decompose",
+        "fixtures/figure18.json",
+        "--theta",
+        "20",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(text.contains("12 valid rectangles"), "{text}");
+    assert!(text.contains("regions"), "{text}");
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg_text.starts_with("<svg") && svg_text.contains("<polygon"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["rectangles"].as_array().unwrap().len(), 12);
+    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(["decompose", "fixtures/figure18.json"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "a missing --theta is a usage error"
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--theta"));
+}

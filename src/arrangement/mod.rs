@@ -99,6 +99,12 @@ impl Rectangle {
     pub fn verticals(&self) -> &[Vertical] {
         &self.curves.verticals
     }
+
+    /// Where curve `k` lies over the φ₁ value `phi1` (any exact angle in the closed φ₁ arc),
+    /// within the closed φ₂ arc, if it is there.
+    pub fn curve_over(&self, k: usize, phi1: &Angle) -> Result<Option<Angle>, DecompositionError> {
+        self.curves.point_over(k, phi1, &self.y_arc)
+    }
 }
 
 /// A 2-D cell of the decomposition.

@@ -3,6 +3,7 @@
 
 mod check;
 mod classify;
+mod decompose;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -60,14 +61,34 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Decompose the (φ₁, φ₂) torus at one part orientation θ into cells of constant static
+    /// label (the paper's section 6.1 and Figure 20), certified with exact arithmetic. Prints
+    /// the counts and the regions; optionally writes a Figure 20 style SVG, the JSON form and
+    /// the canonical text dump.
+    Decompose {
+        /// The task file.
+        task: PathBuf,
+        /// Part orientation θ, degrees.
+        #[arg(long, allow_hyphen_values = true)]
+        theta: f64,
+        /// Write the diagram here (SVG).
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Write the decomposition here (JSON).
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Write the canonical text dump here.
+        #[arg(long)]
+        dump: Option<PathBuf>,
+    },
 }
 
 /// Runs the command line and returns the process exit code: 0 on success, 1 when the input is
 /// bad or the work fails, 2 on a usage error.
 pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Check { task, json } => check::run(&task, json),
+    let result: Result<(), Box<dyn std::error::Error>> = match cli.command {
+        Command::Check { task, json } => check::run(&task, json).map_err(Into::into),
         Command::Classify {
             file,
             theta,
@@ -75,7 +96,16 @@ pub(crate) fn main() -> ExitCode {
             phi2,
             kernel,
             json,
-        } => classify::run(&file, &classify::Angles { theta, phi1, phi2 }, kernel, json),
+        } => classify::run(&file, &classify::Angles { theta, phi1, phi2 }, kernel, json)
+            .map_err(Into::into),
+        Command::Decompose {
+            task,
+            theta,
+            svg,
+            json,
+            dump,
+        } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
+            .map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,367 @@
+//! The certified slice decomposition: consistency with the mechanics, topology, degenerate
+//! slices and snapshots.
+
+use std::collections::{HashSet, VecDeque};
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use twopalm::algebra::Angle;
+use twopalm::arrangement::{Location, Slice};
+use twopalm::mechanics::BoundaryKind;
+use twopalm::task::{Part, Task};
+
+type Q = BigRational;
+
+fn q(n: i64, d: i64) -> Q {
+    Q::new(BigInt::from(n), BigInt::from(d))
+}
+
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    /// A random exact angle: tan-half p/q with |p| ≤ 5q, q ≤ 1000.
+    fn angle(&mut self) -> Angle {
+        let d = (self.next() % 1000 + 1) as i64;
+        let n = (self.next() % (10 * d as u64 + 1)) as i64 - 5 * d;
+        Angle::from_tan_half(q(n, d))
+    }
+}
+
+fn slices() -> Vec<(&'static str, Slice)> {
+    let block = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    let pentagon = Task::load("fixtures/figure4.json".as_ref()).unwrap();
+    let deg = |d: f64| Angle::from_degrees(d).angle;
+    vec![
+        (
+            "figure 20 block at 20°",
+            Slice::new(&block, deg(20.0)).unwrap(),
+        ),
+        ("pentagon at 0°", Slice::new(&pentagon, deg(0.0)).unwrap()),
+        ("pentagon at 35°", Slice::new(&pentagon, deg(35.0)).unwrap()),
+        (
+            "pentagon at -110°",
+            Slice::new(&pentagon, deg(-110.0)).unwrap(),
+        ),
+    ]
+}
+
+/// Every cell's sample classifies to the cell's label, and point location agrees with the
+/// mechanics at random rational points.
+fn check_consistency(name: &str, slice: &Slice, points: usize, seed: u64) {
+    for c in &slice.cells {
+        let (label, contacts) = slice.label_at(&c.sample.0, &c.sample.1).unwrap();
+        assert_eq!(label, c.label, "{name}: cell {} sample", c.id);
+        let (a, b) = slice.rectangles[c.rect].pair;
+        assert_eq!(
+            contacts,
+            [
+                twopalm::mechanics::ContactKind::Vertex(a),
+                twopalm::mechanics::ContactKind::Vertex(b)
+            ]
+        );
+    }
+    let mut rng = Rng(seed);
+    let (mut located, mut invalid, mut on_boundary) = (0, 0, 0);
+    for _ in 0..points {
+        let (p1, p2) = (rng.angle(), rng.angle());
+        match slice.locate(&p1, &p2).unwrap() {
+            Location::Cell(c) => {
+                let (label, _) = slice.label_at(&p1, &p2).unwrap();
+                assert_eq!(
+                    label, slice.cells[c].label,
+                    "{name}: point ({p1}, {p2}) in cell {c}"
+                );
+                located += 1;
+            }
+            Location::Invalid { .. } => invalid += 1,
+            _ => on_boundary += 1,
+        }
+    }
+    println!("{name}: {} cells, {} regions; of {points} random points {located} located and checked, {invalid} on one vertex, {on_boundary} on a boundary", slice.cells.len(), slice.regions.len());
+    assert!(located > points / 2);
+}
+
+#[test]
+fn decompositions_agree_with_the_mechanics() {
+    for (i, (name, slice)) in slices().iter().enumerate() {
+        check_consistency(name, slice, 20_000, 100 + i as u64);
+    }
+}
+
+fn components(slice: &Slice, keep: &dyn Fn(usize) -> bool) -> usize {
+    let mut seen = vec![false; slice.cells.len()];
+    let mut count = 0;
+    for start in (0..slice.cells.len()).filter(|&c| keep(c)) {
+        if seen[start] {
+            continue;
+        }
+        count += 1;
+        let mut queue = VecDeque::from([start]);
+        seen[start] = true;
+        while let Some(c) = queue.pop_front() {
+            for n in slice.graph.neighbors(petgraph::graph::NodeIndex::new(c)) {
+                let n = n.index();
+                if keep(n) && !seen[n] {
+                    seen[n] = true;
+                    queue.push_back(n);
+                }
+            }
+        }
+    }
+    count
+}
+
+#[test]
+fn topology() {
+    for (name, slice) in slices() {
+        // Without the same-vertex squares the torus stays connected, across both seams.
+        assert_eq!(
+            components(&slice, &|_| true),
+            1,
+            "{name}: the cell graph is connected"
+        );
+        for r in &slice.regions {
+            let cells: HashSet<usize> = r.cells.iter().copied().collect();
+            assert_eq!(
+                components(&slice, &|c| cells.contains(&c)),
+                1,
+                "{name}: region {} is connected",
+                r.id
+            );
+        }
+        // The seam φ₁ = 0° = 360°: cells just either side of it are one cell or neighbours.
+        let eps = q(1, 1_000_000);
+        for k in 0..36 {
+            let phi2 = Angle::from_degrees(10.0 * f64::from(k) + 3.0).angle;
+            let a = slice
+                .locate(&Angle::from_tan_half(eps.clone()), &phi2)
+                .unwrap();
+            let b = slice
+                .locate(&Angle::from_tan_half(-eps.clone()), &phi2)
+                .unwrap();
+            if let (Location::Cell(a), Location::Cell(b)) = (a, b) {
+                let joined = a == b
+                    || slice.graph.contains_edge(
+                        petgraph::graph::NodeIndex::new(a),
+                        petgraph::graph::NodeIndex::new(b),
+                    );
+                assert!(joined, "{name}: cells {a} and {b} across φ₁ = 0");
+            }
+        }
+    }
+}
+
+#[test]
+fn counts_do_not_depend_on_the_starting_vertex() {
+    for path in ["fixtures/figure18.json", "fixtures/figure4.json"] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let theta = Angle::from_degrees(20.0).angle;
+        let base = Slice::new(&task, theta.clone()).unwrap();
+        let n = task.part.len();
+        for shift in 1..n {
+            let mut verts = task.part.input_vertices();
+            verts.rotate_left(shift);
+            let mut t2 = task.clone();
+            t2.part =
+                Part::from_vertices(verts, Some(task.part.input_center_of_mass().clone()), None)
+                    .unwrap();
+            let other = Slice::new(&t2, theta.clone()).unwrap();
+            assert_eq!(
+                (other.cells.len(), other.regions.len(), other.pieces.len()),
+                (base.cells.len(), base.regions.len(), base.pieces.len()),
+                "{path} starting at vertex {shift}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_contact_exactly_on_the_centre_of_mass_vertical() {
+    // A 6 × 8 block centred on its centre of mass: at tan(θ/2) = 1/3 the corner (−3, −4) turns
+    // to (0, −5), straight below the centre of mass.
+    let mut task = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    task.part = Part::from_vertices(
+        vec![
+            [q(-3, 1), q(-4, 1)],
+            [q(3, 1), q(-4, 1)],
+            [q(3, 1), q(4, 1)],
+            [q(-3, 1), q(4, 1)],
+        ],
+        None,
+        None,
+    )
+    .unwrap();
+    let theta = Angle::from_tan_half(q(1, 3));
+    let slice = Slice::new(&task, theta).unwrap();
+    // The constant boundary "contact on the centre-of-mass vertical" vanishes identically for
+    // the rectangles with palm 1 (or palm 2) on vertex 0.
+    let on_vertical =
+        slice.scene().boundary_set(0, 1).into_iter().any(|b| {
+            b.kind == BoundaryKind::ContactOnComVertical { surface: 0 } && b.poly.is_zero()
+        });
+    assert!(on_vertical);
+    check_consistency("block with a contact on the vertical", &slice, 5_000, 7);
+}
+
+#[test]
+fn three_curves_through_one_point() {
+    // Where palm 1's e⁻ line passes through palm 2's contact (a vertical line) and palm 2's e⁺
+    // line passes through palm 1's contact (a horizontal line), both edge lines are the line
+    // through the contacts, so the critical curve (e⁻, e⁺) passes through the crossing too.
+    let task = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    let slice = Slice::new(&task, Angle::from_degrees(20.0).angle).unwrap();
+    let mut found = 0;
+    for (ri, r) in slice.rectangles.iter().enumerate() {
+        let vertical = r.verticals().iter().find(|v| {
+            v.kind
+                == BoundaryKind::EdgeThroughOtherContact {
+                    surface: 0,
+                    edge: twopalm::mechanics::ConeEdge::Minus,
+                }
+        });
+        let Some(v) = vertical else { continue };
+        let xs: Vec<Angle> = Angle::roots_of(&v.poly, 2)
+            .into_iter()
+            .filter(|x| x.is_strictly_between_ccw(&r.x_arc.0, &r.x_arc.1))
+            .collect();
+        let curve = |kind: BoundaryKind| r.curves().iter().position(|c| c.kind == kind);
+        let (Some(h), Some(c)) = (
+            curve(BoundaryKind::EdgeThroughOtherContact {
+                surface: 1,
+                edge: twopalm::mechanics::ConeEdge::Plus,
+            }),
+            curve(BoundaryKind::CriticalCurve {
+                edge1: twopalm::mechanics::ConeEdge::Minus,
+                edge2: twopalm::mechanics::ConeEdge::Plus,
+            }),
+        ) else {
+            continue;
+        };
+        for x in xs {
+            let (Some(yh), Some(yc)) = (r.curve_over(h, &x).unwrap(), r.curve_over(c, &x).unwrap())
+            else {
+                continue;
+            };
+            if yh.is_strictly_between_ccw(&r.y_arc.0, &r.y_arc.1) {
+                assert_eq!(
+                    yh, yc,
+                    "rectangle {ri}: the critical curve passes through the crossing exactly"
+                );
+                assert!(r.events.contains(&x), "the triple point is an event");
+                found += 1;
+                // Labels around it, located and computed directly, agree.
+                for (dx, dy) in [(1, 1), (1, -1), (-1, 1), (-1, -1), (3, 1), (1, 3)] {
+                    let d = q(1, 10_000);
+                    let (tx, ty) = (
+                        x.tan_half().unwrap().bounds().0,
+                        yh.tan_half().unwrap().bounds().0,
+                    );
+                    let p1 = Angle::from_tan_half(tx + &d * Q::from_integer(dx.into()));
+                    let p2 = Angle::from_tan_half(ty + &d * Q::from_integer(dy.into()));
+                    if let Location::Cell(cell) = slice.locate(&p1, &p2).unwrap() {
+                        assert_eq!(slice.label_at(&p1, &p2).unwrap().0, slice.cells[cell].label);
+                    }
+                }
+            }
+        }
+    }
+    assert!(found > 0, "the slice has a triple point inside a rectangle");
+}
+
+#[test]
+fn snapshots() {
+    let block = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    let fig20 = Slice::new(&block, Angle::from_degrees(20.0).angle).unwrap();
+    insta::assert_snapshot!("figure20_dump", fig20.canonical_dump());
+    insta::assert_snapshot!(
+        "figure20_svg",
+        twopalm::render::slice_svg(&fig20, "figure 20")
+    );
+    let pentagon = Task::load("fixtures/figure4.json".as_ref()).unwrap();
+    let p = Slice::new(&pentagon, Angle::from_degrees(35.0).angle).unwrap();
+    insta::assert_snapshot!("pentagon35_dump", p.canonical_dump());
+    insta::assert_snapshot!(
+        "pentagon35_svg",
+        twopalm::render::slice_svg(&p, "pentagon at 35°")
+    );
+}
+
+/// Points spread through the open arc `(lo, hi)`, by repeated rational bisection.
+fn points_in(lo: &Angle, hi: &Angle, depth: usize) -> Vec<Angle> {
+    if depth == 0 {
+        return Vec::new();
+    }
+    let m = lo.rational_between(hi);
+    let mut out = points_in(lo, &m, depth - 1);
+    out.push(m.clone());
+    out.extend(points_in(&m, hi, depth - 1));
+    out
+}
+
+#[test]
+fn rotation_arcs_keep_the_label() {
+    use twopalm::arrangement::Axis;
+    let block = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    let slice = Slice::new(&block, Angle::from_degrees(20.0).angle).unwrap();
+    let mut checked = 0;
+    let mut ends_checked = 0;
+    let equilibria = slice
+        .cells
+        .iter()
+        .filter(|c| matches!(c.label, twopalm::mechanics::StaticLabel::Equilibrium(_)));
+    for c in equilibria.take(40) {
+        for axis in [Axis::Phi1, Axis::Phi2] {
+            let at = |m: &Angle| match axis {
+                Axis::Phi1 => (m.clone(), c.sample.1.clone()),
+                Axis::Phi2 => (c.sample.0.clone(), m.clone()),
+            };
+            let (lo, hi) = slice
+                .rotation_arc(&c.sample.0, &c.sample.1, axis)
+                .unwrap()
+                .unwrap();
+            for m in points_in(&lo, &hi, 4) {
+                let (p1, p2) = at(&m);
+                assert_eq!(
+                    slice.label_at(&p1, &p2).unwrap().0,
+                    c.label,
+                    "inside the arc"
+                );
+                checked += 1;
+            }
+            // Just past either end (10⁻¹² in tan-half) the label is another, or the palms share
+            // a vertex.
+            let own = match axis {
+                Axis::Phi1 => slice.rectangles[c.rect].pair.1,
+                Axis::Phi2 => slice.rectangles[c.rect].pair.0,
+            };
+            let tiny = q(1, 1_000_000_000_000);
+            for (end, sign) in [(&hi, 1), (&lo, -1)] {
+                let Some(t) = end.tan_half() else { continue };
+                let (a, b) = t.bounds();
+                let past = if sign > 0 { b + &tiny } else { a - &tiny };
+                let m = Angle::from_tan_half(past);
+                let (p1, p2) = at(&m);
+                let moving = if axis == Axis::Phi1 { &p1 } else { &p2 };
+                let vertex = slice
+                    .arcs
+                    .iter()
+                    .position(|(l, h)| moving.is_strictly_between_ccw(l, h));
+                if vertex != Some(own) {
+                    let label = slice.label_at(&p1, &p2).unwrap().0;
+                    assert_ne!(label, c.label, "just past the arc's end the label changes");
+                }
+                ends_checked += 1;
+            }
+        }
+    }
+    assert!(
+        checked > 500 && ends_checked > 40,
+        "{checked} {ends_checked}"
+    );
+}
