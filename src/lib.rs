@@ -19,8 +19,8 @@
 //!
 //! ## Stages
 //!
-//! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → mechanics → [`arrangement`] → [`search`] →
-//! execution and the [`zebra`] executive.
+//! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → [`mechanics`] → [`arrangement`] →
+//! [`search`] → execution, the [`zebra`] executive and [`render`].
 
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]

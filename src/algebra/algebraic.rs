@@ -72,6 +72,17 @@ impl Root {
 
     fn with_sign(poly: Arc<ZPoly>, lo: BigRational, hi: BigRational, sign_lo: Sign) -> Root {
         let enc = Interval::new(floor_f64(&lo), ceil_f64(&hi));
+        Self::with_enclosure(poly, lo, hi, sign_lo, enc)
+    }
+
+    /// As [`Root::with_sign`] with the f64 enclosure of `[lo, hi]` already known.
+    fn with_enclosure(
+        poly: Arc<ZPoly>,
+        lo: BigRational,
+        hi: BigRational,
+        sign_lo: Sign,
+        enc: Interval,
+    ) -> Root {
         Root {
             poly,
             lo,
@@ -390,6 +401,9 @@ impl Algebraic {
         if let Some(s) = q.eval_interval(root.enclosure()).sign() {
             return s;
         }
+        if *q == *root.poly {
+            return Sign::Zero;
+        }
         // Zero exactly when q shares the root: the gcd changes sign on the interval. (The gcd
         // divides the defining polynomial, which is nonzero at both ends.)
         let g = q.gcd(&root.poly);
@@ -466,10 +480,8 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
     let mut prev_hi: Option<BigRational> = None;
     for r in approx {
         let ulp = (r.abs().next_up() - r.abs()).max(f64::MIN_POSITIVE);
-        let (lo, hi) = (
-            f64_to_rational(r - 4096.0 * ulp)?,
-            f64_to_rational(r + 4096.0 * ulp)?,
-        );
+        let (lf, hf) = (r - 4096.0 * ulp, r + 4096.0 * ulp);
+        let (lo, hi) = (f64_to_rational(lf)?, f64_to_rational(hf)?);
         if prev_hi.as_ref().is_some_and(|h| &lo <= h) {
             return None;
         }
@@ -479,7 +491,13 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         }
         prev_hi = Some(hi.clone());
         out.push(Algebraic {
-            repr: Repr::Root(Root::with_sign(Arc::clone(&poly), lo, hi, sl)),
+            repr: Repr::Root(Root::with_enclosure(
+                Arc::clone(&poly),
+                lo,
+                hi,
+                sl,
+                Interval::new(lf, hf),
+            )),
         });
     }
     Some(out)
