@@ -1,6 +1,8 @@
 //! The certified slice decomposition: consistency with the mechanics, topology, degenerate
 //! slices and snapshots.
 
+mod common;
+
 use std::collections::{HashSet, VecDeque};
 
 use num_bigint::BigInt;
@@ -14,23 +16,6 @@ type Q = BigRational;
 
 fn q(n: i64, d: i64) -> Q {
     Q::new(BigInt::from(n), BigInt::from(d))
-}
-
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    /// A random exact angle: tan-half p/q with |p| ≤ 5q, q ≤ 1000.
-    fn angle(&mut self) -> Angle {
-        let d = (self.next() % 1000 + 1) as i64;
-        let n = (self.next() % (10 * d as u64 + 1)) as i64 - 5 * d;
-        Angle::from_tan_half(q(n, d))
-    }
 }
 
 fn slices() -> Vec<(&'static str, Slice)> {
@@ -66,10 +51,13 @@ fn check_consistency(name: &str, slice: &Slice, points: usize, seed: u64) {
             ]
         );
     }
-    let mut rng = Rng(seed);
+    let mut rng = common::Rng(seed);
     let (mut located, mut invalid, mut on_boundary) = (0, 0, 0);
     for _ in 0..points {
-        let (p1, p2) = (rng.angle(), rng.angle());
+        let (p1, p2) = (
+            Angle::from_tan_half(rng.rational(5, 1000)),
+            Angle::from_tan_half(rng.rational(5, 1000)),
+        );
         match slice.locate(&p1, &p2).unwrap() {
             Location::Cell(c) => {
                 let (label, _) = slice.label_at(&p1, &p2).unwrap();

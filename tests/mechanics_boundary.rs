@@ -2,6 +2,8 @@
 //! between neighbouring exact samples is explained by a boundary polynomial changing sign there,
 //! or by a contact vertex changing. Without the axis-parallel lines this fails.
 
+mod common;
+
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::One;
@@ -10,20 +12,6 @@ use twopalm::mechanics::{Boundary, BoundaryKind, ContactKind, Scene};
 use twopalm::task::Task;
 
 type Q = BigRational;
-
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next() % 1_000_000) as f64 / 1_000_000.0
-    }
-}
 
 /// An exact tan-half near `deg` degrees (denominator at most 10⁹, so samples are dense).
 fn tan_half(deg: f64) -> Q {
@@ -45,7 +33,7 @@ fn unexplained(
     steps: usize,
     keep: &dyn Fn(&Boundary) -> bool,
 ) -> (usize, usize) {
-    let mut rng = Rng(seed);
+    let mut rng = common::Rng(seed);
     let (mut changes, mut bad) = (0, 0);
     for _ in 0..paths {
         let theta = Angle::from_tan_half(tan_half(rng.uniform(-179.0, 179.0)));

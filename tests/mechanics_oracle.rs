@@ -6,6 +6,8 @@
 //! enumeration — for every subset of at most three generators it solves `Σ λᵢ wᵢ = g` by exact
 //! Gaussian elimination and looks for a solution with `λ ≥ 0`.
 
+mod common;
+
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -20,24 +22,6 @@ fn q(n: i64, d: i64) -> Q {
 }
 
 /// A tiny deterministic generator, so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-
-    /// A rational in [−range, range] with denominator up to 997.
-    fn rational(&mut self, range: i64) -> Q {
-        let d = (self.next() % 997 + 1) as i64;
-        let n = (self.next() % (2 * range as u64 * d as u64 + 1)) as i64 - range * d;
-        q(n, d)
-    }
-}
-
 /// Exact unit direction of tan-half `t`.
 fn unit(t: &Q) -> [Q; 2] {
     let one = Q::one();
@@ -173,12 +157,12 @@ fn oracle(vertices: &[[Q; 2]], s: &Q, t: [&Q; 2], mu: [&Q; 2]) -> Oracle {
 fn run(task_path: &str, seed: u64, count: usize) -> (usize, usize) {
     let task = Task::load(task_path.as_ref()).unwrap();
     let vertices: Vec<[Q; 2]> = task.part.vertices().to_vec();
-    let mut rng = Rng(seed);
+    let mut rng = common::Rng(seed);
     let (mut equilibria, mut slides) = (0, 0);
     for case in 0..count {
-        let s = rng.rational(3);
-        let t1 = rng.rational(4);
-        let t2 = rng.rational(4);
+        let s = rng.rational(3, 997);
+        let t1 = rng.rational(4, 997);
+        let t2 = rng.rational(4, 997);
         let scene = Scene::two_palms(
             &task,
             Angle::from_tan_half(s.clone()),

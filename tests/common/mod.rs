@@ -1,4 +1,5 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the integration tests. Each test binary uses a different subset.
+#![allow(dead_code)]
 
 use std::process::Command;
 
@@ -38,4 +39,29 @@ fn round_floats(v: serde_json::Value) -> serde_json::Value {
 pub(crate) fn snapshot_json(text: &str) -> String {
     let v: serde_json::Value = serde_json::from_str(text).unwrap();
     serde_json::to_string_pretty(&round_floats(v)).unwrap()
+}
+
+/// A small deterministic generator (xorshift), so that failures reproduce.
+pub(crate) struct Rng(pub(crate) u64);
+
+impl Rng {
+    /// The next 64 random bits.
+    pub(crate) fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    /// A rational `p/q` in `[−range, range]` with `1 ≤ q ≤ max_den`.
+    pub(crate) fn rational(&mut self, range: i64, max_den: u64) -> num_rational::BigRational {
+        let d = (self.next() % max_den + 1) as i64;
+        let n = (self.next() % (2 * range as u64 * d as u64 + 1)) as i64 - range * d;
+        num_rational::BigRational::new(n.into(), d.into())
+    }
+
+    /// A float uniform in `[lo, hi)`, on a grid of 10⁻⁶ of the range.
+    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() % 1_000_000) as f64 / 1_000_000.0
+    }
 }
