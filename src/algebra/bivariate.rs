@@ -62,6 +62,11 @@ impl BiPoly {
         )
     }
 
+    /// The product `p(x)·q(y)`.
+    pub fn outer(p: &ZPoly, q: &ZPoly) -> Self {
+        Self::new(q.coeffs().iter().map(|c| p.scale(c)).collect())
+    }
+
     /// The constant `c`.
     pub fn constant(c: BigInt) -> Self {
         Self::from_x(ZPoly::constant(c))

@@ -161,15 +161,30 @@ impl Scene {
             BiPoly::constant(BigInt::one()),
             BiPoly::default(),
         ];
+        // The edge directions as polynomials in one tan-half each.
+        let dir = |surface: usize, e: ConeEdge| -> [ZPoly; 2] {
+            let mu = &self.surfaces()[surface].mu;
+            let (m, q) = (mu.numer().clone(), mu.denom().clone());
+            let m = if e == ConeEdge::Minus { -m } else { m };
+            [0, 1].map(|k| &n[k].scale(&q) + &t[k].scale(&m))
+        };
         let mut out = Vec::new();
         for e1 in ConeEdge::BOTH {
+            let [d1x, d1y] = dir(0, e1);
+            // det(g, w₁, w₂) = −(d₁ₓ·p₂ₓ·d₂ᵧ + (d₁ₓ·(p₁ᵧ − p₂ᵧ) − d₁ᵧ·p₁ₓ)·d₂ₓ): a sum of two
+            // products of a polynomial in t₁ and one in t₂.
+            let a = d1x.scale(&p[1][0]);
+            let b = &d1x.scale(&(&p[0][1] - &p[1][1])) - &d1y.scale(&p[0][0]);
             for e2 in ConeEdge::BOTH {
+                let [d2x, d2y] = dir(1, e2);
+                let poly = -(BiPoly::outer(&a, &d2y) + BiPoly::outer(&b, &d2x));
+                debug_assert_eq!(poly, det3(&[g.clone(), wrench(0, e1), wrench(1, e2)]));
                 out.push(Boundary {
                     kind: BoundaryKind::CriticalCurve {
                         edge1: e1,
                         edge2: e2,
                     },
-                    poly: det3(&[g.clone(), wrench(0, e1), wrench(1, e2)]),
+                    poly,
                     degrees: (2, 2),
                 });
             }
