@@ -214,13 +214,19 @@ impl BiPoly {
     /// The gcd of the coefficients in `y`: a polynomial in `x` whose real roots are vertical
     /// lines contained in the curve.
     pub fn content_x(&self) -> ZPoly {
-        self.by_y.iter().fold(ZPoly::default(), |g, c| {
-            if g.is_zero() {
-                c.primitive_part()
-            } else {
-                g.gcd(c)
+        // gcd tries a modular coprimality test first, which settles the usual case.
+        let mut nonzero = self.by_y.iter().filter(|c| !c.is_zero());
+        let Some(first) = nonzero.next() else {
+            return ZPoly::default();
+        };
+        let mut g = first.clone();
+        for c in nonzero {
+            g = g.gcd(c);
+            if g.is_constant() {
+                break;
             }
-        })
+        }
+        g.primitive_part()
     }
 
     /// Divides every coefficient in `y` by the polynomial `d(x)`, which must divide them all.

@@ -271,6 +271,24 @@ impl RectCurves {
         misses(&d) && misses(&[-d[0], -d[1]])
     }
 
+    /// The direction of curve `k`'s point over the rational φ₁ with tan-half pair `h`, within
+    /// the closed φ₂ arc `arc`, if the curve is there.
+    pub(crate) fn direction_over(
+        &self,
+        k: usize,
+        h: &[BigInt; 2],
+        arc: &[Direction; 2],
+    ) -> Option<Direction> {
+        let (c1, c2) = &self.forms[k];
+        let dx = self.curves[k].degrees.0;
+        let d = [hom_eval(c1, dx, h), BigInt::from(2) * hom_eval(c2, dx, h)];
+        if d[0].is_zero() && d[1].is_zero() {
+            return None;
+        }
+        let neg = [-d[0].clone(), -d[1].clone()];
+        [d, neg].into_iter().find(|v| in_closed_arc(v, arc))
+    }
+
     /// Whether two bounds (sides or curves) meet over the φ₁ value `x`.
     pub(crate) fn meet(&self, u: Bound, v: Bound, x: &Angle) -> bool {
         let zero = |(r, d): &(ZPoly, usize)| x.sign_of(r, *d) == Sign::Zero;
@@ -314,6 +332,84 @@ impl RectCurves {
             )),
         }
     }
+}
+
+/// A direction: a nonzero integer vector standing for the angle it points at. Fibre points over
+/// rational φ₁ are directions, exactly, with no square roots: comparing two is the sign of a
+/// cross product.
+pub type Direction = [BigInt; 2];
+
+/// `a × b`.
+pub(crate) fn cross(a: &Direction, b: &Direction) -> BigInt {
+    &a[0] * &b[1] - &a[1] * &b[0]
+}
+
+/// The homogeneous integer tan-half pair `(c, d)` of a rational angle: `(q, p)` for
+/// `tan(φ/2) = p/q`, `(0, 1)` for 180°; `None` for an irrational angle.
+pub(crate) fn pair_of(x: &Angle) -> Option<[BigInt; 2]> {
+    match x {
+        Angle::HalfTurn => Some([BigInt::zero(), BigInt::from(1)]),
+        Angle::TanHalf(t) => t
+            .as_rational()
+            .map(|r| [r.denom().clone(), r.numer().clone()]),
+    }
+}
+
+/// The direction `(c² − d², 2cd)` of a homogeneous tan-half pair.
+pub(crate) fn pair_direction(h: &[BigInt; 2]) -> Direction {
+    let [c, d] = h;
+    [c * c - d * d, BigInt::from(2) * c * d]
+}
+
+/// `Σ aⱼ dʲ c^(deg−j)`: the value of `p` (formal degree `deg`) at the pair `(c, d)`, times
+/// `c^deg`.
+fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
+    let [c, d] = h;
+    let mut acc = BigInt::zero();
+    for j in (0..=deg).rev() {
+        acc = acc * d + p.coeff(j) * num_traits::pow(c.clone(), deg - j);
+    }
+    acc
+}
+
+/// Whether `d` lies in the closed arc from `arc[0]` counter-clockwise to `arc[1]` (shorter than a
+/// half turn).
+fn in_closed_arc(d: &Direction, arc: &[Direction; 2]) -> bool {
+    !cross(&arc[0], d).is_negative() && !cross(d, &arc[1]).is_negative()
+}
+
+/// Whether `d` lies strictly inside the arc.
+pub(crate) fn strictly_inside(d: &Direction, arc: &[Direction; 2]) -> bool {
+    cross(&arc[0], d).is_positive() && cross(d, &arc[1]).is_positive()
+}
+
+/// A rational-tan-half angle pointing strictly between the directions `u` and `v` (`v` less
+/// than a half turn counter-clockwise of `u`): an f64 guess at the bisector, rounded to the
+/// shortest dyadic that still checks out exactly.
+pub(crate) fn angle_between(u: &Direction, v: &Direction) -> Angle {
+    let f = |x: &BigInt| num_traits::ToPrimitive::to_f64(x).unwrap_or(0.0);
+    let (au, mut av) = (f(&u[1]).atan2(f(&u[0])), f(&v[1]).atan2(f(&v[0])));
+    if av <= au {
+        av += std::f64::consts::TAU;
+    }
+    let t = ((au + av) / 4.0).tan();
+    if t.is_finite() {
+        let mut scale = 1.0f64;
+        for _ in 0..64 {
+            if let Some(q) = crate::algebra::f64_to_rational((t * scale).round() / scale) {
+                let h = [q.denom().clone(), q.numer().clone()];
+                let d = pair_direction(&h);
+                if strictly_inside(&d, &[u.clone(), v.clone()]) {
+                    return Angle::from_tan_half(q);
+                }
+            }
+            scale *= 2.0;
+        }
+    }
+    // The exact way, through the tan-halves of both directions.
+    let q = |x: &BigInt| BigRational::from_integer(x.clone());
+    Angle::from_direction(&q(&u[0]), &q(&u[1]))
+        .rational_between(&Angle::from_direction(&q(&v[0]), &q(&v[1])))
 }
 
 /// An f64 enclosure of a positive multiple of `(cos φ, sin φ)`.

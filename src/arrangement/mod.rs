@@ -25,7 +25,9 @@ mod curves;
 mod query;
 mod text;
 
+use num_integer::Integer;
 use num_rational::BigRational;
+use num_traits::Zero;
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::Serialize;
 
@@ -33,11 +35,11 @@ use crate::algebra::{Angle, ExactKernel};
 use crate::mechanics::{vertex_phi_range, BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
-pub use curves::{Bound, Curve, Vertical};
+pub use curves::{Bound, Curve, Direction, Vertical};
 pub use query::{Axis, Location};
-pub use text::angle_text;
+pub use text::{angle_text, direction_text};
 
-use curves::{cmp_along, RectCurves};
+use curves::{angle_between, cmp_along, cross, pair_of, strictly_inside, RectCurves};
 
 /// Why a slice cannot be decomposed.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -67,8 +69,9 @@ pub struct Strip {
     pub sample: Angle,
     /// From the lower side up: `Lower`, the curves in order, `Upper`.
     pub bounds: Vec<Bound>,
-    /// The curves' φ₂ over the sample, in the same order as the curves in `bounds`.
-    pub positions: Vec<Angle>,
+    /// The curves' φ₂ over the sample as exact directions (integer vectors along
+    /// `(cos φ₂, sin φ₂)`), in the same order as the curves in `bounds`.
+    pub positions: Vec<Direction>,
     /// The cells from the lower side up (`bounds.len() − 1` of them).
     pub cells: Vec<usize>,
 }
@@ -180,6 +183,8 @@ pub struct Slice {
     scene: Scene,
     /// The φ arc of each vertex (the same for both palms).
     pub arcs: Vec<(Angle, Angle)>,
+    /// The same arcs' ends as exact directions (the inward normals of the edges).
+    pub arc_dirs: Vec<[Direction; 2]>,
     /// The valid rectangles.
     pub rectangles: Vec<Rectangle>,
     /// The 2-D cells.
@@ -208,9 +213,18 @@ impl Slice {
             .map(|j| vertex_phi_range(scene.part().vertices(), scene.theta(), j))
             .collect::<Option<_>>()
             .ok_or(DecompositionError::IrrationalTheta)?;
+        // The inward normal of edge k, as an integer vector: the edge turned a quarter left.
+        let normal = |k: usize| -> Direction {
+            let (p, q) = (scene.world_offset(k), scene.world_offset(k + 1));
+            let v = [-(&q[1] - &p[1]), &q[0] - &p[0]];
+            let den = v[0].denom().lcm(v[1].denom());
+            v.map(|c| (c * BigRational::from_integer(den.clone())).to_integer())
+        };
+        let arc_dirs = (0..n).map(|j| [normal(j + n - 1), normal(j)]).collect();
         let mut slice = Slice {
             scene,
             arcs,
+            arc_dirs,
             rectangles: Vec::new(),
             cells: Vec::new(),
             pieces: Vec::new(),
@@ -271,27 +285,33 @@ impl Slice {
         let mut strips = Vec::new();
         for (j, w) in ends.windows(2).enumerate() {
             let sample = w[0].rational_between(&w[1]);
-            let mut over: Vec<(Angle, usize)> = Vec::new();
+            let h = pair_of(&sample).ok_or(DecompositionError::Algebra(
+                "a strip sample is not rational",
+            ))?;
+            let y_dirs = self.arc_dirs[b].clone();
+            // Over a rational φ₁ each curve is one exact direction: no square roots.
+            let mut over: Vec<(Direction, usize)> = Vec::new();
             for k in 0..curves.curves.len() {
-                if let Some(y) = curves.point_over(k, &sample, &y_arc)? {
+                if let Some(d) = curves.direction_over(k, &h, &y_dirs) {
                     // A curve lying along a side over a whole strip is that side.
-                    if y != y_arc.0 && y != y_arc.1 {
-                        over.push((y, k));
+                    if strictly_inside(&d, &y_dirs) {
+                        over.push((d, k));
                     }
                 }
             }
-            over.sort_by(|p, q| cmp_along(&y_arc.0, &p.0, &q.0));
-            over.dedup_by(|p, q| p.0 == q.0);
+            // Inside an arc shorter than a half turn, u comes before v when u × v > 0.
+            over.sort_by(|p, q| cross(&q.0, &p.0).sign().cmp(&num_bigint::Sign::NoSign));
+            over.dedup_by(|p, q| cross(&p.0, &q.0).is_zero());
             let mut bounds = vec![Bound::Lower];
             bounds.extend(over.iter().map(|(_, k)| Bound::Curve(*k)));
             bounds.push(Bound::Upper);
-            let positions: Vec<Angle> = over.into_iter().map(|(y, _)| y).collect();
-            let mut ys = vec![y_arc.0.clone()];
+            let positions: Vec<Direction> = over.into_iter().map(|(d, _)| d).collect();
+            let mut ys = vec![y_dirs[0].clone()];
             ys.extend(positions.iter().cloned());
-            ys.push(y_arc.1.clone());
+            ys.push(y_dirs[1].clone());
             let mut cells = Vec::new();
             for (i, yw) in ys.windows(2).enumerate() {
-                let sy = yw[0].rational_between(&yw[1]);
+                let sy = angle_between(&yw[0], &yw[1]);
                 let (label, contacts) =
                     self.label_at(&sample, &sy)
                         .ok_or(DecompositionError::Algebra(

@@ -4,7 +4,7 @@
 use crate::algebra::Angle;
 use crate::mechanics::StaticLabel;
 
-use super::curves::cmp_along;
+use super::curves::{cmp_along, cross, pair_direction, pair_of};
 use super::{Bound, DecompositionError, Slice};
 
 /// Where a point of the torus lies in a slice.
@@ -70,6 +70,35 @@ impl Slice {
             .iter()
             .find(|s| phi1.is_strictly_between_ccw(&s.x_range.0, &s.x_range.1))
             .ok_or(DecompositionError::Inconsistent { a, b })?;
+        // Over a rational φ₁ the curves are exact directions: compare by cross products.
+        if let (Some(h), Some(hy)) = (pair_of(phi1), pair_of(phi2)) {
+            let dy = pair_direction(&hy);
+            let arc = &self.arc_dirs[b];
+            for (i, bound) in strip.bounds.iter().enumerate().skip(1) {
+                let d = match bound {
+                    Bound::Upper => return Ok(Location::Cell(strip.cells[i - 1])),
+                    Bound::Lower => continue,
+                    Bound::Curve(k) => r
+                        .curves
+                        .direction_over(*k, &h, arc)
+                        .ok_or(DecompositionError::Inconsistent { a, b })?,
+                };
+                match cross(&dy, &d).sign() {
+                    num_bigint::Sign::Plus => return Ok(Location::Cell(strip.cells[i - 1])),
+                    num_bigint::Sign::NoSign => {
+                        let Bound::Curve(k) = bound else {
+                            unreachable!()
+                        };
+                        return Ok(Location::Curve {
+                            rect: ri,
+                            curve: *k,
+                        });
+                    }
+                    num_bigint::Sign::Minus => {}
+                }
+            }
+            return Err(DecompositionError::Inconsistent { a, b });
+        }
         // Walk up the strip's curves, placed exactly over this φ₁.
         for (i, bound) in strip.bounds.iter().enumerate().skip(1) {
             let y = match bound {

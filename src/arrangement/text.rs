@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::algebra::{Algebraic, Angle};
 
-use super::{Adjacency, Bound, Slice};
+use super::{Adjacency, Bound, Direction, Slice};
 
 /// An exact angle as canonical text.
 pub fn angle_text(a: &Angle) -> String {
@@ -31,6 +31,15 @@ pub fn angle_text(a: &Angle) -> String {
             }
         }
     }
+}
+
+/// An exact direction as canonical text: the primitive integer vector and its angle.
+pub fn direction_text(d: &Direction) -> String {
+    use num_integer::Integer;
+    let g = d[0].gcd(&d[1]);
+    let f = |x: &num_bigint::BigInt| num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
+    let deg = f(&d[1]).atan2(f(&d[0])).to_degrees().rem_euclid(360.0);
+    format!("along ({}, {}) ({deg:.9}°)", &d[0] / &g, &d[1] / &g)
 }
 
 impl Slice {
@@ -75,8 +84,8 @@ impl Slice {
                 let mut k = 0;
                 for b in &st.bounds {
                     if let Bound::Curve(c) = b {
-                        let _ =
-                            writeln!(s, "    curve {c} at φ₂ = {}", angle_text(&st.positions[k]));
+                        let d = &st.positions[k];
+                        let _ = writeln!(s, "    curve {c} at φ₂ {}", direction_text(d));
                         k += 1;
                     }
                 }
