@@ -65,6 +65,36 @@ fn comparison(c: &mut Criterion) {
             )
         },
     );
+    // Closer than f64 can tell (about 1.5·10⁻²¹ apart): the comparison must refine exactly.
+    let ten20 = num_bigint::BigInt::from(10).pow(20);
+    let close = ZPoly::new(vec![
+        -(num_bigint::BigInt::from(2) * &ten20 + num_bigint::BigInt::from(1)),
+        0.into(),
+        0.into(),
+        0.into(),
+        ten20,
+    ]);
+    let d = Algebraic::real_roots(&close)[1].clone();
+    assert!(a < d);
+    c.bench_function(
+        "compare/two degree-4 algebraic numbers 1.5e-21 apart",
+        |bench| {
+            bench.iter_batched(
+                || (a.clone(), d.clone()),
+                |(a, d)| a.cmp(&d),
+                BatchSize::SmallInput,
+            )
+        },
+    );
+    // With isolation included: make both 1.5e-13-apart numbers, then compare.
+    let (pa, pb) = (
+        ZPoly::from_i64s(&[-2, 0, 0, 0, 1]),
+        ZPoly::from_i64s(&[-2_000_000_000_001, 0, 0, 0, 1_000_000_000_000]),
+    );
+    c.bench_function(
+        "compare/isolate two degree-4 numbers 1.5e-13 apart, then compare",
+        |bench| bench.iter(|| Algebraic::real_roots(&pa)[1].cmp(&Algebraic::real_roots(&pb)[1])),
+    );
 }
 
 criterion_group!(benches, isolation, comparison);

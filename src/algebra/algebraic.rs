@@ -165,8 +165,9 @@ impl Root {
         }
         let guess = x;
         let ulp = (guess.abs().next_up() - guess.abs()).max(f64::MIN_POSITIVE);
-        // A bracket 2²⁴ ulps wide is still tight, and the filter decides its end signs.
-        for spread in [16_777_216.0, 4096.0, 64.0, 2.0] {
+        // A bracket 64 ulps wide is tight, and the f64 filter usually decides its end signs;
+        // wider ones catch a poor guess, and 2 ulps is the last resort.
+        for spread in [64.0, 4096.0, 16_777_216.0, 2.0] {
             let (Some(lo), Some(hi)) = (
                 f64_to_rational(guess - spread * ulp),
                 f64_to_rational(guess + spread * ulp),
@@ -334,10 +335,8 @@ impl Algebraic {
         let Repr::Root(root) = &mut self.repr else {
             return;
         };
-        let mut jumped = false;
         while &root.width() >= width {
-            let step = refine_step(root, jumped);
-            jumped = true;
+            let step = refine_step(root);
             if let Step::Exact(x) = step {
                 self.repr = Repr::Rational(x);
                 return;
@@ -386,7 +385,7 @@ impl Algebraic {
                     continue;
                 }
             }
-            if let Step::Exact(x) = refine_step(root, false) {
+            if let Step::Exact(x) = refine_step(root) {
                 me.repr = Repr::Rational(x);
             }
         }
@@ -533,18 +532,16 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
             return Ordering::Equal;
         }
     }
-    let mut jumped = false;
     loop {
         // A step that lands exactly on a root turns that side into a rational.
-        match refine_step(&mut a, jumped) {
+        match refine_step(&mut a) {
             Step::Exact(x) => return b.cmp_rational(&x).reverse(),
             Step::Narrower | Step::Stuck => {}
         }
-        match refine_step(&mut b, jumped) {
+        match refine_step(&mut b) {
             Step::Exact(y) => return a.cmp_rational(&y),
             Step::Narrower | Step::Stuck => {}
         }
-        jumped = true;
         if a.hi <= b.lo {
             return Ordering::Less;
         }
@@ -554,15 +551,13 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
     }
 }
 
-/// One refinement step: the certified Newton jump the first time, bisection afterwards.
-fn refine_step(r: &mut Root, jumped: bool) -> Step {
-    if !jumped {
-        match r.tighten() {
-            Step::Stuck => {}
-            s => return s,
-        }
+/// One refinement step: a certified Newton jump while one still narrows the interval (brackets
+/// of 64 down to 2 ulps), bisection once f64 can do no more.
+fn refine_step(r: &mut Root) -> Step {
+    match r.tighten() {
+        Step::Stuck => r.bisect(),
+        s => s,
     }
-    r.bisect()
 }
 
 impl Ord for Algebraic {
