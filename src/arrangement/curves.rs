@@ -216,8 +216,8 @@ impl RectCurves {
     pub(crate) fn events(&self, x_arc: &(Angle, Angle), y_arc: &(Angle, Angle)) -> Vec<Angle> {
         let mut out: Vec<Angle> = Vec::new();
         let mut add = |p: &ZPoly, formal: usize, keep: &dyn Fn(&Angle) -> bool| {
-            for r in Angle::roots_of(p, formal) {
-                if r.is_strictly_between_ccw(&x_arc.0, &x_arc.1) && keep(&r) {
+            for r in roots_in_arc(p, formal, x_arc) {
+                if keep(&r) {
                     out.push(r);
                 }
             }
@@ -237,9 +237,6 @@ impl RectCurves {
             for (r, d) in pair {
                 add(r, *d, &|_| true);
             }
-        }
-        if Angle::HalfTurn.is_strictly_between_ccw(&x_arc.0, &x_arc.1) {
-            out.push(Angle::HalfTurn);
         }
         sort_along(&mut out, &x_arc.0);
         out.dedup();
@@ -421,6 +418,15 @@ fn direction_enclosure(a: &Angle) -> [Interval; 2] {
             [Interval::point(1.0) - e * e, Interval::point(2.0) * e]
         }
     }
+}
+
+/// The roots of `p` (formal degree `formal` in the tan-half) strictly inside the open arc.
+fn roots_in_arc(p: &ZPoly, formal: usize, arc: &(Angle, Angle)) -> Vec<Angle> {
+    let inside = |r: &Angle| r.is_strictly_between_ccw(&arc.0, &arc.1);
+    Angle::roots_of(p, formal)
+        .into_iter()
+        .filter(inside)
+        .collect()
 }
 
 /// Sorts angles by their counter-clockwise offset from `start`.

@@ -20,12 +20,11 @@ fn friction_angle_deg(mu: &BigRational) -> f64 {
 pub(crate) fn run(path: &Path, as_json: bool) -> Result<(), TaskError> {
     let task = Task::load(path)?;
     if as_json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default()
+        super::emit(
+            &(serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default() + "\n"),
         );
     } else {
-        print!("{}", report_text(&task));
+        super::emit(&report_text(&task));
     }
     Ok(())
 }

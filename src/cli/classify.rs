@@ -82,12 +82,13 @@ pub(crate) fn run(
         KernelChoice::F64 => loaded.scene.classify::<F64Kernel>(&loaded.initial),
     };
     if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report_json(&loaded, &c)).unwrap_or_default()
+        super::emit(
+            &(serde_json::to_string_pretty(&report_json(&loaded, &c)).unwrap_or_default()
+                + "
+"),
         );
     } else {
-        print!("{}", report_text(&loaded, &c));
+        super::emit(&report_text(&loaded, &c));
     }
     Ok(())
 }

@@ -1,5 +1,6 @@
 //! `twopalm decompose`: the certified decomposition of one θ slice.
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use twopalm::algebra::{filter_stats, reset_filter_stats, Angle};
@@ -42,14 +43,17 @@ pub(crate) fn run(task_path: &Path, theta_deg: f64, out: &Outputs) -> Result<(),
     let slice = Slice::new(&task, theta.angle.clone())?;
     let elapsed = start.elapsed();
     let stats = filter_stats();
-    println!(
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
         "{}: slice at θ = {}° (exact: tan-half {}, {:+.1e}° from the request)",
         task.name,
         theta.requested_deg,
         theta.tan_half_text(),
         theta.error_deg
     );
-    println!(
+    let _ = writeln!(
+        s,
         "  {} valid rectangles, {} cells, {} curve pieces, {} adjacencies, {} regions; {:.1} ms, {:.1}% of signs decided by the f64 filters",
         slice.rectangles.len(),
         slice.cells.len(),
@@ -59,11 +63,15 @@ pub(crate) fn run(task_path: &Path, theta_deg: f64, out: &Outputs) -> Result<(),
         elapsed.as_secs_f64() * 1e3,
         100.0 * stats.filter_rate()
     );
-    println!("  regions (label: the paper's code at the region's sample point):");
+    let _ = writeln!(
+        s,
+        "  regions (label: the paper's code at the region's sample point):"
+    );
     for (i, r) in slice.regions.iter().enumerate() {
         let c = &slice.cells[r.cells[0]];
         let rect = &slice.rectangles[c.rect];
-        println!(
+        let _ = writeln!(
+        s,
             "    region {i}: {} ({}), palm 1 on vertex {}, palm 2 on vertex {}, {} cells, sample φ₁ = {:.3}°, φ₂ = {:.3}°",
             slice.region_letter(i).letter(),
             r.label.letter(),
@@ -80,18 +88,19 @@ pub(crate) fn run(task_path: &Path, theta_deg: f64, out: &Outputs) -> Result<(),
             task.name, theta.requested_deg, task.friction[0], task.friction[1]
         );
         write(p, &slice_svg(&slice, &title))?;
-        println!("  wrote {}", p.display());
+        let _ = writeln!(s, "  wrote {}", p.display());
     }
     if let Some(p) = &out.json {
         write(
             p,
             &serde_json::to_string_pretty(&slice.to_json()).unwrap_or_default(),
         )?;
-        println!("  wrote {}", p.display());
+        let _ = writeln!(s, "  wrote {}", p.display());
     }
     if let Some(p) = &out.dump {
         write(p, &slice.canonical_dump())?;
-        println!("  wrote {}", p.display());
+        let _ = writeln!(s, "  wrote {}", p.display());
     }
+    super::emit(&s);
     Ok(())
 }

@@ -83,6 +83,19 @@ enum Command {
     },
 }
 
+/// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
+/// instead of panicking the way `print!` does.
+pub(crate) fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("error: cannot write the output: {e}");
+            std::process::exit(1);
+        }
+    }
+}
+
 /// Runs the command line and returns the process exit code: 0 on success, 1 when the input is
 /// bad or the work fails, 2 on a usage error.
 pub(crate) fn main() -> ExitCode {
