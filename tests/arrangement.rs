@@ -353,3 +353,26 @@ fn rotation_arcs_keep_the_label() {
         "{checked} {ends_checked}"
     );
 }
+
+#[test]
+fn locate_at_irrational_angles() {
+    // φ₁ along (1, 2) has an irrational tan-half; a rational point 10⁻¹² away in tan-half lies
+    // in the same cell (no boundary is that close here), located the exact-direction way.
+    let block = Task::load("fixtures/figure18.json".as_ref()).unwrap();
+    let slice = Slice::new(&block, Angle::from_degrees(20.0).angle).unwrap();
+    let phi1 = Angle::from_direction(&q(1, 1), &q(2, 1));
+    let t = phi1.tan_half().unwrap().bounds().0;
+    let near = Angle::from_tan_half(t);
+    let mut compared = 0;
+    for k in 0..72 {
+        let phi2 = Angle::from_degrees(5.0 * f64::from(k) + 1.0).angle;
+        if let (Location::Cell(a), Location::Cell(b)) = (
+            slice.locate(&phi1, &phi2).unwrap(),
+            slice.locate(&near, &phi2).unwrap(),
+        ) {
+            assert_eq!(a, b, "φ₂ = {}°", 5 * k + 1);
+            compared += 1;
+        }
+    }
+    assert!(compared > 20, "{compared}");
+}

@@ -154,33 +154,39 @@ fn oracle(vertices: &[[Q; 2]], s: &Q, t: [&Q; 2], mu: [&Q; 2]) -> Oracle {
     }
 }
 
+/// Labels one configuration with the library and with the oracle, asserts they agree, and
+/// returns the oracle's answer.
+fn check_case(task: &Task, s: &Q, t1: &Q, t2: &Q, ctx: &str) -> Oracle {
+    let scene = Scene::two_palms(
+        task,
+        Angle::from_tan_half(s.clone()),
+        Angle::from_tan_half(t1.clone()),
+        Angle::from_tan_half(t2.clone()),
+    )
+    .unwrap();
+    let lib = scene.static_outcome::<ExactKernel>();
+    let want = oracle(
+        task.part.vertices(),
+        s,
+        [t1, t2],
+        [&task.friction[0], &task.friction[1]],
+    );
+    let ctx = format!("{ctx}: s = {s}, t1 = {t1}, t2 = {t2}");
+    assert_eq!(lib.contacts, want.contacts, "contacts, {ctx}");
+    assert_eq!(lib.equilibrium, want.equilibrium, "equilibrium, {ctx}");
+    assert_eq!(lib.sliding, SlidingModes(want.sliding), "sliding, {ctx}");
+    want
+}
+
 fn run(task_path: &str, seed: u64, count: usize) -> (usize, usize) {
     let task = Task::load(task_path.as_ref()).unwrap();
-    let vertices: Vec<[Q; 2]> = task.part.vertices().to_vec();
     let mut rng = common::Rng(seed);
     let (mut equilibria, mut slides) = (0, 0);
     for case in 0..count {
         let s = rng.rational(3, 997);
         let t1 = rng.rational(4, 997);
         let t2 = rng.rational(4, 997);
-        let scene = Scene::two_palms(
-            &task,
-            Angle::from_tan_half(s.clone()),
-            Angle::from_tan_half(t1.clone()),
-            Angle::from_tan_half(t2.clone()),
-        )
-        .unwrap();
-        let lib = scene.static_outcome::<ExactKernel>();
-        let want = oracle(
-            &vertices,
-            &s,
-            [&t1, &t2],
-            [&task.friction[0], &task.friction[1]],
-        );
-        let ctx = format!("{task_path} case {case}: s = {s}, t1 = {t1}, t2 = {t2}");
-        assert_eq!(lib.contacts, want.contacts, "contacts, {ctx}");
-        assert_eq!(lib.equilibrium, want.equilibrium, "equilibrium, {ctx}");
-        assert_eq!(lib.sliding, SlidingModes(want.sliding), "sliding, {ctx}");
+        let want = check_case(&task, &s, &t1, &t2, &format!("{task_path} case {case}"));
         equilibria += usize::from(want.equilibrium);
         slides += usize::from(want.sliding != 0);
     }
@@ -212,28 +218,14 @@ fn pentagon_labels_match_the_oracle() {
 
 #[test]
 fn line_contacts_match_the_oracle() {
-    // Palms flush on edges: θ = 0 with horizontal and vertical palms, and the pentagon resting on
-    // each of its edges' inward normals.
+    // Palms flush on the block's edges at θ = 0: horizontal and vertical palms, and one palm
+    // flush while the other touches a vertex.
     let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
-    let vertices: Vec<[Q; 2]> = task.part.vertices().to_vec();
     for (t1, t2) in [(q(1, 1), q(0, 1)), (q(1, 1), q(1, 2)), (q(1, 3), q(-1, 1))] {
-        let s = Q::zero();
-        let scene = Scene::two_palms(
-            &task,
-            Angle::zero(),
-            Angle::from_tan_half(t1.clone()),
-            Angle::from_tan_half(t2.clone()),
-        )
-        .unwrap();
-        let lib = scene.static_outcome::<ExactKernel>();
-        let want = oracle(
-            &vertices,
-            &s,
-            [&t1, &t2],
-            [&task.friction[0], &task.friction[1]],
-        );
-        assert_eq!(lib.contacts, want.contacts);
-        assert_eq!(lib.equilibrium, want.equilibrium);
-        assert_eq!(lib.sliding, SlidingModes(want.sliding));
+        let want = check_case(&task, &Q::zero(), &t1, &t2, "line contact");
+        assert!(want
+            .contacts
+            .iter()
+            .any(|c| matches!(c, ContactKind::Edge(_))));
     }
 }

@@ -1,6 +1,8 @@
 //! Queries on a decomposed slice: point location, and how far a palm can rotate before the
 //! label changes (what the planner's REGRIP needs).
 
+use std::cmp::Ordering;
+
 use crate::algebra::Angle;
 use crate::mechanics::StaticLabel;
 
@@ -70,57 +72,39 @@ impl Slice {
             .iter()
             .find(|s| phi1.is_strictly_between_ccw(&s.x_range.0, &s.x_range.1))
             .ok_or(DecompositionError::Inconsistent { a, b })?;
-        // Over a rational φ₁ the curves are exact directions: compare by cross products.
-        if let (Some(h), Some(hy)) = (pair_of(phi1), pair_of(phi2)) {
-            let dy = pair_direction(&hy);
-            let arc = &self.arc_dirs[b];
-            for (i, bound) in strip.bounds.iter().enumerate().skip(1) {
-                let d = match bound {
-                    Bound::Upper => return Ok(Location::Cell(strip.cells[i - 1])),
-                    Bound::Lower => continue,
-                    Bound::Curve(k) => r
+        // Where φ₂ lies against curve k over this φ₁: over a rational φ₁ the curves are exact
+        // directions (compare by cross products), otherwise exact angles.
+        let exact = match (pair_of(phi1), pair_of(phi2)) {
+            (Some(h), Some(hy)) => Some((h, pair_direction(&hy))),
+            _ => None,
+        };
+        let against = |k: usize| -> Result<Ordering, DecompositionError> {
+            let missing = DecompositionError::Inconsistent { a, b };
+            Ok(match &exact {
+                Some((h, dy)) => {
+                    let d = r
                         .curves
-                        .direction_over(*k, &h, arc)
-                        .ok_or(DecompositionError::Inconsistent { a, b })?,
-                };
-                match cross(&dy, &d).sign() {
-                    num_bigint::Sign::Plus => return Ok(Location::Cell(strip.cells[i - 1])),
-                    num_bigint::Sign::NoSign => {
-                        let Bound::Curve(k) = bound else {
-                            unreachable!()
-                        };
-                        return Ok(Location::Curve {
-                            rect: ri,
-                            curve: *k,
-                        });
-                    }
-                    num_bigint::Sign::Minus => {}
+                        .direction_over(k, h, &self.arc_dirs[b])
+                        .ok_or(missing)?;
+                    cross(&d, dy).sign().cmp(&num_bigint::Sign::NoSign)
                 }
-            }
-            return Err(DecompositionError::Inconsistent { a, b });
-        }
-        // Walk up the strip's curves, placed exactly over this φ₁.
+                None => {
+                    let y = r.curves.point_over(k, phi1, &r.y_arc)?.ok_or(missing)?;
+                    cmp_along(&r.y_arc.0, phi2, &y)
+                }
+            })
+        };
+        // Walk up the strip's curves.
         for (i, bound) in strip.bounds.iter().enumerate().skip(1) {
-            let y = match bound {
+            let k = match bound {
                 Bound::Upper => return Ok(Location::Cell(strip.cells[i - 1])),
                 Bound::Lower => continue,
-                Bound::Curve(k) => r
-                    .curves
-                    .point_over(*k, phi1, &r.y_arc)?
-                    .ok_or(DecompositionError::Inconsistent { a, b })?,
+                Bound::Curve(k) => *k,
             };
-            match cmp_along(&r.y_arc.0, phi2, &y) {
-                std::cmp::Ordering::Less => return Ok(Location::Cell(strip.cells[i - 1])),
-                std::cmp::Ordering::Equal => {
-                    let Bound::Curve(k) = bound else {
-                        unreachable!()
-                    };
-                    return Ok(Location::Curve {
-                        rect: ri,
-                        curve: *k,
-                    });
-                }
-                std::cmp::Ordering::Greater => {}
+            match against(k)? {
+                Ordering::Less => return Ok(Location::Cell(strip.cells[i - 1])),
+                Ordering::Equal => return Ok(Location::Curve { rect: ri, curve: k }),
+                Ordering::Greater => {}
             }
         }
         Err(DecompositionError::Inconsistent { a, b })
