@@ -114,3 +114,43 @@ fn dropping_the_axis_parallel_lines_breaks_it() {
     }
     assert!(total_bad > 0, "the axis-parallel lines should be needed");
 }
+
+#[test]
+fn theta_form_agrees_with_slice_form() {
+    // At random rational (θ, φ₁, φ₂) and every vertex pair, each boundary polynomial in s (palm
+    // angles fixed) has the sign of the same boundary in (t₁, t₂) (θ fixed).
+    let mut rng = common::Rng(77);
+    for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let n = task.part.len();
+        for _ in 0..60 {
+            let (s, t1, t2) = (
+                rng.rational(3, 500),
+                rng.rational(4, 500),
+                rng.rational(4, 500),
+            );
+            let scene = Scene::two_palms(
+                &task,
+                Angle::from_tan_half(s.clone()),
+                Angle::from_tan_half(t1.clone()),
+                Angle::from_tan_half(t2.clone()),
+            )
+            .unwrap();
+            for a in 0..n {
+                for b in (0..n).filter(|&b| b != a) {
+                    let slice_form = scene.boundary_set(a, b);
+                    let theta_form = scene.boundary_set_in_theta(a, b).unwrap();
+                    assert_eq!(slice_form.len(), theta_form.len());
+                    for (x, y) in slice_form.iter().zip(&theta_form) {
+                        assert_eq!(x.kind, y.kind);
+                        let hs = [Q::one(), t1.clone()];
+                        let ht = [Q::one(), t2.clone()];
+                        let sign_t = x.sign_at(&hs, &ht);
+                        let sign_s = twopalm::algebra::Sign::from(&y.poly.eval_rational(&s));
+                        assert_eq!(sign_t, sign_s, "{path} {:?} at pair ({a}, {b})", x.kind);
+                    }
+                }
+            }
+        }
+    }
+}

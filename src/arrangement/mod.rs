@@ -39,6 +39,7 @@ pub use curves::{Bound, Curve, Direction, Vertical};
 pub use query::{Axis, Location};
 pub use text::{angle_text, direction_text};
 
+pub(crate) use curves::sort_along;
 use curves::{angle_between, cmp_along, cross, pair_of, strictly_inside, RectCurves};
 
 /// Why a slice cannot be decomposed.

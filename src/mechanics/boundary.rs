@@ -209,14 +209,15 @@ impl Scene {
             });
             let v = if surface == 0 { a } else { b };
             for nb in [(v + n_vertices - 1) % n_vertices, (v + 1) % n_vertices] {
+                // n·(p_v − p_nb) with n = (1 − t², 2t), over a positive denominator (its sign
+                // says which vertex is lower against the palm).
                 let d = self.world_offset(nb);
                 let diff = [&pts[surface][0] - &d[0], &pts[surface][1] - &d[1]];
+                let l = diff[0].denom().lcm(diff[1].denom());
+                let [dx, dy] =
+                    diff.map(|c| (c * BigRational::from_integer(l.clone())).to_integer());
                 let poly = lift(
-                    &ZPoly::from_rational_coeffs(&[
-                        diff[0].clone(),
-                        &diff[1] * BigRational::from_integer(2.into()),
-                        -diff[0].clone(),
-                    ]),
+                    &ZPoly::new(vec![dx.clone(), BigInt::from(2) * dy, -dx]),
                     surface == 0,
                 );
                 out.push(Boundary {
@@ -230,5 +231,106 @@ impl Scene {
             }
         }
         out
+    }
+}
+
+/// The same boundaries as polynomials in `s = tan(θ/2)`, at the scene's fixed palm angles: what
+/// certifies a rotation of the part. Each has formal degree 2 in `s` (contact points move as
+/// `(1 + s²)·R(θ)·v`, quadratic in `s`; directions are fixed).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ThetaBoundary {
+    /// What it is.
+    pub kind: BoundaryKind,
+    /// The polynomial in `s`, formal degree 2.
+    pub poly: ZPoly,
+}
+
+impl Scene {
+    /// The boundary set of the vertex pair `(a, b)` as polynomials in `s = tan(θ/2)` with both
+    /// palm angles fixed at the scene's (rational) values: where, as the part rotates, the static
+    /// label can change or a contact can move to a neighbouring vertex.
+    pub fn boundary_set_in_theta(&self, a: usize, b: usize) -> Option<Vec<ThetaBoundary>> {
+        let part = self.part();
+        let n_vertices = part.len();
+        // Vertex positions as polynomials in s, over one common positive denominator.
+        let den = part
+            .vertices()
+            .iter()
+            .flatten()
+            .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        let int = |x: &BigRational| (x * BigRational::from_integer(den.clone())).to_integer();
+        let at = |j: usize| -> [ZPoly; 2] {
+            let v = part.vertex(j);
+            let (x, y) = (int(&v[0]), int(&v[1]));
+            // (1 − s²)·v + 2s·(−v_y, v_x)
+            [
+                ZPoly::new(vec![x.clone(), -BigInt::from(2) * &y, -x.clone()]),
+                ZPoly::new(vec![y.clone(), BigInt::from(2) * &x, -y]),
+            ]
+        };
+        // Fixed directions, as integer vectors.
+        let int_dir = |v: [BigRational; 2]| -> [BigInt; 2] {
+            let d = v[0].denom().lcm(v[1].denom());
+            v.map(|c| (c * BigRational::from_integer(d.clone())).to_integer())
+        };
+        let dirs = |i: usize| -> Option<([BigInt; 2], [[BigInt; 2]; 2])> {
+            let s = &self.surfaces()[i];
+            let [c, d] = tan_half_pair(&s.phi, "φ").ok()?;
+            let n = [
+                &c * &c - &d * &d,
+                BigRational::from_integer(2.into()) * &c * &d,
+            ];
+            let t = [-n[1].clone(), n[0].clone()];
+            let e = [-s.mu.clone(), s.mu.clone()]
+                .map(|k| int_dir([&n[0] + &k * &t[0], &n[1] + &k * &t[1]]));
+            Some((int_dir(n), e))
+        };
+        let (n1, e1) = dirs(0)?;
+        let (n2, e2) = dirs(1)?;
+        let (p1, p2) = (at(a), at(b));
+        let lin = |d: &[BigInt; 2], p: &[ZPoly; 2]| &p[0].scale(&d[0]) + &p[1].scale(&d[1]);
+        let cross = |d: &[BigInt; 2], p: &[ZPoly; 2]| &p[1].scale(&d[0]) - &p[0].scale(&d[1]);
+        let diff = |p: &[ZPoly; 2], q: &[ZPoly; 2]| [&p[0] - &q[0], &p[1] - &q[1]];
+        let mut out = Vec::new();
+        for (i1, edge1) in ConeEdge::BOTH.into_iter().enumerate() {
+            for (i2, edge2) in ConeEdge::BOTH.into_iter().enumerate() {
+                let (d1, d2) = (&e1[i1], &e2[i2]);
+                // −(d₁ₓ·p₂ₓ·d₂ᵧ + (d₁ₓ·(p₁ᵧ − p₂ᵧ) − d₁ᵧ·p₁ₓ)·d₂ₓ), as in the slice form.
+                let poly = -&(&p2[0].scale(&(&d1[0] * &d2[1]))
+                    + &(&(&p1[1] - &p2[1]).scale(&(&d1[0] * &d2[0]))
+                        - &p1[0].scale(&(&d1[1] * &d2[0]))));
+                out.push(ThetaBoundary {
+                    kind: BoundaryKind::CriticalCurve { edge1, edge2 },
+                    poly,
+                });
+            }
+        }
+        // Per surface, in the order of the slice form: its edge lines through the other contact,
+        // its contact on the vertical, its contact changes.
+        for (surface, (e, n, v, p, q)) in [(&e1, &n1, a, &p1, &p2), (&e2, &n2, b, &p2, &p1)]
+            .into_iter()
+            .enumerate()
+        {
+            for (k, edge) in ConeEdge::BOTH.into_iter().enumerate() {
+                out.push(ThetaBoundary {
+                    kind: BoundaryKind::EdgeThroughOtherContact { surface, edge },
+                    poly: cross(&e[k], &diff(q, p)),
+                });
+            }
+            out.push(ThetaBoundary {
+                kind: BoundaryKind::ContactOnComVertical { surface },
+                poly: p[0].clone(),
+            });
+            for nb in [(v + n_vertices - 1) % n_vertices, (v + 1) % n_vertices] {
+                out.push(ThetaBoundary {
+                    kind: BoundaryKind::ContactChange {
+                        surface,
+                        neighbour: nb,
+                    },
+                    poly: lin(n, &diff(&at(v), &at(nb))),
+                });
+            }
+        }
+        Some(out)
     }
 }

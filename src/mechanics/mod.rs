@@ -51,7 +51,7 @@ mod label;
 mod scene;
 mod statics;
 
-pub use boundary::{Boundary, BoundaryKind};
+pub use boundary::{Boundary, BoundaryKind, ThetaBoundary};
 pub use contact::{vertex_phi_range, ContactKind};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, LoadedScene};

@@ -1,0 +1,391 @@
+//! Planned motions and their certificates.
+//!
+//! A motion changes one coordinate of the configuration `(θ, φ₁, φ₂)` along an arc: a REGRIP
+//! turns one palm about its contact point (φᵢ changes, the part stays), a ROTATE turns the part
+//! with both palm orientations fixed in the world (θ changes; the paper's basic form, the moving
+//! palm translating on an arc about the other contact). Restricted to the motion, every boundary
+//! polynomial of every vertex pair is a univariate polynomial in the moving tan-half, so the
+//! motion is certified exactly: isolate all their roots on the arc (the *cuts*), and decide the
+//! static label at a rational point of each piece between cuts. Between cuts nothing can change;
+//! at a cut the equilibrium condition, being closed, holds when it holds on both sides (a flush
+//! edge adds generators, which only helps).
+//!
+//! [`certify`] builds the certificate; [`check`] replays a motion from its exact data alone and
+//! says whether a certificate is valid, or the first failing piece and why.
+
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::algebra::{Angle, ExactKernel};
+use crate::mechanics::{ContactKind, Scene, StaticLabel};
+use crate::task::Task;
+
+/// A configuration of the part and palms, with rational tan-half angles.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Config {
+    /// The part's orientation θ.
+    pub theta: Angle,
+    /// The palms' contact-normal angles φ₁, φ₂.
+    pub phi: [Angle; 2],
+}
+
+/// Which coordinate a motion changes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotionKind {
+    /// Palm `palm` (0 or 1) rotates about its contact point; the part stays still.
+    Regrip {
+        /// The palm.
+        palm: usize,
+    },
+    /// The part rotates; both palm orientations stay fixed in the world.
+    Rotate,
+}
+
+/// One planned motion: from `start`, the moving coordinate goes along the arc to `to`,
+/// counter-clockwise when `ccw`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Motion {
+    /// What moves.
+    pub kind: MotionKind,
+    /// Where it starts.
+    pub start: Config,
+    /// The moving coordinate's final value.
+    pub to: Angle,
+    /// The direction along the circle.
+    pub ccw: bool,
+}
+
+/// One piece of a motion between two consecutive cuts.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Piece {
+    /// A rational value of the moving coordinate strictly inside the piece.
+    pub sample: Angle,
+    /// The contacts there.
+    pub contacts: Vec<ContactKind>,
+    /// The static label there, constant on the piece.
+    pub label: StaticLabel,
+}
+
+/// The proof that a motion keeps equilibrium: the cuts along it and the label on each piece.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Certificate {
+    /// The places strictly inside the motion where a boundary polynomial vanishes, in order.
+    pub cuts: Vec<Angle>,
+    /// The pieces: one more than the cuts.
+    pub pieces: Vec<Piece>,
+    /// The static label at the start and at the end.
+    pub ends: [StaticLabel; 2],
+}
+
+/// Why a motion or a certificate is rejected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Rejection {
+    /// The motion's data cannot be a motion (an irrational angle, or no movement).
+    #[error("malformed motion: {0}")]
+    Malformed(String),
+    /// Equilibrium does not hold somewhere along the motion.
+    #[error(
+        "piece {piece} (near {at_deg:.9}°) has label {label:?}: the part cannot be held there"
+    )]
+    LeavesEquilibrium {
+        /// The piece (0 = the first after the start; the ends are pieces −1 and `len`).
+        piece: isize,
+        /// The moving coordinate there, degrees.
+        at_deg: f64,
+        /// The label found.
+        label: StaticLabel,
+    },
+    /// Both palms touch one vertex somewhere along the motion.
+    #[error("piece {piece}: both palms would touch vertex {vertex}")]
+    SameVertex {
+        /// The piece.
+        piece: isize,
+        /// The vertex.
+        vertex: usize,
+    },
+    /// A rotation changes a contact vertex before its end, which would move its pivot.
+    #[error("piece {piece}: the rotation changes a contact to {contacts:?} before its end")]
+    ContactChanges {
+        /// The piece.
+        piece: isize,
+        /// The contacts found there.
+        contacts: Vec<ContactKind>,
+    },
+    /// The certificate differs from the one the motion's exact data give.
+    #[error("the certificate does not match the motion: {0}")]
+    Mismatch(String),
+}
+
+impl fmt::Display for Motion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let dir = if self.ccw {
+            "counter-clockwise"
+        } else {
+            "clockwise"
+        };
+        match self.kind {
+            MotionKind::Regrip { palm } => write!(
+                f,
+                "REGRIP palm {} from φ = {:.6}° {dir} to {:.6}°",
+                palm + 1,
+                self.start.phi[palm].to_degrees(),
+                self.to.to_degrees()
+            ),
+            MotionKind::Rotate => write!(
+                f,
+                "ROTATE the part from θ = {:.6}° {dir} to {:.6}°",
+                self.start.theta.to_degrees(),
+                self.to.to_degrees()
+            ),
+        }
+    }
+}
+
+impl Motion {
+    /// The value of the moving coordinate at the start.
+    pub fn from(&self) -> &Angle {
+        match self.kind {
+            MotionKind::Regrip { palm } => &self.start.phi[palm],
+            MotionKind::Rotate => &self.start.theta,
+        }
+    }
+
+    /// The configuration with the moving coordinate at `x`.
+    pub fn at(&self, x: &Angle) -> Config {
+        let mut c = self.start.clone();
+        match self.kind {
+            MotionKind::Regrip { palm } => c.phi[palm] = x.clone(),
+            MotionKind::Rotate => c.theta = x.clone(),
+        }
+        c
+    }
+
+    /// The configuration at the end.
+    pub fn end(&self) -> Config {
+        self.at(&self.to)
+    }
+
+    /// The motion's arc as `(lo, hi)` counter-clockwise.
+    fn arc(&self) -> (Angle, Angle) {
+        if self.ccw {
+            (self.from().clone(), self.to.clone())
+        } else {
+            (self.to.clone(), self.from().clone())
+        }
+    }
+}
+
+/// The static outcome at a configuration.
+fn outcome_at(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
+    let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
+        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+    let out = scene.static_outcome::<ExactKernel>();
+    Ok((out.label(), out.contacts))
+}
+
+/// The vertex touched, for a vertex contact.
+fn vertex(c: &ContactKind) -> Option<usize> {
+    match c {
+        ContactKind::Vertex(j) => Some(*j),
+        ContactKind::Edge(_) => None,
+    }
+}
+
+/// Every place strictly inside the motion's arc where a boundary polynomial of some vertex pair
+/// vanishes along it, in order along the motion.
+fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
+    let n = task.part.len();
+    let (lo, hi) = m.arc();
+    let s = &m.start;
+    let scene = Scene::two_palms(task, s.theta.clone(), s.phi[0].clone(), s.phi[1].clone())
+        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+    let mut out: Vec<Angle> = Vec::new();
+    let mut keep = |roots: Vec<Angle>| {
+        out.extend(
+            roots
+                .into_iter()
+                .filter(|r| r.is_strictly_between_ccw(&lo, &hi)),
+        );
+    };
+    match m.kind {
+        MotionKind::Rotate => {
+            for a in 0..n {
+                for b in (0..n).filter(|&b| b != a) {
+                    for tb in scene.boundary_set_in_theta(a, b).unwrap_or_default() {
+                        keep(Angle::roots_of(&tb.poly, 2));
+                    }
+                }
+            }
+        }
+        MotionKind::Regrip { palm } => {
+            // The other palm's tan-half: rational, or ∞ (then the polynomial's formal top
+            // coefficient in that variable).
+            let other = match &s.phi[1 - palm] {
+                Angle::HalfTurn => None,
+                a => Some(
+                    a.rational_tan_half()
+                        .cloned()
+                        .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?,
+                ),
+            };
+            for a in 0..n {
+                for b in (0..n).filter(|&b| b != a) {
+                    for bd in scene.boundary_set(a, b) {
+                        let (dx, dy) = bd.degrees;
+                        let (p, formal) = match (palm, &other) {
+                            (0, Some(t)) => (bd.poly.eval_y(t), dx),
+                            (0, None) => (bd.poly.coeff_y(dy), dx),
+                            (_, Some(t)) => (bd.poly.eval_x(t), dy),
+                            (_, None) => (bd.poly.at_x_infinity(dx), dy),
+                        };
+                        if !p.is_zero() {
+                            keep(Angle::roots_of(&p, formal));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    crate::arrangement::sort_along(&mut out, m.from());
+    out.dedup();
+    if !m.ccw {
+        out.reverse();
+    }
+    Ok(out)
+}
+
+/// Builds the certificate of a motion, or says where it fails.
+pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
+    if m.from() == &m.to {
+        return Err(Rejection::Malformed("the motion does not move".into()));
+    }
+    let cut = cuts(task, m)?;
+    let mut ends_points = vec![m.from().clone()];
+    ends_points.extend(cut.iter().cloned());
+    ends_points.push(m.to.clone());
+    let (start_label, start_contacts) = outcome_at(task, &m.start)?;
+    let (end_label, _) = outcome_at(task, &m.end())?;
+    let allowed = |l: StaticLabel| matches!(l, StaticLabel::Equilibrium(_));
+    let deg = |a: &Angle| a.to_degrees();
+    if !allowed(start_label) {
+        return Err(Rejection::LeavesEquilibrium {
+            piece: -1,
+            at_deg: deg(m.from()),
+            label: start_label,
+        });
+    }
+    let mut pieces = Vec::new();
+    for (i, w) in ends_points.windows(2).enumerate() {
+        let sample = if m.ccw {
+            w[0].rational_between(&w[1])
+        } else {
+            w[1].rational_between(&w[0])
+        };
+        let (label, contacts) = outcome_at(task, &m.at(&sample))?;
+        let piece = i as isize;
+        if let [a, b] = contacts.as_slice() {
+            if a == b {
+                if let Some(v) = vertex(a) {
+                    return Err(Rejection::SameVertex { piece, vertex: v });
+                }
+            }
+        }
+        if !allowed(label) {
+            return Err(Rejection::LeavesEquilibrium {
+                piece,
+                at_deg: deg(&sample),
+                label,
+            });
+        }
+        if m.kind == MotionKind::Rotate && contacts != start_contacts {
+            return Err(Rejection::ContactChanges { piece, contacts });
+        }
+        pieces.push(Piece {
+            sample,
+            contacts,
+            label,
+        });
+    }
+    if !allowed(end_label) {
+        return Err(Rejection::LeavesEquilibrium {
+            piece: pieces.len() as isize,
+            at_deg: deg(&m.to),
+            label: end_label,
+        });
+    }
+    Ok(Certificate {
+        cuts: cut,
+        pieces,
+        ends: [start_label, end_label],
+    })
+}
+
+/// Replays a motion from its exact data and checks the certificate against it: valid, or the
+/// first failing step and why.
+pub fn check(task: &Task, m: &Motion, cert: &Certificate) -> Result<(), Rejection> {
+    let fresh = certify(task, m)?;
+    if fresh.cuts.len() != cert.cuts.len() || fresh.cuts.iter().zip(&cert.cuts).any(|(a, b)| a != b)
+    {
+        return Err(Rejection::Mismatch(format!(
+            "{} cuts along the motion, the certificate lists {}",
+            fresh.cuts.len(),
+            cert.cuts.len()
+        )));
+    }
+    for (i, (a, b)) in fresh.pieces.iter().zip(&cert.pieces).enumerate() {
+        if a.label != b.label || a.contacts != b.contacts {
+            return Err(Rejection::Mismatch(format!(
+                "piece {i}: the label is {:?}, the certificate says {:?}",
+                a.label, b.label
+            )));
+        }
+    }
+    if fresh.ends != cert.ends {
+        return Err(Rejection::Mismatch("the labels at the ends differ".into()));
+    }
+    Ok(())
+}
+
+/// How far a motion of `kind` from `start` can go, `ccw` or not, keeping equilibrium (and, for
+/// a rotation, its contacts): the first cut beyond which that fails, or `None` when the whole
+/// circle keeps it.
+pub fn limit(
+    task: &Task,
+    kind: MotionKind,
+    start: &Config,
+    ccw: bool,
+) -> Result<Option<Angle>, Rejection> {
+    let from = match kind {
+        MotionKind::Regrip { palm } => start.phi[palm].clone(),
+        MotionKind::Rotate => start.theta.clone(),
+    };
+    // A motion from `from` round to itself covers the whole circle but the start.
+    let probe = Motion {
+        kind,
+        start: start.clone(),
+        to: from.clone(),
+        ccw,
+    };
+    let all = cuts(task, &probe)?;
+    let (_, start_contacts) = outcome_at(task, start)?;
+    let mut prev = from.clone();
+    for c in all.iter().chain(std::iter::once(&from)) {
+        let sample = if ccw {
+            prev.rational_between(c)
+        } else {
+            c.rational_between(&prev)
+        };
+        let (label, contacts) = outcome_at(task, &probe.at(&sample))?;
+        let same_vertex = matches!(contacts.as_slice(), [a, b] if a == b);
+        let bad = !matches!(label, StaticLabel::Equilibrium(_))
+            || same_vertex
+            || (kind == MotionKind::Rotate && contacts != start_contacts);
+        if bad {
+            return Ok(Some(prev));
+        }
+        prev = c.clone();
+    }
+    Ok(None)
+}
