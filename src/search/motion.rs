@@ -209,17 +209,35 @@ fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
                 .filter(|r| r.is_strictly_between_ccw(&lo, &hi)),
         );
     };
+    // The vertex pairs the motion can meet. A rotation may not change a contact before its end,
+    // so its start pair's boundaries, contact changes included, are all it needs: a piece past
+    // a contact change is rejected. A regrip keeps the other palm's vertex; the turning palm may
+    // move to any vertex.
+    let (_, contacts) = outcome_at(task, s)?;
+    let fixed = |i: usize| vertex(&contacts[i]);
     match m.kind {
         MotionKind::Rotate => {
-            for a in 0..n {
-                for b in (0..n).filter(|&b| b != a) {
-                    for tb in scene.boundary_set_in_theta(a, b).unwrap_or_default() {
-                        keep(Angle::roots_of(&tb.poly, 2));
-                    }
-                }
+            let (Some(a), Some(b)) = (fixed(0), fixed(1)) else {
+                return Err(Rejection::Malformed(
+                    "a rotation must start with both palms on vertices".into(),
+                ));
+            };
+            if a == b {
+                return Err(Rejection::SameVertex {
+                    piece: -1,
+                    vertex: a,
+                });
+            }
+            for tb in scene.boundary_set_in_theta(a, b).unwrap_or_default() {
+                keep(Angle::roots_of(&tb.poly, 2));
             }
         }
         MotionKind::Regrip { palm } => {
+            let Some(held) = fixed(1 - palm) else {
+                return Err(Rejection::Malformed(
+                    "the other palm must touch a vertex".into(),
+                ));
+            };
             // The other palm's tan-half: rational, or ∞ (then the polynomial's formal top
             // coefficient in that variable).
             let other = match &s.phi[1 - palm] {
@@ -230,19 +248,18 @@ fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
                         .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?,
                 ),
             };
-            for a in 0..n {
-                for b in (0..n).filter(|&b| b != a) {
-                    for bd in scene.boundary_set(a, b) {
-                        let (dx, dy) = bd.degrees;
-                        let (p, formal) = match (palm, &other) {
-                            (0, Some(t)) => (bd.poly.eval_y(t), dx),
-                            (0, None) => (bd.poly.coeff_y(dy), dx),
-                            (_, Some(t)) => (bd.poly.eval_x(t), dy),
-                            (_, None) => (bd.poly.at_x_infinity(dx), dy),
-                        };
-                        if !p.is_zero() {
-                            keep(Angle::roots_of(&p, formal));
-                        }
+            for v in (0..n).filter(|&v| v != held) {
+                let (a, b) = if palm == 0 { (v, held) } else { (held, v) };
+                for bd in scene.boundary_set(a, b) {
+                    let (dx, dy) = bd.degrees;
+                    let (p, formal) = match (palm, &other) {
+                        (0, Some(t)) => (bd.poly.eval_y(t), dx),
+                        (0, None) => (bd.poly.coeff_y(dy), dx),
+                        (_, Some(t)) => (bd.poly.eval_x(t), dy),
+                        (_, None) => (bd.poly.at_x_infinity(dx), dy),
+                    };
+                    if !p.is_zero() {
+                        keep(Angle::roots_of(&p, formal));
                     }
                 }
             }
