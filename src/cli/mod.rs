@@ -4,6 +4,7 @@
 mod check;
 mod classify;
 mod decompose;
+mod events;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -81,6 +82,12 @@ enum Command {
         #[arg(long)]
         dump: Option<PathBuf>,
     },
+    /// List the critical part orientations θ, where a slice's structure changes, and the slice
+    /// stack built between them (exact tan-halves, with degrees for reading).
+    Events {
+        /// The task file.
+        task: PathBuf,
+    },
 }
 
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
@@ -119,6 +126,7 @@ pub(crate) fn main() -> ExitCode {
             dump,
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
+        Command::Events { task } => events::run(&task).map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,11 +1,19 @@
-//! Across part orientations: certified motions, and (to come) critical θ events, the slice
-//! stack, the region graph and the plan search (DESIGN section 6).
+//! Across part orientations: critical θ events, the slice stack, certified motions, and the
+//! region graph (DESIGN section 6). The plan search comes next.
 //!
-//! Built so far: [`Motion`]s (REGRIP and ROTATE) with exact [`Certificate`]s, the independent
-//! checker [`check`], and [`limit`], how far a motion can go.
+//! - [`theta_events`] and [`SliceStack`]: the orientations where a slice's structure changes
+//!   (the covered classes are listed in `events`), and a lazily decomposed slice per gap.
+//! - [`Motion`]s (REGRIP and ROTATE) with exact [`Certificate`]s, the independent checker
+//!   [`check`], and [`walk`]/[`limit`], how far a motion can go.
+//! - [`RegionGraph`]: equilibrium regions of every slice, joined by certified REGRIP and ROTATE
+//!   edges.
 
+mod events;
+mod graph;
 mod motion;
 
+pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
+pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
-    certify, check, limit, Certificate, Config, Motion, MotionKind, Piece, Rejection,
+    certify, check, limit, walk, Certificate, Config, Motion, MotionKind, Piece, Rejection, Walk,
 };

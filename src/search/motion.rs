@@ -365,15 +365,20 @@ pub fn check(task: &Task, m: &Motion, cert: &Certificate) -> Result<(), Rejectio
     Ok(())
 }
 
-/// How far a motion of `kind` from `start` can go, `ccw` or not, keeping equilibrium (and, for
-/// a rotation, its contacts): the first cut beyond which that fails, or `None` when the whole
-/// circle keeps it.
-pub fn limit(
-    task: &Task,
-    kind: MotionKind,
-    start: &Config,
-    ccw: bool,
-) -> Result<Option<Angle>, Rejection> {
+/// A motion of `kind` from `start` followed as far as equilibrium (and, for a rotation, the
+/// contacts) holds.
+#[derive(Clone, Debug)]
+pub struct Walk {
+    /// The motion to a rational point of the last good piece (when there is one), with the
+    /// certificate of that motion.
+    pub farthest: Option<(Motion, Certificate)>,
+    /// The cut where the walk stops; `None` when the whole circle keeps equilibrium. Equal to
+    /// the start when it cannot move at all.
+    pub stop: Option<Angle>,
+}
+
+/// Follows a motion of `kind` from `start`, `ccw` or not, as far as it stays certified.
+pub fn walk(task: &Task, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
     let from = match kind {
         MotionKind::Regrip { palm } => start.phi[palm].clone(),
         MotionKind::Rotate => start.theta.clone(),
@@ -386,8 +391,10 @@ pub fn limit(
         ccw,
     };
     let all = cuts(task, &probe)?;
-    let (_, start_contacts) = outcome_at(task, start)?;
+    let (start_label, start_contacts) = outcome_at(task, start)?;
+    let mut pieces: Vec<Piece> = Vec::new();
     let mut prev = from.clone();
+    let mut stop = None;
     for c in all.iter().chain(std::iter::once(&from)) {
         let sample = if ccw {
             prev.rational_between(c)
@@ -400,9 +407,41 @@ pub fn limit(
             || same_vertex
             || (kind == MotionKind::Rotate && contacts != start_contacts);
         if bad {
-            return Ok(Some(prev));
+            stop = Some(prev);
+            break;
         }
+        pieces.push(Piece {
+            sample,
+            contacts,
+            label,
+        });
         prev = c.clone();
     }
-    Ok(None)
+    let farthest = pieces.last().map(|last| {
+        let motion = Motion {
+            kind,
+            start: start.clone(),
+            to: last.sample.clone(),
+            ccw,
+        };
+        let certificate = Certificate {
+            cuts: all[..pieces.len() - 1].to_vec(),
+            pieces: pieces.clone(),
+            ends: [start_label, last.label],
+        };
+        (motion, certificate)
+    });
+    Ok(Walk { farthest, stop })
+}
+
+/// How far a motion of `kind` from `start` can go, `ccw` or not, keeping equilibrium (and, for
+/// a rotation, its contacts): the first cut beyond which that fails, or `None` when the whole
+/// circle keeps it.
+pub fn limit(
+    task: &Task,
+    kind: MotionKind,
+    start: &Config,
+    ccw: bool,
+) -> Result<Option<Angle>, Rejection> {
+    Ok(walk(task, kind, start, ccw)?.stop)
 }

@@ -1,0 +1,186 @@
+//! Critical part orientations, and the stack of slices between them.
+//!
+//! Covered event classes, exactly, as angles with tan-halves of degree at most 2:
+//!
+//! - a contact vertex on the centre-of-mass vertical (a vertex straight below or above the
+//!   centre of mass): the critical curves of its vertex pairs degenerate there;
+//! - an edge horizontal, facing down (the part can rest on it) or up.
+//!
+//! Not covered yet: coincidences of two events of a slice (a crossing meeting a line or a
+//! rectangle side, three curves through one point) and edge-flush orientations at curve or line
+//! events. Correctness does not depend on them: every motion between slices is certified on
+//! its own ([`super::certify`]), so a missing event can only cost connectivity, never a wrong
+//! edge.
+
+use std::sync::OnceLock;
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use serde::Serialize;
+
+use crate::algebra::{Angle, ZPoly};
+use crate::arrangement::{angle_text, DecompositionError, Slice};
+use crate::task::{Part, Task};
+
+/// Why an orientation is critical.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EventKind {
+    /// Vertex `vertex` lies on the centre-of-mass vertical, below it (`below`) or above.
+    VertexOnComVertical {
+        /// The vertex.
+        vertex: usize,
+        /// Below the centre of mass.
+        below: bool,
+    },
+    /// Edge `edge` is horizontal, facing down (the part can rest on it) or up.
+    EdgeHorizontal {
+        /// The edge.
+        edge: usize,
+        /// Facing down.
+        down: bool,
+    },
+}
+
+/// A critical part orientation.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ThetaEvent {
+    /// The orientation θ, exact.
+    pub theta: Angle,
+    /// Every reason it is critical.
+    pub kinds: Vec<EventKind>,
+}
+
+/// The critical orientations of a part, in order from θ = 0°; orientations that are critical
+/// for several reasons appear once.
+pub fn theta_events(part: &Part) -> Vec<ThetaEvent> {
+    let n = part.len();
+    let mut raw: Vec<(Angle, EventKind)> = Vec::new();
+    for j in 0..n {
+        let v = part.vertex(j);
+        // (R(θ)·v)ₓ·(1 + s²) = (1 − s²)vₓ − 2s·v_y, over the common denominator.
+        let d = v[0].denom().lcm(v[1].denom());
+        let [x, y] =
+            [&v[0], &v[1]].map(|c| (c * BigRational::from_integer(d.clone())).to_integer());
+        let p = ZPoly::new(vec![x.clone(), BigInt::from(-2) * &y, -x.clone()]);
+        // Its height (R(θ)·v)_y·(1 + s²) = (1 − s²)v_y + 2s·vₓ says below or above.
+        let height = ZPoly::new(vec![y.clone(), BigInt::from(2) * &x, -y]);
+        for theta in Angle::roots_of(&p, 2) {
+            let below = theta.sign_of(&height, 2).is_negative();
+            raw.push((theta, EventKind::VertexOnComVertical { vertex: j, below }));
+        }
+    }
+    for k in 0..n {
+        let e = part.edge_vector(k);
+        // The outward normal (e_y, −eₓ) turned straight down: θ along (−N_y, −Nₓ); up: (N_y, Nₓ).
+        let (nx, ny) = (e[1].clone(), -e[0].clone());
+        raw.push((
+            Angle::from_direction(&-ny.clone(), &-nx.clone()),
+            EventKind::EdgeHorizontal {
+                edge: k,
+                down: true,
+            },
+        ));
+        raw.push((
+            Angle::from_direction(&ny, &nx),
+            EventKind::EdgeHorizontal {
+                edge: k,
+                down: false,
+            },
+        ));
+    }
+    raw.sort_by(|a, b| a.0.cmp_from_zero(&b.0).then(a.1.cmp(&b.1)));
+    let mut out: Vec<ThetaEvent> = Vec::new();
+    for (theta, kind) in raw {
+        match out.last_mut() {
+            Some(last) if last.theta == theta => last.kinds.push(kind),
+            _ => out.push(ThetaEvent {
+                theta,
+                kinds: vec![kind],
+            }),
+        }
+    }
+    out
+}
+
+/// The orientation at which the part rests on edge `edge` on a horizontal palm 1.
+pub fn resting_orientation(part: &Part, edge: usize) -> Angle {
+    let e = part.edge_vector(edge);
+    Angle::from_direction(&e[0], &-e[1].clone())
+}
+
+/// The slices the planner works with: one at a rational orientation strictly inside each gap
+/// between consecutive events, and the start and goal orientations when they are rational.
+/// Each slice is decomposed on first use and kept.
+pub struct SliceStack {
+    task: Task,
+    /// The critical orientations.
+    pub events: Vec<ThetaEvent>,
+    /// The slice orientations, in order from θ = 0°.
+    pub thetas: Vec<Angle>,
+    slices: Vec<OnceLock<Result<Slice, DecompositionError>>>,
+}
+
+impl SliceStack {
+    /// The stack for a task; nothing is decomposed yet.
+    pub fn new(task: &Task) -> SliceStack {
+        let events = theta_events(&task.part);
+        let mut thetas: Vec<Angle> = Vec::new();
+        for (i, e) in events.iter().enumerate() {
+            let next = &events[(i + 1) % events.len()].theta;
+            thetas.push(e.theta.rational_between(next));
+        }
+        for edge in [task.start_edge, task.goal_edge] {
+            let t = resting_orientation(&task.part, edge);
+            if t.rational_tan_half().is_some() && !thetas.contains(&t) {
+                thetas.push(t);
+            }
+        }
+        thetas.sort_by(|a, b| a.cmp_from_zero(b));
+        let slices = thetas.iter().map(|_| OnceLock::new()).collect();
+        SliceStack {
+            task: task.clone(),
+            events,
+            thetas,
+            slices,
+        }
+    }
+
+    /// Number of slices.
+    pub fn len(&self) -> usize {
+        self.thetas.len()
+    }
+
+    /// Whether there are no slices.
+    pub fn is_empty(&self) -> bool {
+        self.thetas.is_empty()
+    }
+
+    /// Slice `i`, decomposed on first use.
+    pub fn slice(&self, i: usize) -> Result<&Slice, DecompositionError> {
+        self.slices[i]
+            .get_or_init(|| Slice::new(&self.task, self.thetas[i].clone()))
+            .as_ref()
+            .map_err(Clone::clone)
+    }
+
+    /// The task.
+    pub fn task(&self) -> &Task {
+        &self.task
+    }
+
+    /// The events as text, one per line: the canonical form `twopalm events` prints.
+    pub fn events_text(&self) -> String {
+        let mut s = String::new();
+        for e in &self.events {
+            let kinds: Vec<String> = e.kinds.iter().map(|k| format!("{k:?}")).collect();
+            s.push_str(&format!(
+                "θ = {}: {}\n",
+                angle_text(&e.theta),
+                kinds.join(", ")
+            ));
+        }
+        s
+    }
+}
