@@ -13,6 +13,8 @@
 //! - two constants, `det(g, wᵢ⁻, wᵢ⁺) ∝ pᵢₓ`: a contact on the centre-of-mass vertical, a θ event;
 //! - the rectangle's sides, where a palm's contact vertex changes.
 
+use std::sync::Arc;
+
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -127,6 +129,24 @@ impl Boundary {
 }
 
 impl Scene {
+    /// [`Scene::boundary_set`], computed once per vertex pair and shared by the scene's copies
+    /// (those made with [`Scene::with_phis`]).
+    pub fn boundary_set_shared(&self, a: usize, b: usize) -> Arc<Vec<Boundary>> {
+        if let Some(hit) = self
+            .boundaries
+            .lock()
+            .ok()
+            .and_then(|m| m.get(&(a, b)).cloned())
+        {
+            return hit;
+        }
+        let set = Arc::new(self.boundary_set(a, b));
+        if let Ok(mut m) = self.boundaries.lock() {
+            m.insert((a, b), Arc::clone(&set));
+        }
+        set
+    }
+
     /// The boundary set of the vertex pair `(a, b)` (surface 1 on vertex `a`, surface 2 on `b`)
     /// at this scene's θ and friction: see the module documentation.
     pub fn boundary_set(&self, a: usize, b: usize) -> Vec<Boundary> {

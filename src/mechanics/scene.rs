@@ -2,12 +2,15 @@
 
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use std::sync::{Arc, OnceLock};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::Serialize;
 
 use crate::algebra::{Angle, Rat};
 use crate::task::{Part, Task};
+
+use super::boundary::Boundary;
 
 /// Who a contact surface is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -118,6 +121,9 @@ pub struct Scene {
     theta: Angle,
     /// `R(θ)·vⱼ` for every vertex, exact; computed on first use and shared by copies.
     offsets: Arc<OnceLock<Vec<[BigRational; 2]>>>,
+    /// Boundary sets by vertex pair, computed on first use and shared by copies (they depend
+    /// on θ and friction, not on the palm angles).
+    pub(crate) boundaries: Arc<Mutex<HashMap<(usize, usize), Arc<Vec<Boundary>>>>>,
     surfaces: Vec<Surface>,
     pub(crate) inputs: Inputs,
 }
@@ -157,6 +163,7 @@ impl Scene {
             part: Arc::new(part),
             theta,
             offsets: Arc::default(),
+            boundaries: Arc::default(),
             surfaces,
             inputs,
         })

@@ -18,7 +18,7 @@ use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
 use super::events::SliceStack;
-use super::motion::{certify, walk, Certificate, Config, Motion, MotionKind, Rejection};
+use super::motion::{certify, walk_with, Certificate, Config, Motion, MotionKind, Rejection};
 
 /// A node: region `region` of slice `slice`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,6 +136,8 @@ impl RegionGraph {
 
     fn add_regrips(&mut self, i: usize) -> Result<(), GraphError> {
         let task = self.stack.task().clone();
+        // One scene for the slice: its boundary sets are computed once for all the walks.
+        let scene = self.slice(i).scene().clone();
         let mut edges = Vec::new();
         for region in 0..self.slice(i).regions.len() {
             let Some(from) = self.node(i, region) else {
@@ -144,9 +146,9 @@ impl RegionGraph {
             let start = sample_config(self.slice(i), region);
             for palm in 0..2 {
                 for ccw in [true, false] {
-                    let Some((_, cert)) =
-                        walk(&task, MotionKind::Regrip { palm }, &start, ccw)?.farthest
-                    else {
+                    let walked =
+                        walk_with(&task, &scene, MotionKind::Regrip { palm }, &start, ccw)?;
+                    let Some((_, cert)) = walked.farthest else {
                         continue;
                     };
                     let mut seen = vec![from];

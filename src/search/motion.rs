@@ -177,12 +177,41 @@ impl Motion {
     }
 }
 
-/// The static outcome at a configuration.
-fn outcome_at(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-    let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
+/// What the checks need: the task and a scene of it at the motion's starting orientation, whose
+/// boundary sets are computed once and shared.
+struct Ctx<'a> {
+    task: &'a Task,
+    base: Scene,
+}
+
+impl<'a> Ctx<'a> {
+    fn new(task: &'a Task, start: &Config) -> Result<Ctx<'a>, Rejection> {
+        let base = Scene::two_palms(
+            task,
+            start.theta.clone(),
+            start.phi[0].clone(),
+            start.phi[1].clone(),
+        )
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
-    let out = scene.static_outcome::<ExactKernel>();
-    Ok((out.label(), out.contacts))
+        Ok(Ctx { task, base })
+    }
+
+    /// The static outcome at a configuration.
+    fn outcome_at(&self, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
+        let scene = if &c.theta == self.base.theta() {
+            self.base.with_phis(&c.phi)
+        } else {
+            Scene::two_palms(
+                self.task,
+                c.theta.clone(),
+                c.phi[0].clone(),
+                c.phi[1].clone(),
+            )
+        }
+        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+        let out = scene.static_outcome::<ExactKernel>();
+        Ok((out.label(), out.contacts))
+    }
 }
 
 /// The vertex touched, for a vertex contact.
@@ -195,12 +224,11 @@ fn vertex(c: &ContactKind) -> Option<usize> {
 
 /// Every place strictly inside the motion's arc where a boundary polynomial of some vertex pair
 /// vanishes along it, in order along the motion.
-fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
-    let n = task.part.len();
+fn cuts(ctx: &Ctx, m: &Motion) -> Result<Vec<Angle>, Rejection> {
+    let n = ctx.task.part.len();
     let (lo, hi) = m.arc();
     let s = &m.start;
-    let scene = Scene::two_palms(task, s.theta.clone(), s.phi[0].clone(), s.phi[1].clone())
-        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+    let scene = &ctx.base;
     let mut out: Vec<Angle> = Vec::new();
     let mut keep = |roots: Vec<Angle>| {
         out.extend(
@@ -213,7 +241,7 @@ fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
     // so its start pair's boundaries, contact changes included, are all it needs: a piece past
     // a contact change is rejected. A regrip keeps the other palm's vertex; the turning palm may
     // move to any vertex.
-    let (_, contacts) = outcome_at(task, s)?;
+    let (_, contacts) = ctx.outcome_at(s)?;
     let fixed = |i: usize| vertex(&contacts[i]);
     match m.kind {
         MotionKind::Rotate => {
@@ -250,7 +278,7 @@ fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
             };
             for v in (0..n).filter(|&v| v != held) {
                 let (a, b) = if palm == 0 { (v, held) } else { (held, v) };
-                for bd in scene.boundary_set(a, b) {
+                for bd in scene.boundary_set_shared(a, b).iter() {
                     let (dx, dy) = bd.degrees;
                     let (p, formal) = match (palm, &other) {
                         (0, Some(t)) => (bd.poly.eval_y(t), dx),
@@ -275,15 +303,19 @@ fn cuts(task: &Task, m: &Motion) -> Result<Vec<Angle>, Rejection> {
 
 /// Builds the certificate of a motion, or says where it fails.
 pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
+    certify_in(&Ctx::new(task, &m.start)?, m)
+}
+
+fn certify_in(ctx: &Ctx, m: &Motion) -> Result<Certificate, Rejection> {
     if m.from() == &m.to {
         return Err(Rejection::Malformed("the motion does not move".into()));
     }
-    let cut = cuts(task, m)?;
+    let cut = cuts(ctx, m)?;
     let mut ends_points = vec![m.from().clone()];
     ends_points.extend(cut.iter().cloned());
     ends_points.push(m.to.clone());
-    let (start_label, start_contacts) = outcome_at(task, &m.start)?;
-    let (end_label, _) = outcome_at(task, &m.end())?;
+    let (start_label, start_contacts) = ctx.outcome_at(&m.start)?;
+    let (end_label, _) = ctx.outcome_at(&m.end())?;
     let allowed = |l: StaticLabel| matches!(l, StaticLabel::Equilibrium(_));
     let deg = |a: &Angle| a.to_degrees();
     if !allowed(start_label) {
@@ -300,7 +332,7 @@ pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
         } else {
             w[1].rational_between(&w[0])
         };
-        let (label, contacts) = outcome_at(task, &m.at(&sample))?;
+        let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
         let piece = i as isize;
         if let [a, b] = contacts.as_slice() {
             if a == b {
@@ -379,6 +411,33 @@ pub struct Walk {
 
 /// Follows a motion of `kind` from `start`, `ccw` or not, as far as it stays certified.
 pub fn walk(task: &Task, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
+    walk_in(&Ctx::new(task, start)?, kind, start, ccw)
+}
+
+/// [`walk`], reusing a scene of the task at the start's orientation (and its cached boundary
+/// sets): for many walks in one slice.
+pub fn walk_with(
+    task: &Task,
+    scene: &Scene,
+    kind: MotionKind,
+    start: &Config,
+    ccw: bool,
+) -> Result<Walk, Rejection> {
+    if scene.theta() != &start.theta {
+        return walk(task, kind, start, ccw);
+    }
+    walk_in(
+        &Ctx {
+            task,
+            base: scene.clone(),
+        },
+        kind,
+        start,
+        ccw,
+    )
+}
+
+fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
     let from = match kind {
         MotionKind::Regrip { palm } => start.phi[palm].clone(),
         MotionKind::Rotate => start.theta.clone(),
@@ -390,8 +449,8 @@ pub fn walk(task: &Task, kind: MotionKind, start: &Config, ccw: bool) -> Result<
         to: from.clone(),
         ccw,
     };
-    let all = cuts(task, &probe)?;
-    let (start_label, start_contacts) = outcome_at(task, start)?;
+    let all = cuts(ctx, &probe)?;
+    let (start_label, start_contacts) = ctx.outcome_at(start)?;
     let mut pieces: Vec<Piece> = Vec::new();
     let mut prev = from.clone();
     let mut stop = None;
@@ -401,7 +460,7 @@ pub fn walk(task: &Task, kind: MotionKind, start: &Config, ccw: bool) -> Result<
         } else {
             c.rational_between(&prev)
         };
-        let (label, contacts) = outcome_at(task, &probe.at(&sample))?;
+        let (label, contacts) = ctx.outcome_at(&probe.at(&sample))?;
         let same_vertex = matches!(contacts.as_slice(), [a, b] if a == b);
         let bad = !matches!(label, StaticLabel::Equilibrium(_))
             || same_vertex
