@@ -12,6 +12,9 @@ use crate::task::{Part, Task};
 
 use super::boundary::Boundary;
 
+/// Boundary sets by vertex pair.
+pub(crate) type BoundaryCache = HashMap<(usize, usize), Arc<Vec<Boundary>>>;
+
 /// Who a contact surface is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -123,7 +126,7 @@ pub struct Scene {
     offsets: Arc<OnceLock<Vec<[BigRational; 2]>>>,
     /// Boundary sets by vertex pair, computed on first use and shared by copies (they depend
     /// on θ and friction, not on the palm angles).
-    pub(crate) boundaries: Arc<Mutex<HashMap<(usize, usize), Arc<Vec<Boundary>>>>>,
+    pub(crate) boundaries: Arc<Mutex<BoundaryCache>>,
     surfaces: Vec<Surface>,
     pub(crate) inputs: Inputs,
 }
