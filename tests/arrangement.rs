@@ -376,3 +376,19 @@ fn locate_at_irrational_angles() {
     }
     assert!(compared > 20, "{compared}");
 }
+
+#[test]
+fn many_orientations_decompose_consistently() {
+    // Random and special orientations (0°, 90°, 180°, 270°) of both paper parts: every slice
+    // decomposes, and located labels agree with the mechanics at random points.
+    let mut rng = common::Rng(4242);
+    for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let mut thetas: Vec<f64> = vec![0.0, 90.0, 180.0, 270.0];
+        thetas.extend((0..8).map(|_| rng.uniform(0.0, 360.0)));
+        for (i, deg) in thetas.into_iter().enumerate() {
+            let slice = Slice::new(&task, Angle::from_degrees(deg).angle).unwrap_or_else(|e| panic!("{path} θ = {deg}: {e}"));
+            check_consistency(&format!("{path} θ = {deg:.2}°"), &slice, 300, 900 + i as u64);
+        }
+    }
+}
