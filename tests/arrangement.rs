@@ -387,8 +387,14 @@ fn many_orientations_decompose_consistently() {
         let mut thetas: Vec<f64> = vec![0.0, 90.0, 180.0, 270.0];
         thetas.extend((0..8).map(|_| rng.uniform(0.0, 360.0)));
         for (i, deg) in thetas.into_iter().enumerate() {
-            let slice = Slice::new(&task, Angle::from_degrees(deg).angle).unwrap_or_else(|e| panic!("{path} θ = {deg}: {e}"));
-            check_consistency(&format!("{path} θ = {deg:.2}°"), &slice, 300, 900 + i as u64);
+            let slice = Slice::new(&task, Angle::from_degrees(deg).angle)
+                .unwrap_or_else(|e| panic!("{path} θ = {deg}: {e}"));
+            check_consistency(
+                &format!("{path} θ = {deg:.2}°"),
+                &slice,
+                300,
+                900 + i as u64,
+            );
         }
     }
 }

@@ -167,12 +167,22 @@ impl Motion {
         self.at(&self.to)
     }
 
-    /// The motion's arc as `(lo, hi)` counter-clockwise.
-    fn arc(&self) -> (Angle, Angle) {
+    /// A short rational value strictly between `a` and `b`, on the arc the motion sweeps from
+    /// `a` to `b`.
+    fn rational_between(&self, a: &Angle, b: &Angle) -> Angle {
         if self.ccw {
-            (self.from().clone(), self.to.clone())
+            a.rational_between(b)
         } else {
-            (self.to.clone(), self.from().clone())
+            b.rational_between(a)
+        }
+    }
+
+    /// Whether the motion, going from `a`, passes `x` strictly before `b`.
+    fn passes_between(&self, a: &Angle, x: &Angle, b: &Angle) -> bool {
+        if self.ccw {
+            x.is_strictly_between_ccw(a, b)
+        } else {
+            x.is_strictly_between_ccw(b, a)
         }
     }
 }
@@ -222,78 +232,53 @@ fn vertex(c: &ContactKind) -> Option<usize> {
     }
 }
 
-/// Every place strictly inside the motion's arc where a boundary polynomial of some vertex pair
-/// vanishes along it, in order along the motion.
-fn cuts(ctx: &Ctx, m: &Motion) -> Result<Vec<Angle>, Rejection> {
-    let n = ctx.task.part.len();
-    let (lo, hi) = m.arc();
-    let s = &m.start;
+/// Where the boundary polynomials of the vertex pair `(a, b)` vanish along the motion, strictly
+/// inside the arc from `from` to `to` in the motion's direction (the whole circle but `from`
+/// when they are equal), in order.
+fn pair_cuts(
+    ctx: &Ctx,
+    m: &Motion,
+    (a, b): (usize, usize),
+    from: &Angle,
+    to: &Angle,
+) -> Result<Vec<Angle>, Rejection> {
     let scene = &ctx.base;
     let mut out: Vec<Angle> = Vec::new();
     let mut keep = |roots: Vec<Angle>| {
-        out.extend(
-            roots
-                .into_iter()
-                .filter(|r| r.is_strictly_between_ccw(&lo, &hi)),
-        );
+        out.extend(roots.into_iter().filter(|r| m.passes_between(from, r, to)));
     };
-    // The vertex pairs the motion can meet. A rotation may not change a contact before its end,
-    // so its start pair's boundaries, contact changes included, are all it needs: a piece past
-    // a contact change is rejected. A regrip keeps the other palm's vertex; the turning palm may
-    // move to any vertex.
-    let (_, contacts) = ctx.outcome_at(s)?;
-    let fixed = |i: usize| vertex(&contacts[i]);
     match m.kind {
         MotionKind::Rotate => {
-            let (Some(a), Some(b)) = (fixed(0), fixed(1)) else {
-                return Err(Rejection::Malformed(
-                    "a rotation must start with both palms on vertices".into(),
-                ));
-            };
-            if a == b {
-                return Err(Rejection::SameVertex {
-                    piece: -1,
-                    vertex: a,
-                });
-            }
             for tb in scene.boundary_set_in_theta(a, b).unwrap_or_default() {
                 keep(Angle::roots_of(&tb.poly, 2));
             }
         }
         MotionKind::Regrip { palm } => {
-            let Some(held) = fixed(1 - palm) else {
-                return Err(Rejection::Malformed(
-                    "the other palm must touch a vertex".into(),
-                ));
-            };
             // The other palm's tan-half: rational, or ∞ (then the polynomial's formal top
             // coefficient in that variable).
-            let other = match &s.phi[1 - palm] {
+            let other = match &m.start.phi[1 - palm] {
                 Angle::HalfTurn => None,
-                a => Some(
-                    a.rational_tan_half()
+                x => Some(
+                    x.rational_tan_half()
                         .cloned()
                         .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?,
                 ),
             };
-            for v in (0..n).filter(|&v| v != held) {
-                let (a, b) = if palm == 0 { (v, held) } else { (held, v) };
-                for bd in scene.boundary_set_shared(a, b).iter() {
-                    let (dx, dy) = bd.degrees;
-                    let (p, formal) = match (palm, &other) {
-                        (0, Some(t)) => (bd.poly.eval_y(t), dx),
-                        (0, None) => (bd.poly.coeff_y(dy), dx),
-                        (_, Some(t)) => (bd.poly.eval_x(t), dy),
-                        (_, None) => (bd.poly.at_x_infinity(dx), dy),
-                    };
-                    if !p.is_zero() {
-                        keep(Angle::roots_of(&p, formal));
-                    }
+            for bd in scene.boundary_set_shared(a, b).iter() {
+                let (dx, dy) = bd.degrees;
+                let (p, formal) = match (palm, &other) {
+                    (0, Some(t)) => (bd.poly.eval_y(t), dx),
+                    (0, None) => (bd.poly.coeff_y(dy), dx),
+                    (_, Some(t)) => (bd.poly.eval_x(t), dy),
+                    (_, None) => (bd.poly.at_x_infinity(dx), dy),
+                };
+                if !p.is_zero() {
+                    keep(Angle::roots_of(&p, formal));
                 }
             }
         }
     }
-    crate::arrangement::sort_along(&mut out, m.from());
+    crate::arrangement::sort_along(&mut out, from);
     out.dedup();
     if !m.ccw {
         out.reverse();
@@ -301,73 +286,188 @@ fn cuts(ctx: &Ctx, m: &Motion) -> Result<Vec<Angle>, Rejection> {
     Ok(out)
 }
 
-/// Builds the certificate of a motion, or says where it fails.
-pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
-    certify_in(&Ctx::new(task, &m.start)?, m)
+/// The first contact change of any pair of distinct vertices strictly after `from` along the
+/// motion, if there is one before its end.
+fn first_cut_of_all_pairs(ctx: &Ctx, m: &Motion, from: &Angle) -> Result<Option<Angle>, Rejection> {
+    let n = ctx.base.part().len();
+    let mut cuts = Vec::new();
+    for a in 0..n {
+        for b in (0..n).filter(|&b| b != a) {
+            cuts.extend(pair_cuts(ctx, m, (a, b), from, &m.to)?.into_iter().take(1));
+        }
+    }
+    crate::arrangement::sort_along(&mut cuts, from);
+    Ok(if m.ccw {
+        cuts.first().cloned()
+    } else {
+        cuts.last().cloned()
+    })
 }
 
-fn certify_in(ctx: &Ctx, m: &Motion) -> Result<Certificate, Rejection> {
-    if m.from() == &m.to {
-        return Err(Rejection::Malformed("the motion does not move".into()));
-    }
-    let cut = cuts(ctx, m)?;
-    let mut ends_points = vec![m.from().clone()];
-    ends_points.extend(cut.iter().cloned());
-    ends_points.push(m.to.clone());
+/// A motion followed from its start: the cuts passed, the good pieces, and the first failure.
+struct Followed {
+    cuts: Vec<Angle>,
+    pieces: Vec<Piece>,
+    start_label: StaticLabel,
+    /// The cut (or the start) where it failed, and why.
+    failure: Option<(Angle, Rejection)>,
+}
+
+/// Follows a motion piece by piece. The cuts come from the vertex pair in contact: inside one
+/// pair's rectangle the label changes only where that pair's boundary polynomials vanish, and
+/// the pair itself changes only at one of its contact-change roots. When the contacts after a
+/// cut differ (a REGRIP rolling past an edge), the new pair's cuts take over from there.
+fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
+    let from = m.from().clone();
     let (start_label, start_contacts) = ctx.outcome_at(&m.start)?;
-    let (end_label, _) = ctx.outcome_at(&m.end())?;
-    let allowed = |l: StaticLabel| matches!(l, StaticLabel::Equilibrium(_));
-    let deg = |a: &Angle| a.to_degrees();
-    if !allowed(start_label) {
-        return Err(Rejection::LeavesEquilibrium {
+    let pair_of = |c: &[ContactKind]| match c {
+        [a, b] => vertex(a).zip(vertex(b)),
+        _ => None,
+    };
+    let mut pair = pair_of(&start_contacts).ok_or_else(|| {
+        Rejection::Malformed("a motion must start with both palms on vertices".into())
+    })?;
+    if pair.0 == pair.1 {
+        return Err(Rejection::SameVertex {
             piece: -1,
-            at_deg: deg(m.from()),
-            label: start_label,
+            vertex: pair.0,
         });
     }
-    let mut pieces = Vec::new();
-    for (i, w) in ends_points.windows(2).enumerate() {
-        let sample = if m.ccw {
-            w[0].rational_between(&w[1])
-        } else {
-            w[1].rational_between(&w[0])
-        };
+    let mut out = Followed {
+        cuts: Vec::new(),
+        pieces: Vec::new(),
+        start_label,
+        failure: None,
+    };
+    if !matches!(start_label, StaticLabel::Equilibrium(_)) {
+        let at_deg = from.to_degrees();
+        out.failure = Some((
+            from,
+            Rejection::LeavesEquilibrium {
+                piece: -1,
+                at_deg,
+                label: start_label,
+            },
+        ));
+        return Ok(out);
+    }
+    let mut pos = from.clone();
+    let mut ahead = pair_cuts(ctx, m, pair, &pos, &m.to)?;
+    let mut i = 0;
+    loop {
+        let next = ahead.get(i).cloned().unwrap_or_else(|| m.to.clone());
+        let sample = m.rational_between(&pos, &next);
         let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
-        let piece = i as isize;
-        if let [a, b] = contacts.as_slice() {
-            if a == b {
-                if let Some(v) = vertex(a) {
-                    return Err(Rejection::SameVertex { piece, vertex: v });
+        let piece = out.pieces.len() as isize;
+        let here = pair_of(&contacts);
+        if here != Some(pair) {
+            if m.kind == MotionKind::Rotate {
+                out.failure = Some((pos, Rejection::ContactChanges { piece, contacts }));
+                return Ok(out);
+            }
+            if i == 0 && !out.pieces.is_empty() {
+                return Err(Rejection::Mismatch(format!(
+                    "{m}: piece {piece} at {sample} has contacts {contacts:?}"
+                )));
+            }
+            // The turning palm rolled past an edge at `pos`. A pair seen at a probe holds on the
+            // whole arc from `pos` to the probe when none of its own contact changes lies in
+            // between; otherwise the next probe goes before its first contact change. Those
+            // changes come from a finite set and move strictly towards `pos`, so this ends.
+            let toward_pos = |a: &Angle| m.rational_between(&pos, a);
+            let mut probe = sample.clone();
+            let mut found = None;
+            let mut settled = false;
+            for _ in 0..256 {
+                match pair_of(&ctx.outcome_at(&m.at(&probe))?.1) {
+                    // The probe sits on a contact change: an edge lies on a palm.
+                    None => probe = toward_pos(&probe),
+                    Some(p) if p == pair => break,
+                    Some(p) if p.0 == p.1 => {
+                        // Any pair of distinct vertices holding just after `pos` holds up to
+                        // the first contact change of all pairs, so a probe before that change
+                        // which sees one vertex on both palms shows it starts at `pos`.
+                        if !settled {
+                            settled = true;
+                            if let Some(c) = first_cut_of_all_pairs(ctx, m, &pos)? {
+                                if !m.passes_between(&pos, &probe, &c) {
+                                    probe = toward_pos(&c);
+                                    continue;
+                                }
+                            }
+                        }
+                        out.failure = Some((pos, Rejection::SameVertex { piece, vertex: p.0 }));
+                        return Ok(out);
+                    }
+                    Some(p) => {
+                        let cuts = pair_cuts(ctx, m, p, &pos, &m.to)?;
+                        match cuts.first() {
+                            Some(c) if !m.passes_between(&pos, &probe, c) => probe = toward_pos(c),
+                            _ => {
+                                found = Some((p, cuts));
+                                break;
+                            }
+                        }
+                    }
                 }
             }
+            let Some((p, cuts)) = found else {
+                return Err(Rejection::Mismatch(format!(
+                    "{m}: no vertex pair holds just after {pos}"
+                )));
+            };
+            pair = p;
+            ahead = cuts;
+            i = 0;
+            continue;
         }
-        if !allowed(label) {
-            return Err(Rejection::LeavesEquilibrium {
-                piece,
-                at_deg: deg(&sample),
-                label,
-            });
+        if !matches!(label, StaticLabel::Equilibrium(_)) {
+            out.failure = Some((
+                pos,
+                Rejection::LeavesEquilibrium {
+                    piece,
+                    at_deg: sample.to_degrees(),
+                    label,
+                },
+            ));
+            return Ok(out);
         }
-        if m.kind == MotionKind::Rotate && contacts != start_contacts {
-            return Err(Rejection::ContactChanges { piece, contacts });
-        }
-        pieces.push(Piece {
+        out.pieces.push(Piece {
             sample,
             contacts,
             label,
         });
+        if i == ahead.len() {
+            return Ok(out);
+        }
+        out.cuts.push(next.clone());
+        pos = next;
+        i += 1;
     }
-    if !allowed(end_label) {
+}
+
+/// Builds the certificate of a motion, or says where it fails.
+pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
+    if m.from() == &m.to {
+        return Err(Rejection::Malformed("the motion does not move".into()));
+    }
+    let ctx = Ctx::new(task, &m.start)?;
+    let f = follow(&ctx, m)?;
+    if let Some((_, why)) = f.failure {
+        return Err(why);
+    }
+    let (end_label, _) = ctx.outcome_at(&m.end())?;
+    if !matches!(end_label, StaticLabel::Equilibrium(_)) {
         return Err(Rejection::LeavesEquilibrium {
-            piece: pieces.len() as isize,
-            at_deg: deg(&m.to),
+            piece: f.pieces.len() as isize,
+            at_deg: m.to.to_degrees(),
             label: end_label,
         });
     }
     Ok(Certificate {
-        cuts: cut,
-        pieces,
-        ends: [start_label, end_label],
+        cuts: f.cuts,
+        pieces: f.pieces,
+        ends: [f.start_label, end_label],
     })
 }
 
@@ -446,37 +546,12 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
     let probe = Motion {
         kind,
         start: start.clone(),
-        to: from.clone(),
+        to: from,
         ccw,
     };
-    let all = cuts(ctx, &probe)?;
-    let (start_label, start_contacts) = ctx.outcome_at(start)?;
-    let mut pieces: Vec<Piece> = Vec::new();
-    let mut prev = from.clone();
-    let mut stop = None;
-    for c in all.iter().chain(std::iter::once(&from)) {
-        let sample = if ccw {
-            prev.rational_between(c)
-        } else {
-            c.rational_between(&prev)
-        };
-        let (label, contacts) = ctx.outcome_at(&probe.at(&sample))?;
-        let same_vertex = matches!(contacts.as_slice(), [a, b] if a == b);
-        let bad = !matches!(label, StaticLabel::Equilibrium(_))
-            || same_vertex
-            || (kind == MotionKind::Rotate && contacts != start_contacts);
-        if bad {
-            stop = Some(prev);
-            break;
-        }
-        pieces.push(Piece {
-            sample,
-            contacts,
-            label,
-        });
-        prev = c.clone();
-    }
-    let farthest = pieces.last().map(|last| {
+    let f = follow(ctx, &probe)?;
+    let stop = f.failure.map(|(at, _)| at);
+    let farthest = f.pieces.last().map(|last| {
         let motion = Motion {
             kind,
             start: start.clone(),
@@ -484,9 +559,9 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
             ccw,
         };
         let certificate = Certificate {
-            cuts: all[..pieces.len() - 1].to_vec(),
-            pieces: pieces.clone(),
-            ends: [start_label, last.label],
+            cuts: f.cuts[..f.pieces.len() - 1].to_vec(),
+            pieces: f.pieces.clone(),
+            ends: [f.start_label, last.label],
         };
         (motion, certificate)
     });
