@@ -18,7 +18,7 @@ fn classify_figure3_block_between_palms() {
     ]);
     assert!(text.contains("palm 1 (μ = 287/1000): vertex 0"), "{text}");
     assert!(text.contains("palm 2 (μ = 81/100): vertex 1"), "{text}");
-    assert!(text.contains("label: "), "{text}");
+    assert!(text.contains("label: 3 — equilibrium"), "{text}");
     let json = common::twopalm(&[
         "classify",
         "fixtures/figure3.json",
@@ -71,13 +71,7 @@ fn classify_a_scene_file() {
 }
 
 fn fails(args: &[&str], expect: &str) {
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+    let err = common::twopalm_fails(args, 1);
     assert!(
         err.contains(expect),
         "{args:?}: expected `{expect}` in {err}"
@@ -126,17 +120,34 @@ fn decompose_the_figure20_slice() {
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(v["rectangles"].as_array().unwrap().len(), 12);
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(["decompose", "fixtures/figure18.json"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "a missing --theta is a usage error"
+    let err = common::twopalm_fails(&["decompose", "fixtures/figure18.json"], 2);
+    assert!(
+        err.contains("--theta"),
+        "a missing --theta is a usage error: {err}"
     );
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--theta"));
+}
+
+#[test]
+fn angles_that_are_not_finite_are_refused() {
+    for bad in ["nan", "inf", "-inf", "ten"] {
+        let err =
+            common::twopalm_fails(&["decompose", "fixtures/figure18.json", "--theta", bad], 2);
+        assert!(err.contains("--theta") && err.contains(bad), "{err}");
+        let err = common::twopalm_fails(
+            &[
+                "classify",
+                "fixtures/figure3.json",
+                "--theta",
+                "20",
+                "--phi1",
+                bad,
+                "--phi2",
+                "120",
+            ],
+            2,
+        );
+        assert!(err.contains("--phi1") && err.contains(bad), "{err}");
+    }
 }
 
 #[test]

@@ -38,7 +38,8 @@ fn events_are_listed() {
 #[test]
 fn a_thousand_random_edges_pass_the_checker() {
     let mut rng = common::Rng(2026);
-    let mut checked = 0;
+    // Both kinds of edge must be among those checked.
+    let mut rotations_checked = 0;
     for _ in 0..1000 {
         let (task, g) = &graphs()[(rng.next() % 2) as usize];
         let e = g
@@ -47,7 +48,7 @@ fn a_thousand_random_edges_pass_the_checker() {
             .nth((rng.next() % g.graph.edge_count() as u64) as usize)
             .unwrap();
         check(task, &e.motion, &e.certificate).unwrap_or_else(|err| panic!("{}: {err}", e.motion));
-        checked += 1;
+        rotations_checked += usize::from(e.motion.kind == MotionKind::Rotate);
     }
     for (task, g) in graphs() {
         let rotations = g
@@ -64,7 +65,10 @@ fn a_thousand_random_edges_pass_the_checker() {
         );
         assert!(rotations > 20, "{} has ROTATE edges", task.name);
     }
-    assert_eq!(checked, 1000);
+    assert!(
+        (20..980).contains(&rotations_checked),
+        "{rotations_checked} of the 1000 edges checked are ROTATE"
+    );
 }
 
 #[test]
@@ -112,7 +116,7 @@ fn a_rotation_edge_pushed_past_its_limit_is_rejected() {
 #[test]
 fn dense_sampling_along_edges() {
     let mut rng = common::Rng(7);
-    let mut samples = 0;
+    let mut rotations = 0;
     for n in 0..200 {
         let (task, g) = &graphs()[n % 2];
         let e = g
@@ -121,6 +125,7 @@ fn dense_sampling_along_edges() {
             .nth((rng.next() % g.graph.edge_count() as u64) as usize)
             .unwrap();
         let m = &e.motion;
+        rotations += usize::from(m.kind == MotionKind::Rotate);
         let mut pts = vec![m.from().clone(), m.to.clone()];
         while pts.len() < 1001 {
             let mut next = vec![pts[0].clone()];
@@ -143,8 +148,10 @@ fn dense_sampling_along_edges() {
                 matches!(label, StaticLabel::Equilibrium(_)),
                 "{m}: {label:?}"
             );
-            samples += 1;
         }
     }
-    assert_eq!(samples, 200_000);
+    assert!(
+        (5..195).contains(&rotations),
+        "{rotations} of the 200 edges sampled are ROTATE"
+    );
 }

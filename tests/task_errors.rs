@@ -1,8 +1,9 @@
 //! Every kind of bad task file gets a clear error naming the field and the reason, and a non-zero
 //! exit from `twopalm check`, never a panic.
 
+mod common;
+
 use std::path::PathBuf;
-use std::process::Command;
 
 /// A valid task (the Figure 4 pentagon) as text, for edits.
 const GOOD: &str = r#"{
@@ -23,28 +24,15 @@ fn write_task(name: &str, text: &str) -> PathBuf {
 /// Runs `twopalm check` on `text` and returns stderr, asserting a clean non-zero exit.
 fn check_fails(name: &str, text: &str) -> String {
     let path = write_task(name, text);
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .arg("check")
-        .arg(&path)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{name}: exit {:?}, stderr {stderr}",
-        out.status
-    );
-    assert!(!stderr.contains("panicked"), "{name} panicked: {stderr}");
-    assert!(stderr.starts_with("error: "), "{name}: {stderr}");
-    stderr
+    common::twopalm_fails(&["check", path.to_str().unwrap()], 1)
 }
 
 fn assert_error(name: &str, text: &str, field: &str, reason: &str) {
     let err = check_fails(name, text);
+    // The field comes first, so a reason that merely mentions it cannot pass for it.
     assert!(
-        err.contains(field),
-        "{name}: expected field `{field}` in: {err}"
+        err.starts_with(&format!("error: {field}")),
+        "{name}: expected the error to name `{field}` first: {err}"
     );
     assert!(
         err.contains(reason),
@@ -59,16 +47,7 @@ fn with_vertices(v: &str) -> String {
 #[test]
 fn the_good_task_passes() {
     let path = write_task("good", GOOD);
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .arg("check")
-        .arg(&path)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::twopalm(&["check", path.to_str().unwrap()]);
 }
 
 #[test]
@@ -353,10 +332,6 @@ fn bad_margins_and_lengths() {
 
 #[test]
 fn missing_file() {
-    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(["check", "/nonexistent/task.json"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read /nonexistent/task.json"));
+    let err = common::twopalm_fails(&["check", "/nonexistent/task.json"], 1);
+    assert!(err.contains("cannot read /nonexistent/task.json"), "{err}");
 }

@@ -47,13 +47,13 @@ enum Command {
         /// A task file or a scene file.
         file: PathBuf,
         /// Part orientation θ, degrees (task files only).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = degrees)]
         theta: Option<f64>,
         /// Palm 1's contact-normal angle φ₁, degrees; 90 is horizontal under the part.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = degrees)]
         phi1: Option<f64>,
         /// Palm 2's contact-normal angle φ₂, degrees.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = degrees)]
         phi2: Option<f64>,
         /// Which kernel decides the statics.
         #[arg(long, value_enum, default_value = "exact")]
@@ -70,7 +70,7 @@ enum Command {
         /// The task file.
         task: PathBuf,
         /// Part orientation θ, degrees.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = degrees)]
         theta: f64,
         /// Write the diagram here (SVG).
         #[arg(long)]
@@ -88,6 +88,20 @@ enum Command {
         /// The task file.
         task: PathBuf,
     },
+}
+
+/// Parses an angle in degrees: a finite number (`nan` and `inf` parse as f64 but name no
+/// angle).
+fn degrees(s: &str) -> Result<f64, String> {
+    let deg: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of degrees"))?;
+    if deg.is_finite() {
+        Ok(deg)
+    } else {
+        Err(format!("`{s}` is not a finite angle"))
+    }
 }
 
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly

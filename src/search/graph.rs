@@ -18,7 +18,7 @@ use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
 use super::events::SliceStack;
-use super::motion::{certify, walk_with, Certificate, Config, Motion, MotionKind, Rejection};
+use super::motion::{certify_with, walk_with, Certificate, Config, Motion, MotionKind, Rejection};
 
 /// A node: region `region` of slice `slice`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,6 +67,9 @@ pub enum GraphError {
     Motion(#[from] Rejection),
 }
 
+/// An edge with its ends, before it joins the graph.
+type Edge = (NodeIndex, NodeIndex, RegionEdge);
+
 /// A region's sample point as a configuration of its slice.
 fn sample_config(slice: &Slice, region: usize) -> Config {
     let c = &slice.cells[slice.regions[region].cells[0]];
@@ -109,8 +112,10 @@ impl RegionGraph {
             nodes,
         };
         for i in 0..g.stack.len() {
-            g.add_regrips(i)?;
-            g.add_rotations(i)?;
+            let edges = g.regrip_edges(i)?.into_iter().chain(g.rotation_edges(i)?);
+            for (a, b, e) in edges.collect::<Vec<_>>() {
+                g.graph.add_edge(a, b, e);
+            }
         }
         Ok(g)
     }
@@ -134,7 +139,8 @@ impl RegionGraph {
         }
     }
 
-    fn add_regrips(&mut self, i: usize) -> Result<(), GraphError> {
+    /// The REGRIP edges out of slice `i`'s regions.
+    fn regrip_edges(&self, i: usize) -> Result<Vec<Edge>, GraphError> {
         let task = self.stack.task().clone();
         // One scene for the slice: its boundary sets are computed once for all the walks.
         let scene = self.slice(i).scene().clone();
@@ -184,14 +190,14 @@ impl RegionGraph {
                 }
             }
         }
-        for (a, b, e) in edges {
-            self.graph.add_edge(a, b, e);
-        }
-        Ok(())
+        Ok(edges)
     }
 
-    fn add_rotations(&mut self, i: usize) -> Result<(), GraphError> {
+    /// The ROTATE edges from slice `i`'s regions into its neighbours (rotations the mechanics
+    /// refuses give none).
+    fn rotation_edges(&self, i: usize) -> Result<Vec<Edge>, GraphError> {
         let task = self.stack.task().clone();
+        let scene = self.slice(i).scene().clone();
         let n = self.stack.len();
         let mut edges = Vec::new();
         for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
@@ -210,8 +216,15 @@ impl RegionGraph {
                     to: target.clone(),
                     ccw,
                 };
-                let Ok(certificate) = certify(&task, &motion) else {
-                    continue;
+                let certificate = match certify_with(&task, &scene, &motion) {
+                    Ok(c) => c,
+                    // The mechanics refuses this rotation: no edge.
+                    Err(
+                        Rejection::LeavesEquilibrium { .. }
+                        | Rejection::SameVertex { .. }
+                        | Rejection::ContactChanges { .. },
+                    ) => continue,
+                    Err(e) => return Err(e.into()),
                 };
                 if let Some(to) = self.node_at(j, &motion.end()) {
                     edges.push((
@@ -225,9 +238,6 @@ impl RegionGraph {
                 }
             }
         }
-        for (a, b, e) in edges {
-            self.graph.add_edge(a, b, e);
-        }
-        Ok(())
+        Ok(edges)
     }
 }

@@ -15,6 +15,6 @@ mod motion;
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
-    certify, check, limit, walk, walk_with, Certificate, Config, Motion, MotionKind, Piece,
-    Rejection, Walk,
+    certify, certify_with, check, limit, walk, walk_with, Certificate, Config, Motion, MotionKind,
+    Piece, Rejection, Walk,
 };

@@ -187,8 +187,8 @@ impl Motion {
     }
 }
 
-/// What the checks need: the task and a scene of it at the motion's starting orientation, whose
-/// boundary sets are computed once and shared.
+/// What the checks need: the task and a scene of it at the motion's start (orientation and
+/// palm angles), whose boundary sets are computed once and shared.
 struct Ctx<'a> {
     task: &'a Task,
     base: Scene,
@@ -203,6 +203,19 @@ impl<'a> Ctx<'a> {
             start.phi[1].clone(),
         )
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
+        Ok(Ctx { task, base })
+    }
+
+    /// A context sharing the cached boundary sets of `scene` when it is at the start's
+    /// orientation. The base takes the start's palm angles either way: a rotation's cuts
+    /// depend on them.
+    fn sharing(task: &'a Task, scene: &Scene, start: &Config) -> Result<Ctx<'a>, Rejection> {
+        if scene.theta() != &start.theta {
+            return Ctx::new(task, start);
+        }
+        let base = scene
+            .with_phis(&start.phi)
+            .map_err(|e| Rejection::Malformed(e.to_string()))?;
         Ok(Ctx { task, base })
     }
 
@@ -448,11 +461,20 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
 
 /// Builds the certificate of a motion, or says where it fails.
 pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
+    certify_in(&Ctx::new(task, &m.start)?, m)
+}
+
+/// [`certify`], reusing a scene of the task at the start's orientation (and its cached
+/// boundary sets): for many motions from one slice.
+pub fn certify_with(task: &Task, scene: &Scene, m: &Motion) -> Result<Certificate, Rejection> {
+    certify_in(&Ctx::sharing(task, scene, &m.start)?, m)
+}
+
+fn certify_in(ctx: &Ctx, m: &Motion) -> Result<Certificate, Rejection> {
     if m.from() == &m.to {
         return Err(Rejection::Malformed("the motion does not move".into()));
     }
-    let ctx = Ctx::new(task, &m.start)?;
-    let f = follow(&ctx, m)?;
+    let f = follow(ctx, m)?;
     if let Some((_, why)) = f.failure {
         return Err(why);
     }
@@ -523,32 +545,18 @@ pub fn walk_with(
     start: &Config,
     ccw: bool,
 ) -> Result<Walk, Rejection> {
-    if scene.theta() != &start.theta {
-        return walk(task, kind, start, ccw);
-    }
-    walk_in(
-        &Ctx {
-            task,
-            base: scene.clone(),
-        },
-        kind,
-        start,
-        ccw,
-    )
+    walk_in(&Ctx::sharing(task, scene, start)?, kind, start, ccw)
 }
 
 fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
-    let from = match kind {
-        MotionKind::Regrip { palm } => start.phi[palm].clone(),
-        MotionKind::Rotate => start.theta.clone(),
-    };
-    // A motion from `from` round to itself covers the whole circle but the start.
-    let probe = Motion {
+    // A motion from the start round to itself covers the whole circle but the start.
+    let mut probe = Motion {
         kind,
         start: start.clone(),
-        to: from,
+        to: Angle::zero(),
         ccw,
     };
+    probe.to = probe.from().clone();
     let f = follow(ctx, &probe)?;
     let stop = f.failure.map(|(at, _)| at);
     let farthest = f.pieces.last().map(|last| {

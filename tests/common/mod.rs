@@ -18,6 +18,24 @@ pub(crate) fn twopalm(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Runs the `twopalm` binary from the crate root, expecting it to fail with exit `code`
+/// (1 for bad input, 2 for bad usage) and a clear message, never a panic. Returns stderr.
+pub(crate) fn twopalm_fails(args: &[&str], code: i32) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(code), "twopalm {args:?}: {err}");
+    assert!(
+        !err.contains("panicked"),
+        "twopalm {args:?} panicked: {err}"
+    );
+    assert!(err.starts_with("error: "), "twopalm {args:?}: {err}");
+    err
+}
+
 /// A JSON value with every non-integer number replaced by a string with 9 significant digits,
 /// so snapshots of f64 values (from libm) stay stable while exact values stay exact.
 fn round_floats(v: serde_json::Value) -> serde_json::Value {
