@@ -292,65 +292,109 @@ fn points_in(lo: &Angle, hi: &Angle, depth: usize) -> Vec<Angle> {
     out
 }
 
+/// Checks the rotation arc of palm `axis` through `(φ₁, φ₂)`, which lies in cell `cell`:
+/// inside it the label is the cell's; just past either end (10⁻¹² in tan-half) it is another,
+/// or the palms share a vertex. Returns the points checked inside and the ends checked.
+fn check_rotation_arc(
+    slice: &Slice,
+    cell: usize,
+    (phi1, phi2): (&Angle, &Angle),
+    axis: twopalm::arrangement::Axis,
+) -> (usize, usize) {
+    use twopalm::arrangement::Axis;
+    let c = &slice.cells[cell];
+    let at = |m: &Angle| match axis {
+        Axis::Phi1 => (m.clone(), phi2.clone()),
+        Axis::Phi2 => (phi1.clone(), m.clone()),
+    };
+    let (lo, hi) = slice
+        .rotation_arc(phi1, phi2, axis)
+        .unwrap_or_else(|e| panic!("φ = ({phi1}, {phi2}), {axis:?}: {e}"))
+        .unwrap();
+    let mut inside = 0;
+    for m in points_in(&lo, &hi, 4) {
+        let (p1, p2) = at(&m);
+        assert_eq!(
+            slice.label_at(&p1, &p2).unwrap().0,
+            c.label,
+            "inside the arc"
+        );
+        inside += 1;
+    }
+    let own = match axis {
+        Axis::Phi1 => slice.rectangles[c.rect].pair.1,
+        Axis::Phi2 => slice.rectangles[c.rect].pair.0,
+    };
+    let tiny = q(1, 1_000_000_000_000);
+    let mut ends = 0;
+    for (end, sign) in [(&hi, 1), (&lo, -1)] {
+        let Some(t) = end.tan_half() else { continue };
+        let (a, b) = t.bounds();
+        let past = if sign > 0 { b + &tiny } else { a - &tiny };
+        let m = Angle::from_tan_half(past);
+        let (p1, p2) = at(&m);
+        let moving = if axis == Axis::Phi1 { &p1 } else { &p2 };
+        let vertex = slice
+            .arcs
+            .iter()
+            .position(|(l, h)| moving.is_strictly_between_ccw(l, h));
+        if vertex != Some(own) {
+            let label = slice.label_at(&p1, &p2).unwrap().0;
+            assert_ne!(label, c.label, "just past the arc's end the label changes");
+        }
+        ends += 1;
+    }
+    (inside, ends)
+}
+
 #[test]
 fn rotation_arcs_keep_the_label() {
-    use twopalm::arrangement::Axis;
+    use twopalm::arrangement::{Axis, Location};
     let block = Task::load("fixtures/figure18.json".as_ref()).unwrap();
     let slice = Slice::new(&block, Angle::from_degrees(20.0).angle).unwrap();
-    let mut checked = 0;
-    let mut ends_checked = 0;
-    let equilibria = slice
-        .cells
-        .iter()
-        .filter(|c| matches!(c.label, twopalm::mechanics::StaticLabel::Equilibrium(_)));
-    for c in equilibria.take(40) {
+    let (mut checked, mut ends_checked) = (0, 0);
+    let equilibria = (0..slice.cells.len()).filter(|&k| {
+        matches!(
+            slice.cells[k].label,
+            twopalm::mechanics::StaticLabel::Equilibrium(_)
+        )
+    });
+    for k in equilibria.take(40) {
+        let c = &slice.cells[k];
         for axis in [Axis::Phi1, Axis::Phi2] {
-            let at = |m: &Angle| match axis {
-                Axis::Phi1 => (m.clone(), c.sample.1.clone()),
-                Axis::Phi2 => (c.sample.0.clone(), m.clone()),
-            };
-            let (lo, hi) = slice
-                .rotation_arc(&c.sample.0, &c.sample.1, axis)
-                .unwrap()
-                .unwrap();
-            for m in points_in(&lo, &hi, 4) {
-                let (p1, p2) = at(&m);
-                assert_eq!(
-                    slice.label_at(&p1, &p2).unwrap().0,
-                    c.label,
-                    "inside the arc"
-                );
-                checked += 1;
-            }
-            // Just past either end (10⁻¹² in tan-half) the label is another, or the palms share
-            // a vertex.
-            let own = match axis {
-                Axis::Phi1 => slice.rectangles[c.rect].pair.1,
-                Axis::Phi2 => slice.rectangles[c.rect].pair.0,
-            };
-            let tiny = q(1, 1_000_000_000_000);
-            for (end, sign) in [(&hi, 1), (&lo, -1)] {
-                let Some(t) = end.tan_half() else { continue };
-                let (a, b) = t.bounds();
-                let past = if sign > 0 { b + &tiny } else { a - &tiny };
-                let m = Angle::from_tan_half(past);
-                let (p1, p2) = at(&m);
-                let moving = if axis == Axis::Phi1 { &p1 } else { &p2 };
-                let vertex = slice
-                    .arcs
-                    .iter()
-                    .position(|(l, h)| moving.is_strictly_between_ccw(l, h));
-                if vertex != Some(own) {
-                    let label = slice.label_at(&p1, &p2).unwrap().0;
-                    assert_ne!(label, c.label, "just past the arc's end the label changes");
-                }
-                ends_checked += 1;
-            }
+            let (i, e) = check_rotation_arc(&slice, k, (&c.sample.0, &c.sample.1), axis);
+            checked += i;
+            ends_checked += e;
         }
     }
     assert!(
         checked > 500 && ends_checked > 40,
         "{checked} {ends_checked}"
+    );
+    // With the fixed palm at 180° (tan-half ∞), as palm 2 often is.
+    let mut at_half_turn = 0;
+    for deg in (0..36).map(|i| 5.0 + 10.0 * i as f64) {
+        let moving = Angle::from_degrees(deg).angle;
+        for (axis, phis) in [
+            (Axis::Phi1, (moving.clone(), Angle::HalfTurn)),
+            (Axis::Phi2, (Angle::HalfTurn, moving.clone())),
+        ] {
+            let Ok(Location::Cell(k)) = slice.locate(&phis.0, &phis.1) else {
+                continue;
+            };
+            if !matches!(
+                slice.cells[k].label,
+                twopalm::mechanics::StaticLabel::Equilibrium(_)
+            ) {
+                continue;
+            }
+            check_rotation_arc(&slice, k, (&phis.0, &phis.1), axis);
+            at_half_turn += 1;
+        }
+    }
+    assert!(
+        at_half_turn > 3,
+        "{at_half_turn} equilibrium points with a palm at 180°"
     );
 }
 

@@ -146,6 +146,15 @@ impl Angle {
         self.tan_half().and_then(Algebraic::as_rational)
     }
 
+    /// The tan-half-angle as a point of the rational projective line: `Some(Some(t))` for a
+    /// rational `t`, `Some(None)` for 180° (`t = ∞`), `None` for an irrational angle.
+    pub fn projective_rational_tan_half(&self) -> Option<Option<&BigRational>> {
+        match self {
+            Angle::HalfTurn => Some(None),
+            Angle::TanHalf(t) => t.as_rational().map(Some),
+        }
+    }
+
     /// The angle in degrees, in (−180, 180], rounded to f64.
     pub fn to_degrees(&self) -> f64 {
         self.to_radians().to_degrees()

@@ -238,6 +238,35 @@ impl BiPoly {
             .map(BiPoly::new)
     }
 
+    /// The polynomial on a line where one variable is fixed and the other (`free`: 0 for `x`,
+    /// 1 for `y`) moves, with its formal degree in the moving one. The fixed value is a
+    /// rational tan-half, or `None` for ∞ (the angle 180°), where the formal degrees
+    /// `degrees = (dx, dy)` pick the coefficient that survives. One palm turning while the
+    /// other stays is such a line.
+    ///
+    /// ```
+    /// # use twopalm::algebra::{BiPoly, ZPoly};
+    /// # use num_rational::BigRational;
+    /// // P = x·y + 1, formal degrees (1, 1). On y = 2: 2x + 1. On y = ∞: x.
+    /// let p = BiPoly::new(vec![ZPoly::from_i64s(&[1]), ZPoly::from_i64s(&[0, 1])]);
+    /// let two = BigRational::from_integer(2.into());
+    /// assert_eq!(p.on_line((1, 1), 0, Some(&two)), (ZPoly::from_i64s(&[1, 2]), 1));
+    /// assert_eq!(p.on_line((1, 1), 0, None), (ZPoly::from_i64s(&[0, 1]), 1));
+    /// ```
+    pub fn on_line(
+        &self,
+        (dx, dy): (usize, usize),
+        free: usize,
+        fixed: Option<&BigRational>,
+    ) -> (ZPoly, usize) {
+        match (free, fixed) {
+            (0, Some(r)) => (self.eval_y(r), dx),
+            (0, None) => (self.coeff_y(dy), dx),
+            (_, Some(r)) => (self.eval_x(r), dy),
+            (_, None) => (self.at_x_infinity(dx), dy),
+        }
+    }
+
     /// The polynomial in `y` at `x = ∞` for formal degree `dx` in `x`: the coefficient of
     /// `x^dx` in each coefficient in `y`.
     pub fn at_x_infinity(&self, dx: usize) -> ZPoly {

@@ -132,9 +132,9 @@ impl Slice {
             Axis::Phi2 => (phi2, phi1),
         };
         let fixed_t = fixed
-            .rational_tan_half()
+            .projective_rational_tan_half()
             .ok_or(DecompositionError::Algebra(
-                "a fixed angle must be rational",
+                "a fixed angle must be rational or 180°",
             ))?;
         let Some(fixed_vertex) = arc_of(&self.arcs, fixed) else {
             return Ok(None);
@@ -150,10 +150,11 @@ impl Slice {
                 continue;
             }
             for c in r.curves() {
-                let (p, formal) = match axis {
-                    Axis::Phi1 => (c.poly.eval_y(fixed_t), c.degrees.0),
-                    Axis::Phi2 => (c.poly.eval_x(fixed_t), c.degrees.1),
+                let free = match axis {
+                    Axis::Phi1 => 0,
+                    Axis::Phi2 => 1,
                 };
+                let (p, formal) = c.poly.on_line(c.degrees, free, fixed_t);
                 if p.is_zero() {
                     continue;
                 }

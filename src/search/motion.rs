@@ -262,29 +262,20 @@ fn pair_cuts(
     };
     match m.kind {
         MotionKind::Rotate => {
-            for tb in scene.boundary_set_in_theta(a, b).unwrap_or_default() {
+            // No boundary set would mean no cuts, so a rotation must not go on without one.
+            let set = scene.boundary_set_in_theta(a, b).ok_or_else(|| {
+                Rejection::Malformed("a rotation needs two palms at rational angles".into())
+            })?;
+            for tb in set {
                 keep(Angle::roots_of(&tb.poly, 2));
             }
         }
         MotionKind::Regrip { palm } => {
-            // The other palm's tan-half: rational, or ∞ (then the polynomial's formal top
-            // coefficient in that variable).
-            let other = match &m.start.phi[1 - palm] {
-                Angle::HalfTurn => None,
-                x => Some(
-                    x.rational_tan_half()
-                        .cloned()
-                        .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?,
-                ),
-            };
+            let other = m.start.phi[1 - palm]
+                .projective_rational_tan_half()
+                .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?;
             for bd in scene.boundary_set_shared(a, b).iter() {
-                let (dx, dy) = bd.degrees;
-                let (p, formal) = match (palm, &other) {
-                    (0, Some(t)) => (bd.poly.eval_y(t), dx),
-                    (0, None) => (bd.poly.coeff_y(dy), dx),
-                    (_, Some(t)) => (bd.poly.eval_x(t), dy),
-                    (_, None) => (bd.poly.at_x_infinity(dx), dy),
-                };
+                let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
                 if !p.is_zero() {
                     keep(Angle::roots_of(&p, formal));
                 }
