@@ -97,7 +97,8 @@ fn y_only(b: &BiPoly) -> ZPoly {
 }
 
 impl RectCurves {
-    /// The curves of rectangle `(a, b)`, from the scene's boundary set. `lower_neighbour` and
+    /// The curves of rectangle `(a, b)`, from the scene's boundary set (cached in the scene,
+    /// where the motions along the slice find it again). `lower_neighbour` and
     /// `upper_neighbour` are the vertices palm 2 moves to across the lower and upper sides.
     pub(crate) fn new(scene: &Scene, a: usize, b: usize) -> Result<RectCurves, DecompositionError> {
         let n = scene.part().len();
@@ -108,7 +109,7 @@ impl RectCurves {
             kind,
             poly,
             degrees,
-        } in scene.boundary_set(a, b)
+        } in scene.boundary_set_shared(a, b).iter().cloned()
         {
             match kind {
                 BoundaryKind::CriticalCurve { .. } => {

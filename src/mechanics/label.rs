@@ -222,9 +222,9 @@ impl Scene {
         };
         let on_boundaries = match exact.contacts.as_slice() {
             [ContactKind::Vertex(a), ContactKind::Vertex(b)] => self
-                .boundary_set(*a, *b)
-                .into_iter()
-                .filter(|b: &Boundary| b.vanishes_at(self))
+                .boundary_set_shared(*a, *b)
+                .iter()
+                .filter(|b: &&Boundary| b.vanishes_at(self))
                 .map(|b| b.kind)
                 .collect(),
             _ => Vec::new(),
