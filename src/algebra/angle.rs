@@ -303,10 +303,17 @@ pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRationa
     if lf.is_finite() && hf.is_finite() && lf < hf && lf.abs() < 1e15 && hf.abs() < 1e15 {
         let mut scale = 1.0f64;
         for _ in 0..1000 {
-            let cand = ((lf * scale).floor() + 1.0) / scale;
-            if cand < hf && cand > lf {
+            // The first grid point at or above lf, and the next: lf or hf themselves may lie
+            // strictly inside (lo, hi), which only the exact test can tell.
+            let first = (lf * scale).ceil() / scale;
+            for cand in [first, first + 1.0 / scale] {
+                if cand > hf {
+                    break;
+                }
                 if let Some(q) = f64_to_rational(cand) {
-                    return q;
+                    if &q > lo && &q < hi {
+                        return q;
+                    }
                 }
             }
             scale *= 2.0;
@@ -436,6 +443,38 @@ mod tests {
         assert_eq!(shortest_dyadic_between(&q(0, 1), &q(1, 1)), q(1, 2));
         assert_eq!(shortest_dyadic_between(&q(-7, 2), &q(10, 1)), q(-3, 1));
         assert_eq!(shortest_dyadic_between(&q(3, 1), &q(7, 2)), q(13, 4));
+        // The ends' nearest floats may themselves be the answer.
+        let below_half = q(1, 2) - BigRational::new(1.into(), BigInt::from(10).pow(30));
+        assert_eq!(shortest_dyadic_between(&below_half, &q(3, 4)), q(1, 2));
+        assert_eq!(
+            shortest_dyadic_between(&q(1, 4), &(q(1, 2) + (q(1, 2) - &below_half))),
+            q(1, 2)
+        );
+        assert_eq!(shortest_dyadic_between(&q(1, 2), &q(3, 4)), q(5, 8));
+        // Against the plain exact search: the first grid 2⁻ᵏ with a point inside.
+        let reference = |lo: &BigRational, hi: &BigRational| {
+            let mut s = BigRational::one();
+            loop {
+                let cand = ((lo * &s).floor() + BigRational::one()) / &s;
+                if &cand < hi {
+                    return cand;
+                }
+                s *= q(2, 1);
+            }
+        };
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..2000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let lo = q((x % 20_001) as i64 - 10_000, 1 + (x >> 20) as i64 % 999);
+            let hi = &lo + q(1 + (x >> 40) as i64 % 97, 1 + (x >> 50) as i64 % 1013);
+            assert_eq!(
+                shortest_dyadic_between(&lo, &hi),
+                reference(&lo, &hi),
+                "({lo}, {hi})"
+            );
+        }
         let d = |x: f64| Angle::from_degrees(x).angle;
         for (a, b) in [(10.0, 20.0), (170.0, -170.0), (-20.0, 10.0), (179.0, 181.0)] {
             let m = d(a).rational_between(&d(b));

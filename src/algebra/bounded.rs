@@ -30,9 +30,10 @@ const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 
 impl Bounded {
     /// An input value: `x` is the f64 nearest the exact input, `exact` says whether it is the
-    /// input itself. An inexact zero (an input that underflowed) is never decided.
+    /// input itself. An inexact input below the normal range (zero or subnormal, so off by
+    /// more than `u` relative) never decides a sign.
     pub fn input(x: f64, exact: bool) -> Self {
-        let perm = if x == 0.0 && !exact {
+        let perm = if !exact && x.abs() < f64::MIN_POSITIVE {
             f64::NAN
         } else {
             x.abs()
@@ -109,7 +110,9 @@ impl Mul for Bounded {
     type Output = Bounded;
     fn mul(self, rhs: Bounded) -> Bounded {
         let mut perm = self.perm * rhs.perm;
-        if perm != 0.0 && perm < UNDERFLOW_GUARD {
+        // Two nonzero factors whose product is tiny (or underflowed to zero) lose the relative
+        // bound; only a zero factor makes an exact zero.
+        if perm < UNDERFLOW_GUARD && self.perm != 0.0 && rhs.perm != 0.0 {
             perm = f64::NAN;
         }
         Bounded {
@@ -135,6 +138,22 @@ mod tests {
         let z = Bounded::input(0.0, true);
         assert_eq!((z * a - z).sign(), Some(Sign::Zero));
         assert_eq!(Bounded::input(0.0, false).sign(), None);
+    }
+
+    #[test]
+    fn underflow_is_never_decided() {
+        // A product that underflows to zero is not an exact zero.
+        let tiny = Bounded::input(1e-170, true);
+        assert_eq!((tiny * tiny).sign(), None);
+        // Inexact subnormal inputs are off by more than u relative: 0.6, 0.6 and 1.4 times the
+        // smallest subnormal all round to it, and a + b − c (truly negative) must not be called
+        // positive.
+        let s = Bounded::input(f64::from_bits(1), false);
+        assert_eq!((s + s - s).sign(), None);
+        // Exact subnormals and exact zeros still decide.
+        let e = Bounded::input(f64::from_bits(3), true);
+        assert_eq!((e + e).sign(), Some(Sign::Positive));
+        assert_eq!((Bounded::input(0.0, true) * tiny).sign(), Some(Sign::Zero));
     }
 
     #[test]

@@ -366,6 +366,20 @@ mod tests {
     }
 
     #[test]
+    fn an_underflowing_product_gets_its_exact_sign() {
+        // A product that underflows in f64 is not zero.
+        let tiny = rat(1e-170);
+        let zero = Rat::from_i64(0);
+        let p = orient2d(
+            [zero.clone(), zero.clone()],
+            [tiny.clone(), zero.clone()],
+            [zero.clone(), tiny.clone()],
+        );
+        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
+        // Inexact subnormal inputs are covered in `bounded`'s own tests.
+    }
+
+    #[test]
     fn counters_count() {
         reset_filter_stats();
         let p = orient2d(
