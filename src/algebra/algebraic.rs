@@ -1,4 +1,5 @@
-//! Real algebraic numbers: a square-free integer polynomial and an isolating interval.
+//! Real algebraic numbers: an integer polynomial of which the number is a simple root, and an
+//! isolating interval.
 //!
 //! Equality is decided by a gcd and a sign change on the overlap of the two intervals, never by
 //! refining alone (which does not terminate on equal numbers). Refinement jumps to f64 precision
@@ -42,8 +43,8 @@ enum Repr {
 }
 
 /// The unique root of `poly` in the open interval `(lo, hi)`, a simple root, where `poly` is
-/// nonzero at both ends and has sign `sign_lo` at `lo`. (`poly` is square-free in practice;
-/// only its roots inside the interval matter.)
+/// nonzero at both ends and has sign `sign_lo` at `lo`. (`poly` need not be square-free or
+/// primitive: only its roots inside the interval matter.)
 #[derive(Clone)]
 struct Root {
     poly: Arc<ZPoly>,
@@ -283,7 +284,8 @@ impl Algebraic {
         }
     }
 
-    /// The defining square-free polynomial, or `None` when the number is held as a rational.
+    /// A defining polynomial, of which the number is a simple root (not necessarily square-free
+    /// or primitive), or `None` when the number is held as a rational.
     pub fn poly(&self) -> Option<&ZPoly> {
         match &self.repr {
             Repr::Rational(_) => None,

@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
-use crate::algebra::{Algebraic, Angle};
+use crate::algebra::{Algebraic, Angle, ZPoly};
 
 use super::{Adjacency, Bound, Direction, Slice};
 
@@ -21,7 +21,9 @@ pub fn angle_text(a: &Angle) -> String {
             match t.as_rational() {
                 Some(r) => format!("{r} ({deg:.6}°)"),
                 None => {
-                    let p = t.poly().cloned().unwrap_or_default();
+                    // Whichever multiple of its polynomial the number carries, the text names
+                    // the same one: square-free, primitive, positive leading coefficient.
+                    let p = t.poly().map(ZPoly::square_free_part).unwrap_or_default();
                     let k = Algebraic::real_roots(&p)
                         .iter()
                         .position(|r| r == t)
