@@ -129,8 +129,9 @@ impl Root {
     /// Jumps to f64 precision: locate the root in f64, then check exactly that a bracket a few
     /// ulps wide around the guess still changes sign.
     fn tighten(&mut self) -> Step {
-        let (mut a, mut b) = (floor_f64(&self.lo), ceil_f64(&self.hi));
-        if !(a.is_finite() && b.is_finite()) {
+        let (mut a, mut b) = (self.enc.lo(), self.enc.hi());
+        // Within 4 ulps even the last-resort bracket cannot narrow it: bisection's turn.
+        if !(a.is_finite() && b.is_finite()) || b <= a.next_up().next_up().next_up().next_up() {
             return Step::Stuck;
         }
         // Newton's method kept inside a shrinking bracket, in plain f64.
