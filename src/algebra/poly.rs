@@ -254,11 +254,8 @@ impl ZPoly {
         if self.degree().unwrap_or(0) == 0 {
             return self.primitive_part();
         }
-        let d = self.derivative();
-        if self.coprime_modular(&d) {
-            return self.primitive_part();
-        }
-        let g = self.gcd(&d);
+        // `gcd` tries the cheap modular coprimality test first.
+        let g = self.gcd(&self.derivative());
         if g.is_constant() {
             return self.primitive_part();
         }
