@@ -199,6 +199,33 @@ impl Angle {
         })
     }
 
+    /// The sum of two angles with rational tan-halves (or 180°), exactly; `None` when either
+    /// is irrational. With `tan(a/2) = d₁/c₁` and `tan(b/2) = d₂/c₂`, the sum's tan-half is
+    /// `(d₁c₂ + c₁d₂)/(c₁c₂ − d₁d₂)`, which is rational again.
+    ///
+    /// ```
+    /// use twopalm::algebra::Angle;
+    /// let a = Angle::from_degrees(90.0).angle;
+    /// assert_eq!(a.checked_add(&a), Some(Angle::HalfTurn));
+    /// assert_eq!(a.checked_add(&Angle::HalfTurn).unwrap().to_degrees(), -90.0);
+    /// ```
+    pub fn checked_add(&self, other: &Angle) -> Option<Angle> {
+        let pair = |a: &Angle| -> Option<[BigRational; 2]> {
+            Some(match a.projective_rational_tan_half()? {
+                Some(t) => [BigRational::one(), t.clone()],
+                None => [BigRational::zero(), BigRational::one()],
+            })
+        };
+        let ([c1, d1], [c2, d2]) = (pair(self)?, pair(other)?);
+        let c = &c1 * &c2 - &d1 * &d2;
+        let d = &d1 * &c2 + &c1 * &d2;
+        Some(if c.is_zero() {
+            Angle::HalfTurn
+        } else {
+            Angle::from_tan_half(d / c)
+        })
+    }
+
     /// Whether this angle lies strictly inside the counter-clockwise arc from `from` to `to`.
     /// When `from == to` the arc is the whole circle but that point.
     pub fn is_strictly_between_ccw(&self, from: &Angle, to: &Angle) -> bool {

@@ -38,4 +38,4 @@ pub use kernel::{
 pub use poly::ZPoly;
 pub use rational::{ceil_f64, f64_to_rational, floor_f64, limit_denominator, parse_decimal};
 pub use roots::{count_roots_in, isolate_real_roots, isolate_roots_in, RootInterval};
-pub use sign::Sign;
+pub use sign::{sign_plus_sqrt, Sign};

@@ -78,3 +78,42 @@ impl<T: num_traits::Signed> From<&T> for Sign {
         }
     }
 }
+
+/// The exact sign of `a + b·√n` for rationals `a`, `b` and `n ≥ 0`: what comparing lengths
+/// (square roots of rational squared lengths) needs.
+///
+/// ```
+/// use num_rational::BigRational;
+/// use twopalm::algebra::{sign_plus_sqrt, Sign};
+/// let q = |n: i64| BigRational::from_integer(n.into());
+/// // 3 − √8 > 0, 3 − √9 = 0, 3 − √10 < 0.
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(8)), Sign::Positive);
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(9)), Sign::Zero);
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(10)), Sign::Negative);
+/// ```
+pub fn sign_plus_sqrt(
+    a: &num_rational::BigRational,
+    b: &num_rational::BigRational,
+    n: &num_rational::BigRational,
+) -> Sign {
+    use num_traits::{Signed, Zero};
+    debug_assert!(!n.is_negative(), "√n needs n ≥ 0");
+    let sa = Sign::from_ordering(a.cmp(&Zero::zero()));
+    let sb = if n.is_zero() {
+        Sign::Zero
+    } else {
+        Sign::from_ordering(b.cmp(&Zero::zero()))
+    };
+    if sb == Sign::Zero || sa == sb {
+        return if sa == Sign::Zero { sb } else { sa };
+    }
+    if sa == Sign::Zero {
+        return sb;
+    }
+    // Opposite signs: the larger magnitude wins, compared squared.
+    match (a * a).cmp(&(b * b * n)) {
+        Ordering::Greater => sa,
+        Ordering::Less => sb,
+        Ordering::Equal => Sign::Zero,
+    }
+}

@@ -10,6 +10,8 @@
 //!   and which contacts can slip quasi-statically;
 //! - [`Scene::consistent_motions`] enumerates contact modes exactly when it cannot;
 //! - [`Scene::label`] and [`Scene::classify`] combine them into a [`Label`];
+//! - [`edge_rest`] and [`gravity_release`] judge the part alone on palm 1: resting on an
+//!   edge of a tilted palm, and falling onto its goal edge;
 //! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
 //!   label can change inside a vertex-pair rectangle.
 //!
@@ -48,6 +50,7 @@ mod contact;
 mod dynamics;
 mod file;
 mod label;
+mod rest;
 mod scene;
 mod statics;
 
@@ -56,5 +59,6 @@ pub use contact::{vertex_phi_range, ContactKind};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
+pub use rest::{edge_rest, gravity_release, EdgeRest, ReleaseFailure};
 pub use scene::{Scene, SceneError, Support, Surface};
 pub use statics::{ConeEdge, SlidingModes, SlipDir, StaticOutcome};

@@ -125,16 +125,22 @@ pub struct SliceStack {
 impl SliceStack {
     /// The stack for a task; nothing is decomposed yet.
     pub fn new(task: &Task) -> SliceStack {
+        SliceStack::with_orientations(task, &[])
+    }
+
+    /// The stack for a task with slices at `extra` orientations too (those with rational
+    /// tan-halves), such as the orientation a TILT leaves the part in.
+    pub fn with_orientations(task: &Task, extra: &[Angle]) -> SliceStack {
         let events = theta_events(&task.part);
         let mut thetas: Vec<Angle> = Vec::new();
         for (i, e) in events.iter().enumerate() {
             let next = &events[(i + 1) % events.len()].theta;
             thetas.push(e.theta.rational_between(next));
         }
-        for edge in [task.start_edge, task.goal_edge] {
-            let t = resting_orientation(&task.part, edge);
-            if t.rational_tan_half().is_some() && !thetas.contains(&t) {
-                thetas.push(t);
+        let resting = [task.start_edge, task.goal_edge].map(|e| resting_orientation(&task.part, e));
+        for t in resting.iter().chain(extra) {
+            if t.projective_rational_tan_half().is_some() && !thetas.contains(t) {
+                thetas.push(t.clone());
             }
         }
         thetas.sort_by(|a, b| a.cmp_from_zero(b));
@@ -145,6 +151,11 @@ impl SliceStack {
             thetas,
             slices,
         }
+    }
+
+    /// The slice at orientation `theta`, if there is one.
+    pub fn index_of(&self, theta: &Angle) -> Option<usize> {
+        self.thetas.iter().position(|t| t == theta)
     }
 
     /// Number of slices.

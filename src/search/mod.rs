@@ -11,10 +11,14 @@
 mod events;
 mod graph;
 mod motion;
+mod plan;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
     certify, certify_with, check, limit, walk, walk_with, Certificate, Config, Motion, MotionKind,
     Piece, Rejection, Walk,
+};
+pub use plan::{
+    check_plan, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode, SearchStats, Step,
 };

@@ -113,6 +113,15 @@ pub enum Rejection {
         /// The contacts found there.
         contacts: Vec<ContactKind>,
     },
+    /// The palm that stays still lies flush on an edge: the certificate follows vertex pairs,
+    /// so the turning palm needs the other on a single vertex.
+    #[error("palm {} lies flush on edge {edge} while palm {} turns", .palm + 1, 2 - .palm)]
+    StillPalmFlush {
+        /// The palm that stays still (0 or 1).
+        palm: usize,
+        /// The edge it lies on.
+        edge: usize,
+    },
     /// The certificate differs from the one the motion's exact data give.
     #[error("the certificate does not match the motion: {0}")]
     Mismatch(String),
@@ -308,6 +317,71 @@ fn first_cut_of_all_pairs(ctx: &Ctx, m: &Motion, from: &Angle) -> Result<Option<
     })
 }
 
+/// What holds just after a place along a motion.
+enum After {
+    /// A pair of distinct vertices, with its cuts from there to the motion's end.
+    Pair((usize, usize), Vec<Angle>),
+    /// One vertex on both palms.
+    SameVertex(usize),
+}
+
+/// The vertex pair in contact just after `pos` along the motion, found by probing from
+/// `probe` (a point after `pos`) towards `pos`. A pair seen at a probe holds on the whole arc
+/// from `pos` to the probe when none of its own contact changes lies in between; otherwise
+/// the next probe goes before its first contact change. Those changes come from a finite set
+/// and move strictly towards `pos`, so this ends. `old` is the pair before `pos`, which must
+/// not hold after it.
+fn pair_after(
+    ctx: &Ctx,
+    m: &Motion,
+    pos: &Angle,
+    mut probe: Angle,
+    old: Option<(usize, usize)>,
+) -> Result<After, Rejection> {
+    let toward_pos = |a: &Angle| m.rational_between(pos, a);
+    let mut settled = false;
+    for _ in 0..256 {
+        match vertex_pair(&ctx.outcome_at(&m.at(&probe))?.1) {
+            // The probe sits on a contact change: an edge lies on a palm.
+            None => probe = toward_pos(&probe),
+            Some(p) if Some(p) == old => break,
+            Some(p) if p.0 == p.1 => {
+                // Any pair of distinct vertices holding just after `pos` holds up to the first
+                // contact change of all pairs, so a probe before that change which sees one
+                // vertex on both palms shows it starts at `pos`.
+                if !settled {
+                    settled = true;
+                    if let Some(c) = first_cut_of_all_pairs(ctx, m, pos)? {
+                        if !m.passes_between(pos, &probe, &c) {
+                            probe = toward_pos(&c);
+                            continue;
+                        }
+                    }
+                }
+                return Ok(After::SameVertex(p.0));
+            }
+            Some(p) => {
+                let cuts = pair_cuts(ctx, m, p, pos, &m.to)?;
+                match cuts.first() {
+                    Some(c) if !m.passes_between(pos, &probe, c) => probe = toward_pos(c),
+                    _ => return Ok(After::Pair(p, cuts)),
+                }
+            }
+        }
+    }
+    Err(Rejection::Mismatch(format!(
+        "{m}: no vertex pair holds just after {pos}"
+    )))
+}
+
+/// The vertices the palms touch, when both touch a single vertex.
+fn vertex_pair(c: &[ContactKind]) -> Option<(usize, usize)> {
+    match c {
+        [a, b] => vertex(a).zip(vertex(b)),
+        _ => None,
+    }
+}
+
 /// A motion followed from its start: the cuts passed, the good pieces, and the first failure.
 struct Followed {
     cuts: Vec<Angle>,
@@ -324,18 +398,17 @@ struct Followed {
 fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
     let from = m.from().clone();
     let (start_label, start_contacts) = ctx.outcome_at(&m.start)?;
-    let pair_of = |c: &[ContactKind]| match c {
-        [a, b] => vertex(a).zip(vertex(b)),
-        _ => None,
-    };
-    let mut pair = pair_of(&start_contacts).ok_or_else(|| {
-        Rejection::Malformed("a motion must start with both palms on vertices".into())
-    })?;
-    if pair.0 == pair.1 {
-        return Err(Rejection::SameVertex {
-            piece: -1,
-            vertex: pair.0,
-        });
+    let start_pair = vertex_pair(&start_contacts);
+    if let Some((vertex, _)) = start_pair.filter(|(a, b)| a == b) {
+        return Err(Rejection::SameVertex { piece: -1, vertex });
+    }
+    if let MotionKind::Regrip { palm } = m.kind {
+        if let Some(ContactKind::Edge(edge)) = start_contacts.get(1 - palm) {
+            return Err(Rejection::StillPalmFlush {
+                palm: 1 - palm,
+                edge: *edge,
+            });
+        }
     }
     let mut out = Followed {
         cuts: Vec::new(),
@@ -356,14 +429,25 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         return Ok(out);
     }
     let mut pos = from.clone();
-    let mut ahead = pair_cuts(ctx, m, pair, &pos, &m.to)?;
+    let (mut pair, mut ahead) = match start_pair {
+        Some(p) => (p, pair_cuts(ctx, m, p, &pos, &m.to)?),
+        // The motion starts in line contact (an edge flush on a palm, as after a TILT's
+        // catch): the pair that holds just after the start takes over.
+        None => match pair_after(ctx, m, &pos, m.rational_between(&pos, &m.to), None)? {
+            After::Pair(p, cuts) => (p, cuts),
+            After::SameVertex(vertex) => {
+                out.failure = Some((pos, Rejection::SameVertex { piece: 0, vertex }));
+                return Ok(out);
+            }
+        },
+    };
     let mut i = 0;
     loop {
         let next = ahead.get(i).cloned().unwrap_or_else(|| m.to.clone());
         let sample = m.rational_between(&pos, &next);
         let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
         let piece = out.pieces.len() as isize;
-        let here = pair_of(&contacts);
+        let here = vertex_pair(&contacts);
         if here != Some(pair) {
             if m.kind == MotionKind::Rotate {
                 out.failure = Some((pos, Rejection::ContactChanges { piece, contacts }));
@@ -374,54 +458,14 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
                     "{m}: piece {piece} at {sample} has contacts {contacts:?}"
                 )));
             }
-            // The turning palm rolled past an edge at `pos`. A pair seen at a probe holds on the
-            // whole arc from `pos` to the probe when none of its own contact changes lies in
-            // between; otherwise the next probe goes before its first contact change. Those
-            // changes come from a finite set and move strictly towards `pos`, so this ends.
-            let toward_pos = |a: &Angle| m.rational_between(&pos, a);
-            let mut probe = sample.clone();
-            let mut found = None;
-            let mut settled = false;
-            for _ in 0..256 {
-                match pair_of(&ctx.outcome_at(&m.at(&probe))?.1) {
-                    // The probe sits on a contact change: an edge lies on a palm.
-                    None => probe = toward_pos(&probe),
-                    Some(p) if p == pair => break,
-                    Some(p) if p.0 == p.1 => {
-                        // Any pair of distinct vertices holding just after `pos` holds up to
-                        // the first contact change of all pairs, so a probe before that change
-                        // which sees one vertex on both palms shows it starts at `pos`.
-                        if !settled {
-                            settled = true;
-                            if let Some(c) = first_cut_of_all_pairs(ctx, m, &pos)? {
-                                if !m.passes_between(&pos, &probe, &c) {
-                                    probe = toward_pos(&c);
-                                    continue;
-                                }
-                            }
-                        }
-                        out.failure = Some((pos, Rejection::SameVertex { piece, vertex: p.0 }));
-                        return Ok(out);
-                    }
-                    Some(p) => {
-                        let cuts = pair_cuts(ctx, m, p, &pos, &m.to)?;
-                        match cuts.first() {
-                            Some(c) if !m.passes_between(&pos, &probe, c) => probe = toward_pos(c),
-                            _ => {
-                                found = Some((p, cuts));
-                                break;
-                            }
-                        }
-                    }
+            // The turning palm rolled past an edge at `pos`.
+            match pair_after(ctx, m, &pos, sample, Some(pair))? {
+                After::Pair(p, cuts) => (pair, ahead) = (p, cuts),
+                After::SameVertex(vertex) => {
+                    out.failure = Some((pos, Rejection::SameVertex { piece, vertex }));
+                    return Ok(out);
                 }
             }
-            let Some((p, cuts)) = found else {
-                return Err(Rejection::Mismatch(format!(
-                    "{m}: no vertex pair holds just after {pos}"
-                )));
-            };
-            pair = p;
-            ahead = cuts;
             i = 0;
             continue;
         }
@@ -520,6 +564,8 @@ pub struct Walk {
     /// The cut where the walk stops; `None` when the whole circle keeps equilibrium. Equal to
     /// the start when it cannot move at all.
     pub stop: Option<Angle>,
+    /// Why it stops there.
+    pub why: Option<Rejection>,
 }
 
 /// Follows a motion of `kind` from `start`, `ccw` or not, as far as it stays certified.
@@ -549,7 +595,7 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
     };
     probe.to = probe.from().clone();
     let f = follow(ctx, &probe)?;
-    let stop = f.failure.map(|(at, _)| at);
+    let (stop, why) = f.failure.map(|(at, why)| (at, why)).unzip();
     let farthest = f.pieces.last().map(|last| {
         let motion = Motion {
             kind,
@@ -564,7 +610,11 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
         };
         (motion, certificate)
     });
-    Ok(Walk { farthest, stop })
+    Ok(Walk {
+        farthest,
+        stop,
+        why,
+    })
 }
 
 /// How far a motion of `kind` from `start` can go, `ccw` or not, keeping equilibrium (and, for
