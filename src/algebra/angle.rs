@@ -111,6 +111,29 @@ impl Angle {
         }
     }
 
+    /// An angle within `tol_deg` degrees of `deg` whose tan-half is the shortest dyadic
+    /// rational in that range (or 180° when the range holds it): exact in f64, so the filtered
+    /// kernel decides predicates at it cheaply.
+    ///
+    /// ```
+    /// use twopalm::algebra::Angle;
+    /// let a = Angle::dyadic_near_degrees(10.0, 0.01);
+    /// assert!((a.to_degrees() - 10.0).abs() <= 0.01);
+    /// assert_eq!(a.to_string(), "tan(φ/2) = 179/2048");
+    /// ```
+    pub fn dyadic_near_degrees(deg: f64, tol_deg: f64) -> Angle {
+        let requested = normalise_degrees(deg);
+        let (lo, hi) = (requested - tol_deg.abs(), requested + tol_deg.abs());
+        if hi >= 180.0 || lo <= -180.0 || !lo.is_finite() || !hi.is_finite() {
+            return Angle::HalfTurn;
+        }
+        let tan_half = |d: f64| f64_to_rational((d.to_radians() / 2.0).tan());
+        match (tan_half(lo), tan_half(hi)) {
+            (Some(a), Some(b)) if a < b => Angle::from_tan_half(shortest_dyadic_between(&a, &b)),
+            _ => Angle::from_degrees(requested).angle,
+        }
+    }
+
     /// The angle of the nonzero direction `(x, y)`, exactly. Its tan-half is the root of
     /// `y·t² + 2x·t − y` with the sign of `y`: rational when `x² + y²` is a rational square,
     /// of degree 2 otherwise.

@@ -137,7 +137,6 @@ pub fn gravity_release(
 ) -> Result<usize, ReleaseFailure> {
     let scene = Scene::one_palm(part.clone(), theta.clone(), phi1.clone(), mu1.clone())?;
     let n = part.len();
-    let label = scene.label::<ExactKernel>();
     let contact = scene.static_outcome::<ExactKernel>().contacts[0];
     let (v, w) = match contact {
         ContactKind::Vertex(v) if v == goal => (v, (goal + 1) % n),
@@ -149,9 +148,6 @@ pub fn gravity_release(
     let com_side = sign(&-pv[0].clone());
     if com_side == Sign::Zero || com_side != sign(&(&pw[0] - &pv[0])) {
         return Err(ReleaseFailure::NotPastBalance { pivot: v });
-    }
-    if label != Label::NoEquilibrium(MotionCode::Pivots) {
-        return Err(ReleaseFailure::DoesNotPivot(label));
     }
     match edge_rest(part, goal, phi1, mu1) {
         Some(EdgeRest::Rests) => {}
@@ -190,9 +186,13 @@ pub fn gravity_release(
             sign_plus_sqrt(&r, &k, &l2) == Sign::Positive
         }
     };
-    if below {
-        Ok(v)
-    } else {
-        Err(ReleaseFailure::RollsPast { far: w })
+    if !below {
+        return Err(ReleaseFailure::RollsPast { far: w });
     }
+    // The dynamic test last: it is the dearest.
+    let label = scene.label::<ExactKernel>();
+    if label != Label::NoEquilibrium(MotionCode::Pivots) {
+        return Err(ReleaseFailure::DoesNotPivot(label));
+    }
+    Ok(v)
 }

@@ -12,6 +12,7 @@ mod events;
 mod graph;
 mod motion;
 mod plan;
+mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
@@ -21,4 +22,8 @@ pub use motion::{
 };
 pub use plan::{
     check_plan, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode, SearchStats, Step,
+};
+pub use world::{
+    Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,
+    MAX_TURN_DEG_S, RETREAT_MM, SUB_STEP_DEG, SUB_STEP_MM,
 };

@@ -20,7 +20,8 @@
 //! Every step is replayed from its exact data by [`check_plan`], which shares nothing with the
 //! search but the motion checker [`check`](super::check).
 
-use std::collections::{HashMap, VecDeque};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashSet};
 use std::fmt;
 
 use num_rational::BigRational;
@@ -29,7 +30,7 @@ use serde::Serialize;
 use crate::algebra::{Angle, ExactKernel};
 use crate::arrangement::Location;
 use crate::mechanics::{
-    edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, StaticLabel,
+    edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
 };
 use crate::task::Task;
 
@@ -37,6 +38,7 @@ use super::events::{resting_orientation, SliceStack};
 use super::motion::{
     certify_with, check, walk_with, Certificate, Config, Motion, MotionKind, Rejection,
 };
+use super::world::{Kinematics, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -46,17 +48,66 @@ pub struct PlanOptions {
     /// Extra slices every this many degrees of θ, besides the critical-event slices (0 for
     /// none). Rotations end on slices, so denser slices give finer rotations.
     pub slice_spacing_deg: f64,
+    /// How far the part slides down palm 1 before palm 2 catches it, mm; 0 is the gentler
+    /// variant, palm 2 touching the part before palm 1 tilts.
+    pub catch_gap_mm: f64,
+    /// How strongly the search is drawn towards the goal orientation: it ranks a
+    /// configuration by its primitives so far plus this weight times its remaining turn in
+    /// units of 30°. 0 is plain fewest-primitives-first (slow); larger is greedier.
+    pub heuristic_weight: f64,
+    /// The range of each palm's normal angle φ, degrees, counter-clockwise from the first to
+    /// the second: where the arms can hold the palms. Equal ends (0° to 360°, the default)
+    /// allow every angle; `[(0, 180), (90, 270)]` keeps palm 1 facing up and palm 2 facing
+    /// left, as in the paper's figures (the paper's fixtures find no plan that way yet).
+    pub phi_range_deg: [(f64, f64); 2],
 }
 
-/// The denominator bound of the evenly spaced slice orientations: small, to keep their
-/// arithmetic cheap.
-const SLICE_DENOMINATOR: u64 = 1000;
+/// The palm angles the arms can reach, exactly.
+struct Workspace {
+    ranges: [(Angle, Angle); 2],
+}
+
+impl Workspace {
+    fn new(options: &PlanOptions) -> Workspace {
+        let exact = |d: f64| Angle::dyadic_near_degrees(d, ANGLE_TOLERANCE_DEG);
+        Workspace {
+            ranges: options.phi_range_deg.map(|(lo, hi)| (exact(lo), exact(hi))),
+        }
+    }
+
+    fn contains(&self, palm: usize, a: &Angle) -> bool {
+        let (lo, hi) = &self.ranges[palm];
+        // Equal ends: the whole circle.
+        lo == hi || a == lo || a == hi || a.is_strictly_between_ccw(lo, hi)
+    }
+
+    /// Whether palm `palm` may turn from `a` to `b` the way `ccw` says, staying in range.
+    fn allows_turn(&self, palm: usize, a: &Angle, b: &Angle, ccw: bool) -> bool {
+        let (lo, hi) = &self.ranges[palm];
+        if lo == hi {
+            return true;
+        }
+        let (from, to) = if ccw { (a, b) } else { (b, a) };
+        self.contains(palm, a)
+            && self.contains(palm, b)
+            && !hi.is_strictly_between_ccw(from, to)
+            && !lo.is_strictly_between_ccw(from, to)
+    }
+}
+
+/// How far the planner's own round angles (slice orientations, catch and tilt angles,
+/// workspace limits) may sit from the round number of degrees: they are dyadic tan-halves
+/// within this, exact in f64 and so cheap for the filtered kernel.
+const ANGLE_TOLERANCE_DEG: f64 = 0.01;
 
 impl Default for PlanOptions {
     fn default() -> Self {
         PlanOptions {
             max_expansions: 4000,
             slice_spacing_deg: 10.0,
+            catch_gap_mm: 5.0,
+            heuristic_weight: 5.0,
+            phi_range_deg: [(0.0, 360.0), (0.0, 360.0)],
         }
     }
 }
@@ -92,6 +143,20 @@ pub enum Step {
         /// Its certificate.
         certificate: Certificate,
     },
+    /// The part slips by `by_mm` along palm `palm` (along its tangent `t = (−sin φ, cos φ)`),
+    /// the other contact sticking: the label at `at` must allow that slip. When `drag`, the
+    /// other palm drags the part along palm `palm`, which stays still; otherwise palm `palm`
+    /// slides the other way, out from under the still part or back under it.
+    Slide {
+        /// The palm the part slips on (0 or 1).
+        palm: usize,
+        /// The configuration, unchanged by the slide.
+        at: Config,
+        /// The slip, mm (a multiple of 0.1 mm).
+        by_mm: f64,
+        /// Whether the other palm drags the part (rather than palm `palm` sliding).
+        drag: bool,
+    },
     /// Palm 2 leaves the part at `at`.
     Release {
         /// Where.
@@ -115,6 +180,7 @@ impl Step {
                 MotionKind::Regrip { .. } => "REGRIP",
                 MotionKind::Rotate => "ROTATE",
             },
+            Step::Slide { .. } => "SLIDE",
             Step::Release { .. } => "RELEASE",
             Step::TiltBack { .. } => "TILT BACK",
         }
@@ -145,6 +211,23 @@ impl fmt::Display for Step {
                 deg(&catch.theta)
             ),
             Step::Move { motion, .. } => write!(f, "{motion}"),
+            Step::Slide {
+                palm,
+                by_mm,
+                drag: true,
+                ..
+            } => write!(
+                f,
+                "SLIDE: palm {} drags the part {by_mm:.1} mm along palm {}",
+                2 - palm,
+                palm + 1
+            ),
+            Step::Slide { palm, by_mm, .. } => write!(
+                f,
+                "SLIDE palm {} by {:.1} mm along itself, under the still part",
+                palm + 1,
+                -by_mm
+            ),
             Step::Release { mode, .. } => match mode {
                 ReleaseMode::Careful => write!(f, "RELEASE: palm 2 leaves; the part rests on palm 1"),
                 ReleaseMode::Gravity { pivot } => write!(
@@ -166,6 +249,8 @@ impl fmt::Display for Step {
 pub struct Plan {
     /// The steps in order.
     pub steps: Vec<Step>,
+    /// How far the part slides down palm 1 in the TILT, mm.
+    pub catch_gap_mm: f64,
     /// What the search explored.
     pub stats: SearchStats,
 }
@@ -230,7 +315,7 @@ fn catch_angles(phi1: &Angle) -> Vec<Angle> {
         .checked_add(&Angle::from_tan_half(BigRational::from_integer(1.into())))
         .expect("rational angles add")];
     for deg in (105..=255).step_by(15) {
-        let a = Angle::from_degrees(deg as f64).angle;
+        let a = Angle::dyadic_near_degrees(deg as f64, ANGLE_TOLERANCE_DEG);
         if !out.contains(&a) {
             out.push(a);
         }
@@ -248,7 +333,7 @@ fn tilted(task: &Task) -> Result<(Angle, Angle), PlanError> {
         .to_degrees();
     let margin = num_traits::ToPrimitive::to_f64(&task.margins.tilt_deg)
         .expect("validated margin is finite");
-    let tilt = Angle::from_degrees(-(friction_deg + margin)).angle;
+    let tilt = Angle::dyadic_near_degrees(-(friction_deg + margin), ANGLE_TOLERANCE_DEG);
     let phi1 = Angle::from_tan_half(BigRational::from_integer(1.into()))
         .checked_add(&tilt)
         .expect("rational angles add");
@@ -271,11 +356,77 @@ fn contacts(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), 
     Ok((out.label(), out.contacts))
 }
 
-/// A search node: a configuration, and how it was reached.
+/// A search node: a configuration, where everything is, and how it was reached.
 struct Node {
+    /// Primitives from the start.
+    depth: usize,
     config: Config,
+    state: State,
     parent: Option<usize>,
-    step: Step,
+    steps: Vec<Step>,
+}
+
+/// The direction of a slip of `by_mm` along a palm's tangent.
+fn slip_of(by_mm: f64) -> SlipDir {
+    if by_mm > 0.0 {
+        SlipDir::Plus
+    } else {
+        SlipDir::Minus
+    }
+}
+
+/// A SLIDE that brings palm `palm`'s contact to `target_mm` on it, when the label at `c`
+/// allows the slip.
+fn slide_to(
+    task: &Task,
+    kin: &Kinematics,
+    c: &Config,
+    state: &State,
+    palm: usize,
+    target_mm: f64,
+    drag: bool,
+) -> Option<Step> {
+    let offset = state.contact_offset(kin, palm)?;
+    let by_mm = ((target_mm - offset) * 10.0).round() / 10.0;
+    if by_mm.abs() < SLIDE_MIN_MM {
+        return None;
+    }
+    match contacts(task, c).ok()?.0 {
+        StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
+            palm,
+            at: c.clone(),
+            by_mm,
+            drag,
+        }),
+        _ => None,
+    }
+}
+
+/// The shortest SLIDE the planner makes, mm.
+const SLIDE_MIN_MM: f64 = 2.0;
+
+/// Replays steps from a state, one after another.
+fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, Violation> {
+    let mut s = *from;
+    for step in steps {
+        s = kin.replay(&s, step)?.1;
+    }
+    Ok(s)
+}
+
+/// Replays a motion from a node; when a contact would run off its palm, tries sliding that
+/// palm back under its contact first.
+fn placed(task: &Task, kin: &Kinematics, node: &Node, step: Step) -> Option<(Vec<Step>, State)> {
+    match kin.replay(&node.state, &step) {
+        Ok((_, end)) => Some((vec![step], end)),
+        Err(Violation::OffPalm { palm, .. }) => {
+            let slide = slide_to(task, kin, &node.config, &node.state, palm, 0.0, false)?;
+            let steps = vec![slide, step];
+            let end = replay_all(kin, &node.state, &steps).ok()?;
+            Some((steps, end))
+        }
+        Err(_) => None,
+    }
 }
 
 /// Plans a task.
@@ -302,69 +453,87 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
     let spacing = options.slice_spacing_deg;
     if spacing > 0.0 {
         let count = (360.0 / spacing).ceil() as usize;
-        extra.extend((0..count).map(|k| {
-            Angle::from_degrees_bounded(-180.0 + spacing * k as f64, SLICE_DENOMINATOR).angle
-        }));
+        extra.extend(
+            (0..count).map(|k| {
+                Angle::dyadic_near_degrees(-180.0 + spacing * k as f64, ANGLE_TOLERANCE_DEG)
+            }),
+        );
     }
     let stack = SliceStack::with_orientations(task, &extra);
+    let kin = Kinematics::new(task);
     let mut stats = SearchStats {
         slices: stack.len(),
         ..SearchStats::default()
     };
     let mut nodes: Vec<Node> = Vec::new();
-    let mut seen: HashMap<String, usize> = HashMap::new();
-    let mut queue: VecDeque<usize> = VecDeque::new();
-
-    let key_of = |stack: &SliceStack, c: &Config| -> Result<String, PlanError> {
-        if let Some(i) = stack.index_of(&c.theta) {
-            let slice = stack
-                .slice(i)
-                .map_err(|e| PlanError::Slice(e.to_string()))?;
-            if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
-                return Ok(format!("{i}/{}", slice.cells[cell].region));
-            }
-        }
-        Ok(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
+    let mut seen: HashSet<String> = HashSet::new();
+    // Best first: primitives so far plus a guess of those still needed , ties
+    // in order of discovery.
+    let mut queue: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
+    let goal_deg = resting_orientation(part, task.goal_edge).to_degrees();
+    let priority = |depth: usize, c: &Config| -> u64 {
+        let turn = (c.theta.to_degrees() - goal_deg).rem_euclid(360.0);
+        let left = turn.min(360.0 - turn);
+        (depth as f64 * 1000.0 + options.heuristic_weight * 1000.0 * left / 30.0) as u64
     };
 
+    let space = Workspace::new(options);
     for phi2 in catch_angles(&phi1_t) {
+        if !space.contains(0, &phi1_t) || !space.contains(1, &phi2) {
+            continue;
+        }
         let catch = Config {
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
         let (label, cs) = contacts(task, &catch)?;
-        if !matches!(label, StaticLabel::Equilibrium(_))
-            || cs.first() != Some(&ContactKind::Edge(task.start_edge))
-        {
+        // Palm 2 must catch a vertex off the start edge: at one of its ends, the palms would
+        // meet in the corner.
+        let off_edge = match cs.as_slice() {
+            [ContactKind::Edge(e), ContactKind::Vertex(v)] => {
+                *e == task.start_edge && !ContactKind::Edge(*e).vertices(part.len()).contains(v)
+            }
+            _ => false,
+        };
+        if !off_edge || !matches!(label, StaticLabel::Equilibrium(_)) {
             continue;
         }
+        let Ok((_, state)) = kin.tilt(&catch, options.catch_gap_mm) else {
+            continue;
+        };
         stats.catches += 1;
-        let key = key_of(&stack, &catch)?;
-        if seen.contains_key(&key) {
+        if !seen.insert(key_of(&stack, &catch)?) {
             continue;
         }
-        seen.insert(key, nodes.len());
-        queue.push_back(nodes.len());
+        queue.push(Reverse((priority(1, &catch), nodes.len())));
         nodes.push(Node {
+            depth: 1,
             config: catch.clone(),
+            state,
             parent: None,
-            step: Step::Tilt { catch },
+            steps: vec![Step::Tilt { catch }],
         });
     }
     if nodes.is_empty() {
         return Err(PlanError::NoCatch);
     }
 
-    while let Some(at) = queue.pop_front() {
+    while let Some(Reverse((_, at))) = queue.pop() {
         if let Some(end) = release(task, &nodes[at].config)? {
-            let mut steps = end;
-            let mut i = Some(at);
-            while let Some(k) = i {
-                steps.insert(0, nodes[k].step.clone());
-                i = nodes[k].parent;
+            if replay_all(&kin, &nodes[at].state, &end).is_ok() {
+                let mut chain = vec![end];
+                let mut i = Some(at);
+                while let Some(k) = i {
+                    chain.push(nodes[k].steps.clone());
+                    i = nodes[k].parent;
+                }
+                stats.reached = nodes.len();
+                return Ok(Plan {
+                    steps: chain.into_iter().rev().flatten().collect(),
+                    catch_gap_mm: options.catch_gap_mm,
+                    stats,
+                });
             }
-            stats.reached = nodes.len();
-            return Ok(Plan { steps, stats });
         }
         if stats.expanded >= options.max_expansions {
             stats.reached = nodes.len();
@@ -375,30 +544,47 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
         }
         stats.expanded += 1;
         let config = nodes[at].config.clone();
-        if std::env::var("DBG").is_ok() {
-            eprintln!(
-                "expand θ={:.2} φ=({:.2},{:.2}) via {}",
-                config.theta.to_degrees(),
-                config.phi[0].to_degrees(),
-                config.phi[1].to_degrees(),
-                nodes[at].step.name()
-            );
-        }
-        for (motion, certificate) in successors(task, &stack, &config, &mut stats)? {
+        let mut next: Vec<(Config, Vec<Step>, State)> = Vec::new();
+        for (motion, certificate) in successors(task, &stack, &space, &config, &mut stats)? {
             let end = motion.end();
+            let step = Step::Move {
+                motion,
+                certificate,
+            };
+            if let Some((steps, state)) = placed(task, &kin, &nodes[at], step) {
+                next.push((end, steps, state));
+            }
+        }
+        // SLIDEs: the part slips along a palm to near either end of it or to its centre,
+        // dragged by the other palm or with this palm sliding under it.
+        for palm in 0..2 {
+            let reach = kin.half(palm) - CLEARANCE_MM - 3.0;
+            for target in [-reach, 0.0, reach] {
+                for drag in [true, false] {
+                    let node = &nodes[at];
+                    let Some(step) = slide_to(task, &kin, &config, &node.state, palm, target, drag)
+                    else {
+                        continue;
+                    };
+                    if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
+                        next.push((config.clone(), vec![step], state));
+                    }
+                }
+            }
+        }
+        for (end, steps, state) in next {
             let key = key_of(&stack, &end)?;
-            if seen.contains_key(&key) {
+            if !seen.insert(key) {
                 continue;
             }
-            seen.insert(key, nodes.len());
-            queue.push_back(nodes.len());
+            let depth = nodes[at].depth + steps.len();
+            queue.push(Reverse((priority(depth, &end), nodes.len())));
             nodes.push(Node {
+                depth,
                 config: end,
+                state,
                 parent: Some(at),
-                step: Step::Move {
-                    motion,
-                    certificate,
-                },
+                steps,
             });
         }
     }
@@ -407,6 +593,56 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
         stats,
         exhausted: true,
     })
+}
+
+/// The search's name for what a configuration stands for: its slice's region (with the
+/// contacts, since one region may span several vertex pairs), or the exact configuration when
+/// it lies in no region of a slice.
+fn key_of(stack: &SliceStack, c: &Config) -> Result<String, PlanError> {
+    if let Some(i) = stack.index_of(&c.theta) {
+        let slice = stack
+            .slice(i)
+            .map_err(|e| PlanError::Slice(e.to_string()))?;
+        if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
+            let (_, cs) = contacts(stack.task(), c)?;
+            return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
+        }
+    }
+    Ok(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
+}
+
+/// Palm-1 angles at which the part would rest on its goal edge, most robust first: the middle
+/// of the band of whole degrees where it rests (each decided exactly), and its quartiles.
+fn landing_angles(task: &Task) -> Vec<Angle> {
+    let band: Vec<Angle> = (-60..=60)
+        .map(|k| Angle::dyadic_near_degrees(90.0 + f64::from(k), ANGLE_TOLERANCE_DEG))
+        .filter(|phi| {
+            edge_rest(&task.part, task.goal_edge, phi, &task.friction[0]) == Some(EdgeRest::Rests)
+        })
+        .collect();
+    let n = band.len();
+    let mut out: Vec<Angle> = Vec::new();
+    for i in [n / 2, n / 4, 3 * n / 4] {
+        if let Some(a) = band.get(i).filter(|a| !out.contains(a)) {
+            out.push(a.clone());
+        }
+    }
+    out
+}
+
+/// Part orientations a few degrees either side of the balance over vertex `v` (the centre
+/// of mass straight above it), where the release test is worth trying.
+fn past_balance(task: &Task, v: usize) -> Vec<Angle> {
+    let p = task.part.vertex(v);
+    let (x, y) = (-f(&p[0]), -f(&p[1]));
+    let balance = 90.0 - y.atan2(x).to_degrees();
+    [3.0, -3.0]
+        .map(|d| Angle::dyadic_near_degrees(balance + d, ANGLE_TOLERANCE_DEG))
+        .to_vec()
+}
+
+fn f(x: &BigRational) -> f64 {
+    num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN)
 }
 
 /// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta`.
@@ -422,6 +658,7 @@ fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
 fn successors(
     task: &Task,
     stack: &SliceStack,
+    space: &Workspace,
     c: &Config,
     stats: &mut SearchStats,
 ) -> Result<Vec<(Motion, Certificate)>, PlanError> {
@@ -429,6 +666,14 @@ fn successors(
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
     let mut out = Vec::new();
     let mut attempt = |m: Motion, out: &mut Vec<(Motion, Certificate)>| -> Result<(), PlanError> {
+        if m.from() == &m.to {
+            return Ok(());
+        }
+        if let MotionKind::Regrip { palm } = m.kind {
+            if !space.allows_turn(palm, &c.phi[palm], &m.to, m.ccw) {
+                return Ok(());
+            }
+        }
         match certify_with(task, &scene, &m) {
             Ok(cert) => {
                 stats.certified += 1;
@@ -472,6 +717,38 @@ fn successors(
                 };
                 attempt(m, &mut out)?;
             }
+        }
+    }
+    // Towards a gravity release: with palm 1 on an end of the goal edge, palm 1 turns to an
+    // angle at which the part would rest on the goal edge, or the part turns just past its
+    // balance over that end.
+    let n = task.part.len();
+    let ends = [goal, (goal + 1) % n];
+    let on_palm1 = contacts(task, c)?
+        .1
+        .first()
+        .map(|k| k.vertices(n))
+        .unwrap_or_default();
+    for v in on_palm1.into_iter().filter(|v| ends.contains(v)) {
+        let mut moves: Vec<Motion> = Vec::new();
+        for to in past_balance(task, v) {
+            moves.extend([true, false].map(|ccw| Motion {
+                kind: MotionKind::Rotate,
+                start: c.clone(),
+                to: to.clone(),
+                ccw,
+            }));
+        }
+        for to in landing_angles(task) {
+            moves.extend([true, false].map(|ccw| Motion {
+                kind: MotionKind::Regrip { palm: 0 },
+                start: c.clone(),
+                to: to.clone(),
+                ccw,
+            }));
+        }
+        for m in moves {
+            attempt(m, &mut out)?;
         }
     }
     let Some(i) = stack.index_of(&c.theta) else {
@@ -533,6 +810,9 @@ fn successors(
             };
             let mut regions = Vec::new();
             for (k, piece) in cert.pieces.iter().enumerate() {
+                if !space.allows_turn(palm, &c.phi[palm], &piece.sample, ccw) {
+                    break;
+                }
                 let region = match slice.locate(
                     &if palm == 0 {
                         piece.sample.clone()
@@ -622,6 +902,8 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
     let mut at: Option<Config> = None;
     let mut released_on: Option<Angle> = None;
     let mut done = false;
+    let kin = Kinematics::new(task);
+    let mut state: Option<State> = None;
     for (k, step) in plan.steps.iter().enumerate() {
         let fail = |reason: String| PlanRejection {
             step: k,
@@ -633,6 +915,16 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 "the plan goes on after palm 1 is back to horizontal".into(),
             ));
         }
+        // Where everything is: the geometric checks of every step.
+        state = Some(
+            match (step, &state) {
+                (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm),
+                (_, Some(s)) => kin.replay(s, step),
+                (_, None) => return Err(fail("the plan must start with a TILT".into())),
+            }
+            .map_err(|e| fail(e.to_string()))?
+            .1,
+        );
         match step {
             Step::Tilt { catch } => {
                 if k != 0 {
@@ -672,6 +964,29 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 }
                 check(task, motion, certificate).map_err(|e| fail(e.to_string()))?;
                 at = Some(motion.end());
+            }
+            Step::Slide {
+                palm,
+                at: here,
+                by_mm,
+                ..
+            } => {
+                if at.as_ref() != Some(here) {
+                    return Err(fail("the slide is not where the last step ended".into()));
+                }
+                let (label, _) = contacts(task, here).map_err(|e| fail(e.to_string()))?;
+                let dir = slip_of(*by_mm);
+                match label {
+                    StaticLabel::Equilibrium(bits) if *palm < 2 && bits.allows(*palm, dir) => {}
+                    _ => {
+                        return Err(fail(format!(
+                            "the label {} does not let the part slip {} on palm {}",
+                            label.letter(),
+                            dir.symbol(),
+                            palm + 1
+                        )))
+                    }
+                }
             }
             Step::Release { at: here, mode } => {
                 if at.as_ref() != Some(here) {

@@ -1,0 +1,590 @@
+//! Where the part and the palms are in the world: the kinematic replay of a plan's steps.
+//!
+//! The certificates decide the mechanics from the angles alone; positions are a separate,
+//! geometric matter. This module places the palms and the part in the world (millimetres,
+//! f64, for drawing and for the trajectory), replays each step in small sub-steps, and checks
+//! the geometry every certificate also needs (DESIGN section 6): every contact lies on its
+//! palm's usable length, and the two palms stay apart.
+//!
+//! # Why f64 suffices here
+//!
+//! The geometric checks keep a *clearance*: each contact stays at least [`CLEARANCE_MM`] inside
+//! its palm's ends and the palms stay at least that far apart, at every sub-step. A sub-step
+//! turns by at most [`SUB_STEP_DEG`] and slides by at most [`SUB_STEP_MM`], so no point of a
+//! palm or the part within 300 mm of the pivot moves more than 1.4 mm between sub-steps, less
+//! than the clearance; f64 rounding (around 10⁻¹² mm here) is far below both. A sub-step that
+//! passes therefore cannot hide a violation between samples.
+//!
+//! # Conventions
+//!
+//! Palm 1's surface centre starts at the origin. A palm pose `(x, y, φ)` is the centre of its
+//! contact surface and its normal's angle; its surface runs `L/2` each way along the tangent
+//! `t = (−sin φ, cos φ)`. A contact's *palm coordinate* is its offset from the centre along `t`.
+//! During a ROTATE the part pivots about palm 1's contact and palm 2 translates with its own
+//! contact, so neither contact slips.
+
+use nalgebra::{Rotation2, Vector2};
+use serde::Serialize;
+
+use crate::algebra::Angle;
+use crate::mechanics::ContactKind;
+use crate::task::Task;
+
+use super::events::resting_orientation;
+use super::motion::{Config, MotionKind};
+use super::plan::{ReleaseMode, Step};
+
+/// How far every contact stays inside its palm's ends, and the palms from each other, mm.
+pub const CLEARANCE_MM: f64 = 2.0;
+/// The largest turn of one replay sub-step, degrees.
+pub const SUB_STEP_DEG: f64 = 0.25;
+/// The largest slide of one replay sub-step, mm.
+pub const SUB_STEP_MM: f64 = 0.5;
+/// How far a released palm backs away along its normal before it counts as gone, mm.
+pub const RETREAT_MM: f64 = 20.0;
+/// Quasi-static speed limits of the trajectory: palm travel, mm/s, and palm turning, °/s.
+pub const MAX_SPEED_MM_S: f64 = 20.0;
+/// See [`MAX_SPEED_MM_S`].
+pub const MAX_TURN_DEG_S: f64 = 10.0;
+
+/// A palm's pose.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PalmPose {
+    /// Centre of the contact surface, mm.
+    pub x_mm: f64,
+    /// See `x_mm`.
+    pub y_mm: f64,
+    /// The contact normal's angle, degrees.
+    pub phi_deg: f64,
+}
+
+/// The part's pose: its centre of mass and orientation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PartPose {
+    /// Centre of mass, mm.
+    pub x_mm: f64,
+    /// See `x_mm`.
+    pub y_mm: f64,
+    /// Orientation θ, degrees.
+    pub theta_deg: f64,
+}
+
+/// Everything's pose at one instant; a palm that is away is `None`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Frame {
+    /// The part.
+    pub part: PartPose,
+    /// Palm 1 and palm 2.
+    pub palms: [Option<PalmPose>; 2],
+}
+
+/// A frame reached after `dt_s` seconds of motion at the quasi-static speed limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// The time since the previous sample, s.
+    pub dt_s: f64,
+    /// The poses.
+    pub frame: Frame,
+}
+
+/// A geometric check that failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Violation {
+    /// A contact would leave a palm's usable length.
+    #[error("palm {}'s contact would be {offset_mm:.1} mm from its centre (usable ±{half_mm:.1} mm less {CLEARANCE_MM} mm)", .palm + 1)]
+    OffPalm {
+        /// The palm (0 or 1).
+        palm: usize,
+        /// The contact's palm coordinate, mm.
+        offset_mm: f64,
+        /// Half the palm's usable length, mm.
+        half_mm: f64,
+    },
+    /// The palms would come closer than the clearance.
+    #[error("the palms would come {distance_mm:.2} mm apart (clearance {CLEARANCE_MM} mm)")]
+    PalmsMeet {
+        /// Their distance, mm.
+        distance_mm: f64,
+    },
+}
+
+type V = Vector2<f64>;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Palm {
+    centre: V,
+    phi: f64,
+}
+
+impl Palm {
+    fn normal(&self) -> V {
+        V::new(self.phi.cos(), self.phi.sin())
+    }
+    fn tangent(&self) -> V {
+        V::new(-self.phi.sin(), self.phi.cos())
+    }
+}
+
+/// The state the replay carries.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    com: V,
+    theta: f64,
+    palms: [Option<Palm>; 2],
+}
+
+impl State {
+    /// Palm `palm`'s contact coordinate: the offset of the vertex it touches from its centre
+    /// along its tangent, mm; `None` when the palm is away.
+    pub fn contact_offset(&self, kin: &Kinematics, palm: usize) -> Option<f64> {
+        let p = self.palms[palm]?;
+        let j = kin.contact_vertex(self, &p);
+        Some(p.tangent().dot(&(kin.world(self, j) - p.centre)))
+    }
+
+    /// The poses, for output.
+    pub fn frame(&self) -> Frame {
+        Frame {
+            part: PartPose {
+                x_mm: self.com.x,
+                y_mm: self.com.y,
+                theta_deg: self.theta.to_degrees(),
+            },
+            palms: self.palms.map(|p| {
+                p.map(|p| PalmPose {
+                    x_mm: p.centre.x,
+                    y_mm: p.centre.y,
+                    phi_deg: p.phi.to_degrees(),
+                })
+            }),
+        }
+    }
+}
+
+/// The replay's view of a task: the part's vertices and the palms' lengths in f64.
+pub struct Kinematics {
+    vertices: Vec<V>,
+    half: [f64; 2],
+    start_edge: usize,
+    start_theta: f64,
+    goal_theta: f64,
+}
+
+fn f(x: &num_rational::BigRational) -> f64 {
+    num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN)
+}
+
+fn rad(a: &Angle) -> f64 {
+    a.to_radians()
+}
+
+/// The signed turn from `a` to `b` the long or short way, as the direction says.
+fn turn(a: f64, b: f64, ccw: bool) -> f64 {
+    let tau = std::f64::consts::TAU;
+    let d = (b - a).rem_euclid(tau);
+    if ccw {
+        d
+    } else {
+        d - tau
+    }
+}
+
+fn rotate_about(p: V, pivot: V, by: f64) -> V {
+    pivot + Rotation2::new(by) * (p - pivot)
+}
+
+/// The distance between segments `a0a1` and `b0b1`.
+fn segment_distance(a0: V, a1: V, b0: V, b1: V) -> f64 {
+    let cross = |u: V, v: V| u.x * v.y - u.y * v.x;
+    let (da, db) = (a1 - a0, b1 - b0);
+    let s1 = cross(da, b0 - a0);
+    let s2 = cross(da, b1 - a0);
+    let s3 = cross(db, a0 - b0);
+    let s4 = cross(db, a1 - b0);
+    if s1 * s2 < 0.0 && s3 * s4 < 0.0 {
+        return 0.0;
+    }
+    let point_seg = |p: V, q0: V, q1: V| {
+        let d = q1 - q0;
+        let t = ((p - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+        (q0 + d * t - p).norm()
+    };
+    point_seg(a0, b0, b1)
+        .min(point_seg(a1, b0, b1))
+        .min(point_seg(b0, a0, a1))
+        .min(point_seg(b1, a0, a1))
+}
+
+impl Kinematics {
+    /// The replay for a task.
+    pub fn new(task: &Task) -> Kinematics {
+        Kinematics {
+            vertices: task
+                .part
+                .vertices()
+                .iter()
+                .map(|v| V::new(f(&v[0]), f(&v[1])))
+                .collect(),
+            half: task.palm_length_mm.each_ref().map(|l| f(l) / 2.0),
+            start_edge: task.start_edge,
+            start_theta: rad(&resting_orientation(&task.part, task.start_edge)),
+            goal_theta: rad(&resting_orientation(&task.part, task.goal_edge)),
+        }
+    }
+
+    /// Half of palm `palm`'s usable length, mm.
+    pub fn half(&self, palm: usize) -> f64 {
+        self.half[palm]
+    }
+
+    fn world(&self, s: &State, j: usize) -> V {
+        s.com + Rotation2::new(s.theta) * self.vertices[j % self.vertices.len()]
+    }
+
+    /// The vertex a palm touches: the one extreme against its normal.
+    fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
+        let n = palm.normal();
+        (0..self.vertices.len())
+            .min_by(|&a, &b| {
+                n.dot(&self.world(s, a))
+                    .total_cmp(&n.dot(&self.world(s, b)))
+            })
+            .expect("a part has vertices")
+    }
+
+    fn ends(&self, i: usize, p: &Palm) -> (V, V) {
+        let t = p.tangent() * self.half[i];
+        (p.centre - t, p.centre + t)
+    }
+
+    /// The geometric checks at one state.
+    fn check(&self, s: &State) -> Result<(), Violation> {
+        for (i, palm) in s.palms.iter().enumerate() {
+            let Some(p) = palm else { continue };
+            let n = p.normal();
+            let lowest = (0..self.vertices.len())
+                .map(|j| n.dot(&(self.world(s, j) - p.centre)))
+                .fold(f64::INFINITY, f64::min);
+            // Vertices on the palm's line: within a micrometre of the lowest (a palm that
+            // backs away touches nothing).
+            if lowest > 1e-3 {
+                continue;
+            }
+            for j in 0..self.vertices.len() {
+                let w = self.world(s, j) - p.centre;
+                if n.dot(&w) - lowest < 1e-3 {
+                    let offset_mm = p.tangent().dot(&w);
+                    if offset_mm.abs() > self.half[i] - CLEARANCE_MM {
+                        return Err(Violation::OffPalm {
+                            palm: i,
+                            offset_mm,
+                            half_mm: self.half[i],
+                        });
+                    }
+                }
+            }
+        }
+        if let [Some(a), Some(b)] = &s.palms {
+            let (a0, a1) = self.ends(0, a);
+            let (b0, b1) = self.ends(1, b);
+            let distance_mm = segment_distance(a0, a1, b0, b1);
+            if distance_mm < CLEARANCE_MM {
+                return Err(Violation::PalmsMeet { distance_mm });
+            }
+        }
+        Ok(())
+    }
+
+    /// Splits a change into sub-steps and records them, checking each.
+    fn steps(
+        &self,
+        from: &State,
+        count: usize,
+        dt_s: f64,
+        mut next: impl FnMut(&State, usize) -> State,
+        out: &mut Vec<Sample>,
+    ) -> Result<State, Violation> {
+        let mut s = *from;
+        for k in 0..count {
+            s = next(&s, k);
+            self.check(&s)?;
+            out.push(Sample {
+                dt_s,
+                frame: s.frame(),
+            });
+        }
+        Ok(s)
+    }
+
+    /// How many sub-steps a turn by `angle` radians takes, and the time of each at the turning
+    /// speed limit, for points up to `radius` mm from the pivot (whose speed is limited too).
+    fn turning(angle: f64, radius: f64) -> (usize, f64) {
+        let count = (angle.abs().to_degrees() / SUB_STEP_DEG).ceil().max(1.0) as usize;
+        let per = angle.abs() / count as f64;
+        let dt = (per.to_degrees() / MAX_TURN_DEG_S).max(per * radius / MAX_SPEED_MM_S);
+        (count, dt)
+    }
+
+    fn sliding(distance: f64) -> (usize, f64) {
+        let count = (distance.abs() / SUB_STEP_MM).ceil().max(1.0) as usize;
+        (count, distance.abs() / count as f64 / MAX_SPEED_MM_S)
+    }
+
+    fn radius(&self) -> f64 {
+        self.vertices.iter().map(|v| v.norm()).fold(0.0, f64::max) * 2.0
+            + self.half[0].max(self.half[1]) * 2.0
+    }
+
+    /// The TILT: the start (the part on horizontal palm 1), palm 1 tilting about its centre
+    /// with the part and with palm 2, and the slide of `gap_mm` down palm 1 onto palm 2,
+    /// which waits at its catch pose. The part's lower corner on the start edge comes to rest near palm 1's lower
+    /// end, and palm 2 touches it near palm 2's end nearer palm 1. Returns the samples, the
+    /// first being the start.
+    pub fn tilt(&self, catch: &Config, gap_mm: f64) -> Result<(Vec<Sample>, State), Violation> {
+        let p1 = Palm {
+            centre: V::zeros(),
+            phi: rad(&catch.phi[0]),
+        };
+        let theta = rad(&catch.theta);
+        let mut s = State {
+            com: V::zeros(),
+            theta,
+            palms: [Some(p1), None],
+        };
+        // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
+        // palm 1's lower end.
+        let (n1, t1) = (p1.normal(), p1.tangent());
+        let m = self.vertices.len();
+        let (a, b) = (self.start_edge, (self.start_edge + 1) % m);
+        let q = |j: usize| Rotation2::new(theta) * self.vertices[j];
+        let lower = if q(a).dot(&t1) < q(b).dot(&t1) { a } else { b };
+        let target = -(self.half[0] - CLEARANCE_MM - 3.0);
+        s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
+        // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
+        let mut p2 = Palm {
+            centre: V::zeros(),
+            phi: rad(&catch.phi[1]),
+        };
+        let contact = self.world(&s, self.contact_vertex(&s, &p2));
+        let t2 = p2.tangent();
+        let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
+        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
+        s.palms[1] = Some(p2);
+        let catch_state = s;
+        // Back up the slide and the tilt to the start.
+        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi;
+        let mut start = catch_state;
+        start.com += t1 * gap_mm;
+        start.com = rotate_about(start.com, V::zeros(), tilt);
+        start.theta = self.start_theta;
+        // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
+        // it waits at its catch pose relative to palm 1 and the part slides into it.
+        start.palms = start.palms.map(|p| {
+            p.map(|p| Palm {
+                centre: rotate_about(p.centre, V::zeros(), tilt),
+                phi: p.phi + tilt,
+            })
+        });
+        let mut out = vec![Sample {
+            dt_s: 0.0,
+            frame: start.frame(),
+        }];
+        self.check(&start)?;
+        let (count, dt) = Self::turning(tilt, self.radius());
+        let per = -tilt / count as f64;
+        let tilted = self.steps(
+            &start,
+            count,
+            dt,
+            |s, _| {
+                let mut s = *s;
+                s.com = rotate_about(s.com, V::zeros(), per);
+                s.theta += per;
+                s.palms = s.palms.map(|p| {
+                    p.map(|p| Palm {
+                        centre: rotate_about(p.centre, V::zeros(), per),
+                        phi: p.phi + per,
+                    })
+                });
+                s
+            },
+            &mut out,
+        )?;
+        let (count, dt) = Self::sliding(gap_mm);
+        let end = self.steps(
+            &tilted,
+            count,
+            dt,
+            |s, k| {
+                let mut s = *s;
+                s.com = catch_state.com + t1 * (gap_mm * (1.0 - (k + 1) as f64 / count as f64));
+                s
+            },
+            &mut out,
+        )?;
+        Ok((out, end))
+    }
+
+    /// Replays one step after the TILT from `from`: its samples and the state at its end.
+    pub fn replay(&self, from: &State, step: &Step) -> Result<(Vec<Sample>, State), Violation> {
+        let mut out = Vec::new();
+        let end = match step {
+            Step::Tilt { .. } => unreachable!("the TILT is replayed by Kinematics::tilt"),
+            Step::Move {
+                motion,
+                certificate,
+            } => match motion.kind {
+                MotionKind::Regrip { palm } => {
+                    let p = from.palms[palm].expect("a regripping palm touches the part");
+                    let by = turn(p.phi, rad(&motion.to), motion.ccw);
+                    let (count, dt) = Self::turning(by, 2.0 * self.half[palm]);
+                    let per = by / count as f64;
+                    self.steps(
+                        from,
+                        count,
+                        dt,
+                        |s, _| {
+                            let mut s = *s;
+                            let mut p = s.palms[palm].expect("the palm stays");
+                            // The pivot: the vertex the palm touches half-way through the sub-step.
+                            let mid = Palm {
+                                phi: p.phi + per / 2.0,
+                                ..p
+                            };
+                            let pivot = self.world(&s, self.contact_vertex(&s, &mid));
+                            p.centre = rotate_about(p.centre, pivot, per);
+                            p.phi += per;
+                            s.palms[palm] = Some(p);
+                            s
+                        },
+                        &mut out,
+                    )?
+                }
+                MotionKind::Rotate => {
+                    let vertex = |i: usize| match certificate.pieces[0].contacts[i] {
+                        ContactKind::Vertex(j) => j,
+                        ContactKind::Edge(k) => k,
+                    };
+                    let (a, b) = (vertex(0), vertex(1));
+                    let by = turn(from.theta, rad(&motion.to), motion.ccw);
+                    let (count, dt) = Self::turning(by, self.radius());
+                    let per = by / count as f64;
+                    self.steps(
+                        from,
+                        count,
+                        dt,
+                        |s, _| {
+                            let mut s = *s;
+                            let pivot = self.world(&s, a);
+                            let before = self.world(&s, b);
+                            s.com = rotate_about(s.com, pivot, per);
+                            s.theta += per;
+                            let after = self.world(&s, b);
+                            if let Some(p) = &mut s.palms[1] {
+                                p.centre += after - before;
+                            }
+                            s
+                        },
+                        &mut out,
+                    )?
+                }
+            },
+            Step::Slide {
+                palm, by_mm, drag, ..
+            } => {
+                let p = from.palms[*palm].expect("the part slips on a palm that touches it");
+                let (count, dt) = Self::sliding(*by_mm);
+                let per = p.tangent() * (by_mm / count as f64);
+                self.steps(
+                    from,
+                    count,
+                    dt,
+                    |s, _| {
+                        let mut s = *s;
+                        if *drag {
+                            // The part and the dragging palm move together along the palm.
+                            s.com += per;
+                            if let Some(q) = &mut s.palms[1 - palm] {
+                                q.centre += per;
+                            }
+                        } else if let Some(q) = &mut s.palms[*palm] {
+                            q.centre -= per;
+                        }
+                        s
+                    },
+                    &mut out,
+                )?
+            }
+            Step::Release { mode, .. } => {
+                let p2 = from.palms[1].expect("palm 2 holds the part until the release");
+                let (count, dt) = Self::sliding(RETREAT_MM);
+                let away = -p2.normal() * (RETREAT_MM / count as f64);
+                let mut s = self.steps(
+                    from,
+                    count,
+                    dt,
+                    |s, _| {
+                        let mut s = *s;
+                        if let Some(p) = &mut s.palms[1] {
+                            p.centre += away;
+                        }
+                        s
+                    },
+                    &mut out,
+                )?;
+                s.palms[1] = None;
+                if let ReleaseMode::Gravity { pivot } = mode {
+                    // The part pivots about palm 1's contact until the goal edge lies on it.
+                    let phi1 = from.palms[0].expect("palm 1 holds the part").phi;
+                    let landed = self.goal_theta + phi1 - std::f64::consts::FRAC_PI_2;
+                    let by = (landed - s.theta + std::f64::consts::PI)
+                        .rem_euclid(std::f64::consts::TAU)
+                        - std::f64::consts::PI;
+                    let (count, dt) = Self::turning(by, self.radius());
+                    let per = by / count as f64;
+                    s = self.steps(
+                        &s,
+                        count,
+                        dt,
+                        |s, _| {
+                            let mut s = *s;
+                            let c = self.world(&s, *pivot);
+                            s.com = rotate_about(s.com, c, per);
+                            s.theta += per;
+                            s
+                        },
+                        &mut out,
+                    )?;
+                }
+                out.push(Sample {
+                    dt_s: 0.0,
+                    frame: s.frame(),
+                });
+                s
+            }
+            Step::TiltBack { .. } => {
+                let p1 = from.palms[0].expect("palm 1 carries the part");
+                let by = std::f64::consts::FRAC_PI_2 - p1.phi;
+                let (count, dt) = Self::turning(by, self.radius());
+                let per = by / count as f64;
+                self.steps(
+                    from,
+                    count,
+                    dt,
+                    |s, _| {
+                        let mut s = *s;
+                        let c = s.palms[0].expect("palm 1 stays").centre;
+                        s.com = rotate_about(s.com, c, per);
+                        s.theta += per;
+                        if let Some(p) = &mut s.palms[0] {
+                            p.phi += per;
+                        }
+                        s
+                    },
+                    &mut out,
+                )?
+            }
+        };
+        Ok((out, end))
+    }
+}
