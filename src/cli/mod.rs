@@ -5,11 +5,13 @@ mod check;
 mod classify;
 mod decompose;
 mod events;
+mod plan;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use twopalm::search::PlanOptions;
 
 /// Certified nonprehensile two-palm manipulation.
 ///
@@ -82,6 +84,41 @@ enum Command {
         #[arg(long)]
         dump: Option<PathBuf>,
     },
+    /// Plan a task: TILT, then certified REGRIP, ROTATE and SLIDE steps, then RELEASE, from the
+    /// start edge to the goal edge. The plan is checked step by step from its exact data before
+    /// it is written, as a plan file (JSON, see schemas/plan.schema.json) and a filmstrip (SVG).
+    ///
+    /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
+    /// input, 2 usage error, 3 no plan within the search bounds (the message says what was
+    /// explored).
+    Plan {
+        /// The task file; the paper's Figure 3 task when absent.
+        task: Option<PathBuf>,
+        /// Where to write the plan file [default: NAME.plan.json].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+        /// Where to write the filmstrip [default: NAME.filmstrip.svg].
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// The most configurations the search expands before it answers "no plan".
+        #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
+        max_expansions: usize,
+        /// How far the part slides down palm 1 before palm 2 catches it, mm (0: palm 2 touches
+        /// first, then palm 1 tilts).
+        #[arg(long, default_value_t = PlanOptions::default().catch_gap_mm, value_parser = non_negative)]
+        catch_gap_mm: f64,
+        /// Extra slices every this many degrees of part orientation (0: only the critical-event
+        /// slices).
+        #[arg(long, default_value_t = PlanOptions::default().slice_spacing_deg, value_parser = non_negative)]
+        slice_spacing_deg: f64,
+        /// How greedily the search heads for the goal orientation (0: fewest primitives first).
+        #[arg(long, default_value_t = PlanOptions::default().heuristic_weight, value_parser = non_negative)]
+        heuristic_weight: f64,
+        /// Keep palm 1 facing up and palm 2 facing left, as in the paper's figures (by default
+        /// the palms may take any angle).
+        #[arg(long)]
+        paper_workspace: bool,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -101,6 +138,16 @@ fn degrees(s: &str) -> Result<f64, String> {
         Ok(deg)
     } else {
         Err(format!("`{s}` is not a finite angle"))
+    }
+}
+
+/// Parses a finite number that is not negative.
+fn non_negative(s: &str) -> Result<f64, String> {
+    let x = degrees(s).map_err(|_| format!("`{s}` is not a finite number"))?;
+    if x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is negative"))
     }
 }
 
@@ -141,6 +188,40 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
+        Command::Plan {
+            task,
+            out,
+            svg,
+            max_expansions,
+            catch_gap_mm,
+            slice_spacing_deg,
+            heuristic_weight,
+            paper_workspace,
+        } => {
+            let mut options = PlanOptions {
+                max_expansions,
+                catch_gap_mm,
+                slice_spacing_deg,
+                heuristic_weight,
+                ..PlanOptions::default()
+            };
+            if paper_workspace {
+                options.phi_range_deg = [(0.0, 180.0), (90.0, 270.0)];
+            }
+            let req = plan::Request {
+                task,
+                out,
+                svg,
+                options,
+            };
+            match plan::run(&req) {
+                Err(e @ plan::Failure::NoPlan(_)) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(3);
+                }
+                other => other.map_err(Into::into),
+            }
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,12 +9,17 @@
 //!   edges.
 
 mod events;
+mod file;
 mod graph;
 mod motion;
 mod plan;
 mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
+pub use file::{
+    trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, PartJson, PieceJson, PlanFile,
+    PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
     certify, certify_with, check, limit, walk, walk_with, Certificate, Config, Motion, MotionKind,

@@ -300,12 +300,12 @@ pub enum PlanError {
         /// Whether every reachable region was explored (rather than the budget running out).
         exhausted: bool,
     },
+    /// The task is outside what the planner handles yet.
+    #[error("unsupported task: {0}")]
+    Unsupported(String),
     /// A motion could not be examined at all.
     #[error("motion: {0}")]
     Motion(#[from] Rejection),
-    /// A slice failed to decompose.
-    #[error("slice: {0}")]
-    Slice(String),
 }
 
 /// The palm 2 angles tried for the catch, in order: the wall square to palm 1 first, then a
@@ -338,9 +338,15 @@ fn tilted(task: &Task) -> Result<(Angle, Angle), PlanError> {
         .checked_add(&tilt)
         .expect("rational angles add");
     let start = resting_orientation(&task.part, task.start_edge);
-    let theta = start
-        .checked_add(&tilt)
-        .ok_or_else(|| PlanError::Slice("the start orientation is irrational".into()))?;
+    // An edge of irrational length rests at an irrational orientation, and then the part lies
+    // flush on the tilted palm at an irrational configuration, which the exact scenes do not
+    // take.
+    let theta = start.checked_add(&tilt).ok_or_else(|| {
+        PlanError::Unsupported(format!(
+            "start edge {} has an irrational length, so the part rests on it at an irrational              orientation; the TILT's catch must be a rational configuration",
+            task.start_edge
+        ))
+    })?;
     Ok((theta, phi1))
 }
 
@@ -599,10 +605,13 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
 /// contacts, since one region may span several vertex pairs), or the exact configuration when
 /// it lies in no region of a slice.
 fn key_of(stack: &SliceStack, c: &Config) -> Result<String, PlanError> {
-    if let Some(i) = stack.index_of(&c.theta) {
-        let slice = stack
-            .slice(i)
-            .map_err(|e| PlanError::Slice(e.to_string()))?;
+    // A slice that fails to decompose only costs the pruning: its configurations stand for
+    // themselves.
+    if let Some(slice) = stack
+        .index_of(&c.theta)
+        .and_then(|i| stack.slice(i).ok().map(|s| (i, s)))
+    {
+        let (i, slice) = slice;
         if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
             let (_, cs) = contacts(stack.task(), c)?;
             return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
@@ -754,14 +763,15 @@ fn successors(
     let Some(i) = stack.index_of(&c.theta) else {
         return Ok(out);
     };
-    let slice = stack
-        .slice(i)
-        .map_err(|e| PlanError::Slice(e.to_string()))?;
+    // The slice's scene shares the boundary sets its decomposition cached; a slice that failed
+    // to decompose leaves the REGRIPs without regions, one per change of contacts or label.
+    let slice = stack.slice(i).ok();
+    let base = slice.map_or(&scene, |s| s.scene());
     // ROTATE: as far as the part can turn each way, to the nearest and the farthest slice
     // before that, and to the stop itself when a contact changes there at a rational angle
     // (a palm comes to lie flush on an edge).
     for ccw in [true, false] {
-        let walked = walk_with(task, slice.scene(), MotionKind::Rotate, c, ccw)?;
+        let walked = walk_with(task, base, MotionKind::Rotate, c, ccw)?;
         let reachable = |t: &Angle| match &walked.stop {
             None => t != &c.theta,
             Some(stop) if ccw => t.is_strictly_between_ccw(&c.theta, stop),
@@ -801,7 +811,7 @@ fn successors(
     }
     for palm in 0..2 {
         for ccw in [true, false] {
-            let walked = match walk_with(task, slice.scene(), MotionKind::Regrip { palm }, c, ccw) {
+            let walked = match walk_with(task, base, MotionKind::Regrip { palm }, c, ccw) {
                 Err(Rejection::StillPalmFlush { .. }) => continue,
                 other => other?,
             };
@@ -813,20 +823,14 @@ fn successors(
                 if !space.allows_turn(palm, &c.phi[palm], &piece.sample, ccw) {
                     break;
                 }
-                let region = match slice.locate(
-                    &if palm == 0 {
-                        piece.sample.clone()
-                    } else {
-                        c.phi[0].clone()
+                let mut at = c.phi.clone();
+                at[palm] = piece.sample.clone();
+                let region = match slice {
+                    Some(slice) => match slice.locate(&at[0], &at[1]) {
+                        Ok(Location::Cell(cell)) => format!("{}", slice.cells[cell].region),
+                        _ => continue,
                     },
-                    &if palm == 1 {
-                        piece.sample.clone()
-                    } else {
-                        c.phi[1].clone()
-                    },
-                ) {
-                    Ok(Location::Cell(cell)) => slice.cells[cell].region,
-                    _ => continue,
+                    None => format!("{:?} {:?}", piece.contacts, piece.label),
                 };
                 if regions.contains(&region) {
                     continue;

@@ -1,0 +1,110 @@
+//! `twopalm plan`: plan a task, check the plan from its exact data, and write the plan file and
+//! its filmstrip.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use twopalm::render::filmstrip_svg;
+use twopalm::search::{check_plan, plan, PlanError, PlanFile, PlanOptions};
+use twopalm::task::{Task, TaskError};
+
+/// The paper's Figure 3 task, planned when no task file is given.
+const FIGURE3: &str = include_str!("../../fixtures/figure3.json");
+
+/// What `plan` was asked for.
+pub(crate) struct Request {
+    pub(crate) task: Option<PathBuf>,
+    pub(crate) out: Option<PathBuf>,
+    pub(crate) svg: Option<PathBuf>,
+    pub(crate) options: PlanOptions,
+}
+
+/// Why `plan` failed.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum Failure {
+    /// The task is bad.
+    #[error("{0}")]
+    Task(#[from] TaskError),
+    /// There is no plan.
+    #[error("{0}")]
+    NoPlan(#[from] PlanError),
+    /// A plan was found but failed its own check: a bug, never an uncertified plan.
+    #[error("the plan failed its check, so it is not written: {0}")]
+    Check(String),
+    /// An output could not be written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// Where.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+fn write(path: &Path, text: &str) -> Result<(), Failure> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|source| Failure::Write {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    }
+    std::fs::write(path, text).map_err(|source| Failure::Write {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+pub(crate) fn run(req: &Request) -> Result<(), Failure> {
+    let task = match &req.task {
+        Some(path) => Task::load(path)?,
+        None => Task::from_json(FIGURE3, "figure3")?,
+    };
+    eprintln!(
+        "planning {}: edge {} to edge {}, μ₁ = {}, μ₂ = {} …",
+        task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]
+    );
+    let started = Instant::now();
+    let found = plan(&task, &req.options)?;
+    let planned = started.elapsed();
+    check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
+    let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
+    let out = req
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{}.plan.json", task.name)));
+    let svg = req
+        .svg
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
+    write(&out, &file.to_json())?;
+    write(&svg, &filmstrip_svg(&task, &file))?;
+    let s = &found.stats;
+    let mut text = format!(
+        "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices)\n",
+        task.name,
+        found.steps.len(),
+        planned.as_secs_f64(),
+        s.expanded,
+        s.reached,
+        s.certified,
+        s.slices
+    );
+    for (k, step) in found.steps.iter().enumerate() {
+        let dynamic = if step.needs_simulation() {
+            "  [dynamic: to be confirmed in simulation]"
+        } else {
+            ""
+        };
+        text.push_str(&format!("  {k:2}. {step}{dynamic}\n"));
+    }
+    let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
+    text.push_str(&format!(
+        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s) and {}\n",
+        out.display(),
+        file.trajectory.len(),
+        duration,
+        svg.display()
+    ));
+    super::emit(&text);
+    Ok(())
+}

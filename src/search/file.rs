@@ -1,0 +1,384 @@
+//! The plan file (DESIGN section 9): the task echoed, the steps with their exact data and
+//! certificates, a frame per step for drawing, and the dense palm trajectory at quasi-static
+//! speeds with the expected part pose. Its JSON Schema is `schemas/plan.schema.json`.
+//!
+//! Exact values are written as text: a rational tan-half `p/q` (or `inf` for 180°), with the
+//! angle in degrees beside it for reading; algebraic cuts as their canonical text. The same
+//! task and options give a byte-identical file: everything is computed deterministically and
+//! floats are rounded to fixed decimals.
+
+use serde::Serialize;
+
+use crate::algebra::Angle;
+use crate::arrangement::angle_text;
+use crate::mechanics::{ContactKind, StaticLabel};
+use crate::task::Task;
+
+use super::motion::{Certificate, Config, MotionKind};
+use super::plan::{Plan, ReleaseMode, Step};
+use super::world::{Frame, Kinematics, Sample, Violation};
+
+/// The format name and version written into every plan file.
+pub const PLAN_FORMAT: &str = "twopalm-plan/1";
+
+/// An exact angle in a plan file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AngleJson {
+    /// The exact tan-half: `p/q`, `inf` (180°), or `root k of P(t) (…°)` for an algebraic one.
+    pub tan_half: String,
+    /// Degrees, rounded to 6 decimals, for reading.
+    pub deg: f64,
+}
+
+fn round(x: f64, places: i32) -> f64 {
+    let k = 10f64.powi(places);
+    let r = (x * k).round() / k;
+    // No negative zero in the file.
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+impl From<&Angle> for AngleJson {
+    fn from(a: &Angle) -> Self {
+        let tan_half = match a {
+            Angle::HalfTurn => "inf".to_string(),
+            Angle::TanHalf(t) => match t.as_rational() {
+                Some(r) => r.to_string(),
+                None => angle_text(a),
+            },
+        };
+        AngleJson {
+            tan_half,
+            deg: round(a.to_degrees(), 6),
+        }
+    }
+}
+
+/// A configuration `(θ, φ₁, φ₂)` in a plan file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConfigJson {
+    /// The part's orientation.
+    pub theta: AngleJson,
+    /// Palm 1's normal angle.
+    pub phi1: AngleJson,
+    /// Palm 2's normal angle.
+    pub phi2: AngleJson,
+}
+
+impl From<&Config> for ConfigJson {
+    fn from(c: &Config) -> Self {
+        ConfigJson {
+            theta: (&c.theta).into(),
+            phi1: (&c.phi[0]).into(),
+            phi2: (&c.phi[1]).into(),
+        }
+    }
+}
+
+/// One piece of a certificate.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PieceJson {
+    /// The rational sample of the moving coordinate inside the piece.
+    pub sample: AngleJson,
+    /// The contacts there.
+    pub contacts: Vec<ContactKind>,
+    /// The label there (hexadecimal digit, or `-` without equilibrium).
+    pub label: String,
+}
+
+/// A motion's certificate in a plan file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CertificateJson {
+    /// Where boundary polynomials vanish along the motion, in order.
+    pub cuts: Vec<AngleJson>,
+    /// The pieces between cuts.
+    pub pieces: Vec<PieceJson>,
+    /// The labels at the start and the end.
+    pub ends: [String; 2],
+}
+
+fn label(l: &StaticLabel) -> String {
+    l.letter().to_string()
+}
+
+impl From<&Certificate> for CertificateJson {
+    fn from(c: &Certificate) -> Self {
+        CertificateJson {
+            cuts: c.cuts.iter().map(AngleJson::from).collect(),
+            pieces: c
+                .pieces
+                .iter()
+                .map(|p| PieceJson {
+                    sample: (&p.sample).into(),
+                    contacts: p.contacts.clone(),
+                    label: label(&p.label),
+                })
+                .collect(),
+            ends: c.ends.each_ref().map(label),
+        }
+    }
+}
+
+/// One step in a plan file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepJson {
+    /// `TILT`, `REGRIP`, `ROTATE`, `SLIDE`, `RELEASE` or `TILT BACK`.
+    pub kind: &'static str,
+    /// The palm that acts (1 or 2), when one does.
+    pub palm: Option<usize>,
+    /// The step in words.
+    pub description: String,
+    /// Whether only simulation can confirm it (the TILT's slide, a gravity release's fall).
+    pub needs_simulation: bool,
+    /// The configuration before (absent before the TILT and after the release).
+    pub start: Option<ConfigJson>,
+    /// The configuration after.
+    pub end: Option<ConfigJson>,
+    /// For REGRIP and ROTATE: the direction (`true` counter-clockwise).
+    pub ccw: Option<bool>,
+    /// For SLIDE: the slip along the palm, mm, and whether the other palm drags the part.
+    pub slide_mm: Option<f64>,
+    /// See `slide_mm`.
+    pub drag: Option<bool>,
+    /// For a gravity release: the vertex the part pivots on.
+    pub pivot: Option<usize>,
+    /// For REGRIP and ROTATE: the certificate. Other steps are certified by exact tests the
+    /// checker repeats from `start` and `end` alone.
+    pub certificate: Option<CertificateJson>,
+    /// The index in `trajectory` of the step's last sample.
+    pub trajectory_end: usize,
+}
+
+/// A trajectory sample.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SampleJson {
+    /// Time from the start, s (3 decimals).
+    pub t_s: f64,
+    /// Palm 1's pose, or `null` while it is away.
+    pub palm1: Option<PoseJson>,
+    /// Palm 2's pose, or `null` while it is away.
+    pub palm2: Option<PoseJson>,
+    /// The expected part pose.
+    pub part: PartJson,
+}
+
+/// A palm pose: centre of its contact surface and normal angle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PoseJson {
+    /// mm (3 decimals).
+    pub x_mm: f64,
+    /// mm (3 decimals).
+    pub y_mm: f64,
+    /// Degrees (4 decimals).
+    pub phi_deg: f64,
+}
+
+/// A part pose: centre of mass and orientation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PartJson {
+    /// mm (3 decimals).
+    pub x_mm: f64,
+    /// mm (3 decimals).
+    pub y_mm: f64,
+    /// Degrees (4 decimals).
+    pub theta_deg: f64,
+}
+
+/// The task as the plan file echoes it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TaskJson {
+    /// Its name.
+    pub name: String,
+    /// The vertices as given, mm (exact decimals as text).
+    pub vertices_mm: Vec<[String; 2]>,
+    /// The centre of mass, mm (exact).
+    pub center_of_mass_mm: [String; 2],
+    /// μ₁ and μ₂ (exact).
+    pub friction: [String; 2],
+    /// Usable palm lengths, mm (exact).
+    pub palm_length_mm: [String; 2],
+    /// The start edge.
+    pub start_edge: usize,
+    /// The goal edge.
+    pub goal_edge: usize,
+}
+
+/// A whole plan file.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlanFile {
+    /// [`PLAN_FORMAT`].
+    pub format: &'static str,
+    /// The task.
+    pub task: TaskJson,
+    /// How far the part slides down palm 1 in the TILT, mm.
+    pub catch_gap_mm: f64,
+    /// The steps.
+    pub steps: Vec<StepJson>,
+    /// One frame before the first step and one after each: for drawing.
+    pub frames: Vec<FrameJson>,
+    /// The dense trajectory.
+    pub trajectory: Vec<SampleJson>,
+}
+
+/// A frame for drawing: the poses, and the palm contacts' vertices.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FrameJson {
+    /// The step that ends here (`null` for the start).
+    pub after_step: Option<usize>,
+    /// The poses.
+    pub sample: SampleJson,
+}
+
+fn pose_json(f: &Frame, t_s: f64) -> SampleJson {
+    let palm = |i: usize| {
+        f.palms[i].map(|p| PoseJson {
+            x_mm: round(p.x_mm, 3),
+            y_mm: round(p.y_mm, 3),
+            phi_deg: round(p.phi_deg, 4),
+        })
+    };
+    SampleJson {
+        t_s: round(t_s, 3),
+        palm1: palm(0),
+        palm2: palm(1),
+        part: PartJson {
+            x_mm: round(f.part.x_mm, 3),
+            y_mm: round(f.part.y_mm, 3),
+            theta_deg: round(f.part.theta_deg, 4),
+        },
+    }
+}
+
+/// The trajectory of a plan: every sample of every step, with the index of each step's last
+/// sample.
+pub fn trajectory(task: &Task, plan: &Plan) -> Result<(Vec<Sample>, Vec<usize>), Violation> {
+    let kin = Kinematics::new(task);
+    let mut samples = Vec::new();
+    let mut ends = Vec::new();
+    let mut state = None;
+    for step in &plan.steps {
+        let (more, end) = match (step, &state) {
+            (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm)?,
+            (_, Some(s)) => kin.replay(s, step)?,
+            (_, None) => unreachable!("a checked plan starts with its TILT"),
+        };
+        samples.extend(more);
+        ends.push(samples.len() - 1);
+        state = Some(end);
+    }
+    Ok((samples, ends))
+}
+
+fn text(x: &num_rational::BigRational) -> String {
+    x.to_string()
+}
+
+impl PlanFile {
+    /// The file of a plan.
+    pub fn new(task: &Task, plan: &Plan) -> Result<PlanFile, Violation> {
+        let (samples, ends) = trajectory(task, plan)?;
+        let mut t = 0.0;
+        let trajectory: Vec<SampleJson> = samples
+            .iter()
+            .map(|s| {
+                t += s.dt_s;
+                pose_json(&s.frame, t)
+            })
+            .collect();
+        let mut frames = vec![FrameJson {
+            after_step: None,
+            sample: trajectory[0].clone(),
+        }];
+        frames.extend(ends.iter().enumerate().map(|(k, &i)| FrameJson {
+            after_step: Some(k),
+            sample: trajectory[i].clone(),
+        }));
+        let mut at: Option<Config> = None;
+        let steps = plan
+            .steps
+            .iter()
+            .zip(&ends)
+            .map(|(step, &end_index)| {
+                let mut s = StepJson {
+                    kind: step.name(),
+                    palm: None,
+                    description: step.to_string(),
+                    needs_simulation: step.needs_simulation(),
+                    start: at.as_ref().map(ConfigJson::from),
+                    end: None,
+                    ccw: None,
+                    slide_mm: None,
+                    drag: None,
+                    pivot: None,
+                    certificate: None,
+                    trajectory_end: end_index,
+                };
+                match step {
+                    Step::Tilt { catch } => {
+                        s.palm = Some(1);
+                        at = Some(catch.clone());
+                    }
+                    Step::Move {
+                        motion,
+                        certificate,
+                    } => {
+                        if let MotionKind::Regrip { palm } = motion.kind {
+                            s.palm = Some(palm + 1);
+                        }
+                        s.ccw = Some(motion.ccw);
+                        s.certificate = Some(certificate.into());
+                        at = Some(motion.end());
+                    }
+                    Step::Slide {
+                        palm, by_mm, drag, ..
+                    } => {
+                        s.palm = Some(if *drag { 2 - palm } else { palm + 1 });
+                        s.slide_mm = Some(*by_mm);
+                        s.drag = Some(*drag);
+                    }
+                    Step::Release { mode, .. } => {
+                        s.palm = Some(2);
+                        if let ReleaseMode::Gravity { pivot } = mode {
+                            s.pivot = Some(*pivot);
+                        }
+                        at = None;
+                    }
+                    Step::TiltBack { .. } => s.palm = Some(1),
+                }
+                s.end = at.as_ref().map(ConfigJson::from);
+                s
+            })
+            .collect();
+        let part = &task.part;
+        Ok(PlanFile {
+            format: PLAN_FORMAT,
+            task: TaskJson {
+                name: task.name.clone(),
+                vertices_mm: part
+                    .input_vertices()
+                    .iter()
+                    .map(|v| [text(&v[0]), text(&v[1])])
+                    .collect(),
+                center_of_mass_mm: part.input_center_of_mass().each_ref().map(text),
+                friction: task.friction.each_ref().map(text),
+                palm_length_mm: task.palm_length_mm.each_ref().map(text),
+                start_edge: task.start_edge,
+                goal_edge: task.goal_edge,
+            },
+            catch_gap_mm: plan.catch_gap_mm,
+            steps,
+            frames,
+            trajectory,
+        })
+    }
+
+    /// Pretty JSON with a final newline.
+    pub fn to_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(self).expect("a plan file always serialises");
+        s.push('\n');
+        s
+    }
+}

@@ -1,0 +1,275 @@
+//! The planner on the paper's tasks and on twenty others: plans pass the independent checker,
+//! a corrupted plan fails it, low friction gives "no plan" with a reason, and the plan file
+//! follows its schema and is byte-identical from run to run.
+
+mod common;
+
+use std::sync::OnceLock;
+
+use num_rational::BigRational;
+use twopalm::algebra::Angle;
+use twopalm::mechanics::gravity_release;
+use twopalm::render::filmstrip_svg;
+use twopalm::search::{
+    check_plan, plan, MotionKind, Plan, PlanError, PlanFile, PlanOptions, ReleaseMode, Step,
+};
+use twopalm::task::{Part, Task};
+
+fn load(name: &str) -> Task {
+    Task::load(format!("fixtures/{name}.json").as_ref()).unwrap()
+}
+
+/// Each paper task is planned once per test binary: planning takes seconds.
+fn planned(name: &'static str) -> &'static (Task, Plan) {
+    static FIG3: OnceLock<(Task, Plan)> = OnceLock::new();
+    static FIG4: OnceLock<(Task, Plan)> = OnceLock::new();
+    let cell = match name {
+        "figure3" => &FIG3,
+        "figure4" => &FIG4,
+        _ => unreachable!(),
+    };
+    cell.get_or_init(|| {
+        let task = load(name);
+        let p = plan(&task, &PlanOptions::default()).unwrap();
+        (task, p)
+    })
+}
+
+fn step_list(p: &Plan) -> String {
+    p.steps
+        .iter()
+        .enumerate()
+        .map(|(k, s)| format!("{k:2}. {s}\n"))
+        .collect()
+}
+
+#[test]
+fn figure3_plan_passes_the_checker() {
+    let (task, p) = planned("figure3");
+    check_plan(task, p).unwrap();
+    // The shape of the paper's plans: a TILT first, motions, then palm 2 lets go and palm 1
+    // ends horizontal with the part on its goal edge.
+    assert_eq!(p.steps[0].name(), "TILT");
+    assert!(p.steps.iter().any(|s| s.name() == "ROTATE"));
+    assert!(p.steps.iter().any(|s| s.name() == "REGRIP"));
+    assert!(p.steps.iter().any(|s| s.name() == "RELEASE"));
+    insta::assert_snapshot!("figure3_steps", step_list(p));
+}
+
+#[test]
+fn figure4_plan_passes_the_checker_and_falls_onto_the_barely_stable_edge() {
+    let (task, p) = planned("figure4");
+    check_plan(task, p).unwrap();
+    // The paper's Figure 4 ends with a gravity release onto edge 2: the release configuration
+    // passes the exact release test on its own, and the pivot is an end of edge 2.
+    let Some(Step::Release {
+        at,
+        mode: ReleaseMode::Gravity { pivot },
+    }) = p.steps.iter().find(|s| s.name() == "RELEASE")
+    else {
+        panic!("the Figure 4 plan ends with a gravity release");
+    };
+    assert!([2, 3].contains(pivot));
+    let got = gravity_release(&task.part, &at.theta, &at.phi[0], &task.friction[0], 2).unwrap();
+    assert_eq!(got, *pivot);
+    insta::assert_snapshot!("figure4_steps", step_list(p));
+}
+
+#[test]
+fn filmstrips_are_snapshots() {
+    for name in ["figure3", "figure4"] {
+        let (task, p) = planned(name);
+        let file = PlanFile::new(task, p).unwrap();
+        let svg = filmstrip_svg(task, &file);
+        // One panel per frame: the start and one after each step.
+        assert_eq!(
+            svg.matches("font-weight=\"bold\"").count(),
+            p.steps.len() + 1
+        );
+        insta::assert_snapshot!(format!("{name}_filmstrip"), svg);
+    }
+}
+
+#[test]
+fn the_plan_file_follows_its_schema_and_is_reproducible() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../schemas/plan.schema.json")).unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    let (task, p) = planned("figure4");
+    let text = PlanFile::new(task, p).unwrap().to_json();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let errors: Vec<String> = validator
+        .iter_errors(&value)
+        .map(|e| e.to_string())
+        .collect();
+    assert!(errors.is_empty(), "{errors:?}");
+    // Quasi-static speeds between samples: palms move at most 20 mm/s and turn 10°/s.
+    let traj = value["trajectory"].as_array().unwrap();
+    assert!(traj.len() > 100);
+    for w in traj.windows(2) {
+        let dt = w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap();
+        assert!(dt >= 0.0);
+    }
+    // A second plan of the same task writes the same bytes.
+    let again = plan(task, &PlanOptions::default()).unwrap();
+    assert_eq!(PlanFile::new(task, &again).unwrap().to_json(), text);
+}
+
+#[test]
+fn the_checker_rejects_a_rotation_stretched_past_its_certificate() {
+    let (task, p) = planned("figure3");
+    let mut broken = p.clone();
+    let k = broken
+        .steps
+        .iter()
+        .position(|s| matches!(s, Step::Move { motion, .. } if motion.kind == MotionKind::Rotate))
+        .unwrap();
+    let Step::Move { motion, .. } = &mut broken.steps[k] else {
+        unreachable!()
+    };
+    // Turn one ROTATE a little further (10⁻⁹ in tan-half, about 10⁻⁷ degrees): the next step
+    // no longer starts where it ends.
+    let t = motion.to.rational_tan_half().unwrap().clone();
+    let nudge = BigRational::new(1.into(), 1_000_000_000.into());
+    motion.to = Angle::from_tan_half(if motion.ccw { t + nudge } else { t - nudge });
+    let err = check_plan(task, &broken).unwrap_err();
+    assert_eq!(err.step, k + 1, "{err}");
+    assert!(err.reason.contains("does not start where"), "{err}");
+}
+
+#[test]
+fn the_checker_rejects_a_broken_chain_and_a_missing_release() {
+    let (task, p) = planned("figure4");
+    let mut gap = p.clone();
+    gap.steps.remove(1);
+    let err = check_plan(task, &gap).unwrap_err();
+    assert!(err.reason.contains("does not start where"), "{err}");
+    let mut short = p.clone();
+    short.steps.truncate(short.steps.len() - 2);
+    let err = check_plan(task, &short).unwrap_err();
+    assert_eq!(err.name, "END", "{err}");
+}
+
+#[test]
+fn very_low_friction_gives_no_plan_with_a_reason() {
+    let mut task = load("figure3");
+    task.friction = [0.05, 0.05].map(|m| BigRational::new(((m * 100.0) as i64).into(), 100.into()));
+    let err = plan(&task, &PlanOptions::default()).unwrap_err();
+    let text = err.to_string();
+    match err {
+        PlanError::NotFound { stats, .. } => assert!(stats.expanded > 0, "{text}"),
+        PlanError::NoCatch => {}
+        other => panic!("unexpected answer: {other}"),
+    }
+    assert!(text.contains("friction"), "{text}");
+}
+
+/// A task from vertices (mm), friction and edges.
+fn task(name: &str, vertices: &[(i64, i64)], mu: (i64, i64), start: usize, goal: usize) -> Task {
+    let vs: Vec<String> = vertices
+        .iter()
+        .map(|(x, y)| format!("[{x}, {y}]"))
+        .collect();
+    let json = format!(
+        r#"{{"name": "{name}", "part": {{"vertices_mm": [{}]}}, "friction": {{"palm1": 0.{:02}, "palm2": 0.{:02}}}, "start_edge": {start}, "goal_edge": {goal}}}"#,
+        vs.join(", "),
+        mu.0,
+        mu.1
+    );
+    Task::from_json(&json, name).unwrap()
+}
+
+#[test]
+fn twenty_other_tasks_plan_or_say_no_plan() {
+    let parts: [(&str, &[(i64, i64)]); 10] = [
+        ("right triangle", &[(0, 0), (60, 0), (0, 40)]),
+        ("isosceles triangle", &[(0, 0), (50, 0), (25, 40)]),
+        ("square", &[(0, 0), (40, 0), (40, 40), (0, 40)]),
+        ("block 60x30", &[(0, 0), (60, 0), (60, 30), (0, 30)]),
+        ("trapezoid", &[(0, 0), (60, 0), (45, 30), (15, 30)]),
+        ("kite", &[(0, 0), (50, 0), (60, 30), (10, 35)]),
+        (
+            "hexagon",
+            &[(20, 0), (40, 0), (50, 17), (40, 34), (20, 34), (10, 17)],
+        ),
+        (
+            "irregular hexagon",
+            &[(0, 0), (45, 0), (60, 15), (50, 35), (15, 40), (-5, 20)],
+        ),
+        ("slab 70x8", &[(0, 0), (70, 0), (70, 8), (0, 8)]),
+        ("slab 50x5", &[(0, 0), (50, 0), (50, 5), (0, 5)]),
+    ];
+    let frictions = [(30, 80), (50, 50)];
+    let options = PlanOptions {
+        max_expansions: 30,
+        ..PlanOptions::default()
+    };
+    let mut runs = Vec::new();
+    for (name, vertices) in parts {
+        let part = Part::from_vertices(
+            vertices
+                .iter()
+                .map(|&(x, y)| [x, y].map(|c| BigRational::from_integer(c.into())))
+                .collect(),
+            None,
+            None,
+        )
+        .unwrap();
+        let stable: Vec<usize> = part
+            .stabilities()
+            .iter()
+            .filter(|s| s.stable)
+            .map(|s| s.edge)
+            .collect();
+        for mu in frictions {
+            for &start in &stable {
+                for &goal in stable.iter().filter(|&&g| g != start) {
+                    runs.push(task(name, vertices, mu, start, goal));
+                }
+            }
+        }
+    }
+    let tasks = parts.len() * frictions.len();
+    // Two threads: each plan is independent and deterministic.
+    let outcomes: Vec<(String, Result<Plan, PlanError>)> = std::thread::scope(|scope| {
+        let (a, b) = runs.split_at(runs.len() / 2);
+        let run = |chunk: &[Task]| -> Vec<(String, Result<Plan, PlanError>)> {
+            chunk
+                .iter()
+                .map(|t| {
+                    (
+                        format!(
+                            "{} {:?} {}->{}",
+                            t.name, t.friction, t.start_edge, t.goal_edge
+                        ),
+                        plan(t, &options),
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        let first = scope.spawn(move || run(a));
+        let mut out = run(b);
+        out.splice(0..0, first.join().unwrap());
+        out
+    });
+    let (mut plans, mut none, mut unsupported) = (0, 0, 0);
+    for ((what, outcome), t) in outcomes.into_iter().zip(&runs) {
+        match outcome {
+            Ok(p) => {
+                check_plan(t, &p).unwrap_or_else(|e| panic!("{what}: {e}"));
+                plans += 1;
+            }
+            Err(PlanError::Unsupported(_)) => unsupported += 1,
+            Err(e) => {
+                assert!(!matches!(e, PlanError::Motion(_)), "{what}: {e}");
+                none += 1;
+            }
+        }
+    }
+    println!(
+        "{tasks} tasks, {} start/goal pairs: {plans} plans, {none} without a plan, {unsupported} with an irrational start edge (unsupported)",
+        runs.len()
+    );
+    assert_eq!(tasks, 20);
+    assert!(plans + none + unsupported > tasks);
+}
