@@ -105,14 +105,14 @@ enum Command {
         max_expansions: usize,
         /// How far the part slides down palm 1 before palm 2 catches it, mm (0: palm 2 touches
         /// first, then palm 1 tilts).
-        #[arg(long, default_value_t = PlanOptions::default().catch_gap_mm, value_parser = non_negative)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().catch_gap_mm, value_parser = non_negative)]
         catch_gap_mm: f64,
         /// Extra slices every this many degrees of part orientation (0: only the critical-event
         /// slices).
-        #[arg(long, default_value_t = PlanOptions::default().slice_spacing_deg, value_parser = non_negative)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().slice_spacing_deg, value_parser = non_negative)]
         slice_spacing_deg: f64,
         /// How greedily the search heads for the goal orientation (0: fewest primitives first).
-        #[arg(long, default_value_t = PlanOptions::default().heuristic_weight, value_parser = non_negative)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().heuristic_weight, value_parser = non_negative)]
         heuristic_weight: f64,
         /// Keep palm 1 facing up and palm 2 facing left, as in the paper's figures (by default
         /// the palms may take any angle).

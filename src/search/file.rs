@@ -329,7 +329,7 @@ impl PlanFile {
                             s.palm = Some(palm + 1);
                         }
                         s.ccw = Some(motion.ccw);
-                        s.certificate = Some(certificate.into());
+                        s.certificate = Some(certificate.as_ref().into());
                         at = Some(motion.end());
                     }
                     Step::Slide {

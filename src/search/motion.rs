@@ -595,7 +595,7 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
     };
     probe.to = probe.from().clone();
     let f = follow(ctx, &probe)?;
-    let (stop, why) = f.failure.map(|(at, why)| (at, why)).unzip();
+    let (stop, why) = f.failure.unzip();
     let farthest = f.pieces.last().map(|last| {
         let motion = Motion {
             kind,

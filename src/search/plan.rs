@@ -140,8 +140,8 @@ pub enum Step {
     Move {
         /// The motion.
         motion: Motion,
-        /// Its certificate.
-        certificate: Certificate,
+        /// Its certificate (boxed: it is the bulk of a step).
+        certificate: Box<Certificate>,
     },
     /// The part slips by `by_mm` along palm `palm` (along its tangent `t = (−sin φ, cos φ)`),
     /// the other contact sticking: the label at `at` must allow that slip. When `drag`, the
@@ -555,7 +555,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             let end = motion.end();
             let step = Step::Move {
                 motion,
-                certificate,
+                certificate: Box::new(certificate),
             };
             if let Some((steps, state)) = placed(task, &kin, &nodes[at], step) {
                 next.push((end, steps, state));

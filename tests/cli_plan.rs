@@ -1,0 +1,106 @@
+//! `twopalm plan` from the command line: the built-in Figure 3 task, outputs, and exit codes.
+
+mod common;
+
+use std::process::Command;
+
+fn run(args: &[&str], dir: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("twopalm-cli-plan-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `twopalm` from the crate root expecting exit `code`, no panic, and an `error:` line.
+fn fails(args: &[&str], code: i32) -> String {
+    let out = run(args, env!("CARGO_MANIFEST_DIR").as_ref());
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    assert!(
+        err.lines().any(|l| l.starts_with("error: ")),
+        "{args:?}: {err}"
+    );
+    err
+}
+
+#[test]
+fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
+    let dir = scratch("default");
+    let out = run(&["plan"], &dir);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.starts_with("figure3: a plan of"), "{stdout}");
+    assert!(stdout.contains("0. TILT"), "{stdout}");
+    assert!(stdout.contains("checked: every step holds"), "{stdout}");
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("figure3.plan.json")).unwrap())
+            .unwrap();
+    assert_eq!(plan["format"], "twopalm-plan/1");
+    assert_eq!(plan["task"]["friction"][0], "287/1000");
+    let svg = std::fs::read_to_string(dir.join("figure3.filmstrip.svg")).unwrap();
+    assert!(svg.starts_with("<svg"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn plan_writes_where_it_is_told() {
+    let dir = scratch("paths");
+    let fixture = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/figure4.json");
+    let out = run(
+        &["plan", fixture, "-o", "out/p.json", "--svg", "out/f.svg"],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(dir.join("out/p.json").is_file());
+    assert!(dir.join("out/f.svg").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn no_plan_exits_3_and_says_what_was_explored() {
+    // A tiny expansion budget: the search stops and says so (after its progress line).
+    let err = fails(
+        &[
+            "plan",
+            "fixtures/figure3.json",
+            "--max-expansions",
+            "1",
+            "-o",
+            "/dev/null",
+            "--svg",
+            "/dev/null",
+        ],
+        3,
+    );
+    assert!(
+        err.contains("no plan: the search expanded 1 configurations"),
+        "{err}"
+    );
+    assert!(err.contains("budget ran out"), "{err}");
+}
+
+#[test]
+fn bad_task_and_bad_options_fail_cleanly() {
+    let err = fails(&["plan", "fixtures/missing.json"], 1);
+    assert!(err.contains("missing.json"), "{err}");
+    let err = common::twopalm_fails(&["plan", "--catch-gap-mm", "-1"], 2);
+    assert!(err.contains("--catch-gap-mm"), "{err}");
+    let err = common::twopalm_fails(&["plan", "--slice-spacing-deg", "nan"], 2);
+    assert!(err.contains("--slice-spacing-deg"), "{err}");
+}
