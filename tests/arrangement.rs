@@ -105,43 +105,49 @@ fn components(slice: &Slice, keep: &dyn Fn(usize) -> bool) -> usize {
     count
 }
 
+/// The cell graph is connected, every region is connected, and cells just either side of the
+/// seam φ₁ = 0 are one cell or neighbours.
+fn check_topology(name: &str, slice: &Slice) {
+    // Without the same-vertex squares the torus stays connected, across both seams.
+    assert_eq!(
+        components(slice, &|_| true),
+        1,
+        "{name}: the cell graph is connected"
+    );
+    for r in &slice.regions {
+        let cells: HashSet<usize> = r.cells.iter().copied().collect();
+        assert_eq!(
+            components(slice, &|c| cells.contains(&c)),
+            1,
+            "{name}: region {} is connected",
+            r.id
+        );
+    }
+    // The seam φ₁ = 0° = 360°: cells just either side of it are one cell or neighbours.
+    let eps = q(1, 1_000_000);
+    for k in 0..36 {
+        let phi2 = Angle::from_degrees(10.0 * f64::from(k) + 3.0).angle;
+        let a = slice
+            .locate(&Angle::from_tan_half(eps.clone()), &phi2)
+            .unwrap();
+        let b = slice
+            .locate(&Angle::from_tan_half(-eps.clone()), &phi2)
+            .unwrap();
+        if let (Location::Cell(a), Location::Cell(b)) = (a, b) {
+            let joined = a == b
+                || slice.graph.contains_edge(
+                    petgraph::graph::NodeIndex::new(a),
+                    petgraph::graph::NodeIndex::new(b),
+                );
+            assert!(joined, "{name}: cells {a} and {b} across φ₁ = 0");
+        }
+    }
+}
+
 #[test]
 fn topology() {
     for (name, slice) in slices() {
-        // Without the same-vertex squares the torus stays connected, across both seams.
-        assert_eq!(
-            components(&slice, &|_| true),
-            1,
-            "{name}: the cell graph is connected"
-        );
-        for r in &slice.regions {
-            let cells: HashSet<usize> = r.cells.iter().copied().collect();
-            assert_eq!(
-                components(&slice, &|c| cells.contains(&c)),
-                1,
-                "{name}: region {} is connected",
-                r.id
-            );
-        }
-        // The seam φ₁ = 0° = 360°: cells just either side of it are one cell or neighbours.
-        let eps = q(1, 1_000_000);
-        for k in 0..36 {
-            let phi2 = Angle::from_degrees(10.0 * f64::from(k) + 3.0).angle;
-            let a = slice
-                .locate(&Angle::from_tan_half(eps.clone()), &phi2)
-                .unwrap();
-            let b = slice
-                .locate(&Angle::from_tan_half(-eps.clone()), &phi2)
-                .unwrap();
-            if let (Location::Cell(a), Location::Cell(b)) = (a, b) {
-                let joined = a == b
-                    || slice.graph.contains_edge(
-                        petgraph::graph::NodeIndex::new(a),
-                        petgraph::graph::NodeIndex::new(b),
-                    );
-                assert!(joined, "{name}: cells {a} and {b} across φ₁ = 0");
-            }
-        }
+        check_topology(name, &slice);
     }
 }
 
@@ -440,5 +446,40 @@ fn many_orientations_decompose_consistently() {
                 900 + i as u64,
             );
         }
+    }
+}
+
+#[test]
+fn a_curve_through_180_degrees_over_an_irrational_event() {
+    // At these orientations of the kite, palm 2's cone edge e⁺ lines up with the line through
+    // both contacts (vertices 0 and 2) exactly at φ₂ = 180° (tan-half ∞), for every φ₁: a
+    // horizontal curve at 180°. Over an irrational strip end the fibre is found through the norm
+    // Res(P, m), whose root at 180° must be read with the norm's own formal degree
+    // (deg_y P · deg m), not P's; the old code lost it and failed with "inconsistent cells".
+    let json = r#"{"name": "kite", "part": {"vertices_mm": [[0, 0], [50, 0], [60, 30], [10, 35]]}, "friction": {"palm1": 0.50, "palm2": 0.50}, "start_edge": 0, "goal_edge": 1}"#;
+    let task = Task::from_json(json, "kite").unwrap();
+    let thetas = [
+        ("0", Angle::zero()),
+        ("180°", Angle::HalfTurn),
+        ("tan-half 2", Angle::from_tan_half(q(2, 1))),
+        ("tan-half -1/2", Angle::from_tan_half(q(-1, 2))),
+    ];
+    for (i, (name, theta)) in thetas.into_iter().enumerate() {
+        let name = format!("kite at θ = {name}");
+        let slice = Slice::new(&task, theta).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // The degenerate case is really there: a curve at exactly 180° over an irrational event.
+        let at_half_turn = slice.rectangles.iter().any(|r| {
+            r.events.iter().any(|x| {
+                x.tan_half().is_some_and(|t| t.as_rational().is_none())
+                    && (0..r.curves().len())
+                        .any(|k| r.curve_over(k, x).unwrap() == Some(Angle::HalfTurn))
+            })
+        });
+        assert!(
+            at_half_turn,
+            "{name}: a curve at 180° over an irrational event"
+        );
+        check_consistency(&name, &slice, 3_000, 7_000 + i as u64);
+        check_topology(&name, &slice);
     }
 }

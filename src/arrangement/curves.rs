@@ -517,7 +517,11 @@ fn fibre_over_algebraic(
         "an irrational number without a polynomial",
     ))?;
     let norm = c.poly.swap().resultant_y(&BiPoly::from_y(m));
-    let mut candidates: Vec<Angle> = Angle::roots_of(&norm, c.degrees.1)
+    // The norm is (up to a constant) the product of P(α, t₂) over the roots α of m, each of
+    // formal degree `degrees.1` in t₂: its formal degree is their sum, so that a root at 180°
+    // over any conjugate (a formal leading coefficient vanishing there) is a candidate.
+    let formal = c.degrees.1 * m.degree().unwrap_or(0);
+    let mut candidates: Vec<Angle> = Angle::roots_of(&norm, formal)
         .into_iter()
         .filter(&inside)
         .collect();
@@ -556,4 +560,37 @@ fn fibre_over_algebraic(
     Err(DecompositionError::Algebra(
         "could not separate a fibre point from its conjugates",
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mechanics::ConeEdge;
+
+    fn z(c: &[i64]) -> ZPoly {
+        ZPoly::new(c.iter().map(|&v| BigInt::from(v)).collect())
+    }
+
+    #[test]
+    fn a_horizontal_curve_at_180_degrees_over_an_irrational_phi1() {
+        // 9900·t₂ = 0 with formal degree 2 in t₂: φ₂ = 0° and φ₂ = 180° over every φ₁. Over an
+        // irrational φ₁ the norm Res(P, m) = (9900 t₂)² has degree 2 but formal degree 4, so
+        // 180° is one of its roots.
+        let c = Curve {
+            kind: BoundaryKind::EdgeThroughOtherContact {
+                surface: 1,
+                edge: ConeEdge::Plus,
+            },
+            poly: BiPoly::new(vec![z(&[0]), z(&[9900])]),
+            degrees: (0, 2),
+        };
+        let roots = Algebraic::real_roots(&z(&[-1, -7, 1]));
+        let t = roots.iter().find(|r| r.sign() == Sign::Negative).unwrap();
+        assert!(t.as_rational().is_none());
+        let away_from_zero = |y: &Angle| y != &Angle::zero();
+        assert_eq!(
+            fibre_over_algebraic(&c, t, away_from_zero).unwrap(),
+            vec![Angle::HalfTurn]
+        );
+    }
 }
