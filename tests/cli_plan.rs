@@ -104,3 +104,11 @@ fn bad_task_and_bad_options_fail_cleanly() {
     let err = common::twopalm_fails(&["plan", "--slice-spacing-deg", "nan"], 2);
     assert!(err.contains("--slice-spacing-deg"), "{err}");
 }
+
+#[test]
+fn margins_from_the_command_line_are_validated() {
+    let err = fails(&["plan", "--friction-factor", "3"], 1);
+    assert!(err.contains("margins.friction_factor"), "{err}");
+    let err = fails(&["plan", "--margin-deg", "abc"], 1);
+    assert!(err.contains("--margin-deg"), "{err}");
+}

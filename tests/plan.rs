@@ -273,3 +273,44 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
     assert_eq!(tasks, 20);
     assert!(plans + none + unsupported > tasks);
 }
+
+#[test]
+fn a_boundary_margin_is_kept_and_checked() {
+    let (task, p) = planned("figure4");
+    let mut strict = task.clone();
+    strict.margins.boundary_deg = BigRational::new(1.into(), 2.into());
+    // The default plan was not asked to keep 0.5° from boundaries; the checker measures it.
+    let robust = plan(&strict, &PlanOptions::default()).unwrap();
+    check_plan(&strict, &robust).unwrap();
+    // Every motion's end keeps its label and contacts for 0.5° along each axis.
+    for s in &robust.steps {
+        if let Step::Move { motion, .. } = s {
+            assert!(twopalm::search::keeps_margin(&strict, &motion.end(), 0.5).unwrap());
+        }
+    }
+    // Checked against a margin it was not planned for, the default plan may fail; if it does,
+    // the reason names the margin.
+    strict.margins.boundary_deg = BigRational::from_integer(5.into());
+    if let Err(e) = check_plan(&strict, p) {
+        assert!(e.reason.contains("closer than 5°"), "{e}");
+    }
+}
+
+#[test]
+fn a_friction_factor_certifies_with_less_friction_and_tilts_past_more() {
+    let mut task = load("figure3");
+    task.margins.friction_factor = BigRational::new(11.into(), 10.into());
+    match plan(&task, &PlanOptions::default()) {
+        Ok(p) => {
+            check_plan(&task, &p).unwrap();
+            assert!(p.steps.iter().all(|s| s.name() != "SLIDE"));
+            // The TILT slides the part even with μ₁·1.1.
+            let Step::Tilt { catch } = &p.steps[0] else {
+                panic!("a plan starts with its TILT")
+            };
+            let tilt = 90.0 - catch.phi[0].to_degrees();
+            assert!(tilt > (0.287f64 * 1.1).atan().to_degrees() + 3.0 - 1e-9);
+        }
+        Err(e) => assert!(matches!(e, PlanError::NotFound { .. }), "{e}"),
+    }
+}

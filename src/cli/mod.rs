@@ -118,6 +118,16 @@ enum Command {
         /// the palms may take any angle).
         #[arg(long)]
         paper_workspace: bool,
+        /// Robustness: every configuration on vertex contacts keeps its label and contacts for
+        /// this many degrees either way along θ, φ₁ and φ₂ (overrides the task's
+        /// margins.boundary_deg; 0 ≤ X < 10).
+        #[arg(long)]
+        margin_deg: Option<String>,
+        /// Robustness: equilibria are certified with μ/F and the TILT must slide the part with
+        /// μ₁·F (overrides the task's margins.friction_factor; 1 ≤ F ≤ 2; above 1 the plan has
+        /// no SLIDEs).
+        #[arg(long)]
+        friction_factor: Option<String>,
     },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
@@ -197,6 +207,8 @@ pub(crate) fn main() -> ExitCode {
             slice_spacing_deg,
             heuristic_weight,
             paper_workspace,
+            margin_deg,
+            friction_factor,
         } => {
             let mut options = PlanOptions {
                 max_expansions,
@@ -213,6 +225,8 @@ pub(crate) fn main() -> ExitCode {
                 out,
                 svg,
                 options,
+                margin_deg,
+                friction_factor,
             };
             match plan::run(&req) {
                 Err(e @ plan::Failure::NoPlan(_)) => {

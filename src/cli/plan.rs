@@ -4,9 +4,11 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use num_rational::BigRational;
+use twopalm::algebra::parse_decimal;
 use twopalm::render::filmstrip_svg;
 use twopalm::search::{check_plan, plan, PlanError, PlanFile, PlanOptions};
-use twopalm::task::{Task, TaskError};
+use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
 
 /// The paper's Figure 3 task, planned when no task file is given.
 const FIGURE3: &str = include_str!("../../fixtures/figure3.json");
@@ -17,6 +19,10 @@ pub(crate) struct Request {
     pub(crate) out: Option<PathBuf>,
     pub(crate) svg: Option<PathBuf>,
     pub(crate) options: PlanOptions,
+    /// Overrides of the task's margins, as decimal text.
+    pub(crate) margin_deg: Option<String>,
+    /// See `margin_deg`.
+    pub(crate) friction_factor: Option<String>,
 }
 
 /// Why `plan` failed.
@@ -55,10 +61,24 @@ fn write(path: &Path, text: &str) -> Result<(), Failure> {
 }
 
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
-    let task = match &req.task {
+    let mut task = match &req.task {
         Some(path) => Task::load(path)?,
         None => Task::from_json(FIGURE3, "figure3")?,
     };
+    // Margins from the command line, read exactly and validated like the task file's.
+    let exact = |text: &Option<String>, field: &str, now: &BigRational| match text {
+        None => Ok(now.clone()),
+        Some(t) => parse_decimal(t, MAX_DECIMAL_EXPONENT).map_err(|reason| TaskError::Invalid {
+            field: format!("--{field}"),
+            reason,
+        }),
+    };
+    let m = &task.margins;
+    task.margins = Margins::new(
+        m.tilt_deg.clone(),
+        exact(&req.margin_deg, "margin-deg", &m.boundary_deg)?,
+        exact(&req.friction_factor, "friction-factor", &m.friction_factor)?,
+    )?;
     eprintln!(
         "planning {}: edge {} to edge {}, μ₁ = {}, μ₂ = {} …",
         task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]

@@ -26,7 +26,8 @@ pub use motion::{
     Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode, SearchStats, Step,
+    check_plan, keeps_margin, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode,
+    SearchStats, Step,
 };
 pub use world::{
     Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,

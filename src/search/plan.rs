@@ -20,8 +20,9 @@
 //! Every step is replayed from its exact data by [`check_plan`], which shares nothing with the
 //! search but the motion checker [`check`](super::check).
 
+use std::cell::RefCell;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashSet};
+use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::fmt;
 
 use num_rational::BigRational;
@@ -323,32 +324,124 @@ fn catch_angles(phi1: &Angle) -> Vec<Angle> {
     out
 }
 
+/// The task whose equilibria the certificates decide: friction divided by the task's friction
+/// factor.
+fn pessimistic(task: &Task) -> Task {
+    let mut t = task.clone();
+    let f = &task.margins.friction_factor;
+    t.friction = task.friction.each_ref().map(|m| m / f);
+    t
+}
+
+/// Whether a configuration keeps its static label and its contacts for `margin_deg` degrees
+/// either way along each of θ, φ₁ and φ₂: each of the six short motions is certified exactly
+/// and all its pieces must match. Configurations in line contact are exempt (any turn ends the
+/// flush contact; the edge's two vertex pairs are what is checked after it).
+pub fn keeps_margin(task: &Task, c: &Config, margin_deg: f64) -> Result<bool, Rejection> {
+    if margin_deg <= 0.0 {
+        return Ok(true);
+    }
+    let (label, cs) = contacts(task, c)?;
+    if cs.iter().any(|k| matches!(k, ContactKind::Edge(_))) {
+        return Ok(true);
+    }
+    let kinds = [
+        MotionKind::Rotate,
+        MotionKind::Regrip { palm: 0 },
+        MotionKind::Regrip { palm: 1 },
+    ];
+    for kind in kinds {
+        for sign in [1.0, -1.0] {
+            let mut m = Motion {
+                kind,
+                start: c.clone(),
+                to: Angle::zero(),
+                ccw: sign > 0.0,
+            };
+            let from = m.from().to_degrees();
+            m.to = Angle::dyadic_near_degrees(from + sign * margin_deg, ANGLE_TOLERANCE_DEG);
+            let cert = match super::motion::certify(task, &m) {
+                Ok(cert) => cert,
+                Err(
+                    Rejection::LeavesEquilibrium { .. }
+                    | Rejection::SameVertex { .. }
+                    | Rejection::ContactChanges { .. },
+                ) => return Ok(false),
+                Err(e) => return Err(e),
+            };
+            let same = cert
+                .pieces
+                .iter()
+                .all(|p| p.label == label && p.contacts == cs);
+            if !same || cert.ends[1] != label {
+                return Ok(false);
+            }
+        }
+    }
+    Ok(true)
+}
+
 /// The configuration after the TILT: palm 1 at its friction angle plus the task's margin,
 /// the part turned with it, palm 2 not chosen yet.
-fn tilted(task: &Task) -> Result<(Angle, Angle), PlanError> {
-    let mu = task.friction[0].clone();
-    let friction_deg = num_traits::ToPrimitive::to_f64(&mu)
+fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), PlanError> {
+    let friction_deg = num_traits::ToPrimitive::to_f64(mu1)
         .expect("validated friction is finite")
         .atan()
         .to_degrees();
     let margin = num_traits::ToPrimitive::to_f64(&task.margins.tilt_deg)
         .expect("validated margin is finite");
-    let tilt = Angle::dyadic_near_degrees(-(friction_deg + margin), ANGLE_TOLERANCE_DEG);
-    let phi1 = Angle::from_tan_half(BigRational::from_integer(1.into()))
-        .checked_add(&tilt)
-        .expect("rational angles add");
     let start = resting_orientation(&task.part, task.start_edge);
     // An edge of irrational length rests at an irrational orientation, and then the part lies
     // flush on the tilted palm at an irrational configuration, which the exact scenes do not
     // take.
-    let theta = start.checked_add(&tilt).ok_or_else(|| {
-        PlanError::Unsupported(format!(
-            "start edge {} has an irrational length, so the part rests on it at an irrational              orientation; the TILT's catch must be a rational configuration",
+    if start.projective_rational_tan_half().is_none() {
+        return Err(PlanError::Unsupported(format!(
+            "start edge {} has an irrational length, so the part rests on it at an irrational \
+             orientation; the TILT's catch must be a rational configuration",
             task.start_edge
-        ))
-    })?;
-    Ok((theta, phi1))
+        )));
+    }
+    let target = -(friction_deg + margin);
+    let minus_90 = Angle::from_tan_half(BigRational::from_integer((-1).into()));
+    let after = |phi1: &Angle| {
+        let tilt = phi1.checked_add(&minus_90).expect("rational angles add");
+        start.checked_add(&tilt).expect("rational angles add")
+    };
+    // Every configuration until palm 1 regrips has the catch's θ and φ₁, so both should be
+    // exact in f64, where the kernel's fastest filter decides: the palm angle nearest the
+    // target (within TILT_SLACK_DEG, never below it) whose tan-half and the part's are both
+    // dyadic, with the shortest denominators.
+    let dyadic = |a: &Angle| match a.projective_rational_tan_half() {
+        Some(Some(t)) => t.denom().trailing_zeros() == Some(t.denom().bits() - 1),
+        Some(None) => true,
+        None => false,
+    };
+    let lo = target - TILT_SLACK_DEG;
+    let tan_half = |deg: f64| ((90.0 + deg).to_radians() / 2.0).tan();
+    for k in 2..=16u32 {
+        let scale = f64::from(1u32 << k);
+        let (a, b) = (tan_half(lo) * scale, tan_half(target) * scale);
+        let mut best: Option<(f64, Angle)> = None;
+        for n in (a.ceil() as i64)..=(b.floor() as i64) {
+            let phi1 = Angle::from_tan_half(BigRational::new(n.into(), (1i64 << k).into()));
+            let theta = after(&phi1);
+            let miss = (phi1.to_degrees() - 90.0 - target).abs();
+            if dyadic(&theta) && best.as_ref().is_none_or(|(m, _)| miss < *m) {
+                best = Some((miss, phi1));
+            }
+        }
+        if let Some((_, phi1)) = best {
+            return Ok((after(&phi1), phi1));
+        }
+    }
+    let phi1 = horizontal().checked_add(&Angle::dyadic_near_degrees(target, ANGLE_TOLERANCE_DEG));
+    let phi1 = phi1.expect("rational angles add");
+    Ok((after(&phi1), phi1))
 }
+
+/// How much further than its friction angle plus the task's margin the TILT may go, degrees,
+/// to find exact-in-f64 angles for the catch.
+const TILT_SLACK_DEG: f64 = 0.5;
 
 fn horizontal() -> Angle {
     Angle::from_tan_half(BigRational::from_integer(1.into()))
@@ -360,6 +453,24 @@ fn contacts(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), 
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
     let out = scene.static_outcome::<ExactKernel>();
     Ok((out.label(), out.contacts))
+}
+
+/// The static outcomes the search has decided, by configuration: the same configuration is
+/// asked about again and again (its key, its slides, its release), and at a flush contact
+/// the filter cannot decide, so each answer costs exact arithmetic.
+#[derive(Default)]
+struct Outcomes(RefCell<HashMap<String, (StaticLabel, Vec<ContactKind>)>>);
+
+impl Outcomes {
+    fn at(&self, task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
+        let key = format!("{} {} {}", c.theta, c.phi[0], c.phi[1]);
+        if let Some(hit) = self.0.borrow().get(&key) {
+            return Ok(hit.clone());
+        }
+        let out = contacts(task, c)?;
+        self.0.borrow_mut().insert(key, out.clone());
+        Ok(out)
+    }
 }
 
 /// A search node: a configuration, where everything is, and how it was reached.
@@ -385,6 +496,7 @@ fn slip_of(by_mm: f64) -> SlipDir {
 /// allows the slip.
 fn slide_to(
     task: &Task,
+    memo: &Outcomes,
     kin: &Kinematics,
     c: &Config,
     state: &State,
@@ -392,12 +504,17 @@ fn slide_to(
     target_mm: f64,
     drag: bool,
 ) -> Option<Step> {
+    // A slip certified at one friction may stick at a higher one: with a friction factor, no
+    // slides.
+    if task.margins.friction_factor != BigRational::from_integer(1.into()) {
+        return None;
+    }
     let offset = state.contact_offset(kin, palm)?;
     let by_mm = ((target_mm - offset) * 10.0).round() / 10.0;
     if by_mm.abs() < SLIDE_MIN_MM {
         return None;
     }
-    match contacts(task, c).ok()?.0 {
+    match memo.at(task, c).ok()?.0 {
         StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
             palm,
             at: c.clone(),
@@ -422,11 +539,17 @@ fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, V
 
 /// Replays a motion from a node; when a contact would run off its palm, tries sliding that
 /// palm back under its contact first.
-fn placed(task: &Task, kin: &Kinematics, node: &Node, step: Step) -> Option<(Vec<Step>, State)> {
+fn placed(
+    task: &Task,
+    memo: &Outcomes,
+    kin: &Kinematics,
+    node: &Node,
+    step: Step,
+) -> Option<(Vec<Step>, State)> {
     match kin.replay(&node.state, &step) {
         Ok((_, end)) => Some((vec![step], end)),
         Err(Violation::OffPalm { palm, .. }) => {
-            let slide = slide_to(task, kin, &node.config, &node.state, palm, 0.0, false)?;
+            let slide = slide_to(task, memo, kin, &node.config, &node.state, palm, 0.0, false)?;
             let steps = vec![slide, step];
             let end = replay_all(kin, &node.state, &steps).ok()?;
             Some((steps, end))
@@ -436,7 +559,16 @@ fn placed(task: &Task, kin: &Kinematics, node: &Node, step: Step) -> Option<(Vec
 }
 
 /// Plans a task.
+///
+/// The task's margins make the plan robust. With friction factor F, every equilibrium is
+/// certified with friction μ/F (what holds with less friction holds with more), the TILT must
+/// slide the part even with μ₁·F, and there are no SLIDEs (a slip would need certifying at
+/// the highest friction too). With a boundary margin X > 0, every configuration the search
+/// reaches on vertex contacts keeps its label and contacts for X degrees either way along each
+/// of θ, φ₁ and φ₂ ([`keeps_margin`]).
 pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
+    let mu1_high = &task.friction[0] * &task.margins.friction_factor;
+    let task = &pessimistic(task);
     let part = &task.part;
     match edge_rest(part, task.start_edge, &horizontal(), &task.friction[0]) {
         Some(EdgeRest::Rests) => {}
@@ -446,8 +578,8 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             ))
         }
     }
-    let (theta_c, phi1_t) = tilted(task)?;
-    match edge_rest(part, task.start_edge, &phi1_t, &task.friction[0]) {
+    let (theta_c, phi1_t) = tilted(task, &mu1_high)?;
+    match edge_rest(part, task.start_edge, &phi1_t, &mu1_high) {
         Some(EdgeRest::Slides) => {}
         other => {
             return Err(PlanError::TiltDoesNotSlide(
@@ -473,6 +605,9 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
     };
     let mut nodes: Vec<Node> = Vec::new();
     let mut seen: HashSet<String> = HashSet::new();
+    let memo = Outcomes::default();
+    let landing = landing_angles(task);
+    let margin = num_traits::ToPrimitive::to_f64(&task.margins.boundary_deg).unwrap_or(0.0);
     // Best first: primitives so far plus a guess of those still needed , ties
     // in order of discovery.
     let mut queue: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
@@ -492,7 +627,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let (label, cs) = contacts(task, &catch)?;
+        let (label, cs) = memo.at(task, &catch)?;
         // Palm 2 must catch a vertex off the start edge: at one of its ends, the palms would
         // meet in the corner.
         let off_edge = match cs.as_slice() {
@@ -508,7 +643,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             continue;
         };
         stats.catches += 1;
-        if !seen.insert(key_of(&stack, &catch)?) {
+        if !seen.insert(key_of(&stack, &memo, &catch)?) {
             continue;
         }
         queue.push(Reverse((priority(1, &catch), nodes.len())));
@@ -525,7 +660,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
     }
 
     while let Some(Reverse((_, at))) = queue.pop() {
-        if let Some(end) = release(task, &nodes[at].config)? {
+        if let Some(end) = release(task, &memo, &nodes[at].config)? {
             if replay_all(&kin, &nodes[at].state, &end).is_ok() {
                 let mut chain = vec![end];
                 let mut i = Some(at);
@@ -551,13 +686,19 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
         stats.expanded += 1;
         let config = nodes[at].config.clone();
         let mut next: Vec<(Config, Vec<Step>, State)> = Vec::new();
-        for (motion, certificate) in successors(task, &stack, &space, &config, &mut stats)? {
+        let here = Here {
+            stack: &stack,
+            space: &space,
+            memo: &memo,
+            landing: &landing,
+        };
+        for (motion, certificate) in successors(task, &here, &config, &mut stats)? {
             let end = motion.end();
             let step = Step::Move {
                 motion,
                 certificate: Box::new(certificate),
             };
-            if let Some((steps, state)) = placed(task, &kin, &nodes[at], step) {
+            if let Some((steps, state)) = placed(task, &memo, &kin, &nodes[at], step) {
                 next.push((end, steps, state));
             }
         }
@@ -568,7 +709,8 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             for target in [-reach, 0.0, reach] {
                 for drag in [true, false] {
                     let node = &nodes[at];
-                    let Some(step) = slide_to(task, &kin, &config, &node.state, palm, target, drag)
+                    let Some(step) =
+                        slide_to(task, &memo, &kin, &config, &node.state, palm, target, drag)
                     else {
                         continue;
                     };
@@ -579,10 +721,11 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             }
         }
         for (end, steps, state) in next {
-            let key = key_of(&stack, &end)?;
-            if !seen.insert(key) {
+            let key = key_of(&stack, &memo, &end)?;
+            if seen.contains(&key) || !keeps_margin(task, &end, margin)? {
                 continue;
             }
+            seen.insert(key);
             let depth = nodes[at].depth + steps.len();
             queue.push(Reverse((priority(depth, &end), nodes.len())));
             nodes.push(Node {
@@ -604,7 +747,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
 /// The search's name for what a configuration stands for: its slice's region (with the
 /// contacts, since one region may span several vertex pairs), or the exact configuration when
 /// it lies in no region of a slice.
-fn key_of(stack: &SliceStack, c: &Config) -> Result<String, PlanError> {
+fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, PlanError> {
     // A slice that fails to decompose only costs the pruning: its configurations stand for
     // themselves.
     if let Some(slice) = stack
@@ -613,7 +756,7 @@ fn key_of(stack: &SliceStack, c: &Config) -> Result<String, PlanError> {
     {
         let (i, slice) = slice;
         if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
-            let (_, cs) = contacts(stack.task(), c)?;
+            let (_, cs) = memo.at(stack.task(), c)?;
             return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
         }
     }
@@ -662,15 +805,24 @@ fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
         .filter(|a| a.projective_rational_tan_half().is_some())
 }
 
+/// What the successors of a configuration are found with.
+struct Here<'a> {
+    stack: &'a SliceStack,
+    space: &'a Workspace,
+    memo: &'a Outcomes,
+    /// [`landing_angles`] of the task.
+    landing: &'a [Angle],
+}
+
 /// The certified motions out of a configuration: every REGRIP into each region it reaches,
 /// the ROTATEs to the neighbouring slices, and the moves that lay the goal edge on palm 1.
 fn successors(
     task: &Task,
-    stack: &SliceStack,
-    space: &Workspace,
+    here: &Here,
     c: &Config,
     stats: &mut SearchStats,
 ) -> Result<Vec<(Motion, Certificate)>, PlanError> {
+    let (stack, space) = (here.stack, here.space);
     let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
     let mut out = Vec::new();
@@ -733,7 +885,9 @@ fn successors(
     // balance over that end.
     let n = task.part.len();
     let ends = [goal, (goal + 1) % n];
-    let on_palm1 = contacts(task, c)?
+    let on_palm1 = here
+        .memo
+        .at(task, c)?
         .1
         .first()
         .map(|k| k.vertices(n))
@@ -748,7 +902,7 @@ fn successors(
                 ccw,
             }));
         }
-        for to in landing_angles(task) {
+        for to in here.landing.iter().cloned() {
             moves.extend([true, false].map(|ccw| Motion {
                 kind: MotionKind::Regrip { palm: 0 },
                 start: c.clone(),
@@ -858,8 +1012,8 @@ fn successors(
 }
 
 /// The closing steps from a configuration, when a release works there.
-fn release(task: &Task, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
-    let (_, cs) = contacts(task, c)?;
+fn release(task: &Task, memo: &Outcomes, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
+    let (_, cs) = memo.at(task, c)?;
     let goal = task.goal_edge;
     let mode = if cs.first() == Some(&ContactKind::Edge(goal)) {
         match edge_rest(&task.part, goal, &c.phi[0], &task.friction[0]) {
@@ -901,6 +1055,9 @@ pub struct PlanRejection {
 /// the catch holds it, every motion's certificate is valid and each motion starts where the
 /// last ended, the release works, and the part ends on the goal edge on a horizontal palm 1.
 pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
+    let mu1_high = &task.friction[0] * &task.margins.friction_factor;
+    let margin = num_traits::ToPrimitive::to_f64(&task.margins.boundary_deg).unwrap_or(0.0);
+    let task = &pessimistic(task);
     let part = &task.part;
     let mu1 = &task.friction[0];
     let mut at: Option<Config> = None;
@@ -944,7 +1101,7 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 if tilt.and_then(|t| start.checked_add(&t)).as_ref() != Some(&catch.theta) {
                     return Err(fail("the part does not turn with palm 1".into()));
                 }
-                let rest = edge_rest(part, task.start_edge, &catch.phi[0], mu1);
+                let rest = edge_rest(part, task.start_edge, &catch.phi[0], &mu1_high);
                 if rest != Some(EdgeRest::Slides) {
                     return Err(fail(format!("tilted, the part does not slide: {rest:?}")));
                 }
@@ -967,6 +1124,11 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                     ));
                 }
                 check(task, motion, certificate).map_err(|e| fail(e.to_string()))?;
+                if !keeps_margin(task, &motion.end(), margin).map_err(|e| fail(e.to_string()))? {
+                    return Err(fail(format!(
+                        "the end is closer than {margin}° to a label boundary"
+                    )));
+                }
                 at = Some(motion.end());
             }
             Step::Slide {

@@ -431,33 +431,45 @@ fn validate_margins(m: Option<&MarginsFile>) -> Result<Margins, TaskError> {
     let tilt = get(m.map(|m| &m.tilt_deg)).unwrap_or_else(|| int(DEFAULT_TILT_MARGIN_DEG));
     let boundary = get(m.map(|m| &m.boundary_deg)).unwrap_or_else(BigRational::zero);
     let factor = get(m.map(|m| &m.friction_factor)).unwrap_or_else(|| int(1));
-    if !tilt.is_positive() || tilt >= int(45) {
-        return Err(TaskError::invalid(
-            "margins.tilt_deg",
-            format!(
-                "must be between 0 and 45 degrees (exclusive), got {}",
-                decimal_text(&tilt)
-            ),
-        ));
+    Margins::new(tilt, boundary, factor)
+}
+
+impl Margins {
+    /// Validated margins: the tilt strictly between 0° and 45°, the boundary margin in
+    /// [0°, 10°), the friction factor in [1, 2]. Errors name the task-file field.
+    pub fn new(
+        tilt: BigRational,
+        boundary: BigRational,
+        factor: BigRational,
+    ) -> Result<Margins, TaskError> {
+        if !tilt.is_positive() || tilt >= int(45) {
+            return Err(TaskError::invalid(
+                "margins.tilt_deg",
+                format!(
+                    "must be between 0 and 45 degrees (exclusive), got {}",
+                    decimal_text(&tilt)
+                ),
+            ));
+        }
+        if boundary.is_negative() || boundary >= int(10) {
+            return Err(TaskError::invalid(
+                "margins.boundary_deg",
+                format!(
+                    "must be at least 0 and below 10 degrees, got {}",
+                    decimal_text(&boundary)
+                ),
+            ));
+        }
+        if factor < int(1) || factor > int(2) {
+            return Err(TaskError::invalid(
+                "margins.friction_factor",
+                format!("must be between 1 and 2, got {}", decimal_text(&factor)),
+            ));
+        }
+        Ok(Margins {
+            tilt_deg: tilt,
+            boundary_deg: boundary,
+            friction_factor: factor,
+        })
     }
-    if boundary.is_negative() || boundary >= int(10) {
-        return Err(TaskError::invalid(
-            "margins.boundary_deg",
-            format!(
-                "must be at least 0 and below 10 degrees, got {}",
-                decimal_text(&boundary)
-            ),
-        ));
-    }
-    if factor < int(1) || factor > int(2) {
-        return Err(TaskError::invalid(
-            "margins.friction_factor",
-            format!("must be between 1 and 2, got {}", decimal_text(&factor)),
-        ));
-    }
-    Ok(Margins {
-        tilt_deg: tilt,
-        boundary_deg: boundary,
-        friction_factor: factor,
-    })
 }
