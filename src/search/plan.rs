@@ -492,14 +492,13 @@ fn slip_of(by_mm: f64) -> SlipDir {
     }
 }
 
-/// A SLIDE that brings palm `palm`'s contact to `target_mm` on it, when the label at `c`
-/// allows the slip.
+/// A SLIDE at a node that brings palm `palm`'s contact to `target_mm` on it, when the label
+/// there allows the slip.
 fn slide_to(
     task: &Task,
     memo: &Outcomes,
     kin: &Kinematics,
-    c: &Config,
-    state: &State,
+    node: &Node,
     palm: usize,
     target_mm: f64,
     drag: bool,
@@ -509,15 +508,15 @@ fn slide_to(
     if task.margins.friction_factor != BigRational::from_integer(1.into()) {
         return None;
     }
-    let offset = state.contact_offset(kin, palm)?;
+    let offset = node.state.contact_offset(kin, palm)?;
     let by_mm = ((target_mm - offset) * 10.0).round() / 10.0;
     if by_mm.abs() < SLIDE_MIN_MM {
         return None;
     }
-    match memo.at(task, c).ok()?.0 {
+    match memo.at(task, &node.config).ok()?.0 {
         StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
             palm,
-            at: c.clone(),
+            at: node.config.clone(),
             by_mm,
             drag,
         }),
@@ -549,7 +548,7 @@ fn placed(
     match kin.replay(&node.state, &step) {
         Ok((_, end)) => Some((vec![step], end)),
         Err(Violation::OffPalm { palm, .. }) => {
-            let slide = slide_to(task, memo, kin, &node.config, &node.state, palm, 0.0, false)?;
+            let slide = slide_to(task, memo, kin, node, palm, 0.0, false)?;
             let steps = vec![slide, step];
             let end = replay_all(kin, &node.state, &steps).ok()?;
             Some((steps, end))
@@ -709,9 +708,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             for target in [-reach, 0.0, reach] {
                 for drag in [true, false] {
                     let node = &nodes[at];
-                    let Some(step) =
-                        slide_to(task, &memo, &kin, &config, &node.state, palm, target, drag)
-                    else {
+                    let Some(step) = slide_to(task, &memo, &kin, node, palm, target, drag) else {
                         continue;
                     };
                     if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
@@ -902,7 +899,7 @@ fn successors(
                 ccw,
             }));
         }
-        for to in here.landing.iter().cloned() {
+        for to in here.landing {
             moves.extend([true, false].map(|ccw| Motion {
                 kind: MotionKind::Regrip { palm: 0 },
                 start: c.clone(),
