@@ -1,9 +1,12 @@
 //! Benchmark of the planner on the paper's Figure 3 and Figure 4 tasks, single thread, exact
-//! kernel, default options (weighted best-first search). It also plans each task with plain
-//! fewest-primitives-first search (heuristic weight 0), to show what the heuristic buys.
-//! Targets (issue "The two-palm planner"): Figure 3 under 200 ms, Figure 4 under 500 ms.
+//! kernel, default options (weighted best-first search). It also times one plan of each task
+//! with plain fewest-primitives-first search (heuristic weight 0), once each (it takes tens of
+//! seconds), to show what the heuristic buys. Targets (issue "The two-palm planner"):
+//! Figure 3 under 200 ms, Figure 4 under 500 ms.
 //!
 //! Run with `cargo bench --bench plan`.
+
+use std::time::Instant;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::search::{plan, PlanOptions};
@@ -13,27 +16,30 @@ fn planning(c: &mut Criterion) {
     for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
         let task = Task::load(path.as_ref()).unwrap();
         for (what, weight) in [
-            ("weighted", PlanOptions::default().heuristic_weight),
             ("plain", 0.0),
+            ("weighted", PlanOptions::default().heuristic_weight),
         ] {
             let options = PlanOptions {
                 heuristic_weight: weight,
                 ..PlanOptions::default()
             };
+            let started = Instant::now();
             let p = plan(&task, &options).unwrap();
             println!(
-                "{} ({what}): {} steps, {} expanded, {} reached, {} motions certified, {} slices",
+                "{} ({what}, weight {weight}): one plan in {:.2} s: {} steps, {} expanded, {} reached, {} motions certified, {} slices",
                 task.name,
+                started.elapsed().as_secs_f64(),
                 p.steps.len(),
                 p.stats.expanded,
                 p.stats.reached,
                 p.stats.certified,
                 p.stats.slices
             );
-            c.bench_function(&format!("plan/{}/{what}", task.name), |b| {
-                b.iter(|| plan(&task, &options).unwrap())
-            });
         }
+        let options = PlanOptions::default();
+        c.bench_function(&format!("plan/{}", task.name), |b| {
+            b.iter(|| plan(&task, &options).unwrap())
+        });
     }
 }
 

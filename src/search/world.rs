@@ -134,6 +134,13 @@ pub struct State {
 }
 
 impl State {
+    /// The state with the part turned by `by` radians about the world point `pivot`.
+    fn part_turned(mut self, pivot: V, by: f64) -> State {
+        self.com = rotate_about(self.com, pivot, by);
+        self.theta += by;
+        self
+    }
+
     /// Palm `palm`'s contact coordinate: the offset of the vertex it touches from its centre
     /// along its tangent, mm; `None` when the palm is away.
     pub fn contact_offset(&self, kin: &Kinematics, palm: usize) -> Option<f64> {
@@ -325,6 +332,21 @@ impl Kinematics {
         (count, dt)
     }
 
+    /// A turn by `by` radians in sub-steps (points up to `radius` mm from the pivot), each
+    /// sub-step applying `next` with its share of the turn.
+    fn turn_steps(
+        &self,
+        from: &State,
+        by: f64,
+        radius: f64,
+        mut next: impl FnMut(&State, f64) -> State,
+        out: &mut Vec<Sample>,
+    ) -> Result<State, Violation> {
+        let (count, dt) = Self::turning(by, radius);
+        let per = by / count as f64;
+        self.steps(from, count, dt, |s, _| next(s, per), out)
+    }
+
     fn sliding(distance: f64) -> (usize, f64) {
         let count = (distance.abs() / SUB_STEP_MM).ceil().max(1.0) as usize;
         (count, distance.abs() / count as f64 / MAX_SPEED_MM_S)
@@ -390,16 +412,12 @@ impl Kinematics {
             frame: start.frame(),
         }];
         self.check(&start)?;
-        let (count, dt) = Self::turning(tilt, self.radius());
-        let per = -tilt / count as f64;
-        let tilted = self.steps(
+        let tilted = self.turn_steps(
             &start,
-            count,
-            dt,
-            |s, _| {
-                let mut s = *s;
-                s.com = rotate_about(s.com, V::zeros(), per);
-                s.theta += per;
+            -tilt,
+            self.radius(),
+            |s, per| {
+                let mut s = s.part_turned(V::zeros(), per);
                 s.palms = s.palms.map(|p| {
                     p.map(|p| Palm {
                         centre: rotate_about(p.centre, V::zeros(), per),
@@ -437,13 +455,11 @@ impl Kinematics {
                 MotionKind::Regrip { palm } => {
                     let p = from.palms[palm].expect("a regripping palm touches the part");
                     let by = turn(p.phi, rad(&motion.to), motion.ccw);
-                    let (count, dt) = Self::turning(by, 2.0 * self.half[palm]);
-                    let per = by / count as f64;
-                    self.steps(
+                    self.turn_steps(
                         from,
-                        count,
-                        dt,
-                        |s, _| {
+                        by,
+                        2.0 * self.half[palm],
+                        |s, per| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
                             // The pivot: the vertex the palm touches half-way through the sub-step.
@@ -467,18 +483,13 @@ impl Kinematics {
                     };
                     let (a, b) = (vertex(0), vertex(1));
                     let by = turn(from.theta, rad(&motion.to), motion.ccw);
-                    let (count, dt) = Self::turning(by, self.radius());
-                    let per = by / count as f64;
-                    self.steps(
+                    self.turn_steps(
                         from,
-                        count,
-                        dt,
-                        |s, _| {
-                            let mut s = *s;
-                            let pivot = self.world(&s, a);
-                            let before = self.world(&s, b);
-                            s.com = rotate_about(s.com, pivot, per);
-                            s.theta += per;
+                        by,
+                        self.radius(),
+                        |s, per| {
+                            let before = self.world(s, b);
+                            let mut s = s.part_turned(self.world(s, a), per);
                             let after = self.world(&s, b);
                             if let Some(p) = &mut s.palms[1] {
                                 p.centre += after - before;
@@ -540,19 +551,11 @@ impl Kinematics {
                     let by = (landed - s.theta + std::f64::consts::PI)
                         .rem_euclid(std::f64::consts::TAU)
                         - std::f64::consts::PI;
-                    let (count, dt) = Self::turning(by, self.radius());
-                    let per = by / count as f64;
-                    s = self.steps(
+                    s = self.turn_steps(
                         &s,
-                        count,
-                        dt,
-                        |s, _| {
-                            let mut s = *s;
-                            let c = self.world(&s, *pivot);
-                            s.com = rotate_about(s.com, c, per);
-                            s.theta += per;
-                            s
-                        },
+                        by,
+                        self.radius(),
+                        |s, per| s.part_turned(self.world(s, *pivot), per),
                         &mut out,
                     )?;
                 }
@@ -565,17 +568,12 @@ impl Kinematics {
             Step::TiltBack { .. } => {
                 let p1 = from.palms[0].expect("palm 1 carries the part");
                 let by = std::f64::consts::FRAC_PI_2 - p1.phi;
-                let (count, dt) = Self::turning(by, self.radius());
-                let per = by / count as f64;
-                self.steps(
+                self.turn_steps(
                     from,
-                    count,
-                    dt,
-                    |s, _| {
-                        let mut s = *s;
-                        let c = s.palms[0].expect("palm 1 stays").centre;
-                        s.com = rotate_about(s.com, c, per);
-                        s.theta += per;
+                    by,
+                    self.radius(),
+                    |s, per| {
+                        let mut s = s.part_turned(p1.centre, per);
                         if let Some(p) = &mut s.palms[0] {
                             p.phi += per;
                         }
