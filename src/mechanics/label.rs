@@ -13,7 +13,9 @@ use super::boundary::{Boundary, BoundaryKind};
 use super::contact::ContactKind;
 use super::dynamics::{InitialMotion, Motion, MotionCode};
 use super::scene::Scene;
-use super::statics::{ConeEdge, SlidingModes, SlipDir, StaticOutcome, StaticPredicate};
+use super::statics::{
+    ConeEdge, ContactPredicate, SlidingModes, SlipDir, StaticOutcome, StaticPredicate,
+};
 
 /// The label of a configuration, printed as the paper's one-letter code: a hexadecimal digit
 /// (the sliding modes) when equilibrium is possible, a letter from [`MotionCode`] otherwise.
@@ -171,8 +173,12 @@ impl StaticLabel {
 impl Scene {
     /// The static outcome (contacts, equilibrium, sliding modes), decided by kernel `K`.
     pub fn static_outcome<K: Kernel>(&self) -> StaticOutcome {
+        let contacts = K::decide(&ContactPredicate {
+            inputs: &self.inputs,
+        });
         K::decide(&StaticPredicate {
             inputs: &self.inputs,
+            contacts: &contacts,
         })
     }
 

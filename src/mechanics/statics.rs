@@ -284,9 +284,27 @@ fn points_up<S: Scalar>(dirs: &[[S; 2]]) -> Option<bool> {
     Some(false)
 }
 
-/// The predicate that computes a [`StaticOutcome`].
+/// The predicate that finds what each surface touches. It is decided on its own, before
+/// [`StaticPredicate`]: at a flush contact its tie is a zero no filter can decide, and exact
+/// arithmetic on a few dot products is far cheaper than on the whole statics.
+pub(crate) struct ContactPredicate<'a> {
+    pub(crate) inputs: &'a Inputs,
+}
+
+impl Predicate for ContactPredicate<'_> {
+    type Output = Vec<ContactKind>;
+
+    fn eval<S: Scalar>(&self) -> Option<Vec<ContactKind>> {
+        let f = Frame::<S>::new(self.inputs);
+        (0..f.n.len()).map(|i| f.contact(i)).collect()
+    }
+}
+
+/// The predicate that computes a [`StaticOutcome`], given the contacts.
 pub(crate) struct StaticPredicate<'a> {
     pub(crate) inputs: &'a Inputs,
+    /// What each surface touches, as [`ContactPredicate`] decided.
+    pub(crate) contacts: &'a [ContactKind],
 }
 
 impl Predicate for StaticPredicate<'_> {
@@ -294,11 +312,8 @@ impl Predicate for StaticPredicate<'_> {
 
     fn eval<S: Scalar>(&self) -> Option<StaticOutcome> {
         let f = Frame::<S>::new(self.inputs);
-        let surfaces = f.n.len();
-        let contacts = (0..surfaces)
-            .map(|i| f.contact(i))
-            .collect::<Option<Vec<_>>>()?;
-        let all: Vec<(usize, [S; 2])> = (0..surfaces)
+        let contacts = self.contacts.to_vec();
+        let all: Vec<(usize, [S; 2])> = (0..f.n.len())
             .flat_map(|i| contact_forces(&f, i, contacts[i], &ConeEdge::BOTH))
             .collect();
         let equilibrium = forces_hold_weight(&f, &all)?;
