@@ -22,8 +22,8 @@ pub use file::{
 };
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
-    certify, certify_with, check, limit, walk, walk_with, Certificate, Config, Motion, MotionKind,
-    Piece, Rejection, Walk,
+    certify, certify_with, check, limit, walk, walk_with, Certificate, Certifier, Config, Motion,
+    MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
     check_plan, keeps_margin, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode,

@@ -13,6 +13,8 @@
 //! [`certify`] builds the certificate; [`check`] replays a motion from its exact data alone and
 //! says whether a certificate is valid, or the first failing piece and why.
 
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::fmt;
 
 use serde::Serialize;
@@ -201,7 +203,13 @@ impl Motion {
 struct Ctx<'a> {
     task: &'a Task,
     base: Scene,
+    /// Every root on the whole circle of each vertex pair's boundary polynomials, restricted
+    /// to a motion of each kind from the start: motions from one start share them.
+    roots: RefCell<HashMap<RootsKey, Vec<Angle>>>,
 }
+
+/// A kind of motion and a vertex pair.
+type RootsKey = (MotionKind, (usize, usize));
 
 impl<'a> Ctx<'a> {
     fn new(task: &'a Task, start: &Config) -> Result<Ctx<'a>, Rejection> {
@@ -212,7 +220,11 @@ impl<'a> Ctx<'a> {
             start.phi[1].clone(),
         )
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        Ok(Ctx { task, base })
+        Ok(Ctx {
+            task,
+            base,
+            roots: RefCell::default(),
+        })
     }
 
     /// A context sharing the cached boundary sets of `scene` when it is at the start's
@@ -225,7 +237,11 @@ impl<'a> Ctx<'a> {
         let base = scene
             .with_phis(&start.phi)
             .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        Ok(Ctx { task, base })
+        Ok(Ctx {
+            task,
+            base,
+            roots: RefCell::default(),
+        })
     }
 
     /// The static outcome at a configuration.
@@ -264,11 +280,29 @@ fn pair_cuts(
     from: &Angle,
     to: &Angle,
 ) -> Result<Vec<Angle>, Rejection> {
+    let key = (m.kind, (a, b));
+    if !ctx.roots.borrow().contains_key(&key) {
+        let all = pair_roots(ctx, m, (a, b))?;
+        ctx.roots.borrow_mut().insert(key, all);
+    }
+    let cache = ctx.roots.borrow();
+    let mut out: Vec<Angle> = cache[&key]
+        .iter()
+        .filter(|r| m.passes_between(from, r, to))
+        .cloned()
+        .collect();
+    crate::arrangement::sort_along(&mut out, from);
+    if !m.ccw {
+        out.reverse();
+    }
+    Ok(out)
+}
+
+/// Every root on the circle of the vertex pair `(a, b)`'s boundary polynomials restricted to
+/// a motion of `m`'s kind from its start, without repeats.
+fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle>, Rejection> {
     let scene = &ctx.base;
     let mut out: Vec<Angle> = Vec::new();
-    let mut keep = |roots: Vec<Angle>| {
-        out.extend(roots.into_iter().filter(|r| m.passes_between(from, r, to)));
-    };
     match m.kind {
         MotionKind::Rotate => {
             // No boundary set would mean no cuts, so a rotation must not go on without one.
@@ -276,7 +310,7 @@ fn pair_cuts(
                 Rejection::Malformed("a rotation needs two palms at rational angles".into())
             })?;
             for tb in set {
-                keep(Angle::roots_of(&tb.poly, 2));
+                out.extend(Angle::roots_of(&tb.poly, 2));
             }
         }
         MotionKind::Regrip { palm } => {
@@ -286,16 +320,13 @@ fn pair_cuts(
             for bd in scene.boundary_set_shared(a, b).iter() {
                 let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
                 if !p.is_zero() {
-                    keep(Angle::roots_of(&p, formal));
+                    out.extend(Angle::roots_of(&p, formal));
                 }
             }
         }
     }
-    crate::arrangement::sort_along(&mut out, from);
+    out.sort_by(|x, y| x.cmp_from_zero(y));
     out.dedup();
-    if !m.ccw {
-        out.reverse();
-    }
     Ok(out)
 }
 
@@ -502,7 +533,41 @@ pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
 /// [`certify`], reusing a scene of the task at the start's orientation (and its cached
 /// boundary sets): for many motions from one slice.
 pub fn certify_with(task: &Task, scene: &Scene, m: &Motion) -> Result<Certificate, Rejection> {
-    certify_in(&Ctx::sharing(task, scene, &m.start)?, m)
+    Certifier::new(task, scene, &m.start)?.certify(m)
+}
+
+/// Certifies and walks many motions from one start, sharing the work: the boundary sets of
+/// the start's scene, and every root of every vertex pair's boundary polynomials along each
+/// kind of motion, found once.
+pub struct Certifier<'a> {
+    ctx: Ctx<'a>,
+    start: Config,
+}
+
+impl<'a> Certifier<'a> {
+    /// A certifier for motions from `start`, reusing `scene`'s cached boundary sets when it is
+    /// at the start's orientation.
+    pub fn new(task: &'a Task, scene: &Scene, start: &Config) -> Result<Certifier<'a>, Rejection> {
+        Ok(Certifier {
+            ctx: Ctx::sharing(task, scene, start)?,
+            start: start.clone(),
+        })
+    }
+
+    /// [`certify`] a motion from the start.
+    pub fn certify(&self, m: &Motion) -> Result<Certificate, Rejection> {
+        if m.start != self.start {
+            return Err(Rejection::Malformed(
+                "the motion does not start where the certifier does".into(),
+            ));
+        }
+        certify_in(&self.ctx, m)
+    }
+
+    /// [`walk`] from the start.
+    pub fn walk(&self, kind: MotionKind, ccw: bool) -> Result<Walk, Rejection> {
+        walk_in(&self.ctx, kind, &self.start, ccw)
+    }
 }
 
 fn certify_in(ctx: &Ctx, m: &Motion) -> Result<Certificate, Rejection> {
@@ -582,7 +647,7 @@ pub fn walk_with(
     start: &Config,
     ccw: bool,
 ) -> Result<Walk, Rejection> {
-    walk_in(&Ctx::sharing(task, scene, start)?, kind, start, ccw)
+    Certifier::new(task, scene, start)?.walk(kind, ccw)
 }
 
 fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {

@@ -10,7 +10,7 @@
 //! 2. **Middle.** A breadth-first search (fewest primitives first) over exact configurations.
 //!    From each it tries every REGRIP (each palm, each way, into each region the turn reaches)
 //!    and the ROTATEs to the neighbouring slices of the [`SliceStack`], each certified by
-//!    [`certify_with`]. A configuration in a slice's equilibrium region stands for the region:
+//!    a [`Certifier`] shared by all the motions from one configuration. A configuration in a slice's equilibrium region stands for the region:
 //!    the search enters each region once.
 //! 3. **RELEASE.** Either careful (palm 1 lies flush on the goal edge and holds the part alone:
 //!    [`edge_rest`]; a REGRIP or ROTATE onto the goal edge gets there) or by gravity (palm 1
@@ -36,9 +36,7 @@ use crate::mechanics::{
 use crate::task::Task;
 
 use super::events::{resting_orientation, SliceStack};
-use super::motion::{
-    certify_with, check, walk_with, Certificate, Config, Motion, MotionKind, Rejection,
-};
+use super::motion::{check, Certificate, Certifier, Config, Motion, MotionKind, Rejection};
 use super::world::{Kinematics, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
@@ -822,6 +820,13 @@ fn successors(
     let (stack, space) = (here.stack, here.space);
     let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
+    // The slice's scene shares the boundary sets its decomposition cached; a slice that failed
+    // to decompose leaves the REGRIPs without regions, one per change of contacts or label.
+    let slice_index = stack.index_of(&c.theta);
+    let slice = slice_index.and_then(|i| stack.slice(i).ok());
+    let base = slice.map_or(&scene, |s| s.scene());
+    // One certifier for every motion from here: they share their roots.
+    let certifier = Certifier::new(task, base, c)?;
     let mut out = Vec::new();
     let mut attempt = |m: Motion, out: &mut Vec<(Motion, Certificate)>| -> Result<(), PlanError> {
         if m.from() == &m.to {
@@ -832,7 +837,7 @@ fn successors(
                 return Ok(());
             }
         }
-        match certify_with(task, &scene, &m) {
+        match certifier.certify(&m) {
             Ok(cert) => {
                 stats.certified += 1;
                 out.push((m, cert));
@@ -911,18 +916,14 @@ fn successors(
             attempt(m, &mut out)?;
         }
     }
-    let Some(i) = stack.index_of(&c.theta) else {
+    if slice_index.is_none() {
         return Ok(out);
-    };
-    // The slice's scene shares the boundary sets its decomposition cached; a slice that failed
-    // to decompose leaves the REGRIPs without regions, one per change of contacts or label.
-    let slice = stack.slice(i).ok();
-    let base = slice.map_or(&scene, |s| s.scene());
+    }
     // ROTATE: as far as the part can turn each way, to the nearest and the farthest slice
     // before that, and to the stop itself when a contact changes there at a rational angle
     // (a palm comes to lie flush on an edge).
     for ccw in [true, false] {
-        let walked = walk_with(task, base, MotionKind::Rotate, c, ccw)?;
+        let walked = certifier.walk(MotionKind::Rotate, ccw)?;
         let reachable = |t: &Angle| match &walked.stop {
             None => t != &c.theta,
             Some(stop) if ccw => t.is_strictly_between_ccw(&c.theta, stop),
@@ -962,7 +963,7 @@ fn successors(
     }
     for palm in 0..2 {
         for ccw in [true, false] {
-            let walked = match walk_with(task, base, MotionKind::Regrip { palm }, c, ccw) {
+            let walked = match certifier.walk(MotionKind::Regrip { palm }, ccw) {
                 Err(Rejection::StillPalmFlush { .. }) => continue,
                 other => other?,
             };
