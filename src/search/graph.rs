@@ -12,13 +12,12 @@
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
-use crate::algebra::Angle;
 use crate::arrangement::{DecompositionError, Location, Slice};
 use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
 use super::events::SliceStack;
-use super::motion::{certify_with, walk_with, Certificate, Config, Motion, MotionKind, Rejection};
+use super::motion::{Certificate, Certifier, Config, Motion, MotionKind, Rejection};
 
 /// A node: region `region` of slice `slice`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -150,10 +149,11 @@ impl RegionGraph {
                 continue;
             };
             let start = sample_config(self.slice(i), region);
+            // The four turns from one sample point share their roots.
+            let certifier = Certifier::new(&task, &scene, &start)?;
             for palm in 0..2 {
                 for ccw in [true, false] {
-                    let walked =
-                        walk_with(&task, &scene, MotionKind::Regrip { palm }, &start, ccw)?;
+                    let walked = certifier.walk(MotionKind::Regrip { palm }, ccw)?;
                     let Some((_, cert)) = walked.farthest else {
                         continue;
                     };
@@ -200,23 +200,24 @@ impl RegionGraph {
         let scene = self.slice(i).scene().clone();
         let n = self.stack.len();
         let mut edges = Vec::new();
-        for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
-            if j == i {
+        for region in 0..self.slice(i).regions.len() {
+            let Some(from) = self.node(i, region) else {
                 continue;
-            }
-            let target: Angle = self.stack.thetas[j].clone();
-            for region in 0..self.slice(i).regions.len() {
-                let Some(from) = self.node(i, region) else {
+            };
+            let start = sample_config(self.slice(i), region);
+            // Both rotations from one sample point share their roots.
+            let certifier = Certifier::new(&task, &scene, &start)?;
+            for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
+                if j == i {
                     continue;
-                };
-                let start = sample_config(self.slice(i), region);
+                }
                 let motion = Motion {
                     kind: MotionKind::Rotate,
-                    start,
-                    to: target.clone(),
+                    start: start.clone(),
+                    to: self.stack.thetas[j].clone(),
                     ccw,
                 };
-                let certificate = match certify_with(&task, &scene, &motion) {
+                let certificate = match certifier.certify(&motion) {
                     Ok(c) => c,
                     // The mechanics refuses this rotation: no edge.
                     Err(
