@@ -640,7 +640,11 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             continue;
         };
         stats.catches += 1;
-        if !seen.insert(key_of(&stack, &memo, &catch)?) {
+        if !seen.insert(format!(
+            "{} @{}",
+            key_of(&stack, &memo, &catch)?,
+            kin.placement(&state)
+        )) {
             continue;
         }
         queue.push(Reverse((priority(1, &catch), nodes.len())));
@@ -716,7 +720,11 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             }
         }
         for (end, steps, state) in next {
-            let key = key_of(&stack, &memo, &end)?;
+            let key = format!(
+                "{} @{}",
+                key_of(&stack, &memo, &end)?,
+                kin.placement(&state)
+            );
             if seen.contains(&key) || !keeps_margin(task, &end, margin)? {
                 continue;
             }
@@ -1074,16 +1082,6 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 "the plan goes on after palm 1 is back to horizontal".into(),
             ));
         }
-        // Where everything is: the geometric checks of every step.
-        state = Some(
-            match (step, &state) {
-                (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm),
-                (_, Some(s)) => kin.replay(s, step),
-                (_, None) => return Err(fail("the plan must start with a TILT".into())),
-            }
-            .map_err(|e| fail(e.to_string()))?
-            .1,
-        );
         match step {
             Step::Tilt { catch } => {
                 if k != 0 {
@@ -1201,6 +1199,16 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 done = true;
             }
         }
+        // Where everything is: the geometric checks of every step, after its mechanics.
+        state = Some(
+            match (step, &state) {
+                (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm),
+                (_, Some(s)) => kin.replay(s, step),
+                (_, None) => return Err(fail("the plan must start with a TILT".into())),
+            }
+            .map_err(|e| fail(e.to_string()))?
+            .1,
+        );
     }
     if !done {
         return Err(PlanRejection {

@@ -40,6 +40,8 @@ pub const CLEARANCE_MM: f64 = 2.0;
 pub const SUB_STEP_DEG: f64 = 0.25;
 /// The largest slide of one replay sub-step, mm.
 pub const SUB_STEP_MM: f64 = 0.5;
+/// How close to a holding palm's surface a vertex counts as touching it, mm.
+const TOUCH_MM: f64 = 1e-3;
 /// How far a released palm backs away along its normal before it counts as gone, mm.
 pub const RETREAT_MM: f64 = 20.0;
 /// Quasi-static speed limits of the trajectory: palm travel, mm/s, and palm turning, °/s.
@@ -100,6 +102,14 @@ pub enum Violation {
         /// Half the palm's usable length, mm.
         half_mm: f64,
     },
+    /// The replay lost a holding palm's contact (a bug, never a plan's fault).
+    #[error("palm {}'s surface is {gap_mm:.4} mm from the part it holds", .palm + 1)]
+    LostContact {
+        /// The palm (0 or 1).
+        palm: usize,
+        /// The gap, mm (negative: into the part).
+        gap_mm: f64,
+    },
     /// The palms would come closer than the clearance.
     #[error("the palms would come {distance_mm:.2} mm apart (clearance {CLEARANCE_MM} mm)")]
     PalmsMeet {
@@ -131,6 +141,8 @@ pub struct State {
     com: V,
     theta: f64,
     palms: [Option<Palm>; 2],
+    /// Which palms hold the part (touch it), as opposed to waiting or backing away.
+    holding: [bool; 2],
 }
 
 impl State {
@@ -244,6 +256,18 @@ impl Kinematics {
         self.half[palm]
     }
 
+    /// Which third of each palm its contact lies in: how the search tells apart placements of
+    /// one configuration, so that a SLIDE leads somewhere new.
+    pub fn placement(&self, s: &State) -> String {
+        (0..2)
+            .map(|i| match s.contact_offset(self, i) {
+                Some(u) => (((u / self.half[i] + 1.0) * 1.5).floor() as i64).to_string(),
+                None => "-".into(),
+            })
+            .collect::<Vec<_>>()
+            .join(",")
+    }
+
     fn world(&self, s: &State, j: usize) -> V {
         s.com + Rotation2::new(s.theta) * self.vertices[j % self.vertices.len()]
     }
@@ -265,21 +289,32 @@ impl Kinematics {
     }
 
     /// The geometric checks at one state.
+    /// The height of the part's lowest vertex above palm `p`'s surface line, mm.
+    fn gap(&self, s: &State, p: &Palm) -> f64 {
+        let n = p.normal();
+        (0..self.vertices.len())
+            .map(|j| n.dot(&(self.world(s, j) - p.centre)))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     fn check(&self, s: &State) -> Result<(), Violation> {
         for (i, palm) in s.palms.iter().enumerate() {
-            let Some(p) = palm else { continue };
-            let n = p.normal();
-            let lowest = (0..self.vertices.len())
-                .map(|j| n.dot(&(self.world(s, j) - p.centre)))
-                .fold(f64::INFINITY, f64::min);
-            // Vertices on the palm's line: within a micrometre of the lowest (a palm that
-            // backs away touches nothing).
-            if lowest > 1e-3 {
+            let Some(p) = palm.filter(|_| s.holding[i]) else {
                 continue;
+            };
+            let n = p.normal();
+            let lowest = self.gap(s, &p);
+            // The replay keeps a holding palm on the part to rounding error; anything more is a
+            // bug in the replay, reported rather than drawn.
+            if lowest.abs() > TOUCH_MM {
+                return Err(Violation::LostContact {
+                    palm: i,
+                    gap_mm: lowest,
+                });
             }
             for j in 0..self.vertices.len() {
                 let w = self.world(s, j) - p.centre;
-                if n.dot(&w) - lowest < 1e-3 {
+                if n.dot(&w) - lowest < TOUCH_MM {
                     let offset_mm = p.tangent().dot(&w);
                     if offset_mm.abs() > self.half[i] - CLEARANCE_MM {
                         return Err(Violation::OffPalm {
@@ -372,6 +407,7 @@ impl Kinematics {
             com: V::zeros(),
             theta,
             palms: [Some(p1), None],
+            holding: [true, false],
         };
         // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
         // palm 1's lower end.
@@ -392,10 +428,16 @@ impl Kinematics {
         let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
         p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
         s.palms[1] = Some(p2);
-        let catch_state = s;
+        let catch_state = State {
+            holding: [true, true],
+            ..s
+        };
         // Back up the slide and the tilt to the start.
         let tilt = std::f64::consts::FRAC_PI_2 - p1.phi;
-        let mut start = catch_state;
+        let mut start = State {
+            holding: [true, false],
+            ..catch_state
+        };
         start.com += t1 * gap_mm;
         start.com = rotate_about(start.com, V::zeros(), tilt);
         start.theta = self.start_theta;
@@ -436,6 +478,8 @@ impl Kinematics {
             |s, k| {
                 let mut s = *s;
                 s.com = catch_state.com + t1 * (gap_mm * (1.0 - (k + 1) as f64 / count as f64));
+                // Palm 2 holds the part from the moment it catches it.
+                s.holding[1] = k + 1 == count;
                 s
             },
             &mut out,
@@ -470,6 +514,9 @@ impl Kinematics {
                             let pivot = self.world(&s, self.contact_vertex(&s, &mid));
                             p.centre = rotate_about(p.centre, pivot, per);
                             p.phi += per;
+                            // Rolling past an edge mid-sub-step leaves a gap of order the
+                            // sub-step squared; close it so the palm stays on the part.
+                            p.centre += p.normal() * self.gap(&s, &p);
                             s.palms[palm] = Some(p);
                             s
                         },
@@ -530,8 +577,12 @@ impl Kinematics {
                 let p2 = from.palms[1].expect("palm 2 holds the part until the release");
                 let (count, dt) = Self::sliding(RETREAT_MM);
                 let away = -p2.normal() * (RETREAT_MM / count as f64);
+                let letting_go = State {
+                    holding: [true, false],
+                    ..*from
+                };
                 let mut s = self.steps(
-                    from,
+                    &letting_go,
                     count,
                     dt,
                     |s, _| {
