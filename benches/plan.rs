@@ -24,17 +24,23 @@ fn planning(c: &mut Criterion) {
                 ..PlanOptions::default()
             };
             let started = Instant::now();
-            let p = plan(&task, &options).unwrap();
-            println!(
-                "{} ({what}, weight {weight}): one plan in {:.2} s: {} steps, {} expanded, {} reached, {} motions certified, {} slices",
-                task.name,
-                started.elapsed().as_secs_f64(),
-                p.steps.len(),
-                p.stats.expanded,
-                p.stats.reached,
-                p.stats.certified,
-                p.stats.slices
-            );
+            match plan(&task, &options) {
+                Ok(p) => println!(
+                    "{} ({what}, weight {weight}): one plan in {:.2} s: {} steps, {} expanded, {} reached, {} motions certified, {} slices",
+                    task.name,
+                    started.elapsed().as_secs_f64(),
+                    p.steps.len(),
+                    p.stats.expanded,
+                    p.stats.reached,
+                    p.stats.certified,
+                    p.stats.slices
+                ),
+                Err(e) => println!(
+                    "{} ({what}, weight {weight}): {:.2} s: {e}",
+                    task.name,
+                    started.elapsed().as_secs_f64()
+                ),
+            }
         }
         let options = PlanOptions::default();
         c.bench_function(&format!("plan/{}", task.name), |b| {
