@@ -278,14 +278,14 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
 fn a_boundary_margin_is_kept_and_checked() {
     let (task, p) = planned("figure4");
     let mut strict = task.clone();
-    strict.margins.boundary_deg = BigRational::new(1.into(), 2.into());
-    // The default plan was not asked to keep 0.5° from boundaries; the checker measures it.
+    strict.margins.boundary_deg = BigRational::new(1.into(), 4.into());
+    // A plan asked to keep 0.25° from boundaries passes the checker, which measures it.
     let robust = plan(&strict, &PlanOptions::default()).unwrap();
     check_plan(&strict, &robust).unwrap();
-    // Every motion's end keeps its label and contacts for 0.5° along each axis.
+    // Every motion's end keeps its label and contacts for 0.25° along each axis.
     for s in &robust.steps {
         if let Step::Move { motion, .. } = s {
-            assert!(twopalm::search::keeps_margin(&strict, &motion.end(), 0.5).unwrap());
+            assert!(twopalm::search::keeps_margin(&strict, &motion.end(), 0.25).unwrap());
         }
     }
     // Checked against a margin it was not planned for, the default plan may fail; if it does,

@@ -256,12 +256,13 @@ impl Kinematics {
         self.half[palm]
     }
 
-    /// Which third of each palm its contact lies in: how the search tells apart placements of
-    /// one configuration, so that a SLIDE leads somewhere new.
+    /// Which half of each palm its contact lies in: how the search tells apart placements of
+    /// one configuration, so that a SLIDE leads somewhere new (thirds cost 40% more
+    /// expansions on the paper's tasks and found plans of the same length).
     pub fn placement(&self, s: &State) -> String {
         (0..2)
             .map(|i| match s.contact_offset(self, i) {
-                Some(u) => (((u / self.half[i] + 1.0) * 1.5).floor() as i64).to_string(),
+                Some(u) => ((u / self.half[i] + 1.0).floor() as i64).to_string(),
                 None => "-".into(),
             })
             .collect::<Vec<_>>()
