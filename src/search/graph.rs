@@ -173,11 +173,7 @@ impl RegionGraph {
                         }
                         seen.push(to);
                         // The motion's certificate is the first k + 1 pieces of the maximal one.
-                        let certificate = Certificate {
-                            cuts: cert.cuts[..k].to_vec(),
-                            pieces: cert.pieces[..=k].to_vec(),
-                            ends: [cert.ends[0], piece.label],
-                        };
+                        let certificate = cert.prefix(k);
                         edges.push((
                             from,
                             to,
@@ -220,11 +216,7 @@ impl RegionGraph {
                 let certificate = match certifier.certify(&motion) {
                     Ok(c) => c,
                     // The mechanics refuses this rotation: no edge.
-                    Err(
-                        Rejection::LeavesEquilibrium { .. }
-                        | Rejection::SameVertex { .. }
-                        | Rejection::ContactChanges { .. },
-                    ) => continue,
+                    Err(e) if e.is_refusal() => continue,
                     Err(e) => return Err(e.into()),
                 };
                 if let Some(to) = self.node_at(j, &motion.end()) {

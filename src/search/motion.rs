@@ -129,6 +129,33 @@ pub enum Rejection {
     Mismatch(String),
 }
 
+impl Certificate {
+    /// The certificate of the same motion stopped at the sample of piece `k`: the first
+    /// `k + 1` pieces and the cuts between them.
+    pub fn prefix(&self, k: usize) -> Certificate {
+        Certificate {
+            cuts: self.cuts[..k].to_vec(),
+            pieces: self.pieces[..=k].to_vec(),
+            ends: [self.ends[0], self.pieces[k].label],
+        }
+    }
+}
+
+impl Rejection {
+    /// Whether the mechanics refuses the motion (it leaves equilibrium, puts one vertex on
+    /// both palms, changes a rotation's contact, or turns a palm while the other lies flush),
+    /// as opposed to motion data that cannot be examined at all.
+    pub fn is_refusal(&self) -> bool {
+        matches!(
+            self,
+            Rejection::LeavesEquilibrium { .. }
+                | Rejection::SameVertex { .. }
+                | Rejection::ContactChanges { .. }
+                | Rejection::StillPalmFlush { .. }
+        )
+    }
+}
+
 impl fmt::Display for Motion {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let dir = if self.ccw {
@@ -669,10 +696,11 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
             ccw,
         };
         let certificate = Certificate {
-            cuts: f.cuts[..f.pieces.len() - 1].to_vec(),
+            cuts: f.cuts.clone(),
             pieces: f.pieces.clone(),
-            ends: [f.start_label, last.label],
-        };
+            ends: [f.start_label, f.start_label],
+        }
+        .prefix(f.pieces.len() - 1);
         (motion, certificate)
     });
     Ok(Walk {

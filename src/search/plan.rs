@@ -360,11 +360,7 @@ pub fn keeps_margin(task: &Task, c: &Config, margin_deg: f64) -> Result<bool, Re
             m.to = Angle::dyadic_near_degrees(from + sign * margin_deg, ANGLE_TOLERANCE_DEG);
             let cert = match super::motion::certify(task, &m) {
                 Ok(cert) => cert,
-                Err(
-                    Rejection::LeavesEquilibrium { .. }
-                    | Rejection::SameVertex { .. }
-                    | Rejection::ContactChanges { .. },
-                ) => return Ok(false),
+                Err(e) if e.is_refusal() => return Ok(false),
                 Err(e) => return Err(e),
             };
             let same = cert
@@ -851,12 +847,7 @@ fn successors(
                 out.push((m, cert));
                 Ok(())
             }
-            Err(
-                Rejection::LeavesEquilibrium { .. }
-                | Rejection::SameVertex { .. }
-                | Rejection::ContactChanges { .. }
-                | Rejection::StillPalmFlush { .. },
-            ) => Ok(()),
+            Err(e) if e.is_refusal() => Ok(()),
             Err(e) => Err(e.into()),
         }
     };
@@ -1004,12 +995,7 @@ fn successors(
                         to: piece.sample.clone(),
                         ccw,
                     },
-                    // The motion's certificate is the first k + 1 pieces of the walk's.
-                    Certificate {
-                        cuts: cert.cuts[..k].to_vec(),
-                        pieces: cert.pieces[..=k].to_vec(),
-                        ends: [cert.ends[0], piece.label],
-                    },
+                    cert.prefix(k),
                 ));
             }
         }
