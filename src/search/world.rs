@@ -4,7 +4,8 @@
 //! geometric matter. This module places the palms and the part in the world (millimetres,
 //! f64, for drawing and for the trajectory), replays each step in small sub-steps, and checks
 //! the geometry every certificate also needs (DESIGN section 6): every contact lies on its
-//! palm's usable length, and the two palms stay apart.
+//! palm's usable length, the two palms stay apart, and a palm that is not holding the part
+//! does not cut into it.
 //!
 //! # Why f64 suffices here
 //!
@@ -109,6 +110,14 @@ pub enum Violation {
         palm: usize,
         /// The gap, mm (negative: into the part).
         gap_mm: f64,
+    },
+    /// A palm that is not holding the part would cut into it.
+    #[error("palm {} would cut {depth_mm:.2} mm into the part", .palm + 1)]
+    CutsPart {
+        /// The palm (0 or 1).
+        palm: usize,
+        /// How deep, mm.
+        depth_mm: f64,
     },
     /// The palms would come closer than the clearance.
     #[error("the palms would come {distance_mm:.2} mm apart (clearance {CLEARANCE_MM} mm)")]
@@ -335,7 +344,48 @@ impl Kinematics {
                 return Err(Violation::PalmsMeet { distance_mm });
             }
         }
+        // A palm that is not holding the part (waiting for the catch, backing away) must not
+        // cut into it. It may touch it: the catch ends in contact and the retreat starts there.
+        for (i, palm) in s.palms.iter().enumerate() {
+            let Some(p) = palm.filter(|_| !s.holding[i]) else {
+                continue;
+            };
+            let (a, b) = self.ends(i, &p);
+            let depth_mm = self.penetration(s, a, b);
+            if depth_mm > TOUCH_MM {
+                return Err(Violation::CutsPart { palm: i, depth_mm });
+            }
+        }
         Ok(())
+    }
+
+    /// How deep the segment `ab` reaches into the part, mm (0 or less when it stays outside):
+    /// the largest distance inside the part of a point of the segment. The distance inside a
+    /// convex polygon is the least over its edges of the distance to the edge's line, so along
+    /// the segment it is concave, and a ternary search finds its maximum.
+    fn penetration(&self, s: &State, a: V, b: V) -> f64 {
+        let m = self.vertices.len();
+        let poly: Vec<V> = (0..m).map(|j| self.world(s, j)).collect();
+        let inside = |q: V| {
+            (0..m)
+                .map(|j| {
+                    let e = poly[(j + 1) % m] - poly[j];
+                    // Counter-clockwise: the interior is to the left of each edge.
+                    (e.x * (q.y - poly[j].y) - e.y * (q.x - poly[j].x)) / e.norm()
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let at = |t: f64| inside(a + (b - a) * t);
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..100 {
+            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+            if at(m1) < at(m2) {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+        at(0.5 * (lo + hi)).max(at(0.0)).max(at(1.0))
     }
 
     /// Splits a change into sub-steps and records them, checking each.
@@ -636,5 +686,75 @@ impl Kinematics {
             }
         };
         Ok((out, end))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn block() -> Kinematics {
+        let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
+        Kinematics::new(&task)
+    }
+
+    /// The block (83 × 18 mm, centre of mass at the origin) on palm 1, and palm 2 standing
+    /// upright (normal pointing left) at `x` mm, not holding.
+    fn with_palm2_at(x: f64) -> State {
+        State {
+            com: V::new(0.0, 9.0),
+            theta: 0.0,
+            palms: [
+                Some(Palm {
+                    centre: V::zeros(),
+                    phi: std::f64::consts::FRAC_PI_2,
+                }),
+                Some(Palm {
+                    centre: V::new(x, 60.0),
+                    phi: std::f64::consts::PI,
+                }),
+            ],
+            holding: [true, false],
+        }
+    }
+
+    #[test]
+    fn a_waiting_palm_may_touch_the_part_but_not_cut_into_it() {
+        let kin = block();
+        assert_eq!(kin.check(&with_palm2_at(50.0)), Ok(()));
+        // Touching the block's right side exactly is allowed: the catch ends there.
+        assert_eq!(kin.check(&with_palm2_at(41.5)), Ok(()));
+        match kin.check(&with_palm2_at(30.0)) {
+            // The palm's lower end, at (30, 10), lies 8 mm below the block's top: its deepest.
+            Err(Violation::CutsPart { palm: 1, depth_mm }) => {
+                assert!((depth_mm - 8.0).abs() < 1e-6, "{depth_mm}")
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_holding_palm_must_touch_and_keep_its_contact_on_its_length() {
+        let kin = block();
+        let mut s = with_palm2_at(50.0);
+        // Palm 1 a millimetre below the part it holds: the replay would have lost contact.
+        s.palms[0] = Some(Palm {
+            centre: V::new(0.0, -1.0),
+            phi: std::f64::consts::FRAC_PI_2,
+        });
+        assert!(matches!(
+            kin.check(&s),
+            Err(Violation::LostContact { palm: 0, .. })
+        ));
+        // Palm 1 under the block but shifted 20 mm: the far corner is 61.5 mm out, past the
+        // 48 mm a 100 mm palm allows.
+        s.palms[0] = Some(Palm {
+            centre: V::new(20.0, 0.0),
+            phi: std::f64::consts::FRAC_PI_2,
+        });
+        assert!(matches!(
+            kin.check(&s),
+            Err(Violation::OffPalm { palm: 0, .. })
+        ));
     }
 }
