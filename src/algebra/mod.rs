@@ -36,6 +36,8 @@ pub use kernel::{
     Scalar,
 };
 pub use poly::ZPoly;
-pub use rational::{ceil_f64, f64_to_rational, floor_f64, limit_denominator, parse_decimal};
+pub use rational::{
+    ceil_f64, f64_to_rational, floor_f64, limit_denominator, parse_decimal, to_f64,
+};
 pub use roots::{count_roots_in, isolate_real_roots, isolate_roots_in, RootInterval};
 pub use sign::{sign_plus_sqrt, Sign};

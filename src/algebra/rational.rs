@@ -35,6 +35,12 @@ pub(crate) fn dyadic(m: &BigInt, e: i64) -> BigRational {
     BigRational::new_raw(m >> shift, BigInt::one() << (e.unsigned_abs() - shift))
 }
 
+/// A rational as the nearest f64, for drawing and reports (NaN if it is beyond f64's range,
+/// which validated inputs never are). Never for deciding a sign: that is the kernel's job.
+pub fn to_f64(x: &BigRational) -> f64 {
+    x.to_f64().unwrap_or(f64::NAN)
+}
+
 /// The exact rational value of a finite f64, or `None` for NaN and infinities.
 pub fn f64_to_rational(x: f64) -> Option<BigRational> {
     decompose(x).map(|(m, e)| dyadic(&m, e))

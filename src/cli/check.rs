@@ -3,14 +3,10 @@
 use std::path::Path;
 
 use num_rational::BigRational;
-use num_traits::ToPrimitive;
 use serde_json::json;
 
+use twopalm::algebra::to_f64 as f;
 use twopalm::task::{Task, TaskError};
-
-fn f(x: &BigRational) -> f64 {
-    x.to_f64().unwrap_or(f64::NAN)
-}
 
 /// Friction angle atan μ in degrees.
 fn friction_angle_deg(mu: &BigRational) -> f64 {

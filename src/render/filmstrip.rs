@@ -5,6 +5,7 @@
 
 use std::fmt::Write;
 
+use crate::algebra::to_f64 as f;
 use crate::search::{PlanFile, PoseJson};
 use crate::task::Task;
 
@@ -12,10 +13,6 @@ const PANEL: f64 = 220.0;
 const CAPTION: f64 = 46.0;
 const PER_ROW: usize = 4;
 const PAD: f64 = 10.0;
-
-fn f(x: &num_rational::BigRational) -> f64 {
-    num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN)
-}
 
 /// A palm's surface ends, world mm.
 fn palm_ends(p: &PoseJson, half: f64) -> [(f64, f64); 2] {

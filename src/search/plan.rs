@@ -28,6 +28,7 @@ use std::fmt;
 use num_rational::BigRational;
 use serde::Serialize;
 
+use crate::algebra::to_f64 as f;
 use crate::algebra::{Angle, ExactKernel};
 use crate::arrangement::Location;
 use crate::mechanics::{
@@ -378,12 +379,8 @@ pub fn keeps_margin(task: &Task, c: &Config, margin_deg: f64) -> Result<bool, Re
 /// The configuration after the TILT: palm 1 at its friction angle plus the task's margin,
 /// the part turned with it, palm 2 not chosen yet.
 fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), PlanError> {
-    let friction_deg = num_traits::ToPrimitive::to_f64(mu1)
-        .expect("validated friction is finite")
-        .atan()
-        .to_degrees();
-    let margin = num_traits::ToPrimitive::to_f64(&task.margins.tilt_deg)
-        .expect("validated margin is finite");
+    let friction_deg = f(mu1).atan().to_degrees();
+    let margin = f(&task.margins.tilt_deg);
     let start = resting_orientation(&task.part, task.start_edge);
     // An edge of irrational length rests at an irrational orientation, and then the part lies
     // flush on the tilted palm at an irrational configuration, which the exact scenes do not
@@ -600,7 +597,7 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
     let mut seen: HashSet<String> = HashSet::new();
     let memo = Outcomes::default();
     let landing = landing_angles(task);
-    let margin = num_traits::ToPrimitive::to_f64(&task.margins.boundary_deg).unwrap_or(0.0);
+    let margin = f(&task.margins.boundary_deg);
     // Best first: primitives so far plus a guess of those still needed , ties
     // in order of discovery.
     let mut queue: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
@@ -790,10 +787,6 @@ fn past_balance(task: &Task, v: usize) -> Vec<Angle> {
     [3.0, -3.0]
         .map(|d| Angle::dyadic_near_degrees(balance + d, ANGLE_TOLERANCE_DEG))
         .to_vec()
-}
-
-fn f(x: &BigRational) -> f64 {
-    num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN)
 }
 
 /// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta`.
@@ -1048,7 +1041,7 @@ pub struct PlanRejection {
 /// last ended, the release works, and the part ends on the goal edge on a horizontal palm 1.
 pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
-    let margin = num_traits::ToPrimitive::to_f64(&task.margins.boundary_deg).unwrap_or(0.0);
+    let margin = f(&task.margins.boundary_deg);
     let task = &pessimistic(task);
     let part = &task.part;
     let mu1 = &task.friction[0];

@@ -27,6 +27,7 @@
 use nalgebra::{Rotation2, Vector2};
 use serde::Serialize;
 
+use crate::algebra::to_f64 as f;
 use crate::algebra::Angle;
 use crate::mechanics::ContactKind;
 use crate::task::Task;
@@ -196,10 +197,6 @@ pub struct Kinematics {
     start_edge: usize,
     start_theta: f64,
     goal_theta: f64,
-}
-
-fn f(x: &num_rational::BigRational) -> f64 {
-    num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN)
 }
 
 fn rad(a: &Angle) -> f64 {
