@@ -30,5 +30,6 @@ pub mod arrangement;
 pub mod mechanics;
 pub mod render;
 pub mod search;
+pub mod sim;
 pub mod task;
 pub mod zebra;

@@ -2,14 +2,14 @@
 //! vertex stays the contact.
 
 use num_rational::BigRational;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::algebra::{Angle, Scalar, Sign};
 
 use super::scene::Inputs;
 
 /// What a surface touches.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ContactKind {
     /// A single vertex of the part.

@@ -7,7 +7,7 @@
 //! task and options give a byte-identical file: everything is computed deterministically and
 //! floats are rounded to fixed decimals.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::algebra::Angle;
 use crate::arrangement::angle_text;
@@ -22,7 +22,8 @@ use super::world::{Frame, Kinematics, Sample, Violation};
 pub const PLAN_FORMAT: &str = "twopalm-plan/1";
 
 /// An exact angle in a plan file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AngleJson {
     /// The exact tan-half: `p/q`, `inf` (180°), or `root k of P(t) (…°)` for an algebraic one.
     pub tan_half: String,
@@ -58,7 +59,8 @@ impl From<&Angle> for AngleJson {
 }
 
 /// A configuration `(θ, φ₁, φ₂)` in a plan file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ConfigJson {
     /// The part's orientation.
     pub theta: AngleJson,
@@ -79,7 +81,8 @@ impl From<&Config> for ConfigJson {
 }
 
 /// One piece of a certificate.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PieceJson {
     /// The rational sample of the moving coordinate inside the piece.
     pub sample: AngleJson,
@@ -90,7 +93,8 @@ pub struct PieceJson {
 }
 
 /// A motion's certificate in a plan file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CertificateJson {
     /// Where boundary polynomials vanish along the motion, in order.
     pub cuts: Vec<AngleJson>,
@@ -123,10 +127,11 @@ impl From<&Certificate> for CertificateJson {
 }
 
 /// One step in a plan file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StepJson {
     /// `TILT`, `REGRIP`, `ROTATE`, `SLIDE`, `RELEASE` or `TILT BACK`.
-    pub kind: &'static str,
+    pub kind: String,
     /// The palm that acts (1 or 2), when one does.
     pub palm: Option<usize>,
     /// The step in words.
@@ -153,7 +158,8 @@ pub struct StepJson {
 }
 
 /// A trajectory sample.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SampleJson {
     /// Time from the start, s (3 decimals).
     pub t_s: f64,
@@ -166,7 +172,8 @@ pub struct SampleJson {
 }
 
 /// A palm pose: centre of its contact surface and normal angle.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PoseJson {
     /// mm (3 decimals).
     pub x_mm: f64,
@@ -177,7 +184,8 @@ pub struct PoseJson {
 }
 
 /// A part pose: centre of mass and orientation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PartJson {
     /// mm (3 decimals).
     pub x_mm: f64,
@@ -188,7 +196,8 @@ pub struct PartJson {
 }
 
 /// The task as the plan file echoes it.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TaskJson {
     /// Its name.
     pub name: String,
@@ -207,10 +216,11 @@ pub struct TaskJson {
 }
 
 /// A whole plan file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlanFile {
     /// [`PLAN_FORMAT`].
-    pub format: &'static str,
+    pub format: String,
     /// The task.
     pub task: TaskJson,
     /// How far the part slides down palm 1 in the TILT, mm.
@@ -224,7 +234,8 @@ pub struct PlanFile {
 }
 
 /// A frame for drawing: the poses, and the palm contacts' vertices.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FrameJson {
     /// The step that ends here (`null` for the start).
     pub after_step: Option<usize>,
@@ -303,7 +314,7 @@ impl PlanFile {
             .zip(&ends)
             .map(|(step, &end_index)| {
                 let mut s = StepJson {
-                    kind: step.name(),
+                    kind: step.name().to_string(),
                     palm: None,
                     description: step.to_string(),
                     needs_simulation: step.needs_simulation(),
@@ -354,7 +365,7 @@ impl PlanFile {
             .collect();
         let part = &task.part;
         Ok(PlanFile {
-            format: PLAN_FORMAT,
+            format: PLAN_FORMAT.to_string(),
             task: TaskJson {
                 name: task.name.clone(),
                 vertices_mm: part

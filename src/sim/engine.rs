@@ -1,0 +1,264 @@
+//! The physics engine: a thin, documented setup of `rapier2d-f64` for a part between palms.
+//!
+//! Everything at this interface is in millimetres, degrees and seconds, in the world frame of
+//! the crate's conventions; inside, rapier works in metres. The settings that matter are the
+//! ones DESIGN section 7 measured, and the sanity tests in `tests/sim.rs` guard them.
+
+use rapier2d_f64::prelude::*;
+
+/// Engine settings: fixed for every plan, and reported with every result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EngineSettings {
+    /// The time step, s. 1 ms: a sticking contact on a palm turning at 10°/s moves 0.17 mrad
+    /// a step, far below the angles we judge.
+    pub dt_s: f64,
+    /// Solver iterations per step. Fewer let a part resting on a turning palm creep.
+    pub solver_iterations: usize,
+    /// rapier's length unit, in metres: the size of a typical object, which scales its
+    /// tolerances. 0.01 suits parts of a few centimetres.
+    pub length_unit_m: f64,
+    /// Gravity, m/s².
+    pub gravity_m_s2: f64,
+    /// How thick a palm is, mm. Only its contact surface matters; the thickness keeps a part
+    /// from tunnelling through it.
+    pub palm_thickness_mm: f64,
+}
+
+impl Default for EngineSettings {
+    fn default() -> Self {
+        EngineSettings {
+            dt_s: 1e-3,
+            solver_iterations: 12,
+            length_unit_m: 0.01,
+            gravity_m_s2: 9.81,
+            palm_thickness_mm: 4.0,
+        }
+    }
+}
+
+/// A pose at the interface: position in mm and an angle in degrees.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose2 {
+    /// mm.
+    pub x_mm: f64,
+    /// mm.
+    pub y_mm: f64,
+    /// Degrees. For a palm: φ, the angle of its contact normal. For the part: θ.
+    pub angle_deg: f64,
+}
+
+impl Pose2 {
+    /// A pose from its parts.
+    pub fn new(x_mm: f64, y_mm: f64, angle_deg: f64) -> Pose2 {
+        Pose2 {
+            x_mm,
+            y_mm,
+            angle_deg,
+        }
+    }
+}
+
+/// The part as the engine sees it: a convex polygon and its mass distribution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartShape {
+    /// Vertices, mm, counter-clockwise, relative to the body's frame origin (the nominal centre
+    /// of mass).
+    pub vertices_mm: Vec<[f64; 2]>,
+    /// The true centre of mass in the same frame, mm: `[0, 0]` unless it is perturbed.
+    pub center_of_mass_mm: [f64; 2],
+}
+
+const MM: f64 = 1e-3;
+
+fn vector_mm(x_mm: f64, y_mm: f64) -> Vector {
+    Vector::new(x_mm * MM, y_mm * MM)
+}
+
+/// A palm (or a fixed incline or table): a thin box whose top face is the contact surface.
+/// Its pose is the centre of that face and the normal angle φ.
+fn palm_box_pose(pose: Pose2, thickness_mm: f64) -> Pose {
+    let phi = pose.angle_deg.to_radians();
+    let (s, c) = phi.sin_cos();
+    let centre = vector_mm(
+        pose.x_mm - c * thickness_mm / 2.0,
+        pose.y_mm - s * thickness_mm / 2.0,
+    );
+    // The box's local +y is the contact normal.
+    Pose::new(centre, phi - std::f64::consts::FRAC_PI_2)
+}
+
+/// A handle to a body in an [`Engine`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BodyId {
+    body: RigidBodyHandle,
+    collider: ColliderHandle,
+}
+
+/// A rapier world for one part and its palms.
+pub struct Engine {
+    world: PhysicsWorld,
+    settings: EngineSettings,
+}
+
+impl std::fmt::Debug for Engine {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Engine")
+            .field("settings", &self.settings)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Engine {
+    /// An empty world with the given settings.
+    pub fn new(settings: &EngineSettings) -> Engine {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::new(0.0, -settings.gravity_m_s2);
+        let p = &mut world.integration_parameters;
+        p.dt = settings.dt_s;
+        p.num_solver_iterations = settings.solver_iterations;
+        p.length_unit = settings.length_unit_m;
+        // With recycling, a contact that barely moves keeps its old points, and a part
+        // sticking to a rotating palm starts slipping about 7° late.
+        p.contact_recycling = false;
+        Engine {
+            world,
+            settings: settings.clone(),
+        }
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &EngineSettings {
+        &self.settings
+    }
+
+    /// Adds the part as a dynamic body at `pose` (its frame origin and θ), with friction
+    /// coefficient 1 so that each contact's coefficient is the palm's (the coefficients
+    /// multiply). Returns `None` if the vertices are not a convex polygon.
+    pub fn add_part(&mut self, part: &PartShape, pose: Pose2) -> Option<BodyId> {
+        let points: Vec<Vector> = part
+            .vertices_mm
+            .iter()
+            .map(|v| vector_mm(v[0], v[1]))
+            .collect();
+        let shape = SharedShape::convex_polyline(points)?;
+        // Areal density 1000 kg/m² (a 1 m thick plate of water); only ratios matter, since
+        // the palms are kinematic.
+        let density = 1000.0;
+        let props = shape.mass_properties(density);
+        let com = vector_mm(part.center_of_mass_mm[0], part.center_of_mass_mm[1]);
+        let shifted = MassProperties::new(com, props.mass(), props.principal_inertia());
+        let body = RigidBodyBuilder::dynamic()
+            .pose(Pose::new(
+                vector_mm(pose.x_mm, pose.y_mm),
+                pose.angle_deg.to_radians(),
+            ))
+            .additional_mass_properties(shifted)
+            .can_sleep(false)
+            .build();
+        let collider = ColliderBuilder::new(shape)
+            .density(0.0)
+            .friction(1.0)
+            .friction_combine_rule(CoefficientCombineRule::Multiply)
+            .restitution(0.0)
+            .restitution_combine_rule(CoefficientCombineRule::Min)
+            .build();
+        let body = self.world.insert_body(body);
+        let collider = self.world.insert_collider(collider, Some(body));
+        Some(BodyId { body, collider })
+    }
+
+    fn add_flat(
+        &mut self,
+        builder: RigidBodyBuilder,
+        length_mm: f64,
+        mu: f64,
+        pose: Pose2,
+    ) -> BodyId {
+        let t = self.settings.palm_thickness_mm;
+        let body = builder.pose(palm_box_pose(pose, t)).build();
+        let collider = ColliderBuilder::cuboid(length_mm * MM / 2.0, t * MM / 2.0)
+            .friction(mu)
+            .friction_combine_rule(CoefficientCombineRule::Multiply)
+            .restitution(0.0)
+            .restitution_combine_rule(CoefficientCombineRule::Min)
+            .build();
+        let body = self.world.insert_body(body);
+        let collider = self.world.insert_collider(collider, Some(body));
+        BodyId { body, collider }
+    }
+
+    /// Adds a palm: a kinematic, position-based flat of usable length `length_mm` and friction
+    /// coefficient `mu`, at `pose` (the centre of its contact surface, and φ).
+    pub fn add_palm(&mut self, length_mm: f64, mu: f64, pose: Pose2) -> BodyId {
+        self.add_flat(
+            RigidBodyBuilder::kinematic_position_based(),
+            length_mm,
+            mu,
+            pose,
+        )
+    }
+
+    /// Adds a fixed flat (an incline or a table), posed like a palm.
+    pub fn add_fixed(&mut self, length_mm: f64, mu: f64, pose: Pose2) -> BodyId {
+        self.add_flat(RigidBodyBuilder::fixed(), length_mm, mu, pose)
+    }
+
+    /// Where a palm should be at the end of the next step.
+    pub fn drive_palm(&mut self, palm: BodyId, pose: Pose2) {
+        let t = self.settings.palm_thickness_mm;
+        if let Some(b) = self.world.bodies.get_mut(palm.body) {
+            b.set_next_kinematic_position(palm_box_pose(pose, t));
+        }
+    }
+
+    /// Teleports a palm (no velocity): for placing it before it touches anything.
+    pub fn place_palm(&mut self, palm: BodyId, pose: Pose2) {
+        let t = self.settings.palm_thickness_mm;
+        if let Some(b) = self.world.bodies.get_mut(palm.body) {
+            b.set_position(palm_box_pose(pose, t), true);
+        }
+    }
+
+    /// Takes a palm out of the world (it is away) or puts it back.
+    pub fn set_present(&mut self, palm: BodyId, present: bool) {
+        if let Some(c) = self.world.colliders.get_mut(palm.collider) {
+            c.set_enabled(present);
+        }
+    }
+
+    /// Changes a flat's friction coefficient.
+    pub fn set_friction(&mut self, flat: BodyId, mu: f64) {
+        if let Some(c) = self.world.colliders.get_mut(flat.collider) {
+            c.set_friction(mu);
+        }
+    }
+
+    /// Advances one step.
+    pub fn step(&mut self) {
+        self.world.step();
+    }
+
+    /// A body's pose: for the part, its frame origin (the nominal centre of mass) and θ.
+    pub fn pose(&self, id: BodyId) -> Pose2 {
+        let p = self.world.bodies[id.body].position();
+        Pose2::new(
+            p.translation.x / MM,
+            p.translation.y / MM,
+            p.rotation.angle().to_degrees(),
+        )
+    }
+
+    /// A body's velocity: mm/s of its frame origin, and °/s.
+    pub fn velocity(&self, id: BodyId) -> Pose2 {
+        let b = &self.world.bodies[id.body];
+        let v = b.velocity_at_point(b.position().translation);
+        Pose2::new(v.x / MM, v.y / MM, b.angvel().to_degrees())
+    }
+
+    /// Whether two bodies are touching (an active contact between their colliders).
+    pub fn touching(&self, a: BodyId, b: BodyId) -> bool {
+        self.world
+            .contact_pair(a.collider, b.collider)
+            .is_some_and(|p| p.has_any_active_contact())
+    }
+}

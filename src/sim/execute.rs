@@ -1,0 +1,465 @@
+//! The executor: runs a plan file's dense trajectory in the engine and judges the outcome.
+//!
+//! The palms follow the trajectory (linearly interpolated between its samples, which are at
+//! most a few tenths of a degree apart), perturbed by a trial's [`Perturbation`]; the part is
+//! a dynamic body placed at the plan's start pose and left to the engine. The executor knows the
+//! plan only through the file: any other simulator could do the same from it.
+
+use std::str::FromStr;
+
+use num_rational::BigRational;
+
+use crate::algebra::to_f64;
+use crate::search::{PlanFile, PoseJson};
+
+use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+
+/// What differs in one trial from the world the plan assumed. Every error is constant over the
+/// trial, as a calibration error would be.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Perturbation {
+    /// Each palm's position error, mm (world x and y).
+    pub palm_offset_mm: [[f64; 2]; 2],
+    /// Each palm's angle error, degrees (about the centre of its contact surface).
+    pub palm_angle_deg: [f64; 2],
+    /// Each palm's true friction coefficient over the planned one.
+    pub friction_scale: [f64; 2],
+    /// Where the part's true centre of mass is, relative to the planned one, mm (part frame).
+    pub com_offset_mm: [f64; 2],
+}
+
+impl Default for Perturbation {
+    /// The nominal world.
+    fn default() -> Self {
+        Perturbation {
+            palm_offset_mm: [[0.0; 2]; 2],
+            palm_angle_deg: [0.0; 2],
+            friction_scale: [1.0; 2],
+            com_offset_mm: [0.0; 2],
+        }
+    }
+}
+
+/// How a plan is executed and judged.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExecuteOptions {
+    /// The engine.
+    pub engine: EngineSettings,
+    /// How long the palms hold still after the trajectory before the outcome is judged, s.
+    pub settle_s: f64,
+    /// During quasi-static steps, the part's pose must stay this close to the plan's, mm.
+    pub track_mm: f64,
+    /// See `track_mm`, degrees.
+    pub track_deg: f64,
+    /// At the end, the goal edge must lie flat on palm 1 within this angle, degrees.
+    pub goal_deg: f64,
+    /// The deliberate squeeze: palm 2 is driven this far along its normal, into the part,
+    /// mm. Statics leaves the internal force between two palms undetermined, and exact
+    /// contact between two position-driven palms gives none; a grip that needs one (a palm
+    /// pressing from above) gets it from this.
+    pub squeeze_mm: f64,
+}
+
+impl Default for ExecuteOptions {
+    fn default() -> Self {
+        ExecuteOptions {
+            engine: EngineSettings::default(),
+            settle_s: 1.0,
+            track_mm: 1.0,
+            track_deg: 1.0,
+            goal_deg: 2.0,
+            squeeze_mm: 0.3,
+        }
+    }
+}
+
+/// The simulated state at one trajectory sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// The part's simulated pose (its nominal centre of mass and θ).
+    pub part: Pose2,
+    /// Whether each palm touches the part.
+    pub touching: [bool; 2],
+}
+
+/// Where the simulated part first left the plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Deviation {
+    /// The step (index into the plan's steps).
+    pub step: usize,
+    /// Its kind, as in the plan file.
+    pub kind: String,
+    /// Time, s.
+    pub t_s: f64,
+    /// Distance of the simulated centre of mass from the planned one, mm.
+    pub error_mm: f64,
+    /// Difference of the orientations, degrees.
+    pub error_deg: f64,
+    /// Why, in words: which contacts were lost.
+    pub why: String,
+}
+
+/// The result of executing a plan once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Execution {
+    /// One simulated sample per trajectory sample.
+    pub samples: Vec<SimSample>,
+    /// The largest tracking error over the quasi-static steps: mm and degrees.
+    pub max_error: (f64, f64),
+    /// The first quasi-static sample where the part was farther from the plan than the
+    /// tolerances, if any.
+    pub first_deviation: Option<Deviation>,
+    /// The part's pose after settling.
+    pub final_pose: Pose2,
+    /// `None` on success; otherwise why the part did not end on its goal edge.
+    pub failure: Option<String>,
+}
+
+impl Execution {
+    /// Whether the part ended resting on palm 1 on the goal edge, palm 1 horizontal.
+    pub fn succeeded(&self) -> bool {
+        self.failure.is_none()
+    }
+}
+
+/// Why a plan file cannot be executed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field}: {reason}")]
+pub struct ExecuteError {
+    /// The plan-file field at fault.
+    pub field: String,
+    /// What is wrong.
+    pub reason: String,
+}
+
+/// How long the squeeze takes to build up or let go, s.
+const SQUEEZE_RAMP_S: f64 = 0.25;
+
+fn number(field: &str, text: &str) -> Result<f64, ExecuteError> {
+    let x = BigRational::from_str(text).map_err(|e| ExecuteError {
+        field: field.to_string(),
+        reason: format!("{text:?} is not an exact number ({e})"),
+    })?;
+    Ok(to_f64(&x))
+}
+
+/// The plan's world in f64: the part relative to its centre of mass, friction, palm lengths.
+struct World {
+    part: PartShape,
+    friction: [f64; 2],
+    palm_length_mm: [f64; 2],
+    goal_edge: usize,
+}
+
+impl World {
+    fn new(plan: &PlanFile) -> Result<World, ExecuteError> {
+        let t = &plan.task;
+        let com = [
+            number("task.center_of_mass_mm[0]", &t.center_of_mass_mm[0])?,
+            number("task.center_of_mass_mm[1]", &t.center_of_mass_mm[1])?,
+        ];
+        let vertices_mm = t
+            .vertices_mm
+            .iter()
+            .enumerate()
+            .map(|(k, v)| {
+                Ok([
+                    number(&format!("task.vertices_mm[{k}][0]"), &v[0])? - com[0],
+                    number(&format!("task.vertices_mm[{k}][1]"), &v[1])? - com[1],
+                ])
+            })
+            .collect::<Result<Vec<_>, ExecuteError>>()?;
+        if t.goal_edge >= vertices_mm.len() {
+            return Err(ExecuteError {
+                field: "task.goal_edge".into(),
+                reason: format!("the part has only {} edges", vertices_mm.len()),
+            });
+        }
+        let per_palm = |name: &str, v: &[String; 2]| -> Result<[f64; 2], ExecuteError> {
+            Ok([
+                number(&format!("task.{name}[0]"), &v[0])?,
+                number(&format!("task.{name}[1]"), &v[1])?,
+            ])
+        };
+        Ok(World {
+            part: PartShape {
+                vertices_mm,
+                center_of_mass_mm: [0.0; 2],
+            },
+            friction: per_palm("friction", &t.friction)?,
+            palm_length_mm: per_palm("palm_length_mm", &t.palm_length_mm)?,
+            goal_edge: t.goal_edge,
+        })
+    }
+}
+
+fn pose(p: &PoseJson) -> Pose2 {
+    Pose2::new(p.x_mm, p.y_mm, p.phi_deg)
+}
+
+/// The difference of two angles in degrees, in (−180, 180].
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(360.0);
+    if d > 180.0 {
+        d - 360.0
+    } else {
+        d
+    }
+}
+
+fn lerp(a: Pose2, b: Pose2, s: f64) -> Pose2 {
+    Pose2::new(
+        a.x_mm + s * (b.x_mm - a.x_mm),
+        a.y_mm + s * (b.y_mm - a.y_mm),
+        a.angle_deg + s * angle_diff(b.angle_deg, a.angle_deg),
+    )
+}
+
+/// Where palm `palm` really goes when the plan says `p`: pressed `press_mm` along its normal,
+/// then off by the trial's errors.
+fn perturbed(p: Pose2, palm: usize, w: &Perturbation, press_mm: f64) -> Pose2 {
+    let press = press_mm;
+    let (s, c) = p.angle_deg.to_radians().sin_cos();
+    Pose2::new(
+        p.x_mm + press * c + w.palm_offset_mm[palm][0],
+        p.y_mm + press * s + w.palm_offset_mm[palm][1],
+        p.angle_deg + w.palm_angle_deg[palm],
+    )
+}
+
+/// Executes a plan file once in the world `w`.
+pub fn execute(
+    plan: &PlanFile,
+    w: &Perturbation,
+    options: &ExecuteOptions,
+) -> Result<Execution, ExecuteError> {
+    let world = World::new(plan)?;
+    let trajectory = &plan.trajectory;
+    let first = trajectory.first().ok_or_else(|| ExecuteError {
+        field: "trajectory".into(),
+        reason: "is empty".into(),
+    })?;
+    let mut engine = Engine::new(&options.engine);
+    let mut part_shape = world.part.clone();
+    part_shape.center_of_mass_mm = w.com_offset_mm;
+    let start = Pose2::new(first.part.x_mm, first.part.y_mm, first.part.theta_deg);
+    let part = engine
+        .add_part(&part_shape, start)
+        .ok_or_else(|| ExecuteError {
+            field: "task.vertices_mm".into(),
+            reason: "is not a convex polygon".into(),
+        })?;
+    let nominal = [&first.palm1, &first.palm2];
+    let palms: [BodyId; 2] = std::array::from_fn(|i| {
+        let at = nominal[i]
+            .as_ref()
+            .map_or(Pose2::new(0.0, -1e4, 90.0), pose);
+        let id = engine.add_palm(
+            world.palm_length_mm[i],
+            world.friction[i] * w.friction_scale[i],
+            perturbed(at, i, w, 0.0),
+        );
+        engine.set_present(id, nominal[i].is_some());
+        id
+    });
+    // The step each sample belongs to.
+    let mut step_of = vec![0; trajectory.len()];
+    let mut k = 0;
+    for (i, s) in step_of.iter_mut().enumerate() {
+        while k + 1 < plan.steps.len() && plan.steps[k].trajectory_end < i {
+            k += 1;
+        }
+        *s = k;
+    }
+    let dt = options.engine.dt_s;
+    // The squeeze holds while both palms grip: from the end of the TILT's catch to the start
+    // of the release, ramped in and out over SQUEEZE_RAMP_S so the palm does not jump.
+    let grip_start = trajectory[plan.steps[0].trajectory_end].t_s;
+    let grip_end = plan
+        .steps
+        .iter()
+        .position(|s| s.kind == "RELEASE")
+        .and_then(|k| k.checked_sub(1))
+        .map_or(f64::INFINITY, |k| {
+            trajectory[plan.steps[k].trajectory_end].t_s
+        });
+    let squeeze = |t: f64| {
+        let ramp = ((t - grip_start) / SQUEEZE_RAMP_S)
+            .min((grip_end - t) / SQUEEZE_RAMP_S)
+            .clamp(0.0, 1.0);
+        options.squeeze_mm * ramp
+    };
+    let mut present = nominal.map(|p| p.is_some());
+    let mut samples = Vec::with_capacity(trajectory.len());
+    let mut max_error = (0.0f64, 0.0f64);
+    let mut first_deviation = None;
+    let mut t = 0.0;
+    let mut step_count: u64 = 0;
+    let record = |engine: &Engine, t_s: f64| SimSample {
+        t_s,
+        part: engine.pose(part),
+        touching: palms.map(|p| engine.touching(part, p)),
+    };
+    samples.push(record(&engine, 0.0));
+    for i in 1..trajectory.len() {
+        let (a, b) = (&trajectory[i - 1], &trajectory[i]);
+        let span = b.t_s - a.t_s;
+        while t < b.t_s - dt / 2.0 {
+            step_count += 1;
+            t = step_count as f64 * dt;
+            let s = if span > 0.0 {
+                ((t - a.t_s) / span).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            for (j, (pa, pb)) in [(&a.palm1, &b.palm1), (&a.palm2, &b.palm2)]
+                .into_iter()
+                .enumerate()
+            {
+                match (pa, pb) {
+                    (Some(pa), Some(pb)) => {
+                        let target = perturbed(
+                            lerp(pose(pa), pose(pb), s),
+                            j,
+                            w,
+                            if j == 1 { squeeze(t) } else { 0.0 },
+                        );
+                        if present[j] {
+                            engine.drive_palm(palms[j], target);
+                        } else {
+                            engine.place_palm(palms[j], target);
+                            engine.set_present(palms[j], true);
+                            present[j] = true;
+                        }
+                    }
+                    _ => {
+                        if present[j] {
+                            engine.set_present(palms[j], false);
+                            present[j] = false;
+                        }
+                    }
+                }
+            }
+            engine.step();
+        }
+        let sim = record(&engine, b.t_s);
+        let step = step_of[i];
+        let s = &plan.steps[step];
+        if !s.needs_simulation {
+            let error_mm = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm);
+            let error_deg = angle_diff(sim.part.angle_deg, b.part.theta_deg).abs();
+            max_error = (max_error.0.max(error_mm), max_error.1.max(error_deg));
+            if first_deviation.is_none()
+                && (error_mm > options.track_mm || error_deg > options.track_deg)
+            {
+                first_deviation = Some(Deviation {
+                    step,
+                    kind: s.kind.clone(),
+                    t_s: b.t_s,
+                    error_mm,
+                    error_deg,
+                    why: why(&sim, [&b.palm1, &b.palm2]),
+                });
+            }
+        }
+        samples.push(sim);
+    }
+    // Hold still and let the part settle.
+    for _ in 0..(options.settle_s / dt).round() as usize {
+        engine.step();
+    }
+    let final_pose = engine.pose(part);
+    let last = trajectory.last().unwrap_or(first);
+    let failure = judge(&engine, part, palms[0], &world, last, options);
+    Ok(Execution {
+        samples,
+        max_error,
+        first_deviation,
+        final_pose,
+        failure,
+    })
+}
+
+/// The contacts at a deviation, in words.
+fn why(sim: &SimSample, palms: [&Option<PoseJson>; 2]) -> String {
+    let lost: Vec<String> = (0..2)
+        .filter(|&i| palms[i].is_some() && !sim.touching[i])
+        .map(|i| format!("palm {}", i + 1))
+        .collect();
+    if lost.is_empty() {
+        "the part slipped or turned while touching its palms".into()
+    } else {
+        format!("the part lost contact with {}", lost.join(" and "))
+    }
+}
+
+/// `None` if the part rests on palm 1 on the goal edge with palm 1 horizontal; otherwise why
+/// not.
+fn judge(
+    engine: &Engine,
+    part: BodyId,
+    palm1: BodyId,
+    world: &World,
+    last: &crate::search::SampleJson,
+    options: &ExecuteOptions,
+) -> Option<String> {
+    let Some(p1) = &last.palm1 else {
+        return Some("palm 1 is away at the end of the trajectory".into());
+    };
+    if angle_diff(p1.phi_deg, 90.0).abs() > 0.5 {
+        return Some(format!(
+            "palm 1 ends at φ₁ = {:.2}°, not horizontal",
+            p1.phi_deg
+        ));
+    }
+    if last.palm2.is_some() {
+        return Some("palm 2 has not left at the end of the trajectory".into());
+    }
+    let p = engine.pose(part);
+    let v = engine.velocity(part);
+    if v.x_mm.hypot(v.y_mm) > 1.0 || v.angle_deg.abs() > 1.0 {
+        return Some(format!(
+            "the part is still moving after {:.1} s ({:.1} mm/s, {:.1}°/s)",
+            options.settle_s,
+            v.x_mm.hypot(v.y_mm),
+            v.angle_deg
+        ));
+    }
+    if !engine.touching(part, palm1) {
+        return Some(format!(
+            "the part fell off palm 1 (it ends at ({:.1}, {:.1}) mm)",
+            p.x_mm, p.y_mm
+        ));
+    }
+    // The edge whose outward normal points most nearly down is the one it rests on.
+    let n = world.part.vertices_mm.len();
+    let down = |k: usize| {
+        let (a, b) = (
+            world.part.vertices_mm[k],
+            world.part.vertices_mm[(k + 1) % n],
+        );
+        // Counter-clockwise vertices: the outward normal of edge (a → b) is (dy, −dx).
+        let edge_deg = (b[1] - a[1]).atan2(b[0] - a[0]).to_degrees() + p.angle_deg;
+        // The outward normal points down exactly when the edge runs along +x.
+        angle_diff(edge_deg, 0.0).abs()
+    };
+    let rests_on = (0..n)
+        .min_by(|&a, &b| down(a).total_cmp(&down(b)))
+        .unwrap_or(0);
+    if rests_on != world.goal_edge {
+        return Some(format!(
+            "the part rests on edge {rests_on}, not the goal edge {}",
+            world.goal_edge
+        ));
+    }
+    let tilt = down(world.goal_edge);
+    if tilt > options.goal_deg {
+        return Some(format!(
+            "the goal edge is {tilt:.1}° from flat on palm 1 (tolerance {}°)",
+            options.goal_deg
+        ));
+    }
+    None
+}

@@ -1,0 +1,15 @@
+//! Execution in a physics engine (DESIGN section 7): plans run in `rapier2d-f64`, with both
+//! palms as kinematic, position-based bodies driven along the plan's dense trajectory and the
+//! part as a dynamic body that knows nothing of the planner.
+//!
+//! - [`engine`]: the engine setup (settings DESIGN section 7 measured) at a millimetre and
+//!   degree interface.
+//! - [`execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
+
+pub mod engine;
+pub mod execute;
+
+pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+pub use execute::{
+    execute, Deviation, ExecuteError, ExecuteOptions, Execution, Perturbation, SimSample,
+};
