@@ -6,12 +6,14 @@ mod classify;
 mod decompose;
 mod events;
 mod plan;
+mod verify;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use twopalm::search::PlanOptions;
+use twopalm::sim::{ExecuteOptions, PerturbationModel};
 
 /// Certified nonprehensile two-palm manipulation.
 ///
@@ -129,6 +131,45 @@ enum Command {
         #[arg(long)]
         friction_factor: Option<String>,
     },
+    /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
+    /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
+    /// perturbed from a seeded generator. Prints whether the nominal run ends on the goal
+    /// edge, where it first left the plan, the Monte Carlo success rate with its 95% confidence
+    /// interval and the failure modes, and writes a JSON report.
+    ///
+    /// Exit codes: 0 the nominal run succeeded (and the rate meets --min-success), 1 bad input,
+    /// 2 usage error, 3 the plan fails in the nominal world or below --min-success.
+    Verify {
+        /// The plan file (from `twopalm plan`).
+        plan: PathBuf,
+        /// How many perturbed trials to run (in parallel over the cores).
+        #[arg(long, default_value_t = 100)]
+        trials: usize,
+        /// The seed: the same seed gives the same trials.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Where to write the report [default: NAME.verify.json beside the plan].
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// Standard deviation of each palm's position error, per axis, mm.
+        #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().palm_position_sigma_mm, value_parser = non_negative)]
+        palm_position_sigma_mm: f64,
+        /// Standard deviation of each palm's angle error, degrees.
+        #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().palm_angle_sigma_deg, value_parser = non_negative)]
+        palm_angle_sigma_deg: f64,
+        /// Each palm's friction is scaled by a factor uniform in 1 ± this.
+        #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().friction_spread, value_parser = non_negative)]
+        friction_spread: f64,
+        /// Standard deviation of the centre of mass's displacement, per axis, mm.
+        #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().com_sigma_mm, value_parser = non_negative)]
+        com_sigma_mm: f64,
+        /// While both palms grip, palm 2 presses this far into the part, mm (0 to 2).
+        #[arg(long, allow_hyphen_values = true, default_value_t = ExecuteOptions::default().squeeze_mm, value_parser = non_negative)]
+        squeeze_mm: f64,
+        /// Exit 3 when the success rate is below this fraction (0 to 1).
+        #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
+        min_success: Option<f64>,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -198,6 +239,40 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
+        Command::Verify {
+            plan,
+            trials,
+            seed,
+            report,
+            palm_position_sigma_mm,
+            palm_angle_sigma_deg,
+            friction_spread,
+            com_sigma_mm,
+            squeeze_mm,
+            min_success,
+        } => {
+            let req = verify::Request {
+                plan,
+                trials,
+                seed,
+                report,
+                model: PerturbationModel {
+                    palm_position_sigma_mm,
+                    palm_angle_sigma_deg,
+                    friction_spread,
+                    com_sigma_mm,
+                },
+                squeeze_mm,
+                min_success,
+            };
+            match verify::run(&req) {
+                Err(e @ verify::Failure::Falls(_)) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(3);
+                }
+                other => other.map_err(Into::into),
+            }
+        }
         Command::Plan {
             task,
             out,

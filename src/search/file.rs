@@ -12,7 +12,9 @@ use serde::{Deserialize, Serialize};
 use crate::algebra::Angle;
 use crate::arrangement::angle_text;
 use crate::mechanics::{ContactKind, StaticLabel};
-use crate::task::Task;
+use crate::task::{Task, TaskError};
+use num_rational::BigRational;
+use num_traits::Signed;
 
 use super::motion::{Certificate, Config, MotionKind};
 use super::plan::{Plan, ReleaseMode, Step};
@@ -384,6 +386,129 @@ impl PlanFile {
             frames,
             trajectory,
         })
+    }
+
+    /// Reads a plan file from JSON and checks that it is complete and consistent enough to
+    /// execute: the format, the task's numbers, the steps' trajectory indices, and a
+    /// trajectory whose times start at 0 and never decrease and whose poses are finite. Errors
+    /// name the field, as task errors do.
+    ///
+    /// It does not re-certify the steps: that needs the exact plan, which `plan` checks before
+    /// it writes the file.
+    pub fn from_json(text: &str) -> Result<PlanFile, TaskError> {
+        let plan: PlanFile = crate::task::parse_json(text)?;
+        plan.validate()?;
+        Ok(plan)
+    }
+
+    /// [`PlanFile::from_json`] from a file.
+    pub fn load(path: &std::path::Path) -> Result<PlanFile, TaskError> {
+        PlanFile::from_json(&crate::task::read_file(path)?)
+    }
+
+    fn validate(&self) -> Result<(), TaskError> {
+        let bad = |field: String, reason: String| Err(TaskError::Invalid { field, reason });
+        if self.format != PLAN_FORMAT {
+            return bad(
+                "format".into(),
+                format!("is {:?}; this program reads {PLAN_FORMAT:?}", self.format),
+            );
+        }
+        let t = &self.task;
+        let exact = |field: String, text: &str| -> Result<BigRational, TaskError> {
+            text.parse::<BigRational>().map_err(|e| TaskError::Invalid {
+                field,
+                reason: format!("{text:?} is not an exact number ({e})"),
+            })
+        };
+        if t.vertices_mm.len() < 3 {
+            return bad(
+                "task.vertices_mm".into(),
+                "needs at least 3 vertices".into(),
+            );
+        }
+        for (k, v) in t.vertices_mm.iter().enumerate() {
+            for (c, x) in v.iter().enumerate() {
+                exact(format!("task.vertices_mm[{k}][{c}]"), x)?;
+            }
+        }
+        for (c, x) in t.center_of_mass_mm.iter().enumerate() {
+            exact(format!("task.center_of_mass_mm[{c}]"), x)?;
+        }
+        for (name, v) in [
+            ("friction", &t.friction),
+            ("palm_length_mm", &t.palm_length_mm),
+        ] {
+            for (i, x) in v.iter().enumerate() {
+                if !exact(format!("task.{name}[{i}]"), x)?.is_positive() {
+                    return bad(format!("task.{name}[{i}]"), format!("{x} is not positive"));
+                }
+            }
+        }
+        let n = t.vertices_mm.len();
+        for (name, k) in [("start_edge", t.start_edge), ("goal_edge", t.goal_edge)] {
+            if k >= n {
+                return bad(
+                    format!("task.{name}"),
+                    format!("{k}, but the part has {n} edges"),
+                );
+            }
+        }
+        if self.steps.is_empty() {
+            return bad("steps".into(), "is empty".into());
+        }
+        let len = self.trajectory.len();
+        let mut before = None;
+        for (k, s) in self.steps.iter().enumerate() {
+            let end = s.trajectory_end;
+            if end >= len || before.is_some_and(|b| end <= b) {
+                return bad(
+                    format!("steps[{k}].trajectory_end"),
+                    format!(
+                        "{end} is not after the previous step's end and inside the \
+                         {len}-sample trajectory"
+                    ),
+                );
+            }
+            before = Some(end);
+        }
+        if before != Some(len - 1) {
+            return bad(
+                "trajectory".into(),
+                format!("has {len} samples but the last step ends at sample {before:?}"),
+            );
+        }
+        let mut last_t = 0.0;
+        for (i, s) in self.trajectory.iter().enumerate() {
+            let field = |f: &str| format!("trajectory[{i}].{f}");
+            if !s.t_s.is_finite() || s.t_s < last_t || (i == 0 && s.t_s != 0.0) {
+                return bad(
+                    field("t_s"),
+                    format!(
+                        "{} breaks a clock that starts at 0 and never goes back",
+                        s.t_s
+                    ),
+                );
+            }
+            last_t = s.t_s;
+            let poses = [
+                (
+                    "palm1",
+                    s.palm1.as_ref().map(|p| [p.x_mm, p.y_mm, p.phi_deg]),
+                ),
+                (
+                    "palm2",
+                    s.palm2.as_ref().map(|p| [p.x_mm, p.y_mm, p.phi_deg]),
+                ),
+                ("part", Some([s.part.x_mm, s.part.y_mm, s.part.theta_deg])),
+            ];
+            for (name, p) in poses {
+                if p.is_some_and(|p| p.iter().any(|x| !x.is_finite() || x.abs() > 1e6)) {
+                    return bad(field(name), "has a pose beyond 1 km or 10⁶°".into());
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Pretty JSON with a final newline.

@@ -7,7 +7,7 @@
 use rapier2d_f64::prelude::*;
 
 /// Engine settings: fixed for every plan, and reported with every result.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct EngineSettings {
     /// The time step, s. 1 ms: a sticking contact on a palm turning at 10°/s moves 0.17 mrad
     /// a step, far below the angles we judge.
@@ -37,7 +37,7 @@ impl Default for EngineSettings {
 }
 
 /// A pose at the interface: position in mm and an angle in degrees.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Pose2 {
     /// mm.
     pub x_mm: f64,

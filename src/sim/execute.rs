@@ -85,7 +85,7 @@ pub struct SimSample {
 }
 
 /// Where the simulated part first left the plan.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Deviation {
     /// The step (index into the plan's steps).
     pub step: usize,
@@ -114,7 +114,7 @@ pub struct Execution {
     /// The part's pose after settling.
     pub final_pose: Pose2,
     /// `None` on success; otherwise why the part did not end on its goal edge.
-    pub failure: Option<String>,
+    pub failure: Option<Failure>,
 }
 
 impl Execution {
@@ -133,6 +133,9 @@ pub struct ExecuteError {
     /// What is wrong.
     pub reason: String,
 }
+
+/// A part this far from its planned position, mm, has fallen away from the palms.
+const LOST_MM: f64 = 100.0;
 
 /// How long the squeeze takes to build up or let go, s.
 const SQUEEZE_RAMP_S: f64 = 0.25;
@@ -364,7 +367,18 @@ pub fn execute(
                 });
             }
         }
+        let lost = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm) > LOST_MM;
         samples.push(sim);
+        if lost {
+            // Nothing the palms do can bring it back: stop simulating a free fall.
+            return Ok(Execution {
+                final_pose: engine.pose(part),
+                samples,
+                max_error,
+                first_deviation,
+                failure: Some(Failure::Lost { step, t_s: b.t_s }),
+            });
+        }
     }
     // Hold still and let the part settle.
     for _ in 0..(options.settle_s / dt).round() as usize {
@@ -395,6 +409,75 @@ fn why(sim: &SimSample, palms: [&Option<PoseJson>; 2]) -> String {
     }
 }
 
+/// Why the part did not end resting on palm 1 on its goal edge.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Failure {
+    /// The part fell away from the palms during the trajectory.
+    #[error("the part fell away from the palms in step {step} (t = {t_s:.2} s)")]
+    Lost {
+        /// The step.
+        step: usize,
+        /// When it was first 100 mm from its planned position, s.
+        t_s: f64,
+    },
+    /// The trajectory ends with palm 1 away.
+    #[error("palm 1 is away at the end of the trajectory")]
+    PalmOneAway,
+    /// The trajectory ends with palm 1 not horizontal.
+    #[error("palm 1 ends at φ₁ = {phi_deg:.2}°, not horizontal")]
+    PalmOneTilted {
+        /// φ₁ at the end, degrees.
+        phi_deg: f64,
+    },
+    /// The trajectory ends with palm 2 still there.
+    #[error("palm 2 has not left at the end of the trajectory")]
+    PalmTwoStays,
+    /// The part had not come to rest after settling.
+    #[error("the part is still moving after settling ({speed_mm_s:.1} mm/s, {turn_deg_s:.1}°/s)")]
+    StillMoving {
+        /// mm/s.
+        speed_mm_s: f64,
+        /// °/s.
+        turn_deg_s: f64,
+    },
+    /// The part does not touch palm 1.
+    #[error("the part fell off palm 1 (it ends at ({x_mm:.1}, {y_mm:.1}) mm)")]
+    FellOff {
+        /// Where it ended, mm.
+        x_mm: f64,
+        /// See `x_mm`.
+        y_mm: f64,
+    },
+    /// The part rests on another edge.
+    #[error("the part rests on edge {edge}, not the goal edge")]
+    WrongEdge {
+        /// The edge it rests on.
+        edge: usize,
+    },
+    /// The goal edge is down but not flat on palm 1.
+    #[error("the goal edge is {deg:.1}° from flat on palm 1")]
+    GoalTilted {
+        /// Degrees.
+        deg: f64,
+    },
+}
+
+impl Failure {
+    /// A short name of the kind of failure, for counting failure modes.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Failure::Lost { .. } => "fell away",
+            Failure::PalmOneAway => "palm 1 away",
+            Failure::PalmOneTilted { .. } => "palm 1 not horizontal",
+            Failure::PalmTwoStays => "palm 2 stays",
+            Failure::StillMoving { .. } => "still moving",
+            Failure::FellOff { .. } => "fell off palm 1",
+            Failure::WrongEdge { .. } => "wrong edge",
+            Failure::GoalTilted { .. } => "goal edge not flat",
+        }
+    }
+}
+
 /// `None` if the part rests on palm 1 on the goal edge with palm 1 horizontal; otherwise why
 /// not.
 fn judge(
@@ -404,34 +487,31 @@ fn judge(
     world: &World,
     last: &crate::search::SampleJson,
     options: &ExecuteOptions,
-) -> Option<String> {
+) -> Option<Failure> {
     let Some(p1) = &last.palm1 else {
-        return Some("palm 1 is away at the end of the trajectory".into());
+        return Some(Failure::PalmOneAway);
     };
     if angle_diff(p1.phi_deg, 90.0).abs() > 0.5 {
-        return Some(format!(
-            "palm 1 ends at φ₁ = {:.2}°, not horizontal",
-            p1.phi_deg
-        ));
+        return Some(Failure::PalmOneTilted {
+            phi_deg: p1.phi_deg,
+        });
     }
     if last.palm2.is_some() {
-        return Some("palm 2 has not left at the end of the trajectory".into());
+        return Some(Failure::PalmTwoStays);
     }
     let p = engine.pose(part);
     let v = engine.velocity(part);
     if v.x_mm.hypot(v.y_mm) > 1.0 || v.angle_deg.abs() > 1.0 {
-        return Some(format!(
-            "the part is still moving after {:.1} s ({:.1} mm/s, {:.1}°/s)",
-            options.settle_s,
-            v.x_mm.hypot(v.y_mm),
-            v.angle_deg
-        ));
+        return Some(Failure::StillMoving {
+            speed_mm_s: v.x_mm.hypot(v.y_mm),
+            turn_deg_s: v.angle_deg,
+        });
     }
     if !engine.touching(part, palm1) {
-        return Some(format!(
-            "the part fell off palm 1 (it ends at ({:.1}, {:.1}) mm)",
-            p.x_mm, p.y_mm
-        ));
+        return Some(Failure::FellOff {
+            x_mm: p.x_mm,
+            y_mm: p.y_mm,
+        });
     }
     // The edge whose outward normal points most nearly down is the one it rests on.
     let n = world.part.vertices_mm.len();
@@ -440,26 +520,17 @@ fn judge(
             world.part.vertices_mm[k],
             world.part.vertices_mm[(k + 1) % n],
         );
-        // Counter-clockwise vertices: the outward normal of edge (a → b) is (dy, −dx).
+        // Counter-clockwise vertices: an edge's outward normal points down exactly when the
+        // edge runs along +x.
         let edge_deg = (b[1] - a[1]).atan2(b[0] - a[0]).to_degrees() + p.angle_deg;
-        // The outward normal points down exactly when the edge runs along +x.
         angle_diff(edge_deg, 0.0).abs()
     };
     let rests_on = (0..n)
         .min_by(|&a, &b| down(a).total_cmp(&down(b)))
         .unwrap_or(0);
     if rests_on != world.goal_edge {
-        return Some(format!(
-            "the part rests on edge {rests_on}, not the goal edge {}",
-            world.goal_edge
-        ));
+        return Some(Failure::WrongEdge { edge: rests_on });
     }
     let tilt = down(world.goal_edge);
-    if tilt > options.goal_deg {
-        return Some(format!(
-            "the goal edge is {tilt:.1}° from flat on palm 1 (tolerance {}°)",
-            options.goal_deg
-        ));
-    }
-    None
+    (tilt > options.goal_deg).then_some(Failure::GoalTilted { deg: tilt })
 }

@@ -1,0 +1,232 @@
+//! `twopalm verify`: execute a plan file in the physics engine, once in the nominal world and
+//! then in many perturbed ones, and report how often the part ends on its goal edge.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use twopalm::search::PlanFile;
+use twopalm::sim::{
+    execute, failure_mode, monte_carlo, Deviation, EngineSettings, ExecuteError, ExecuteOptions,
+    Perturbation, PerturbationModel, Study,
+};
+use twopalm::task::TaskError;
+
+/// The format name and version of a verification report.
+const REPORT_FORMAT: &str = "twopalm-verify/1";
+
+/// What `verify` was asked for.
+pub(crate) struct Request {
+    pub(crate) plan: PathBuf,
+    pub(crate) trials: usize,
+    pub(crate) seed: u64,
+    pub(crate) report: Option<PathBuf>,
+    pub(crate) model: PerturbationModel,
+    pub(crate) squeeze_mm: f64,
+    pub(crate) min_success: Option<f64>,
+}
+
+/// Why `verify` failed.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum Failure {
+    /// The plan file is bad.
+    #[error("{0}")]
+    Plan(#[from] TaskError),
+    /// The plan file cannot be executed.
+    #[error("{0}")]
+    Execute(#[from] ExecuteError),
+    /// A parameter is out of range.
+    #[error("{0}")]
+    Parameter(String),
+    /// The plan did not execute well enough: the nominal run failed, or the success rate is
+    /// below `--min-success`.
+    #[error("{0}")]
+    Falls(String),
+    /// The report could not be written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// Where.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+/// The nominal execution in a report.
+#[derive(Serialize)]
+struct Nominal {
+    success: bool,
+    failure: Option<String>,
+    max_error_mm: f64,
+    max_error_deg: f64,
+    first_deviation: Option<Deviation>,
+}
+
+/// The report file.
+#[derive(Serialize)]
+struct Report<'a> {
+    format: &'static str,
+    plan: String,
+    task: &'a str,
+    engine: &'a EngineSettings,
+    settle_s: f64,
+    track_mm: f64,
+    track_deg: f64,
+    goal_deg: f64,
+    nominal: Nominal,
+    monte_carlo: &'a Study,
+}
+
+fn percent(x: f64) -> String {
+    format!("{:.1}%", 100.0 * x)
+}
+
+fn report_path(req: &Request) -> PathBuf {
+    req.report.clone().unwrap_or_else(|| {
+        let stem = req
+            .plan
+            .file_name()
+            .and_then(|n| n.to_str())
+            .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
+            .unwrap_or("plan");
+        req.plan.with_file_name(format!("{stem}.verify.json"))
+    })
+}
+
+fn write(path: &Path, text: &str) -> Result<(), Failure> {
+    std::fs::write(path, text).map_err(|source| Failure::Write {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+pub(crate) fn run(req: &Request) -> Result<(), Failure> {
+    req.model.validate().map_err(Failure::Parameter)?;
+    if !(req.squeeze_mm.is_finite() && (0.0..=2.0).contains(&req.squeeze_mm)) {
+        return Err(Failure::Parameter(format!(
+            "--squeeze-mm: {} is not between 0 and 2 mm",
+            req.squeeze_mm
+        )));
+    }
+    let plan = PlanFile::load(&req.plan)?;
+    let options = ExecuteOptions {
+        squeeze_mm: req.squeeze_mm,
+        ..ExecuteOptions::default()
+    };
+    let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
+    let e = &options.engine;
+    eprintln!(
+        "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
+         {} solver iterations, squeeze {} mm",
+        req.plan.display(),
+        plan.task.name,
+        plan.steps.len(),
+        e.dt_s * 1e3,
+        e.solver_iterations,
+        options.squeeze_mm,
+    );
+    let started = Instant::now();
+    let nominal = execute(&plan, &Perturbation::default(), &options)?;
+    let mut text = String::new();
+    match &nominal.failure {
+        None => text.push_str("nominal world: the part ends on its goal edge\n"),
+        Some(f) => text.push_str(&format!("nominal world: FAILS: {f}\n")),
+    }
+    text.push_str(&format!(
+        "  largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
+        nominal.max_error.0, nominal.max_error.1
+    ));
+    if let Some(d) = &nominal.first_deviation {
+        text.push_str(&format!(
+            "  first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
+             {:.2} mm, {:.2}°; {}\n",
+            options.track_mm,
+            options.track_deg,
+            d.step,
+            d.kind,
+            d.t_s,
+            d.error_mm,
+            d.error_deg,
+            d.why
+        ));
+    }
+    let bar = ProgressBar::new(req.trials as u64).with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let done = AtomicUsize::new(0);
+    let study = monte_carlo(&plan, &req.model, req.trials, req.seed, &options, &|| {
+        done.fetch_add(1, Ordering::Relaxed);
+        bar.inc(1);
+    })?;
+    bar.finish_and_clear();
+    let m = &req.model;
+    text.push_str(&format!(
+        "{} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre of \
+         mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
+        study.trials,
+        study.seed,
+        m.palm_position_sigma_mm,
+        m.palm_angle_sigma_deg,
+        percent(m.friction_spread),
+        m.com_sigma_mm,
+        study.successes,
+        percent(study.rate()),
+        percent(study.ci95.0),
+        percent(study.ci95.1),
+    ));
+    if !study.modes.is_empty() {
+        text.push_str("failure modes (where the part first left the plan):\n");
+        for (mode, count) in &study.modes {
+            text.push_str(&format!("  {count:>5}  {mode}\n"));
+        }
+    }
+    let path = report_path(req);
+    let report = Report {
+        format: REPORT_FORMAT,
+        plan: req.plan.display().to_string(),
+        task: &plan.task.name,
+        engine: &options.engine,
+        settle_s: options.settle_s,
+        track_mm: options.track_mm,
+        track_deg: options.track_deg,
+        goal_deg: options.goal_deg,
+        nominal: Nominal {
+            success: nominal.succeeded(),
+            failure: nominal.failure.as_ref().map(ToString::to_string),
+            max_error_mm: nominal.max_error.0,
+            max_error_deg: nominal.max_error.1,
+            first_deviation: nominal.first_deviation.clone(),
+        },
+        monte_carlo: &study,
+    };
+    let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
+    json.push('\n');
+    write(&path, &json)?;
+    text.push_str(&format!(
+        "wrote {} ({} executions in {:.1} s on {} threads)\n",
+        path.display(),
+        study.trials + 1,
+        started.elapsed().as_secs_f64(),
+        rayon::current_num_threads()
+    ));
+    super::emit(&text);
+    if let Some(f) = &nominal.failure {
+        return Err(Failure::Falls(format!(
+            "the plan fails in the nominal world ({}): {f}",
+            failure_mode(&nominal).unwrap_or_default()
+        )));
+    }
+    if let Some(min) = req.min_success {
+        if study.rate() < min {
+            return Err(Failure::Falls(format!(
+                "the success rate {} is below --min-success {}",
+                percent(study.rate()),
+                percent(min)
+            )));
+        }
+    }
+    Ok(())
+}
