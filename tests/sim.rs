@@ -95,3 +95,36 @@ fn tilting_palm_starts_the_part_slipping_at_the_friction_angle() {
         );
     }
 }
+
+/// A block carried on a palm turning at the planner's 10°/s must stay flush on it: with
+/// rapier's default soft contacts it sinks about 0.5 mm into the palm and lags 0.3° behind it,
+/// more than the tracking tolerances allow.
+#[test]
+fn a_part_carried_on_a_turning_palm_stays_flush() {
+    let settings = EngineSettings::default();
+    let mut e = Engine::new(&settings);
+    let mu = 0.81; // far above the 10° reached, so the block sticks
+    let palm = e.add_palm(200.0, mu, Pose2::new(0.0, 0.0, 90.0));
+    let part = e.add_part(&block(), block_on(0.0)).unwrap();
+    let (mut worst_sink, mut worst_lag) = (0.0f64, 0.0f64);
+    for k in 1..=1000 {
+        let alpha = 10.0 * k as f64 * settings.dt_s;
+        e.drive_palm(palm, Pose2::new(0.0, 0.0, 90.0 - alpha));
+        e.step();
+        let p = e.pose(part);
+        let a = alpha.to_radians();
+        // Height of the centre above the palm surface: 5 mm when flush and not sunk.
+        let height = p.x_mm * a.sin() + p.y_mm * a.cos();
+        worst_sink = worst_sink.max(5.0 - height);
+        worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
+    }
+    eprintln!("sank {worst_sink:.5} mm, lagged {worst_lag:.5}°");
+    assert!(
+        worst_sink < 0.01,
+        "the block sank {worst_sink} mm into the palm"
+    );
+    assert!(
+        worst_lag < 0.01,
+        "the block lagged {worst_lag}° behind the palm"
+    );
+}

@@ -19,6 +19,13 @@ pub struct EngineSettings {
     pub length_unit_m: f64,
     /// Gravity, m/s².
     pub gravity_m_s2: f64,
+    /// The natural frequency of rapier's soft contact constraint, Hz. rapier's default
+    /// (30 Hz, 60 Hz against fixed or kinematic bodies, damping ratio 10) resolves a
+    /// penetration over about 50 ms, so a palm turning at 10°/s sinks 0.5 mm into the part it
+    /// carries and tilts it 0.3° against the palm. At 1000 Hz the penetration is below 1 µm.
+    pub contact_natural_frequency_hz: f64,
+    /// The damping ratio of the soft contact constraint (1: critically damped).
+    pub contact_damping_ratio: f64,
     /// How thick a palm is, mm. Only its contact surface matters; the thickness keeps a part
     /// from tunnelling through it.
     pub palm_thickness_mm: f64,
@@ -31,6 +38,8 @@ impl Default for EngineSettings {
             solver_iterations: 12,
             length_unit_m: 0.01,
             gravity_m_s2: 9.81,
+            contact_natural_frequency_hz: 1000.0,
+            contact_damping_ratio: 1.0,
             palm_thickness_mm: 4.0,
         }
     }
@@ -120,6 +129,10 @@ impl Engine {
         // With recycling, a contact that barely moves keeps its old points, and a part
         // sticking to a rotating palm starts slipping about 7° late.
         p.contact_recycling = false;
+        for soft in [&mut p.contact_softness, &mut p.static_contact_softness] {
+            soft.natural_frequency = settings.contact_natural_frequency_hz;
+            soft.damping_ratio = settings.contact_damping_ratio;
+        }
         Engine {
             world,
             settings: settings.clone(),

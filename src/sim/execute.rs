@@ -54,9 +54,11 @@ pub struct ExecuteOptions {
     /// At the end, the goal edge must lie flat on palm 1 within this angle, degrees.
     pub goal_deg: f64,
     /// The deliberate squeeze: palm 2 is driven this far along its normal, into the part,
-    /// mm. Statics leaves the internal force between two palms undetermined, and exact
-    /// contact between two position-driven palms gives none; a grip that needs one (a palm
-    /// pressing from above) gets it from this.
+    /// mm, while both palms grip. Statics leaves the internal force between two palms
+    /// undetermined, and exact contact between two position-driven palms gives none. Default
+    /// 0: with stiff contacts (see [`EngineSettings::contact_natural_frequency_hz`]) a few
+    /// micrometres already press with many times the part's weight, and no squeeze we tried
+    /// (1 µm to 0.3 mm) made the paper plans execute further.
     pub squeeze_mm: f64,
 }
 
@@ -68,7 +70,7 @@ impl Default for ExecuteOptions {
             track_mm: 1.0,
             track_deg: 1.0,
             goal_deg: 2.0,
-            squeeze_mm: 0.3,
+            squeeze_mm: 0.0,
         }
     }
 }
