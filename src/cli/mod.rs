@@ -130,6 +130,11 @@ enum Command {
         /// no SLIDEs).
         #[arg(long)]
         friction_factor: Option<String>,
+        /// Also run every candidate step in the physics engine (rapier2d-f64) from rest at its
+        /// planned start, and build only on steps the part really follows (within 1 mm and
+        /// 1°; dynamic steps at their settled end).
+        #[arg(long)]
+        simulate: bool,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -284,6 +289,7 @@ pub(crate) fn main() -> ExitCode {
             paper_workspace,
             margin_deg,
             friction_factor,
+            simulate,
         } => {
             let mut options = PlanOptions {
                 max_expansions,
@@ -302,6 +308,7 @@ pub(crate) fn main() -> ExitCode {
                 options,
                 margin_deg,
                 friction_factor,
+                simulate,
             };
             match plan::run(&req) {
                 Err(e @ plan::Failure::NoPlan(_)) => {

@@ -7,7 +7,8 @@ use std::time::Instant;
 use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
 use twopalm::render::filmstrip_svg;
-use twopalm::search::{check_plan, plan, PlanError, PlanFile, PlanOptions};
+use twopalm::search::{check_plan, plan, plan_judged, PlanError, PlanFile, PlanOptions};
+use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
 
 /// The paper's Figure 3 task, planned when no task file is given.
@@ -23,6 +24,8 @@ pub(crate) struct Request {
     pub(crate) margin_deg: Option<String>,
     /// See `margin_deg`.
     pub(crate) friction_factor: Option<String>,
+    /// Whether every step must also execute in the physics engine.
+    pub(crate) simulate: bool,
 }
 
 /// Why `plan` failed.
@@ -84,7 +87,15 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]
     );
     let started = Instant::now();
-    let found = plan(&task, &req.options)?;
+    let found = if req.simulate {
+        plan_judged(
+            &task,
+            &req.options,
+            &SimJudge::new(&task, &ExecuteOptions::default()),
+        )?
+    } else {
+        plan(&task, &req.options)?
+    };
     let planned = started.elapsed();
     check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
@@ -100,17 +111,27 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     write(&svg, &filmstrip_svg(&task, &file))?;
     let s = &found.stats;
     let mut text = format!(
-        "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices)\n",
+        "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
         task.name,
         found.steps.len(),
         planned.as_secs_f64(),
         s.expanded,
         s.reached,
         s.certified,
-        s.slices
+        s.slices,
+        if req.simulate {
+            format!(
+                "; {} steps simulated, {} rejected",
+                s.judged, s.rejected
+            )
+        } else {
+            String::new()
+        }
     );
     for (k, step) in found.steps.iter().enumerate() {
-        let dynamic = if step.needs_simulation() {
+        let dynamic = if step.needs_simulation() && req.simulate {
+            "  [dynamic: confirmed in simulation]"
+        } else if step.needs_simulation() {
             "  [dynamic: to be confirmed in simulation]"
         } else {
             ""

@@ -26,10 +26,10 @@ pub use motion::{
     MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, keeps_margin, plan, Plan, PlanError, PlanOptions, PlanRejection, ReleaseMode,
-    SearchStats, Step,
+    check_plan, keeps_margin, plan, plan_judged, AcceptAll, Plan, PlanError, PlanOptions,
+    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge,
 };
 pub use world::{
     Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,
-    MAX_TURN_DEG_S, RETREAT_MM, SUB_STEP_DEG, SUB_STEP_MM,
+    MAX_TURN_DEG_S, RETREAT_MM, SETTLE_S, SUB_STEP_DEG, SUB_STEP_MM,
 };

@@ -38,7 +38,7 @@ use crate::task::Task;
 
 use super::events::{resting_orientation, SliceStack};
 use super::motion::{check, Certificate, Certifier, Config, Motion, MotionKind, Rejection};
-use super::world::{Kinematics, State, Violation, CLEARANCE_MM};
+use super::world::{Kinematics, Sample, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -268,6 +268,32 @@ pub struct SearchStats {
     pub certified: usize,
     /// Slices of the stack.
     pub slices: usize,
+    /// Candidate steps the [`StepJudge`] ran, and those it rejected.
+    pub judged: usize,
+    /// See `judged`.
+    pub rejected: usize,
+}
+
+/// An outside judge of candidate steps. The planner certifies the statics and geometry of
+/// every step itself; a judge adds what only simulation can say: whether the part, starting
+/// at rest where the plan has it, really follows the planned trajectory. The physics engine
+/// implements it (`sim::SimJudge`); the planner asks it lazily, once per configuration it
+/// is about to expand and once per release it is about to accept.
+pub trait StepJudge {
+    /// Whether `steps` keep the part on its planned trajectory. `samples` are their samples
+    /// in order (the first is the start, at rest), and `ends[k]` is the index of step `k`'s
+    /// last sample.
+    fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool;
+}
+
+/// The judge that accepts every step: planning by statics and geometry alone.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AcceptAll;
+
+impl StepJudge for AcceptAll {
+    fn accepts(&self, _: &[Step], _: &[Sample], _: &[usize]) -> bool {
+        true
+    }
 }
 
 /// Why there is no plan.
@@ -288,8 +314,9 @@ pub enum PlanError {
     /// The search ran out of configurations or of budget without reaching a release.
     #[error(
         "no plan: the search expanded {} configurations ({} reached, {} motions certified, \
-         {} slices, {} catches){}",
+         {} slices, {} catches{}){}",
         .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        if .stats.judged > 0 { format!(", {} of {} simulated steps rejected", .stats.rejected, .stats.judged) } else { String::new() },
         if *.exhausted { "; every reachable equilibrium region was explored, so no sequence of \
          these primitives turns the part: friction is likely too low to hold it while it turns" }
         else { "; the expansion budget ran out" }
@@ -466,6 +493,8 @@ impl Outcomes {
 
 /// A search node: a configuration, where everything is, and how it was reached.
 struct Node {
+    /// Its key in the search's `seen` set.
+    key: String,
     /// Primitives from the start.
     depth: usize,
     config: Config,
@@ -548,7 +577,36 @@ fn placed(
     }
 }
 
-/// Plans a task.
+/// The samples of `steps` from `from` (the TILT from the start when `from` is `None`), with
+/// each step's last sample index.
+fn samples_of(
+    kin: &Kinematics,
+    from: Option<&State>,
+    steps: &[Step],
+    gap_mm: f64,
+) -> Option<(Vec<Sample>, Vec<usize>)> {
+    let mut samples = Vec::new();
+    let mut ends = Vec::new();
+    let mut state = from.copied();
+    for step in steps {
+        let (more, end) = match (step, &state) {
+            (Step::Tilt { catch }, _) => kin.tilt(catch, gap_mm).ok()?,
+            (_, Some(s)) => kin.replay(s, step).ok()?,
+            (_, None) => return None,
+        };
+        samples.extend(more);
+        ends.push(samples.len() - 1);
+        state = Some(end);
+    }
+    Some((samples, ends))
+}
+
+/// Plans a task by statics and geometry alone: [`plan_judged`] with [`AcceptAll`].
+pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
+    plan_judged(task, options, &AcceptAll)
+}
+
+/// Plans a task, asking `judge` about every step before it builds on it.
 ///
 /// The task's margins make the plan robust. With friction factor F, every equilibrium is
 /// certified with friction μ/F (what holds with less friction holds with more), the TILT must
@@ -556,7 +614,11 @@ fn placed(
 /// the highest friction too). With a boundary margin X > 0, every configuration the search
 /// reaches on vertex contacts keeps its label and contacts for X degrees either way along each
 /// of θ, φ₁ and φ₂ ([`keeps_margin`]).
-pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
+pub fn plan_judged(
+    task: &Task,
+    options: &PlanOptions,
+    judge: &dyn StepJudge,
+) -> Result<Plan, PlanError> {
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let task = &pessimistic(task);
     let part = &task.part;
@@ -633,15 +695,17 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             continue;
         };
         stats.catches += 1;
-        if !seen.insert(format!(
+        let key = format!(
             "{} @{}",
             key_of(&stack, &memo, &catch)?,
             kin.placement(&state)
-        )) {
+        );
+        if !seen.insert(key.clone()) {
             continue;
         }
         queue.push(Reverse((priority(1, &catch), nodes.len())));
         nodes.push(Node {
+            key,
             depth: 1,
             config: catch.clone(),
             state,
@@ -653,9 +717,30 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
         return Err(PlanError::NoCatch);
     }
 
+    // Asks the judge about steps from a state (or the start), lazily: only for what the search
+    // is about to build on.
+    let judged = |stats: &mut SearchStats, from: Option<&State>, steps: &[Step]| -> bool {
+        let Some((samples, ends)) = samples_of(&kin, from, steps, options.catch_gap_mm) else {
+            return false;
+        };
+        stats.judged += steps.len();
+        let ok = judge.accepts(steps, &samples, &ends);
+        if !ok {
+            stats.rejected += steps.len();
+        }
+        ok
+    };
     while let Some(Reverse((_, at))) = queue.pop() {
+        let parent = nodes[at].parent.map(|p| nodes[p].state);
+        if !judged(&mut stats, parent.as_ref(), &nodes[at].steps) {
+            // Another way into the same region may still work.
+            seen.remove(&nodes[at].key);
+            continue;
+        }
         if let Some(end) = release(task, &memo, &nodes[at].config)? {
-            if replay_all(&kin, &nodes[at].state, &end).is_ok() {
+            if replay_all(&kin, &nodes[at].state, &end).is_ok()
+                && judged(&mut stats, Some(&nodes[at].state), &end)
+            {
                 let mut chain = vec![end];
                 let mut i = Some(at);
                 while let Some(k) = i {
@@ -721,10 +806,11 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
             if seen.contains(&key) || !keeps_margin(task, &end, margin)? {
                 continue;
             }
-            seen.insert(key);
+            seen.insert(key.clone());
             let depth = nodes[at].depth + steps.len();
             queue.push(Reverse((priority(depth, &end), nodes.len())));
             nodes.push(Node {
+                key,
                 depth,
                 config: end,
                 state,

@@ -50,6 +50,9 @@ pub const RETREAT_MM: f64 = 20.0;
 pub const MAX_SPEED_MM_S: f64 = 20.0;
 /// See [`MAX_SPEED_MM_S`].
 pub const MAX_TURN_DEG_S: f64 = 10.0;
+/// After a dynamic step (the TILT's slide and catch, a release), the palms hold still this
+/// long, s, so the part comes to rest before the next step starts.
+pub const SETTLE_S: f64 = 0.5;
 
 /// A palm's pose.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -532,6 +535,10 @@ impl Kinematics {
             },
             &mut out,
         )?;
+        out.push(Sample {
+            dt_s: SETTLE_S,
+            frame: end.frame(),
+        });
         Ok((out, end))
     }
 
@@ -659,7 +666,7 @@ impl Kinematics {
                     )?;
                 }
                 out.push(Sample {
-                    dt_s: 0.0,
+                    dt_s: SETTLE_S,
                     frame: s.frame(),
                 });
                 s

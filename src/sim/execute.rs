@@ -10,7 +10,8 @@ use std::str::FromStr;
 use num_rational::BigRational;
 
 use crate::algebra::to_f64;
-use crate::search::{PlanFile, PoseJson};
+use crate::search::{PlanFile, PoseJson, Sample, Step, StepJudge};
+use crate::task::Task;
 
 use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
 
@@ -151,11 +152,11 @@ fn number(field: &str, text: &str) -> Result<f64, ExecuteError> {
 }
 
 /// The plan's world in f64: the part relative to its centre of mass, friction, palm lengths.
+#[derive(Clone, Debug, PartialEq)]
 struct World {
     part: PartShape,
     friction: [f64; 2],
     palm_length_mm: [f64; 2],
-    goal_edge: usize,
 }
 
 impl World {
@@ -195,7 +196,6 @@ impl World {
             },
             friction: per_palm("friction", &t.friction)?,
             palm_length_mm: per_palm("palm_length_mm", &t.palm_length_mm)?,
-            goal_edge: t.goal_edge,
         })
     }
 }
@@ -234,6 +234,29 @@ fn perturbed(p: Pose2, palm: usize, w: &Perturbation, press_mm: f64) -> Pose2 {
     )
 }
 
+/// A trajectory sample as the executor runs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Point {
+    t_s: f64,
+    palms: [Option<Pose2>; 2],
+    part: Pose2,
+}
+
+/// A step's stretch of the trajectory.
+#[derive(Clone, Debug, PartialEq)]
+struct Span {
+    kind: String,
+    /// Only its end is compared with the plan (the TILT's slide, a release's fall).
+    dynamic: bool,
+    /// The index of its last sample.
+    end: usize,
+}
+
+/// Whether a step of this kind holds the part between both palms.
+fn grips(kind: &str) -> bool {
+    matches!(kind, "REGRIP" | "ROTATE" | "SLIDE")
+}
+
 /// Executes a plan file once in the world `w`.
 pub fn execute(
     plan: &PlanFile,
@@ -241,63 +264,104 @@ pub fn execute(
     options: &ExecuteOptions,
 ) -> Result<Execution, ExecuteError> {
     let world = World::new(plan)?;
-    let trajectory = &plan.trajectory;
-    let first = trajectory.first().ok_or_else(|| ExecuteError {
-        field: "trajectory".into(),
-        reason: "is empty".into(),
-    })?;
+    if plan.trajectory.is_empty() {
+        return Err(ExecuteError {
+            field: "trajectory".into(),
+            reason: "is empty".into(),
+        });
+    }
+    let points: Vec<Point> = plan
+        .trajectory
+        .iter()
+        .map(|s| Point {
+            t_s: s.t_s,
+            palms: [s.palm1.as_ref().map(pose), s.palm2.as_ref().map(pose)],
+            part: Pose2::new(s.part.x_mm, s.part.y_mm, s.part.theta_deg),
+        })
+        .collect();
+    let spans: Vec<Span> = plan
+        .steps
+        .iter()
+        .map(|s| Span {
+            kind: s.kind.clone(),
+            dynamic: s.needs_simulation,
+            end: s.trajectory_end,
+        })
+        .collect();
+    run(
+        &world,
+        &points,
+        &spans,
+        w,
+        options,
+        Some(plan.task.goal_edge),
+    )
+    .ok_or_else(|| ExecuteError {
+        field: "task.vertices_mm".into(),
+        reason: "is not a convex polygon".into(),
+    })
+}
+
+/// Runs a trajectory from rest at its first sample; judges the goal after settling when
+/// `goal` names the goal edge. `None` if the part is not a convex polygon.
+fn run(
+    world: &World,
+    points: &[Point],
+    spans: &[Span],
+    w: &Perturbation,
+    options: &ExecuteOptions,
+    goal: Option<usize>,
+) -> Option<Execution> {
+    let first = points.first()?;
     let mut engine = Engine::new(&options.engine);
     let mut part_shape = world.part.clone();
     part_shape.center_of_mass_mm = w.com_offset_mm;
-    let start = Pose2::new(first.part.x_mm, first.part.y_mm, first.part.theta_deg);
-    let part = engine
-        .add_part(&part_shape, start)
-        .ok_or_else(|| ExecuteError {
-            field: "task.vertices_mm".into(),
-            reason: "is not a convex polygon".into(),
-        })?;
-    let nominal = [&first.palm1, &first.palm2];
+    let part = engine.add_part(&part_shape, first.part)?;
     let palms: [BodyId; 2] = std::array::from_fn(|i| {
-        let at = nominal[i]
-            .as_ref()
-            .map_or(Pose2::new(0.0, -1e4, 90.0), pose);
+        let at = first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0));
         let id = engine.add_palm(
             world.palm_length_mm[i],
             world.friction[i] * w.friction_scale[i],
             perturbed(at, i, w, 0.0),
         );
-        engine.set_present(id, nominal[i].is_some());
+        engine.set_present(id, first.palms[i].is_some());
         id
     });
-    // The step each sample belongs to.
-    let mut step_of = vec![0; trajectory.len()];
+    // The step each sample belongs to, and when each step starts and ends.
+    let mut step_of = vec![0; points.len()];
     let mut k = 0;
     for (i, s) in step_of.iter_mut().enumerate() {
-        while k + 1 < plan.steps.len() && plan.steps[k].trajectory_end < i {
+        while k + 1 < spans.len() && spans[k].end < i {
             k += 1;
         }
         *s = k;
     }
-    let dt = options.engine.dt_s;
-    // The squeeze holds while both palms grip: from the end of the TILT's catch to the start
-    // of the release, ramped in and out over SQUEEZE_RAMP_S so the palm does not jump.
-    let grip_start = trajectory[plan.steps[0].trajectory_end].t_s;
-    let grip_end = plan
-        .steps
-        .iter()
-        .position(|s| s.kind == "RELEASE")
-        .and_then(|k| k.checked_sub(1))
-        .map_or(f64::INFINITY, |k| {
-            trajectory[plan.steps[k].trajectory_end].t_s
-        });
+    let start_of = |k: usize| {
+        if k == 0 {
+            0.0
+        } else {
+            points[spans[k - 1].end].t_s
+        }
+    };
+    let end_of = |k: usize| points[spans[k].end.min(points.len() - 1)].t_s;
+    // The squeeze holds while both palms grip, ramped in and out over SQUEEZE_RAMP_S so
+    // the palm does not jump.
+    let gripping: Vec<usize> = (0..spans.len())
+        .filter(|&k| grips(&spans[k].kind))
+        .collect();
+    let (grip_start, grip_end) = match (gripping.first(), gripping.last()) {
+        (Some(&a), Some(&b)) => (start_of(a), end_of(b)),
+        _ => (f64::INFINITY, f64::NEG_INFINITY),
+    };
     let squeeze = |t: f64| {
         let ramp = ((t - grip_start) / SQUEEZE_RAMP_S)
             .min((grip_end - t) / SQUEEZE_RAMP_S)
             .clamp(0.0, 1.0);
         options.squeeze_mm * ramp
     };
-    let mut present = nominal.map(|p| p.is_some());
-    let mut samples = Vec::with_capacity(trajectory.len());
+    let dt = options.engine.dt_s;
+    let mut present = first.palms.map(|p| p.is_some());
+    let mut samples = Vec::with_capacity(points.len());
     let mut max_error = (0.0f64, 0.0f64);
     let mut first_deviation = None;
     let mut t = 0.0;
@@ -307,30 +371,24 @@ pub fn execute(
         part: engine.pose(part),
         touching: palms.map(|p| engine.touching(part, p)),
     };
-    samples.push(record(&engine, 0.0));
-    for i in 1..trajectory.len() {
-        let (a, b) = (&trajectory[i - 1], &trajectory[i]);
+    samples.push(record(&engine, first.t_s));
+    for i in 1..points.len() {
+        let (a, b) = (&points[i - 1], &points[i]);
         let span = b.t_s - a.t_s;
-        while t < b.t_s - dt / 2.0 {
+        while t < b.t_s - first.t_s - dt / 2.0 {
             step_count += 1;
             t = step_count as f64 * dt;
+            let now = first.t_s + t;
             let s = if span > 0.0 {
-                ((t - a.t_s) / span).clamp(0.0, 1.0)
+                ((now - a.t_s) / span).clamp(0.0, 1.0)
             } else {
                 1.0
             };
-            for (j, (pa, pb)) in [(&a.palm1, &b.palm1), (&a.palm2, &b.palm2)]
-                .into_iter()
-                .enumerate()
-            {
-                match (pa, pb) {
+            for j in 0..2 {
+                match (a.palms[j], b.palms[j]) {
                     (Some(pa), Some(pb)) => {
-                        let target = perturbed(
-                            lerp(pose(pa), pose(pb), s),
-                            j,
-                            w,
-                            if j == 1 { squeeze(t) } else { 0.0 },
-                        );
+                        let press = if j == 1 { squeeze(now) } else { 0.0 };
+                        let target = perturbed(lerp(pa, pb, s), j, w, press);
                         if present[j] {
                             engine.drive_palm(palms[j], target);
                         } else {
@@ -351,10 +409,11 @@ pub fn execute(
         }
         let sim = record(&engine, b.t_s);
         let step = step_of[i];
-        let s = &plan.steps[step];
-        if !s.needs_simulation {
-            let error_mm = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm);
-            let error_deg = angle_diff(sim.part.angle_deg, b.part.theta_deg).abs();
+        let s = &spans[step];
+        let error_mm = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm);
+        // A dynamic step is compared with the plan only once it has settled, at its end.
+        if !s.dynamic || i == s.end {
+            let error_deg = angle_diff(sim.part.angle_deg, b.part.angle_deg).abs();
             max_error = (max_error.0.max(error_mm), max_error.1.max(error_deg));
             if first_deviation.is_none()
                 && (error_mm > options.track_mm || error_deg > options.track_deg)
@@ -365,15 +424,14 @@ pub fn execute(
                     t_s: b.t_s,
                     error_mm,
                     error_deg,
-                    why: why(&sim, [&b.palm1, &b.palm2]),
+                    why: why(&sim, b.palms),
                 });
             }
         }
-        let lost = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm) > LOST_MM;
         samples.push(sim);
-        if lost {
+        if error_mm > LOST_MM {
             // Nothing the palms do can bring it back: stop simulating a free fall.
-            return Ok(Execution {
+            return Some(Execution {
                 final_pose: engine.pose(part),
                 samples,
                 max_error,
@@ -382,24 +440,99 @@ pub fn execute(
             });
         }
     }
-    // Hold still and let the part settle.
-    for _ in 0..(options.settle_s / dt).round() as usize {
-        engine.step();
-    }
-    let final_pose = engine.pose(part);
-    let last = trajectory.last().unwrap_or(first);
-    let failure = judge(&engine, part, palms[0], &world, last, options);
-    Ok(Execution {
+    let failure = match goal {
+        Some(goal_edge) => {
+            // Hold still and let the part settle.
+            for _ in 0..(options.settle_s / dt).round() as usize {
+                engine.step();
+            }
+            let last = points.last().unwrap_or(first);
+            judge(&engine, part, palms[0], world, goal_edge, last, options)
+        }
+        None => None,
+    };
+    Some(Execution {
+        final_pose: engine.pose(part),
         samples,
         max_error,
         first_deviation,
-        final_pose,
         failure,
     })
 }
 
+/// The physics engine as the planner's [`StepJudge`]: each candidate step runs from rest at
+/// its planned start in the nominal world, and is accepted when the part stays within the
+/// tracking tolerances of the plan (quasi-static steps throughout, dynamic ones at their
+/// settled end).
+#[derive(Debug)]
+pub struct SimJudge {
+    world: World,
+    options: ExecuteOptions,
+}
+
+impl SimJudge {
+    /// A judge for `task` (with its true friction, not the planner's pessimistic one).
+    pub fn new(task: &Task, options: &ExecuteOptions) -> SimJudge {
+        let part = &task.part;
+        let vertices_mm = part
+            .vertices()
+            .iter()
+            .map(|v| [to_f64(&v[0]), to_f64(&v[1])])
+            .collect();
+        SimJudge {
+            world: World {
+                part: PartShape {
+                    vertices_mm,
+                    center_of_mass_mm: [0.0; 2],
+                },
+                friction: task.friction.each_ref().map(to_f64),
+                palm_length_mm: task.palm_length_mm.each_ref().map(to_f64),
+            },
+            options: options.clone(),
+        }
+    }
+}
+
+impl StepJudge for SimJudge {
+    fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        let mut t = 0.0;
+        let points: Vec<Point> = samples
+            .iter()
+            .map(|s| {
+                t += s.dt_s;
+                let f = &s.frame;
+                Point {
+                    t_s: t,
+                    palms: f
+                        .palms
+                        .map(|p| p.map(|p| Pose2::new(p.x_mm, p.y_mm, p.phi_deg))),
+                    part: Pose2::new(f.part.x_mm, f.part.y_mm, f.part.theta_deg),
+                }
+            })
+            .collect();
+        let spans: Vec<Span> = steps
+            .iter()
+            .zip(ends)
+            .map(|(s, &end)| Span {
+                kind: s.name().to_string(),
+                dynamic: s.needs_simulation(),
+                end,
+            })
+            .collect();
+        run(
+            &self.world,
+            &points,
+            &spans,
+            &Perturbation::default(),
+            &self.options,
+            None,
+        )
+        .is_some_and(|e| e.first_deviation.is_none() && e.failure.is_none())
+    }
+}
+
 /// The contacts at a deviation, in words.
-fn why(sim: &SimSample, palms: [&Option<PoseJson>; 2]) -> String {
+fn why(sim: &SimSample, palms: [Option<Pose2>; 2]) -> String {
     let lost: Vec<String> = (0..2)
         .filter(|&i| palms[i].is_some() && !sim.touching[i])
         .map(|i| format!("palm {}", i + 1))
@@ -487,18 +620,19 @@ fn judge(
     part: BodyId,
     palm1: BodyId,
     world: &World,
-    last: &crate::search::SampleJson,
+    goal_edge: usize,
+    last: &Point,
     options: &ExecuteOptions,
 ) -> Option<Failure> {
-    let Some(p1) = &last.palm1 else {
+    let Some(p1) = &last.palms[0] else {
         return Some(Failure::PalmOneAway);
     };
-    if angle_diff(p1.phi_deg, 90.0).abs() > 0.5 {
+    if angle_diff(p1.angle_deg, 90.0).abs() > 0.5 {
         return Some(Failure::PalmOneTilted {
-            phi_deg: p1.phi_deg,
+            phi_deg: p1.angle_deg,
         });
     }
-    if last.palm2.is_some() {
+    if last.palms[1].is_some() {
         return Some(Failure::PalmTwoStays);
     }
     let p = engine.pose(part);
@@ -530,9 +664,9 @@ fn judge(
     let rests_on = (0..n)
         .min_by(|&a, &b| down(a).total_cmp(&down(b)))
         .unwrap_or(0);
-    if rests_on != world.goal_edge {
+    if rests_on != goal_edge {
         return Some(Failure::WrongEdge { edge: rests_on });
     }
-    let tilt = down(world.goal_edge);
+    let tilt = down(goal_edge);
     (tilt > options.goal_deg).then_some(Failure::GoalTilted { deg: tilt })
 }

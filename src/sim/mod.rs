@@ -4,8 +4,8 @@
 //!
 //! - [`engine`]: the engine setup (settings DESIGN section 7 measured) at a millimetre and
 //!   degree interface.
-//! - [`execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
-//! - [`monte_carlo`]: many perturbed executions, the success rate and the failure modes.
+//! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
+//! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
 //! - [`section5`]: the paper's section 5 book-placing figures (table and palm) run and judged.
 
 pub mod engine;
@@ -15,7 +15,8 @@ pub mod section5;
 
 pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
 pub use execute::{
-    execute, Deviation, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation, SimSample,
+    execute, Deviation, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation, SimJudge,
+    SimSample,
 };
 pub use monte_carlo::{
     failure_mode, monte_carlo, wilson95, PerturbationJson, PerturbationModel, Study, Trial,

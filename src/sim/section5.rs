@@ -49,6 +49,8 @@ pub struct Section5Options {
     /// The least gap between the palm's lower end and the table, mm: the palm's lower reach is
     /// cut short so that the two flats never overlap.
     pub palm_clearance_mm: f64,
+    /// How often the run is sampled, s.
+    pub sample_s: f64,
     /// The thresholds of the outcome.
     pub thresholds: Thresholds,
 }
@@ -64,12 +66,20 @@ impl Default for Section5Options {
             table_length_mm: 400.0,
             palm_reach_mm: 30.0,
             palm_clearance_mm: 2.0,
+            sample_s: 0.01,
             thresholds: Thresholds::default(),
         }
     }
 }
 
 /// The tolerances that sort a run into an [`Outcome`].
+///
+/// The defaults sit well above the engine's contact compliance and well below what a fall
+/// shows. With rapier's default soft contacts (before [`EngineSettings`] stiffened them), a
+/// block wedged at rest between the table and the palm (Figure 10) sinks about 0.3 mm into
+/// the palm and creeps 0.14 mm down it, turning 0.27° in 0.6 s; with the engine's stiff
+/// contacts it moves less than 0.001 mm. A block that falls (Figures 8 and 12) drops 2.5 mm
+/// or more and turns 5° or more within the default run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Thresholds {
     /// The block stays: its centre of mass moved less than this in the world, mm.
@@ -92,11 +102,11 @@ impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
             stay_mm: 0.25,
-            stay_deg: 0.25,
-            track_mm: 0.5,
+            stay_deg: 0.5,
+            track_mm: 0.25,
             track_deg: 0.5,
             fall_mm: 1.0,
-            palm_moved_mm: 5.0,
+            palm_moved_mm: 2.0,
         }
     }
 }
@@ -104,7 +114,8 @@ impl Default for Thresholds {
 /// What the block did, as the paper's section 5 names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Outcome {
-    /// The block's centre of mass dropped (Figures 8 and 12: it slips and rotates down).
+    /// The block's centre of mass dropped: it slips and rotates down. In Figure 8 it falls
+    /// freely; in Figure 12 it is lowered as fast as the receding palm lets it.
     Falls,
     /// The palm held still and so did the block (Figure 10).
     Stays,
@@ -169,10 +180,27 @@ pub struct Measured {
     pub peak_rotation_deg: f64,
     /// How far the centre of mass dropped, mm (negative if it rose).
     pub drop_mm: f64,
+    /// How far the part vertex that touched the table at the start moved along the table's
+    /// tangent `t`, mm: the slip at the table contact (`+t` is to the left).
+    pub table_slip_mm: f64,
+    /// How far the part vertex that touched the palm at the start moved along the palm's
+    /// tangent `t`, relative to the palm, mm: the slip at the palm contact.
+    pub palm_slip_mm: f64,
     /// Whether the block touches the table at the end.
     pub touching_table: bool,
     /// Whether the block touches the palm at the end.
     pub touching_palm: bool,
+}
+
+/// The block and the palm at one moment of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Section5Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// The block's pose (its centre of mass and θ).
+    pub part: Pose2,
+    /// How far the palm has moved, mm.
+    pub palm_displacement_mm: [f64; 2],
 }
 
 /// One run of a section 5 scene.
@@ -186,6 +214,8 @@ pub struct Section5Run {
     pub measured: Measured,
     /// What the measurements say the block did.
     pub outcome: Outcome,
+    /// The run every [`Section5Options::sample_s`], from the placement (t = 0) to the end.
+    pub samples: Vec<Section5Sample>,
 }
 
 /// Why a scene cannot be run.
@@ -225,6 +255,25 @@ pub struct Section5World {
     pub palm_start: Pose2,
     /// The palm's length, mm.
     pub palm_length_mm: f64,
+    /// The part vertex touching the table at the start, in the part frame, mm.
+    pub table_vertex_mm: [f64; 2],
+    /// The part vertex touching the palm at the start, in the part frame, mm.
+    pub palm_vertex_mm: [f64; 2],
+    /// The table's unit tangent `t = (−sin φ, cos φ) = (−1, 0)`.
+    pub table_tangent: [f64; 2],
+    /// The palm's unit tangent `t = (−sin φ, cos φ)`.
+    pub palm_tangent: [f64; 2],
+}
+
+impl Section5World {
+    /// Where a part-frame point is in the world when the part is at `pose`, mm.
+    pub fn world_point(pose: Pose2, v: [f64; 2]) -> [f64; 2] {
+        let (s, c) = pose.angle_deg.to_radians().sin_cos();
+        [
+            pose.x_mm + c * v[0] - s * v[1],
+            pose.y_mm + s * v[0] + c * v[1],
+        ]
+    }
 }
 
 /// The indices of the table and the palm among the scene's surfaces.
@@ -299,8 +348,13 @@ pub fn build_world(
         let o = scene.world_offset(j);
         [to_f64(&o[0]), to_f64(&o[1])]
     };
-    let table_offset = offset(vertex(ti, "table")?);
-    let palm_offset = offset(vertex(pi, "palm")?);
+    let (table_vertex, palm_vertex) = (vertex(ti, "table")?, vertex(pi, "palm")?);
+    let table_offset = offset(table_vertex);
+    let palm_offset = offset(palm_vertex);
+    let part_vertex = |j: usize| {
+        let v = scene.part().vertex(j);
+        [to_f64(&v[0]), to_f64(&v[1])]
+    };
 
     let com = [0.0, -table_offset[1]];
     let theta_deg = scene.theta().to_degrees();
@@ -353,6 +407,10 @@ pub fn build_world(
         part_start,
         palm_start,
         palm_length_mm,
+        table_vertex_mm: part_vertex(table_vertex),
+        palm_vertex_mm: part_vertex(palm_vertex),
+        table_tangent: tangent(scene.surfaces()[ti].phi.to_radians()),
+        palm_tangent: t,
     })
 }
 
@@ -379,6 +437,12 @@ pub fn run(loaded: &LoadedScene, options: &Section5Options) -> Result<Section5Ru
     let start = w.part_start;
     let mut peak_rotation_deg: f64 = 0.0;
     let mut palm_displacement_mm = [0.0, 0.0];
+    let every = ((options.sample_s / dt).round() as usize).max(1);
+    let mut samples = vec![Section5Sample {
+        t_s: 0.0,
+        part: start,
+        palm_displacement_mm,
+    }];
     for k in 1..=steps {
         if let PalmMotion::Along(d) = motion {
             let s = travel_mm(k as f64 * dt, options);
@@ -394,13 +458,38 @@ pub fn run(loaded: &LoadedScene, options: &Section5Options) -> Result<Section5Ru
             );
         }
         w.engine.step();
-        let r = w.engine.pose(w.part).angle_deg - start.angle_deg;
+        let pose = w.engine.pose(w.part);
+        let r = pose.angle_deg - start.angle_deg;
         if r.abs() > peak_rotation_deg.abs() {
             peak_rotation_deg = r;
+        }
+        if k % every == 0 || k == steps {
+            samples.push(Section5Sample {
+                t_s: k as f64 * dt,
+                part: pose,
+                palm_displacement_mm,
+            });
         }
     }
     let end = w.engine.pose(w.part);
     let part_displacement_mm = [end.x_mm - start.x_mm, end.y_mm - start.y_mm];
+    let moved = |v: [f64; 2]| {
+        let (a, b) = (
+            Section5World::world_point(start, v),
+            Section5World::world_point(end, v),
+        );
+        [b[0] - a[0], b[1] - a[1]]
+    };
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let table_slip_mm = dot(moved(w.table_vertex_mm), w.table_tangent);
+    let palm_vertex = moved(w.palm_vertex_mm);
+    let palm_slip_mm = dot(
+        [
+            palm_vertex[0] - palm_displacement_mm[0],
+            palm_vertex[1] - palm_displacement_mm[1],
+        ],
+        w.palm_tangent,
+    );
     let measured = Measured {
         palm_displacement_mm,
         part_displacement_mm,
@@ -411,6 +500,8 @@ pub fn run(loaded: &LoadedScene, options: &Section5Options) -> Result<Section5Ru
         rotation_deg: end.angle_deg - start.angle_deg,
         peak_rotation_deg,
         drop_mm: start.y_mm - end.y_mm,
+        table_slip_mm,
+        palm_slip_mm,
         touching_table: w.engine.touching(w.part, w.table),
         touching_palm: w.engine.touching(w.part, w.palm),
     };
@@ -419,6 +510,7 @@ pub fn run(loaded: &LoadedScene, options: &Section5Options) -> Result<Section5Ru
         motion,
         outcome: Outcome::of(&measured, &options.thresholds),
         measured,
+        samples,
     })
 }
 
