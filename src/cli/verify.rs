@@ -117,9 +117,9 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     };
     let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
     let e = &options.engine;
-    eprintln!(
+    let mut text = format!(
         "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
-         {} solver iterations, squeeze {} mm",
+         {} solver iterations, squeeze {} mm\n",
         req.plan.display(),
         plan.task.name,
         plan.steps.len(),
@@ -129,7 +129,6 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     );
     let started = Instant::now();
     let nominal = execute(&plan, &Perturbation::default(), &options)?;
-    let mut text = String::new();
     match &nominal.failure {
         None => text.push_str("nominal world: the part ends on its goal edge\n"),
         Some(f) => text.push_str(&format!("nominal world: FAILS: {f}\n")),

@@ -83,3 +83,48 @@ impl Rng {
         lo + (hi - lo) * (self.next() % 1_000_000) as f64 / 1_000_000.0
     }
 }
+
+/// A hand-made plan file for a 40 × 10 mm block resting on palm 1 on its goal edge (edge 0),
+/// palm 2 away. Palm 1 turns about its centre from horizontal by `tilt_deg` (clockwise) over
+/// `tilt_deg / 10` seconds, and the plan expects the block to turn with it, stuck. With
+/// `tilt_deg = 0` it holds still for a second.
+pub(crate) fn block_plan(tilt_deg: f64) -> serde_json::Value {
+    let duration = (tilt_deg / 10.0).max(1.0);
+    let samples = 20;
+    let trajectory: Vec<serde_json::Value> = (0..=samples)
+        .map(|k| {
+            let s = k as f64 / samples as f64;
+            let a = (tilt_deg * s).to_radians();
+            serde_json::json!({
+                "t_s": duration * s,
+                "palm1": { "x_mm": 0.0, "y_mm": 0.0, "phi_deg": 90.0 - tilt_deg * s },
+                "palm2": null,
+                "part": { "x_mm": 5.0 * a.sin(), "y_mm": 5.0 * a.cos(), "theta_deg": -tilt_deg * s },
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "format": "twopalm-plan/1",
+        "task": {
+            "name": "block",
+            "vertices_mm": [["0", "0"], ["40", "0"], ["40", "10"], ["0", "10"]],
+            "center_of_mass_mm": ["20", "5"],
+            "friction": ["1/2", "1/2"],
+            "palm_length_mm": ["100", "100"],
+            "start_edge": 0,
+            "goal_edge": 0
+        },
+        "catch_gap_mm": 5.0,
+        "steps": [{
+            "kind": "TILT BACK",
+            "palm": 1,
+            "description": "palm 1 turns, carrying the block",
+            "needs_simulation": false,
+            "start": null, "end": null, "ccw": null, "slide_mm": null, "drag": null,
+            "pivot": null, "certificate": null,
+            "trajectory_end": samples
+        }],
+        "frames": [],
+        "trajectory": trajectory
+    })
+}

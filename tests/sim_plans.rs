@@ -1,0 +1,138 @@
+//! Executing plans in the physics engine: the executor's judgement, the Monte Carlo study's
+//! determinism, the planner's simulation judge, and the paper plans' TILT and catch.
+
+mod common;
+
+use twopalm::search::{plan, Kinematics, PlanFile, PlanOptions, Step, StepJudge};
+use twopalm::sim::{
+    execute, monte_carlo, ExecuteOptions, Failure, Perturbation, PerturbationModel, SimJudge,
+};
+use twopalm::task::Task;
+
+fn block(tilt_deg: f64) -> PlanFile {
+    PlanFile::from_json(&common::block_plan(tilt_deg).to_string()).unwrap()
+}
+
+#[test]
+fn a_block_held_still_on_its_goal_edge_succeeds() {
+    let e = execute(
+        &block(0.0),
+        &Perturbation::default(),
+        &ExecuteOptions::default(),
+    )
+    .unwrap();
+    assert!(e.succeeded(), "{:?}", e.failure);
+    assert!(e.first_deviation.is_none());
+    assert!(
+        e.max_error.0 < 0.01 && e.max_error.1 < 0.01,
+        "{:?}",
+        e.max_error
+    );
+}
+
+#[test]
+fn a_block_tilted_past_its_friction_angle_slides_off_and_the_executor_says_where() {
+    // μ = 0.5: the block slides once palm 1 passes 26.6°; the plan pretends it does not.
+    let e = execute(
+        &block(40.0),
+        &Perturbation::default(),
+        &ExecuteOptions::default(),
+    )
+    .unwrap();
+    let d = e
+        .first_deviation
+        .clone()
+        .expect("the block leaves the plan");
+    assert_eq!(d.step, 0);
+    // It leaves between the friction angle and the end of the tilt.
+    assert!(d.t_s > 2.6 && d.t_s < 4.0, "{d:?}");
+    assert!(!e.succeeded());
+    assert!(
+        matches!(
+            e.failure,
+            Some(Failure::PalmOneTilted { .. } | Failure::Lost { .. })
+        ),
+        "{:?}",
+        e.failure
+    );
+}
+
+#[test]
+fn the_same_seed_gives_the_same_study_and_perturbations_matter() {
+    let plan = block(0.0);
+    let options = ExecuteOptions::default();
+    let model = PerturbationModel::default();
+    let a = monte_carlo(&plan, &model, 6, 7, &options, &|| {}).unwrap();
+    let b = monte_carlo(&plan, &model, 6, 7, &options, &|| {}).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.successes, 6, "{:?}", a.modes);
+    // Different trials see different worlds, and another seed another set.
+    let p = |s: &twopalm::sim::Study, k: usize| s.results[k].perturbation.palm_angle_deg;
+    assert_ne!(p(&a, 0), p(&a, 1));
+    let c = monte_carlo(&plan, &model, 6, 8, &options, &|| {}).unwrap();
+    assert_ne!(p(&a, 0), p(&c, 0));
+    // No perturbation: every trial is the nominal run.
+    let none = monte_carlo(&plan, &PerturbationModel::none(), 2, 7, &options, &|| {}).unwrap();
+    assert!(none
+        .results
+        .iter()
+        .all(|t| t.perturbation.friction_scale == [1.0, 1.0] && t.success));
+}
+
+#[test]
+fn an_impossible_tilt_fails_the_monte_carlo_study_with_its_mode() {
+    let s = monte_carlo(
+        &block(40.0),
+        &PerturbationModel::default(),
+        4,
+        1,
+        &ExecuteOptions::default(),
+        &|| {},
+    )
+    .unwrap();
+    assert_eq!(s.successes, 0);
+    assert!(s.ci95.1 < 0.61 && s.ci95.0 == 0.0, "{:?}", s.ci95);
+    assert!(
+        s.modes[0].0.starts_with("step 0 TILT BACK"),
+        "{:?}",
+        s.modes
+    );
+}
+
+fn figure(name: &str) -> Task {
+    Task::load(format!("fixtures/{name}.json").as_ref()).unwrap()
+}
+
+/// The paper plans' TILT and catch is dynamic, and the planner only predicts where the part
+/// ends: the engine confirms it, within the tracking tolerances, at the end of the settling
+/// dwell, and the simulation judge accepts the step.
+#[test]
+fn the_paper_plans_tilt_and_catch_execute_in_the_engine() {
+    for name in ["figure3", "figure4"] {
+        let task = figure(name);
+        let found = plan(&task, &PlanOptions::default()).unwrap();
+        let Step::Tilt { catch } = &found.steps[0] else {
+            panic!("{name}: a plan starts with its TILT");
+        };
+        let kin = Kinematics::new(&task);
+        let (samples, _) = kin.tilt(catch, found.catch_gap_mm).unwrap();
+        let judge = SimJudge::new(&task, &ExecuteOptions::default());
+        let tilt = &found.steps[..1];
+        assert!(
+            judge.accepts(tilt, &samples, &[samples.len() - 1]),
+            "{name}: the engine does not confirm the catch"
+        );
+        // The judge can say no: the same samples, but the part expected 5 mm higher at the
+        // end, where nothing holds it.
+        let mut wrong = samples.clone();
+        wrong.last_mut().unwrap().frame.part.y_mm += 5.0;
+        assert!(!judge.accepts(tilt, &wrong, &[wrong.len() - 1]), "{name}");
+        // The whole plan, executed: the catch holds (the first deviation, if any, is later).
+        let file = PlanFile::new(&task, &found).unwrap();
+        let e = execute(&file, &Perturbation::default(), &ExecuteOptions::default()).unwrap();
+        if let Some(d) = &e.first_deviation {
+            eprintln!("{name}: first deviation {d:?}; outcome {:?}", e.failure);
+            assert!(d.step > 0, "{name}: {d:?}");
+        }
+    }
+}
