@@ -20,7 +20,8 @@
 //! ## Stages
 //!
 //! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → [`mechanics`] → [`arrangement`] →
-//! [`search`] → execution, the [`zebra`] executive and [`render`].
+//! [`search`] → execution in a physics engine ([`sim`]), the [`zebra`] executive and
+//! [`render`].
 
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
