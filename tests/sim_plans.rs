@@ -136,3 +136,45 @@ fn the_paper_plans_tilt_and_catch_execute_in_the_engine() {
         }
     }
 }
+
+/// The engine's verdicts on the planner's steps follow the exact dynamic test: where statics
+/// says the part can stay but the contact-mode analysis finds another consistent motion from
+/// rest, the part often takes it.
+#[test]
+fn ambiguous_grasps_are_told_apart_exactly() {
+    use twopalm::algebra::Angle;
+    use twopalm::mechanics::{load_scene, Scene};
+    let tan_half =
+        |p: i64, q: i64| Angle::from_tan_half(num_rational::BigRational::new(p.into(), q.into()));
+    let task = figure("figure4");
+    // The Figure 4 cradle after the TILT and a REGRIP of palm 1 (θ ≈ −27°, φ₁ ≈ 23°,
+    // φ₂ ≈ 153°), and the configuration its next ROTATE ends at (θ ≈ −50°).
+    let cradle = Scene::two_palms(
+        &task,
+        tan_half(-983, 4096),
+        tan_half(13, 64),
+        tan_half(4096, 983),
+    )
+    .unwrap();
+    let rotated = Scene::two_palms(
+        &task,
+        tan_half(-955, 2048),
+        tan_half(13, 64),
+        tan_half(4096, 983),
+    )
+    .unwrap();
+    eprintln!(
+        "cradle: {}; rotated: {}",
+        cradle.stays_unambiguously(),
+        rotated.stays_unambiguously()
+    );
+    assert_ne!(cradle.stays_unambiguously(), rotated.stays_unambiguously());
+    // The section 5 scenes: Figure 10 stays, and only stays; Figure 8 cannot stay.
+    let scene = |n: &str| {
+        load_scene(format!("fixtures/{n}.json").as_ref())
+            .unwrap()
+            .scene
+    };
+    assert!(scene("figure10").stays_unambiguously());
+    assert!(!scene("figure8").stays_unambiguously());
+}

@@ -135,6 +135,11 @@ enum Command {
         /// 1°; dynamic steps at their settled end).
         #[arg(long)]
         simulate: bool,
+        /// Build only on configurations where the part, at rest, can only stay put (an exact
+        /// contact-mode analysis at each configuration): statics alone allows grasps where
+        /// the part could also slide or roll, and the engine then often does.
+        #[arg(long)]
+        unambiguous: bool,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -290,8 +295,10 @@ pub(crate) fn main() -> ExitCode {
             margin_deg,
             friction_factor,
             simulate,
+            unambiguous,
         } => {
             let mut options = PlanOptions {
+                unambiguous,
                 max_expansions,
                 catch_gap_mm,
                 slice_spacing_deg,

@@ -60,6 +60,10 @@ pub struct PlanOptions {
     /// allow every angle; `[(0, 180), (90, 270)]` keeps palm 1 facing up and palm 2 facing
     /// left, as in the paper's figures (the paper's fixtures find no plan that way yet).
     pub phi_range_deg: [(f64, f64); 2],
+    /// Build only on configurations where the part, at rest, can only stay
+    /// ([`Scene::stays_unambiguously`], decided exactly at the configuration; the motions
+    /// between them are not certified for it). Off by default.
+    pub unambiguous: bool,
 }
 
 /// The palm angles the arms can reach, exactly.
@@ -108,6 +112,7 @@ impl Default for PlanOptions {
             catch_gap_mm: 5.0,
             heuristic_weight: 5.0,
             phi_range_deg: [(0.0, 360.0), (0.0, 360.0)],
+            unambiguous: false,
         }
     }
 }
@@ -256,7 +261,7 @@ pub struct Plan {
 }
 
 /// What a search explored.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct SearchStats {
     /// Catch configurations tried (palm 2 angles giving a two-palm equilibrium).
     pub catches: usize,
@@ -272,6 +277,10 @@ pub struct SearchStats {
     pub judged: usize,
     /// See `judged`.
     pub rejected: usize,
+    /// Configurations passed over as ambiguous ([`PlanOptions::unambiguous`]).
+    pub ambiguous: usize,
+    /// How far, degrees, the expanded configuration nearest the goal orientation was from it.
+    pub closest_deg: f64,
 }
 
 /// An outside judge of candidate steps. The planner certifies the statics and geometry of
@@ -284,6 +293,12 @@ pub trait StepJudge {
     /// in order (the first is the start, at rest), and `ends[k]` is the index of step `k`'s
     /// last sample.
     fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool;
+
+    /// Whether it judges at all: a judge that accepts everything says no, and the planner
+    /// skips building the samples.
+    fn judges(&self) -> bool {
+        true
+    }
 }
 
 /// The judge that accepts every step: planning by statics and geometry alone.
@@ -293,6 +308,10 @@ pub struct AcceptAll;
 impl StepJudge for AcceptAll {
     fn accepts(&self, _: &[Step], _: &[Sample], _: &[usize]) -> bool {
         true
+    }
+
+    fn judges(&self) -> bool {
+        false
     }
 }
 
@@ -314,12 +333,17 @@ pub enum PlanError {
     /// The search ran out of configurations or of budget without reaching a release.
     #[error(
         "no plan: the search expanded {} configurations ({} reached, {} motions certified, \
-         {} slices, {} catches{}){}",
+         {} slices, {} catches{}; the nearest came within {:.0}° of the goal orientation){}",
         .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
-        if .stats.judged > 0 { format!(", {} of {} simulated steps rejected", .stats.rejected, .stats.judged) } else { String::new() },
-        if *.exhausted { "; every reachable equilibrium region was explored, so no sequence of \
+        if .stats.judged > 0 { format!(", {} of {} simulated steps rejected", .stats.rejected, .stats.judged) } else { String::new() }
+            + &if .stats.ambiguous > 0 { format!(", {} ambiguous configurations passed over", .stats.ambiguous) } else { String::new() },
+        .stats.closest_deg,
+        if !*.exhausted { "; the expansion budget ran out" }
+        else if .stats.rejected + .stats.ambiguous > 0 { "; every reachable region was explored, \
+         and no sequence of these primitives that passes the simulation or ambiguity filters \
+         turns the part" }
+        else { "; every reachable equilibrium region was explored, so no sequence of \
          these primitives turns the part: friction is likely too low to hold it while it turns" }
-        else { "; the expansion budget ran out" }
     )]
     NotFound {
         /// What was explored.
@@ -653,6 +677,7 @@ pub fn plan_judged(
     let kin = Kinematics::new(task);
     let mut stats = SearchStats {
         slices: stack.len(),
+        closest_deg: 180.0,
         ..SearchStats::default()
     };
     let mut nodes: Vec<Node> = Vec::new();
@@ -664,10 +689,12 @@ pub fn plan_judged(
     // in order of discovery.
     let mut queue: BinaryHeap<Reverse<(u64, usize)>> = BinaryHeap::new();
     let goal_deg = resting_orientation(part, task.goal_edge).to_degrees();
-    let priority = |depth: usize, c: &Config| -> u64 {
+    let left = |c: &Config| {
         let turn = (c.theta.to_degrees() - goal_deg).rem_euclid(360.0);
-        let left = turn.min(360.0 - turn);
-        (depth as f64 * 1000.0 + options.heuristic_weight * 1000.0 * left / 30.0) as u64
+        turn.min(360.0 - turn)
+    };
+    let priority = |depth: usize, c: &Config| -> u64 {
+        (depth as f64 * 1000.0 + options.heuristic_weight * 1000.0 * left(c) / 30.0) as u64
     };
 
     let space = Workspace::new(options);
@@ -720,6 +747,9 @@ pub fn plan_judged(
     // Asks the judge about steps from a state (or the start), lazily: only for what the search
     // is about to build on.
     let judged = |stats: &mut SearchStats, from: Option<&State>, steps: &[Step]| -> bool {
+        if !judge.judges() {
+            return true;
+        }
         let Some((samples, ends)) = samples_of(&kin, from, steps, options.catch_gap_mm) else {
             return false;
         };
@@ -731,6 +761,16 @@ pub fn plan_judged(
         ok
     };
     while let Some(Reverse((_, at))) = queue.pop() {
+        if options.unambiguous && nodes[at].parent.is_some() {
+            let c = &nodes[at].config;
+            let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
+                .map_err(|e| Rejection::Malformed(e.to_string()))?;
+            if !scene.stays_unambiguously() {
+                stats.ambiguous += 1;
+                seen.remove(&nodes[at].key);
+                continue;
+            }
+        }
         let parent = nodes[at].parent.map(|p| nodes[p].state);
         if !judged(&mut stats, parent.as_ref(), &nodes[at].steps) {
             // Another way into the same region may still work.
@@ -764,6 +804,7 @@ pub fn plan_judged(
         }
         stats.expanded += 1;
         let config = nodes[at].config.clone();
+        stats.closest_deg = stats.closest_deg.min(left(&config));
         let mut next: Vec<(Config, Vec<Step>, State)> = Vec::new();
         let here = Here {
             stack: &stack,
