@@ -209,9 +209,9 @@ impl Scene {
     ///
     /// Statics alone often leaves a two-palm grasp ambiguous: the part can stay (for some
     /// squeeze between the palms), but it could also start to slide or roll. The physics
-    /// engine then often does the other thing. In the planner's runs on the paper tasks, a
-    /// step between two such configurations executed in the engine 61 times in 63, and a step
-    /// touching an ambiguous one 14 times in 114.
+    /// engine then often does the other thing. In the planner's search on the Figure 4 task
+    /// (`plan --simulate`), a REGRIP or ROTATE between two unambiguous configurations executed
+    /// in the engine 61 times in 63, and one with an ambiguous end 14 times in 98.
     pub fn stays_unambiguously(&self) -> bool {
         let statics = self.static_outcome::<ExactKernel>();
         let at_rest = vec![InitialMotion::AtRest; self.surfaces().len()];
