@@ -43,6 +43,15 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
     );
     assert!(stdout.starts_with("figure3: a plan of"), "{stdout}");
     assert!(stdout.contains("0. TILT"), "{stdout}");
+    // By default the dynamic steps run in the engine: here the six catches tried.
+    assert!(
+        stdout.contains("[dynamic: confirmed in simulation]"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("; 6 steps simulated, 0 rejected)"),
+        "{stdout}"
+    );
     assert!(stdout.contains("checked: every step holds"), "{stdout}");
     let plan: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("figure3.plan.json")).unwrap())
@@ -59,7 +68,18 @@ fn plan_writes_where_it_is_told() {
     let dir = scratch("paths");
     let fixture = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/figure4.json");
     let out = run(
-        &["plan", fixture, "-o", "out/p.json", "--svg", "out/f.svg"],
+        // Statics and geometry alone: with its gravity release simulated, the Figure 4 task
+        // has no plan today.
+        &[
+            "plan",
+            fixture,
+            "--simulate",
+            "none",
+            "-o",
+            "out/p.json",
+            "--svg",
+            "out/f.svg",
+        ],
         &dir,
     );
     assert!(

@@ -130,11 +130,11 @@ enum Command {
         /// no SLIDEs).
         #[arg(long)]
         friction_factor: Option<String>,
-        /// Also run every candidate step in the physics engine (rapier2d-f64) from rest at its
-        /// planned start, and build only on steps the part really follows (within 1 mm and
-        /// 1°; dynamic steps at their settled end).
-        #[arg(long)]
-        simulate: bool,
+        /// Which candidate steps also run in the physics engine (rapier2d-f64), from rest at
+        /// their planned start: the planner builds only on steps the part really follows
+        /// (within 1 mm and 1°; dynamic steps at their settled end).
+        #[arg(long, value_enum, default_value = "dynamic")]
+        simulate: plan::Simulate,
         /// Build only on configurations where the part, at rest, can only stay put (an exact
         /// contact-mode analysis at each configuration): statics alone allows grasps where
         /// the part could also slide or roll, and the engine then often does.

@@ -7,7 +7,9 @@ use std::time::Instant;
 use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
 use twopalm::render::filmstrip_svg;
-use twopalm::search::{check_plan, plan, plan_judged, PlanError, PlanFile, PlanOptions};
+use twopalm::search::{
+    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, StepJudge,
+};
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
 
@@ -24,8 +26,19 @@ pub(crate) struct Request {
     pub(crate) margin_deg: Option<String>,
     /// See `margin_deg`.
     pub(crate) friction_factor: Option<String>,
-    /// Whether every step must also execute in the physics engine.
-    pub(crate) simulate: bool,
+    /// Which steps must also execute in the physics engine.
+    pub(crate) simulate: Simulate,
+}
+
+/// Which candidate steps the planner runs in the physics engine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum Simulate {
+    /// None: statics and geometry alone.
+    None,
+    /// The dynamic ones: the TILT's slide and catch, and a gravity release with what follows.
+    Dynamic,
+    /// Every step, each from rest at its planned start.
+    All,
 }
 
 /// Why `plan` failed.
@@ -87,15 +100,13 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]
     );
     let started = Instant::now();
-    let found = if req.simulate {
-        plan_judged(
-            &task,
-            &req.options,
-            &SimJudge::new(&task, &ExecuteOptions::default()),
-        )?
-    } else {
-        plan(&task, &req.options)?
+    let sim = || SimJudge::new(&task, &ExecuteOptions::default());
+    let judge: Box<dyn StepJudge> = match req.simulate {
+        Simulate::None => Box::new(AcceptAll),
+        Simulate::Dynamic => Box::new(sim().dynamic_only()),
+        Simulate::All => Box::new(sim()),
     };
+    let found = plan_judged(&task, &req.options, judge.as_ref())?;
     let planned = started.elapsed();
     check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
@@ -119,17 +130,14 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         s.reached,
         s.certified,
         s.slices,
-        if req.simulate {
-            format!(
-                "; {} steps simulated, {} rejected",
-                s.judged, s.rejected
-            )
+        if s.judged > 0 {
+            format!("; {} steps simulated, {} rejected", s.judged, s.rejected)
         } else {
             String::new()
         }
     );
     for (k, step) in found.steps.iter().enumerate() {
-        let dynamic = if step.needs_simulation() && req.simulate {
+        let dynamic = if step.needs_simulation() && req.simulate != Simulate::None {
             "  [dynamic: confirmed in simulation]"
         } else if step.needs_simulation() {
             "  [dynamic: to be confirmed in simulation]"

@@ -294,9 +294,10 @@ pub trait StepJudge {
     /// last sample.
     fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool;
 
-    /// Whether it judges at all: a judge that accepts everything says no, and the planner
-    /// skips building the samples.
-    fn judges(&self) -> bool {
+    /// Whether it judges these steps at all. For the steps it would accept unseen, it says
+    /// no, and the planner skips building their samples.
+    fn wants(&self, steps: &[Step]) -> bool {
+        let _ = steps;
         true
     }
 }
@@ -310,7 +311,7 @@ impl StepJudge for AcceptAll {
         true
     }
 
-    fn judges(&self) -> bool {
+    fn wants(&self, _: &[Step]) -> bool {
         false
     }
 }
@@ -747,7 +748,7 @@ pub fn plan_judged(
     // Asks the judge about steps from a state (or the start), lazily: only for what the search
     // is about to build on.
     let judged = |stats: &mut SearchStats, from: Option<&State>, steps: &[Step]| -> bool {
-        if !judge.judges() {
+        if !judge.wants(steps) {
             return true;
         }
         let Some((samples, ends)) = samples_of(&kin, from, steps, options.catch_gap_mm) else {

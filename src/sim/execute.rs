@@ -468,6 +468,7 @@ fn run(
 pub struct SimJudge {
     world: World,
     options: ExecuteOptions,
+    dynamic_only: bool,
 }
 
 impl SimJudge {
@@ -489,11 +490,26 @@ impl SimJudge {
                 palm_length_mm: task.palm_length_mm.each_ref().map(to_f64),
             },
             options: options.clone(),
+            dynamic_only: false,
+        }
+    }
+
+    /// The same judge, but it wants only step sequences with a dynamic step in them (the
+    /// TILT's slide and catch, a gravity release): the planner accepts the quasi-static rest
+    /// unsimulated.
+    pub fn dynamic_only(self) -> SimJudge {
+        SimJudge {
+            dynamic_only: true,
+            ..self
         }
     }
 }
 
 impl StepJudge for SimJudge {
+    fn wants(&self, steps: &[Step]) -> bool {
+        !self.dynamic_only || steps.iter().any(Step::needs_simulation)
+    }
+
     fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
         let mut t = 0.0;
         let points: Vec<Point> = samples
