@@ -93,7 +93,8 @@ fn an_impossible_tilt_fails_the_monte_carlo_study_with_its_mode() {
     assert_eq!(s.successes, 0);
     assert!(s.ci95.1 < 0.61 && s.ci95.0 == 0.0, "{:?}", s.ci95);
     assert!(
-        s.modes[0].0.starts_with("step 0 TILT BACK"),
+        s.modes[0].0 == "fell away in step 0 TILT BACK"
+            && s.departures[0].0.starts_with("step 0 TILT BACK"),
         "{:?}",
         s.modes
     );

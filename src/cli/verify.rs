@@ -9,8 +9,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use twopalm::search::PlanFile;
 use twopalm::sim::{
-    execute, failure_mode, monte_carlo, Deviation, EngineSettings, ExecuteError, ExecuteOptions,
-    Perturbation, PerturbationModel, Study,
+    execute, monte_carlo, Deviation, EngineSettings, ExecuteError, ExecuteOptions, Perturbation,
+    PerturbationModel, Study,
 };
 use twopalm::task::TaskError;
 
@@ -176,10 +176,21 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         percent(study.ci95.0),
         percent(study.ci95.1),
     ));
-    if !study.modes.is_empty() {
-        text.push_str("failure modes (where the part first left the plan):\n");
-        for (mode, count) in &study.modes {
-            text.push_str(&format!("  {count:>5}  {mode}\n"));
+    for (title, counts) in [
+        (
+            "failure modes (where the part fell, or how it ended)",
+            &study.modes,
+        ),
+        (
+            "where trials first left the plan (a palm's position error alone can do it)",
+            &study.departures,
+        ),
+    ] {
+        if !counts.is_empty() {
+            text.push_str(&format!("{title}:\n"));
+            for (what, count) in counts {
+                text.push_str(&format!("  {count:>5}  {what}\n"));
+            }
         }
     }
     let path = report_path(req);
@@ -213,9 +224,11 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     ));
     super::emit(&text);
     if let Some(f) = &nominal.failure {
+        let left = nominal.first_deviation.as_ref().map_or(String::new(), |d| {
+            format!(" (it first left the plan in step {} {})", d.step, d.kind)
+        });
         return Err(Failure::Falls(format!(
-            "the plan fails in the nominal world ({}): {f}",
-            failure_mode(&nominal).unwrap_or_default()
+            "the plan fails in the nominal world: {f}{left}"
         )));
     }
     if let Some(min) = req.min_success {

@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use crate::search::PlanFile;
 
-use super::execute::{execute, ExecuteError, ExecuteOptions, Execution, Perturbation};
+use super::execute::{execute, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation};
 
 /// How far the world may differ from the plan's, trial to trial.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -120,9 +120,10 @@ pub struct Trial {
     pub success: bool,
     /// Why not.
     pub failure: Option<String>,
-    /// The failure mode: where the part first left the plan (step and kind), or the final
-    /// failure when it tracked the plan throughout.
+    /// The failure mode ([`failure_mode`]).
     pub mode: Option<String>,
+    /// Where the part first left the plan beyond the tracking tolerances: step, kind and why.
+    pub departure: Option<String>,
     /// The largest tracking error during quasi-static steps: mm and degrees.
     pub max_error: (f64, f64),
     /// The world it ran in.
@@ -153,14 +154,35 @@ impl From<&Perturbation> for PerturbationJson {
     }
 }
 
-/// The failure mode of an execution, for counting: the first deviation's step, or the final
-/// failure.
-pub fn failure_mode(e: &Execution) -> Option<String> {
-    match (&e.first_deviation, &e.failure) {
-        (_, None) => None,
-        (Some(d), Some(_)) => Some(format!("step {} {}: {}", d.step, d.kind, d.why)),
-        (None, Some(f)) => Some(format!("at the end: {}", f.kind())),
+/// The failure mode of an execution of `plan`, for counting: the step where the part fell
+/// away from the palms, or how it ended. `None` on success.
+///
+/// Where the part first left the plan is counted apart ([`Study::departures`]): under
+/// perturbation a palm's position error alone can move the part past the tracking tolerance
+/// without any harm.
+pub fn failure_mode(plan: &PlanFile, e: &Execution) -> Option<String> {
+    let f = e.failure.as_ref()?;
+    Some(match f {
+        Failure::Lost { step, .. } => {
+            let kind = plan.steps.get(*step).map_or("?", |s| s.kind.as_str());
+            format!("fell away in step {step} {kind}")
+        }
+        other => format!("ended: {}", other.kind()),
+    })
+}
+
+/// Counts of labels, most frequent first (ties alphabetically).
+fn tally<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<(String, usize)> {
+    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
+    for m in labels {
+        *counts.entry(m).or_default() += 1;
     }
+    let mut out: Vec<(String, usize)> = counts
+        .into_iter()
+        .map(|(m, c)| (m.to_string(), c))
+        .collect();
+    out.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    out
 }
 
 /// A Monte Carlo study of one plan.
@@ -180,6 +202,8 @@ pub struct Study {
     pub ci95: (f64, f64),
     /// Failure modes and how often each happened, most frequent first.
     pub modes: Vec<(String, usize)>,
+    /// Where trials first left the plan (failed or not), most frequent first.
+    pub departures: Vec<(String, usize)>,
     /// Every trial.
     pub results: Vec<Trial>,
 }
@@ -234,7 +258,11 @@ pub fn monte_carlo(
             Ok(Trial {
                 index,
                 success: e.succeeded(),
-                mode: failure_mode(&e),
+                mode: failure_mode(plan, &e),
+                departure: e
+                    .first_deviation
+                    .as_ref()
+                    .map(|d| format!("step {} {}: {}", d.step, d.kind, d.why)),
                 failure: e.failure.as_ref().map(ToString::to_string),
                 max_error: e.max_error,
                 perturbation: (&w).into(),
@@ -242,15 +270,8 @@ pub fn monte_carlo(
         })
         .collect::<Result<Vec<Trial>, ExecuteError>>()?;
     let successes = results.iter().filter(|t| t.success).count();
-    let mut counts: BTreeMap<&str, usize> = BTreeMap::new();
-    for m in results.iter().filter_map(|t| t.mode.as_deref()) {
-        *counts.entry(m).or_default() += 1;
-    }
-    let mut modes: Vec<(String, usize)> = counts
-        .into_iter()
-        .map(|(m, c)| (m.to_string(), c))
-        .collect();
-    modes.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    let modes = tally(results.iter().filter_map(|t| t.mode.as_deref()));
+    let departures = tally(results.iter().filter_map(|t| t.departure.as_deref()));
     Ok(Study {
         seed,
         model: model.clone(),
@@ -259,6 +280,7 @@ pub fn monte_carlo(
         trials,
         ci95: wilson95(successes, trials),
         modes,
+        departures,
         results,
     })
 }
