@@ -225,8 +225,15 @@ pub(crate) fn emit(text: &str) {
     }
 }
 
+/// Reports an answer of "no" (no plan, or a plan that fails in the engine): the work was done
+/// and the input was good, so the exit code is 3, not 1.
+fn answer_no(e: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(3)
+}
+
 /// Runs the command line and returns the process exit code: 0 on success, 1 when the input is
-/// bad or the work fails, 2 on a usage error.
+/// bad or the work fails, 2 on a usage error, 3 when the answer is no ([`answer_no`]).
 pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), Box<dyn std::error::Error>> = match cli.command {
@@ -276,10 +283,7 @@ pub(crate) fn main() -> ExitCode {
                 min_success,
             };
             match verify::run(&req) {
-                Err(e @ verify::Failure::Falls(_)) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(3);
-                }
+                Err(e @ verify::Failure::Falls(_)) => return answer_no(e),
                 other => other.map_err(Into::into),
             }
         }
@@ -318,10 +322,7 @@ pub(crate) fn main() -> ExitCode {
                 simulate,
             };
             match plan::run(&req) {
-                Err(e @ plan::Failure::NoPlan(_)) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::from(3);
-                }
+                Err(e @ plan::Failure::NoPlan(_)) => return answer_no(e),
                 other => other.map_err(Into::into),
             }
         }

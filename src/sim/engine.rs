@@ -96,6 +96,17 @@ fn palm_box_pose(pose: Pose2, thickness_mm: f64) -> Pose {
     Pose::new(centre, phi - std::f64::consts::FRAC_PI_2)
 }
 
+/// A collider with friction coefficient `mu`, combined by product (so a part of μ 1 on it
+/// gets exactly `mu`), and no restitution.
+fn surface(builder: ColliderBuilder, mu: f64) -> Collider {
+    builder
+        .friction(mu)
+        .friction_combine_rule(CoefficientCombineRule::Multiply)
+        .restitution(0.0)
+        .restitution_combine_rule(CoefficientCombineRule::Min)
+        .build()
+}
+
 /// A handle to a body in an [`Engine`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BodyId {
@@ -168,13 +179,7 @@ impl Engine {
             .additional_mass_properties(shifted)
             .can_sleep(false)
             .build();
-        let collider = ColliderBuilder::new(shape)
-            .density(0.0)
-            .friction(1.0)
-            .friction_combine_rule(CoefficientCombineRule::Multiply)
-            .restitution(0.0)
-            .restitution_combine_rule(CoefficientCombineRule::Min)
-            .build();
+        let collider = surface(ColliderBuilder::new(shape).density(0.0), 1.0);
         let body = self.world.insert_body(body);
         let collider = self.world.insert_collider(collider, Some(body));
         Some(BodyId { body, collider })
@@ -189,12 +194,10 @@ impl Engine {
     ) -> BodyId {
         let t = self.settings.palm_thickness_mm;
         let body = builder.pose(palm_box_pose(pose, t)).build();
-        let collider = ColliderBuilder::cuboid(length_mm * MM / 2.0, t * MM / 2.0)
-            .friction(mu)
-            .friction_combine_rule(CoefficientCombineRule::Multiply)
-            .restitution(0.0)
-            .restitution_combine_rule(CoefficientCombineRule::Min)
-            .build();
+        let collider = surface(
+            ColliderBuilder::cuboid(length_mm * MM / 2.0, t * MM / 2.0),
+            mu,
+        );
         let body = self.world.insert_body(body);
         let collider = self.world.insert_collider(collider, Some(body));
         BodyId { body, collider }
