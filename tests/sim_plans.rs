@@ -135,6 +135,24 @@ fn the_paper_plans_tilt_and_catch_execute_in_the_engine() {
             eprintln!("{name}: first deviation {d:?}; outcome {:?}", e.failure);
             assert!(d.step > 0, "{name}: {d:?}");
         }
+        // Palm 1 tilts back the short way (φ₁ accumulates whole turns over a plan): a few
+        // degrees, not most of a turn with the part on it.
+        let mut from = 0;
+        for step in &file.steps {
+            if step.kind == "TILT BACK" {
+                let phi = |i: usize| file.trajectory[i].palm1.as_ref().unwrap().phi_deg;
+                let turned: f64 = (from + 1..=step.trajectory_end)
+                    .map(|i| (phi(i) - phi(i - 1) + 180.0).rem_euclid(360.0) - 180.0)
+                    .sum();
+                assert!(turned.abs() < 45.0, "{name}: palm 1 tilts back {turned}°");
+            }
+            from = step.trajectory_end;
+        }
+        // The Figure 3 plan executes: with palm 2 riding along in the tilt back, the block is
+        // let go on a horizontal palm 1, with its whole tipping margin.
+        if name == "figure3" {
+            assert!(e.succeeded(), "figure3: {:?}", e.failure);
+        }
     }
 }
 

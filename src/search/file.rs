@@ -359,7 +359,11 @@ impl PlanFile {
                         }
                         at = None;
                     }
-                    Step::TiltBack { .. } => s.palm = Some(1),
+                    Step::TiltBack { .. } => {
+                        s.palm = Some(1);
+                        // With palm 2 still holding, the whole configuration turns.
+                        at = at.as_ref().and_then(super::plan::tilted_back);
+                    }
                 }
                 s.end = at.as_ref().map(ConfigJson::from);
                 s

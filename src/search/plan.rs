@@ -486,6 +486,31 @@ fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), PlanError> {
 /// to find exact-in-f64 angles for the catch.
 const TILT_SLACK_DEG: f64 = 0.5;
 
+/// A configuration turned rigidly until palm 1 is horizontal: the part and both palms turn
+/// together by 90° − φ₁ (about palm 1's centre in the world), as in a TILT BACK with palm 2
+/// riding along. `None` when that turn has no rational tan-half.
+pub(crate) fn tilted_back(c: &Config) -> Option<Config> {
+    let by = match &c.phi[0] {
+        // φ₁ = 180°: turn by −90°.
+        Angle::HalfTurn => Angle::from_tan_half(BigRational::from_integer((-1).into())),
+        Angle::TanHalf(t) => {
+            // tan((90° − φ₁)/2) = (1 − t)/(1 + t).
+            let t = t.as_rational()?;
+            let one = BigRational::from_integer(1.into());
+            let below = &one + t;
+            if below == BigRational::from_integer(0.into()) {
+                Angle::HalfTurn
+            } else {
+                Angle::from_tan_half((&one - t) / below)
+            }
+        }
+    };
+    Some(Config {
+        theta: c.theta.checked_add(&by)?,
+        phi: [horizontal(), c.phi[1].checked_add(&by)?],
+    })
+}
+
 fn horizontal() -> Angle {
     Angle::from_tan_half(BigRational::from_integer(1.into()))
 }
@@ -1140,16 +1165,28 @@ fn release(task: &Task, memo: &Outcomes, c: &Config) -> Result<Option<Vec<Step>>
             Err(_) => return Ok(None),
         }
     };
-    let mut steps = vec![Step::Release {
-        at: c.clone(),
-        mode,
-    }];
-    if c.phi[0] != horizontal() {
-        steps.push(Step::TiltBack {
-            from: c.phi[0].clone(),
-        });
+    if c.phi[0] == horizontal() {
+        return Ok(Some(vec![Step::Release {
+            at: c.clone(),
+            mode,
+        }]));
     }
-    Ok(Some(steps))
+    let tilt_back = Step::TiltBack {
+        from: c.phi[0].clone(),
+    };
+    // A careful release lets go on a horizontal palm 1: palm 2 rides along during the tilt
+    // back, so the part keeps its full tipping margin when it is left alone. A gravity
+    // release must let go where the fall was planned.
+    Ok(Some(match (mode, tilted_back(c)) {
+        (ReleaseMode::Careful, Some(level)) => vec![tilt_back, Step::Release { at: level, mode }],
+        _ => vec![
+            Step::Release {
+                at: c.clone(),
+                mode,
+            },
+            tilt_back,
+        ],
+    }))
 }
 
 /// Why a plan fails the check.
@@ -1286,10 +1323,20 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 at = None;
             }
             Step::TiltBack { from } => {
-                if released_on.as_ref() != Some(from) {
+                // With palm 2 still holding, it rides along; otherwise palm 1 carries the part
+                // alone from where it let go.
+                let riding = at.as_ref().map(|c| (c, &c.phi[0]));
+                let start = riding.map(|(_, phi)| phi).or(released_on.as_ref());
+                if start != Some(from) {
                     return Err(fail(
-                        "palm 1 does not tilt back from where it released".into(),
+                        "palm 1 does not tilt back from where the last step ended".into(),
                     ));
+                }
+                if let Some((c, _)) = riding {
+                    let (_, cs) = contacts(task, c).map_err(|e| fail(e.to_string()))?;
+                    if cs.first() != Some(&ContactKind::Edge(task.goal_edge)) {
+                        return Err(fail(format!("palm 1 touches {cs:?}, not the goal edge")));
+                    }
                 }
                 // Resting at both ends suffices: between them the weight turns monotonically in
                 // the part's frame, so its line sweeps the edge monotonically and the friction
@@ -1303,7 +1350,14 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                         )));
                     }
                 }
-                done = true;
+                match riding {
+                    Some((c, _)) => {
+                        at = Some(tilted_back(c).ok_or_else(|| {
+                            fail("the tilt back has no rational tan-half".into())
+                        })?);
+                    }
+                    None => done = true,
+                }
             }
         }
         // Where everything is: the geometric checks of every step, after its mechanics.

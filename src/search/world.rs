@@ -673,7 +673,10 @@ impl Kinematics {
             }
             Step::TiltBack { .. } => {
                 let p1 = from.palms[0].expect("palm 1 carries the part");
-                let by = std::f64::consts::FRAC_PI_2 - p1.phi;
+                // The short way back: φ₁ accumulates whole turns over a plan.
+                let by = (std::f64::consts::FRAC_PI_2 - p1.phi + std::f64::consts::PI)
+                    .rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
                 self.turn_steps(
                     from,
                     by,
@@ -681,6 +684,11 @@ impl Kinematics {
                     |s, per| {
                         let mut s = s.part_turned(p1.centre, per);
                         if let Some(p) = &mut s.palms[0] {
+                            p.phi += per;
+                        }
+                        // Palm 2, when it has not let go, rides along.
+                        if let Some(p) = &mut s.palms[1] {
+                            p.centre = rotate_about(p.centre, p1.centre, per);
                             p.phi += per;
                         }
                         s
