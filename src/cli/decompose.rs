@@ -15,18 +15,8 @@ pub(crate) enum DecomposeError {
     Task(#[from] TaskError),
     #[error("decomposition: {0}")]
     Decomposition(#[from] DecompositionError),
-    #[error("cannot write {path}: {source}")]
-    Write {
-        path: String,
-        source: std::io::Error,
-    },
-}
-
-fn write(path: &Path, text: &str) -> Result<(), DecomposeError> {
-    std::fs::write(path, text).map_err(|source| DecomposeError::Write {
-        path: path.display().to_string(),
-        source,
-    })
+    #[error(transparent)]
+    Write(#[from] super::WriteError),
 }
 
 pub(crate) struct Outputs {
@@ -87,18 +77,18 @@ pub(crate) fn run(task_path: &Path, theta_deg: f64, out: &Outputs) -> Result<(),
             "{}: θ = {}°, μ₁ = {}, μ₂ = {} — cells by static label, letters at region samples",
             task.name, theta.requested_deg, task.friction[0], task.friction[1]
         );
-        write(p, &slice_svg(&slice, &title))?;
+        super::write_output(p, &slice_svg(&slice, &title))?;
         let _ = writeln!(s, "  wrote {}", p.display());
     }
     if let Some(p) = &out.json {
-        write(
+        super::write_output(
             p,
             &serde_json::to_string_pretty(&slice.to_json()).unwrap_or_default(),
         )?;
         let _ = writeln!(s, "  wrote {}", p.display());
     }
     if let Some(p) = &out.dump {
-        write(p, &slice.canonical_dump())?;
+        super::write_output(p, &slice.canonical_dump())?;
         let _ = writeln!(s, "  wrote {}", p.display());
     }
     super::emit(&s);

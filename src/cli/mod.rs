@@ -212,6 +212,28 @@ fn non_negative(s: &str) -> Result<f64, String> {
     }
 }
 
+/// An output file that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write {}: {source}", .path.display())]
+pub(crate) struct WriteError {
+    /// Where.
+    path: PathBuf,
+    /// Why.
+    source: std::io::Error,
+}
+
+/// Writes an output file, creating its folder if needed.
+pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), WriteError> {
+    let fail = |source| WriteError {
+        path: path.to_path_buf(),
+        source,
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(fail)?;
+    }
+    std::fs::write(path, text).map_err(fail)
+}
+
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
 /// instead of panicking the way `print!` does.
 pub(crate) fn emit(text: &str) {

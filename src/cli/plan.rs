@@ -1,7 +1,7 @@
 //! `twopalm plan`: plan a task, check the plan from its exact data, and write the plan file and
 //! its filmstrip.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use num_rational::BigRational;
@@ -54,26 +54,8 @@ pub(crate) enum Failure {
     #[error("the plan failed its check, so it is not written: {0}")]
     Check(String),
     /// An output could not be written.
-    #[error("cannot write {path}: {source}")]
-    Write {
-        /// Where.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
-}
-
-fn write(path: &Path, text: &str) -> Result<(), Failure> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|source| Failure::Write {
-            path: path.to_path_buf(),
-            source,
-        })?;
-    }
-    std::fs::write(path, text).map_err(|source| Failure::Write {
-        path: path.to_path_buf(),
-        source,
-    })
+    #[error(transparent)]
+    Write(#[from] super::WriteError),
 }
 
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
@@ -118,8 +100,8 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         .svg
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
-    write(&out, &file.to_json())?;
-    write(&svg, &filmstrip_svg(&task, &file))?;
+    super::write_output(&out, &file.to_json())?;
+    super::write_output(&svg, &filmstrip_svg(&task, &file))?;
     let s = &found.stats;
     let mut text = format!(
         "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",

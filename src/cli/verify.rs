@@ -1,7 +1,7 @@
 //! `twopalm verify`: execute a plan file in the physics engine, once in the nominal world and
 //! then in many perturbed ones, and report how often the part ends on its goal edge.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -45,13 +45,8 @@ pub(crate) enum Failure {
     #[error("{0}")]
     Falls(String),
     /// The report could not be written.
-    #[error("cannot write {path}: {source}")]
-    Write {
-        /// Where.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Write(#[from] super::WriteError),
 }
 
 /// The nominal execution in a report.
@@ -92,13 +87,6 @@ fn report_path(req: &Request) -> PathBuf {
             .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
             .unwrap_or("plan");
         req.plan.with_file_name(format!("{stem}.verify.json"))
-    })
-}
-
-fn write(path: &Path, text: &str) -> Result<(), Failure> {
-    std::fs::write(path, text).map_err(|source| Failure::Write {
-        path: path.to_path_buf(),
-        source,
     })
 }
 
@@ -214,7 +202,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     };
     let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
     json.push('\n');
-    write(&path, &json)?;
+    super::write_output(&path, &json)?;
     text.push_str(&format!(
         "wrote {} ({} executions in {:.1} s on {} threads)\n",
         path.display(),

@@ -242,13 +242,6 @@ impl Engine {
         }
     }
 
-    /// Changes a flat's friction coefficient.
-    pub fn set_friction(&mut self, flat: BodyId, mu: f64) {
-        if let Some(c) = self.world.colliders.get_mut(flat.collider) {
-            c.set_friction(mu);
-        }
-    }
-
     /// Advances one step.
     pub fn step(&mut self) {
         self.world.step();
