@@ -6,10 +6,12 @@
 //!   degree interface.
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
+//! - [`flip`]: the paper's Figure 6, one accelerating palm flipping a block upright.
 //! - [`section5`]: the paper's section 5 book-placing figures (table and palm) run and judged.
 
 pub mod engine;
 pub mod execute;
+pub mod flip;
 pub mod monte_carlo;
 pub mod section5;
 
@@ -17,6 +19,9 @@ pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
 pub use execute::{
     execute, Deviation, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation, SimJudge,
     SimSample,
+};
+pub use flip::{
+    run_flip, FlipError, FlipOptions, FlipOutcome, FlipRun, FlipSample, FlipTrajectory, Phase,
 };
 pub use monte_carlo::{
     failure_mode, monte_carlo, wilson95, PerturbationJson, PerturbationModel, Study, Trial,
