@@ -1,6 +1,7 @@
 //! Command-line front end. Each subcommand lives in its own file; this file parses arguments
 //! and turns errors into messages and exit codes.
 
+mod batch;
 mod check;
 mod classify;
 mod decompose;
@@ -180,6 +181,45 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
     },
+    /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
+    /// file's JSON), appending one result line per task to the output as it finishes: its
+    /// outcome (plan, no_plan, unsupported or invalid), the plan's primitives, whether the
+    /// plan passed the certificate checker, the reason, and the time.
+    ///
+    /// Resumable: tasks already in the output are skipped, so a killed batch continues where
+    /// it stopped. Sharded: --shard K/N takes lines K, K+N, K+2N, … and writes
+    /// OUT with `.K-of-N` before its extension, so one command runs as a cluster array job
+    /// (e.g. `--shard $SLURM_ARRAY_TASK_ID/100`).
+    Batch {
+        /// The tasks, one JSON task per line (see `twopalm generate`).
+        tasks: PathBuf,
+        /// The results file (JSON Lines); appended to, and read to resume.
+        #[arg(short, long)]
+        out: PathBuf,
+        /// Which shard to run, K/N with 1 ≤ K ≤ N.
+        #[arg(long, default_value = "1/1")]
+        shard: twopalm::batch::Shard,
+        /// Worker threads [default: one per core].
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        threads: Option<u64>,
+        /// The planner's budget per task, in configurations expanded.
+        #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
+        max_expansions: usize,
+    },
+    /// Write reproducible random tasks as JSON Lines, for `twopalm batch`: convex polygons of
+    /// 3 to 8 integer vertices, friction 0.20 to 0.95 at each palm, and a random pair of
+    /// stable edges. The same seed gives the same tasks.
+    Generate {
+        /// How many tasks.
+        #[arg(long, default_value_t = 100)]
+        count: usize,
+        /// The seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Where to write them [default: standard output].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -278,6 +318,26 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
+        Command::Batch {
+            tasks,
+            out,
+            shard,
+            threads,
+            max_expansions,
+        } => batch::run(&batch::Request {
+            tasks,
+            out,
+            shard,
+            threads: threads.map(|n| n as usize),
+            options: PlanOptions {
+                max_expansions,
+                ..PlanOptions::default()
+            },
+        })
+        .map_err(Into::into),
+        Command::Generate { count, seed, out } => {
+            batch::generate(count, seed, out.as_deref()).map_err(Into::into)
+        }
         Command::Verify {
             plan,
             trials,

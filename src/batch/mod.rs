@@ -1,0 +1,350 @@
+//! Batch planning: many tasks, in parallel, resumable and sharded.
+//!
+//! A batch input is a JSON Lines file: one task (the task file format, on one line) per line.
+//! [`run_batch`] plans every task of its shard on all threads and appends one
+//! [`BatchResult`] line per task to the output as soon as that task is done, so an output
+//! is valid however the run ends. Run again, it skips the tasks its output already holds:
+//! a killed batch resumes where it stopped.
+//!
+//! A [`Shard`] `K/N` takes every N-th line, starting at line K, and writes its own output
+//! file ([`Shard::output_path`]). So the same command runs as a cluster array job, one shard
+//! per job, with nothing of ours to distribute the work:
+//!
+//! ```sh
+//! twopalm batch tasks.jsonl -o results.jsonl --shard "$SLURM_ARRAY_TASK_ID/100"
+//! ```
+//!
+//! [`generate_tasks`] makes reproducible random tasks to feed it.
+
+use std::collections::BTreeSet;
+use std::fs::{File, OpenOptions};
+use std::io::{self, BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::sync::Mutex;
+use std::time::Instant;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::search::{check_plan, plan, PlanError, PlanOptions};
+use crate::task::{Part, Task};
+
+/// One shard of a batch: lines `K, K + N, K + 2N, …` (counting lines from 1), `K` in `1..=N`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// K, from 1.
+    pub index: usize,
+    /// N, at least 1.
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole batch, as one shard.
+    pub const ALL: Shard = Shard { index: 1, count: 1 };
+
+    /// Whether this shard takes input line `line` (counting from 1).
+    pub fn takes(&self, line: usize) -> bool {
+        (line - 1) % self.count == self.index - 1
+    }
+
+    /// Where this shard writes: `base` itself for the whole batch, else `base` with
+    /// `.K-of-N` before its extension (`results.jsonl` becomes `results.3-of-10.jsonl`).
+    ///
+    /// ```
+    /// use std::path::Path;
+    /// use twopalm::batch::Shard;
+    /// let shard: Shard = "3/10".parse().unwrap();
+    /// assert_eq!(shard.output_path(Path::new("out/results.jsonl")), Path::new("out/results.3-of-10.jsonl"));
+    /// ```
+    pub fn output_path(&self, base: &Path) -> PathBuf {
+        if self.count == 1 {
+            return base.to_path_buf();
+        }
+        let stem = base.file_stem().unwrap_or_default().to_string_lossy();
+        let name = match base.extension() {
+            Some(ext) => format!(
+                "{stem}.{}-of-{}.{}",
+                self.index,
+                self.count,
+                ext.to_string_lossy()
+            ),
+            None => format!("{stem}.{}-of-{}", self.index, self.count),
+        };
+        base.with_file_name(name)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = String;
+
+    /// Reads `K/N`, with `1 <= K <= N`.
+    fn from_str(s: &str) -> Result<Shard, String> {
+        let (k, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("a shard is K/N, for example 3/10, got {s:?}"))?;
+        let parse = |t: &str, what: &str| {
+            t.trim()
+                .parse::<usize>()
+                .map_err(|_| format!("the shard's {what} must be a whole number, got {t:?}"))
+        };
+        let (index, count) = (parse(k, "K")?, parse(n, "N")?);
+        if count == 0 || index == 0 || index > count {
+            return Err(format!(
+                "a shard K/N needs 1 <= K <= N, got {index}/{count}"
+            ));
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+/// What became of one task.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// A plan was found; see [`BatchResult::checked`].
+    Plan,
+    /// The planner answered that there is no plan, with a reason.
+    NoPlan,
+    /// The task is outside what the planner handles yet.
+    Unsupported,
+    /// The line is not a valid task.
+    Invalid,
+}
+
+/// One output line: a task's result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BatchResult {
+    /// The input line, counting from 1: the key a resumed batch skips by.
+    pub line: usize,
+    /// The task's name, when the line is a task.
+    pub name: Option<String>,
+    /// What became of it.
+    pub outcome: Outcome,
+    /// The plan's primitives in order (`TILT REGRIP … RELEASE`), for a plan.
+    pub steps: Option<Vec<String>>,
+    /// Whether the plan passed the independent certificate checker.
+    pub checked: Option<bool>,
+    /// Why there is no plan, why the line is invalid, or why the check failed.
+    pub reason: Option<String>,
+    /// Wall time to read, plan and check the task, ms.
+    pub millis: f64,
+}
+
+/// Plans one input line.
+pub fn plan_line(line: usize, text: &str, options: &PlanOptions) -> BatchResult {
+    let start = Instant::now();
+    let mut result = BatchResult {
+        line,
+        name: None,
+        outcome: Outcome::Invalid,
+        steps: None,
+        checked: None,
+        reason: None,
+        millis: 0.0,
+    };
+    match Task::from_json(text, &format!("line {line}")) {
+        Err(e) => result.reason = Some(e.to_string()),
+        Ok(task) => {
+            result.name = Some(task.name.clone());
+            match plan(&task, options) {
+                Ok(p) => {
+                    result.outcome = Outcome::Plan;
+                    result.steps = Some(p.steps.iter().map(|s| s.name().to_string()).collect());
+                    let check = check_plan(&task, &p);
+                    result.checked = Some(check.is_ok());
+                    result.reason = check.err().map(|e| e.to_string());
+                }
+                Err(e) => {
+                    result.outcome = match e {
+                        PlanError::Unsupported(_) => Outcome::Unsupported,
+                        _ => Outcome::NoPlan,
+                    };
+                    result.reason = Some(e.to_string());
+                }
+            }
+        }
+    }
+    result.millis = start.elapsed().as_secs_f64() * 1e3;
+    result
+}
+
+/// The input lines a previous run already wrote to `output`. A last line cut short (the run
+/// was killed while writing it) is removed from the file, so that task runs again.
+pub fn done_lines(output: &Path) -> io::Result<BTreeSet<usize>> {
+    let mut done = BTreeSet::new();
+    let file = match File::open(output) {
+        Ok(f) => f,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(done),
+        Err(e) => return Err(e),
+    };
+    let mut kept = 0u64;
+    let mut cut = false;
+    for line in BufReader::new(file).split(b'\n') {
+        let line = line?;
+        match serde_json::from_slice::<BatchResult>(&line) {
+            Ok(r) => {
+                done.insert(r.line);
+                kept += line.len() as u64 + 1;
+            }
+            Err(_) => {
+                cut = true;
+                break;
+            }
+        }
+    }
+    if cut {
+        OpenOptions::new().write(true).open(output)?.set_len(kept)?;
+    }
+    Ok(done)
+}
+
+/// What a batch run did.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct BatchSummary {
+    /// Lines in this shard.
+    pub in_shard: usize,
+    /// Of those, already in the output and skipped.
+    pub skipped: usize,
+    /// Planned in this run, by outcome.
+    pub plans: usize,
+    /// See `plans`.
+    pub no_plans: usize,
+    /// See `plans`.
+    pub unsupported: usize,
+    /// See `plans`.
+    pub invalid: usize,
+    /// Plans that failed the certificate checker (a bug if ever non-zero).
+    pub unchecked: usize,
+    /// Wall time of this run, s.
+    pub seconds: f64,
+}
+
+impl BatchSummary {
+    /// Tasks planned per second of wall time in this run.
+    pub fn tasks_per_second(&self) -> f64 {
+        let n = self.plans + self.no_plans + self.unsupported + self.invalid;
+        n as f64 / self.seconds.max(1e-9)
+    }
+}
+
+/// Plans every task of `shard` in `input` (JSON Lines; blank lines are skipped) that `output`
+/// does not hold yet, in parallel on the current rayon pool, appending each result to
+/// `output` as it is done. `on_done` is called after each (for progress). Returns what it
+/// did; errors only when the output cannot be read or written.
+pub fn run_batch(
+    input: &str,
+    output: &Path,
+    shard: Shard,
+    options: &PlanOptions,
+    on_done: &(dyn Fn(&BatchResult) + Sync),
+) -> io::Result<BatchSummary> {
+    let start = Instant::now();
+    let done = done_lines(output)?;
+    let mine: Vec<(usize, &str)> = input
+        .lines()
+        .enumerate()
+        .map(|(i, t)| (i + 1, t))
+        .filter(|&(n, t)| shard.takes(n) && !t.trim().is_empty())
+        .collect();
+    let pending: Vec<(usize, &str)> = mine
+        .iter()
+        .copied()
+        .filter(|(n, _)| !done.contains(n))
+        .collect();
+    let file = OpenOptions::new().create(true).append(true).open(output)?;
+    let sink = Mutex::new((file, BatchSummary::default()));
+    pending.par_iter().try_for_each(|&(n, text)| {
+        let result = plan_line(n, text, options);
+        let mut json = serde_json::to_string(&result).expect("a result serialises");
+        json.push('\n');
+        let mut guard = sink.lock().unwrap_or_else(|e| e.into_inner());
+        let (file, summary) = &mut *guard;
+        // One write per line, flushed: a kill leaves whole lines, or one cut short.
+        file.write_all(json.as_bytes())?;
+        file.flush()?;
+        match result.outcome {
+            Outcome::Plan => {
+                summary.plans += 1;
+                summary.unchecked += usize::from(result.checked != Some(true));
+            }
+            Outcome::NoPlan => summary.no_plans += 1,
+            Outcome::Unsupported => summary.unsupported += 1,
+            Outcome::Invalid => summary.invalid += 1,
+        }
+        drop(guard);
+        on_done(&result);
+        Ok::<(), io::Error>(())
+    })?;
+    let (_, mut summary) = sink.into_inner().unwrap_or_else(|e| e.into_inner());
+    summary.in_shard = mine.len();
+    summary.skipped = mine.len() - pending.len();
+    summary.seconds = start.elapsed().as_secs_f64();
+    Ok(summary)
+}
+
+/// `count` reproducible random tasks (the same `seed`, the same tasks), one JSON line each.
+///
+/// Each part is a convex polygon of 3 to 8 integer vertices within 90 mm: a horizontal base
+/// edge, which is the start edge (so the part rests on it at a rational orientation, which
+/// the TILT's catch needs), under vertices on a random half-ellipse, listed from a random
+/// vertex. Its centre of mass is the centroid; the friction coefficients are between 0.20
+/// and 0.95 at each palm; the goal is a random other stable edge.
+pub fn generate_tasks(count: usize, seed: u64) -> Vec<String> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut tasks = Vec::with_capacity(count);
+    while tasks.len() < count {
+        let n = rng.random_range(3..=8usize);
+        let rx = rng.random_range(10..=45i64);
+        let ry = rng.random_range(5..=45i64) as f64;
+        let mut angles: Vec<f64> = (2..n)
+            .map(|_| rng.random_range(0.05..std::f64::consts::PI - 0.05))
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        // Counter-clockwise: the base from left to right, then over the top.
+        let mut vertices = vec![[-rx, 0], [rx, 0]];
+        vertices.extend(angles.iter().map(|a| {
+            [
+                (rx as f64 * a.cos()).round() as i64,
+                (ry * a.sin()).round() as i64,
+            ]
+        }));
+        let first = rng.random_range(0..n);
+        vertices.rotate_left(first);
+        let start = (n - first) % n;
+        let exact = vertices
+            .iter()
+            .map(|v| v.map(|c| BigRational::from_integer(BigInt::from(c))))
+            .collect();
+        // Rounding can make a polygon non-convex or degenerate: draw again.
+        let Ok(part) = Part::from_vertices(exact, None, None) else {
+            continue;
+        };
+        let stable: Vec<usize> = part
+            .stabilities()
+            .iter()
+            .filter(|s| s.stable && s.edge != start)
+            .map(|s| s.edge)
+            .collect();
+        if stable.is_empty() || !part.edge_stability(start).stable {
+            continue;
+        }
+        let goal = stable[rng.random_range(0..stable.len())];
+        let mu = |rng: &mut ChaCha8Rng| format!("0.{:02}", rng.random_range(20..=95u32));
+        let (mu1, mu2) = (mu(&mut rng), mu(&mut rng));
+        let name = format!("gen-{seed}-{}", tasks.len() + 1);
+        let points: Vec<String> = vertices
+            .iter()
+            .map(|[x, y]| format!("[{x}, {y}]"))
+            .collect();
+        tasks.push(format!(
+            r#"{{"name": "{name}", "part": {{"vertices_mm": [{}]}}, "friction": {{"palm1": {mu1}, "palm2": {mu2}}}, "start_edge": {start}, "goal_edge": {goal}}}"#,
+            points.join(", ")
+        ));
+    }
+    tasks
+}

@@ -1,0 +1,219 @@
+//! `twopalm generate` and `twopalm batch`: reproducible tasks; a batch killed halfway resumes
+//! and ends with every task exactly once; shards split the work and agree with the whole;
+//! bad shards and bad lines get clear answers.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::{twopalm, twopalm_fails};
+use twopalm::batch::{BatchResult, Outcome};
+use twopalm::task::Task;
+
+/// The planner's budget in these tests: small, so each task takes a fraction of a second.
+const BUDGET: &str = "20";
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("twopalm-cli-batch-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn path(p: &Path) -> String {
+    p.display().to_string()
+}
+
+/// The results in a batch output, by input line; asserts each line appears once.
+fn results(out: &Path) -> BTreeMap<usize, BatchResult> {
+    let mut by_line = BTreeMap::new();
+    for text in std::fs::read_to_string(out).unwrap().lines() {
+        let r: BatchResult = serde_json::from_str(text).unwrap();
+        let line = r.line;
+        assert!(by_line.insert(line, r).is_none(), "line {line} twice");
+    }
+    by_line
+}
+
+fn batch(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .arg("batch")
+        .args(args)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "batch {args:?}: {err}");
+    err
+}
+
+#[test]
+fn generated_tasks_are_reproducible_valid_and_start_on_a_horizontal_edge() {
+    let a = twopalm(&["generate", "--count", "30", "--seed", "5"]);
+    assert_eq!(a, twopalm(&["generate", "--count", "30", "--seed", "5"]));
+    assert_ne!(a, twopalm(&["generate", "--count", "30", "--seed", "6"]));
+    assert_eq!(a.lines().count(), 30);
+    for (i, line) in a.lines().enumerate() {
+        let task = Task::from_json(line, "generated").unwrap();
+        assert_eq!(task.name, format!("gen-5-{}", i + 1));
+        let e = task.part.edge_vector(task.start_edge);
+        assert!(
+            num_traits::Zero::is_zero(&e[1]),
+            "{line}: the start edge is not horizontal"
+        );
+        assert!(task.part.edge_stability(task.start_edge).stable, "{line}");
+        assert!(task.part.edge_stability(task.goal_edge).stable, "{line}");
+        assert_ne!(task.start_edge, task.goal_edge);
+    }
+}
+
+#[test]
+fn a_killed_batch_resumes_and_ends_with_every_task_once() {
+    let dir = scratch("resume");
+    let tasks = dir.join("tasks.jsonl");
+    let out = dir.join("results.jsonl");
+    twopalm(&[
+        "generate",
+        "--count",
+        "16",
+        "--seed",
+        "3",
+        "-o",
+        &path(&tasks),
+    ]);
+
+    // One thread, killed once a few results are written.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(["batch", &path(&tasks), "-o", &path(&out), "--threads", "1"])
+        .args(["--max-expansions", BUDGET])
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    let written = || std::fs::read_to_string(&out).map_or(0, |t| t.lines().count());
+    while written() < 4 && start.elapsed() < Duration::from_secs(300) {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let before = written();
+    assert!(before >= 4, "only {before} results before the kill");
+    assert!(before < 16, "the batch finished before it was killed");
+    // A kill can cut the last line short; so does this, and resuming must mend it.
+    std::fs::write(
+        &out,
+        std::fs::read_to_string(&out).unwrap() + r#"{"line": 9, "na"#,
+    )
+    .unwrap();
+
+    let err = batch(&[&path(&tasks), "-o", &path(&out), "--max-expansions", BUDGET]);
+    assert!(err.contains(&format!("{before} already done")), "{err}");
+    assert!(err.contains("tasks/s"), "{err}");
+    let all = results(&out);
+    assert_eq!(
+        all.keys().copied().collect::<Vec<_>>(),
+        (1..=16).collect::<Vec<_>>()
+    );
+    for r in all.values() {
+        if r.outcome == Outcome::Plan {
+            assert_eq!(r.checked, Some(true), "{r:?}");
+            assert_eq!(r.steps.as_ref().unwrap()[0], "TILT");
+        } else {
+            assert!(r.reason.is_some(), "{r:?}");
+        }
+    }
+    // A finished batch run again does nothing.
+    let err = batch(&[&path(&tasks), "-o", &path(&out), "--max-expansions", BUDGET]);
+    assert!(err.contains("16 already done"), "{err}");
+    assert_eq!(results(&out).len(), 16);
+}
+
+#[test]
+fn shards_split_the_lines_and_agree_with_the_whole_batch() {
+    let dir = scratch("shards");
+    let tasks = dir.join("tasks.jsonl");
+    twopalm(&[
+        "generate",
+        "--count",
+        "6",
+        "--seed",
+        "11",
+        "-o",
+        &path(&tasks),
+    ]);
+    let whole = dir.join("whole.jsonl");
+    batch(&[
+        &path(&tasks),
+        "-o",
+        &path(&whole),
+        "--max-expansions",
+        BUDGET,
+    ]);
+    let base = dir.join("part.jsonl");
+    for k in ["1/2", "2/2"] {
+        batch(&[
+            &path(&tasks),
+            "-o",
+            &path(&base),
+            "--shard",
+            k,
+            "--max-expansions",
+            BUDGET,
+        ]);
+    }
+    let one = results(&dir.join("part.1-of-2.jsonl"));
+    let two = results(&dir.join("part.2-of-2.jsonl"));
+    assert_eq!(one.keys().copied().collect::<Vec<_>>(), [1, 3, 5]);
+    assert_eq!(two.keys().copied().collect::<Vec<_>>(), [2, 4, 6]);
+    for (line, r) in results(&whole) {
+        let s = one.get(&line).or(two.get(&line)).unwrap();
+        assert_eq!(
+            (s.outcome, &s.steps, &s.reason),
+            (r.outcome, &r.steps, &r.reason)
+        );
+    }
+}
+
+#[test]
+fn bad_lines_are_results_and_bad_shards_are_usage_errors() {
+    let dir = scratch("bad");
+    let tasks = dir.join("tasks.jsonl");
+    std::fs::write(
+        &tasks,
+        "{\"part\": 3}\n\n{\"name\": \"x\", \"part\": {\"vertices_mm\": [[0,0],[1,0]]}, \
+         \"friction\": {\"palm1\": 0.5, \"palm2\": 0.5}, \"start_edge\": 0, \"goal_edge\": 1}\n",
+    )
+    .unwrap();
+    let out = dir.join("r.jsonl");
+    let err = batch(&[&path(&tasks), "-o", &path(&out)]);
+    assert!(err.contains("2 invalid lines"), "{err}");
+    let all = results(&out);
+    assert_eq!(
+        all.keys().copied().collect::<Vec<_>>(),
+        [1, 3],
+        "a blank line is no task"
+    );
+    assert!(all.values().all(|r| r.outcome == Outcome::Invalid));
+    assert!(
+        all[&1].reason.as_ref().unwrap().contains("part"),
+        "{:?}",
+        all[&1]
+    );
+    assert!(
+        all[&3].reason.as_ref().unwrap().contains("vertices"),
+        "{:?}",
+        all[&3]
+    );
+
+    for shard in ["0/2", "3/2", "2", "a/b", "1/0"] {
+        let err = twopalm_fails(
+            &["batch", &path(&tasks), "-o", &path(&out), "--shard", shard],
+            2,
+        );
+        assert!(err.contains("shard"), "{shard}: {err}");
+    }
+    let err = twopalm_fails(&["batch", "no/such/tasks.jsonl", "-o", &path(&out)], 1);
+    assert!(err.contains("no/such/tasks.jsonl"), "{err}");
+}
