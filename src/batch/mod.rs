@@ -287,41 +287,105 @@ pub fn run_batch(
     Ok(summary)
 }
 
+/// A random convex polygon of `n` vertices (n ≥ 3), in units of `1/unit_per_mm` mm, and
+/// the index of its horizontal base edge: the base from `(-rx, 0)` to `(rx, 0)` (rx 10 to
+/// 45 mm) under `n − 2` vertices on a half-ellipse of height 5 to 45 mm, counter-clockwise
+/// from a random vertex. Rounding can leave it non-convex; [`Part::from_vertices`] tells.
+pub fn random_polygon(rng: &mut ChaCha8Rng, n: usize, unit_per_mm: i64) -> (Vec<[i64; 2]>, usize) {
+    let rx = rng.random_range(10..=45i64) * unit_per_mm;
+    let ry = rng.random_range(5..=45i64) as f64 * unit_per_mm as f64;
+    let mut angles: Vec<f64> = (2..n)
+        .map(|_| rng.random_range(0.05..std::f64::consts::PI - 0.05))
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    let mut vertices = vec![[-rx, 0], [rx, 0]];
+    vertices.extend(angles.iter().map(|a| {
+        [
+            (rx as f64 * a.cos()).round() as i64,
+            (ry * a.sin()).round() as i64,
+        ]
+    }));
+    let first = rng.random_range(0..n);
+    vertices.rotate_left(first);
+    (vertices, (n - first) % n)
+}
+
+/// A regular `n`-gon of circumradius `radius_mm` (n ≥ 3), in units of `1/unit_per_mm` mm,
+/// rounded symmetrically so that edge 0, at the bottom, is exactly horizontal.
+pub fn regular_polygon(n: usize, radius_mm: f64, unit_per_mm: i64) -> Vec<[i64; 2]> {
+    let r = radius_mm * unit_per_mm as f64;
+    (0..n)
+        .map(|k| {
+            // Vertex k at angle t − 90°: vertices 0 and 1, at t = ∓180°/n, round to mirror
+            // images, since f64 cos is even and sin odd.
+            let t = std::f64::consts::PI * (2.0 * k as f64 - 1.0) / n as f64;
+            [(r * t.sin()).round() as i64, (-r * t.cos()).round() as i64]
+        })
+        .collect()
+}
+
+/// The exact vertices of a polygon given in units of `1/unit_per_mm` mm.
+pub fn exact_vertices(vertices: &[[i64; 2]], unit_per_mm: i64) -> Vec<crate::task::Point> {
+    vertices
+        .iter()
+        .map(|v| v.map(|c| BigRational::new(BigInt::from(c), BigInt::from(unit_per_mm))))
+        .collect()
+}
+
+/// A task as one line of JSON, from vertices in units of `1/unit_per_mm` mm.
+pub fn task_line(
+    name: &str,
+    vertices: &[[i64; 2]],
+    unit_per_mm: i64,
+    mu: [&str; 2],
+    start: usize,
+    goal: usize,
+) -> String {
+    let exact = exact_vertices(vertices, unit_per_mm);
+    let decimal = |c: &BigRational| {
+        // Units are powers of ten, so every coordinate is a finite decimal.
+        let digits = unit_per_mm.to_string().len() - 1;
+        let scaled = c * BigRational::from_integer(BigInt::from(unit_per_mm));
+        let v = scaled.to_integer();
+        let sign = if v < BigInt::from(0) { "-" } else { "" };
+        let v = num_traits::Signed::abs(&v);
+        let unit = BigInt::from(unit_per_mm);
+        if digits == 0 {
+            format!("{sign}{v}")
+        } else {
+            format!(
+                "{sign}{}.{:0>digits$}",
+                &v / &unit,
+                (&v % &unit).to_string()
+            )
+        }
+    };
+    let points: Vec<String> = exact
+        .iter()
+        .map(|[x, y]| format!("[{}, {}]", decimal(x), decimal(y)))
+        .collect();
+    format!(
+        r#"{{"name": "{name}", "part": {{"vertices_mm": [{}]}}, "friction": {{"palm1": {}, "palm2": {}}}, "start_edge": {start}, "goal_edge": {goal}}}"#,
+        points.join(", "),
+        mu[0],
+        mu[1]
+    )
+}
+
 /// `count` reproducible random tasks (the same `seed`, the same tasks), one JSON line each.
 ///
-/// Each part is a convex polygon of 3 to 8 integer vertices within 90 mm: a horizontal base
-/// edge, which is the start edge (so the part rests on it at a rational orientation, which
-/// the TILT's catch needs), under vertices on a random half-ellipse, listed from a random
-/// vertex. Its centre of mass is the centroid; the friction coefficients are between 0.20
+/// Each part is a [`random_polygon`] of 3 to 8 integer vertices; its horizontal base is the
+/// start edge (so the part rests on it at a rational orientation, which the TILT's catch
+/// needs). Its centre of mass is the centroid; the friction coefficients are between 0.20
 /// and 0.95 at each palm; the goal is a random other stable edge.
 pub fn generate_tasks(count: usize, seed: u64) -> Vec<String> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut tasks = Vec::with_capacity(count);
     while tasks.len() < count {
         let n = rng.random_range(3..=8usize);
-        let rx = rng.random_range(10..=45i64);
-        let ry = rng.random_range(5..=45i64) as f64;
-        let mut angles: Vec<f64> = (2..n)
-            .map(|_| rng.random_range(0.05..std::f64::consts::PI - 0.05))
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        // Counter-clockwise: the base from left to right, then over the top.
-        let mut vertices = vec![[-rx, 0], [rx, 0]];
-        vertices.extend(angles.iter().map(|a| {
-            [
-                (rx as f64 * a.cos()).round() as i64,
-                (ry * a.sin()).round() as i64,
-            ]
-        }));
-        let first = rng.random_range(0..n);
-        vertices.rotate_left(first);
-        let start = (n - first) % n;
-        let exact = vertices
-            .iter()
-            .map(|v| v.map(|c| BigRational::from_integer(BigInt::from(c))))
-            .collect();
+        let (vertices, start) = random_polygon(&mut rng, n, 1);
         // Rounding can make a polygon non-convex or degenerate: draw again.
-        let Ok(part) = Part::from_vertices(exact, None, None) else {
+        let Ok(part) = Part::from_vertices(exact_vertices(&vertices, 1), None, None) else {
             continue;
         };
         let stable: Vec<usize> = part
@@ -337,14 +401,7 @@ pub fn generate_tasks(count: usize, seed: u64) -> Vec<String> {
         let mu = |rng: &mut ChaCha8Rng| format!("0.{:02}", rng.random_range(20..=95u32));
         let (mu1, mu2) = (mu(&mut rng), mu(&mut rng));
         let name = format!("gen-{seed}-{}", tasks.len() + 1);
-        let points: Vec<String> = vertices
-            .iter()
-            .map(|[x, y]| format!("[{x}, {y}]"))
-            .collect();
-        tasks.push(format!(
-            r#"{{"name": "{name}", "part": {{"vertices_mm": [{}]}}, "friction": {{"palm1": {mu1}, "palm2": {mu2}}}, "start_edge": {start}, "goal_edge": {goal}}}"#,
-            points.join(", ")
-        ));
+        tasks.push(task_line(&name, &vertices, 1, [&mu1, &mu2], start, goal));
     }
     tasks
 }
