@@ -7,6 +7,7 @@ mod decompose;
 mod events;
 mod plan;
 mod verify;
+mod zebra;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -180,6 +181,48 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
     },
+    /// Compile a plan file to joint motions of two Zebra ZERO arms (or of the paper's
+    /// four-degree-of-freedom device) and export them.
+    ///
+    /// The arms are planar three-joint arms (shoulder, elbow, wrist pitch) facing each other,
+    /// from a model file (default: the design's approximate Zebra ZERO figures,
+    /// fixtures/zebra.json; the four-DOF device's is fixtures/four_dof.json). The command
+    /// places the plan in the cell where the joints keep farthest from their limits, solves
+    /// closed-form inverse kinematics at every trajectory sample with one elbow branch per arm
+    /// for the whole plan, and times the motion within each joint's velocity and acceleration
+    /// limits (cubic splines through positions and velocities, stopping at the end of every
+    /// step). It writes the trajectory as JSON shaped like ROS 2
+    /// trajectory_msgs/msg/JointTrajectory (radians, metres), and optionally as YAML and CSV,
+    /// and the device's URDF, whose joint names match the trajectory's.
+    ///
+    /// Exit codes: 0 compiled, 1 bad input, 2 usage error, 3 the device cannot execute the
+    /// plan: the message names the step, the palm and the joint (for the four-DOF device, the
+    /// steps that need more freedom).
+    Zebra {
+        /// The plan file (from `twopalm plan`).
+        plan: PathBuf,
+        /// Where to write the joint trajectory (JSON) [default: NAME.joints.json beside the
+        /// plan].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+        /// Also write the trajectory as YAML here.
+        #[arg(long)]
+        yaml: Option<PathBuf>,
+        /// Also write the trajectory as CSV here: time_s, step, kind, the positions, then the
+        /// velocities.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Also write the device's URDF here.
+        #[arg(long)]
+        urdf: Option<PathBuf>,
+        /// The device.
+        #[arg(long, value_enum, default_value = "zebra")]
+        device: zebra::DeviceChoice,
+        /// A model file for the device, replacing the built-in one (same format as
+        /// fixtures/zebra.json or fixtures/four_dof.json).
+        #[arg(long)]
+        model: Option<PathBuf>,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -234,6 +277,16 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
     std::fs::write(path, text).map_err(fail)
 }
 
+/// An output file beside a plan file: `NAME.plan.json` gives `NAME.<suffix>`.
+pub(crate) fn beside_plan(plan: &std::path::Path, suffix: &str) -> PathBuf {
+    let stem = plan
+        .file_name()
+        .and_then(|n| n.to_str())
+        .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
+        .unwrap_or("plan");
+    plan.with_file_name(format!("{stem}.{suffix}"))
+}
+
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
 /// instead of panicking the way `print!` does.
 pub(crate) fn emit(text: &str) {
@@ -278,6 +331,29 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
+        Command::Zebra {
+            plan,
+            out,
+            yaml,
+            csv,
+            urdf,
+            device,
+            model,
+        } => {
+            let req = zebra::Request {
+                plan,
+                out,
+                yaml,
+                csv,
+                urdf,
+                device,
+                model,
+            };
+            match zebra::run(&req) {
+                Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
+                other => other.map_err(Into::into),
+            }
+        }
         Command::Verify {
             plan,
             trials,

@@ -1,5 +1,42 @@
-//! The Zebra ZERO executive: compiling plans to joint motions of two planar three-joint arms
-//! (DESIGN section 8).
+//! The Zebra ZERO executive: compiling a plan's palm trajectory to joint motions of two planar
+//! three-joint arms, or of the paper's four-degree-of-freedom device (DESIGN section 8).
 //!
-//! Not built yet: this module is reserved by the design's layout and is filled by the Zebra
-//! issue.
+//! - [`ZebraCell`]: two arms (shoulder, elbow, wrist pitch) in the vertical plane, bases facing
+//!   each other, a flat palm on each wrist. The default, `fixtures/zebra.json`, holds the
+//!   design's **approximate** Zebra ZERO figures (no manufacturer data is public): upper arm
+//!   300 mm, forearm to wrist 190 mm, wrist to palm centre 85 mm, shoulder −0.2 to 2.2 rad,
+//!   elbow −1.6 to 0.4 rad. The wrist range, the velocity and acceleration limits and the
+//!   base positions are that file's own assumptions. Replace it with a measured cell.
+//! - [`FourDof`]: the paper's section 1.2 device, `fixtures/four_dof.json`: palm 1 rotates
+//!   about a fixed point, palm 2 translates and rotates.
+//! - [`compile`]: places the plan in the cell (the placement whose worst joint margin is
+//!   largest), solves closed-form inverse kinematics at every sample with one elbow branch per
+//!   arm for the whole plan (the branches meet only at a straight or folded elbow, so a
+//!   motion never flips them), and times the joint path within the velocity and acceleration
+//!   limits ([`time_scale`]). When no placement works, the error names the step, the palm and
+//!   the joint. For the four-DOF device it names the steps that need more freedom.
+//! - Exports: [`JointTrajectory`] (ROS 2 `trajectory_msgs/msg/JointTrajectory`, as JSON and
+//!   YAML), CSV, and the device's URDF with palms, whose joint names match the trajectory's.
+//! - [`FourDofJudge`]: a [`StepJudge`](crate::search::StepJudge) that makes the planner build
+//!   only on steps the four-DOF device can execute (`twopalm plan --device 4dof`).
+//!
+//! The plan's palm poses come from its trajectory samples, as the executor in `sim` reads them:
+//! a palm that is away (`null`) is held where it last was. Kinematics is f64 (drawing,
+//! simulation and execution are f64 stages); nothing here decides a label or a certificate.
+
+mod compile;
+mod export;
+mod judge;
+mod kinematics;
+mod model;
+mod timing;
+
+pub use compile::{
+    compile, steps_needing_freedom, CompileError, Compiled, FreedomStep, PalmPath, PalmSample,
+    Unreachable, TRACK_DEG, TRACK_MM,
+};
+pub use export::{Header, JointTrajectory, JointTrajectoryPoint, RosTime, ROOT_LINK};
+pub use judge::FourDofJudge;
+pub use kinematics::{Elbow, OutOfReach};
+pub use model::{Arm, Device, Facing, FourDof, Joint, ZebraCell};
+pub use timing::{check_limits, time_scale, LimitBreak, Peaks};

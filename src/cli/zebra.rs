@@ -1,0 +1,125 @@
+//! `twopalm zebra`: compile a plan file to joint motions of two Zebra ZERO arms (or of the
+//! four-degree-of-freedom device) and write the trajectory and the cell's URDF.
+
+use std::path::PathBuf;
+
+use num_rational::BigRational;
+use twopalm::algebra::to_f64;
+use twopalm::search::PlanFile;
+use twopalm::task::TaskError;
+use twopalm::zebra::{compile, CompileError, Device, FourDof, PalmPath, ZebraCell};
+
+/// Which device the plan is compiled to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum DeviceChoice {
+    /// Two planar three-joint Zebra ZERO arms.
+    Zebra,
+    /// The paper's four-degree-of-freedom device: palm 1 turns about a fixed point, palm 2
+    /// translates and turns.
+    #[value(name = "4dof")]
+    FourDof,
+}
+
+/// What `zebra` was asked for.
+pub(crate) struct Request {
+    pub(crate) plan: PathBuf,
+    pub(crate) out: Option<PathBuf>,
+    pub(crate) yaml: Option<PathBuf>,
+    pub(crate) csv: Option<PathBuf>,
+    pub(crate) urdf: Option<PathBuf>,
+    pub(crate) device: DeviceChoice,
+    pub(crate) model: Option<PathBuf>,
+}
+
+/// Why `zebra` failed.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum Failure {
+    /// The plan file or the model file is bad.
+    #[error("{0}")]
+    Input(#[from] TaskError),
+    /// The device cannot execute the plan.
+    #[error("{0}")]
+    Compile(#[from] CompileError),
+    /// An output could not be written.
+    #[error(transparent)]
+    Write(#[from] super::WriteError),
+}
+
+pub(crate) fn run(req: &Request) -> Result<(), Failure> {
+    let plan = PlanFile::load(&req.plan)?;
+    let device = match (req.device, &req.model) {
+        (DeviceChoice::Zebra, None) => Device::Zebra(Box::new(ZebraCell::default_cell())),
+        (DeviceChoice::Zebra, Some(m)) => Device::Zebra(Box::new(ZebraCell::load(m)?)),
+        (DeviceChoice::FourDof, None) => Device::FourDof(Box::new(FourDof::default_device())),
+        (DeviceChoice::FourDof, Some(m)) => Device::FourDof(Box::new(FourDof::load(m)?)),
+    };
+    // PlanFile::load has checked that these are exact positive numbers.
+    let palm_length_mm = plan.task.palm_length_mm.each_ref().map(|t| {
+        t.parse::<BigRational>()
+            .map(|x| to_f64(&x))
+            .unwrap_or(100.0)
+    });
+    let path = PalmPath::from_plan_file(&plan);
+    let compiled = compile(&path, &device)?;
+    let trajectory = compiled.joint_trajectory();
+    let out = req
+        .out
+        .clone()
+        .unwrap_or_else(|| super::beside_plan(&req.plan, "joints.json"));
+    super::write_output(&out, &trajectory.to_json())?;
+    let mut wrote = vec![out.display().to_string()];
+    if let Some(p) = &req.yaml {
+        super::write_output(p, &trajectory.to_yaml())?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &req.csv {
+        super::write_output(p, &compiled.to_csv())?;
+        wrote.push(p.display().to_string());
+    }
+    if let Some(p) = &req.urdf {
+        super::write_output(p, &device.urdf(palm_length_mm))?;
+        wrote.push(p.display().to_string());
+    }
+    let duration = compiled.times_s.last().copied().unwrap_or(0.0);
+    let planned = plan.trajectory.last().map_or(0.0, |s| s.t_s);
+    let mut text = format!(
+        "{}: {} steps compiled to {} ({} joints: {})\n",
+        plan.task.name,
+        plan.steps.len(),
+        device.name(),
+        compiled.joints.len(),
+        compiled
+            .joints
+            .iter()
+            .map(|j| j.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    text.push_str(&format!(
+        "placement: the plan's origin (palm 1's centre at the start) at ({:.0}, {:.0}) mm in the cell\n",
+        compiled.placement_mm[0], compiled.placement_mm[1]
+    ));
+    if let Some(e) = compiled.elbows {
+        text.push_str(&format!(
+            "elbow branches: arm 1 {:?}, arm 2 {:?}, each kept for the whole plan\n",
+            e[0], e[1]
+        ));
+    }
+    text.push_str(&format!(
+        "closest approach to a joint limit: {:.1}% of that joint's range\n\
+         timed: {:.1} s (the plan's own timing is {:.1} s); peak velocity {:.0}% and peak \
+         acceleration {:.0}% of their limits\n",
+        100.0 * compiled.min_margin,
+        duration,
+        planned,
+        100.0 * compiled.peaks.velocity,
+        100.0 * compiled.peaks.acceleration
+    ));
+    text.push_str(&format!(
+        "wrote {} ({} points)\n",
+        wrote.join(", "),
+        trajectory.points.len()
+    ));
+    super::emit(&text);
+    Ok(())
+}
