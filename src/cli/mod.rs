@@ -141,6 +141,12 @@ enum Command {
         /// the part could also slide or roll, and the engine then often does.
         #[arg(long)]
         unambiguous: bool,
+        /// Prefer plans a device can execute: with 4dof, the planner builds only on steps the
+        /// paper's four-degree-of-freedom device can make (palm 1 turning about its starting
+        /// centre, palm 2 within the limits of fixtures/four_dof.json). Compile a plan with
+        /// `twopalm zebra PLAN --device 4dof`.
+        #[arg(long, value_enum, default_value = "any")]
+        device: plan::PlanDevice,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -398,6 +404,7 @@ pub(crate) fn main() -> ExitCode {
             friction_factor,
             simulate,
             unambiguous,
+            device,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
@@ -418,6 +425,7 @@ pub(crate) fn main() -> ExitCode {
                 margin_deg,
                 friction_factor,
                 simulate,
+                device,
             };
             match plan::run(&req) {
                 Err(e @ plan::Failure::NoPlan(_)) => return answer_no(e),

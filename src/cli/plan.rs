@@ -12,6 +12,7 @@ use twopalm::search::{
 };
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
+use twopalm::zebra::{FourDof, FourDofJudge};
 
 /// The paper's Figure 3 task, planned when no task file is given.
 const FIGURE3: &str = include_str!("../../fixtures/figure3.json");
@@ -28,6 +29,19 @@ pub(crate) struct Request {
     pub(crate) friction_factor: Option<String>,
     /// Which steps must also execute in the physics engine.
     pub(crate) simulate: Simulate,
+    /// Which device the plan must suit.
+    pub(crate) device: PlanDevice,
+}
+
+/// Which device the planner's steps must suit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum PlanDevice {
+    /// Any: palms that take any pose.
+    Any,
+    /// The paper's four-degree-of-freedom device (fixtures/four_dof.json): palm 1 only turns
+    /// about its starting centre, palm 2 within the device's limits.
+    #[value(name = "4dof")]
+    FourDof,
 }
 
 /// Which candidate steps the planner runs in the physics engine.
@@ -83,12 +97,20 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     );
     let started = Instant::now();
     let sim = || SimJudge::new(&task, &ExecuteOptions::default());
-    let judge: Box<dyn StepJudge> = match req.simulate {
+    let sim_judge: Box<dyn StepJudge> = match req.simulate {
         Simulate::None => Box::new(AcceptAll),
         Simulate::Dynamic => Box::new(sim().dynamic_only()),
         Simulate::All => Box::new(sim()),
     };
-    let found = plan_judged(&task, &req.options, judge.as_ref())?;
+    let device_judge;
+    let judge: &dyn StepJudge = match req.device {
+        PlanDevice::Any => sim_judge.as_ref(),
+        PlanDevice::FourDof => {
+            device_judge = FourDofJudge::new(FourDof::default_device()).then(sim_judge.as_ref());
+            &device_judge
+        }
+    };
+    let found = plan_judged(&task, &req.options, judge)?;
     let planned = started.elapsed();
     check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;

@@ -161,11 +161,11 @@ impl JointTrajectory {
 /// A link with a box visual and collision: `size` in m along x, y, z, centred at `at` (m).
 fn link(name: &str, size: [f64; 3], at: [f64; 3], rgba: &str) -> String {
     let geometry = format!(
-        "<geometry><box size=\"{:.6} {:.6} {:.6}\"/></geometry>",
+        "<geometry><box size=\"{} {} {}\"/></geometry>",
         size[0], size[1], size[2]
     );
     let origin = format!(
-        "<origin xyz=\"{:.6} {:.6} {:.6}\" rpy=\"0 0 0\"/>",
+        "<origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>",
         at[0], at[1], at[2]
     );
     format!(
@@ -204,13 +204,13 @@ fn joint(
 ) -> String {
     let (xyz, rpy) = origin;
     let mut s = format!(
-        "  <joint name=\"{name}\" type=\"{kind}\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{child}\"/>\n    <origin xyz=\"{:.6} {:.6} {:.6}\" rpy=\"{:.9} {:.9} {:.9}\"/>\n",
+        "  <joint name=\"{name}\" type=\"{kind}\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{child}\"/>\n    <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>\n",
         xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]
     );
     if let Some((j, prismatic, axis)) = motion {
         let k = if prismatic { 1e-3 } else { 1.0 };
         s.push_str(&format!(
-            "    <axis xyz=\"{axis}\"/>\n    <limit lower=\"{:.9}\" upper=\"{:.9}\" velocity=\"{:.9}\" effort=\"100\"/>\n",
+            "    <axis xyz=\"{axis}\"/>\n    <limit lower=\"{}\" upper=\"{}\" velocity=\"{}\" effort=\"100\"/>\n",
             j.lower * k,
             j.upper * k,
             j.velocity * k
