@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-use twopalm::search::{plan, trajectory, PlanFile, PlanOptions, StepJudge};
+use twopalm::search::{plan, plan_judged, trajectory, PlanError, PlanFile, PlanOptions, StepJudge};
 use twopalm::task::Task;
 use twopalm::zebra::{
     compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, PalmPath,
@@ -429,4 +429,32 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
     assert!(err.contains("format"), "{err}");
     common::twopalm_fails(&["zebra", &p("figure4.plan.json"), "--device", "6dof"], 2);
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn planning_for_the_four_dof_device_builds_only_on_steps_it_can_execute() {
+    let mut report = String::new();
+    for name in ["figure3", "figure4"] {
+        let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
+        let judge = FourDofJudge::new(FourDof::default_device());
+        match plan_judged(&task, &PlanOptions::default(), &judge) {
+            // A plan made of accepted steps compiles to the device as a whole.
+            Ok(p) => {
+                let file = PlanFile::new(&task, &p).unwrap();
+                let device = Device::FourDof(Box::new(FourDof::default_device()));
+                compile(&PalmPath::from_plan_file(&file), &device).unwrap();
+                report.push_str(&format!("{name}: a plan of {} steps\n", p.steps.len()));
+            }
+            Err(PlanError::NotFound { stats, exhausted }) => {
+                assert!(stats.rejected > 0, "{name}: the judge rejected nothing");
+                report.push_str(&format!(
+                    "{name}: no plan ({} configurations expanded, {} of {} judged steps \
+                     rejected, exhausted: {exhausted}, nearest {:.0}° from the goal)\n",
+                    stats.expanded, stats.rejected, stats.judged, stats.closest_deg
+                ));
+            }
+            Err(e) => panic!("{name}: {e}"),
+        }
+    }
+    insta::assert_snapshot!("four_dof_planning", report);
 }
