@@ -229,6 +229,9 @@ fn the_paper_plans_compile_for_a_wide_cell_and_the_exports_replay_them() {
         let compiled = compile(&PalmPath::from_plan_file(file), &device).unwrap();
         let (mm, deg) = check_exports(&device, file, &compiled, ["left_palm", "right_palm"]);
         eprintln!("{name}: tracking within {mm:.2e} mm and {deg:.2e}°");
+        // The library's own forward kinematics agrees with the URDF's.
+        let (lib_mm, lib_deg) = compiled.tracking_error(&device, &PalmPath::from_plan_file(file));
+        assert!(lib_mm <= 0.1 && lib_deg <= 0.1, "{lib_mm} mm, {lib_deg}°");
         // One elbow branch per arm for the whole plan: the elbow never changes sign.
         for elbow in [1, 4] {
             let signs: Vec<bool> = compiled.positions.iter().map(|q| q[elbow] > 0.0).collect();

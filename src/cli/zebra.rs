@@ -101,10 +101,14 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     ));
     if let Some(e) = compiled.elbows {
         text.push_str(&format!(
-            "elbow branches: arm 1 {:?}, arm 2 {:?}, each kept for the whole plan\n",
+            "elbow branches: arm 1 {}, arm 2 {}, each kept for the whole plan\n",
             e[0], e[1]
         ));
     }
+    let (mm, deg) = compiled.tracking_error(&device, &path);
+    text.push_str(&format!(
+        "forward kinematics gives the plan's palm poses back within {mm:.1e} mm and {deg:.1e}°\n"
+    ));
     text.push_str(&format!(
         "closest approach to a joint limit: {:.1}% of that joint's range\n\
          timed: {:.1} s (the plan's own timing is {:.1} s); peak velocity {:.0}% and peak \

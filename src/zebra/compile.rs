@@ -123,6 +123,10 @@ pub enum CompileError {
     /// At the best placement found, a palm pose is out of reach or breaks a joint limit.
     #[error("{0}")]
     Unreachable(Box<Unreachable>),
+    /// The timed trajectory breaks a limit: a bug in the time scaling, reported rather than
+    /// exported.
+    #[error("the timed trajectory breaks a limit, so it is not written: {0}")]
+    Timing(#[from] super::timing::LimitBreak),
     /// The four-DOF device's palm 1 only turns about its fixed point; these steps move it
     /// otherwise.
     #[error(
@@ -226,6 +230,24 @@ impl Compiled {
                 [q[1], q[2], q[3].to_degrees()],
             ],
         }
+    }
+
+    /// How far forward kinematics of the compiled joints puts each palm from the plan's pose,
+    /// over every sample where the palm is present: the largest distance, mm, and the largest
+    /// angle, degrees.
+    pub fn tracking_error(&self, device: &Device, path: &PalmPath) -> (f64, f64) {
+        let mut worst = (0.0f64, 0.0f64);
+        for (k, s) in path.samples.iter().enumerate() {
+            let got = self.palm_poses(device, k);
+            for (i, want) in s.palms.iter().enumerate() {
+                let Some(want) = want else { continue };
+                let mm = (got[i][0] - want[0] - self.placement_mm[0])
+                    .hypot(got[i][1] - want[1] - self.placement_mm[1]);
+                let d = (got[i][2] - want[2]).rem_euclid(360.0);
+                worst = (worst.0.max(mm), worst.1.max(d.min(360.0 - d)));
+            }
+        }
+        worst
     }
 }
 
@@ -436,8 +458,7 @@ pub fn compile(path: &PalmPath, device: &Device) -> Result<Compiled, CompileErro
     for d in &h {
         times_s.push(times_s[times_s.len() - 1] + d);
     }
-    let peaks = check_limits(&times_s, &positions, &velocities, &joints)
-        .expect("the time scaling meets every limit it was given");
+    let peaks = check_limits(&times_s, &positions, &velocities, &joints)?;
     Ok(Compiled {
         joints: joints.into_iter().cloned().collect(),
         prismatic: (0..device.joints().len())

@@ -23,11 +23,12 @@ pub struct RosTime {
 }
 
 impl RosTime {
-    /// The time nearest `s` seconds (non-negative).
+    /// The time nearest `s` seconds (non-negative; saturating at `i32::MAX` seconds, some 68
+    /// years).
     pub fn from_secs(s: f64) -> RosTime {
         let ns = (s * 1e9).round() as u64;
         RosTime {
-            sec: (ns / 1_000_000_000) as i32,
+            sec: i32::try_from(ns / 1_000_000_000).unwrap_or(i32::MAX),
             nanosec: (ns % 1_000_000_000) as u32,
         }
     }

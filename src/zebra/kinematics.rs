@@ -19,6 +19,15 @@ pub enum Elbow {
     Negative,
 }
 
+impl std::fmt::Display for Elbow {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Elbow::Positive => "elbow angle ≥ 0",
+            Elbow::Negative => "elbow angle ≤ 0",
+        })
+    }
+}
+
 impl Elbow {
     fn sign(self) -> f64 {
         match self {

@@ -14,6 +14,8 @@ const FOUR_DOF: &str = include_str!("../../fixtures/four_dof.json");
 
 /// The largest magnitude a model figure may have (mm, rad, and their rates).
 const MAX_FIGURE: f64 = 1e6;
+/// The smallest velocity and acceleration limit a joint may have (per s, per s²).
+const MIN_RATE: f64 = 1e-3;
 
 /// One joint: its name, as in the exported trajectory and the URDF, and its limits. A revolute
 /// joint's figures are in rad, rad/s and rad/s²; a prismatic joint's in mm, mm/s and mm/s².
@@ -63,12 +65,13 @@ impl Joint {
                 format!("{} is not above lower = {}", self.upper, self.lower),
             );
         }
+        // Slower than this, a plan would take longer than a trajectory message can say.
         for (f, x) in [
             ("velocity", self.velocity),
             ("acceleration", self.acceleration),
         ] {
-            if x <= 0.0 {
-                return bad(f, format!("{x} is not positive"));
+            if x < MIN_RATE {
+                return bad(f, format!("{x} is below {MIN_RATE}"));
             }
         }
         Ok(())
