@@ -204,31 +204,7 @@ enum Command {
     /// Exit codes: 0 compiled, 1 bad input, 2 usage error, 3 the device cannot execute the
     /// plan: the message names the step, the palm and the joint (for the four-DOF device, the
     /// steps that need more freedom).
-    Zebra {
-        /// The plan file (from `twopalm plan`).
-        plan: PathBuf,
-        /// Where to write the joint trajectory (JSON) [default: NAME.joints.json beside the
-        /// plan].
-        #[arg(short, long)]
-        out: Option<PathBuf>,
-        /// Also write the trajectory as YAML here.
-        #[arg(long)]
-        yaml: Option<PathBuf>,
-        /// Also write the trajectory as CSV here: time_s, step, kind, the positions, then the
-        /// velocities.
-        #[arg(long)]
-        csv: Option<PathBuf>,
-        /// Also write the device's URDF here.
-        #[arg(long)]
-        urdf: Option<PathBuf>,
-        /// The device.
-        #[arg(long, value_enum, default_value = "zebra")]
-        device: zebra::DeviceChoice,
-        /// A model file for the device, replacing the built-in one (same format as
-        /// fixtures/zebra.json or fixtures/four_dof.json).
-        #[arg(long)]
-        model: Option<PathBuf>,
-    },
+    Zebra(zebra::Request),
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -337,29 +313,10 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
-        Command::Zebra {
-            plan,
-            out,
-            yaml,
-            csv,
-            urdf,
-            device,
-            model,
-        } => {
-            let req = zebra::Request {
-                plan,
-                out,
-                yaml,
-                csv,
-                urdf,
-                device,
-                model,
-            };
-            match zebra::run(&req) {
-                Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
-                other => other.map_err(Into::into),
-            }
-        }
+        Command::Zebra(req) => match zebra::run(&req) {
+            Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
+            other => other.map_err(Into::into),
+        },
         Command::Verify {
             plan,
             trials,

@@ -21,13 +21,29 @@ pub(crate) enum DeviceChoice {
 }
 
 /// What `zebra` was asked for.
+#[derive(Debug, clap::Args)]
 pub(crate) struct Request {
+    /// The plan file (from `twopalm plan`).
     pub(crate) plan: PathBuf,
+    /// Where to write the joint trajectory (JSON) [default: NAME.joints.json beside the plan].
+    #[arg(short, long)]
     pub(crate) out: Option<PathBuf>,
+    /// Also write the trajectory as YAML here.
+    #[arg(long)]
     pub(crate) yaml: Option<PathBuf>,
+    /// Also write the trajectory as CSV here: time_s, step, kind, the positions, then the
+    /// velocities.
+    #[arg(long)]
     pub(crate) csv: Option<PathBuf>,
+    /// Also write the device's URDF here.
+    #[arg(long)]
     pub(crate) urdf: Option<PathBuf>,
+    /// The device.
+    #[arg(long, value_enum, default_value = "zebra")]
     pub(crate) device: DeviceChoice,
+    /// A model file for the device, replacing the built-in one (same format as
+    /// fixtures/zebra.json or fixtures/four_dof.json).
+    #[arg(long)]
     pub(crate) model: Option<PathBuf>,
 }
 
