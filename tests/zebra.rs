@@ -431,6 +431,18 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
     );
     assert!(err.contains("format"), "{err}");
     common::twopalm_fails(&["zebra", &p("figure4.plan.json"), "--device", "6dof"], 2);
+    // Planning for the four-DOF device: no plan today (see the four-DOF planning verdict).
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(["plan", "fixtures/figure4.json", "--device", "4dof", "-o"])
+        .arg(dir.join("4dof.plan.json"))
+        .arg("--svg")
+        .arg(dir.join("4dof.svg"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    assert!(err.contains("no plan"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
