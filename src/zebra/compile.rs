@@ -432,7 +432,13 @@ fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
             step /= 2.0;
         }
     }
-    at.0.map(|x| x.round())
+    // A whole millimetre reads better, unless it costs margin the plan needs.
+    let rounded = at.0.map(f64::round);
+    if score(rounded, poses) >= at.1.min(0.0) {
+        rounded
+    } else {
+        at.0
+    }
 }
 
 /// Compiles a palm trajectory to `device`.
