@@ -14,7 +14,7 @@ use twopalm::search::{plan, plan_judged, trajectory, PlanError, PlanFile, PlanOp
 use twopalm::task::Task;
 use twopalm::zebra::{
     compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, PalmPath,
-    ZebraCell,
+    ZebraCell, ZebraJudge,
 };
 
 /// Each paper task is planned once per test binary: planning takes seconds.
@@ -447,29 +447,47 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
 }
 
 #[test]
-fn planning_for_the_four_dof_device_builds_only_on_steps_it_can_execute() {
+fn planning_for_a_device_builds_only_on_steps_it_can_execute() {
     let mut report = String::new();
     for name in ["figure3", "figure4"] {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
-        let judge = FourDofJudge::new(FourDof::default_device());
-        match plan_judged(&task, &PlanOptions::default(), &judge) {
-            // A plan made of accepted steps compiles to the device as a whole.
-            Ok(p) => {
-                let file = PlanFile::new(&task, &p).unwrap();
-                let device = Device::FourDof(Box::new(FourDof::default_device()));
-                compile(&PalmPath::from_plan_file(&file), &device).unwrap();
-                report.push_str(&format!("{name}: a plan of {} steps\n", p.steps.len()));
+        let four_dof = FourDofJudge::new(FourDof::default_device());
+        let zebra = ZebraJudge::new(ZebraCell::default_cell());
+        let judges: [(&str, &dyn StepJudge, Device); 2] = [
+            (
+                "4dof",
+                &four_dof,
+                Device::FourDof(Box::new(FourDof::default_device())),
+            ),
+            (
+                "zebra",
+                &zebra,
+                Device::Zebra(Box::new(ZebraCell::default_cell())),
+            ),
+        ];
+        for (device_name, judge, device) in judges {
+            match plan_judged(&task, &PlanOptions::default(), judge) {
+                // A plan made of accepted steps compiles to the device as a whole.
+                Ok(p) => {
+                    let file = PlanFile::new(&task, &p).unwrap();
+                    compile(&PalmPath::from_plan_file(&file), &device).unwrap();
+                    report.push_str(&format!(
+                        "{name}, {device_name}: a plan of {} steps\n",
+                        p.steps.len()
+                    ));
+                }
+                Err(PlanError::NotFound { stats, exhausted }) => {
+                    assert!(stats.rejected > 0, "{name}: the judge rejected nothing");
+                    report.push_str(&format!(
+                        "{name}, {device_name}: no plan ({} configurations expanded, {} of {} \
+                         judged steps rejected, exhausted: {exhausted}, nearest {:.0}° from the \
+                         goal)\n",
+                        stats.expanded, stats.rejected, stats.judged, stats.closest_deg
+                    ));
+                }
+                Err(e) => panic!("{name}: {e}"),
             }
-            Err(PlanError::NotFound { stats, exhausted }) => {
-                assert!(stats.rejected > 0, "{name}: the judge rejected nothing");
-                report.push_str(&format!(
-                    "{name}: no plan ({} configurations expanded, {} of {} judged steps \
-                     rejected, exhausted: {exhausted}, nearest {:.0}° from the goal)\n",
-                    stats.expanded, stats.rejected, stats.judged, stats.closest_deg
-                ));
-            }
-            Err(e) => panic!("{name}: {e}"),
         }
     }
-    insta::assert_snapshot!("four_dof_planning", report);
+    insta::assert_snapshot!("device_planning", report);
 }

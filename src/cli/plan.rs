@@ -12,7 +12,7 @@ use twopalm::search::{
 };
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
-use twopalm::zebra::{FourDof, FourDofJudge};
+use twopalm::zebra::{FourDof, FourDofJudge, ZebraCell, ZebraJudge};
 
 /// The paper's Figure 3 task, planned when no task file is given.
 const FIGURE3: &str = include_str!("../../fixtures/figure3.json");
@@ -38,6 +38,8 @@ pub(crate) struct Request {
 pub(crate) enum PlanDevice {
     /// Any: palms that take any pose.
     Any,
+    /// The two-Zebra cell (fixtures/zebra.json), with the plan's origin at a fixed placement.
+    Zebra,
     /// The paper's four-degree-of-freedom device (fixtures/four_dof.json): palm 1 only turns
     /// about its starting centre, palm 2 within the device's limits.
     #[value(name = "4dof")]
@@ -102,12 +104,16 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         Simulate::Dynamic => Box::new(sim().dynamic_only()),
         Simulate::All => Box::new(sim()),
     };
-    let device_judge;
+    let (four_dof, zebra);
     let judge: &dyn StepJudge = match req.device {
         PlanDevice::Any => sim_judge.as_ref(),
         PlanDevice::FourDof => {
-            device_judge = FourDofJudge::new(FourDof::default_device()).then(sim_judge.as_ref());
-            &device_judge
+            four_dof = FourDofJudge::new(FourDof::default_device()).then(sim_judge.as_ref());
+            &four_dof
+        }
+        PlanDevice::Zebra => {
+            zebra = ZebraJudge::new(ZebraCell::default_cell()).then(sim_judge.as_ref());
+            &zebra
         }
     };
     let found = plan_judged(&task, &req.options, judge)?;

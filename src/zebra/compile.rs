@@ -367,6 +367,23 @@ fn best_arm(arm: &Arm, poses: &[[f64; 3]], offset: [f64; 2]) -> ArmPath {
     }
 }
 
+/// Whether the cell reaches every palm pose of `path` with the plan's origin at `placement`,
+/// each arm on the elbow-negative branch (the one the default elbow range favours).
+///
+/// A planner judge asks this of each step on its own, and each step's wrist turns are chosen
+/// for that step. With a wrist range of at most one turn (the default's), a reachable pose
+/// has only one winding, so the steps agree; with a wider wrist, `compile` checks the whole
+/// plan again.
+pub fn zebra_reaches(cell: &ZebraCell, path: &PalmPath, placement: [f64; 2]) -> bool {
+    (0..2).all(|i| {
+        path.held(i).is_none_or(|poses| {
+            arm_path(&cell.arms[i], &poses, placement, Elbow::Negative)
+                .failure
+                .is_none()
+        })
+    })
+}
+
 /// Every `stride`-th pose, and the last.
 fn thinned(poses: &[[f64; 3]], stride: usize) -> Vec<[f64; 3]> {
     let mut out: Vec<[f64; 3]> = poses.iter().step_by(stride).copied().collect();
@@ -507,8 +524,15 @@ fn unreachable(
     }))
 }
 
-fn zebra_positions(path: &PalmPath, cell: &ZebraCell) -> Result<Positions, CompileError> {
-    let poses: [Vec<[f64; 3]>; 2] = std::array::from_fn(|i| {
+/// Where [`compile`] puts the plan's origin in the cell for `path`, mm.
+pub fn placement(cell: &ZebraCell, path: &PalmPath) -> [f64; 2] {
+    place(cell, &held_poses(cell, path))
+}
+
+/// Both palms' poses at every sample, held while away; a palm that never appears is held in
+/// the middle of its arm's ranges.
+fn held_poses(cell: &ZebraCell, path: &PalmPath) -> [Vec<[f64; 3]>; 2] {
+    std::array::from_fn(|i| {
         path.held(i).unwrap_or_else(|| {
             // A palm that never appears: its arm holds a pose in the middle of its ranges.
             let arm = &cell.arms[i];
@@ -516,7 +540,11 @@ fn zebra_positions(path: &PalmPath, cell: &ZebraCell) -> Result<Positions, Compi
             let p = arm.forward(mid);
             vec![[p[0], p[1], p[2].to_degrees()]; path.samples.len()]
         })
-    });
+    })
+}
+
+fn zebra_positions(path: &PalmPath, cell: &ZebraCell) -> Result<Positions, CompileError> {
+    let poses = held_poses(cell, path);
     let placement = place(cell, &poses);
     let arms: [ArmPath; 2] = std::array::from_fn(|i| best_arm(&cell.arms[i], &poses[i], placement));
     for (i, a) in arms.iter().enumerate() {

@@ -17,8 +17,9 @@
 //!   the joint. For the four-DOF device it names the steps that need more freedom.
 //! - Exports: [`JointTrajectory`] (ROS 2 `trajectory_msgs/msg/JointTrajectory`, as JSON and
 //!   YAML), CSV, and the device's URDF with palms, whose joint names match the trajectory's.
-//! - [`FourDofJudge`]: a [`StepJudge`](crate::search::StepJudge) that makes the planner build
-//!   only on steps the four-DOF device can execute (`twopalm plan --device 4dof`).
+//! - [`ZebraJudge`] and [`FourDofJudge`]: [`StepJudge`](crate::search::StepJudge)s that make
+//!   the planner build only on steps the device can execute (`twopalm plan --device
+//!   zebra|4dof`).
 //!
 //! The plan's palm poses come from its trajectory samples, as the executor in `sim` reads them:
 //! a palm that is away (`null`) is held where it last was. Kinematics is f64 (drawing,
@@ -32,11 +33,11 @@ mod model;
 mod timing;
 
 pub use compile::{
-    compile, steps_needing_freedom, CompileError, Compiled, FreedomStep, PalmPath, PalmSample,
-    Unreachable, TRACK_DEG, TRACK_MM,
+    compile, placement, steps_needing_freedom, zebra_reaches, CompileError, Compiled, FreedomStep,
+    PalmPath, PalmSample, Unreachable, TRACK_DEG, TRACK_MM,
 };
 pub use export::{Header, JointTrajectory, JointTrajectoryPoint, RosTime, ROOT_LINK};
-pub use judge::FourDofJudge;
+pub use judge::{FourDofJudge, ZebraJudge};
 pub use kinematics::{Elbow, OutOfReach};
 pub use model::{Arm, Device, Facing, FourDof, Joint, ZebraCell};
 pub use timing::{check_limits, time_scale, LimitBreak, Peaks};
