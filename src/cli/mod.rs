@@ -8,6 +8,7 @@ mod decompose;
 mod events;
 mod plan;
 mod verify;
+mod zebra;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -141,6 +142,13 @@ enum Command {
         /// the part could also slide or roll, and the engine then often does.
         #[arg(long)]
         unambiguous: bool,
+        /// Prefer plans a device can execute: the planner builds only on steps the device can
+        /// make. zebra: the two-arm cell of fixtures/zebra.json reaches every palm pose with
+        /// the plan's origin at a fixed placement. 4dof: the paper's four-degree-of-freedom
+        /// device, palm 1 turning about its starting centre and palm 2 within the limits of
+        /// fixtures/four_dof.json. Compile the plan with `twopalm zebra PLAN --device ...`.
+        #[arg(long, value_enum, default_value = "any")]
+        device: plan::PlanDevice,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -220,6 +228,24 @@ enum Command {
         #[arg(short, long)]
         out: Option<PathBuf>,
     },
+    /// Compile a plan file to joint motions of two Zebra ZERO arms (or of the paper's
+    /// four-degree-of-freedom device) and export them.
+    ///
+    /// The arms are planar three-joint arms (shoulder, elbow, wrist pitch) facing each other,
+    /// from a model file (default: the design's approximate Zebra ZERO figures,
+    /// fixtures/zebra.json; the four-DOF device's is fixtures/four_dof.json). The command
+    /// places the plan in the cell where the joints keep farthest from their limits, solves
+    /// closed-form inverse kinematics at every trajectory sample with one elbow branch per arm
+    /// for the whole plan, and times the motion within each joint's velocity and acceleration
+    /// limits (cubic splines through positions and velocities, stopping at the end of every
+    /// step). It writes the trajectory as JSON shaped like ROS 2
+    /// trajectory_msgs/msg/JointTrajectory (radians, metres), and optionally as YAML and CSV,
+    /// and the device's URDF, whose joint names match the trajectory's.
+    ///
+    /// Exit codes: 0 compiled, 1 bad input, 2 usage error, 3 the device cannot execute the
+    /// plan: the message names the step, the palm and the joint (for the four-DOF device, the
+    /// steps that need more freedom).
+    Zebra(zebra::Request),
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -272,6 +298,16 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
         std::fs::create_dir_all(dir).map_err(fail)?;
     }
     std::fs::write(path, text).map_err(fail)
+}
+
+/// An output file beside a plan file: `NAME.plan.json` gives `NAME.<suffix>`.
+pub(crate) fn beside_plan(plan: &std::path::Path, suffix: &str) -> PathBuf {
+    let stem = plan
+        .file_name()
+        .and_then(|n| n.to_str())
+        .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
+        .unwrap_or("plan");
+    plan.with_file_name(format!("{stem}.{suffix}"))
 }
 
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
@@ -338,6 +374,10 @@ pub(crate) fn main() -> ExitCode {
         Command::Generate { count, seed, out } => {
             batch::generate(count, seed, out.as_deref()).map_err(Into::into)
         }
+        Command::Zebra(req) => match zebra::run(&req) {
+            Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
+            other => other.map_err(Into::into),
+        },
         Command::Verify {
             plan,
             trials,
@@ -382,6 +422,7 @@ pub(crate) fn main() -> ExitCode {
             friction_factor,
             simulate,
             unambiguous,
+            device,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
@@ -402,6 +443,7 @@ pub(crate) fn main() -> ExitCode {
                 margin_deg,
                 friction_factor,
                 simulate,
+                device,
             };
             match plan::run(&req) {
                 Err(e @ plan::Failure::NoPlan(_)) => return answer_no(e),
