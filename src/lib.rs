@@ -21,13 +21,14 @@
 //!
 //! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → [`mechanics`] → [`arrangement`] →
 //! [`search`] → execution in a physics engine ([`sim`]), the [`zebra`] executive and
-//! [`render`].
+//! [`render`]; [`figures`] regenerates the paper's figures from all of them.
 
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod algebra;
 pub mod arrangement;
+pub mod figures;
 pub mod mechanics;
 pub mod render;
 pub mod search;

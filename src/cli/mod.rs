@@ -5,6 +5,7 @@ mod check;
 mod classify;
 mod decompose;
 mod events;
+mod figures;
 mod plan;
 mod verify;
 
@@ -140,6 +141,10 @@ enum Command {
         /// the part could also slide or roll, and the engine then often does.
         #[arg(long)]
         unambiguous: bool,
+        /// What a SLIDE costs the search, in primitives (below 1 the search prefers slides,
+        /// as in the paper's Figure 5).
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().slide_cost, value_parser = non_negative)]
+        slide_cost: f64,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -179,6 +184,15 @@ enum Command {
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
+    },
+    /// Regenerate, as SVG, every figure of the paper twopalm can produce: the plan filmstrips
+    /// (Figures 3, 4 and 5), the section 5 friction cones (8, 10, 12, 14, 16) and their runs in
+    /// the physics engine (9, 11, 13, 15, 17), the critical configuration (18), the notation
+    /// (19) and the decomposition (20). Each caption states its data.
+    Figures {
+        /// The folder to write figureN.svg into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
     },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
@@ -278,6 +292,7 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
+        Command::Figures { out } => figures::run(&out).map_err(Into::into),
         Command::Verify {
             plan,
             trials,
@@ -322,9 +337,11 @@ pub(crate) fn main() -> ExitCode {
             friction_factor,
             simulate,
             unambiguous,
+            slide_cost,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
+                slide_cost,
                 max_expansions,
                 catch_gap_mm,
                 slice_spacing_deg,

@@ -90,11 +90,17 @@ fn degrees(d: &BigRational) -> f64 {
 /// Reads and validates a scene file.
 pub fn load_scene(path: &Path) -> Result<LoadedScene, TaskError> {
     let text = read_file(path)?;
-    let file: SceneFile = parse_json(&text)?;
     let default_name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "scene".to_string());
+    scene_from_json(&text, &default_name)
+}
+
+/// Reads and validates a scene from its JSON text; `default_name` names it when the text
+/// does not.
+pub fn scene_from_json(text: &str, default_name: &str) -> Result<LoadedScene, TaskError> {
+    let file: SceneFile = parse_json(text)?;
     let part = Part::from_file(&file.part)?;
     if file.surfaces.is_empty() || file.surfaces.len() > 2 {
         return Err(TaskError::invalid(
@@ -144,7 +150,7 @@ pub fn load_scene(path: &Path) -> Result<LoadedScene, TaskError> {
     let scene = Scene::new(part, theta.angle, surfaces)
         .map_err(|e| TaskError::invalid("surfaces", e.to_string()))?;
     Ok(LoadedScene {
-        name: file.name.unwrap_or(default_name),
+        name: file.name.unwrap_or_else(|| default_name.to_string()),
         description: file.description,
         scene,
         initial,

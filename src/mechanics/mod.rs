@@ -57,7 +57,7 @@ mod statics;
 pub use boundary::{Boundary, BoundaryKind, ThetaBoundary};
 pub use contact::{vertex_phi_range, ContactKind};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
-pub use file::{load_scene, LoadedScene};
+pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
 pub use rest::{edge_rest, gravity_release, EdgeRest, ReleaseFailure};
 pub use scene::{Scene, SceneError, Support, Surface};

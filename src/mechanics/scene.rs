@@ -313,4 +313,15 @@ impl Surface {
             [-self.mu.clone(), self.mu.clone()].map(|k| [&n[0] + &k * &t[0], &n[1] + &k * &t[1]]);
         ExactDirections { n, t, e }
     }
+
+    /// The exact contact normal `n = (cos φ, sin φ)`, pointing into the part.
+    pub fn normal(&self) -> [BigRational; 2] {
+        self.directions().n
+    }
+
+    /// The exact friction-cone edge directions `[e⁻, e⁺] = [n − μt, n + μt]`: the two lines of
+    /// action of a slipping contact's force, drawn as the paper's two-sided cones.
+    pub fn cone_edges(&self) -> [[BigRational; 2]; 2] {
+        self.directions().e
+    }
 }

@@ -8,6 +8,8 @@ use crate::algebra::Angle;
 use crate::arrangement::{Bound, Rectangle, Slice};
 use crate::mechanics::StaticLabel;
 
+use super::{caption_height, caption_lines, escape, write_caption};
+
 const MARGIN: f64 = 60.0;
 const SCALE: f64 = 2.0;
 const SIZE: f64 = 360.0 * SCALE;
@@ -86,13 +88,18 @@ fn bound_y(r: &Rectangle, b: Bound, x: f64, y: (f64, f64)) -> f64 {
 
 /// The decomposition drawn as SVG. `title` is printed above the plot.
 pub fn slice_svg(slice: &Slice, title: &str) -> String {
+    captioned_slice_svg(slice, title, &[])
+}
+
+/// The decomposition drawn as SVG with a caption under it, one paragraph per string.
+pub fn captioned_slice_svg(slice: &Slice, title: &str, caption: &[String]) -> String {
     let mut s = String::new();
     let total = SIZE + 2.0 * MARGIN;
+    let lines = caption_lines(caption, total);
+    let height = total + 20.0 + caption_height(&lines);
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{total}" height="{}" viewBox="0 0 {total} {}" font-family="sans-serif">"#,
-        total + 20.0,
-        total + 20.0
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{total}" height="{height}" viewBox="0 0 {total} {height}" font-family="sans-serif">"#
     );
     let _ = writeln!(
         s,
@@ -101,7 +108,7 @@ pub fn slice_svg(slice: &Slice, title: &str) -> String {
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(
         s,
-        r#"<text x="{MARGIN}" y="30" font-size="14">{}</text>"#,
+        r#"<text id="title" x="{MARGIN}" y="30" font-size="14">{}</text>"#,
         escape(title)
     );
     let _ = writeln!(s, r#"<g clip-path="url(#plot)">"#);
@@ -133,7 +140,7 @@ pub fn slice_svg(slice: &Slice, title: &str) -> String {
                 for (ox, oy) in offsets(x1, y.1) {
                     let _ = writeln!(
                         s,
-                        r#"<polygon points="{path}" fill="{fill}" stroke="{fill}" stroke-width="0.4" transform="translate({:.2},{:.2})"/>"#,
+                        r#"<polygon class="cell" points="{path}" fill="{fill}" stroke="{fill}" stroke-width="0.4" transform="translate({:.2},{:.2})"/>"#,
                         ox * SCALE,
                         -oy * SCALE
                     );
@@ -185,7 +192,7 @@ pub fn slice_svg(slice: &Slice, title: &str) -> String {
         );
         let _ = writeln!(
             s,
-            r#"<circle cx="{:.2}" cy="{:.2}" r="1.6" fill="black"/><text x="{:.2}" y="{:.2}" font-size="11">{}</text>"#,
+            r#"<circle cx="{:.2}" cy="{:.2}" r="1.6" fill="black"/><text class="label region" x="{:.2}" y="{:.2}" font-size="11">{}</text>"#,
             px(x),
             py(y),
             px(x) + 2.5,
@@ -225,6 +232,7 @@ pub fn slice_svg(slice: &Slice, title: &str) -> String {
         py(180.0),
         py(180.0)
     );
+    write_caption(&mut s, &lines, total + 20.0);
     let _ = writeln!(s, "</svg>");
     s
 }
@@ -237,10 +245,4 @@ fn offsets(x1: f64, y1: f64) -> Vec<(f64, f64)> {
     xs.iter()
         .flat_map(|&x| ys.iter().map(move |&y| (x, y)))
         .collect()
-}
-
-fn escape(t: &str) -> String {
-    t.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }

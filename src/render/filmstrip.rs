@@ -9,6 +9,8 @@ use crate::algebra::to_f64 as f;
 use crate::search::{PlanFile, PoseJson};
 use crate::task::Task;
 
+use super::{caption_height, caption_lines, escape, wrap, write_caption, FigureText};
+
 const PANEL: f64 = 220.0;
 const CAPTION: f64 = 46.0;
 const PER_ROW: usize = 4;
@@ -24,31 +26,22 @@ fn palm_ends(p: &PoseJson, half: f64) -> [(f64, f64); 2] {
     ]
 }
 
-/// Wraps text into lines of at most `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = vec![String::new()];
-    for word in text.split_whitespace() {
-        let last = lines.last_mut().expect("there is a line");
-        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > width {
-            lines.push(word.to_string());
-        } else {
-            if !last.is_empty() {
-                last.push(' ');
-            }
-            last.push_str(word);
-        }
-    }
-    lines
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
 /// The filmstrip SVG of a plan file.
 pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
+    captioned_filmstrip_svg(
+        task,
+        plan,
+        FigureText {
+            title: "",
+            caption: &[],
+        },
+    )
+}
+
+/// The filmstrip SVG of a plan file as a figure: its title before the plan's summary line,
+/// its caption under the panels.
+pub fn captioned_filmstrip_svg(task: &Task, plan: &PlanFile, text: FigureText) -> String {
+    let caption = text.caption;
     let vertices: Vec<(f64, f64)> = task
         .part
         .vertices()
@@ -86,10 +79,10 @@ pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
     let span = (hi.0 - lo.0).max(hi.1 - lo.1).max(1.0);
     let scale = (PANEL - 2.0 * PAD) / span;
     let rows = plan.frames.len().div_ceil(PER_ROW);
-    let (width, height) = (
-        PER_ROW as f64 * PANEL,
-        rows as f64 * (PANEL + CAPTION) + 40.0,
-    );
+    let width = PER_ROW as f64 * PANEL;
+    let strip_height = rows as f64 * (PANEL + CAPTION) + 40.0;
+    let caption_lines = caption_lines(caption, width);
+    let height = strip_height + caption_height(&caption_lines);
     let mut svg = String::new();
     let _ = writeln!(
         svg,
@@ -99,7 +92,12 @@ pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
     let t = &plan.task;
     let _ = writeln!(
         svg,
-        r#"<text x="8" y="22" font-size="14">{}: edge {} to edge {}, μ₁ = {}, μ₂ = {}, palms {} and {} mm, {} steps</text>"#,
+        r#"<text id="title" x="8" y="22" font-size="14">{}{}: edge {} to edge {}, μ₁ = {}, μ₂ = {}, palms {} and {} mm, {} steps</text>"#,
+        if text.title.is_empty() {
+            String::new()
+        } else {
+            format!("{} — ", escape(text.title))
+        },
         escape(&t.name),
         t.start_edge,
         t.goal_edge,
@@ -142,7 +140,7 @@ pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
             .collect();
         let _ = writeln!(
             svg,
-            r##"<polygon points="{}" fill="#f4d58d" stroke="#6b4f1d" stroke-width="1.2"/>"##,
+            r##"<polygon class="part" points="{}" fill="#f4d58d" stroke="#6b4f1d" stroke-width="1.2"/>"##,
             points.join(" ")
         );
         let (mx, my) = px((s.part.x_mm, s.part.y_mm));
@@ -166,7 +164,8 @@ pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
             let colour = if i == 0 { "#1f5fa8" } else { "#b23a3a" };
             let _ = writeln!(
                 svg,
-                r#"<polygon points="{quad}" fill="{colour}" fill-opacity="0.35" stroke="{colour}" stroke-width="1"/>"#
+                r#"<polygon class="palm palm{}" points="{quad}" fill="{colour}" fill-opacity="0.35" stroke="{colour}" stroke-width="1"/>"#,
+                i + 1
             );
             let ((x1, y1), (x2, y2)) = (px(a), px(b));
             let _ = writeln!(
@@ -188,23 +187,26 @@ pub fn filmstrip_svg(task: &Task, plan: &PlanFile) -> String {
         }
         let _ = writeln!(
             svg,
-            r#"<text x="{:.1}" y="{:.1}" font-size="12" font-weight="bold">{k}</text>"#,
+            r#"<text class="label frame" x="{:.1}" y="{:.1}" font-size="12" font-weight="bold">{k}</text>"#,
             ox + 8.0,
             oy + 16.0
         );
         if let Some(step) = plan.steps.get(k) {
             let text = format!("→ {}", step.description);
+            let _ = writeln!(svg, r#"<g class="step" data-step="{k}">"#);
             for (line_no, line) in wrap(&text, 40).iter().take(3).enumerate() {
                 let _ = writeln!(
                     svg,
-                    r#"<text x="{:.1}" y="{:.1}" font-size="9.5">{}</text>"#,
+                    r#"<text class="label" x="{:.1}" y="{:.1}" font-size="9.5">{}</text>"#,
                     ox + 6.0,
                     oy + PANEL + 12.0 + 11.0 * line_no as f64,
                     escape(line)
                 );
             }
+            let _ = writeln!(svg, "</g>");
         }
     }
+    write_caption(&mut svg, &caption_lines, strip_height);
     svg.push_str("</svg>\n");
     svg
 }

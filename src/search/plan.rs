@@ -64,6 +64,10 @@ pub struct PlanOptions {
     /// ([`Scene::stays_unambiguously`], decided exactly at the configuration; the motions
     /// between them are not certified for it). Off by default.
     pub unambiguous: bool,
+    /// What a SLIDE costs the search, in primitives (1 by default, like every other step).
+    /// Below 1 the search prefers plans that slide the part along a palm over plans that
+    /// regrip and rotate instead, as in the paper's Figure 5.
+    pub slide_cost: f64,
 }
 
 /// The palm angles the arms can reach, exactly.
@@ -113,6 +117,7 @@ impl Default for PlanOptions {
             heuristic_weight: 5.0,
             phi_range_deg: [(0.0, 360.0), (0.0, 360.0)],
             unambiguous: false,
+            slide_cost: 1.0,
         }
     }
 }
@@ -545,8 +550,9 @@ impl Outcomes {
 struct Node {
     /// Its key in the search's `seen` set.
     key: String,
-    /// Primitives from the start.
-    depth: usize,
+    /// The cost of the steps from the start: one per primitive, [`PlanOptions::slide_cost`]
+    /// per SLIDE.
+    cost: f64,
     config: Config,
     state: State,
     parent: Option<usize>,
@@ -719,8 +725,17 @@ pub fn plan_judged(
         let turn = (c.theta.to_degrees() - goal_deg).rem_euclid(360.0);
         turn.min(360.0 - turn)
     };
-    let priority = |depth: usize, c: &Config| -> u64 {
-        (depth as f64 * 1000.0 + options.heuristic_weight * 1000.0 * left(c) / 30.0) as u64
+    let priority = |cost: f64, c: &Config| -> u64 {
+        (cost * 1000.0 + options.heuristic_weight * 1000.0 * left(c) / 30.0) as u64
+    };
+    let cost_of = |steps: &[Step]| -> f64 {
+        steps
+            .iter()
+            .map(|s| match s {
+                Step::Slide { .. } => options.slide_cost,
+                _ => 1.0,
+            })
+            .sum()
     };
 
     let space = Workspace::new(options);
@@ -756,10 +771,10 @@ pub fn plan_judged(
         if !seen.insert(key.clone()) {
             continue;
         }
-        queue.push(Reverse((priority(1, &catch), nodes.len())));
+        queue.push(Reverse((priority(1.0, &catch), nodes.len())));
         nodes.push(Node {
             key,
-            depth: 1,
+            cost: 1.0,
             config: catch.clone(),
             state,
             parent: None,
@@ -874,11 +889,11 @@ pub fn plan_judged(
                 continue;
             }
             seen.insert(key.clone());
-            let depth = nodes[at].depth + steps.len();
-            queue.push(Reverse((priority(depth, &end), nodes.len())));
+            let cost = nodes[at].cost + cost_of(&steps);
+            queue.push(Reverse((priority(cost, &end), nodes.len())));
             nodes.push(Node {
                 key,
-                depth,
+                cost,
                 config: end,
                 state,
                 parent: Some(at),
