@@ -22,7 +22,7 @@ use crate::algebra::{to_f64, Angle, ExactKernel};
 use crate::arrangement::{DecompositionError, Slice};
 use crate::mechanics::{
     scene_from_json, BoundaryKind, Classification, ConeEdge, ContactKind, InitialMotion, Label,
-    LoadedScene, Scene, SceneError, SlipDir,
+    LoadedScene, Scene, SceneError, SlipDir, Support,
 };
 use crate::render::{
     captioned_filmstrip_svg, captioned_slice_svg, cones_svg, notation_svg, snapshots_svg,
@@ -356,7 +356,16 @@ fn surface_words(l: &LoadedScene) -> String {
     )
 }
 
+/// A surface's name in a sentence: "the table", "palm 2".
+fn the(s: Support) -> String {
+    match s {
+        Support::Table => "the table".into(),
+        palm => palm.name().into(),
+    }
+}
+
 fn cones_figure(number: u32, l: &LoadedScene) -> Figure {
+    let title = format!("Figure {number}: friction cones and the centre-of-mass vertical");
     let c = classify_scene(l);
     let key = key_mode(l);
     let mut caption = vec![format!(
@@ -375,7 +384,7 @@ fn cones_figure(number: u32, l: &LoadedScene) -> Figure {
     match key.and_then(|(i, d)| c.key_points.iter().find(|k| k.surface == i && k.dir == d)) {
         Some(k) => {
             let slipping = &l.scene.surfaces()[k.surface];
-            let other = l.scene.surfaces()[1 - k.surface].support.name();
+            let other = the(l.scene.surfaces()[1 - k.surface].support);
             let edge = match k.dir.opposing_edge() {
                 ConeEdge::Minus => "right",
                 ConeEdge::Plus => "left",
@@ -385,11 +394,11 @@ fn cones_figure(number: u32, l: &LoadedScene) -> Figure {
                 _ => "outside",
             };
             caption.push(format!(
-                "The part is about to slip {} on the {} (the palm moves {}). The key point, where the {}'s {edge} cone edge crosses the vertical{}, lies {side} the {other}'s cone: the slip is {}.{motion}",
+                "The part is about to slip {} on {} (the palm moves {}). The key point, where {}'s {edge} cone edge crosses the vertical{}, lies {side} {other}'s cone: the slip is {}.{motion}",
                 k.dir.symbol(),
-                slipping.support.name(),
+                the(slipping.support),
                 if k.surface == 0 { "along the table" } else { "along itself" },
-                slipping.support.name(),
+                the(slipping.support),
                 k.y_mm.map(|y| format!(" ({y:.1} mm above the centre of mass)")).unwrap_or_default(),
                 if k.possible { "possible" } else { "impossible" }
             ));
@@ -414,16 +423,11 @@ fn cones_figure(number: u32, l: &LoadedScene) -> Figure {
         &c,
         key,
         FigureText {
-            title: &format!("Figure {number}: {} — friction cones", l.name),
+            title: &title,
             caption: &caption,
         },
     );
-    figure(
-        number,
-        format!("Figure {number}: {} — friction cones", l.name),
-        caption,
-        svg,
-    )
+    figure(number, title, caption, svg)
 }
 
 /// The engine's outcome in the paper's words.
@@ -462,6 +466,7 @@ pub fn snapshots(r: &Section5Run) -> Vec<Snapshot> {
 }
 
 fn simulation_figure(number: u32, of: u32, l: &LoadedScene, r: &Section5Run) -> Figure {
+    let title = format!("Figure {number}: the Figure {of} scene in the engine");
     let shots = snapshots(r);
     let m = &r.measured;
     let times = shots
@@ -486,16 +491,11 @@ fn simulation_figure(number: u32, of: u32, l: &LoadedScene, r: &Section5Run) -> 
         &l.scene,
         &shots,
         FigureText {
-            title: &format!("Figure {number}: {} — simulated", l.name),
+            title: &title,
             caption: &caption,
         },
     );
-    figure(
-        number,
-        format!("Figure {number}: {} — simulated", l.name),
-        caption,
-        svg,
-    )
+    figure(number, title, caption, svg)
 }
 
 fn figure18(f: &Figure18) -> Result<Figure, FigureError> {

@@ -162,9 +162,7 @@ fn every_figure_is_written_parses_and_holds_its_elements() {
                 assert_eq!(count(&cs, "part"), SNAPSHOT_TIMES_S.len(), "figure {n}");
                 assert_eq!(count(&cs, "snapshot"), SNAPSHOT_TIMES_S.len() - 1);
                 assert!(by_id(&doc, "table").is_some() && by_id(&doc, "palm2").is_some());
-                // Moments at the same pose share a time label.
-                let times = count(&cs, "time");
-                assert!((1..=SNAPSHOT_TIMES_S.len()).contains(&times), "figure {n}");
+                assert_eq!(count(&cs, "time"), SNAPSHOT_TIMES_S.len(), "figure {n}");
             }
             19 => {
                 assert_eq!(count(&cs, "part"), 1);
@@ -227,6 +225,8 @@ fn figures_3_4_and_5_are_checked_plans_and_figure_5_slides_three_times() {
     let slides = |p: &twopalm::search::Plan| p.steps.iter().filter(|s| s.name() == "SLIDE").count();
     let (p4, p5) = (&plans[1].plan, &plans[2].plan);
     assert!(slides(p5) >= 3, "figure 5 has {} SLIDEs", slides(p5));
+    // The cheaper SLIDE is what makes the difference: Figure 5 slides more than Figure 4.
+    assert!(slides(p5) > slides(p4), "{} vs {}", slides(p5), slides(p4));
     assert_ne!(p4.steps, p5.steps, "figure 5 is a different plan");
     // The caption's count and places of the SLIDEs are the plan's.
     let caption = figure(5).caption.join(" ");

@@ -500,7 +500,7 @@ pub fn cones_svg(
 }
 
 /// Figures 9, 11, 13, 15 and 17: moments of a simulated run overlaid, the earlier ones
-/// fainter, each part labelled with its time. The palm moves with each moment's offset; the
+/// fainter, with a legend of their times. The palm moves with each moment's offset; the
 /// table stays. The contacts are the exact ones at the start.
 pub fn snapshots_svg(scene: &Scene, snapshots: &[Snapshot], text: FigureText) -> String {
     let contacts = scene.static_outcome::<ExactKernel>().contacts;
@@ -545,43 +545,16 @@ pub fn snapshots_svg(scene: &Scene, snapshots: &[Snapshot], text: FigureText) ->
             }
         }
         let class = if last { "part" } else { "part snapshot" };
-        let verts = at(s);
-        part(&mut svg, &canvas, &verts, class, opacity);
+        part(&mut svg, &canvas, &at(s), class, opacity);
         dot(&mut svg, &canvas, s.com_mm, 2.2, "#222", r#"class="com""#);
-        let top = verts
-            .iter()
-            .copied()
-            .fold([f64::NEG_INFINITY, f64::NEG_INFINITY], |a, p| {
-                if p[1] > a[1] {
-                    p
-                } else {
-                    a
-                }
-            });
-        // Moments at the same pose share one label, written at the last of them.
-        let same = |a: &Snapshot, b: &Snapshot| {
-            (a.com_mm[0] - b.com_mm[0]).hypot(a.com_mm[1] - b.com_mm[1]) < 0.5
-                && (a.theta_deg - b.theta_deg).abs() < 0.5
-                && (a.palm_offset_mm[0] - b.palm_offset_mm[0])
-                    .hypot(a.palm_offset_mm[1] - b.palm_offset_mm[1])
-                    < 0.5
-        };
-        if snapshots.get(k + 1).is_some_and(|next| same(s, next)) {
-            continue;
-        }
-        let first = snapshots[..k]
-            .iter()
-            .rev()
-            .take_while(|p| same(p, s))
-            .last()
-            .map(|p| format!("{:.2}–", p.t_s))
-            .unwrap_or_default();
-        label(
-            &mut svg,
-            &canvas,
-            add(top, [0.5, 0.8]),
-            &format!("{first}{:.2} s", s.t_s),
-            "time",
+        // The legend, after the title: a swatch as faint as the moment's part, and its time.
+        let x = WIDTH - 72.0 * (count - k) as f64;
+        let _ = writeln!(
+            svg,
+            r##"<rect x="{x:.1}" y="12" width="12" height="12" fill="#f4d58d" fill-opacity="{opacity:.2}" stroke="#6b4f1d" stroke-opacity="{:.2}"/><text class="label time" x="{:.1}" y="22" font-size="12">{:.2} s</text>"##,
+            opacity.max(0.35),
+            x + 16.0,
+            s.t_s
         );
     }
     for d in &g.surfaces {
