@@ -123,6 +123,8 @@ fn bad_task_and_bad_options_fail_cleanly() {
     assert!(err.contains("--catch-gap-mm"), "{err}");
     let err = common::twopalm_fails(&["plan", "--slice-spacing-deg", "nan"], 2);
     assert!(err.contains("--slice-spacing-deg"), "{err}");
+    let err = common::twopalm_fails(&["plan", "--slide-cost", "-0.5"], 2);
+    assert!(err.contains("--slide-cost"), "{err}");
 }
 
 #[test]

@@ -50,6 +50,8 @@ const WIDTH: f64 = 560.0;
 const MAX_HEIGHT: f64 = 480.0;
 /// Where the drawing starts, below the title, px.
 const TOP: f64 = 34.0;
+/// Where the drawing starts below the title and a legend line, px.
+const TOP_WITH_LEGEND: f64 = 54.0;
 const PAD: f64 = 14.0;
 
 type P = [f64; 2];
@@ -165,11 +167,14 @@ struct Canvas {
     lo: P,
     hi: P,
     scale: f64,
+    /// Where the drawing starts, px.
+    top: f64,
     height: f64,
 }
 
 impl Canvas {
-    fn fitting(points: &[P]) -> Canvas {
+    /// The canvas that fits `points`, its drawing starting `top` px down.
+    fn fitting(points: &[P], top: f64) -> Canvas {
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];
         for p in points {
@@ -188,6 +193,7 @@ impl Canvas {
             lo,
             hi,
             scale,
+            top,
             height: (hi[1] - lo[1]) * scale,
         }
     }
@@ -196,7 +202,7 @@ impl Canvas {
         let x0 = (WIDTH - (self.hi[0] - self.lo[0]) * self.scale) / 2.0;
         [
             x0 + (p[0] - self.lo[0]) * self.scale,
-            TOP + (self.hi[1] - p[1]) * self.scale,
+            self.top + (self.hi[1] - p[1]) * self.scale,
         ]
     }
 
@@ -242,7 +248,7 @@ fn shown_name(support: Support) -> &'static str {
 
 /// The SVG's opening, with the title, the clip of the drawing and an arrow head.
 fn open(svg: &mut String, canvas: &Canvas, lines: &[String], title: &str) {
-    let height = TOP + canvas.height + 10.0 + caption_height(lines);
+    let height = canvas.top + canvas.height + 10.0 + caption_height(lines);
     let _ = writeln!(
         svg,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{height:.0}" viewBox="0 0 {WIDTH} {height:.0}" font-family="sans-serif">"#
@@ -264,7 +270,7 @@ fn open(svg: &mut String, canvas: &Canvas, lines: &[String], title: &str) {
 }
 
 fn close(svg: &mut String, canvas: &Canvas, lines: &[String]) {
-    write_caption(svg, lines, TOP + canvas.height + 10.0);
+    write_caption(svg, lines, canvas.top + canvas.height + 10.0);
     svg.push_str("</svg>\n");
 }
 
@@ -385,7 +391,7 @@ pub fn cones_svg(
     if let Some(y) = key_point.and_then(|k| shown_key(k.y_mm, g.size)) {
         points.push([0.0, y]);
     }
-    let canvas = Canvas::fitting(&points);
+    let canvas = Canvas::fitting(&points, TOP);
     let lines = caption_lines(text.caption, WIDTH);
     let mut svg = String::new();
     open(&mut svg, &canvas, &lines, text.title);
@@ -523,7 +529,7 @@ pub fn snapshots_svg(scene: &Scene, snapshots: &[Snapshot], text: FigureText) ->
             points.extend(d.ends.map(|e| add(e, off)));
         }
     }
-    let canvas = Canvas::fitting(&points);
+    let canvas = Canvas::fitting(&points, TOP_WITH_LEGEND);
     let lines = caption_lines(text.caption, WIDTH);
     let mut svg = String::new();
     open(&mut svg, &canvas, &lines, text.title);
@@ -547,11 +553,11 @@ pub fn snapshots_svg(scene: &Scene, snapshots: &[Snapshot], text: FigureText) ->
         let class = if last { "part" } else { "part snapshot" };
         part(&mut svg, &canvas, &at(s), class, opacity);
         dot(&mut svg, &canvas, s.com_mm, 2.2, "#222", r#"class="com""#);
-        // The legend, after the title: a swatch as faint as the moment's part, and its time.
-        let x = WIDTH - 72.0 * (count - k) as f64;
+        // The legend, under the title: a swatch as faint as the moment's part, and its time.
+        let x = 8.0 + 72.0 * k as f64;
         let _ = writeln!(
             svg,
-            r##"<rect x="{x:.1}" y="12" width="12" height="12" fill="#f4d58d" fill-opacity="{opacity:.2}" stroke="#6b4f1d" stroke-opacity="{:.2}"/><text class="label time" x="{:.1}" y="22" font-size="12">{:.2} s</text>"##,
+            r##"<rect x="{x:.1}" y="32" width="12" height="12" fill="#f4d58d" fill-opacity="{opacity:.2}" stroke="#6b4f1d" stroke-opacity="{:.2}"/><text class="label time" x="{:.1}" y="42" font-size="12">{:.2} s</text>"##,
             opacity.max(0.35),
             x + 16.0,
             s.t_s
@@ -613,7 +619,7 @@ pub fn notation_svg(scene: &Scene, text: FigureText) -> String {
         }
     }
     points.push([0.0, -0.45 * g.size]);
-    let canvas = Canvas::fitting(&points);
+    let canvas = Canvas::fitting(&points, TOP);
     let lines = caption_lines(text.caption, WIDTH);
     let mut svg = String::new();
     open(&mut svg, &canvas, &lines, text.title);
