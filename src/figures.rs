@@ -17,6 +17,7 @@
 use std::path::{Path, PathBuf};
 
 use num_rational::BigRational;
+use rayon::prelude::*;
 
 use crate::algebra::{to_f64, Angle, ExactKernel};
 use crate::arrangement::{DecompositionError, Slice};
@@ -681,15 +682,18 @@ pub struct PaperData {
 pub fn paper_data() -> Result<PaperData, FigureError> {
     let fig3 = paper_task("figure3")?;
     let fig4 = paper_task("figure4")?;
-    let mut plans = Vec::new();
-    for (figure, task, options) in [
+    // The three searches are independent: one per core.
+    let plans = [
         (3, fig3, PlanOptions::default()),
         (4, fig4.clone(), PlanOptions::default()),
         (5, fig4, figure5_options()),
-    ] {
+    ]
+    .into_par_iter()
+    .map(|(figure, task, options)| {
         let plan = paper_plan(figure, &task, &options)?;
-        plans.push(PaperPlan { figure, task, plan });
-    }
+        Ok(PaperPlan { figure, task, plan })
+    })
+    .collect::<Result<Vec<_>, FigureError>>()?;
     let options = Section5Options::default();
     let mut runs = Vec::new();
     for (cones_figure, simulation_figure) in SECTION5 {
