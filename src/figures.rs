@@ -609,7 +609,7 @@ fn figure20(slice: &Slice) -> Result<Figure, FigureError> {
     let n = task.part.len();
     let caption = vec![
         format!(
-            "Figure 20: the (φ₁, φ₂) space of palm orientations for the block of Figure 18 fixed at θ = 20° (μ₁ = {}, μ₂ = {}), cut by a certified cylindrical decomposition into {} cells and {} regions of invariant static label. Each region's representative state is a dot with its letter: a hexadecimal digit encodes the sliding modes possible in equilibrium; without equilibrium, {}.",
+            "Figure 20: the (φ₁, φ₂) space of palm orientations for the 83 × 18 mm block (its centre of mass at its centre) fixed at θ = 20° (μ₁ = {}, μ₂ = {}), as in Figure 18, cut by a certified cylindrical decomposition into {} cells and {} regions of invariant static label. Each region's representative state is a dot with its letter: a hexadecimal digit encodes the sliding modes possible in equilibrium; without equilibrium, {}.",
             decimal(&task.friction[0]),
             decimal(&task.friction[1]),
             slice.cells.len(),

@@ -334,7 +334,7 @@ fn dot(svg: &mut String, canvas: &Canvas, at: P, r: f64, fill: &str, attrs: &str
     );
 }
 
-/// The centre of mass and its vertical, the line of action of gravity.
+/// The centre-of-mass vertical, the line of action of gravity.
 fn com_vertical(svg: &mut String, canvas: &Canvas) {
     let (lo, hi) = ([0.0, canvas.lo[1]], [0.0, canvas.hi[1]]);
     let _ = writeln!(
@@ -342,14 +342,11 @@ fn com_vertical(svg: &mut String, canvas: &Canvas) {
         r##"<polyline id="com-vertical" points="{}" stroke="#222" stroke-width="1" stroke-dasharray="5,4" fill="none"/>"##,
         canvas.points(&[lo, hi])
     );
-    dot(
-        svg,
-        canvas,
-        [0.0, 0.0],
-        3.0,
-        "#222",
-        r#"id="com" class="com""#,
-    );
+}
+
+/// A palm's (or the table's) contact point on the part.
+fn contact_dot(svg: &mut String, canvas: &Canvas, at: P, support: Support) {
+    dot(svg, canvas, at, 3.5, colour(support), r#"class="contact""#);
 }
 
 /// The heights worth showing on the centre-of-mass vertical: not absurdly far from the part.
@@ -419,19 +416,17 @@ pub fn cones_svg(
         surface(&mut svg, &canvas, s, [0.0, 0.0], 1.0);
     }
     part(&mut svg, &canvas, &g.part, "part", 1.0);
-    let _ = writeln!(svg, r#"<g id="part-marks">"#);
-    dot(&mut svg, &canvas, [0.0, 0.0], 3.0, "#222", r#"class="com""#);
-    let _ = writeln!(svg, "</g>");
+    dot(
+        &mut svg,
+        &canvas,
+        [0.0, 0.0],
+        3.0,
+        "#222",
+        r#"id="com" class="com""#,
+    );
     for s in &g.surfaces {
         for p in &s.contacts {
-            dot(
-                &mut svg,
-                &canvas,
-                *p,
-                3.5,
-                colour(s.support),
-                r#"class="contact""#,
-            );
+            contact_dot(&mut svg, &canvas, *p, s.support);
         }
         let far = s.ends[1];
         label(
@@ -677,14 +672,7 @@ pub fn notation_svg(scene: &Scene, text: FigureText) -> String {
             &format!("φ{}", ["₁", "₂"][i.min(1)]),
             "symbol",
         );
-        dot(
-            &mut svg,
-            &canvas,
-            p,
-            3.5,
-            colour(s.support),
-            r#"class="contact""#,
-        );
+        contact_dot(&mut svg, &canvas, p, s.support);
         label(
             &mut svg,
             &canvas,
