@@ -6,6 +6,7 @@ mod check;
 mod classify;
 mod decompose;
 mod events;
+mod figures;
 mod plan;
 mod verify;
 mod zebra;
@@ -149,6 +150,10 @@ enum Command {
         /// fixtures/four_dof.json. Compile the plan with `twopalm zebra PLAN --device ...`.
         #[arg(long, value_enum, default_value = "any")]
         device: plan::PlanDevice,
+        /// What a SLIDE costs the search, in primitives (below 1 the search prefers slides,
+        /// as in the paper's Figure 5).
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().slide_cost, value_parser = non_negative)]
+        slide_cost: f64,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -246,6 +251,15 @@ enum Command {
     /// plan: the message names the step, the palm and the joint (for the four-DOF device, the
     /// steps that need more freedom).
     Zebra(zebra::Request),
+    /// Regenerate, as SVG, every figure of the paper twopalm can produce: the plan filmstrips
+    /// (Figures 3, 4 and 5), the section 5 friction cones (8, 10, 12, 14, 16) and their runs in
+    /// the physics engine (9, 11, 13, 15, 17), the critical configuration (18), the notation
+    /// (19) and the decomposition (20). Each caption states its data.
+    Figures {
+        /// The folder to write figureN.svg into (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -378,6 +392,7 @@ pub(crate) fn main() -> ExitCode {
             Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
             other => other.map_err(Into::into),
         },
+        Command::Figures { out } => figures::run(&out).map_err(Into::into),
         Command::Verify {
             plan,
             trials,
@@ -423,9 +438,11 @@ pub(crate) fn main() -> ExitCode {
             simulate,
             unambiguous,
             device,
+            slide_cost,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
+                slide_cost,
                 max_expansions,
                 catch_gap_mm,
                 slice_spacing_deg,
