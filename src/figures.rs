@@ -3,6 +3,8 @@
 //! - Figures 3, 4 and 5: plan filmstrips. Figures 3 and 4 are the plans `twopalm plan` makes
 //!   for the paper's two tasks; Figure 5 is a second plan for the five-sided block, found with
 //!   SLIDEs costing the search less ([`figure5_options`]), as the paper's Figure 5 has three.
+//! - Figure 6: one palm accelerating at up to 10 G flips a block upright, run in the engine
+//!   ([`crate::sim::flip`]), one panel per moment.
 //! - Figures 8, 10, 12, 14 and 16: the section 5 scenes with their two-sided friction cones,
 //!   the centre-of-mass vertical and the key points; Figures 9, 11, 13, 15 and 17: the same
 //!   scenes run in the physics engine, a few moments overlaid.
@@ -26,14 +28,16 @@ use crate::mechanics::{
     LoadedScene, Scene, SceneError, SlipDir, Support,
 };
 use crate::render::{
-    captioned_filmstrip_svg, captioned_slice_svg, cones_svg, notation_svg, snapshots_svg,
-    FigureText, Snapshot,
+    captioned_filmstrip_svg, captioned_slice_svg, cones_svg, flip_svg, notation_svg, snapshots_svg,
+    FigureText, FlipFrame, Snapshot,
 };
 use crate::search::{
     check_plan, plan_judged, Plan, PlanError, PlanFile, PlanOptions, ReleaseMode, Step,
 };
 use crate::sim::section5::{run, Outcome, Section5Error, Section5Options, Section5Run};
-use crate::sim::{ExecuteOptions, SimJudge};
+use crate::sim::{
+    run_flip, ExecuteOptions, FlipError, FlipOptions, FlipRun, FlipTrajectory, SimJudge,
+};
 use crate::task::{Part, Task, TaskError};
 
 /// The paper's task and scene files, built in so the figures need no files around them.
@@ -52,10 +56,14 @@ const FIXTURES: [(&str, &str); 8] = [
 pub const SECTION5: [(u32, u32); 5] = [(8, 9), (10, 11), (12, 13), (14, 15), (16, 17)];
 
 /// The figures `twopalm figures` writes, in order.
-pub const NUMBERS: [u32; 16] = [3, 4, 5, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20];
+pub const NUMBERS: [u32; 17] = [3, 4, 5, 6, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20];
 
 /// The moments of a simulated run drawn overlaid, s.
 pub const SNAPSHOT_TIMES_S: [f64; 4] = [0.0, 0.1, 0.3, 0.6];
+
+/// The moments of Figure 6 drawn, s: the start, the tilt done, the push done, the turn,
+/// the brake, and at rest.
+pub const FLIP_TIMES_S: [f64; 8] = [0.001, 0.02, 0.028, 0.036, 0.044, 0.053, 0.07, 0.15];
 
 /// One regenerated figure.
 #[derive(Clone, Debug)]
@@ -107,6 +115,9 @@ pub enum FigureError {
         /// Why.
         source: Section5Error,
     },
+    /// The Figure 6 world could not be built.
+    #[error("figure 6: {0}")]
+    Flip(#[from] FlipError),
     /// A scene could not be built.
     #[error("figure {figure}: {source}")]
     Scene {
@@ -667,6 +678,8 @@ pub struct PaperRun {
 pub struct PaperData {
     /// Figures 3, 4 and 5.
     pub plans: Vec<PaperPlan>,
+    /// Figure 6: the flip's world and its run.
+    pub figure6: (FlipOptions, FlipRun),
     /// Figures 8 to 17.
     pub runs: Vec<PaperRun>,
     /// Figure 18.
@@ -709,13 +722,64 @@ pub fn paper_data() -> Result<PaperData, FigureError> {
             run,
         });
     }
+    let flip = FlipOptions::default();
+    let flipped = run_flip(&FlipTrajectory::figure6(), &flip)?;
     Ok(PaperData {
         plans,
+        figure6: (flip, flipped),
         runs,
         figure18: figure18_configuration()?,
         figure19: figure19_scene()?,
         figure20: figure20_slice()?,
     })
+}
+
+/// The frames of a flip run drawn at [`FLIP_TIMES_S`]: the samples nearest those times.
+pub fn flip_frames(run: &FlipRun) -> Vec<FlipFrame> {
+    FLIP_TIMES_S
+        .iter()
+        .filter_map(|&t| {
+            run.samples
+                .iter()
+                .min_by(|a, b| (a.t_s - t).abs().total_cmp(&(b.t_s - t).abs()))
+        })
+        .map(|s| FlipFrame {
+            t_s: s.t_s,
+            palm: [s.palm.x_mm, s.palm.y_mm, s.palm.angle_deg],
+            block: [s.part.x_mm, s.part.y_mm, s.part.angle_deg],
+        })
+        .collect()
+}
+
+fn figure6(options: &FlipOptions, run: &FlipRun) -> Figure {
+    let [w, h] = options.block_mm;
+    let ends = match run.outcome {
+        crate::sim::FlipOutcome::Upright => "ends standing upright on the palm",
+        crate::sim::FlipOutcome::NotTurned => "falls back: it is not turned",
+        crate::sim::FlipOutcome::PalmSlipped => "is left behind: the palm slips out from under it",
+        crate::sim::FlipOutcome::Other => "ends neither upright nor lying",
+    };
+    let caption = vec![
+        format!(
+            "Figure 6: an accelerating palm reorients a block. The palm tilts its trailing side              down 5°, accelerates sharply to the right so that inertia tips the block up about              its trailing corner, coasts, then accelerates left and up to brake the turn. In              the physics engine the {w} × {h} mm block {ends} (θ = {:.1}°; its corner slid              {:.1} mm along the palm).",
+            run.final_theta_deg, run.slip_mm
+        ),
+        format!(
+            "Scale: the palm is {} mm long. Time is in hundredths of a second. Gravity acts              down at {} m/s². Friction μ = {}. The accelerations peak at {:.0} G.",
+            options.palm_length_mm, options.engine.gravity_m_s2, options.mu, run.peak_accel_g
+        ),
+    ];
+    let title = "Figure 6: one palm flips a block upright".to_string();
+    let svg = flip_svg(
+        options.block_mm,
+        options.palm_length_mm,
+        &flip_frames(run),
+        FigureText {
+            title: &title,
+            caption: &caption,
+        },
+    );
+    figure(6, title, caption, svg)
 }
 
 /// The lead sentence of each plan figure's caption.
@@ -738,6 +802,7 @@ pub fn paper_figures(data: &PaperData) -> Result<Vec<Figure>, FigureError> {
             plan_lead(p.figure),
         )?);
     }
+    out.push(figure6(&data.figure6.0, &data.figure6.1));
     for r in &data.runs {
         out.push(cones_figure(r.cones_figure, &r.scene));
         out.push(simulation_figure(

@@ -16,7 +16,7 @@ use num_traits::{Signed, Zero};
 use twopalm::algebra::ExactKernel;
 use twopalm::figures::{
     classify_scene, key_mode, paper_data, paper_figures, write_figures, Figure, PaperData,
-    PaperRun, NUMBERS, SNAPSHOT_TIMES_S,
+    PaperRun, FLIP_TIMES_S, NUMBERS, SNAPSHOT_TIMES_S,
 };
 use twopalm::mechanics::{
     BoundaryKind, Classification, ConeEdge, ContactKind, Label, MotionCode, Scene, SlipDir, Support,
@@ -134,6 +134,23 @@ fn every_figure_is_written_parses_and_holds_its_elements() {
                     "figure {n}: a label per step"
                 );
             }
+            6 => {
+                assert_eq!(
+                    count(&cs, "part"),
+                    FLIP_TIMES_S.len(),
+                    "figure 6: a block per frame"
+                );
+                assert_eq!(
+                    count(&cs, "palm"),
+                    FLIP_TIMES_S.len(),
+                    "figure 6: a palm per frame"
+                );
+                assert_eq!(
+                    count(&cs, "time"),
+                    FLIP_TIMES_S.len(),
+                    "figure 6: a time per frame"
+                );
+            }
             8 | 10 | 12 | 14 | 16 | 18 => {
                 assert_eq!(count(&cs, "part"), 1, "figure {n}");
                 assert!(by_id(&doc, "palm2").is_some(), "figure {n}");
@@ -191,6 +208,7 @@ fn captions_state_their_data() {
         (3, &["0.287", "0.81"]),
         (4, &["0.445", "0.554"]),
         (5, &["0.445", "0.554"]),
+        (6, &["20 mm", "10 m/s²", "μ = 10", "10 G"]),
         (8, &["0.25", "θ = 20°", "φ = 135°"]),
         (9, &["0.25", "θ = 20°"]),
         (10, &["0.5", "0.25", "φ = 135°"]),
@@ -382,6 +400,20 @@ fn figure_16_the_palms_key_point_lies_inside_the_tables_cone() {
     };
     assert!(d[0] > 0.0 && d[1] > 0.0, "upper right: {d:?}");
     assert!(figure(16).caption[1].contains("lies inside"));
+}
+
+#[test]
+fn figure_6_the_block_ends_upright_as_its_caption_says() {
+    let (options, run) = &generated().data.figure6;
+    assert_eq!(run.outcome, twopalm::sim::FlipOutcome::Upright);
+    assert!(
+        (run.final_theta_deg - 90.0).abs() < 3.0,
+        "{}",
+        run.final_theta_deg
+    );
+    assert!((run.peak_accel_g - 10.0).abs() < 0.5);
+    assert_eq!((options.palm_length_mm, options.mu), (20.0, 10.0));
+    assert!(figure(6).caption[0].contains("ends standing upright"));
 }
 
 #[test]

@@ -10,7 +10,9 @@ mod scene;
 
 pub use decomposition::{captioned_slice_svg, slice_svg};
 pub use filmstrip::{captioned_filmstrip_svg, filmstrip_svg};
-pub use scene::{cones_svg, notation_svg, snapshots_svg, FigureText, Snapshot};
+pub use scene::{
+    cones_svg, flip_svg, notation_svg, snapshots_svg, FigureText, FlipFrame, Snapshot,
+};
 
 /// Escapes text for SVG.
 fn escape(s: &str) -> String {

@@ -720,3 +720,86 @@ pub fn notation_svg(scene: &Scene, text: FigureText) -> String {
     close(&mut svg, &canvas, &lines);
     svg
 }
+
+/// One frame of the Figure 6 flip: the palm and the block, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlipFrame {
+    /// Time, s.
+    pub t_s: f64,
+    /// The centre of the palm's contact surface, mm, and its normal angle φ, degrees.
+    pub palm: [f64; 3],
+    /// The block's centre of mass, mm, and its orientation θ, degrees.
+    pub block: [f64; 3],
+}
+
+/// The paper's Figure 6 as a filmstrip: one panel per frame, each centred on the palm (which
+/// travels far in a few hundredths of a second), with the palm, the block and the time.
+/// `block_mm` is the block's width and height, `palm_length_mm` the palm's length.
+pub fn flip_svg(
+    block_mm: [f64; 2],
+    palm_length_mm: f64,
+    frames: &[FlipFrame],
+    text: FigureText,
+) -> String {
+    let [w, h] = block_mm;
+    let pitch = 1.5 * palm_length_mm;
+    let corners = [
+        [-w / 2.0, -h / 2.0],
+        [w / 2.0, -h / 2.0],
+        [w / 2.0, h / 2.0],
+        [-w / 2.0, h / 2.0],
+    ];
+    // Each frame relative to its palm's centre, shifted into its panel.
+    let drawn: Vec<(Vec<P>, [P; 2])> = frames
+        .iter()
+        .enumerate()
+        .map(|(k, f)| {
+            let origin = [pitch * k as f64 - f.palm[0], -f.palm[1]];
+            let block = corners
+                .iter()
+                .map(|&c| {
+                    add(
+                        add(rotated(c, f.block[2]), [f.block[0], f.block[1]]),
+                        origin,
+                    )
+                })
+                .collect();
+            let along = rotated([palm_length_mm / 2.0, 0.0], f.palm[2] - 90.0);
+            let centre = add([f.palm[0], f.palm[1]], origin);
+            (
+                block,
+                [add(centre, scaled(along, -1.0)), add(centre, along)],
+            )
+        })
+        .collect();
+    let mut points: Vec<P> = drawn
+        .iter()
+        .flat_map(|(b, p)| b.iter().chain(p.iter()).copied())
+        .collect();
+    // Room under the palms for the times.
+    points.push([0.0, -0.3 * palm_length_mm]);
+    let canvas = Canvas::fitting(&points, TOP);
+    let lines = caption_lines(text.caption, WIDTH);
+    let mut svg = String::new();
+    open(&mut svg, &canvas, &lines, text.title);
+    for ((block, palm), f) in drawn.iter().zip(frames) {
+        let _ = writeln!(
+            svg,
+            r##"<polyline class="palm" points="{}" stroke="{}" stroke-width="2.4" fill="none"/>"##,
+            canvas.points(palm),
+            colour(Support::Palm1)
+        );
+        part(&mut svg, &canvas, block, "part", 1.0);
+        let [x, y] = canvas.px(add(
+            scaled(add(palm[0], palm[1]), 0.5),
+            [0.0, -0.25 * palm_length_mm],
+        ));
+        let _ = writeln!(
+            svg,
+            r#"<text class="label time" x="{x:.2}" y="{y:.2}" font-size="12" text-anchor="middle">{:.1}</text>"#,
+            f.t_s * 100.0
+        );
+    }
+    close(&mut svg, &canvas, &lines);
+    svg
+}
