@@ -335,6 +335,11 @@ fn dot(svg: &mut String, canvas: &Canvas, at: P, r: f64, fill: &str, attrs: &str
 }
 
 /// The centre-of-mass vertical, the line of action of gravity.
+/// The centre of mass, at the origin of a scene as drawn.
+fn com_dot(svg: &mut String, canvas: &Canvas) {
+    dot(svg, canvas, [0.0, 0.0], 3.0, "#222", r#"id="com" class="com""#);
+}
+
 fn com_vertical(svg: &mut String, canvas: &Canvas) {
     let (lo, hi) = ([0.0, canvas.lo[1]], [0.0, canvas.hi[1]]);
     let _ = writeln!(
@@ -416,14 +421,7 @@ pub fn cones_svg(
         surface(&mut svg, &canvas, s, [0.0, 0.0], 1.0);
     }
     part(&mut svg, &canvas, &g.part, "part", 1.0);
-    dot(
-        &mut svg,
-        &canvas,
-        [0.0, 0.0],
-        3.0,
-        "#222",
-        r#"id="com" class="com""#,
-    );
+    com_dot(&mut svg, &canvas);
     for s in &g.surfaces {
         for p in &s.contacts {
             contact_dot(&mut svg, &canvas, *p, s.support);
@@ -688,14 +686,7 @@ pub fn notation_svg(scene: &Scene, text: FigureText) -> String {
             "surface-name",
         );
     }
-    dot(
-        &mut svg,
-        &canvas,
-        [0.0, 0.0],
-        3.0,
-        "#222",
-        r#"id="com" class="com""#,
-    );
+    com_dot(&mut svg, &canvas);
     label(
         &mut svg,
         &canvas,
