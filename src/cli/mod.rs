@@ -1,6 +1,7 @@
 //! Command-line front end. Each subcommand lives in its own file; this file parses arguments
 //! and turns errors into messages and exit codes.
 
+mod animate;
 mod check;
 mod classify;
 mod decompose;
@@ -180,6 +181,20 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
     },
+    /// Write the animated viewer of a plan file: one self-contained HTML file (inline SVG and
+    /// script, no external files, works offline) that plays the plan, with play and pause, a
+    /// time slider and the label of the step under way.
+    Animate {
+        /// The plan file (from `twopalm plan`).
+        plan: PathBuf,
+        /// Where to write the viewer [default: NAME.html beside the plan].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+        /// Also execute the plan once in the physics engine (rapier2d-f64, nominal world) and
+        /// show the simulated part, as an outline, beside the planned one.
+        #[arg(long)]
+        simulate: bool,
+    },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
     Events {
@@ -234,6 +249,17 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
     std::fs::write(path, text).map_err(fail)
 }
 
+/// The path beside `file` with the same name and another suffix: `figure3.plan.json` gives
+/// `figure3.SUFFIX`.
+pub(crate) fn beside(file: &std::path::Path, suffix: &str) -> PathBuf {
+    let stem = file
+        .file_name()
+        .and_then(|n| n.to_str())
+        .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
+        .unwrap_or("plan");
+    file.with_file_name(format!("{stem}.{suffix}"))
+}
+
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
 /// instead of panicking the way `print!` does.
 pub(crate) fn emit(text: &str) {
@@ -277,6 +303,16 @@ pub(crate) fn main() -> ExitCode {
             dump,
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
+        Command::Animate {
+            plan,
+            out,
+            simulate,
+        } => animate::run(&animate::Request {
+            plan,
+            out,
+            simulate,
+        })
+        .map_err(Into::into),
         Command::Events { task } => events::run(&task).map_err(Into::into),
         Command::Verify {
             plan,

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
-use twopalm::render::filmstrip_svg;
+use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{
     check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, StepJudge,
 };
@@ -102,6 +102,9 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
     super::write_output(&out, &file.to_json())?;
     super::write_output(&svg, &filmstrip_svg(&task, &file))?;
+    let html = super::beside(&out, "html");
+    let viewer = viewer_html(&file, &[]).map_err(|e| Failure::Check(e.to_string()))?;
+    super::write_output(&html, &viewer)?;
     let s = &found.stats;
     let mut text = format!(
         "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
@@ -130,11 +133,12 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     }
     let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
     text.push_str(&format!(
-        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s) and {}\n",
+        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
         out.display(),
         file.trajectory.len(),
         duration,
-        svg.display()
+        svg.display(),
+        html.display()
     ));
     super::emit(&text);
     Ok(())

@@ -79,15 +79,9 @@ fn percent(x: f64) -> String {
 }
 
 fn report_path(req: &Request) -> PathBuf {
-    req.report.clone().unwrap_or_else(|| {
-        let stem = req
-            .plan
-            .file_name()
-            .and_then(|n| n.to_str())
-            .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
-            .unwrap_or("plan");
-        req.plan.with_file_name(format!("{stem}.verify.json"))
-    })
+    req.report
+        .clone()
+        .unwrap_or_else(|| super::beside(&req.plan, "verify.json"))
 }
 
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
