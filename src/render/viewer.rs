@@ -211,7 +211,7 @@ pub fn viewer_html(plan: &PlanFile, simulated: &[PartJson]) -> Result<String, Ta
     for (k, s) in plan.steps.iter().enumerate() {
         let _ = writeln!(
             steps,
-            r#"<li data-step="{k}"><b>{}</b> {}</li>"#,
+            r#"<li data-step="{k}" data-kind="{}">{}</li>"#,
             escape(&s.kind),
             escape(&s.description)
         );
