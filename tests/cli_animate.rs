@@ -101,6 +101,16 @@ fn with_simulate_the_engine_part_is_drawn_beside_the_planned_one() {
     );
     let html = std::fs::read_to_string(&html_path).unwrap();
     assert!(html.contains(r#"<g id="sim""#));
+    // -vv logs the executor's work: each step, and how the execution ended.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(["animate", &plan, "-o", &html_path, "--simulate", "-vv"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(log.contains("execute{samples=21 steps=1}"), "{log}");
+    assert!(log.contains("executed"), "{log}");
+    assert!(log.contains("outcome=\"success\""), "{log}");
     assert!(html.contains("simulated part"));
     let d = data(&html);
     let sim = d["sim"].as_array().unwrap();

@@ -60,6 +60,14 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
     assert_eq!(plan["task"]["friction"][0], "287/1000");
     let svg = std::fs::read_to_string(dir.join("figure3.filmstrip.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
+    // The viewer beside the plan file, and it says so.
+    let html = std::fs::read_to_string(dir.join("figure3.html")).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(stdout.contains("and the viewer figure3.html"), "{stdout}");
+    // Piped, stderr has the one line that says what is planned, and no progress display.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("planning figure3"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -89,16 +97,19 @@ fn plan_writes_where_it_is_told() {
     );
     assert!(dir.join("out/p.json").is_file());
     assert!(dir.join("out/f.svg").is_file());
+    assert!(dir.join("out/p.html").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn no_plan_exits_3_and_says_what_was_explored() {
     // A tiny expansion budget: the search stops and says so (after its progress line).
+    // With -v the planner's logs come too.
     let err = fails(
         &[
             "plan",
             "fixtures/figure3.json",
+            "-v",
             "--max-expansions",
             "1",
             "-o",
@@ -113,6 +124,11 @@ fn no_plan_exits_3_and_says_what_was_explored() {
         "{err}"
     );
     assert!(err.contains("budget ran out"), "{err}");
+    assert!(
+        err.contains("the TILT's catches are the search's roots"),
+        "{err}"
+    );
+    assert!(err.contains("plan{task=figure3}"), "{err}");
 }
 
 #[test]

@@ -157,3 +157,27 @@ fn truncated_missing_and_nonsense_inputs_are_refused() {
     twopalm_fails(&["verify", &good, "--trials", "-1"], 2);
     twopalm_fails(&["verify", &good, "--palm-angle-sigma-deg", "nan"], 2);
 }
+
+#[test]
+fn piped_there_is_no_progress_bar_and_verbose_logs_each_trial() {
+    let dir = scratch("quiet");
+    let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
+            .args(["verify", &plan, "--trials", "4"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let quiet = run(&[]);
+    assert!(quiet.status.success());
+    assert_eq!(String::from_utf8_lossy(&quiet.stderr), "");
+    let verbose = run(&["--verbose"]);
+    assert!(verbose.status.success());
+    let log = String::from_utf8_lossy(&verbose.stderr);
+    for index in 0..4 {
+        assert!(log.contains(&format!("trial{{index={index}}}")), "{log}");
+    }
+    // -v is the main events only: not every step of every trial.
+    assert!(!log.contains("step begins"), "{log}");
+}

@@ -12,7 +12,11 @@ mod verify;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::search::PlanOptions;
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
 
@@ -26,6 +30,10 @@ use twopalm::sim::{ExecuteOptions, PerturbationModel};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Log what the planner and the executor do, on stderr: -v for the main events, -vv for
+    /// every configuration expanded and every step executed.
+    #[arg(short, long, action = clap::ArgAction::Count, global = true)]
+    verbose: u8,
 }
 
 #[derive(Debug, Subcommand)]
@@ -89,7 +97,8 @@ enum Command {
     },
     /// Plan a task: TILT, then certified REGRIP, ROTATE and SLIDE steps, then RELEASE, from the
     /// start edge to the goal edge. The plan is checked step by step from its exact data before
-    /// it is written, as a plan file (JSON, see schemas/plan.schema.json) and a filmstrip (SVG).
+    /// it is written, as a plan file (JSON, see schemas/plan.schema.json), a filmstrip (SVG)
+    /// and the animated viewer (HTML, see `twopalm animate`).
     ///
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
     /// input, 2 usage error, 3 no plan within the search bounds (the message says what was
@@ -103,6 +112,10 @@ enum Command {
         /// Where to write the filmstrip [default: NAME.filmstrip.svg].
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// Where to write the animated viewer (HTML, as `twopalm animate` writes it)
+        /// [default: NAME.html beside the plan file].
+        #[arg(long)]
+        html: Option<PathBuf>,
         /// The most configurations the search expands before it answers "no plan".
         #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
         max_expansions: usize,
@@ -260,6 +273,48 @@ pub(crate) fn beside(file: &std::path::Path, suffix: &str) -> PathBuf {
     file.with_file_name(format!("{stem}.{suffix}"))
 }
 
+/// Whether `--verbose` logs go to stderr, where a progress bar would garble them.
+static LOGGING: AtomicBool = AtomicBool::new(false);
+
+/// Turns on the `tracing` logs of the library's modules at the level `-v` asks for.
+fn start_logging(verbose: u8) {
+    use tracing_subscriber::prelude::*;
+    let level = match verbose {
+        0 => return,
+        1 => tracing::Level::DEBUG,
+        _ => tracing::Level::TRACE,
+    };
+    LOGGING.store(true, Ordering::Relaxed);
+    tracing_subscriber::registry()
+        .with(
+            tracing_subscriber::fmt::layer()
+                .with_writer(std::io::stderr)
+                .with_ansi(std::io::stderr().is_terminal()),
+        )
+        .with(tracing_subscriber::filter::Targets::new().with_target("twopalm", level))
+        .init();
+}
+
+/// A progress indicator on stderr for long work, `len` steps long (or a spinner without
+/// one): drawn only when stderr is a terminal (quiet when piped or redirected) and not under
+/// `--verbose`, whose logs it would garble. `template` is indicatif's.
+pub(crate) fn progress(len: Option<u64>, template: &str) -> ProgressBar {
+    if LOGGING.load(Ordering::Relaxed) || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = match len {
+        Some(n) => ProgressBar::new(n),
+        None => ProgressBar::new_spinner(),
+    };
+    bar.set_style(
+        ProgressStyle::with_template(template).unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    if len.is_none() {
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    }
+    bar
+}
+
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
 /// instead of panicking the way `print!` does.
 pub(crate) fn emit(text: &str) {
@@ -284,6 +339,7 @@ fn answer_no(e: impl std::fmt::Display) -> ExitCode {
 /// bad or the work fails, 2 on a usage error, 3 when the answer is no ([`answer_no`]).
 pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
+    start_logging(cli.verbose);
     let result: Result<(), Box<dyn std::error::Error>> = match cli.command {
         Command::Check { task, json } => check::run(&task, json).map_err(Into::into),
         Command::Classify {
@@ -349,6 +405,7 @@ pub(crate) fn main() -> ExitCode {
             task,
             out,
             svg,
+            html,
             max_expansions,
             catch_gap_mm,
             slice_spacing_deg,
@@ -374,6 +431,7 @@ pub(crate) fn main() -> ExitCode {
                 task,
                 out,
                 svg,
+                html,
                 options,
                 margin_deg,
                 friction_factor,

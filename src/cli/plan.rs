@@ -8,7 +8,7 @@ use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{
-    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, StepJudge,
+    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, Sample, Step, StepJudge,
 };
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
@@ -21,6 +21,7 @@ pub(crate) struct Request {
     pub(crate) task: Option<PathBuf>,
     pub(crate) out: Option<PathBuf>,
     pub(crate) svg: Option<PathBuf>,
+    pub(crate) html: Option<PathBuf>,
     pub(crate) options: PlanOptions,
     /// Overrides of the task's margins, as decimal text.
     pub(crate) margin_deg: Option<String>,
@@ -58,6 +59,25 @@ pub(crate) enum Failure {
     Write(#[from] super::WriteError),
 }
 
+/// A judge that counts, for the progress display, what the planner asks it about: the
+/// planner asks once per configuration it is about to expand or release from
+/// ([`StepJudge`]'s contract), so the count is the search's progress.
+struct Watched<'a> {
+    judge: &'a dyn StepJudge,
+    bar: &'a indicatif::ProgressBar,
+}
+
+impl StepJudge for Watched<'_> {
+    fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        self.judge.accepts(steps, samples, ends)
+    }
+
+    fn wants(&self, steps: &[Step]) -> bool {
+        self.bar.inc(1);
+        self.judge.wants(steps)
+    }
+}
+
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let mut task = match &req.task {
         Some(path) => Task::load(path)?,
@@ -88,7 +108,17 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         Simulate::Dynamic => Box::new(sim().dynamic_only()),
         Simulate::All => Box::new(sim()),
     };
-    let found = plan_judged(&task, &req.options, judge.as_ref())?;
+    let bar = super::progress(
+        None,
+        "{spinner} planning: {pos} configurations taken up, {elapsed}",
+    );
+    let watched = Watched {
+        judge: judge.as_ref(),
+        bar: &bar,
+    };
+    let found = plan_judged(&task, &req.options, &watched);
+    bar.finish_and_clear();
+    let found = found?;
     let planned = started.elapsed();
     check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
@@ -102,7 +132,10 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
     super::write_output(&out, &file.to_json())?;
     super::write_output(&svg, &filmstrip_svg(&task, &file))?;
-    let html = super::beside(&out, "html");
+    let html = req
+        .html
+        .clone()
+        .unwrap_or_else(|| super::beside(&out, "html"));
     let viewer = viewer_html(&file, &[]).map_err(|e| Failure::Check(e.to_string()))?;
     super::write_output(&html, &viewer)?;
     let s = &found.stats;

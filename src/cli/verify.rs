@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use twopalm::search::PlanFile;
 use twopalm::sim::{
@@ -133,9 +132,9 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             d.why
         ));
     }
-    let bar = ProgressBar::new(req.trials as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    let bar = super::progress(
+        Some(req.trials as u64),
+        "{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})",
     );
     let done = AtomicUsize::new(0);
     let study = monte_carlo(&plan, &req.model, req.trials, req.seed, &options, &|| {

@@ -669,6 +669,7 @@ pub fn plan_judged(
     options: &PlanOptions,
     judge: &dyn StepJudge,
 ) -> Result<Plan, PlanError> {
+    let _span = tracing::info_span!("plan", task = %task.name).entered();
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let task = &pessimistic(task);
     let part = &task.part;
@@ -766,6 +767,11 @@ pub fn plan_judged(
             steps: vec![Step::Tilt { catch }],
         });
     }
+    tracing::debug!(
+        slices = stats.slices,
+        catches = stats.catches,
+        "the TILT's catches are the search's roots"
+    );
     if nodes.is_empty() {
         return Err(PlanError::NoCatch);
     }
@@ -783,6 +789,11 @@ pub fn plan_judged(
         let ok = judge.accepts(steps, &samples, &ends);
         if !ok {
             stats.rejected += steps.len();
+            tracing::debug!(
+                steps = steps.len(),
+                first = steps.first().map(Step::name),
+                "the judge rejected candidate steps"
+            );
         }
         ok
     };
@@ -814,6 +825,12 @@ pub fn plan_judged(
                     i = nodes[k].parent;
                 }
                 stats.reached = nodes.len();
+                tracing::info!(
+                    expanded = stats.expanded,
+                    reached = stats.reached,
+                    certified = stats.certified,
+                    "a plan reaches the goal edge"
+                );
                 return Ok(Plan {
                     steps: chain.into_iter().rev().flatten().collect(),
                     catch_gap_mm: options.catch_gap_mm,
@@ -831,6 +848,14 @@ pub fn plan_judged(
         stats.expanded += 1;
         let config = nodes[at].config.clone();
         stats.closest_deg = stats.closest_deg.min(left(&config));
+        tracing::trace!(
+            expanded = stats.expanded,
+            depth = nodes[at].depth,
+            theta_deg = config.theta.to_degrees(),
+            turn_left_deg = left(&config),
+            queued = queue.len(),
+            "expanding a configuration"
+        );
         let mut next: Vec<(Config, Vec<Step>, State)> = Vec::new();
         let here = Here {
             stack: &stack,
@@ -887,6 +912,11 @@ pub fn plan_judged(
         }
     }
     stats.reached = nodes.len();
+    tracing::info!(
+        expanded = stats.expanded,
+        closest_deg = stats.closest_deg,
+        "the search space is exhausted"
+    );
     Err(PlanError::NotFound {
         stats,
         exhausted: true,

@@ -313,6 +313,8 @@ fn run(
     goal: Option<usize>,
 ) -> Option<Execution> {
     let first = points.first()?;
+    let _span =
+        tracing::debug_span!("execute", samples = points.len(), steps = spans.len()).entered();
     let mut engine = Engine::new(&options.engine);
     let mut part_shape = world.part.clone();
     part_shape.center_of_mass_mm = w.com_offset_mm;
@@ -410,6 +412,9 @@ fn run(
         let sim = record(&engine, b.t_s);
         let step = step_of[i];
         let s = &spans[step];
+        if step != step_of[i - 1] {
+            tracing::trace!(step, kind = %s.kind, t_s = a.t_s, "step begins");
+        }
         let error_mm = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm);
         // A dynamic step is compared with the plan only once it has settled, at its end.
         if !s.dynamic || i == s.end {
@@ -418,19 +423,30 @@ fn run(
             if first_deviation.is_none()
                 && (error_mm > options.track_mm || error_deg > options.track_deg)
             {
-                first_deviation = Some(Deviation {
+                let d = Deviation {
                     step,
                     kind: s.kind.clone(),
                     t_s: b.t_s,
                     error_mm,
                     error_deg,
                     why: why(&sim, b.palms),
-                });
+                };
+                tracing::debug!(
+                    step,
+                    kind = %d.kind,
+                    t_s = d.t_s,
+                    error_mm,
+                    error_deg,
+                    why = %d.why,
+                    "the part left the plan"
+                );
+                first_deviation = Some(d);
             }
         }
         samples.push(sim);
         if error_mm > LOST_MM {
             // Nothing the palms do can bring it back: stop simulating a free fall.
+            tracing::debug!(step, kind = %s.kind, t_s = b.t_s, error_mm, "the part is lost");
             return Some(Execution {
                 final_pose: engine.pose(part),
                 samples,
@@ -451,6 +467,12 @@ fn run(
         }
         None => None,
     };
+    tracing::debug!(
+        max_error_mm = max_error.0,
+        max_error_deg = max_error.1,
+        outcome = failure.as_ref().map_or("success", |f| f.kind()),
+        "executed"
+    );
     Some(Execution {
         final_pose: engine.pose(part),
         samples,

@@ -253,6 +253,7 @@ pub fn monte_carlo(
             let mut rng = ChaCha8Rng::seed_from_u64(seed);
             rng.set_stream(index);
             let w = model.sample(&mut rng);
+            let _span = tracing::debug_span!("trial", index).entered();
             let e = execute(plan, &w, options)?;
             progress();
             Ok(Trial {
