@@ -71,11 +71,13 @@ fn r2(x: f64) -> f64 {
 pub fn viewer_html(plan: &PlanFile, simulated: &[PartJson]) -> Result<String, TaskError> {
     let outline = Outline::of_plan(plan)?;
     let n = plan.trajectory.len();
-    if n == 0 {
-        return Err(TaskError::Invalid {
-            field: "trajectory".into(),
-            reason: "is empty: there is nothing to play".into(),
-        });
+    for (field, empty) in [("trajectory", n == 0), ("steps", plan.steps.is_empty())] {
+        if empty {
+            return Err(TaskError::Invalid {
+                field: field.into(),
+                reason: "is empty: there is nothing to play".into(),
+            });
+        }
     }
     if !simulated.is_empty() && simulated.len() != n {
         return Err(TaskError::Invalid {
@@ -272,4 +274,35 @@ fn fill<'a>(template: &str, value: impl Fn(&str) -> Option<&'a String>) -> Strin
     }
     out.push_str(rest);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fill;
+
+    #[test]
+    fn fill_replaces_known_markers_once_and_keeps_other_at_signs() {
+        let data = "@B@ inside".to_string();
+        let b = "b".to_string();
+        let value = |m: &str| match m {
+            "A" => Some(&data),
+            "B" => Some(&b),
+            _ => None,
+        };
+        assert_eq!(
+            fill("x@A@y @B@ a@b.c @ end", value),
+            "x@B@ insidey b a@b.c @ end"
+        );
+    }
+
+    #[test]
+    fn the_page_has_each_marker_the_writer_fills() {
+        for marker in ["NAME", "TITLE", "SVG", "MAX_MS", "LEGEND", "STEPS", "DATA"] {
+            assert_eq!(
+                super::TEMPLATE.matches(&format!("@{marker}@")).count(),
+                1,
+                "{marker}"
+            );
+        }
+    }
 }
