@@ -112,6 +112,16 @@ try {
   await slider.fill("0");
   check((await partPose()) === start, "back at 0 ms the part is drawn where it started");
 
+  // With --simulate, the engine's part is drawn too, and it moves with the slider.
+  if ((await page.locator("#sim").count()) > 0) {
+    const simPose = () => page.locator("#sim").getAttribute("transform");
+    const simStart = await simPose();
+    await slider.fill(String(Math.round(times.at(-1) * 500)));
+    const simMid = await simPose();
+    check(simMid !== simStart, `the simulated part's drawn pose changes: ${simStart} → ${simMid}`);
+    await slider.fill("0");
+  }
+
   // Play runs the clock; Pause stops it.
   await page.locator("#play").click();
   await page.waitForTimeout(600);
