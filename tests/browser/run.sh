@@ -10,8 +10,8 @@ root="$(cd "$here/../.." && pwd)"
 out="$root/target/browser"
 mkdir -p "$out"
 if [ $# -ge 2 ]; then
-    html="$1"
-    plan="$2"
+    html="$(realpath "$1")"
+    plan="$(realpath "$2")"
 else
     (cd "$root" && cargo run --release --quiet -- plan -o "$out/figure3.plan.json" \
         --svg "$out/figure3.filmstrip.svg" >/dev/null)
