@@ -5,20 +5,10 @@ mod common;
 
 use std::path::PathBuf;
 
-use common::{block_plan, twopalm, twopalm_fails};
+use common::{block_plan, plan_file, twopalm, twopalm_fails};
 
 fn scratch(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("twopalm-cli-animate-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Writes a plan file (JSON text) and returns its path.
-fn plan_file(dir: &std::path::Path, name: &str, text: &str) -> String {
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path.display().to_string()
+    common::scratch("cli-animate", name)
 }
 
 /// The JSON the viewer's script plays.

@@ -6,27 +6,12 @@ use std::path::PathBuf;
 use twopalm::render::viewer_html;
 use twopalm::search::{PartJson, PlanFile};
 use twopalm::sim::{execute, ExecuteError, ExecuteOptions, Perturbation};
-use twopalm::task::TaskError;
 
 /// What `animate` was asked for.
 pub(crate) struct Request {
     pub(crate) plan: PathBuf,
     pub(crate) out: Option<PathBuf>,
     pub(crate) simulate: bool,
-}
-
-/// Why `animate` failed.
-#[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
-    /// The plan file is bad.
-    #[error("{0}")]
-    Plan(#[from] TaskError),
-    /// The plan file cannot be executed.
-    #[error("{0}")]
-    Execute(#[from] ExecuteError),
-    /// The viewer could not be written.
-    #[error(transparent)]
-    Write(#[from] super::WriteError),
 }
 
 /// The part's poses in the plan's nominal execution, one per trajectory sample, and a line
@@ -49,7 +34,9 @@ pub(crate) fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), Exec
     Ok((poses, outcome))
 }
 
-pub(crate) fn run(req: &Request) -> Result<(), Failure> {
+/// Writes the viewer. Every failure is bad input or an unwritable output (exit 1): the plan
+/// file's errors name the field, as `verify`'s do.
+pub(crate) fn run(req: &Request) -> Result<(), Box<dyn std::error::Error>> {
     let plan = PlanFile::load(&req.plan)?;
     let out = req
         .out

@@ -367,8 +367,7 @@ pub(crate) fn main() -> ExitCode {
             plan,
             out,
             simulate,
-        })
-        .map_err(Into::into),
+        }),
         Command::Events { task } => events::run(&task).map_err(Into::into),
         Command::Verify {
             plan,

@@ -84,6 +84,20 @@ impl Rng {
     }
 }
 
+/// A scratch folder for one test, `twopalm-BINARY-NAME-PID` in the temporary folder.
+pub(crate) fn scratch(binary: &str, name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("twopalm-{binary}-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Writes a plan file (JSON text) into `dir` and returns its path.
+pub(crate) fn plan_file(dir: &std::path::Path, name: &str, text: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
 /// A hand-made plan file for a 40 × 10 mm block resting on palm 1 on its goal edge (edge 0),
 /// palm 2 away. Palm 1 turns about its centre from horizontal by `tilt_deg` (clockwise) over
 /// `tilt_deg / 10` seconds, and the plan expects the block to turn with it, stuck. With
