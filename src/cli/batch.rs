@@ -3,7 +3,6 @@
 
 use std::path::{Path, PathBuf};
 
-use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::batch::{generate_tasks, run_batch, Shard};
 use twopalm::search::PlanOptions;
 use twopalm::task::read_file;
@@ -56,10 +55,9 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         .enumerate()
         .filter(|(i, t)| req.shard.takes(i + 1) && !t.trim().is_empty())
         .count();
-    // indicatif draws only on a terminal: piped or in CI the batch stays quiet.
-    let bar = ProgressBar::new(total as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} tasks, {per_sec}, eta {eta}")
-            .expect("a valid template"),
+    let bar = super::progress(
+        Some(total as u64),
+        "{bar:40} {pos}/{len} tasks, {per_sec}, eta {eta}",
     );
     let summary = pool
         .install(|| run_batch(&input, &out, req.shard, &req.options, &|_| bar.inc(1)))

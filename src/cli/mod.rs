@@ -1,6 +1,7 @@
 //! Command-line front end. Each subcommand lives in its own file; this file parses arguments
 //! and turns errors into messages and exit codes.
 
+mod animate;
 mod batch;
 mod check;
 mod classify;
@@ -14,7 +15,11 @@ mod zebra;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::search::PlanOptions;
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
 
@@ -28,6 +33,10 @@ use twopalm::sim::{ExecuteOptions, PerturbationModel};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Log what the planner and the executor do, on stderr: -v for the main events, -vv for
+    /// every configuration expanded and every step executed.
+    #[arg(short, long, action = clap::ArgAction::Count, global = true)]
+    verbose: u8,
 }
 
 #[derive(Debug, Subcommand)]
@@ -91,7 +100,8 @@ enum Command {
     },
     /// Plan a task: TILT, then certified REGRIP, ROTATE and SLIDE steps, then RELEASE, from the
     /// start edge to the goal edge. The plan is checked step by step from its exact data before
-    /// it is written, as a plan file (JSON, see schemas/plan.schema.json) and a filmstrip (SVG).
+    /// it is written, as a plan file (JSON, see schemas/plan.schema.json), a filmstrip (SVG)
+    /// and the animated viewer (HTML, see `twopalm animate`).
     ///
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
     /// input, 2 usage error, 3 no plan within the search bounds (the message says what was
@@ -105,6 +115,10 @@ enum Command {
         /// Where to write the filmstrip [default: NAME.filmstrip.svg].
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// Where to write the animated viewer (HTML, as `twopalm animate` writes it)
+        /// [default: NAME.html beside the plan file].
+        #[arg(long)]
+        html: Option<PathBuf>,
         /// The most configurations the search expands before it answers "no plan".
         #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
         max_expansions: usize,
@@ -254,11 +268,26 @@ enum Command {
     /// Regenerate, as SVG, every figure of the paper twopalm can produce: the plan filmstrips
     /// (Figures 3, 4 and 5), the section 5 friction cones (8, 10, 12, 14, 16) and their runs in
     /// the physics engine (9, 11, 13, 15, 17), the critical configuration (18), the notation
-    /// (19) and the decomposition (20). Each caption states its data.
+    /// (19) and the decomposition (20), and the dynamic flip of Figure 6 in the engine. Each
+    /// caption states its data.
     Figures {
         /// The folder to write figureN.svg into (made if missing).
         #[arg(long)]
         out: PathBuf,
+    },
+    /// Write the animated viewer of a plan file: one self-contained HTML file (inline SVG and
+    /// script, no external files, works offline) that plays the plan, with play and pause, a
+    /// time slider and the label of the step under way.
+    Animate {
+        /// The plan file (from `twopalm plan`).
+        plan: PathBuf,
+        /// Where to write the viewer [default: NAME.html beside the plan].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+        /// Also execute the plan once in the physics engine (rapier2d-f64, nominal world) and
+        /// show the simulated part, as an outline, beside the planned one.
+        #[arg(long)]
+        simulate: bool,
     },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
@@ -314,14 +343,57 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
     std::fs::write(path, text).map_err(fail)
 }
 
-/// An output file beside a plan file: `NAME.plan.json` gives `NAME.<suffix>`.
-pub(crate) fn beside_plan(plan: &std::path::Path, suffix: &str) -> PathBuf {
-    let stem = plan
+/// The path beside `file` with the same name and another suffix: `figure3.plan.json` gives
+/// `figure3.SUFFIX`.
+pub(crate) fn beside(file: &std::path::Path, suffix: &str) -> PathBuf {
+    let stem = file
         .file_name()
         .and_then(|n| n.to_str())
         .map(|n| n.trim_end_matches(".json").trim_end_matches(".plan"))
         .unwrap_or("plan");
-    plan.with_file_name(format!("{stem}.{suffix}"))
+    file.with_file_name(format!("{stem}.{suffix}"))
+}
+
+/// Whether `--verbose` logs go to stderr, where a progress bar would garble them.
+static LOGGING: AtomicBool = AtomicBool::new(false);
+
+/// Turns on the `tracing` logs of the library's modules at the level `-v` asks for.
+fn start_logging(verbose: u8) {
+    use tracing_subscriber::prelude::*;
+    let level = match verbose {
+        0 => return,
+        1 => tracing::Level::DEBUG,
+        _ => tracing::Level::TRACE,
+    };
+    LOGGING.store(true, Ordering::Relaxed);
+    tracing_subscriber::registry()
+        .with(
+            tracing_subscriber::fmt::layer()
+                .with_writer(std::io::stderr)
+                .with_ansi(std::io::stderr().is_terminal()),
+        )
+        .with(tracing_subscriber::filter::Targets::new().with_target("twopalm", level))
+        .init();
+}
+
+/// A progress indicator on stderr for long work, `len` steps long (or a spinner without
+/// one): drawn only when stderr is a terminal (quiet when piped or redirected) and not under
+/// `--verbose`, whose logs it would garble. `template` is indicatif's.
+pub(crate) fn progress(len: Option<u64>, template: &str) -> ProgressBar {
+    if LOGGING.load(Ordering::Relaxed) || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = match len {
+        Some(n) => ProgressBar::new(n),
+        None => ProgressBar::new_spinner(),
+    };
+    bar.set_style(
+        ProgressStyle::with_template(template).unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    if len.is_none() {
+        bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    }
+    bar
 }
 
 /// Writes command output to stdout. A closed pipe (`twopalm … | head`) ends the output quietly
@@ -348,6 +420,7 @@ fn answer_no(e: impl std::fmt::Display) -> ExitCode {
 /// bad or the work fails, 2 on a usage error, 3 when the answer is no ([`answer_no`]).
 pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
+    start_logging(cli.verbose);
     let result: Result<(), Box<dyn std::error::Error>> = match cli.command {
         Command::Check { task, json } => check::run(&task, json).map_err(Into::into),
         Command::Classify {
@@ -367,6 +440,15 @@ pub(crate) fn main() -> ExitCode {
             dump,
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
+        Command::Animate {
+            plan,
+            out,
+            simulate,
+        } => animate::run(&animate::Request {
+            plan,
+            out,
+            simulate,
+        }),
         Command::Events { task } => events::run(&task).map_err(Into::into),
         Command::Batch {
             tasks,
@@ -428,6 +510,7 @@ pub(crate) fn main() -> ExitCode {
             task,
             out,
             svg,
+            html,
             max_expansions,
             catch_gap_mm,
             slice_spacing_deg,
@@ -456,6 +539,7 @@ pub(crate) fn main() -> ExitCode {
                 task,
                 out,
                 svg,
+                html,
                 options,
                 margin_deg,
                 friction_factor,

@@ -6,9 +6,9 @@ use std::time::Instant;
 
 use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
-use twopalm::render::filmstrip_svg;
+use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{
-    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, StepJudge,
+    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, Sample, Step, StepJudge,
 };
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
@@ -22,6 +22,7 @@ pub(crate) struct Request {
     pub(crate) task: Option<PathBuf>,
     pub(crate) out: Option<PathBuf>,
     pub(crate) svg: Option<PathBuf>,
+    pub(crate) html: Option<PathBuf>,
     pub(crate) options: PlanOptions,
     /// Overrides of the task's margins, as decimal text.
     pub(crate) margin_deg: Option<String>,
@@ -74,6 +75,25 @@ pub(crate) enum Failure {
     Write(#[from] super::WriteError),
 }
 
+/// A judge that counts, for the progress display, what the planner asks it about: the
+/// planner asks once per configuration it is about to expand or release from
+/// ([`StepJudge`]'s contract), so the count is the search's progress.
+struct Watched<'a> {
+    judge: &'a dyn StepJudge,
+    bar: &'a indicatif::ProgressBar,
+}
+
+impl StepJudge for Watched<'_> {
+    fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        self.judge.accepts(steps, samples, ends)
+    }
+
+    fn wants(&self, steps: &[Step]) -> bool {
+        self.bar.inc(1);
+        self.judge.wants(steps)
+    }
+}
+
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let mut task = match &req.task {
         Some(path) => Task::load(path)?,
@@ -116,7 +136,14 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             &zebra
         }
     };
-    let found = plan_judged(&task, &req.options, judge)?;
+    let bar = super::progress(
+        None,
+        "{spinner} planning: {pos} configurations taken up, {elapsed}",
+    );
+    let watched = Watched { judge, bar: &bar };
+    let found = plan_judged(&task, &req.options, &watched);
+    bar.finish_and_clear();
+    let found = found?;
     let planned = started.elapsed();
     check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
@@ -130,6 +157,12 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
     super::write_output(&out, &file.to_json())?;
     super::write_output(&svg, &filmstrip_svg(&task, &file))?;
+    let html = req
+        .html
+        .clone()
+        .unwrap_or_else(|| super::beside(&out, "html"));
+    let viewer = viewer_html(&file, &[]).map_err(|e| Failure::Check(e.to_string()))?;
+    super::write_output(&html, &viewer)?;
     let s = &found.stats;
     let mut text = format!(
         "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
@@ -158,11 +191,12 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     }
     let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
     text.push_str(&format!(
-        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s) and {}\n",
+        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
         out.display(),
         file.trajectory.len(),
         duration,
-        svg.display()
+        svg.display(),
+        html.display()
     ));
     super::emit(&text);
     Ok(())

@@ -81,7 +81,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let out = req
         .out
         .clone()
-        .unwrap_or_else(|| super::beside_plan(&req.plan, "joints.json"));
+        .unwrap_or_else(|| super::beside(&req.plan, "joints.json"));
     super::write_output(&out, &trajectory.to_json())?;
     let mut wrote = vec![out.display().to_string()];
     if let Some(p) = &req.yaml {

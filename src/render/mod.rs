@@ -1,4 +1,5 @@
-//! Drawing: SVG figures made from the exact objects, rounded only for drawing.
+//! Drawing: SVG figures made from the exact objects, rounded only for drawing, and the HTML
+//! viewer that plays a plan.
 //!
 //! Every figure marks what it draws with stable ids and classes, so tests and readers can find
 //! it: `part`, `palm` (with `palm1`/`palm2`), `table`, `cone`, `com-vertical`, `key-point`,
@@ -7,12 +8,14 @@
 mod decomposition;
 mod filmstrip;
 mod scene;
+mod viewer;
 
 pub use decomposition::{captioned_slice_svg, slice_svg};
 pub use filmstrip::{captioned_filmstrip_svg, filmstrip_svg};
 pub use scene::{
     cones_svg, flip_svg, notation_svg, snapshots_svg, FigureText, FlipFrame, Snapshot,
 };
+pub use viewer::viewer_html;
 
 /// Escapes text for SVG.
 fn escape(s: &str) -> String {

@@ -337,7 +337,14 @@ fn dot(svg: &mut String, canvas: &Canvas, at: P, r: f64, fill: &str, attrs: &str
 /// The centre-of-mass vertical, the line of action of gravity.
 /// The centre of mass, at the origin of a scene as drawn.
 fn com_dot(svg: &mut String, canvas: &Canvas) {
-    dot(svg, canvas, [0.0, 0.0], 3.0, "#222", r#"id="com" class="com""#);
+    dot(
+        svg,
+        canvas,
+        [0.0, 0.0],
+        3.0,
+        "#222",
+        r#"id="com" class="com""#,
+    );
 }
 
 fn com_vertical(svg: &mut String, canvas: &Canvas) {
