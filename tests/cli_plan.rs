@@ -18,19 +18,6 @@ fn scratch(name: &str) -> std::path::PathBuf {
     dir
 }
 
-/// Runs `twopalm` from the crate root expecting exit `code`, no panic, and an `error:` line.
-fn fails(args: &[&str], code: i32) -> String {
-    let out = run(args, env!("CARGO_MANIFEST_DIR").as_ref());
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{args:?}: {err}");
-    assert!(
-        err.lines().any(|l| l.starts_with("error: ")),
-        "{args:?}: {err}"
-    );
-    err
-}
-
 #[test]
 fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
     let dir = scratch("default");
@@ -95,7 +82,7 @@ fn plan_writes_where_it_is_told() {
 #[test]
 fn no_plan_exits_3_and_says_what_was_explored() {
     // A tiny expansion budget: the search stops and says so (after its progress line).
-    let err = fails(
+    let err = common::twopalm_fails(
         &[
             "plan",
             "fixtures/figure3.json",
@@ -117,7 +104,7 @@ fn no_plan_exits_3_and_says_what_was_explored() {
 
 #[test]
 fn bad_task_and_bad_options_fail_cleanly() {
-    let err = fails(&["plan", "fixtures/missing.json"], 1);
+    let err = common::twopalm_fails(&["plan", "fixtures/missing.json"], 1);
     assert!(err.contains("missing.json"), "{err}");
     let err = common::twopalm_fails(&["plan", "--catch-gap-mm", "-1"], 2);
     assert!(err.contains("--catch-gap-mm"), "{err}");
@@ -127,8 +114,8 @@ fn bad_task_and_bad_options_fail_cleanly() {
 
 #[test]
 fn margins_from_the_command_line_are_validated() {
-    let err = fails(&["plan", "--friction-factor", "3"], 1);
+    let err = common::twopalm_fails(&["plan", "--friction-factor", "3"], 1);
     assert!(err.contains("margins.friction_factor"), "{err}");
-    let err = fails(&["plan", "--margin-deg", "abc"], 1);
+    let err = common::twopalm_fails(&["plan", "--margin-deg", "abc"], 1);
     assert!(err.contains("--margin-deg"), "{err}");
 }

@@ -1,5 +1,7 @@
 //! `twopalm verify` from the command line: a report for a plan that works, exit 3 for one
-//! that does not, and a clear error for every kind of bad plan file or parameter.
+//! that does not, and a clear error for every kind of bad plan file or parameter. The plans
+//! here are hand-made trajectories that no planner certified, so they run `--unchecked`;
+//! tests/bad_input.rs checks that a plan is re-checked against its task without it.
 
 mod common;
 
@@ -27,7 +29,7 @@ fn verify_reports_a_plan_that_works_and_the_report_is_reproducible() {
     let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
     let report = dir.join("r.json").display().to_string();
     let out = twopalm(&[
-        "verify", &plan, "--trials", "8", "--seed", "3", "--report", &report,
+        "verify", &plan, "--unchecked", "--trials", "8", "--seed", "3", "--report", &report,
     ]);
     assert!(
         out.contains("nominal world: the part ends on its goal edge"),
@@ -42,11 +44,11 @@ fn verify_reports_a_plan_that_works_and_the_report_is_reproducible() {
     assert_eq!(json["monte_carlo"]["trials"], 8);
     assert_eq!(json["monte_carlo"]["results"].as_array().unwrap().len(), 8);
     twopalm(&[
-        "verify", &plan, "--trials", "8", "--seed", "3", "--report", &report,
+        "verify", &plan, "--unchecked", "--trials", "8", "--seed", "3", "--report", &report,
     ]);
     assert_eq!(std::fs::read_to_string(&report).unwrap(), first);
     // The default report goes beside the plan.
-    twopalm(&["verify", &plan, "--trials", "1"]);
+    twopalm(&["verify", &plan, "--unchecked", "--trials", "1"]);
     assert!(dir.join("block.verify.json").exists());
 }
 
@@ -54,7 +56,7 @@ fn verify_reports_a_plan_that_works_and_the_report_is_reproducible() {
 fn verify_exits_3_when_the_plan_fails_in_the_nominal_world() {
     let dir = scratch("fails");
     let plan = plan_file(&dir, "tilt.plan.json", &block_plan(40.0).to_string());
-    let err = twopalm_fails(&["verify", &plan, "--trials", "2"], 3);
+    let err = twopalm_fails(&["verify", &plan, "--unchecked", "--trials", "2"], 3);
     assert!(err.contains("fails in the nominal world"), "{err}");
     assert!(err.contains("step 0 TILT BACK"), "{err}");
 }
@@ -68,6 +70,7 @@ fn verify_exits_3_below_min_success() {
         &[
             "verify",
             &plan,
+            "--unchecked",
             "--trials",
             "6",
             "--palm-angle-sigma-deg",
@@ -86,7 +89,7 @@ fn bad_plan(name: &str, edit: impl Fn(&mut serde_json::Value), field: &str) {
     let mut v = block_plan(0.0);
     edit(&mut v);
     let plan = plan_file(&dir, "bad.plan.json", &v.to_string());
-    let err = twopalm_fails(&["verify", &plan, "--trials", "1"], 1);
+    let err = twopalm_fails(&["verify", &plan, "--unchecked", "--trials", "1"], 1);
     assert!(err.contains(field), "{name}: {err}");
 }
 

@@ -91,8 +91,9 @@ enum Command {
     /// it is written, as a plan file (JSON, see schemas/plan.schema.json) and a filmstrip (SVG).
     ///
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
-    /// input, 2 usage error, 3 no plan within the search bounds (the message says what was
-    /// explored).
+    /// input, 2 usage error, 3 no plan: none within the search bounds (--max-expansions,
+    /// --time-budget-s, --memory-budget-mb), or none at all (the message says which, and what
+    /// was explored).
     Plan {
         /// The task file; the paper's Figure 3 task when absent.
         task: Option<PathBuf>,
@@ -105,6 +106,13 @@ enum Command {
         /// The most configurations the search expands before it answers "no plan".
         #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
         max_expansions: usize,
+        /// The search's wall-clock budget, seconds; past it the answer is "no plan" (exit 3).
+        #[arg(long, default_value_t = PlanOptions::default().time_budget_s, value_parser = positive)]
+        time_budget_s: f64,
+        /// The search's memory budget, MB of resident memory (read from /proc/self/status on
+        /// Linux, not enforced elsewhere); past it the answer is "no plan" (exit 3).
+        #[arg(long, default_value_t = PlanOptions::default().memory_budget_mb, value_parser = clap::value_parser!(u64).range(1..))]
+        memory_budget_mb: u64,
         /// How far the part slides down palm 1 before palm 2 catches it, mm (0: palm 2 touches
         /// first, then palm 1 tilts).
         #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().catch_gap_mm, value_parser = non_negative)]
@@ -147,8 +155,13 @@ enum Command {
     /// edge, where it first left the plan, the Monte Carlo success rate with its 95% confidence
     /// interval and the failure modes, and writes a JSON report.
     ///
-    /// Exit codes: 0 the nominal run succeeded (and the rate meets --min-success), 1 bad input,
-    /// 2 usage error, 3 the plan fails in the nominal world or below --min-success.
+    /// The plan is first re-checked against the task it echoes: every step certified again from
+    /// the file's exact data, and the trajectory compared with the one the steps give; a
+    /// broken or edited plan, or one for another task, is refused.
+    ///
+    /// Exit codes: 0 the nominal run succeeded (and the rate meets --min-success), 1 bad input
+    /// (a plan file that does not hold included), 2 usage error, 3 the plan fails in the
+    /// nominal world or below --min-success.
     Verify {
         /// The plan file (from `twopalm plan`).
         plan: PathBuf,
@@ -179,6 +192,11 @@ enum Command {
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
+        /// Execute the trajectory without first re-checking the plan against its task
+        /// (re-certifying every step from the file's exact data): for hand-made trajectories
+        /// that no planner certified.
+        #[arg(long)]
+        unchecked: bool,
     },
     /// List the critical part orientations θ, where a slice's structure changes, and the slice
     /// stack built between them (exact tan-halves, with degrees for reading).
@@ -209,6 +227,16 @@ fn non_negative(s: &str) -> Result<f64, String> {
         Ok(x)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+/// Parses a finite number above zero.
+fn positive(s: &str) -> Result<f64, String> {
+    let x = non_negative(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not above zero"))
     }
 }
 
@@ -289,6 +317,7 @@ pub(crate) fn main() -> ExitCode {
             com_sigma_mm,
             squeeze_mm,
             min_success,
+            unchecked,
         } => {
             let req = verify::Request {
                 plan,
@@ -303,6 +332,7 @@ pub(crate) fn main() -> ExitCode {
                 },
                 squeeze_mm,
                 min_success,
+                unchecked,
             };
             match verify::run(&req) {
                 Err(e @ verify::Failure::Falls(_)) => return answer_no(e),
@@ -314,6 +344,8 @@ pub(crate) fn main() -> ExitCode {
             out,
             svg,
             max_expansions,
+            time_budget_s,
+            memory_budget_mb,
             catch_gap_mm,
             slice_spacing_deg,
             heuristic_weight,
@@ -326,6 +358,8 @@ pub(crate) fn main() -> ExitCode {
             let mut options = PlanOptions {
                 unambiguous,
                 max_expansions,
+                time_budget_s,
+                memory_budget_mb,
                 catch_gap_mm,
                 slice_spacing_deg,
                 heuristic_weight,

@@ -26,6 +26,8 @@ pub(crate) struct Request {
     pub(crate) model: PerturbationModel,
     pub(crate) squeeze_mm: f64,
     pub(crate) min_success: Option<f64>,
+    /// Skip re-checking the plan against its task.
+    pub(crate) unchecked: bool,
 }
 
 /// Why `verify` failed.
@@ -98,7 +100,11 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             req.squeeze_mm
         )));
     }
-    let plan = PlanFile::load(&req.plan)?;
+    let plan = if req.unchecked {
+        PlanFile::load(&req.plan)?
+    } else {
+        PlanFile::load_checked(&req.plan)?
+    };
     let options = ExecuteOptions {
         squeeze_mm: req.squeeze_mm,
         ..ExecuteOptions::default()
@@ -115,6 +121,11 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         e.solver_iterations,
         options.squeeze_mm,
     );
+    text.push_str(if req.unchecked {
+        "  not re-checked against its task (--unchecked)\n"
+    } else {
+        "  re-checked: every step holds for its task, certified again from the file's exact data\n"
+    });
     let started = Instant::now();
     let nominal = execute(&plan, &Perturbation::default(), &options)?;
     match &nominal.failure {

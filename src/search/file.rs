@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::algebra::Angle;
 use crate::arrangement::angle_text;
 use crate::mechanics::{ContactKind, StaticLabel};
-use crate::task::{Task, TaskError};
+use crate::task::{Decimal, Margins, PartFile, PerPalm, Task, TaskError, TaskFile, XY};
 use num_rational::BigRational;
 use num_traits::Signed;
 
@@ -215,6 +215,22 @@ pub struct TaskJson {
     pub start_edge: usize,
     /// The goal edge.
     pub goal_edge: usize,
+    /// The planning margins, when they are not the defaults (exact). The checker needs them:
+    /// the certificates are decided with friction divided by the friction factor.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub margins: Option<MarginsJson>,
+}
+
+/// The planning margins as the plan file echoes them (exact decimals as text).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MarginsJson {
+    /// How far past palm 1's friction angle the TILT goes, degrees.
+    pub tilt_deg: String,
+    /// Angular distance every planned configuration keeps from a label boundary, degrees.
+    pub boundary_deg: String,
+    /// Equilibria are certified with friction divided by this.
+    pub friction_factor: String,
 }
 
 /// A whole plan file.
@@ -384,6 +400,11 @@ impl PlanFile {
                 palm_length_mm: task.palm_length_mm.each_ref().map(text),
                 start_edge: task.start_edge,
                 goal_edge: task.goal_edge,
+                margins: (task.margins != Margins::default()).then(|| MarginsJson {
+                    tilt_deg: text(&task.margins.tilt_deg),
+                    boundary_deg: text(&task.margins.boundary_deg),
+                    friction_factor: text(&task.margins.friction_factor),
+                }),
             },
             catch_gap_mm: plan.catch_gap_mm,
             steps,
@@ -410,6 +431,269 @@ impl PlanFile {
         PlanFile::from_json(&crate::task::read_file(path)?)
     }
 
+    /// [`PlanFile::load`], then [`PlanFile::check`]: what `verify` (and every later stage
+    /// that executes a plan file) loads, so that a broken or mismatched plan is refused
+    /// before it runs.
+    pub fn load_checked(path: &std::path::Path) -> Result<PlanFile, TaskError> {
+        let file = PlanFile::load(path)?;
+        file.check()?;
+        Ok(file)
+    }
+
+    /// The task the file echoes, validated as a task file is. Errors name the plan file's
+    /// fields (`task.friction[0]`).
+    pub fn task(&self) -> Result<Task, TaskError> {
+        let t = &self.task;
+        let exact = |field: String, text: &str| exact_number(&field, text).map(Decimal);
+        let pair = |field: &str, p: &[String; 2]| -> Result<XY, TaskError> {
+            Ok(XY([
+                exact(format!("{field}[0]"), &p[0])?,
+                exact(format!("{field}[1]"), &p[1])?,
+            ]))
+        };
+        let per_palm = |field: &str, p: &[String; 2]| -> Result<PerPalm, TaskError> {
+            let XY([palm1, palm2]) = pair(field, p)?;
+            Ok(PerPalm { palm1, palm2 })
+        };
+        let margins = match &t.margins {
+            None => None,
+            Some(m) => Some(crate::task::MarginsFile {
+                tilt_deg: Some(exact("task.margins.tilt_deg".into(), &m.tilt_deg)?),
+                boundary_deg: Some(exact("task.margins.boundary_deg".into(), &m.boundary_deg)?),
+                friction_factor: Some(exact(
+                    "task.margins.friction_factor".into(),
+                    &m.friction_factor,
+                )?),
+            }),
+        };
+        let file = TaskFile {
+            name: Some(t.name.clone()),
+            description: None,
+            part: PartFile {
+                vertices_mm: t
+                    .vertices_mm
+                    .iter()
+                    .enumerate()
+                    .map(|(k, v)| pair(&format!("task.vertices_mm[{k}]"), v))
+                    .collect::<Result<_, _>>()?,
+                center_of_mass_mm: Some(pair("task.center_of_mass_mm", &t.center_of_mass_mm)?),
+                inertia_mm2: None,
+            },
+            friction: per_palm("task.friction", &t.friction)?,
+            palm_length_mm: Some(per_palm("task.palm_length_mm", &t.palm_length_mm)?),
+            start_edge: t.start_edge,
+            goal_edge: t.goal_edge,
+            margins,
+        };
+        Task::from_file(file, &t.name).map_err(|e| match e {
+            TaskError::Invalid { field, reason } => TaskError::Invalid {
+                field: task_field(&field),
+                reason,
+            },
+            other => other,
+        })
+    }
+
+    /// Re-checks the plan against the task it echoes, from the file alone, and returns both in
+    /// exact form. It rebuilds the task ([`PlanFile::task`]) and the exact steps, certifies
+    /// every REGRIP and ROTATE again and requires the file's certificate to be that one, runs
+    /// the independent checker [`check_plan`](super::check_plan) on the whole plan, and
+    /// requires the file's trajectory and frames to be those the plan gives (within the
+    /// file's rounding). So an edited certificate, configuration or trajectory, or a plan
+    /// file for another task, is refused with the field at fault.
+    pub fn check(&self) -> Result<(Task, Plan), TaskError> {
+        let task = self.task()?;
+        let plan = self.exact_plan(&task)?;
+        super::plan::check_plan(&task, &plan).map_err(|e| {
+            invalid(
+                format!("steps[{}]", e.step),
+                format!("the plan does not hold for its task: {e}"),
+            )
+        })?;
+        let again = PlanFile::new(&task, &plan).map_err(|e| {
+            invalid(
+                "trajectory".into(),
+                format!("the plan cannot be replayed: {e}"),
+            )
+        })?;
+        self.matches(&again)?;
+        Ok((task, plan))
+    }
+
+    /// The exact steps the file stands for, with each motion certified afresh and compared
+    /// with the file's certificate.
+    fn exact_plan(&self, task: &Task) -> Result<Plan, TaskError> {
+        let judged = super::plan::pessimistic(task);
+        let mut steps = Vec::with_capacity(self.steps.len());
+        // Palm 1's angle where the last configuration had it: a TILT BACK after a gravity
+        // release starts there.
+        let mut last_phi1: Option<Angle> = None;
+        for (k, s) in self.steps.iter().enumerate() {
+            let field = |f: &str| format!("steps[{k}].{f}");
+            let need = |c: &Option<ConfigJson>, f: &str| -> Result<Config, TaskError> {
+                match c {
+                    Some(c) => exact_config(&field(f), c),
+                    None => Err(invalid(field(f), format!("a {} step needs it", s.kind))),
+                }
+            };
+            let palm = |range: std::ops::RangeInclusive<usize>| -> Result<usize, TaskError> {
+                s.palm.filter(|p| range.contains(p)).ok_or_else(|| {
+                    invalid(
+                        field("palm"),
+                        format!("{:?} is not a palm a {} step can have", s.palm, s.kind),
+                    )
+                })
+            };
+            let step = match s.kind.as_str() {
+                "TILT" => Step::Tilt {
+                    catch: need(&s.end, "end")?,
+                },
+                kind @ ("REGRIP" | "ROTATE") => {
+                    let start = need(&s.start, "start")?;
+                    let end = need(&s.end, "end")?;
+                    let (motion_kind, to) = if kind == "ROTATE" {
+                        (MotionKind::Rotate, end.theta.clone())
+                    } else {
+                        let p = palm(1..=2)? - 1;
+                        (MotionKind::Regrip { palm: p }, end.phi[p].clone())
+                    };
+                    let ccw = s
+                        .ccw
+                        .ok_or_else(|| invalid(field("ccw"), format!("a {kind} needs it")))?;
+                    let motion = super::motion::Motion {
+                        kind: motion_kind,
+                        start,
+                        to,
+                        ccw,
+                    };
+                    if motion.end() != end {
+                        return Err(invalid(
+                            field("end"),
+                            format!("is not where the {kind} from `start` ends"),
+                        ));
+                    }
+                    let certificate = super::motion::certify(&judged, &motion).map_err(|e| {
+                        invalid(field("start"), format!("the {kind} cannot be certified: {e}"))
+                    })?;
+                    if s.certificate.as_ref() != Some(&CertificateJson::from(&certificate)) {
+                        return Err(invalid(
+                            field("certificate"),
+                            format!("is not the {kind}'s certificate: the motion certified again gives other cuts, pieces or labels"),
+                        ));
+                    }
+                    Step::Move {
+                        motion,
+                        certificate: Box::new(certificate),
+                    }
+                }
+                "SLIDE" => {
+                    let drag = s.drag.ok_or_else(|| invalid(field("drag"), "a SLIDE needs it".into()))?;
+                    let by_mm = s
+                        .slide_mm
+                        .filter(|x| x.is_finite())
+                        .ok_or_else(|| invalid(field("slide_mm"), "a SLIDE needs a finite slip".into()))?;
+                    let acting = palm(1..=2)?;
+                    Step::Slide {
+                        palm: if drag { 2 - acting } else { acting - 1 },
+                        at: need(&s.start, "start")?,
+                        by_mm,
+                        drag,
+                    }
+                }
+                "RELEASE" => Step::Release {
+                    at: need(&s.start, "start")?,
+                    mode: match s.pivot {
+                        Some(pivot) => ReleaseMode::Gravity { pivot },
+                        None => ReleaseMode::Careful,
+                    },
+                },
+                "TILT BACK" => Step::TiltBack {
+                    from: match &s.start {
+                        Some(c) => exact_config(&field("start"), c)?.phi[0].clone(),
+                        None => last_phi1.clone().ok_or_else(|| {
+                            invalid(field("start"), "palm 1's angle before the TILT BACK is unknown".into())
+                        })?,
+                    },
+                },
+                other => {
+                    return Err(invalid(
+                        field("kind"),
+                        format!("{other:?} is not a step kind (TILT, REGRIP, ROTATE, SLIDE, RELEASE or TILT BACK)"),
+                    ))
+                }
+            };
+            if let Some(c) = &s.end {
+                last_phi1 = Some(exact_config(&field("end"), c)?.phi[0].clone());
+            }
+            steps.push(step);
+        }
+        Ok(Plan {
+            steps,
+            catch_gap_mm: self.catch_gap_mm,
+            stats: super::plan::SearchStats::default(),
+        })
+    }
+
+    /// Whether this file is `again`, the file its own exact plan gives: the same steps exactly,
+    /// and the same trajectory and frames within the file's rounding.
+    fn matches(&self, again: &PlanFile) -> Result<(), TaskError> {
+        if self.task != again.task {
+            return Err(invalid("task".into(), "is not written as the checked task is".into()));
+        }
+        for (k, (a, b)) in self.steps.iter().zip(&again.steps).enumerate() {
+            let exact = |s: &StepJson| {
+                (
+                    s.kind.clone(),
+                    s.palm,
+                    s.needs_simulation,
+                    [&s.start, &s.end].map(|c| c.as_ref().map(config_text)),
+                    s.ccw,
+                    s.drag,
+                    s.pivot,
+                    s.trajectory_end,
+                )
+            };
+            if exact(a) != exact(b) || a.slide_mm != b.slide_mm {
+                return Err(invalid(
+                    format!("steps[{k}]"),
+                    format!("is not the step its exact data gives ({})", b.description),
+                ));
+            }
+        }
+        if self.trajectory.len() != again.trajectory.len() {
+            return Err(invalid(
+                "trajectory".into(),
+                format!(
+                    "has {} samples, but the plan gives {}",
+                    self.trajectory.len(),
+                    again.trajectory.len()
+                ),
+            ));
+        }
+        let samples = self.trajectory.iter().zip(&again.trajectory);
+        for (i, (a, b)) in samples.enumerate() {
+            if !close(a, b) {
+                return Err(invalid(
+                    format!("trajectory[{i}]"),
+                    "is not where the plan puts the palms and the part".into(),
+                ));
+            }
+        }
+        let frames = self.frames.len() == again.frames.len()
+            && self
+                .frames
+                .iter()
+                .zip(&again.frames)
+                .all(|(a, b)| a.after_step == b.after_step && close(&a.sample, &b.sample));
+        if !frames {
+            return Err(invalid(
+                "frames".into(),
+                "are not the plan's frames".into(),
+            ));
+        }
+        Ok(())
+    }
+
     fn validate(&self) -> Result<(), TaskError> {
         let bad = |field: String, reason: String| Err(TaskError::Invalid { field, reason });
         if self.format != PLAN_FORMAT {
@@ -419,12 +703,7 @@ impl PlanFile {
             );
         }
         let t = &self.task;
-        let exact = |field: String, text: &str| -> Result<BigRational, TaskError> {
-            text.parse::<BigRational>().map_err(|e| TaskError::Invalid {
-                field,
-                reason: format!("{text:?} is not an exact number ({e})"),
-            })
-        };
+        let exact = |field: String, text: &str| exact_number(&field, text);
         if t.vertices_mm.len() < 3 {
             return bad(
                 "task.vertices_mm".into(),
@@ -457,6 +736,12 @@ impl PlanFile {
                     format!("{k}, but the part has {n} edges"),
                 );
             }
+        }
+        if !(self.catch_gap_mm.is_finite() && (0.0..=1e3).contains(&self.catch_gap_mm)) {
+            return bad(
+                "catch_gap_mm".into(),
+                format!("{} is not a distance from 0 to 1000 mm", self.catch_gap_mm),
+            );
         }
         if self.steps.is_empty() {
             return bad("steps".into(), "is empty".into());
@@ -520,5 +805,89 @@ impl PlanFile {
         let mut s = serde_json::to_string_pretty(self).expect("a plan file always serialises");
         s.push('\n');
         s
+    }
+}
+
+/// How much a rounded f64 in a plan file (mm, degrees, seconds) may differ from the value the
+/// plan gives again: a few units of its last decimal, for libm differences between machines.
+const ROUNDING_TOLERANCE: f64 = 0.002;
+
+/// The most bits the numerator or the denominator of an exact number in a plan file may
+/// have. The planner's own numbers are far shorter (task inputs have denominators at most
+/// 10³⁰, about 100 bits; its angles are short dyadics); the bound keeps a hostile file from
+/// making the exact arithmetic crawl.
+pub const MAX_EXACT_BITS: u64 = 512;
+
+fn invalid(field: String, reason: String) -> TaskError {
+    TaskError::Invalid { field, reason }
+}
+
+/// A plan file's exact number (`p/q` or an integer), bounded by [`MAX_EXACT_BITS`].
+fn exact_number(field: &str, text: &str) -> Result<BigRational, TaskError> {
+    let x = text.parse::<BigRational>().map_err(|e| {
+        invalid(
+            field.to_string(),
+            format!("{text:?} is not an exact number ({e})"),
+        )
+    })?;
+    if x.numer().bits().max(x.denom().bits()) > MAX_EXACT_BITS {
+        return Err(invalid(
+            field.to_string(),
+            format!("has more than {MAX_EXACT_BITS} bits in its numerator or denominator"),
+        ));
+    }
+    Ok(x)
+}
+
+/// A plan file's exact angle: a rational tan-half, or `inf` for 180°. Configurations in plans
+/// are always rational.
+fn exact_angle(field: &str, a: &AngleJson) -> Result<Angle, TaskError> {
+    if a.tan_half == "inf" {
+        return Ok(Angle::HalfTurn);
+    }
+    exact_number(&format!("{field}.tan_half"), &a.tan_half).map(Angle::from_tan_half)
+}
+
+fn exact_config(field: &str, c: &ConfigJson) -> Result<Config, TaskError> {
+    Ok(Config {
+        theta: exact_angle(&format!("{field}.theta"), &c.theta)?,
+        phi: [
+            exact_angle(&format!("{field}.phi1"), &c.phi1)?,
+            exact_angle(&format!("{field}.phi2"), &c.phi2)?,
+        ],
+    })
+}
+
+/// A configuration's exact text: its three tan-halves (the degrees beside them are only for
+/// reading).
+fn config_text(c: &ConfigJson) -> [String; 3] {
+    [&c.theta, &c.phi1, &c.phi2].map(|a| a.tan_half.clone())
+}
+
+/// Whether two samples agree within [`ROUNDING_TOLERANCE`].
+fn close(a: &SampleJson, b: &SampleJson) -> bool {
+    let near = |x: f64, y: f64| (x - y).abs() <= ROUNDING_TOLERANCE;
+    let pose = |p: &Option<PoseJson>, q: &Option<PoseJson>| match (p, q) {
+        (None, None) => true,
+        (Some(p), Some(q)) => near(p.x_mm, q.x_mm) && near(p.y_mm, q.y_mm) && near(p.phi_deg, q.phi_deg),
+        _ => false,
+    };
+    near(a.t_s, b.t_s)
+        && pose(&a.palm1, &b.palm1)
+        && pose(&a.palm2, &b.palm2)
+        && near(a.part.x_mm, b.part.x_mm)
+        && near(a.part.y_mm, b.part.y_mm)
+        && near(a.part.theta_deg, b.part.theta_deg)
+}
+
+/// A task file's field name as the plan file's task echo spells it: `part.vertices_mm[2]` is
+/// `task.vertices_mm[2]`, `friction.palm1` is `task.friction[0]`.
+fn task_field(field: &str) -> String {
+    let f = field.strip_prefix("part.").unwrap_or(field);
+    let f = f.replace(".palm1", "[0]").replace(".palm2", "[1]");
+    if f.starts_with("task.") {
+        f
+    } else {
+        format!("task.{f}")
     }
 }

@@ -17,8 +17,8 @@ mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use file::{
-    trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, PartJson, PieceJson, PlanFile,
-    PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+    trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, MarginsJson, PartJson,
+    PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, MAX_EXACT_BITS, PLAN_FORMAT,
 };
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
@@ -26,8 +26,9 @@ pub use motion::{
     MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, keeps_margin, plan, plan_judged, AcceptAll, Plan, PlanError, PlanOptions,
-    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge,
+    check_plan, keeps_margin, plan, plan_judged, AcceptAll, Limit, Plan, PlanError, PlanOptions,
+    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
+    DEFAULT_TIME_BUDGET_S,
 };
 pub use world::{
     Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,

@@ -64,6 +64,77 @@ pub struct PlanOptions {
     /// ([`Scene::stays_unambiguously`], decided exactly at the configuration; the motions
     /// between them are not certified for it). Off by default.
     pub unambiguous: bool,
+    /// The search's wall-clock budget, seconds ([`DEFAULT_TIME_BUDGET_S`]); past it the
+    /// search stops with [`PlanError::OverBudget`].
+    pub time_budget_s: f64,
+    /// The search's memory budget: the process's resident set size, MB
+    /// ([`DEFAULT_MEMORY_BUDGET_MB`]), read from `/proc/self/status` once per expansion; past
+    /// it the search stops with [`PlanError::OverBudget`]. Where the system does not report
+    /// it (not Linux), only the time and expansion budgets apply.
+    pub memory_budget_mb: u64,
+}
+
+/// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
+/// tasks need in a release build.
+pub const DEFAULT_TIME_BUDGET_S: f64 = 600.0;
+
+/// The default [`PlanOptions::memory_budget_mb`]: 4 GB.
+pub const DEFAULT_MEMORY_BUDGET_MB: u64 = 4096;
+
+/// A budget the search stopped at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// The wall-clock budget, seconds.
+    Time {
+        /// The budget.
+        budget_s: f64,
+    },
+    /// The memory budget: the resident set size, MB.
+    Memory {
+        /// The budget.
+        budget_mb: u64,
+        /// The resident set size when the search stopped.
+        resident_mb: u64,
+    },
+}
+
+impl fmt::Display for Limit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Limit::Time { budget_s } => write!(f, "time budget of {budget_s} s"),
+            Limit::Memory {
+                budget_mb,
+                resident_mb,
+            } => write!(
+                f,
+                "memory budget of {budget_mb} MB (the process holds {resident_mb} MB)"
+            ),
+        }
+    }
+}
+
+/// The process's resident set size in MB, where the system reports it (`VmRSS` in
+/// `/proc/self/status` on Linux).
+fn resident_mb() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmRSS:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024)
+}
+
+/// Which budget, if any, a search started at `started` has used up.
+fn over_budget(options: &PlanOptions, started: std::time::Instant) -> Option<Limit> {
+    if started.elapsed().as_secs_f64() > options.time_budget_s {
+        return Some(Limit::Time {
+            budget_s: options.time_budget_s,
+        });
+    }
+    resident_mb()
+        .filter(|&mb| mb > options.memory_budget_mb)
+        .map(|resident_mb| Limit::Memory {
+            budget_mb: options.memory_budget_mb,
+            resident_mb,
+        })
 }
 
 /// The palm angles the arms can reach, exactly.
@@ -113,6 +184,8 @@ impl Default for PlanOptions {
             heuristic_weight: 5.0,
             phi_range_deg: [(0.0, 360.0), (0.0, 360.0)],
             unambiguous: false,
+            time_budget_s: DEFAULT_TIME_BUDGET_S,
+            memory_budget_mb: DEFAULT_MEMORY_BUDGET_MB,
         }
     }
 }
@@ -352,6 +425,20 @@ pub enum PlanError {
         /// Whether every reachable region was explored (rather than the budget running out).
         exhausted: bool,
     },
+    /// The search stopped at its time or memory budget before it reached a release.
+    #[error(
+        "no plan: the search stopped at its {limit} after expanding {} configurations ({} reached, \
+         {} motions certified, {} slices, {} catches; the nearest came within {:.0}° of the goal \
+         orientation)",
+        .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        .stats.closest_deg
+    )]
+    OverBudget {
+        /// What was explored.
+        stats: SearchStats,
+        /// The budget used up.
+        limit: Limit,
+    },
     /// The task is outside what the planner handles yet.
     #[error("unsupported task: {0}")]
     Unsupported(String),
@@ -377,7 +464,7 @@ fn catch_angles(phi1: &Angle) -> Vec<Angle> {
 
 /// The task whose equilibria the certificates decide: friction divided by the task's friction
 /// factor.
-fn pessimistic(task: &Task) -> Task {
+pub(crate) fn pessimistic(task: &Task) -> Task {
     let mut t = task.clone();
     let f = &task.margins.friction_factor;
     t.friction = task.friction.each_ref().map(|m| m / f);
@@ -669,6 +756,7 @@ pub fn plan_judged(
     options: &PlanOptions,
     judge: &dyn StepJudge,
 ) -> Result<Plan, PlanError> {
+    let started = std::time::Instant::now();
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let task = &pessimistic(task);
     let part = &task.part;
@@ -827,6 +915,10 @@ pub fn plan_judged(
                 stats,
                 exhausted: false,
             });
+        }
+        if let Some(limit) = over_budget(options, started) {
+            stats.reached = nodes.len();
+            return Err(PlanError::OverBudget { stats, limit });
         }
         stats.expanded += 1;
         let config = nodes[at].config.clone();

@@ -67,6 +67,57 @@ impl<'de> Deserialize<'de> for XY {
     }
 }
 
+/// Deserializes a struct from a JSON object only. serde's derive would also take an array of
+/// the field values in order (`"friction": [0.3, 0.8]`), which a task file never means.
+pub(crate) fn object<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct V<T>(std::marker::PhantomData<T>);
+    impl<'de, T: Deserialize<'de>> serde::de::Visitor<'de> for V<T> {
+        type Value = T;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            write!(f, "an object")
+        }
+        fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<T, A::Error> {
+            T::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+        }
+    }
+    d.deserialize_map(V(std::marker::PhantomData))
+}
+
+/// [`object`] for an optional field: `null` or absent is `None`.
+fn optional_object<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    struct V<T>(std::marker::PhantomData<T>);
+    impl<'de, T: Deserialize<'de>> serde::de::Visitor<'de> for V<T> {
+        type Value = Option<T>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            write!(f, "an object or null")
+        }
+        fn visit_none<E: serde::de::Error>(self) -> Result<Option<T>, E> {
+            Ok(None)
+        }
+        fn visit_some<D2: Deserializer<'de>>(self, d: D2) -> Result<Option<T>, D2::Error> {
+            object(d).map(Some)
+        }
+    }
+    d.deserialize_option(V(std::marker::PhantomData))
+}
+
+/// A task file's top level, read from a JSON object only (see [`object`]).
+pub(crate) struct TopLevel(pub(crate) TaskFile);
+
+impl<'de> Deserialize<'de> for TopLevel {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        object(d).map(TopLevel)
+    }
+}
+
 /// The top level of a task file. Unknown fields are errors.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -78,18 +129,20 @@ pub struct TaskFile {
     #[serde(default)]
     pub description: Option<String>,
     /// The part.
+    #[serde(deserialize_with = "object")]
     pub part: PartFile,
     /// Coulomb friction between the part and each palm.
+    #[serde(deserialize_with = "object")]
     pub friction: PerPalm,
     /// Usable length of each palm's surface, mm. Default 100 mm each.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_object")]
     pub palm_length_mm: Option<PerPalm>,
     /// The edge the part starts resting on, on palm 1.
     pub start_edge: usize,
     /// The edge the part should end resting on, on palm 1.
     pub goal_edge: usize,
     /// Planning margins.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_object")]
     pub margins: Option<MarginsFile>,
 }
 

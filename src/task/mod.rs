@@ -133,7 +133,7 @@ impl Task {
 
     /// Parses and validates task JSON; `default_name` is used when the file has no `name`.
     pub fn from_json(text: &str, default_name: &str) -> Result<Task, TaskError> {
-        let file: TaskFile = parse_json(text)?;
+        let file::TopLevel(file) = parse_json(text)?;
         Task::from_file(file, default_name)
     }
 
@@ -164,12 +164,16 @@ impl Task {
             }
             let s = part.edge_stability(k);
             if !s.stable {
+                let where_ = if s.class() == "balanced" {
+                    "projects exactly onto one of its ends".to_string()
+                } else {
+                    format!("projects {:.3} mm outside it", -s.margin_mm)
+                };
                 return Err(TaskError::invalid(
                     field,
                     format!(
-                        "edge {k} is {}: the centre of mass projects {:.3} mm outside it, so the part cannot rest on it",
+                        "edge {k} is {}: the centre of mass {where_}, so the part cannot rest on it",
                         s.class(),
-                        -s.margin_mm
                     ),
                 ));
             }
@@ -201,7 +205,7 @@ impl Task {
 /// `(document)` for errors of the document as a whole.
 pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, TaskError> {
     let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let value = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
         // serde_path_to_error writes "?" for a key it could not read.
@@ -216,7 +220,13 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, TaskE
             inner.to_string()
         };
         TaskError::Json { field, message }
-    })
+    })?;
+    // Only whitespace may follow the document: `{…} }` is a damaged file, not a task.
+    de.end().map_err(|e| TaskError::Json {
+        field: "(document)".into(),
+        message: e.to_string(),
+    })?;
+    Ok(value)
 }
 
 /// Reads a file to text, with the path in the error.
@@ -283,6 +293,9 @@ fn check_coordinate(field: &str, p: &Point) -> Result<(), TaskError> {
 /// A rational as short decimal text for messages.
 fn decimal_text(x: &BigRational) -> String {
     let f = num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
+    if !f.is_finite() {
+        return format!("a number of {} digits", x.to_integer().abs().to_string().len());
+    }
     if f.abs() >= 1e6 || (f != 0.0 && f.abs() < 1e-3) {
         format!("{f:e}")
     } else {
@@ -428,10 +441,23 @@ fn check_length(field: &str, l: &BigRational) -> Result<BigRational, TaskError> 
 
 fn validate_margins(m: Option<&MarginsFile>) -> Result<Margins, TaskError> {
     let get = |x: Option<&Option<Decimal>>| x.and_then(|d| d.as_ref()).map(|d| d.0.clone());
-    let tilt = get(m.map(|m| &m.tilt_deg)).unwrap_or_else(|| int(DEFAULT_TILT_MARGIN_DEG));
-    let boundary = get(m.map(|m| &m.boundary_deg)).unwrap_or_else(BigRational::zero);
-    let factor = get(m.map(|m| &m.friction_factor)).unwrap_or_else(|| int(1));
+    let d = Margins::default();
+    let tilt = get(m.map(|m| &m.tilt_deg)).unwrap_or(d.tilt_deg);
+    let boundary = get(m.map(|m| &m.boundary_deg)).unwrap_or(d.boundary_deg);
+    let factor = get(m.map(|m| &m.friction_factor)).unwrap_or(d.friction_factor);
     Margins::new(tilt, boundary, factor)
+}
+
+impl Default for Margins {
+    /// The paper's TILT margin ([`DEFAULT_TILT_MARGIN_DEG`]), no boundary margin, no friction
+    /// factor.
+    fn default() -> Self {
+        Margins {
+            tilt_deg: int(DEFAULT_TILT_MARGIN_DEG),
+            boundary_deg: BigRational::zero(),
+            friction_factor: int(1),
+        }
+    }
 }
 
 impl Margins {

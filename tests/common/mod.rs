@@ -19,7 +19,8 @@ pub(crate) fn twopalm(args: &[&str]) -> String {
 }
 
 /// Runs the `twopalm` binary from the crate root, expecting it to fail with exit `code`
-/// (1 for bad input, 2 for bad usage) and a clear message, never a panic. Returns stderr.
+/// (1 for bad input, 2 for bad usage, 3 for "no") and a clear message, never a panic. Returns
+/// stderr, which has a line starting `error: ` (after any progress lines).
 pub(crate) fn twopalm_fails(args: &[&str], code: i32) -> String {
     let out = Command::new(env!("CARGO_BIN_EXE_twopalm"))
         .args(args)
@@ -32,8 +33,13 @@ pub(crate) fn twopalm_fails(args: &[&str], code: i32) -> String {
         !err.contains("panicked"),
         "twopalm {args:?} panicked: {err}"
     );
-    assert!(err.starts_with("error: "), "twopalm {args:?}: {err}");
+    assert!(error_line(&err).is_some(), "twopalm {args:?}: {err}");
     err
+}
+
+/// The first line of stderr that starts `error: `.
+pub(crate) fn error_line(stderr: &str) -> Option<&str> {
+    stderr.lines().find(|l| l.starts_with("error: "))
 }
 
 /// A JSON value with every non-integer number replaced by a string with 9 significant digits,
