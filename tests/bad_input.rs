@@ -343,15 +343,14 @@ fn plans_edited_to_break_a_certificate_are_refused() {
     bad_plan(
         "chain_broken",
         |v| {
+            // The step before takes over the removed step's samples, so the trajectory indices
+            // stay consistent and only the chain of configurations is broken.
+            let end = v["steps"][k]["trajectory_end"].clone();
             v["steps"].as_array_mut().unwrap().remove(k);
-            // Keep the trajectory indices consistent, so only the chain is broken.
-            v["steps"][k - 1]["trajectory_end"] = v["steps"][k]["trajectory_end"].clone();
-            let n = v["steps"].as_array().unwrap().len();
-            v["steps"][n - 1]["trajectory_end"] =
-                (v["trajectory"].as_array().unwrap().len() - 1).into();
+            v["steps"][k - 1]["trajectory_end"] = end;
         },
-        "steps[",
-        "does not start where the last step ended|is not the|does not hold",
+        &format!("steps[{k}]"),
+        "does not start where the last step ended",
     );
     bad_plan(
         "kind_unknown",
@@ -395,8 +394,9 @@ fn plans_edited_to_break_a_certificate_are_refused() {
     bad_plan(
         "catch_gap_changed",
         |v| v["catch_gap_mm"] = 7.0.into(),
-        "trajectory",
-        "is not where the plan puts|samples, but the plan gives",
+        // The TILT's slide is longer: it has more samples.
+        "steps[0]",
+        "is not the step its exact data gives",
     );
     bad_plan(
         "catch_gap_negative",
@@ -432,19 +432,23 @@ fn plans_with_hostile_exact_numbers_are_refused() {
     );
 }
 
+/// Why a plan is refused for another task than its own: where the first step that no longer
+/// holds is found first.
+const ANOTHER_TASK: &str = "certificate: is not the|cannot be certified|does not hold for its task";
+
 #[test]
 fn plans_for_another_task_are_refused() {
     bad_plan(
         "other_friction",
         |v| v["task"]["friction"][0] = "3/10".into(),
         "steps[",
-        "",
+        ANOTHER_TASK,
     );
     bad_plan(
         "other_part",
         |v| v["task"]["vertices_mm"][1][0] = "84".into(),
         "steps[",
-        "",
+        ANOTHER_TASK,
     );
     bad_plan(
         "forged_margins",
@@ -453,7 +457,7 @@ fn plans_for_another_task_are_refused() {
                 json!({ "tilt_deg": "3", "boundary_deg": "0", "friction_factor": "2" })
         },
         "steps[",
-        "",
+        ANOTHER_TASK,
     );
     bad_plan(
         "figure4_task",
@@ -461,7 +465,7 @@ fn plans_for_another_task_are_refused() {
             v["task"] = json!({
                 "name": "figure4",
                 "vertices_mm": [["0", "0"], ["51", "0"], ["57", "18"], ["33", "27"], ["-8", "7"]],
-                "center_of_mass_mm": ["10907/462", "541/42"],
+                "center_of_mass_mm": ["65123/2310", "24749/2310"],
                 "friction": ["89/200", "277/500"],
                 "palm_length_mm": ["100", "100"],
                 "start_edge": 0,
@@ -469,7 +473,7 @@ fn plans_for_another_task_are_refused() {
             })
         },
         "steps[",
-        "",
+        ANOTHER_TASK,
     );
     bad_plan(
         "task_start_is_goal",
@@ -485,9 +489,9 @@ fn plans_for_another_task_are_refused() {
     );
     bad_plan(
         "task_not_convex",
-        |v| v["task"]["vertices_mm"][1] = json!(["40", "5"]),
-        "task.vertices_mm",
-        "",
+        |v| v["task"]["vertices_mm"][1] = json!(["40", "30"]),
+        "task.vertices_mm[1]",
+        "not convex",
     );
     // A hand-made trajectory that no planner certified is refused unless asked for.
     let path = write_plan("hand_made", &common::block_plan(0.0).to_string());
@@ -505,7 +509,7 @@ fn malformed_plan_files_are_refused() {
         ("truncated", text[..text.len() / 2].to_string(), "", "is the file truncated?"),
         ("empty", String::new(), "(document)", "is the file truncated?"),
         ("trailing", format!("{text} ]"), "(document)", "trailing characters"),
-        ("array", "[]".into(), "(document)", "invalid type"),
+        ("array", "[]".into(), "(document)", "invalid type: sequence, expected an object"),
         ("object", "{}".into(), "(document)", "missing field `format`"),
     ] {
         let path = write_plan(name, &text);

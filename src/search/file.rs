@@ -421,7 +421,8 @@ impl PlanFile {
     /// It does not re-certify the steps: that needs the exact plan, which `plan` checks before
     /// it writes the file.
     pub fn from_json(text: &str) -> Result<PlanFile, TaskError> {
-        let plan: PlanFile = crate::task::parse_json(text)?;
+        let crate::task::Object(plan): crate::task::Object<PlanFile> =
+            crate::task::parse_json(text)?;
         plan.validate()?;
         Ok(plan)
     }
@@ -572,14 +573,32 @@ impl PlanFile {
                             format!("is not where the {kind} from `start` ends"),
                         ));
                     }
-                    let certificate = super::motion::certify(&judged, &motion).map_err(|e| {
-                        invalid(field("start"), format!("the {kind} cannot be certified: {e}"))
-                    })?;
-                    if s.certificate.as_ref() != Some(&CertificateJson::from(&certificate)) {
+                    let mut certificate =
+                        super::motion::certify(&judged, &motion).map_err(|e| {
+                            invalid(field("start"), format!("the {kind} cannot be certified: {e}"))
+                        })?;
+                    // The file's certificate must be this one: the same cuts, and the same
+                    // contacts and label on each piece. Its samples are its own witnesses,
+                    // which `check_plan` then checks lie in their pieces.
+                    let written = s.certificate.as_ref().filter(|c| {
+                        essentials(c) == essentials(&CertificateJson::from(&certificate))
+                    });
+                    let Some(written) = written else {
                         return Err(invalid(
                             field("certificate"),
-                            format!("is not the {kind}'s certificate: the motion certified again gives other cuts, pieces or labels"),
+                            format!(
+                                "is not the {kind}'s certificate: the motion certified again has \
+                                 other cuts, contacts or labels"
+                            ),
                         ));
+                    };
+                    for (i, (piece, p)) in
+                        certificate.pieces.iter_mut().zip(&written.pieces).enumerate()
+                    {
+                        piece.sample = exact_angle(
+                            &field(&format!("certificate.pieces[{i}].sample")),
+                            &p.sample,
+                        )?;
                     }
                     Step::Move {
                         motion,
@@ -856,6 +875,19 @@ fn exact_config(field: &str, c: &ConfigJson) -> Result<Config, TaskError> {
             exact_angle(&format!("{field}.phi2"), &c.phi2)?,
         ],
     })
+}
+
+/// What a certificate states, without the samples that witness it: the cuts' exact text, each
+/// piece's contacts and label, and the labels at the ends.
+fn essentials(c: &CertificateJson) -> (Vec<&str>, Vec<(&[ContactKind], &str)>, &[String; 2]) {
+    (
+        c.cuts.iter().map(|a| a.tan_half.as_str()).collect(),
+        c.pieces
+            .iter()
+            .map(|p| (p.contacts.as_slice(), p.label.as_str()))
+            .collect(),
+        &c.ends,
+    )
 }
 
 /// A configuration's exact text: its three tan-halves (the degrees beside them are only for

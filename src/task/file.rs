@@ -109,12 +109,12 @@ where
     d.deserialize_option(V(std::marker::PhantomData))
 }
 
-/// A task file's top level, read from a JSON object only (see [`object`]).
-pub(crate) struct TopLevel(pub(crate) TaskFile);
+/// A document's top level, read from a JSON object only (see [`object`]).
+pub(crate) struct Object<T>(pub(crate) T);
 
-impl<'de> Deserialize<'de> for TopLevel {
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for Object<T> {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        object(d).map(TopLevel)
+        object(d).map(Object)
     }
 }
 

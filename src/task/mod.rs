@@ -24,6 +24,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
+pub(crate) use file::Object;
 pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT, XY};
 pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
 
@@ -133,7 +134,7 @@ impl Task {
 
     /// Parses and validates task JSON; `default_name` is used when the file has no `name`.
     pub fn from_json(text: &str, default_name: &str) -> Result<Task, TaskError> {
-        let file::TopLevel(file) = parse_json(text)?;
+        let file::Object(file) = parse_json(text)?;
         Task::from_file(file, default_name)
     }
 
