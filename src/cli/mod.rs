@@ -107,7 +107,7 @@ enum Command {
         #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
         max_expansions: usize,
         /// The search's wall-clock budget, seconds; past it the answer is "no plan" (exit 3).
-        #[arg(long, default_value_t = PlanOptions::default().time_budget_s, value_parser = positive)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().time_budget_s, value_parser = positive)]
         time_budget_s: f64,
         /// The search's memory budget, MB of resident memory (read from /proc/self/status on
         /// Linux, not enforced elsewhere); past it the answer is "no plan" (exit 3).

@@ -393,14 +393,14 @@ impl StepJudge for AcceptAll {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlanError {
     /// The start edge does not hold the part on a horizontal palm.
-    #[error("the part does not rest on the start edge: {0:?}")]
+    #[error("no plan: the part does not rest on the start edge: {0:?}")]
     StartUnstable(EdgeRest),
     /// Tilting palm 1 past its friction angle tips the part instead of sliding it.
-    #[error("tilted past its friction angle, palm 1 lets the part {0:?}, not slide")]
+    #[error("no plan: tilted past its friction angle, palm 1 lets the part {0:?}, not slide")]
     TiltDoesNotSlide(EdgeRest),
     /// No palm 2 angle catches the sliding part in a two-palm equilibrium.
     #[error(
-        "no palm 2 angle catches the part in a two-palm equilibrium after the tilt \
+        "no plan: no palm 2 angle catches the part in a two-palm equilibrium after the tilt \
          (friction too low to hold it between the palms)"
     )]
     NoCatch,
