@@ -23,17 +23,49 @@ use twopalm::search::PlanFile;
 /// it differently (as a task, or first as any JSON) refuse for different reasons.
 const TASKS: &[(&str, &str, &str)] = &[
     // Every validation rule of the task format (src/task).
-    ("two_vertices", "part.vertices_mm", "at least 3 vertices, got 2"),
-    ("no_vertices", "part.vertices_mm", "at least 3 vertices, got 0"),
-    ("coordinate_too_big", "part.vertices_mm[1]", "exceeds the bound of 100000 mm"),
+    (
+        "two_vertices",
+        "part.vertices_mm",
+        "at least 3 vertices, got 2",
+    ),
+    (
+        "no_vertices",
+        "part.vertices_mm",
+        "at least 3 vertices, got 0",
+    ),
+    (
+        "coordinate_too_big",
+        "part.vertices_mm[1]",
+        "exceeds the bound of 100000 mm",
+    ),
     ("repeated_vertex", "part.vertices_mm[2]", "repeats vertex 1"),
-    ("repeated_first_last", "part.vertices_mm[0]", "repeats vertex 4"),
-    ("collinear_vertex", "part.vertices_mm[1]", "collinear with its neighbours"),
-    ("all_collinear", "part.vertices_mm[0]", "collinear with its neighbours"),
-    ("clockwise", "part.vertices_mm", "clockwise; list them counter-clockwise"),
+    (
+        "repeated_first_last",
+        "part.vertices_mm[0]",
+        "repeats vertex 4",
+    ),
+    (
+        "collinear_vertex",
+        "part.vertices_mm[1]",
+        "collinear with its neighbours",
+    ),
+    (
+        "all_collinear",
+        "part.vertices_mm[0]",
+        "collinear with its neighbours",
+    ),
+    (
+        "clockwise",
+        "part.vertices_mm",
+        "clockwise; list them counter-clockwise",
+    ),
     ("not_convex", "part.vertices_mm[2]", "not convex"),
     ("pentagram", "part.vertices_mm", "winds 2 times"),
-    ("self_overlapping_square", "part.vertices_mm", "winds 2 times"),
+    (
+        "self_overlapping_square",
+        "part.vertices_mm",
+        "winds 2 times",
+    ),
     ("com_too_big", "part.center_of_mass_mm", "exceeds the bound"),
     ("com_outside", "part.center_of_mass_mm", "strictly inside"),
     ("com_on_edge", "part.center_of_mass_mm", "strictly inside"),
@@ -42,31 +74,87 @@ const TASKS: &[(&str, &str, &str)] = &[
     ("inertia_negative", "part.inertia_mm2", "must be positive"),
     ("friction_zero", "friction.palm1", "must be positive"),
     ("friction_negative", "friction.palm2", "must be positive"),
-    ("friction_negative_zero", "friction.palm2", "must be positive"),
+    (
+        "friction_negative_zero",
+        "friction.palm2",
+        "must be positive",
+    ),
     ("friction_absurd", "friction.palm2", "absurd: at most 10"),
-    ("palm_length_zero", "palm_length_mm.palm1", "must be positive"),
-    ("palm_length_huge", "palm_length_mm.palm2", "at most 100000 mm"),
-    ("start_edge_missing_edge", "start_edge", "edge 5 does not exist"),
-    ("goal_edge_missing_edge", "goal_edge", "edge 7 does not exist"),
+    (
+        "palm_length_zero",
+        "palm_length_mm.palm1",
+        "must be positive",
+    ),
+    (
+        "palm_length_huge",
+        "palm_length_mm.palm2",
+        "at most 100000 mm",
+    ),
+    (
+        "start_edge_missing_edge",
+        "start_edge",
+        "edge 5 does not exist",
+    ),
+    (
+        "goal_edge_missing_edge",
+        "goal_edge",
+        "edge 7 does not exist",
+    ),
     ("start_edge_unstable", "start_edge", "edge 4 is unstable"),
     ("goal_edge_unstable", "goal_edge", "edge 4 is unstable"),
     ("goal_edge_balanced", "goal_edge", "edge 1 is balanced"),
     ("start_is_goal", "goal_edge", "equals start_edge"),
-    ("tilt_margin_too_big", "margins.tilt_deg", "between 0 and 45"),
+    (
+        "tilt_margin_too_big",
+        "margins.tilt_deg",
+        "between 0 and 45",
+    ),
     ("tilt_margin_zero", "margins.tilt_deg", "between 0 and 45"),
-    ("boundary_margin_negative", "margins.boundary_deg", "at least 0 and below 10"),
-    ("boundary_margin_too_big", "margins.boundary_deg", "at least 0 and below 10"),
-    ("friction_factor_below_one", "margins.friction_factor", "between 1 and 2"),
-    ("friction_factor_too_big", "margins.friction_factor", "between 1 and 2"),
+    (
+        "boundary_margin_negative",
+        "margins.boundary_deg",
+        "at least 0 and below 10",
+    ),
+    (
+        "boundary_margin_too_big",
+        "margins.boundary_deg",
+        "at least 0 and below 10",
+    ),
+    (
+        "friction_factor_below_one",
+        "margins.friction_factor",
+        "between 1 and 2",
+    ),
+    (
+        "friction_factor_too_big",
+        "margins.friction_factor",
+        "between 1 and 2",
+    ),
     // Unknown, missing and repeated fields.
     ("unknown_top_field", "gravity", "unknown field `gravity`"),
-    ("unknown_part_field", "part.colour", "unknown field `colour`"),
-    ("unknown_friction_field", "friction.palm3", "unknown field `palm3`"),
-    ("unknown_margins_field", "margins.tilt", "unknown field `tilt`"),
+    (
+        "unknown_part_field",
+        "part.colour",
+        "unknown field `colour`",
+    ),
+    (
+        "unknown_friction_field",
+        "friction.palm3",
+        "unknown field `palm3`",
+    ),
+    (
+        "unknown_margins_field",
+        "margins.tilt",
+        "unknown field `tilt`",
+    ),
     ("missing_part", "(document)", "missing field `part`"),
     ("missing_vertices", "part", "missing field `vertices_mm`"),
     ("missing_palm2", "friction", "missing field `palm2`"),
-    ("missing_goal_edge", "(document)", "missing field `goal_edge`"),
+    (
+        "missing_goal_edge",
+        "(document)",
+        "missing field `goal_edge`",
+    ),
     ("duplicate_field", "(document)", "duplicate field `part`"),
     // Malformed JSON.
     ("truncated", "", "is the file truncated?"),
@@ -82,41 +170,105 @@ const TASKS: &[(&str, &str, &str)] = &[
         "name",
         "invalid type: sequence, expected a string|recursion limit exceeded",
     ),
-    ("top_level_array", "(document)", "invalid type: sequence, expected an object"),
-    ("top_level_number", "(document)", "invalid type: integer `42`"),
+    (
+        "top_level_array",
+        "(document)",
+        "invalid type: sequence, expected an object",
+    ),
+    (
+        "top_level_number",
+        "(document)",
+        "invalid type: integer `42`",
+    ),
     ("top_level_null", "(document)", "invalid type: null"),
     // Wrong types.
-    ("friction_string", "friction.palm1", "expected a JSON number"),
+    (
+        "friction_string",
+        "friction.palm1",
+        "expected a JSON number",
+    ),
     ("friction_bool", "friction.palm1", "invalid type: boolean"),
     ("friction_null", "friction.palm1", "invalid type: null"),
     ("vertices_object", "part.vertices_mm", "invalid type: map"),
-    ("vertex_triple", "part.vertices_mm[0]", "two numbers, but more were given"),
-    ("vertex_single", "part.vertices_mm[0]", "two numbers, but 1 were given"),
-    ("vertex_number", "part.vertices_mm[0]", "invalid type: integer"),
-    ("vertex_strings", "part.vertices_mm[0][0]", "expected a JSON number"),
-    ("edge_float", "start_edge", "invalid type: floating point `0.5`"),
+    (
+        "vertex_triple",
+        "part.vertices_mm[0]",
+        "two numbers, but more were given",
+    ),
+    (
+        "vertex_single",
+        "part.vertices_mm[0]",
+        "two numbers, but 1 were given",
+    ),
+    (
+        "vertex_number",
+        "part.vertices_mm[0]",
+        "invalid type: integer",
+    ),
+    (
+        "vertex_strings",
+        "part.vertices_mm[0][0]",
+        "expected a JSON number",
+    ),
+    (
+        "edge_float",
+        "start_edge",
+        "invalid type: floating point `0.5`",
+    ),
     ("edge_negative", "goal_edge", "invalid value: integer `-1`"),
     ("edge_string", "goal_edge", "invalid type: string"),
-    ("part_array", "part", "invalid type: sequence, expected an object"),
+    (
+        "part_array",
+        "part",
+        "invalid type: sequence, expected an object",
+    ),
     ("name_number", "name", "invalid type: integer"),
-    ("margins_array", "margins", "invalid type: sequence, expected an object"),
+    (
+        "margins_array",
+        "margins",
+        "invalid type: sequence, expected an object",
+    ),
     // Huge and tiny numbers.
     ("coordinate_1e300", "part.vertices_mm[1][0]", "out of range"),
-    ("coordinate_10_300_integer", "part.vertices_mm[1]", "exceeds the bound"),
+    (
+        "coordinate_10_300_integer",
+        "part.vertices_mm[1]",
+        "exceeds the bound",
+    ),
     ("friction_10_300_integer", "friction.palm2", "absurd"),
     ("edge_10_300_integer", "goal_edge", "expected usize"),
     ("friction_1e-300", "friction.palm1", "out of range"),
-    ("coordinate_1e-300", "part.vertices_mm[1][1]", "out of range"),
+    (
+        "coordinate_1e-300",
+        "part.vertices_mm[1][1]",
+        "out of range",
+    ),
     ("long_exponent", "friction.palm1", "malformed exponent"),
     ("many_decimals", "friction.palm1", "out of range"),
-    ("many_digits_integer", "part.vertices_mm[1]", "a number of 10000 digits"),
+    (
+        "many_digits_integer",
+        "part.vertices_mm[1]",
+        "a number of 10000 digits",
+    ),
     ("inertia_1e31", "part.inertia_mm2", "out of range"),
     // NaN and infinities.
-    ("nan_string", "friction.palm1", "invalid type: string \"NaN\""),
+    (
+        "nan_string",
+        "friction.palm1",
+        "invalid type: string \"NaN\"",
+    ),
     ("nan_bare", "friction.palm1", "expected value"),
     ("infinity_bare", "friction.palm1", "expected value"),
-    ("infinity_string", "part.vertices_mm[1][0]", "invalid type: string \"inf\""),
-    ("negative_infinity", "part.vertices_mm[1][0]", "invalid number"),
+    (
+        "infinity_string",
+        "part.vertices_mm[1][0]",
+        "invalid type: string \"inf\"",
+    ),
+    (
+        "negative_infinity",
+        "part.vertices_mm[1][0]",
+        "invalid number",
+    ),
 ];
 
 fn scratch(name: &str) -> PathBuf {
@@ -149,7 +301,9 @@ fn task_commands(task: &str, out: &Path) -> Vec<Vec<String>> {
         vec!["check", task],
         vec!["events", task],
         vec!["decompose", task, "--theta", "0"],
-        vec!["classify", task, "--theta", "0", "--phi1", "90", "--phi2", "180"],
+        vec![
+            "classify", task, "--theta", "0", "--phi1", "90", "--phi2", "180",
+        ],
     ]
     .into_iter()
     .map(|v| v.into_iter().map(String::from).collect())
@@ -266,8 +420,7 @@ fn first_step(plan: &Value, kind: &str, cuts: bool) -> usize {
         .unwrap()
         .iter()
         .position(|s| {
-            s["kind"] == kind
-                && (!cuts || !s["certificate"]["cuts"].as_array().unwrap().is_empty())
+            s["kind"] == kind && (!cuts || !s["certificate"]["cuts"].as_array().unwrap().is_empty())
         })
         .unwrap_or_else(|| panic!("the plan has no {kind} step to edit"))
 }
@@ -334,7 +487,11 @@ fn plans_edited_to_break_a_certificate_are_refused() {
         "regrip_end_moved",
         |v| {
             // The palm that does not turn cannot end elsewhere.
-            let still = if v["steps"][r]["palm"] == 1 { "phi2" } else { "phi1" };
+            let still = if v["steps"][r]["palm"] == 1 {
+                "phi2"
+            } else {
+                "phi1"
+            };
             v["steps"][r]["end"][still]["tan_half"] = "1/7".into();
         },
         &format!("steps[{r}].end"),
@@ -411,11 +568,27 @@ fn plans_with_hostile_exact_numbers_are_refused() {
     let k = first_step(good_plan(), "ROTATE", false);
     let field = format!("steps[{k}].end.theta.tan_half");
     for (name, text, reason) in [
-        ("zero_denominator", "1/0".to_string(), "is not an exact number"),
-        ("algebraic", "root 1 of t^2 - 2".into(), "is not an exact number"),
+        (
+            "zero_denominator",
+            "1/0".to_string(),
+            "is not an exact number",
+        ),
+        (
+            "algebraic",
+            "root 1 of t^2 - 2".into(),
+            "is not an exact number",
+        ),
         ("decimal", "0.5".into(), "is not an exact number"),
-        ("huge", format!("1{}", "0".repeat(300)), "more than 512 bits"),
-        ("huge_denominator", format!("1/3{}", "0".repeat(300)), "more than 512 bits"),
+        (
+            "huge",
+            format!("1{}", "0".repeat(300)),
+            "more than 512 bits",
+        ),
+        (
+            "huge_denominator",
+            format!("1/3{}", "0".repeat(300)),
+            "more than 512 bits",
+        ),
     ] {
         bad_plan(
             name,
@@ -506,11 +679,36 @@ fn plans_for_another_task_are_refused() {
 fn malformed_plan_files_are_refused() {
     let text = good_plan().to_string();
     for (name, text, field, reason) in [
-        ("truncated", text[..text.len() / 2].to_string(), "", "is the file truncated?"),
-        ("empty", String::new(), "(document)", "is the file truncated?"),
-        ("trailing", format!("{text} ]"), "(document)", "trailing characters"),
-        ("array", "[]".into(), "(document)", "invalid type: sequence, expected an object"),
-        ("object", "{}".into(), "(document)", "missing field `format`"),
+        (
+            "truncated",
+            text[..text.len() / 2].to_string(),
+            "",
+            "is the file truncated?",
+        ),
+        (
+            "empty",
+            String::new(),
+            "(document)",
+            "is the file truncated?",
+        ),
+        (
+            "trailing",
+            format!("{text} ]"),
+            "(document)",
+            "trailing characters",
+        ),
+        (
+            "array",
+            "[]".into(),
+            "(document)",
+            "invalid type: sequence, expected an object",
+        ),
+        (
+            "object",
+            "{}".into(),
+            "(document)",
+            "missing field `format`",
+        ),
     ] {
         let path = write_plan(name, &text);
         assert_refused(&["verify", &path, "--trials", "1"], field, reason);

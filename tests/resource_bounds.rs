@@ -31,7 +31,10 @@ fn no_plan(task: &str, extra: &[&str]) -> String {
 #[test]
 fn the_figure3_block_with_friction_005_has_no_plan() {
     let err = no_plan("tests/no_plan/block_mu005.json", &[]);
-    assert!(err.starts_with("error: no plan: the search expanded"), "{err}");
+    assert!(
+        err.starts_with("error: no plan: the search expanded"),
+        "{err}"
+    );
     // Everything reachable was explored: the answer is not a budget running out.
     assert!(
         err.contains("every reachable equilibrium region was explored"),

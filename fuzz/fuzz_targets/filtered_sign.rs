@@ -55,7 +55,6 @@ impl Predicate for Program {
                         _ => a * b,
                     });
                 }
-                Op::Input(_) | Op::Int(_) => unreachable!(),
             }
         }
         match stack.pop() {

@@ -9,7 +9,7 @@
 use libfuzzer_sys::fuzz_target;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, Signed, Zero};
 use twopalm::algebra::{isolate_real_roots, isolate_roots_in, RootInterval, ZPoly};
 use twopalm_fuzz::{sturm_count, Bytes};
 
@@ -38,10 +38,17 @@ fn polynomial(b: &mut Bytes) -> Vec<BigInt> {
         for _ in 0..1 + b.u8() % 6 {
             let factor = if b.u8() % 3 == 0 {
                 // x² + bx + c: complex, double or a close real pair.
-                vec![BigInt::from(b.small(1000)), BigInt::from(b.small(60)), BigInt::one()]
+                vec![
+                    BigInt::from(b.small(1000)),
+                    BigInt::from(b.small(60)),
+                    BigInt::one(),
+                ]
             } else {
                 // a·x − c with a up to 2¹⁶: roots close together.
-                vec![BigInt::from(b.small(1 << 15)), BigInt::from(1 + i64::from(b.u16()))]
+                vec![
+                    BigInt::from(b.small(1 << 15)),
+                    BigInt::from(1 + i64::from(b.u16())),
+                ]
             };
             for _ in 0..1 + b.u8() % 3 {
                 p = multiply(&p, &factor);
@@ -69,7 +76,10 @@ fuzz_target!(|data: &[u8]| {
         for r in roots {
             match r {
                 RootInterval::Exact(x) => {
-                    assert!(p.eval_rational(x).is_zero(), "{x} is not a root of {coeffs:?}");
+                    assert!(
+                        p.eval_rational(x).is_zero(),
+                        "{x} is not a root of {coeffs:?}"
+                    );
                 }
                 RootInterval::Open(lo, hi) => {
                     assert!(lo < hi, "empty interval {r:?}");
@@ -84,7 +94,11 @@ fuzz_target!(|data: &[u8]| {
         }
     };
     check(&roots);
-    assert_eq!(roots.len(), sturm_count(&coeffs, None, None), "{coeffs:?}: {roots:?}");
+    assert_eq!(
+        roots.len(),
+        sturm_count(&coeffs, None, None),
+        "{coeffs:?}: {roots:?}"
+    );
     let lo = b.rational(40, 64);
     let hi = &lo + b.rational(40, 64).abs() + BigRational::new(1.into(), 7.into());
     let inside = isolate_roots_in(&p, &lo, &hi);

@@ -57,12 +57,12 @@ impl Bytes<'_> {
             0 => self.rational(1000, 1000),
             1 => BigRational::from_integer(BigInt::from((1u64 << 53) + self.u16() as u64)),
             2 => BigRational::from_integer(BigInt::from(u64::MAX - self.u16() as u64)),
-            3 => BigRational::new(BigInt::from(1), BigInt::from(1) << (self.u8() % 200) as usize),
-            4 => BigRational::from_integer(BigInt::from(1) << (self.u8() % 200) as usize),
-            _ => BigRational::new(
-                BigInt::from(self.u64() | 1),
-                BigInt::from(self.u64() | 1),
+            3 => BigRational::new(
+                BigInt::from(1),
+                BigInt::from(1) << (self.u8() % 200) as usize,
             ),
+            4 => BigRational::from_integer(BigInt::from(1) << (self.u8() % 200) as usize),
+            _ => BigRational::new(BigInt::from(self.u64() | 1), BigInt::from(self.u64() | 1)),
         };
         r * BigInt::from(sign)
     }
@@ -104,7 +104,9 @@ fn remainder(a: &[BigRational], b: &[BigRational]) -> QPoly {
 }
 
 fn eval(p: &[BigRational], x: &BigRational) -> BigRational {
-    p.iter().rev().fold(BigRational::zero(), |acc, c| acc * x + c)
+    p.iter()
+        .rev()
+        .fold(BigRational::zero(), |acc, c| acc * x + c)
 }
 
 /// The signs of a Sturm sequence at `x`, or at +∞ / −∞ when `x` is `None` with `plus`.

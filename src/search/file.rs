@@ -657,7 +657,10 @@ impl PlanFile {
     /// and the same trajectory and frames within the file's rounding.
     fn matches(&self, again: &PlanFile) -> Result<(), TaskError> {
         if self.task != again.task {
-            return Err(invalid("task".into(), "is not written as the checked task is".into()));
+            return Err(invalid(
+                "task".into(),
+                "is not written as the checked task is".into(),
+            ));
         }
         for (k, (a, b)) in self.steps.iter().zip(&again.steps).enumerate() {
             let exact = |s: &StepJson| {
@@ -705,10 +708,7 @@ impl PlanFile {
                 .zip(&again.frames)
                 .all(|(a, b)| a.after_step == b.after_step && close(&a.sample, &b.sample));
         if !frames {
-            return Err(invalid(
-                "frames".into(),
-                "are not the plan's frames".into(),
-            ));
+            return Err(invalid("frames".into(), "are not the plan's frames".into()));
         }
         Ok(())
     }
@@ -879,15 +879,23 @@ fn exact_config(field: &str, c: &ConfigJson) -> Result<Config, TaskError> {
 
 /// What a certificate states, without the samples that witness it: the cuts' exact text, each
 /// piece's contacts and label, and the labels at the ends.
-fn essentials(c: &CertificateJson) -> (Vec<&str>, Vec<(&[ContactKind], &str)>, &[String; 2]) {
-    (
-        c.cuts.iter().map(|a| a.tan_half.as_str()).collect(),
-        c.pieces
+#[derive(PartialEq)]
+struct Statement<'a> {
+    cuts: Vec<&'a str>,
+    pieces: Vec<(&'a [ContactKind], &'a str)>,
+    ends: &'a [String; 2],
+}
+
+fn essentials(c: &CertificateJson) -> Statement<'_> {
+    Statement {
+        cuts: c.cuts.iter().map(|a| a.tan_half.as_str()).collect(),
+        pieces: c
+            .pieces
             .iter()
             .map(|p| (p.contacts.as_slice(), p.label.as_str()))
             .collect(),
-        &c.ends,
-    )
+        ends: &c.ends,
+    }
 }
 
 /// A configuration's exact text: its three tan-halves (the degrees beside them are only for
@@ -901,7 +909,9 @@ fn close(a: &SampleJson, b: &SampleJson) -> bool {
     let near = |x: f64, y: f64| (x - y).abs() <= ROUNDING_TOLERANCE;
     let pose = |p: &Option<PoseJson>, q: &Option<PoseJson>| match (p, q) {
         (None, None) => true,
-        (Some(p), Some(q)) => near(p.x_mm, q.x_mm) && near(p.y_mm, q.y_mm) && near(p.phi_deg, q.phi_deg),
+        (Some(p), Some(q)) => {
+            near(p.x_mm, q.x_mm) && near(p.y_mm, q.y_mm) && near(p.phi_deg, q.phi_deg)
+        }
         _ => false,
     };
     near(a.t_s, b.t_s)

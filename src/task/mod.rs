@@ -295,7 +295,10 @@ fn check_coordinate(field: &str, p: &Point) -> Result<(), TaskError> {
 fn decimal_text(x: &BigRational) -> String {
     let f = num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
     if !f.is_finite() {
-        return format!("a number of {} digits", x.to_integer().abs().to_string().len());
+        return format!(
+            "a number of {} digits",
+            x.to_integer().abs().to_string().len()
+        );
     }
     if f.abs() >= 1e6 || (f != 0.0 && f.abs() < 1e-3) {
         format!("{f:e}")

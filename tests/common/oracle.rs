@@ -159,7 +159,6 @@ pub(crate) fn oracle(vertices: &[[Q; 2]], s: &Q, t: [&Q; 2], mu: [&Q; 2]) -> Ora
     }
 }
 
-
 /// Labels one configuration with the library and with the oracle, asserts they agree, and
 /// returns the oracle's answer.
 pub(crate) fn check_case(task: &Task, s: &Q, t1: &Q, t2: &Q, ctx: &str) -> Oracle {
@@ -183,4 +182,3 @@ pub(crate) fn check_case(task: &Task, s: &Q, t1: &Q, t2: &Q, ctx: &str) -> Oracl
     assert_eq!(lib.sliding, SlidingModes(want.sliding), "sliding, {ctx}");
     want
 }
-
