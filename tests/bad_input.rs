@@ -156,9 +156,16 @@ const TASKS: &[(&str, &str, &str)] = &[
         "missing field `goal_edge`",
     ),
     ("duplicate_field", "(document)", "duplicate field `part`"),
+    // Found by the task_file fuzz target: the empty key once gave an error naming no field.
+    ("empty_key", "\"\"", "unknown field ``"),
+    ("empty_nested_key", "part.\"\"", "unknown field ``"),
     // Malformed JSON.
-    ("truncated", "", "is the file truncated?"),
-    ("truncated_in_number", "", "is the file truncated?"),
+    ("truncated", "(document)", "is the file truncated?"),
+    (
+        "truncated_in_number",
+        "friction.?",
+        "is the file truncated?",
+    ),
     ("empty", "(document)", "is the file truncated?"),
     ("whitespace_only", "(document)", "is the file truncated?"),
     ("unquoted_key", "(document)", "key must be a string"),

@@ -207,14 +207,8 @@ impl Task {
 pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, TaskError> {
     let de = &mut serde_json::Deserializer::from_str(text);
     let value = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
-        let path = e.path().to_string();
+        let field = field_name(e.path());
         let inner = e.into_inner();
-        // serde_path_to_error writes "?" for a key it could not read.
-        let field = if path == "." || path == "?" {
-            "(document)".to_string()
-        } else {
-            path
-        };
         let message = if inner.is_eof() {
             format!("the JSON ends too early ({inner}); is the file truncated?")
         } else {
@@ -228,6 +222,34 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, TaskE
         message: e.to_string(),
     })?;
     Ok(value)
+}
+
+/// A JSON path as an error names it: `part.vertices_mm[2][0]`; `(document)` for the document
+/// as a whole; `?` for a key that could not be read; `""` for the empty key.
+fn field_name(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut out = String::new();
+    for segment in path.iter() {
+        match segment {
+            Segment::Seq { index } => out.push_str(&format!("[{index}]")),
+            Segment::Map { key } | Segment::Enum { variant: key } => {
+                if !out.is_empty() {
+                    out.push('.');
+                }
+                out.push_str(if key.is_empty() { "\"\"" } else { key });
+            }
+            Segment::Unknown => {
+                if !out.is_empty() {
+                    out.push('.');
+                }
+                out.push('?');
+            }
+        }
+    }
+    match out.as_str() {
+        "" | "?" => "(document)".to_string(),
+        _ => out,
+    }
 }
 
 /// Reads a file to text, with the path in the error.
