@@ -278,6 +278,55 @@ const TASKS: &[(&str, &str, &str)] = &[
     ),
 ];
 
+/// Each bad scene file (tests/bad_input/scenes/NAME.json; only `classify` reads scenes), the
+/// field its error names first, and the reason.
+const SCENES: &[(&str, &str, &str)] = &[
+    ("no_surfaces", "surfaces", "one or two surfaces, got 0"),
+    ("three_surfaces", "surfaces", "one or two surfaces, got 3"),
+    (
+        "table_with_angle",
+        "surfaces[0].phi_deg",
+        "a table is horizontal",
+    ),
+    ("palm_without_angle", "surfaces[1].phi_deg", "a palm needs"),
+    (
+        "unknown_support",
+        "surfaces[0].support",
+        "unknown variant `floor`",
+    ),
+    (
+        "bad_sliding",
+        "surfaces[1].sliding",
+        "unknown variant `sideways`",
+    ),
+    ("mu_negative", "surfaces[1].mu", "must be positive"),
+    ("theta_huge", "theta_deg", "1e30° is beyond ±3600°"),
+    ("theta_nan", "theta_deg", "invalid type: string \"NaN\""),
+    ("part_clockwise", "part.vertices_mm", "clockwise"),
+    ("truncated", "description", "is the file truncated?"),
+    ("surfaces_object", "surfaces", "invalid type: map"),
+];
+
+/// The files of a folder under tests/bad_input, checked against a table's names so that none
+/// is skipped unnoticed.
+fn listed_files(folder: &str, table: &[(&str, &str, &str)]) -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/bad_input")
+        .join(folder);
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let mut listed: Vec<String> = table.iter().map(|(n, ..)| format!("{n}.json")).collect();
+    listed.sort();
+    assert_eq!(
+        files, listed,
+        "tests/bad_input/{folder} and its table differ"
+    );
+    dir
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("bad_input")
@@ -338,18 +387,38 @@ fn refused_by_every_command(task: &Path, field: &str, reasons: &str) {
 
 #[test]
 fn every_bad_task_file_is_refused_by_every_command() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_input/tasks");
-    // Every file is listed, so none is skipped unnoticed.
-    let mut files: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    files.sort();
-    let mut listed: Vec<String> = TASKS.iter().map(|(n, ..)| format!("{n}.json")).collect();
-    listed.sort();
-    assert_eq!(files, listed, "tests/bad_input/tasks and TASKS differ");
+    let dir = listed_files("tasks", TASKS);
     for (name, field, reasons) in TASKS {
         refused_by_every_command(&dir.join(format!("{name}.json")), field, reasons);
+    }
+}
+
+#[test]
+fn every_bad_scene_file_is_refused() {
+    let dir = listed_files("scenes", SCENES);
+    for (name, field, reasons) in SCENES {
+        let path = dir.join(format!("{name}.json"));
+        assert_refused(&["classify", path.to_str().unwrap()], field, reasons);
+    }
+}
+
+#[test]
+fn angles_beyond_ten_turns_are_refused() {
+    for flag in ["--theta", "--phi1", "--phi2"] {
+        let mut args = vec![
+            "classify",
+            "fixtures/figure4.json",
+            "--theta",
+            "0",
+            "--phi1",
+            "90",
+            "--phi2",
+            "180",
+        ];
+        let at = args.iter().position(|a| *a == flag).unwrap();
+        args[at + 1] = "1e30";
+        let err = twopalm_fails(&args, 2);
+        assert!(err.contains("`1e30` is beyond ±3600°"), "{err}");
     }
 }
 

@@ -14,6 +14,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use twopalm::search::PlanOptions;
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
+use twopalm::task::MAX_ANGLE_DEG;
 
 /// Certified nonprehensile two-palm manipulation.
 ///
@@ -206,23 +207,32 @@ enum Command {
     },
 }
 
-/// Parses an angle in degrees: a finite number (`nan` and `inf` parse as f64 but name no
-/// angle).
-fn degrees(s: &str) -> Result<f64, String> {
-    let deg: f64 = s
+/// Parses a finite number (`nan` and `inf` parse as f64 but name no number).
+fn finite(s: &str) -> Result<f64, String> {
+    let x: f64 = s
         .trim()
         .parse()
-        .map_err(|_| format!("`{s}` is not a number of degrees"))?;
-    if deg.is_finite() {
+        .map_err(|_| format!("`{s}` is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not a finite number"))
+    }
+}
+
+/// Parses an angle in degrees: a finite number within ±[`MAX_ANGLE_DEG`].
+fn degrees(s: &str) -> Result<f64, String> {
+    let deg = finite(s).map_err(|_| format!("`{s}` is not a finite number of degrees"))?;
+    if deg.abs() <= MAX_ANGLE_DEG as f64 {
         Ok(deg)
     } else {
-        Err(format!("`{s}` is not a finite angle"))
+        Err(format!("`{s}` is beyond ±{MAX_ANGLE_DEG}°"))
     }
 }
 
 /// Parses a finite number that is not negative.
 fn non_negative(s: &str) -> Result<f64, String> {
-    let x = degrees(s).map_err(|_| format!("`{s}` is not a finite number"))?;
+    let x = finite(s)?;
     if x >= 0.0 {
         Ok(x)
     } else {

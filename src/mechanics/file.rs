@@ -23,7 +23,9 @@ use num_traits::ToPrimitive;
 use serde::Deserialize;
 
 use crate::algebra::{Angle, ApproxAngle};
-use crate::task::{check_friction, parse_json, read_file, Decimal, Part, PartFile, TaskError};
+use crate::task::{
+    check_friction, parse_json, read_file, Decimal, Part, PartFile, TaskError, MAX_ANGLE_DEG,
+};
 
 use super::dynamics::InitialMotion;
 use super::scene::{Scene, Support, Surface};
@@ -83,8 +85,17 @@ pub struct LoadedScene {
     pub angles: Vec<(String, ApproxAngle)>,
 }
 
-fn degrees(d: &BigRational) -> f64 {
-    d.to_f64().unwrap_or(f64::NAN)
+/// An input angle in degrees, at most [`MAX_ANGLE_DEG`] either way.
+fn degrees(field: &str, d: &BigRational) -> Result<f64, TaskError> {
+    let deg = d.to_f64().unwrap_or(f64::NAN);
+    if deg.abs() <= MAX_ANGLE_DEG as f64 {
+        Ok(deg)
+    } else {
+        Err(TaskError::invalid(
+            field,
+            format!("{deg:e}° is beyond ±{MAX_ANGLE_DEG}°"),
+        ))
+    }
 }
 
 /// Reads and validates a scene file.
@@ -105,7 +116,7 @@ pub fn load_scene(path: &Path) -> Result<LoadedScene, TaskError> {
             ),
         ));
     }
-    let theta = Angle::from_degrees(degrees(&file.theta_deg.0));
+    let theta = Angle::from_degrees(degrees("theta_deg", &file.theta_deg.0)?);
     let mut angles = vec![("theta".to_string(), theta.clone())];
     let mut surfaces = Vec::new();
     let mut initial = Vec::new();
@@ -125,8 +136,14 @@ pub fn load_scene(path: &Path) -> Result<LoadedScene, TaskError> {
                     "a palm needs its contact-normal angle phi_deg",
                 ))
             }
-            (SupportFile::Palm1, Some(d)) => (Support::Palm1, Angle::from_degrees(degrees(&d.0))),
-            (SupportFile::Palm2, Some(d)) => (Support::Palm2, Angle::from_degrees(degrees(&d.0))),
+            (palm, Some(d)) => (
+                if matches!(palm, SupportFile::Palm1) {
+                    Support::Palm1
+                } else {
+                    Support::Palm2
+                },
+                Angle::from_degrees(degrees(&format!("{field}.phi_deg"), &d.0)?),
+            ),
         };
         let mu = check_friction(&format!("{field}.mu"), &s.mu.0)?;
         angles.push((format!("phi of {}", support.name()), phi.clone()));

@@ -32,6 +32,9 @@ pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
 pub const MAX_VERTICES: usize = 1000;
 /// The largest coordinate magnitude, mm (100 m).
 pub const MAX_COORDINATE_MM: i64 = 100_000;
+/// The largest angle magnitude accepted from input (scene files, the command line), degrees:
+/// ten turns. Far beyond it an angle reduced in f64 would lose its meaning (10³⁰° is no angle).
+pub const MAX_ANGLE_DEG: i64 = 3600;
 /// The largest friction coefficient accepted.
 pub const MAX_FRICTION: i64 = 10;
 /// The default usable palm length, mm (the paper gives no size).
