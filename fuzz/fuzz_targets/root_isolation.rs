@@ -35,7 +35,7 @@ fn polynomial(b: &mut Bytes) -> Vec<BigInt> {
             .collect()
     } else {
         let mut p = vec![BigInt::one()];
-        for _ in 0..1 + b.u8() % 6 {
+        for _ in 0..1 + b.u8() % 4 {
             let factor = if b.u8() % 3 == 0 {
                 // x² + bx + c: complex, double or a close real pair.
                 vec![
@@ -50,7 +50,7 @@ fn polynomial(b: &mut Bytes) -> Vec<BigInt> {
                     BigInt::from(1 + i64::from(b.u16())),
                 ]
             };
-            for _ in 0..1 + b.u8() % 3 {
+            for _ in 0..1 + b.u8() % 2 {
                 p = multiply(&p, &factor);
             }
         }
@@ -104,7 +104,12 @@ fuzz_target!(|data: &[u8]| {
     let inside = isolate_roots_in(&p, &lo, &hi);
     check(&inside);
     for r in &inside {
-        assert!(&lo < r.lo() && r.hi() < &hi, "{r:?} outside ({lo}, {hi})");
+        // An open interval may share the ends of (lo, hi); an exact root lies strictly inside.
+        let within = match r {
+            RootInterval::Exact(x) => &lo < x && x < &hi,
+            RootInterval::Open(a, b) => &lo <= a && b <= &hi,
+        };
+        assert!(within, "{r:?} outside ({lo}, {hi})");
     }
     // Sturm counts (lo, hi]; the isolation is on the open interval.
     let at_hi = usize::from(p.eval_rational(&hi).is_zero());

@@ -418,8 +418,8 @@ impl PlanFile {
     /// trajectory whose times start at 0 and never decrease and whose poses are finite. Errors
     /// name the field, as task errors do.
     ///
-    /// It does not re-certify the steps: that needs the exact plan, which `plan` checks before
-    /// it writes the file.
+    /// It does not re-certify the steps: [`PlanFile::check`] does, and
+    /// [`PlanFile::load_checked`] loads and checks.
     pub fn from_json(text: &str) -> Result<PlanFile, TaskError> {
         let crate::task::Object(plan): crate::task::Object<PlanFile> =
             crate::task::parse_json(text)?;
