@@ -88,19 +88,34 @@ fn derivative(p: &[BigRational]) -> QPoly {
     )
 }
 
-/// The remainder of `a` divided by `b` (nonzero).
-fn remainder(a: &[BigRational], b: &[BigRational]) -> QPoly {
+/// The quotient and remainder of `a` divided by `b` (nonzero).
+fn divide(a: &[BigRational], b: &[BigRational]) -> (QPoly, QPoly) {
     let mut r = trim(a.to_vec());
     let lead = b.last().expect("nonzero divisor");
+    let mut q = vec![BigRational::zero(); a.len().saturating_sub(b.len()) + 1];
     while r.len() >= b.len() {
         let k = r.len() - b.len();
         let f = r.last().unwrap() / lead;
         for (i, c) in b.iter().enumerate() {
             r[k + i] -= &f * c;
         }
+        q[k] = f;
         r = trim(r);
     }
-    r
+    (trim(q), r)
+}
+
+/// The Sturm sequence of `p` (not constant).
+fn sturm_sequence(p: QPoly) -> Vec<QPoly> {
+    let mut seq = vec![p.clone(), derivative(&p)];
+    loop {
+        let n = seq.len();
+        let (_, r) = divide(&seq[n - 2], &seq[n - 1]);
+        if r.is_empty() {
+            return seq;
+        }
+        seq.push(r.into_iter().map(|c| -c).collect());
+    }
 }
 
 fn eval(p: &[BigRational], x: &BigRational) -> BigRational {
@@ -140,19 +155,21 @@ fn variations(seq: &[QPoly], x: Option<&BigRational>, plus: bool) -> usize {
 
 /// The number of distinct real roots of `p` (integer coefficients, lowest degree first, not
 /// zero) in `(lo, hi]`, or on the whole line when the ends are `None`, by Sturm's theorem.
+///
+/// The sequence is that of the square-free part `p / gcd(p, p')`, so that an end at a root
+/// (even a multiple one) counts as just right of it: without that, every term vanishes at a
+/// multiple root.
 pub fn sturm_count(p: &[BigInt], lo: Option<&BigRational>, hi: Option<&BigRational>) -> usize {
     let p = trim(p.iter().cloned().map(BigRational::from_integer).collect());
     if p.len() <= 1 {
         return 0;
     }
-    let mut seq = vec![p.clone(), derivative(&p)];
-    loop {
-        let n = seq.len();
-        let r = remainder(&seq[n - 2], &seq[n - 1]);
-        if r.is_empty() {
-            break;
-        }
-        seq.push(r.into_iter().map(|c| -c).collect());
+    let gcd = sturm_sequence(p.clone()).pop().expect("a sequence");
+    let (square_free, rest) = divide(&p, &gcd);
+    debug_assert!(rest.is_empty());
+    if square_free.len() <= 1 {
+        return 0;
     }
+    let seq = sturm_sequence(square_free);
     variations(&seq, lo, false) - variations(&seq, hi, true)
 }
