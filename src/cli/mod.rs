@@ -22,6 +22,7 @@ use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::search::PlanOptions;
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
+use twopalm::task::MAX_ANGLE_DEG;
 
 /// Certified nonprehensile two-palm manipulation.
 ///
@@ -104,8 +105,9 @@ enum Command {
     /// and the animated viewer (HTML, see `twopalm animate`).
     ///
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
-    /// input, 2 usage error, 3 no plan within the search bounds (the message says what was
-    /// explored).
+    /// input, 2 usage error, 3 no plan: none within the search bounds (--max-expansions,
+    /// --time-budget-s, --memory-budget-mb), or none at all (the message says which, and what
+    /// was explored).
     Plan {
         /// The task file; the paper's Figure 3 task when absent.
         task: Option<PathBuf>,
@@ -122,6 +124,13 @@ enum Command {
         /// The most configurations the search expands before it answers "no plan".
         #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
         max_expansions: usize,
+        /// The search's wall-clock budget, seconds; past it the answer is "no plan" (exit 3).
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().time_budget_s, value_parser = positive)]
+        time_budget_s: f64,
+        /// The search's memory budget, MB of resident memory (read from /proc/self/status on
+        /// Linux, not enforced elsewhere); past it the answer is "no plan" (exit 3).
+        #[arg(long, default_value_t = PlanOptions::default().memory_budget_mb, value_parser = clap::value_parser!(u64).range(1..))]
+        memory_budget_mb: u64,
         /// How far the part slides down palm 1 before palm 2 catches it, mm (0: palm 2 touches
         /// first, then palm 1 tilts).
         #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().catch_gap_mm, value_parser = non_negative)]
@@ -175,8 +184,13 @@ enum Command {
     /// edge, where it first left the plan, the Monte Carlo success rate with its 95% confidence
     /// interval and the failure modes, and writes a JSON report.
     ///
-    /// Exit codes: 0 the nominal run succeeded (and the rate meets --min-success), 1 bad input,
-    /// 2 usage error, 3 the plan fails in the nominal world or below --min-success.
+    /// The plan is first re-checked against the task it echoes: every step certified again from
+    /// the file's exact data, and the trajectory compared with the one the steps give; a
+    /// broken or edited plan, or one for another task, is refused.
+    ///
+    /// Exit codes: 0 the nominal run succeeded (and the rate meets --min-success), 1 bad input
+    /// (a plan file that does not hold included), 2 usage error, 3 the plan fails in the
+    /// nominal world or below --min-success.
     Verify {
         /// The plan file (from `twopalm plan`).
         plan: PathBuf,
@@ -207,6 +221,11 @@ enum Command {
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
+        /// Execute the trajectory without first re-checking the plan against its task
+        /// (re-certifying every step from the file's exact data): for hand-made trajectories
+        /// that no planner certified.
+        #[arg(long)]
+        unchecked: bool,
     },
     /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
     /// file's JSON), appending one result line per task to the output as it finishes: its
@@ -297,27 +316,46 @@ enum Command {
     },
 }
 
-/// Parses an angle in degrees: a finite number (`nan` and `inf` parse as f64 but name no
-/// angle).
-fn degrees(s: &str) -> Result<f64, String> {
-    let deg: f64 = s
+/// Parses a finite number (`nan` and `inf` parse as f64 but name no number).
+fn finite(s: &str) -> Result<f64, String> {
+    let x: f64 = s
         .trim()
         .parse()
-        .map_err(|_| format!("`{s}` is not a number of degrees"))?;
-    if deg.is_finite() {
+        .map_err(|_| format!("`{s}` is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not a finite number"))
+    }
+}
+
+/// Parses an angle in degrees: a finite number within ±[`MAX_ANGLE_DEG`].
+fn degrees(s: &str) -> Result<f64, String> {
+    let deg = finite(s).map_err(|_| format!("`{s}` is not a finite number of degrees"))?;
+    if deg.abs() <= MAX_ANGLE_DEG as f64 {
         Ok(deg)
     } else {
-        Err(format!("`{s}` is not a finite angle"))
+        Err(format!("`{s}` is beyond ±{MAX_ANGLE_DEG}°"))
     }
 }
 
 /// Parses a finite number that is not negative.
 fn non_negative(s: &str) -> Result<f64, String> {
-    let x = degrees(s).map_err(|_| format!("`{s}` is not a finite number"))?;
+    let x = finite(s)?;
     if x >= 0.0 {
         Ok(x)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+/// Parses a finite number above zero.
+fn positive(s: &str) -> Result<f64, String> {
+    let x = non_negative(s)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not above zero"))
     }
 }
 
@@ -486,6 +524,7 @@ pub(crate) fn main() -> ExitCode {
             com_sigma_mm,
             squeeze_mm,
             min_success,
+            unchecked,
         } => {
             let req = verify::Request {
                 plan,
@@ -500,6 +539,7 @@ pub(crate) fn main() -> ExitCode {
                 },
                 squeeze_mm,
                 min_success,
+                unchecked,
             };
             match verify::run(&req) {
                 Err(e @ verify::Failure::Falls(_)) => return answer_no(e),
@@ -512,6 +552,8 @@ pub(crate) fn main() -> ExitCode {
             svg,
             html,
             max_expansions,
+            time_budget_s,
+            memory_budget_mb,
             catch_gap_mm,
             slice_spacing_deg,
             heuristic_weight,
@@ -527,6 +569,8 @@ pub(crate) fn main() -> ExitCode {
                 unambiguous,
                 slide_cost,
                 max_expansions,
+                time_budget_s,
+                memory_budget_mb,
                 catch_gap_mm,
                 slice_spacing_deg,
                 heuristic_weight,
