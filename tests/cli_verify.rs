@@ -173,7 +173,8 @@ fn piped_there_is_no_progress_bar_and_verbose_logs_each_trial() {
     let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
     let run = |extra: &[&str]| {
         std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
-            .args(["verify", &plan, "--trials", "4"])
+            // The hand-made plan has no certificates to re-check.
+            .args(["verify", &plan, "--trials", "4", "--unchecked"])
             .args(extra)
             .output()
             .unwrap()
