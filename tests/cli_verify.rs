@@ -18,17 +18,20 @@ fn verify_reports_a_plan_that_works_and_the_report_is_reproducible() {
     let dir = scratch("works");
     let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
     let report = dir.join("r.json").display().to_string();
-    let out = twopalm(&[
-        "verify",
-        &plan,
-        "--unchecked",
-        "--trials",
-        "8",
-        "--seed",
-        "3",
-        "--report",
-        &report,
-    ]);
+    let run = || {
+        twopalm(&[
+            "verify",
+            &plan,
+            "--unchecked",
+            "--trials",
+            "8",
+            "--seed",
+            "3",
+            "--report",
+            &report,
+        ])
+    };
+    let out = run();
     assert!(
         out.contains("nominal world: the part ends on its goal edge"),
         "{out}"
@@ -41,17 +44,7 @@ fn verify_reports_a_plan_that_works_and_the_report_is_reproducible() {
     assert_eq!(json["nominal"]["success"], true);
     assert_eq!(json["monte_carlo"]["trials"], 8);
     assert_eq!(json["monte_carlo"]["results"].as_array().unwrap().len(), 8);
-    twopalm(&[
-        "verify",
-        &plan,
-        "--unchecked",
-        "--trials",
-        "8",
-        "--seed",
-        "3",
-        "--report",
-        &report,
-    ]);
+    run();
     assert_eq!(std::fs::read_to_string(&report).unwrap(), first);
     // The default report goes beside the plan.
     twopalm(&["verify", &plan, "--unchecked", "--trials", "1"]);
