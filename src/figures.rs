@@ -461,13 +461,7 @@ pub fn snapshots(r: &Section5Run) -> Vec<Snapshot> {
     let Some(start) = r.samples.first() else {
         return Vec::new();
     };
-    SNAPSHOT_TIMES_S
-        .iter()
-        .filter_map(|&t| {
-            r.samples
-                .iter()
-                .min_by(|a, b| (a.t_s - t).abs().total_cmp(&(b.t_s - t).abs()))
-        })
+    nearest(&r.samples, &SNAPSHOT_TIMES_S, |s| s.t_s)
         .map(|s| Snapshot {
             t_s: s.t_s,
             com_mm: [s.part.x_mm - start.part.x_mm, s.part.y_mm - start.part.y_mm],
@@ -734,15 +728,22 @@ pub fn paper_data() -> Result<PaperData, FigureError> {
     })
 }
 
+/// For each of `times`, the sample nearest it (none if there are no samples).
+fn nearest<'a, S>(
+    samples: &'a [S],
+    times: &'a [f64],
+    t_s: impl Fn(&S) -> f64 + 'a,
+) -> impl Iterator<Item = &'a S> + 'a {
+    times.iter().filter_map(move |&t| {
+        samples
+            .iter()
+            .min_by(|a, b| (t_s(a) - t).abs().total_cmp(&(t_s(b) - t).abs()))
+    })
+}
+
 /// The frames of a flip run drawn at [`FLIP_TIMES_S`]: the samples nearest those times.
 pub fn flip_frames(run: &FlipRun) -> Vec<FlipFrame> {
-    FLIP_TIMES_S
-        .iter()
-        .filter_map(|&t| {
-            run.samples
-                .iter()
-                .min_by(|a, b| (a.t_s - t).abs().total_cmp(&(b.t_s - t).abs()))
-        })
+    nearest(&run.samples, &FLIP_TIMES_S, |s| s.t_s)
         .map(|s| FlipFrame {
             t_s: s.t_s,
             palm: [s.palm.x_mm, s.palm.y_mm, s.palm.angle_deg],
