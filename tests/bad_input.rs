@@ -501,12 +501,19 @@ fn first_step(plan: &Value, kind: &str, cuts: bool) -> usize {
         .unwrap_or_else(|| panic!("the plan has no {kind} step to edit"))
 }
 
-/// Edits the good plan and expects `verify` to refuse it naming `field` with one of `reasons`.
+/// Edits the good plan and expects every command that executes or compiles a plan file
+/// (`verify`, `zebra`, `animate`) to refuse it naming `field` with one of `reasons`.
 fn bad_plan(name: &str, edit: impl Fn(&mut Value), field: &str, reasons: &str) {
     let mut plan = good_plan().clone();
     edit(&mut plan);
     let path = write_plan(name, &plan.to_string());
-    assert_refused(&["verify", &path, "--trials", "1"], field, reasons);
+    for command in [
+        &["verify", &path, "--trials", "1"][..],
+        &["zebra", &path, "-o", "/dev/null"],
+        &["animate", &path, "-o", "/dev/null"],
+    ] {
+        assert_refused(command, field, reasons);
+    }
 }
 
 #[test]
@@ -744,11 +751,9 @@ fn plans_for_another_task_are_refused() {
     );
     // A hand-made trajectory that no planner certified is refused unless asked for.
     let path = write_plan("hand_made", &common::block_plan(0.0).to_string());
-    assert_refused(
-        &["verify", &path, "--trials", "1"],
-        "task.goal_edge",
-        "equals start_edge",
-    );
+    for command in ["verify", "zebra", "animate"] {
+        assert_refused(&[command, &path], "task.goal_edge", "equals start_edge");
+    }
 }
 
 #[test]

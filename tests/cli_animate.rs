@@ -22,7 +22,7 @@ fn data(html: &str) -> serde_json::Value {
 fn the_viewer_is_one_self_contained_file_with_the_plan_in_it() {
     let dir = scratch("plain");
     let plan = plan_file(&dir, "block.plan.json", &block_plan(30.0).to_string());
-    let out = twopalm(&["animate", &plan]);
+    let out = twopalm(&["animate", &plan, "--unchecked"]);
     assert!(out.starts_with("wrote "), "{out}");
     assert!(out.contains("block: 1 steps, 21 samples"), "{out}");
     // The default goes beside the plan.
@@ -75,7 +75,7 @@ fn the_viewer_is_one_self_contained_file_with_the_plan_in_it() {
     assert_eq!(d["contact"][0][1], -1);
     // Same plan, same file.
     let again = dir.join("again.html").display().to_string();
-    twopalm(&["animate", &plan, "-o", &again]);
+    twopalm(&["animate", &plan, "--unchecked", "-o", &again]);
     assert_eq!(std::fs::read_to_string(&again).unwrap(), html);
 }
 
@@ -84,7 +84,14 @@ fn with_simulate_the_engine_part_is_drawn_beside_the_planned_one() {
     let dir = scratch("simulate");
     let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
     let html_path = dir.join("sub/viewer.html").display().to_string();
-    let out = twopalm(&["animate", &plan, "-o", &html_path, "--simulate"]);
+    let out = twopalm(&[
+        "animate",
+        &plan,
+        "--unchecked",
+        "-o",
+        &html_path,
+        "--simulate",
+    ]);
     assert!(
         out.contains("simulated in rapier2d-f64, nominal world: the part ends on its goal edge"),
         "{out}"
@@ -93,7 +100,15 @@ fn with_simulate_the_engine_part_is_drawn_beside_the_planned_one() {
     assert!(html.contains(r#"<g id="sim""#));
     // -vv logs the executor's work: each step, and how the execution ended.
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(["animate", &plan, "-o", &html_path, "--simulate", "-vv"])
+        .args([
+            "animate",
+            &plan,
+            "--unchecked",
+            "-o",
+            &html_path,
+            "--simulate",
+            "-vv",
+        ])
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -120,7 +135,7 @@ fn a_description_cannot_end_the_script_early() {
     let mut plan = block_plan(0.0);
     plan["steps"][0]["description"] = "</script><b>bold</b> & more".into();
     let plan = plan_file(&dir, "x.plan.json", &plan.to_string());
-    twopalm(&["animate", &plan]);
+    twopalm(&["animate", &plan, "--unchecked"]);
     let html = std::fs::read_to_string(dir.join("x.html")).unwrap();
     assert_eq!(html.matches("</script>").count(), 1);
     assert!(html.contains("&lt;/script&gt;&lt;b&gt;bold&lt;/b&gt; &amp; more"));
@@ -140,15 +155,18 @@ fn bad_plan_files_get_a_clear_error() {
     let mut plan = block_plan(0.0);
     plan["task"]["palm_length_mm"][1] = "x".into();
     let bad = plan_file(&dir, "bad.plan.json", &plan.to_string());
-    let err = twopalm_fails(&["animate", &bad], 1);
+    let err = twopalm_fails(&["animate", &bad, "--unchecked"], 1);
     assert!(err.contains("task.palm_length_mm[1]"), "{err}");
     let mut plan = block_plan(0.0);
     plan["trajectory"][3]["part"]["x_mm"] = 1e9.into();
     let far = plan_file(&dir, "far.plan.json", &plan.to_string());
-    let err = twopalm_fails(&["animate", &far, "--simulate"], 1);
+    let err = twopalm_fails(&["animate", &far, "--unchecked", "--simulate"], 1);
     assert!(err.contains("trajectory[3].part"), "{err}");
     // An output that cannot be written.
     let ok = plan_file(&dir, "ok.plan.json", &block_plan(0.0).to_string());
-    let err = twopalm_fails(&["animate", &ok, "-o", "/proc/twopalm/x.html"], 1);
+    let err = twopalm_fails(
+        &["animate", &ok, "--unchecked", "-o", "/proc/twopalm/x.html"],
+        1,
+    );
     assert!(err.contains("cannot write"), "{err}");
 }

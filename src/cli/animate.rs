@@ -9,7 +9,7 @@ use twopalm::sim::{execute, ExecuteError, ExecuteOptions, Perturbation};
 
 /// What `animate` was asked for.
 pub(crate) struct Request {
-    pub(crate) plan: PathBuf,
+    pub(crate) input: super::PlanInput,
     pub(crate) out: Option<PathBuf>,
     pub(crate) simulate: bool,
 }
@@ -37,11 +37,11 @@ pub(crate) fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), Exec
 /// Writes the viewer. Every failure is bad input or an unwritable output (exit 1): the plan
 /// file's errors name the field, as `verify`'s do.
 pub(crate) fn run(req: &Request) -> Result<(), Box<dyn std::error::Error>> {
-    let plan = PlanFile::load(&req.plan)?;
+    let plan = req.input.load()?;
     let out = req
         .out
         .clone()
-        .unwrap_or_else(|| super::beside(&req.plan, "html"));
+        .unwrap_or_else(|| super::beside(&req.input.plan, "html"));
     let (poses, outcome) = if req.simulate {
         let (poses, outcome) = simulated(&plan)?;
         (

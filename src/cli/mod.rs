@@ -20,8 +20,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use twopalm::search::PlanOptions;
+use twopalm::search::{PlanFile, PlanOptions};
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
+use twopalm::task::TaskError;
 use twopalm::task::MAX_ANGLE_DEG;
 
 /// Certified nonprehensile two-palm manipulation.
@@ -192,8 +193,8 @@ enum Command {
     /// (a plan file that does not hold included), 2 usage error, 3 the plan fails in the
     /// nominal world or below --min-success.
     Verify {
-        /// The plan file (from `twopalm plan`).
-        plan: PathBuf,
+        #[command(flatten)]
+        input: PlanInput,
         /// How many perturbed trials to run (in parallel over the cores).
         #[arg(long, default_value_t = 100)]
         trials: usize,
@@ -221,11 +222,6 @@ enum Command {
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
-        /// Execute the trajectory without first re-checking the plan against its task
-        /// (re-certifying every step from the file's exact data): for hand-made trajectories
-        /// that no planner certified.
-        #[arg(long)]
-        unchecked: bool,
     },
     /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
     /// file's JSON), appending one result line per task to the output as it finishes: its
@@ -298,8 +294,8 @@ enum Command {
     /// script, no external files, works offline) that plays the plan, with play and pause, a
     /// time slider and the label of the step under way.
     Animate {
-        /// The plan file (from `twopalm plan`).
-        plan: PathBuf,
+        #[command(flatten)]
+        input: PlanInput,
         /// Where to write the viewer [default: NAME.html beside the plan].
         #[arg(short, long)]
         out: Option<PathBuf>,
@@ -379,6 +375,30 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
         std::fs::create_dir_all(dir).map_err(fail)?;
     }
     std::fs::write(path, text).map_err(fail)
+}
+
+/// A plan file to read, re-checked against the task it echoes unless asked otherwise: every
+/// stage that executes or compiles a plan file reads it through this.
+#[derive(Debug, clap::Args)]
+pub(crate) struct PlanInput {
+    /// The plan file (from `twopalm plan`).
+    pub(crate) plan: PathBuf,
+    /// Use the plan without first re-checking it against its task (re-certifying every step
+    /// from the file's exact data and comparing its trajectory with the one the steps give):
+    /// for hand-made trajectories that no planner certified.
+    #[arg(long)]
+    pub(crate) unchecked: bool,
+}
+
+impl PlanInput {
+    /// The plan file, validated, and re-checked unless `--unchecked`.
+    pub(crate) fn load(&self) -> Result<PlanFile, TaskError> {
+        if self.unchecked {
+            PlanFile::load(&self.plan)
+        } else {
+            PlanFile::load_checked(&self.plan)
+        }
+    }
 }
 
 /// The path beside `file` with the same name and another suffix: `figure3.plan.json` gives
@@ -479,11 +499,11 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Animate {
-            plan,
+            input,
             out,
             simulate,
         } => animate::run(&animate::Request {
-            plan,
+            input,
             out,
             simulate,
         }),
@@ -514,7 +534,7 @@ pub(crate) fn main() -> ExitCode {
         },
         Command::Figures { out } => figures::run(&out).map_err(Into::into),
         Command::Verify {
-            plan,
+            input,
             trials,
             seed,
             report,
@@ -524,10 +544,9 @@ pub(crate) fn main() -> ExitCode {
             com_sigma_mm,
             squeeze_mm,
             min_success,
-            unchecked,
         } => {
             let req = verify::Request {
-                plan,
+                input,
                 trials,
                 seed,
                 report,
@@ -539,7 +558,6 @@ pub(crate) fn main() -> ExitCode {
                 },
                 squeeze_mm,
                 min_success,
-                unchecked,
             };
             match verify::run(&req) {
                 Err(e @ verify::Failure::Falls(_)) => return answer_no(e),

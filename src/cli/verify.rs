@@ -6,7 +6,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use serde::Serialize;
-use twopalm::search::PlanFile;
 use twopalm::sim::{
     execute, monte_carlo, Deviation, EngineSettings, ExecuteError, ExecuteOptions, Perturbation,
     PerturbationModel, Study,
@@ -18,15 +17,13 @@ const REPORT_FORMAT: &str = "twopalm-verify/1";
 
 /// What `verify` was asked for.
 pub(crate) struct Request {
-    pub(crate) plan: PathBuf,
+    pub(crate) input: super::PlanInput,
     pub(crate) trials: usize,
     pub(crate) seed: u64,
     pub(crate) report: Option<PathBuf>,
     pub(crate) model: PerturbationModel,
     pub(crate) squeeze_mm: f64,
     pub(crate) min_success: Option<f64>,
-    /// Skip re-checking the plan against its task.
-    pub(crate) unchecked: bool,
 }
 
 /// Why `verify` failed.
@@ -82,7 +79,7 @@ fn percent(x: f64) -> String {
 fn report_path(req: &Request) -> PathBuf {
     req.report
         .clone()
-        .unwrap_or_else(|| super::beside(&req.plan, "verify.json"))
+        .unwrap_or_else(|| super::beside(&req.input.plan, "verify.json"))
 }
 
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
@@ -93,11 +90,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             req.squeeze_mm
         )));
     }
-    let plan = if req.unchecked {
-        PlanFile::load(&req.plan)?
-    } else {
-        PlanFile::load_checked(&req.plan)?
-    };
+    let plan = req.input.load()?;
     let options = ExecuteOptions {
         squeeze_mm: req.squeeze_mm,
         ..ExecuteOptions::default()
@@ -107,14 +100,14 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let mut text = format!(
         "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
          {} solver iterations, squeeze {} mm\n",
-        req.plan.display(),
+        req.input.plan.display(),
         plan.task.name,
         plan.steps.len(),
         e.dt_s * 1e3,
         e.solver_iterations,
         options.squeeze_mm,
     );
-    text.push_str(if req.unchecked {
+    text.push_str(if req.input.unchecked {
         "  not re-checked against its task (--unchecked)\n"
     } else {
         "  re-checked: every step holds for its task, certified again from the file's exact data\n"
@@ -188,7 +181,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let path = report_path(req);
     let report = Report {
         format: REPORT_FORMAT,
-        plan: req.plan.display().to_string(),
+        plan: req.input.plan.display().to_string(),
         task: &plan.task.name,
         engine: &options.engine,
         settle_s: options.settle_s,

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use num_rational::BigRational;
 use twopalm::algebra::to_f64;
-use twopalm::search::PlanFile;
 use twopalm::task::TaskError;
 use twopalm::zebra::{compile, CompileError, Device, FourDof, PalmPath, ZebraCell};
 
@@ -23,8 +22,8 @@ pub(crate) enum DeviceChoice {
 /// What `zebra` was asked for.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Request {
-    /// The plan file (from `twopalm plan`).
-    pub(crate) plan: PathBuf,
+    #[command(flatten)]
+    pub(crate) input: super::PlanInput,
     /// Where to write the joint trajectory (JSON) [default: NAME.joints.json beside the plan].
     #[arg(short, long)]
     pub(crate) out: Option<PathBuf>,
@@ -62,14 +61,14 @@ pub(crate) enum Failure {
 }
 
 pub(crate) fn run(req: &Request) -> Result<(), Failure> {
-    let plan = PlanFile::load(&req.plan)?;
+    let plan = req.input.load()?;
     let device = match (req.device, &req.model) {
         (DeviceChoice::Zebra, None) => Device::Zebra(Box::new(ZebraCell::default_cell())),
         (DeviceChoice::Zebra, Some(m)) => Device::Zebra(Box::new(ZebraCell::load(m)?)),
         (DeviceChoice::FourDof, None) => Device::FourDof(Box::new(FourDof::default_device())),
         (DeviceChoice::FourDof, Some(m)) => Device::FourDof(Box::new(FourDof::load(m)?)),
     };
-    // PlanFile::load has checked that these are exact positive numbers.
+    // Loading the plan file has checked that these are exact positive numbers.
     let palm_length_mm = plan.task.palm_length_mm.each_ref().map(|t| {
         t.parse::<BigRational>()
             .map(|x| to_f64(&x))
@@ -81,7 +80,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     let out = req
         .out
         .clone()
-        .unwrap_or_else(|| super::beside(&req.plan, "joints.json"));
+        .unwrap_or_else(|| super::beside(&req.input.plan, "joints.json"));
     super::write_output(&out, &trajectory.to_json())?;
     let mut wrote = vec![out.display().to_string()];
     if let Some(p) = &req.yaml {

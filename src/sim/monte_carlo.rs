@@ -52,6 +52,24 @@ impl PerturbationModel {
         }
     }
 
+    /// Every deviation multiplied by `k`: the one-parameter family a robustness study sweeps,
+    /// from the nominal world (`k = 0`) through the defaults (`k = 1`).
+    ///
+    /// ```
+    /// use twopalm::sim::PerturbationModel;
+    /// let half = PerturbationModel::default().scaled(0.5);
+    /// assert_eq!(half.palm_angle_sigma_deg, 0.25);
+    /// assert_eq!(PerturbationModel::default().scaled(0.0), PerturbationModel::none());
+    /// ```
+    pub fn scaled(&self, k: f64) -> PerturbationModel {
+        PerturbationModel {
+            palm_position_sigma_mm: k * self.palm_position_sigma_mm,
+            palm_angle_sigma_deg: k * self.palm_angle_sigma_deg,
+            friction_spread: k * self.friction_spread,
+            com_sigma_mm: k * self.com_sigma_mm,
+        }
+    }
+
     /// Checks that every parameter is finite and not negative, and the spread below 1.
     pub fn validate(&self) -> Result<(), String> {
         let fields = [
