@@ -5,7 +5,10 @@
 //!
 //! ```text
 //! cargo run --release --example robustness -- PLAN... [--trials N] [--seed S] [--scales a,b,..]
+//!     [--no-alone]
 //! ```
+//!
+//! `--no-alone` skips the runs with one perturbation at a time.
 //!
 //! A plan that fails in the nominal world is below 95% at every perturbation, so its sweep is
 //! skipped. The sweep stops after two scales in a row fall below 95%: larger ones only cost time.
@@ -21,6 +24,7 @@ struct Args {
     trials: usize,
     seed: u64,
     scales: Vec<f64>,
+    alone: bool,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -29,6 +33,7 @@ fn parse_args() -> Result<Args, String> {
         trials: 50,
         seed: 1,
         scales: vec![0.0625, 0.125, 0.25, 0.5, 1.0],
+        alone: true,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -58,6 +63,7 @@ fn parse_args() -> Result<Args, String> {
                     })
                     .collect::<Result<_, _>>()?;
             }
+            "--no-alone" => args.alone = false,
             _ if a.starts_with('-') => return Err(format!("unknown option {a}")),
             _ => args.plans.push(a.into()),
         }
@@ -127,6 +133,9 @@ fn main() {
             if below == 2 {
                 break;
             }
+        }
+        if !args.alone {
+            continue;
         }
         let none = PerturbationModel::none();
         let alone = [
