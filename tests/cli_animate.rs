@@ -84,14 +84,15 @@ fn with_simulate_the_engine_part_is_drawn_beside_the_planned_one() {
     let dir = scratch("simulate");
     let plan = plan_file(&dir, "block.plan.json", &block_plan(0.0).to_string());
     let html_path = dir.join("sub/viewer.html").display().to_string();
-    let out = twopalm(&[
+    let args = [
         "animate",
         &plan,
         "--unchecked",
         "-o",
         &html_path,
         "--simulate",
-    ]);
+    ];
+    let out = twopalm(&args);
     assert!(
         out.contains("simulated in rapier2d-f64, nominal world: the part ends on its goal edge"),
         "{out}"
@@ -100,15 +101,8 @@ fn with_simulate_the_engine_part_is_drawn_beside_the_planned_one() {
     assert!(html.contains(r#"<g id="sim""#));
     // -vv logs the executor's work: each step, and how the execution ended.
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args([
-            "animate",
-            &plan,
-            "--unchecked",
-            "-o",
-            &html_path,
-            "--simulate",
-            "-vv",
-        ])
+        .args(args)
+        .arg("-vv")
         .output()
         .unwrap();
     assert!(out.status.success());
