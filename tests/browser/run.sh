@@ -13,7 +13,7 @@ if [ $# -ge 2 ]; then
     html="$(realpath "$1")"
     plan="$(realpath "$2")"
 else
-    (cd "$root" && cargo run --release --quiet -- plan -o "$out/figure3.plan.json" \
+    (cd "$root" && cargo run --quiet -- plan -o "$out/figure3.plan.json" \
         --svg "$out/figure3.filmstrip.svg" >/dev/null)
     html="$out/figure3.html"
     plan="$out/figure3.plan.json"
@@ -26,6 +26,6 @@ fi
 (cd "$here" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 node "$here/viewer.test.mjs" "$html" "$plan" "$out/viewer.png"
 # The same plan with the engine's part beside the planned one.
-(cd "$root" && cargo run --release --quiet -- animate "$plan" -o "$out/simulated.html" \
+(cd "$root" && cargo run --quiet -- animate "$plan" -o "$out/simulated.html" \
     --simulate >/dev/null)
 node "$here/viewer.test.mjs" "$out/simulated.html" "$plan" "$out/viewer-simulated.png"
