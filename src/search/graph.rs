@@ -17,7 +17,7 @@ use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
 use super::events::SliceStack;
-use super::motion::{Certificate, Certifier, Config, Motion, MotionKind, Rejection};
+use super::motion::{Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection};
 
 /// A node: region `region` of slice `slice`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -110,8 +110,14 @@ impl RegionGraph {
             graph,
             nodes,
         };
+        // One cache for every motion of the graph: the walks of one strip's cells share
+        // their lines, and many walks pass the same pieces.
+        let cache = MotionCache::new(task);
         for i in 0..g.stack.len() {
-            let edges = g.regrip_edges(i)?.into_iter().chain(g.rotation_edges(i)?);
+            let edges = g
+                .regrip_edges(&cache, i)?
+                .into_iter()
+                .chain(g.rotation_edges(&cache, i)?);
             for (a, b, e) in edges.collect::<Vec<_>>() {
                 g.graph.add_edge(a, b, e);
             }
@@ -139,8 +145,7 @@ impl RegionGraph {
     }
 
     /// The REGRIP edges out of slice `i`'s regions.
-    fn regrip_edges(&self, i: usize) -> Result<Vec<Edge>, GraphError> {
-        let task = self.stack.task().clone();
+    fn regrip_edges(&self, cache: &MotionCache, i: usize) -> Result<Vec<Edge>, GraphError> {
         // One scene for the slice: its boundary sets are computed once for all the walks.
         let scene = self.slice(i).scene().clone();
         let mut edges = Vec::new();
@@ -150,7 +155,7 @@ impl RegionGraph {
             };
             let start = sample_config(self.slice(i), region);
             // The four turns from one sample point share their roots.
-            let certifier = Certifier::new(&task, &scene, &start)?;
+            let certifier = Certifier::new(cache, &scene, &start)?;
             for palm in 0..2 {
                 for ccw in [true, false] {
                     let walked = certifier.walk(MotionKind::Regrip { palm }, ccw)?;
@@ -191,8 +196,7 @@ impl RegionGraph {
 
     /// The ROTATE edges from slice `i`'s regions into its neighbours (rotations the mechanics
     /// refuses give none).
-    fn rotation_edges(&self, i: usize) -> Result<Vec<Edge>, GraphError> {
-        let task = self.stack.task().clone();
+    fn rotation_edges(&self, cache: &MotionCache, i: usize) -> Result<Vec<Edge>, GraphError> {
         let scene = self.slice(i).scene().clone();
         let n = self.stack.len();
         let mut edges = Vec::new();
@@ -202,7 +206,7 @@ impl RegionGraph {
             };
             let start = sample_config(self.slice(i), region);
             // Both rotations from one sample point share their roots.
-            let certifier = Certifier::new(&task, &scene, &start)?;
+            let certifier = Certifier::new(cache, &scene, &start)?;
             for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
                 if j == i {
                     continue;

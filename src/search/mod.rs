@@ -23,7 +23,7 @@ pub use file::{
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
     certify, certify_with, check, limit, walk, walk_with, Certificate, Certifier, Config, Motion,
-    MotionKind, Piece, Rejection, Walk,
+    MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
     check_plan, keeps_margin, plan, plan_judged, AcceptAll, Limit, Plan, PlanError, PlanOptions,

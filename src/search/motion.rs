@@ -16,6 +16,9 @@
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::fmt;
+use std::rc::Rc;
+
+use num_rational::BigRational;
 
 use serde::Serialize;
 
@@ -225,67 +228,126 @@ impl Motion {
     }
 }
 
-/// What the checks need: the task and a scene of it at the motion's start (orientation and
-/// palm angles), whose boundary sets are computed once and shared.
-struct Ctx<'a> {
+/// Exact answers that every certificate of one task shares, keyed by exact rational values:
+/// the static outcome at a configuration, and every root on the circle of a vertex pair's
+/// boundary polynomials along a line of motions (a rotation at fixed palm angles, or one
+/// palm turning at a fixed orientation and other palm angle). Motions from many starts meet
+/// the same lines and the same piece samples: a search reaches a configuration by a REGRIP
+/// or a ROTATE and then walks on along the same line, and the cells of one strip of a slice
+/// share their φ₁. The answers are the ones a fresh computation gives, so sharing them
+/// changes no certificate.
+pub struct MotionCache<'a> {
     task: &'a Task,
-    base: Scene,
-    /// Every root on the whole circle of each vertex pair's boundary polynomials, restricted
-    /// to a motion of each kind from the start: motions from one start share them.
-    roots: RefCell<HashMap<RootsKey, Vec<Angle>>>,
+    outcomes: RefCell<HashMap<ConfigKey, Outcome>>,
+    roots: RefCell<HashMap<LineKey, Rc<[Angle]>>>,
 }
 
-/// A kind of motion and a vertex pair.
-type RootsKey = (MotionKind, (usize, usize));
+/// The static label and the contacts at a configuration.
+type Outcome = (StaticLabel, Vec<ContactKind>);
+
+/// An angle with a rational tan-half, as a hash key: the tan-half, `None` at 180°.
+type AngleKey = Option<BigRational>;
+
+/// A configuration `(θ, φ₁, φ₂)` with rational tan-halves.
+type ConfigKey = [AngleKey; 3];
+
+/// A kind of motion, a vertex pair, and the coordinates the motion keeps fixed: `(φ₁, φ₂)` for
+/// a rotation, `(θ, φ of the other palm)` for a REGRIP.
+type LineKey = (MotionKind, (usize, usize), [AngleKey; 2]);
+
+fn angle_key(a: &Angle) -> Option<AngleKey> {
+    a.projective_rational_tan_half().map(|t| t.cloned())
+}
+
+impl<'a> MotionCache<'a> {
+    /// An empty cache for the motions of `task`.
+    pub fn new(task: &'a Task) -> MotionCache<'a> {
+        MotionCache {
+            task,
+            outcomes: RefCell::default(),
+            roots: RefCell::default(),
+        }
+    }
+
+    /// The task.
+    pub fn task(&self) -> &'a Task {
+        self.task
+    }
+
+    /// The static label and the contacts at a configuration, decided exactly once per
+    /// configuration (configurations with an irrational angle are decided every time).
+    pub fn outcome(&self, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
+        self.outcome_in(None, c)
+    }
+
+    /// [`MotionCache::outcome`]; `base`, a scene of the task, saves building one when it is at
+    /// the configuration's orientation.
+    fn outcome_in(&self, base: Option<&Scene>, c: &Config) -> Result<Outcome, Rejection> {
+        let key: Option<ConfigKey> = match [&c.theta, &c.phi[0], &c.phi[1]].map(angle_key) {
+            [Some(t), Some(p1), Some(p2)] => Some([t, p1, p2]),
+            _ => None,
+        };
+        if let Some(hit) = key.as_ref().and_then(|k| self.outcomes.borrow().get(k).cloned()) {
+            return Ok(hit);
+        }
+        let scene = match base.filter(|b| b.theta() == &c.theta) {
+            Some(b) => b.with_phis(&c.phi),
+            None => Scene::two_palms(
+                self.task,
+                c.theta.clone(),
+                c.phi[0].clone(),
+                c.phi[1].clone(),
+            ),
+        }
+        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+        let out = scene.static_outcome::<ExactKernel>();
+        let out = (out.label(), out.contacts);
+        if let Some(k) = key {
+            self.outcomes.borrow_mut().insert(k, out.clone());
+        }
+        Ok(out)
+    }
+}
+
+/// What the checks need: the task's cache and a scene of it at the motion's start
+/// (orientation and palm angles), whose boundary sets are computed once and shared.
+struct Ctx<'a> {
+    cache: &'a MotionCache<'a>,
+    base: Scene,
+}
 
 impl<'a> Ctx<'a> {
-    fn new(task: &'a Task, start: &Config) -> Result<Ctx<'a>, Rejection> {
+    fn new(cache: &'a MotionCache<'a>, start: &Config) -> Result<Ctx<'a>, Rejection> {
         let base = Scene::two_palms(
-            task,
+            cache.task,
             start.theta.clone(),
             start.phi[0].clone(),
             start.phi[1].clone(),
         )
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        Ok(Ctx {
-            task,
-            base,
-            roots: RefCell::default(),
-        })
+        Ok(Ctx { cache, base })
     }
 
     /// A context sharing the cached boundary sets of `scene` when it is at the start's
     /// orientation. The base takes the start's palm angles either way: a rotation's cuts
     /// depend on them.
-    fn sharing(task: &'a Task, scene: &Scene, start: &Config) -> Result<Ctx<'a>, Rejection> {
+    fn sharing(
+        cache: &'a MotionCache<'a>,
+        scene: &Scene,
+        start: &Config,
+    ) -> Result<Ctx<'a>, Rejection> {
         if scene.theta() != &start.theta {
-            return Ctx::new(task, start);
+            return Ctx::new(cache, start);
         }
         let base = scene
             .with_phis(&start.phi)
             .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        Ok(Ctx {
-            task,
-            base,
-            roots: RefCell::default(),
-        })
+        Ok(Ctx { cache, base })
     }
 
     /// The static outcome at a configuration.
-    fn outcome_at(&self, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-        let scene = if &c.theta == self.base.theta() {
-            self.base.with_phis(&c.phi)
-        } else {
-            Scene::two_palms(
-                self.task,
-                c.theta.clone(),
-                c.phi[0].clone(),
-                c.phi[1].clone(),
-            )
-        }
-        .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        let out = scene.static_outcome::<ExactKernel>();
-        Ok((out.label(), out.contacts))
+    fn outcome_at(&self, c: &Config) -> Result<Outcome, Rejection> {
+        self.cache.outcome_in(Some(&self.base), c)
     }
 }
 
@@ -307,22 +369,55 @@ fn pair_cuts(
     from: &Angle,
     to: &Angle,
 ) -> Result<Vec<Angle>, Rejection> {
-    let key = (m.kind, (a, b));
-    if !ctx.roots.borrow().contains_key(&key) {
-        let all = pair_roots(ctx, m, (a, b))?;
-        ctx.roots.borrow_mut().insert(key, all);
-    }
-    let cache = ctx.roots.borrow();
-    let mut out: Vec<Angle> = cache[&key]
-        .iter()
-        .filter(|r| m.passes_between(from, r, to))
-        .cloned()
-        .collect();
-    crate::arrangement::sort_along(&mut out, from);
-    if !m.ccw {
+    let all = pair_roots_cached(ctx, m, (a, b))?;
+    Ok(if m.ccw {
+        ccw_arc(&all, from, to)
+    } else {
+        let mut out = ccw_arc(&all, to, from);
         out.reverse();
+        out
+    })
+}
+
+/// The angles of `sorted` (sorted around the circle from 0°, without repeats) strictly inside
+/// the counter-clockwise arc from `from` to `to` (the whole circle but `from` when they are
+/// equal), in counter-clockwise order from `from`: two binary searches instead of a test and a
+/// sort of every angle.
+fn ccw_arc(sorted: &[Angle], from: &Angle, to: &Angle) -> Vec<Angle> {
+    use std::cmp::Ordering::Greater;
+    let after_from = sorted.partition_point(|r| r.cmp_from_zero(from) != Greater);
+    let before_to = sorted.partition_point(|r| r.cmp_from_zero(to).is_lt());
+    if from.cmp_from_zero(to).is_lt() {
+        sorted[after_from..before_to].to_vec()
+    } else {
+        // The arc passes 0°.
+        [&sorted[after_from..], &sorted[..before_to]].concat()
     }
-    Ok(out)
+}
+
+/// [`pair_roots`], looked up in the task's cache by the line the motion runs along.
+fn pair_roots_cached(
+    ctx: &Ctx,
+    m: &Motion,
+    (a, b): (usize, usize),
+) -> Result<Rc<[Angle]>, Rejection> {
+    let s = &m.start;
+    let fixed = match m.kind {
+        MotionKind::Rotate => [&s.phi[0], &s.phi[1]],
+        MotionKind::Regrip { palm } => [&s.theta, &s.phi[1 - palm]],
+    }
+    .map(angle_key);
+    let key = match fixed {
+        [Some(x), Some(y)] => (m.kind, (a, b), [x, y]),
+        // An irrational fixed coordinate: no line to share.
+        _ => return Ok(pair_roots(ctx, m, (a, b))?.into()),
+    };
+    if let Some(hit) = ctx.cache.roots.borrow().get(&key) {
+        return Ok(Rc::clone(hit));
+    }
+    let all: Rc<[Angle]> = pair_roots(ctx, m, (a, b))?.into();
+    ctx.cache.roots.borrow_mut().insert(key, Rc::clone(&all));
+    Ok(all)
 }
 
 /// Every root on the circle of the vertex pair `(a, b)`'s boundary polynomials restricted to
@@ -554,29 +649,35 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
 
 /// Builds the certificate of a motion, or says where it fails.
 pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
-    certify_in(&Ctx::new(task, &m.start)?, m)
+    let cache = MotionCache::new(task);
+    certify_in(&Ctx::new(&cache, &m.start)?, m)
 }
 
 /// [`certify`], reusing a scene of the task at the start's orientation (and its cached
 /// boundary sets): for many motions from one slice.
 pub fn certify_with(task: &Task, scene: &Scene, m: &Motion) -> Result<Certificate, Rejection> {
-    Certifier::new(task, scene, &m.start)?.certify(m)
+    Certifier::new(&MotionCache::new(task), scene, &m.start)?.certify(m)
 }
 
 /// Certifies and walks many motions from one start, sharing the work: the boundary sets of
-/// the start's scene, and every root of every vertex pair's boundary polynomials along each
-/// kind of motion, found once.
+/// the start's scene, and, through a [`MotionCache`] shared with other starts, every root of
+/// every vertex pair's boundary polynomials along each kind of motion and every outcome at
+/// a piece's sample, found once.
 pub struct Certifier<'a> {
     ctx: Ctx<'a>,
     start: Config,
 }
 
 impl<'a> Certifier<'a> {
-    /// A certifier for motions from `start`, reusing `scene`'s cached boundary sets when it is
-    /// at the start's orientation.
-    pub fn new(task: &'a Task, scene: &Scene, start: &Config) -> Result<Certifier<'a>, Rejection> {
+    /// A certifier for motions from `start` of the cache's task, reusing `scene`'s cached
+    /// boundary sets when it is at the start's orientation.
+    pub fn new(
+        cache: &'a MotionCache<'a>,
+        scene: &Scene,
+        start: &Config,
+    ) -> Result<Certifier<'a>, Rejection> {
         Ok(Certifier {
-            ctx: Ctx::sharing(task, scene, start)?,
+            ctx: Ctx::sharing(cache, scene, start)?,
             start: start.clone(),
         })
     }
@@ -662,7 +763,8 @@ pub struct Walk {
 
 /// Follows a motion of `kind` from `start`, `ccw` or not, as far as it stays certified.
 pub fn walk(task: &Task, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
-    walk_in(&Ctx::new(task, start)?, kind, start, ccw)
+    let cache = MotionCache::new(task);
+    walk_in(&Ctx::new(&cache, start)?, kind, start, ccw)
 }
 
 /// [`walk`], reusing a scene of the task at the start's orientation (and its cached boundary
@@ -674,7 +776,7 @@ pub fn walk_with(
     start: &Config,
     ccw: bool,
 ) -> Result<Walk, Rejection> {
-    Certifier::new(task, scene, start)?.walk(kind, ccw)
+    Certifier::new(&MotionCache::new(task), scene, start)?.walk(kind, ccw)
 }
 
 fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
@@ -720,4 +822,38 @@ pub fn limit(
     ccw: bool,
 ) -> Result<Option<Angle>, Rejection> {
     Ok(walk(task, kind, start, ccw)?.stop)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The arc found by binary search is the one found by testing and sorting every angle,
+    /// for arcs that wrap or not, ends on a listed angle or between them, and the whole circle.
+    #[test]
+    fn ccw_arc_matches_test_and_sort() {
+        let deg = |d: f64| Angle::dyadic_near_degrees(d, 0.01);
+        let mut sorted: Vec<Angle> = [-170.0, -90.0, -30.0, 0.0, 45.0, 120.0, 179.0]
+            .map(deg)
+            .into_iter()
+            .chain([Angle::HalfTurn])
+            .collect();
+        sorted.sort_by(|a, b| a.cmp_from_zero(b));
+        let ends = [-170.0, -100.0, -30.0, 0.0, 10.0, 120.0, 150.0]
+            .map(deg)
+            .into_iter()
+            .chain([Angle::HalfTurn]);
+        let ends: Vec<Angle> = ends.collect();
+        for from in &ends {
+            for to in &ends {
+                let mut want: Vec<Angle> = sorted
+                    .iter()
+                    .filter(|r| r.is_strictly_between_ccw(from, to))
+                    .cloned()
+                    .collect();
+                crate::arrangement::sort_along(&mut want, from);
+                assert_eq!(ccw_arc(&sorted, from, to), want, "from {from} to {to}");
+            }
+        }
+    }
 }

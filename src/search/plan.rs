@@ -20,16 +20,15 @@
 //! Every step is replayed from its exact data by [`check_plan`], which shares nothing with the
 //! search but the motion checker [`check`](super::check).
 
-use std::cell::RefCell;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::collections::{BinaryHeap, HashSet};
 use std::fmt;
 
 use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
-use crate::algebra::{Angle, ExactKernel};
+use crate::algebra::Angle;
 use crate::arrangement::Location;
 use crate::mechanics::{
     edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
@@ -37,7 +36,9 @@ use crate::mechanics::{
 use crate::task::Task;
 
 use super::events::{resting_orientation, SliceStack};
-use super::motion::{check, Certificate, Certifier, Config, Motion, MotionKind, Rejection};
+use super::motion::{
+    check, Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection,
+};
 use super::world::{Kinematics, Sample, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
@@ -609,28 +610,7 @@ fn horizontal() -> Angle {
 
 /// The contacts at a two-palm configuration.
 fn contacts(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-    let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
-        .map_err(|e| Rejection::Malformed(e.to_string()))?;
-    let out = scene.static_outcome::<ExactKernel>();
-    Ok((out.label(), out.contacts))
-}
-
-/// The static outcomes the search has decided, by configuration: the same configuration is
-/// asked about again and again (its key, its slides, its release), and at a flush contact
-/// the filter cannot decide, so each answer costs exact arithmetic.
-#[derive(Default)]
-struct Outcomes(RefCell<HashMap<String, (StaticLabel, Vec<ContactKind>)>>);
-
-impl Outcomes {
-    fn at(&self, task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-        let key = format!("{} {} {}", c.theta, c.phi[0], c.phi[1]);
-        if let Some(hit) = self.0.borrow().get(&key) {
-            return Ok(hit.clone());
-        }
-        let out = contacts(task, c)?;
-        self.0.borrow_mut().insert(key, out.clone());
-        Ok(out)
-    }
+    MotionCache::new(task).outcome(c)
 }
 
 /// A search node: a configuration, where everything is, and how it was reached.
@@ -659,7 +639,7 @@ fn slip_of(by_mm: f64) -> SlipDir {
 /// there allows the slip.
 fn slide_to(
     task: &Task,
-    memo: &Outcomes,
+    memo: &MotionCache,
     kin: &Kinematics,
     node: &Node,
     palm: usize,
@@ -676,7 +656,7 @@ fn slide_to(
     if by_mm.abs() < SLIDE_MIN_MM {
         return None;
     }
-    match memo.at(task, &node.config).ok()?.0 {
+    match memo.outcome(&node.config).ok()?.0 {
         StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
             palm,
             at: node.config.clone(),
@@ -703,7 +683,7 @@ fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, V
 /// palm back under its contact first.
 fn placed(
     task: &Task,
-    memo: &Outcomes,
+    memo: &MotionCache,
     kin: &Kinematics,
     node: &Node,
     step: Step,
@@ -803,7 +783,9 @@ pub fn plan_judged(
     };
     let mut nodes: Vec<Node> = Vec::new();
     let mut seen: HashSet<String> = HashSet::new();
-    let memo = Outcomes::default();
+    // The search's configurations, and the lines its motions run along, recur: every exact
+    // answer about them is found once.
+    let memo = MotionCache::new(task);
     let landing = landing_angles(task);
     let margin = f(&task.margins.boundary_deg);
     // Best first: primitives so far plus a guess of those still needed , ties
@@ -836,7 +818,7 @@ pub fn plan_judged(
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let (label, cs) = memo.at(task, &catch)?;
+        let (label, cs) = memo.outcome(&catch)?;
         // Palm 2 must catch a vertex off the start edge: at one of its ends, the palms would
         // meet in the corner.
         let off_edge = match cs.as_slice() {
@@ -1033,7 +1015,7 @@ pub fn plan_judged(
 /// The search's name for what a configuration stands for: its slice's region (with the
 /// contacts, since one region may span several vertex pairs), or the exact configuration when
 /// it lies in no region of a slice.
-fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, PlanError> {
+fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, PlanError> {
     // A slice that fails to decompose only costs the pruning: its configurations stand for
     // themselves.
     if let Some(slice) = stack
@@ -1042,7 +1024,7 @@ fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, Pla
     {
         let (i, slice) = slice;
         if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
-            let (_, cs) = memo.at(stack.task(), c)?;
+            let (_, cs) = memo.outcome(c)?;
             return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
         }
     }
@@ -1091,7 +1073,7 @@ fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
 struct Here<'a> {
     stack: &'a SliceStack,
     space: &'a Workspace,
-    memo: &'a Outcomes,
+    memo: &'a MotionCache<'a>,
     /// [`landing_angles`] of the task.
     landing: &'a [Angle],
 }
@@ -1113,7 +1095,7 @@ fn successors(
     let slice = slice_index.and_then(|i| stack.slice(i).ok());
     let base = slice.map_or(&scene, |s| s.scene());
     // One certifier for every motion from here: they share their roots.
-    let certifier = Certifier::new(task, base, c)?;
+    let certifier = Certifier::new(here.memo, base, c)?;
     let mut out = Vec::new();
     let mut attempt = |m: Motion, out: &mut Vec<(Motion, Certificate)>| -> Result<(), PlanError> {
         if m.from() == &m.to {
@@ -1171,7 +1153,7 @@ fn successors(
     let ends = [goal, (goal + 1) % n];
     let on_palm1 = here
         .memo
-        .at(task, c)?
+        .outcome(c)?
         .1
         .first()
         .map(|k| k.vertices(n))
@@ -1287,8 +1269,8 @@ fn successors(
 }
 
 /// The closing steps from a configuration, when a release works there.
-fn release(task: &Task, memo: &Outcomes, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
-    let (_, cs) = memo.at(task, c)?;
+fn release(task: &Task, memo: &MotionCache, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
+    let (_, cs) = memo.outcome(c)?;
     let goal = task.goal_edge;
     let mode = if cs.first() == Some(&ContactKind::Edge(goal)) {
         match edge_rest(&task.part, goal, &c.phi[0], &task.friction[0]) {
