@@ -141,10 +141,15 @@ struct Palm {
 
 impl Palm {
     fn normal(&self) -> V {
-        V::new(self.phi.cos(), self.phi.sin())
+        self.axes().0
     }
     fn tangent(&self) -> V {
-        V::new(-self.phi.sin(), self.phi.cos())
+        self.axes().1
+    }
+    /// The normal and the tangent, from one evaluation of the sine and cosine.
+    fn axes(&self) -> (V, V) {
+        let (sin, cos) = self.phi.sin_cos();
+        (V::new(cos, sin), V::new(-sin, cos))
     }
 }
 
@@ -279,41 +284,53 @@ impl Kinematics {
     }
 
     fn world(&self, s: &State, j: usize) -> V {
-        s.com + Rotation2::new(s.theta) * self.vertices[j % self.vertices.len()]
+        self.placed(s)(j)
+    }
+
+    /// Vertex `j`'s world position at a state, as a function of `j`: the part's rotation is
+    /// found once for all its vertices.
+    fn placed(&self, s: &State) -> impl Fn(usize) -> V + '_ {
+        let (com, rot) = (s.com, Rotation2::new(s.theta));
+        move |j| com + rot * self.vertices[j % self.vertices.len()]
     }
 
     /// The vertex a palm touches: the one extreme against its normal.
     fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
-        let n = palm.normal();
+        let (n, world) = (palm.normal(), self.placed(s));
         (0..self.vertices.len())
-            .min_by(|&a, &b| {
-                n.dot(&self.world(s, a))
-                    .total_cmp(&n.dot(&self.world(s, b)))
-            })
+            .min_by(|&a, &b| n.dot(&world(a)).total_cmp(&n.dot(&world(b))))
             .expect("a part has vertices")
     }
 
-    fn ends(&self, i: usize, p: &Palm) -> (V, V) {
-        let t = p.tangent() * self.half[i];
-        (p.centre - t, p.centre + t)
+    /// Palm `i`'s ends, for its centre and tangent.
+    fn ends(&self, i: usize, centre: V, tangent: V) -> (V, V) {
+        let t = tangent * self.half[i];
+        (centre - t, centre + t)
     }
 
-    /// The geometric checks at one state.
     /// The height of the part's lowest vertex above palm `p`'s surface line, mm.
     fn gap(&self, s: &State, p: &Palm) -> f64 {
-        let n = p.normal();
+        self.lowest(&self.placed(s), p.normal(), p.centre)
+    }
+
+    /// [`Kinematics::gap`] for the vertices placed by `world` and a palm surface line through
+    /// `centre` with normal `n`.
+    fn lowest(&self, world: &impl Fn(usize) -> V, n: V, centre: V) -> f64 {
         (0..self.vertices.len())
-            .map(|j| n.dot(&(self.world(s, j) - p.centre)))
+            .map(|j| n.dot(&(world(j) - centre)))
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// The geometric checks at one state. Each sub-step of every replayed step comes here, so
+    /// the part's rotation and each palm's axes are found once.
     fn check(&self, s: &State) -> Result<(), Violation> {
+        let world = self.placed(s);
+        let axes = s.palms.map(|p| p.map(|p| p.axes()));
         for (i, palm) in s.palms.iter().enumerate() {
-            let Some(p) = palm.filter(|_| s.holding[i]) else {
+            let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
                 continue;
             };
-            let n = p.normal();
-            let lowest = self.gap(s, &p);
+            let lowest = self.lowest(&world, n, p.centre);
             // The replay keeps a holding palm on the part to rounding error; anything more is a
             // bug in the replay, reported rather than drawn.
             if lowest.abs() > TOUCH_MM {
@@ -323,9 +340,9 @@ impl Kinematics {
                 });
             }
             for j in 0..self.vertices.len() {
-                let w = self.world(s, j) - p.centre;
+                let w = world(j) - p.centre;
                 if n.dot(&w) - lowest < TOUCH_MM {
-                    let offset_mm = p.tangent().dot(&w);
+                    let offset_mm = t.dot(&w);
                     if offset_mm.abs() > self.half[i] - CLEARANCE_MM {
                         return Err(Violation::OffPalm {
                             palm: i,
@@ -336,9 +353,9 @@ impl Kinematics {
                 }
             }
         }
-        if let [Some(a), Some(b)] = &s.palms {
-            let (a0, a1) = self.ends(0, a);
-            let (b0, b1) = self.ends(1, b);
+        if let ([Some(a), Some(b)], [Some((_, ta)), Some((_, tb))]) = (&s.palms, axes) {
+            let (a0, a1) = self.ends(0, a.centre, ta);
+            let (b0, b1) = self.ends(1, b.centre, tb);
             let distance_mm = segment_distance(a0, a1, b0, b1);
             if distance_mm < CLEARANCE_MM {
                 return Err(Violation::PalmsMeet { distance_mm });
@@ -347,10 +364,10 @@ impl Kinematics {
         // A palm that is not holding the part (waiting for the catch, backing away) must not
         // cut into it. It may touch it: the catch ends in contact and the retreat starts there.
         for (i, palm) in s.palms.iter().enumerate() {
-            let Some(p) = palm.filter(|_| !s.holding[i]) else {
+            let (Some(p), Some((_, t))) = (palm.filter(|_| !s.holding[i]), axes[i]) else {
                 continue;
             };
-            let (a, b) = self.ends(i, &p);
+            let (a, b) = self.ends(i, p.centre, t);
             let depth_mm = self.penetration(s, a, b);
             if depth_mm > TOUCH_MM {
                 return Err(Violation::CutsPart { palm: i, depth_mm });
@@ -365,7 +382,7 @@ impl Kinematics {
     /// the segment it is concave, and a ternary search finds its maximum.
     fn penetration(&self, s: &State, a: V, b: V) -> f64 {
         let m = self.vertices.len();
-        let poly: Vec<V> = (0..m).map(|j| self.world(s, j)).collect();
+        let poly: Vec<V> = (0..m).map(self.placed(s)).collect();
         let inside = |q: V| {
             (0..m)
                 .map(|j| {
