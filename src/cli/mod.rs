@@ -177,6 +177,11 @@ enum Command {
         /// as in the paper's Figure 5).
         #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().slide_cost, value_parser = non_negative)]
         slide_cost: f64,
+        /// Rank configurations by the paper's frictionless pre-planner: the length of a
+        /// zero-friction plan from a configuration's slice and contacts replaces its remaining
+        /// turn as the guess of what is still to do.
+        #[arg(long)]
+        frictionless_preplan: bool,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -564,10 +569,12 @@ pub(crate) fn main() -> ExitCode {
             unambiguous,
             device,
             slide_cost,
+            frictionless_preplan,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
                 slide_cost,
+                frictionless_preplan,
                 max_expansions,
                 time_budget_s,
                 memory_budget_mb,

@@ -7,12 +7,15 @@
 //!   [`check`], and [`walk`]/[`limit`], how far a motion can go.
 //! - [`RegionGraph`]: equilibrium regions of every slice, joined by certified REGRIP and ROTATE
 //!   edges.
+//! - [`plan`]: the planner, with the paper's frictionless pre-planner ([`Frictionless`]) as an
+//!   optional heuristic.
 
 mod events;
 mod file;
 mod graph;
 mod motion;
 mod plan;
+mod preplan;
 mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
@@ -28,8 +31,9 @@ pub use motion::{
 pub use plan::{
     check_plan, keeps_margin, plan, plan_judged, AcceptAll, Limit, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
-    DEFAULT_TIME_BUDGET_S,
+    DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
+pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{
     Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,
     MAX_TURN_DEG_S, RETREAT_MM, SETTLE_S, SUB_STEP_DEG, SUB_STEP_MM,

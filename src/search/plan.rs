@@ -39,6 +39,7 @@ use super::events::{resting_orientation, SliceStack};
 use super::motion::{
     check, Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection,
 };
+use super::preplan::Frictionless;
 use super::world::{Kinematics, Sample, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
@@ -73,10 +74,15 @@ pub struct PlanOptions {
     /// search stops with [`PlanError::OverBudget`].
     pub time_budget_s: f64,
     /// The search's memory budget: the process's resident set size, MB
-    /// ([`DEFAULT_MEMORY_BUDGET_MB`]), read from `/proc/self/status` once per expansion; past
+    /// ([`DEFAULT_MEMORY_BUDGET_MB`]), read from `/proc/self/status` every [`MEMORY_CHECK_EVERY`] expansions; past
     /// it the search stops with [`PlanError::OverBudget`]. Where the system does not report
     /// it (not Linux), only the time and expansion budgets apply.
     pub memory_budget_mb: u64,
+    /// Rank configurations by the paper's frictionless pre-planner ([`Frictionless`]): the
+    /// length of a zero-friction plan from the configuration's slice and contacts replaces the
+    /// remaining turn as the guess of what is still to do. Off by default (see
+    /// `benches/plan.rs` for its effect on the paper's tasks).
+    pub frictionless_preplan: bool,
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -127,12 +133,24 @@ fn resident_mb() -> Option<u64> {
     Some(kb / 1024)
 }
 
-/// Which budget, if any, a search started at `started` has used up.
-fn over_budget(options: &PlanOptions, started: std::time::Instant) -> Option<Limit> {
+/// How many expansions apart the search reads its resident set size: reading
+/// `/proc/self/status` costs about as much as a cheap expansion, and memory grows slowly.
+pub const MEMORY_CHECK_EVERY: usize = 8;
+
+/// Which budget, if any, a search started at `started` has used up after `expanded`
+/// expansions (the memory only every [`MEMORY_CHECK_EVERY`] expansions).
+fn over_budget(
+    options: &PlanOptions,
+    started: std::time::Instant,
+    expanded: usize,
+) -> Option<Limit> {
     if started.elapsed().as_secs_f64() > options.time_budget_s {
         return Some(Limit::Time {
             budget_s: options.time_budget_s,
         });
+    }
+    if expanded % MEMORY_CHECK_EVERY != 0 {
+        return None;
     }
     resident_mb()
         .filter(|&mb| mb > options.memory_budget_mb)
@@ -192,6 +210,7 @@ impl Default for PlanOptions {
             slide_cost: 1.0,
             time_budget_s: DEFAULT_TIME_BUDGET_S,
             memory_budget_mb: DEFAULT_MEMORY_BUDGET_MB,
+            frictionless_preplan: false,
         }
     }
 }
@@ -796,8 +815,24 @@ pub fn plan_judged(
         let turn = (c.theta.to_degrees() - goal_deg).rem_euclid(360.0);
         turn.min(360.0 - turn)
     };
-    let priority = |cost: f64, c: &Config| -> u64 {
-        (cost * 1000.0 + options.heuristic_weight * 1000.0 * left(c) / 30.0) as u64
+    let pre = options.frictionless_preplan.then(|| {
+        let pre = Frictionless::new(task, &stack.thetas);
+        tracing::debug!(
+            states = pre.reaching(),
+            "the frictionless pre-planner reaches the goal from these (slice, contacts) states"
+        );
+        pre
+    });
+    let priority = |cost: f64, c: &Config| -> Result<u64, PlanError> {
+        let guess = match &pre {
+            None => options.heuristic_weight * 1000.0 * left(c) / 30.0,
+            Some(pre) => {
+                let still = frictionless_estimate(pre, &stack, &memo, c)?;
+                let still = still.unwrap_or(left(c) / 30.0 + NO_FRICTIONLESS_PLAN);
+                options.heuristic_weight * 1000.0 * still
+            }
+        };
+        Ok((cost * 1000.0 + guess) as u64)
     };
     let cost_of = |steps: &[Step]| -> f64 {
         steps
@@ -842,7 +877,7 @@ pub fn plan_judged(
         if !seen.insert(key.clone()) {
             continue;
         }
-        queue.push(Reverse((priority(1.0, &catch), nodes.len())));
+        queue.push(Reverse((priority(1.0, &catch)?, nodes.len())));
         nodes.push(Node {
             key,
             cost: 1.0,
@@ -930,7 +965,7 @@ pub fn plan_judged(
                 exhausted: false,
             });
         }
-        if let Some(limit) = over_budget(options, started) {
+        if let Some(limit) = over_budget(options, started, stats.expanded) {
             stats.reached = nodes.len();
             return Err(PlanError::OverBudget { stats, limit });
         }
@@ -989,7 +1024,7 @@ pub fn plan_judged(
             }
             seen.insert(key.clone());
             let cost = nodes[at].cost + cost_of(&steps);
-            queue.push(Reverse((priority(cost, &end), nodes.len())));
+            queue.push(Reverse((priority(cost, &end)?, nodes.len())));
             nodes.push(Node {
                 key,
                 cost,
@@ -1011,6 +1046,35 @@ pub fn plan_judged(
         exhausted: true,
     })
 }
+
+/// What the frictionless pre-planner guesses is still to do from a configuration on a slice:
+/// the shortest of its plans from the slice with the configuration's contacts (a palm flush on
+/// an edge stands for either end of it). `None` when it has none.
+fn frictionless_estimate(
+    pre: &Frictionless,
+    stack: &SliceStack,
+    memo: &MotionCache,
+    c: &Config,
+) -> Result<Option<f64>, PlanError> {
+    let Some(k) = stack.index_of(&c.theta) else {
+        return Ok(None);
+    };
+    let (_, cs) = memo.outcome(c)?;
+    let n = stack.task().part.len();
+    let [on1, on2] = match cs.as_slice() {
+        [p1, p2] => [p1, p2].map(|k| k.vertices(n)),
+        _ => return Ok(None),
+    };
+    Ok(on1
+        .iter()
+        .flat_map(|&a| on2.iter().filter_map(move |&b| pre.remaining(k, a, b)))
+        .min_by(f64::total_cmp))
+}
+
+/// What the frictionless pre-planner's guess adds, in primitives, for a configuration from
+/// which it has no plan, on top of its remaining turn: friction holds the part in many more
+/// places than no friction does, so such a configuration is not hopeless, only less promising.
+const NO_FRICTIONLESS_PLAN: f64 = 2.0;
 
 /// The search's name for what a configuration stands for: its slice's region (with the
 /// contacts, since one region may span several vertex pairs), or the exact configuration when
