@@ -1,8 +1,11 @@
 //! Benchmark of the planner on the paper's Figure 3 and Figure 4 tasks, single thread, exact
-//! kernel, default options (weighted best-first search). It also times one plan of each task
-//! with plain fewest-primitives-first search (heuristic weight 0), once each (it takes tens of
-//! seconds), to show what the heuristic buys. Targets (issue "The two-palm planner"):
-//! Figure 3 under 200 ms, Figure 4 under 500 ms.
+//! kernel, statics and geometry alone ([`plan`], which accepts every step: no physics engine,
+//! unlike `twopalm plan`'s default `--simulate dynamic`), default options (weighted best-first
+//! search). Each plan decomposes its own slices: nothing is shared between iterations. It also
+//! plans each task once with plain fewest-primitives-first search (heuristic weight 0; it takes
+//! tens of seconds), to show what the heuristic buys, and once with the frictionless
+//! pre-planner ranking the search (`PlanOptions::frictionless_preplan`), which is also timed.
+//! Targets (issue "The two-palm planner"): Figure 3 under 200 ms, Figure 4 under 500 ms.
 //!
 //! Run with `cargo bench --bench plan`.
 
@@ -13,18 +16,25 @@ use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;
 
 fn planning(c: &mut Criterion) {
+    let weighted = PlanOptions::default();
+    let preplanned = PlanOptions {
+        frictionless_preplan: true,
+        ..PlanOptions::default()
+    };
     for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
         let task = Task::load(path.as_ref()).unwrap();
-        for (what, weight) in [
-            ("plain", 0.0),
-            ("weighted", PlanOptions::default().heuristic_weight),
+        let plain = PlanOptions {
+            heuristic_weight: 0.0,
+            ..PlanOptions::default()
+        };
+        for (what, options) in [
+            ("plain", &plain),
+            ("weighted", &weighted),
+            ("weighted, frictionless pre-planner", &preplanned),
         ] {
-            let options = PlanOptions {
-                heuristic_weight: weight,
-                ..PlanOptions::default()
-            };
+            let weight = options.heuristic_weight;
             let started = Instant::now();
-            match plan(&task, &options) {
+            match plan(&task, options) {
                 Ok(p) => println!(
                     "{} ({what}, weight {weight}): one plan in {:.2} s: {} steps, {} expanded, {} reached, {} motions certified, {} slices",
                     task.name,
@@ -42,10 +52,13 @@ fn planning(c: &mut Criterion) {
                 ),
             }
         }
-        let options = PlanOptions::default();
         c.bench_function(&format!("plan/{}", task.name), |b| {
-            b.iter(|| plan(&task, &options).unwrap())
+            b.iter(|| plan(&task, &weighted).unwrap())
         });
+        c.bench_function(
+            &format!("plan/{} (frictionless pre-planner)", task.name),
+            |b| b.iter(|| plan(&task, &preplanned).unwrap()),
+        );
     }
 }
 

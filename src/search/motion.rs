@@ -287,7 +287,10 @@ impl<'a> MotionCache<'a> {
             [Some(t), Some(p1), Some(p2)] => Some([t, p1, p2]),
             _ => None,
         };
-        if let Some(hit) = key.as_ref().and_then(|k| self.outcomes.borrow().get(k).cloned()) {
+        if let Some(hit) = key
+            .as_ref()
+            .and_then(|k| self.outcomes.borrow().get(k).cloned())
+        {
             return Ok(hit);
         }
         let scene = match base.filter(|b| b.theta() == &c.theta) {

@@ -7,11 +7,14 @@
 //!    to its friction angle plus the task's tilt margin, so the part slides down towards palm 2,
 //!    which waits at a chosen angle and catches it. The catch must end in a two-palm
 //!    equilibrium, decided exactly; the slide itself is dynamic and is marked for simulation.
-//! 2. **Middle.** A breadth-first search (fewest primitives first) over exact configurations.
+//! 2. **Middle.** A best-first search (primitives so far plus a weighted guess of those still
+//!    needed: the remaining turn, or with [`PlanOptions::frictionless_preplan`] the length of
+//!    the paper's zero-friction plan, [`Frictionless`]) over exact configurations.
 //!    From each it tries every REGRIP (each palm, each way, into each region the turn reaches)
 //!    and the ROTATEs to the neighbouring slices of the [`SliceStack`], each certified by
-//!    a [`Certifier`] shared by all the motions from one configuration. A configuration in a slice's equilibrium region stands for the region:
-//!    the search enters each region once.
+//!    a [`Certifier`] shared by all the motions from one configuration; one [`MotionCache`]
+//!    keeps the exact answers all of them share. A configuration in a slice's equilibrium
+//!    region stands for the region: the search enters each region once.
 //! 3. **RELEASE.** Either careful (palm 1 lies flush on the goal edge and holds the part alone:
 //!    [`edge_rest`]; a REGRIP or ROTATE onto the goal edge gets there) or by gravity (palm 1
 //!    touches one end of the goal edge and the part falls onto it: [`gravity_release`]). Then

@@ -144,8 +144,7 @@ impl Frictionless {
         let mut dist = vec![f64::INFINITY; m * n * n];
         for (k, &theta) in rad.iter().enumerate() {
             let (world, ranges) = placed(&vertices, theta);
-            let off_goal = (theta - goal + std::f64::consts::PI)
-                .rem_euclid(std::f64::consts::TAU)
+            let off_goal = (theta - goal + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                 - std::f64::consts::PI;
             for a in 0..n {
                 for b in (0..n).filter(|&b| b != a) {
@@ -222,7 +221,12 @@ mod tests {
         let deg = f64::to_radians;
         // Palm 1 under the left corner, normal between 0° and 90°; palm 2 under the right
         // one, normal between 90° and 180°: normals meet above on the vertical.
-        assert!(holds(pa, (deg(1.0), deg(89.0)), pb, (deg(91.0), deg(179.0))));
+        assert!(holds(
+            pa,
+            (deg(1.0), deg(89.0)),
+            pb,
+            (deg(91.0), deg(179.0))
+        ));
         // Both normals pointing up and to the right cannot balance the weight's torque and
         // force together with positive forces.
         assert!(!holds(pa, (deg(1.0), deg(30.0)), pb, (deg(1.0), deg(30.0))));
