@@ -269,11 +269,6 @@ impl<'a> MotionCache<'a> {
         }
     }
 
-    /// The task.
-    pub fn task(&self) -> &'a Task {
-        self.task
-    }
-
     /// The static label and the contacts at a configuration, decided exactly once per
     /// configuration (configurations with an irrational angle are decided every time).
     pub fn outcome(&self, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {

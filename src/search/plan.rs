@@ -1065,7 +1065,7 @@ fn frictionless_estimate(
     let (_, cs) = memo.outcome(c)?;
     let n = stack.task().part.len();
     let [on1, on2] = match cs.as_slice() {
-        [p1, p2] => [p1, p2].map(|k| k.vertices(n)),
+        [p1, p2] => [p1, p2].map(|contact| contact.vertices(n)),
         _ => return Ok(None),
     };
     Ok(on1
