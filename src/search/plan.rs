@@ -7,11 +7,14 @@
 //!    to its friction angle plus the task's tilt margin, so the part slides down towards palm 2,
 //!    which waits at a chosen angle and catches it. The catch must end in a two-palm
 //!    equilibrium, decided exactly; the slide itself is dynamic and is marked for simulation.
-//! 2. **Middle.** A breadth-first search (fewest primitives first) over exact configurations.
+//! 2. **Middle.** A best-first search (primitives so far plus a weighted guess of those still
+//!    needed: the remaining turn, or with [`PlanOptions::frictionless_preplan`] the length of
+//!    the paper's zero-friction plan, [`Frictionless`]) over exact configurations.
 //!    From each it tries every REGRIP (each palm, each way, into each region the turn reaches)
 //!    and the ROTATEs to the neighbouring slices of the [`SliceStack`], each certified by
-//!    a [`Certifier`] shared by all the motions from one configuration. A configuration in a slice's equilibrium region stands for the region:
-//!    the search enters each region once.
+//!    a [`Certifier`] shared by all the motions from one configuration; one [`MotionCache`]
+//!    keeps the exact answers all of them share. A configuration in a slice's equilibrium
+//!    region stands for the region: the search enters each region once.
 //! 3. **RELEASE.** Either careful (palm 1 lies flush on the goal edge and holds the part alone:
 //!    [`edge_rest`]; a REGRIP or ROTATE onto the goal edge gets there) or by gravity (palm 1
 //!    touches one end of the goal edge and the part falls onto it: [`gravity_release`]). Then
@@ -20,16 +23,15 @@
 //! Every step is replayed from its exact data by [`check_plan`], which shares nothing with the
 //! search but the motion checker [`check`](super::check).
 
-use std::cell::RefCell;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::collections::{BinaryHeap, HashSet};
 use std::fmt;
 
 use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
-use crate::algebra::{Angle, ExactKernel};
+use crate::algebra::Angle;
 use crate::arrangement::Location;
 use crate::mechanics::{
     edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
@@ -37,7 +39,10 @@ use crate::mechanics::{
 use crate::task::Task;
 
 use super::events::{resting_orientation, SliceStack};
-use super::motion::{check, Certificate, Certifier, Config, Motion, MotionKind, Rejection};
+use super::motion::{
+    check, Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection,
+};
+use super::preplan::Frictionless;
 use super::world::{Kinematics, Sample, State, Violation, CLEARANCE_MM};
 
 /// Planner settings.
@@ -72,10 +77,15 @@ pub struct PlanOptions {
     /// search stops with [`PlanError::OverBudget`].
     pub time_budget_s: f64,
     /// The search's memory budget: the process's resident set size, MB
-    /// ([`DEFAULT_MEMORY_BUDGET_MB`]), read from `/proc/self/status` once per expansion; past
+    /// ([`DEFAULT_MEMORY_BUDGET_MB`]), read from `/proc/self/status` every [`MEMORY_CHECK_EVERY`] expansions; past
     /// it the search stops with [`PlanError::OverBudget`]. Where the system does not report
     /// it (not Linux), only the time and expansion budgets apply.
     pub memory_budget_mb: u64,
+    /// Rank configurations by the paper's frictionless pre-planner ([`Frictionless`]): the
+    /// length of a zero-friction plan from the configuration's slice and contacts replaces the
+    /// remaining turn as the guess of what is still to do. Off by default (see
+    /// `benches/plan.rs` for its effect on the paper's tasks).
+    pub frictionless_preplan: bool,
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -126,12 +136,24 @@ fn resident_mb() -> Option<u64> {
     Some(kb / 1024)
 }
 
-/// Which budget, if any, a search started at `started` has used up.
-fn over_budget(options: &PlanOptions, started: std::time::Instant) -> Option<Limit> {
+/// How many expansions apart the search reads its resident set size: reading
+/// `/proc/self/status` costs about as much as a cheap expansion, and memory grows slowly.
+pub const MEMORY_CHECK_EVERY: usize = 8;
+
+/// Which budget, if any, a search started at `started` has used up after `expanded`
+/// expansions (the memory only every [`MEMORY_CHECK_EVERY`] expansions).
+fn over_budget(
+    options: &PlanOptions,
+    started: std::time::Instant,
+    expanded: usize,
+) -> Option<Limit> {
     if started.elapsed().as_secs_f64() > options.time_budget_s {
         return Some(Limit::Time {
             budget_s: options.time_budget_s,
         });
+    }
+    if expanded % MEMORY_CHECK_EVERY != 0 {
+        return None;
     }
     resident_mb()
         .filter(|&mb| mb > options.memory_budget_mb)
@@ -191,6 +213,7 @@ impl Default for PlanOptions {
             slide_cost: 1.0,
             time_budget_s: DEFAULT_TIME_BUDGET_S,
             memory_budget_mb: DEFAULT_MEMORY_BUDGET_MB,
+            frictionless_preplan: false,
         }
     }
 }
@@ -609,28 +632,7 @@ fn horizontal() -> Angle {
 
 /// The contacts at a two-palm configuration.
 fn contacts(task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-    let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
-        .map_err(|e| Rejection::Malformed(e.to_string()))?;
-    let out = scene.static_outcome::<ExactKernel>();
-    Ok((out.label(), out.contacts))
-}
-
-/// The static outcomes the search has decided, by configuration: the same configuration is
-/// asked about again and again (its key, its slides, its release), and at a flush contact
-/// the filter cannot decide, so each answer costs exact arithmetic.
-#[derive(Default)]
-struct Outcomes(RefCell<HashMap<String, (StaticLabel, Vec<ContactKind>)>>);
-
-impl Outcomes {
-    fn at(&self, task: &Task, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
-        let key = format!("{} {} {}", c.theta, c.phi[0], c.phi[1]);
-        if let Some(hit) = self.0.borrow().get(&key) {
-            return Ok(hit.clone());
-        }
-        let out = contacts(task, c)?;
-        self.0.borrow_mut().insert(key, out.clone());
-        Ok(out)
-    }
+    MotionCache::new(task).outcome(c)
 }
 
 /// A search node: a configuration, where everything is, and how it was reached.
@@ -659,7 +661,7 @@ fn slip_of(by_mm: f64) -> SlipDir {
 /// there allows the slip.
 fn slide_to(
     task: &Task,
-    memo: &Outcomes,
+    memo: &MotionCache,
     kin: &Kinematics,
     node: &Node,
     palm: usize,
@@ -676,7 +678,7 @@ fn slide_to(
     if by_mm.abs() < SLIDE_MIN_MM {
         return None;
     }
-    match memo.at(task, &node.config).ok()?.0 {
+    match memo.outcome(&node.config).ok()?.0 {
         StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
             palm,
             at: node.config.clone(),
@@ -703,7 +705,7 @@ fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, V
 /// palm back under its contact first.
 fn placed(
     task: &Task,
-    memo: &Outcomes,
+    memo: &MotionCache,
     kin: &Kinematics,
     node: &Node,
     step: Step,
@@ -803,7 +805,9 @@ pub fn plan_judged(
     };
     let mut nodes: Vec<Node> = Vec::new();
     let mut seen: HashSet<String> = HashSet::new();
-    let memo = Outcomes::default();
+    // The search's configurations, and the lines its motions run along, recur: every exact
+    // answer about them is found once.
+    let memo = MotionCache::new(task);
     let landing = landing_angles(task);
     let margin = f(&task.margins.boundary_deg);
     // Best first: primitives so far plus a guess of those still needed , ties
@@ -814,8 +818,24 @@ pub fn plan_judged(
         let turn = (c.theta.to_degrees() - goal_deg).rem_euclid(360.0);
         turn.min(360.0 - turn)
     };
-    let priority = |cost: f64, c: &Config| -> u64 {
-        (cost * 1000.0 + options.heuristic_weight * 1000.0 * left(c) / 30.0) as u64
+    let pre = options.frictionless_preplan.then(|| {
+        let pre = Frictionless::new(task, &stack.thetas);
+        tracing::debug!(
+            states = pre.reaching(),
+            "the frictionless pre-planner reaches the goal from these (slice, contacts) states"
+        );
+        pre
+    });
+    let priority = |cost: f64, c: &Config| -> Result<u64, PlanError> {
+        let guess = match &pre {
+            None => options.heuristic_weight * 1000.0 * left(c) / 30.0,
+            Some(pre) => {
+                let still = frictionless_estimate(pre, &stack, &memo, c)?;
+                let still = still.unwrap_or(left(c) / 30.0 + NO_FRICTIONLESS_PLAN);
+                options.heuristic_weight * 1000.0 * still
+            }
+        };
+        Ok((cost * 1000.0 + guess) as u64)
     };
     let cost_of = |steps: &[Step]| -> f64 {
         steps
@@ -836,7 +856,7 @@ pub fn plan_judged(
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let (label, cs) = memo.at(task, &catch)?;
+        let (label, cs) = memo.outcome(&catch)?;
         // Palm 2 must catch a vertex off the start edge: at one of its ends, the palms would
         // meet in the corner.
         let off_edge = match cs.as_slice() {
@@ -860,7 +880,7 @@ pub fn plan_judged(
         if !seen.insert(key.clone()) {
             continue;
         }
-        queue.push(Reverse((priority(1.0, &catch), nodes.len())));
+        queue.push(Reverse((priority(1.0, &catch)?, nodes.len())));
         nodes.push(Node {
             key,
             cost: 1.0,
@@ -948,7 +968,7 @@ pub fn plan_judged(
                 exhausted: false,
             });
         }
-        if let Some(limit) = over_budget(options, started) {
+        if let Some(limit) = over_budget(options, started, stats.expanded) {
             stats.reached = nodes.len();
             return Err(PlanError::OverBudget { stats, limit });
         }
@@ -1007,7 +1027,7 @@ pub fn plan_judged(
             }
             seen.insert(key.clone());
             let cost = nodes[at].cost + cost_of(&steps);
-            queue.push(Reverse((priority(cost, &end), nodes.len())));
+            queue.push(Reverse((priority(cost, &end)?, nodes.len())));
             nodes.push(Node {
                 key,
                 cost,
@@ -1030,10 +1050,39 @@ pub fn plan_judged(
     })
 }
 
+/// What the frictionless pre-planner guesses is still to do from a configuration on a slice:
+/// the shortest of its plans from the slice with the configuration's contacts (a palm flush on
+/// an edge stands for either end of it). `None` when it has none.
+fn frictionless_estimate(
+    pre: &Frictionless,
+    stack: &SliceStack,
+    memo: &MotionCache,
+    c: &Config,
+) -> Result<Option<f64>, PlanError> {
+    let Some(k) = stack.index_of(&c.theta) else {
+        return Ok(None);
+    };
+    let (_, cs) = memo.outcome(c)?;
+    let n = stack.task().part.len();
+    let [on1, on2] = match cs.as_slice() {
+        [p1, p2] => [p1, p2].map(|contact| contact.vertices(n)),
+        _ => return Ok(None),
+    };
+    Ok(on1
+        .iter()
+        .flat_map(|&a| on2.iter().filter_map(move |&b| pre.remaining(k, a, b)))
+        .min_by(f64::total_cmp))
+}
+
+/// What the frictionless pre-planner's guess adds, in primitives, for a configuration from
+/// which it has no plan, on top of its remaining turn: friction holds the part in many more
+/// places than no friction does, so such a configuration is not hopeless, only less promising.
+const NO_FRICTIONLESS_PLAN: f64 = 2.0;
+
 /// The search's name for what a configuration stands for: its slice's region (with the
 /// contacts, since one region may span several vertex pairs), or the exact configuration when
 /// it lies in no region of a slice.
-fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, PlanError> {
+fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, PlanError> {
     // A slice that fails to decompose only costs the pruning: its configurations stand for
     // themselves.
     if let Some(slice) = stack
@@ -1042,7 +1091,7 @@ fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, Pla
     {
         let (i, slice) = slice;
         if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
-            let (_, cs) = memo.at(stack.task(), c)?;
+            let (_, cs) = memo.outcome(c)?;
             return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
         }
     }
@@ -1091,7 +1140,7 @@ fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
 struct Here<'a> {
     stack: &'a SliceStack,
     space: &'a Workspace,
-    memo: &'a Outcomes,
+    memo: &'a MotionCache<'a>,
     /// [`landing_angles`] of the task.
     landing: &'a [Angle],
 }
@@ -1113,7 +1162,7 @@ fn successors(
     let slice = slice_index.and_then(|i| stack.slice(i).ok());
     let base = slice.map_or(&scene, |s| s.scene());
     // One certifier for every motion from here: they share their roots.
-    let certifier = Certifier::new(task, base, c)?;
+    let certifier = Certifier::new(here.memo, base, c)?;
     let mut out = Vec::new();
     let mut attempt = |m: Motion, out: &mut Vec<(Motion, Certificate)>| -> Result<(), PlanError> {
         if m.from() == &m.to {
@@ -1171,7 +1220,7 @@ fn successors(
     let ends = [goal, (goal + 1) % n];
     let on_palm1 = here
         .memo
-        .at(task, c)?
+        .outcome(c)?
         .1
         .first()
         .map(|k| k.vertices(n))
@@ -1287,8 +1336,8 @@ fn successors(
 }
 
 /// The closing steps from a configuration, when a release works there.
-fn release(task: &Task, memo: &Outcomes, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
-    let (_, cs) = memo.at(task, c)?;
+fn release(task: &Task, memo: &MotionCache, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
+    let (_, cs) = memo.outcome(c)?;
     let goal = task.goal_edge;
     let mode = if cs.first() == Some(&ContactKind::Edge(goal)) {
         match edge_rest(&task.part, goal, &c.phi[0], &task.friction[0]) {
