@@ -282,6 +282,44 @@ impl Angle {
         out
     }
 
+    /// The roots of `p` (formal degree `formal` in `t`) strictly inside the counter-clockwise
+    /// arc from `from` to `to`: those of [`Angle::roots_of`] there, in the same order.
+    ///
+    /// Most polynomials asked about have no root in the arc, and an f64 interval test
+    /// (Descartes' rule on the arc's tan-half range) shows that without isolating any root.
+    pub fn roots_in_arc(p: &ZPoly, formal: usize, from: &Angle, to: &Angle) -> Vec<Angle> {
+        if p.is_zero() {
+            return Vec::new();
+        }
+        let at_infinity = p.degree().unwrap_or(0) < formal;
+        let lower = |a: &Angle| {
+            a.tan_half()
+                .map_or(f64::NEG_INFINITY, |t| t.enclosure().lo())
+        };
+        let upper = |a: &Angle| a.tan_half().map_or(f64::INFINITY, |t| t.enclosure().hi());
+        // The arc's finite tan-halves, covered by one or two ranges with f64 ends.
+        let ranges = match from.cmp(to) {
+            Ordering::Less => vec![(lower(from), upper(to))],
+            Ordering::Equal => Vec::new(),
+            // Through 180°: above `from` and below `to` (an end at 180° leaves one side).
+            Ordering::Greater => vec![(lower(from), f64::INFINITY), (f64::NEG_INFINITY, upper(to))]
+                .into_iter()
+                .filter(|(lo, hi)| lo < hi)
+                .collect(),
+        };
+        let none_finite = from != to
+            && ranges
+                .iter()
+                .all(|&(lo, hi)| super::roots::certainly_no_root_in(p, lo, hi));
+        if none_finite && !(at_infinity && Angle::HalfTurn.is_strictly_between_ccw(from, to)) {
+            return Vec::new();
+        }
+        Self::roots_of(p, formal)
+            .into_iter()
+            .filter(|r| r.is_strictly_between_ccw(from, to))
+            .collect()
+    }
+
     /// The exact sign of `p` (formal degree `formal` in `t`) at this angle, in homogeneous
     /// form: `c^formal · p(d/c)` for the tan-half pair `(c, d)`.
     pub fn sign_of(&self, p: &ZPoly, formal: usize) -> Sign {

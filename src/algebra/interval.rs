@@ -10,7 +10,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::Sign;
 
@@ -75,6 +75,28 @@ impl Interval {
                 return Self::point(small as f64);
             }
         }
+        let bits = n.bits();
+        if bits > 64 && bits < 1000 {
+            // From the top 64 bits, without allocating: |n| lies in [h, h + 1)·2^s with
+            // h ≥ 2^63, and rounding h to f64 moves it by at most 2^10, under one ulp (2^11).
+            let s = bits - 64;
+            let mut digits = n.magnitude().iter_u64_digits().skip((s / 64) as usize);
+            let (low, high) = (digits.next().unwrap_or(0), digits.next().unwrap_or(0));
+            let r = s % 64;
+            let h = if r == 0 {
+                low
+            } else {
+                (low >> r) | (high << (64 - r))
+            };
+            let f = h as f64;
+            let scale = 2f64.powi(s as i32);
+            let (lo, hi) = (f.next_down() * scale, f.next_up() * scale);
+            return if n.is_negative() {
+                Interval { lo: -hi, hi: -lo }
+            } else {
+                Interval { lo, hi }
+            };
+        }
         // num-bigint rounds to nearest; one step outward each way covers that.
         match n.to_f64() {
             Some(f) if f.is_finite() => Interval {
@@ -94,9 +116,21 @@ impl Interval {
 
     /// An interval that contains the rational `r`.
     pub fn from_rational(r: &BigRational) -> Self {
+        // Both parts exact in f64: their quotient, rounded to nearest, then one step outward
+        // unless it is exact (as the general path below gives, without its conversions).
+        if let Some((f, o)) = super::rational::small_quotient(r) {
+            return if o.is_eq() {
+                Self::point(f)
+            } else {
+                Interval {
+                    lo: f.next_down(),
+                    hi: f.next_up(),
+                }
+            };
+        }
         let n = Self::from_bigint(r.numer());
         let d = r.denom();
-        if d == &BigInt::from(1) {
+        if d.is_one() {
             return n;
         }
         // A dyadic rational with a short numerator is an f64, exactly.
@@ -221,6 +255,15 @@ impl Neg for Interval {
 impl Mul for Interval {
     type Output = Interval;
     fn mul(self, rhs: Interval) -> Interval {
+        // A point factor makes two of the four end products the same; two points, three.
+        if self.lo == self.hi && rhs.lo == rhs.hi {
+            let (lo, hi) = product_bounds(self.lo, rhs.lo);
+            return if lo.is_nan() || hi.is_nan() {
+                Interval::ENTIRE
+            } else {
+                Interval::new(lo, hi)
+            };
+        }
         let cands = [
             product_bounds(self.lo, rhs.lo),
             product_bounds(self.lo, rhs.hi),

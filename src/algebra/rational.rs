@@ -57,9 +57,28 @@ fn cmp_f64(x: f64, r: &BigRational) -> Option<std::cmp::Ordering> {
     })
 }
 
+/// For `r = n/d` with `|n|, d ≤ 2⁵³`: the nearest f64 to `r` and how it compares with `r`,
+/// with no big-integer work. Both are exact in f64, the quotient is correctly rounded, and
+/// `f·d − n` is then exactly representable (the division remainder theorem), so the fused
+/// multiply-add gives its sign exactly.
+pub(crate) fn small_quotient(r: &BigRational) -> Option<(f64, std::cmp::Ordering)> {
+    const EXACT: u64 = 1 << 53;
+    let (n, d) = (r.numer().to_i64()?, r.denom().to_i64()?);
+    if n.unsigned_abs() > EXACT || d <= 0 || d.unsigned_abs() > EXACT {
+        return None;
+    }
+    let (nf, df) = (n as f64, d as f64);
+    let f = nf / df;
+    // f·d − n > 0 means f > r (d is positive); a remainder of −0 is an exact quotient.
+    f.mul_add(df, -nf).partial_cmp(&0.0).map(|o| (f, o))
+}
+
 /// The largest f64 that is `≤ r` (−∞ when there is none).
 pub fn floor_f64(r: &BigRational) -> f64 {
     use std::cmp::Ordering::Greater;
+    if let Some((f, o)) = small_quotient(r) {
+        return if o == Greater { f.next_down() } else { f };
+    }
     let mut f = r.to_f64().unwrap_or(f64::NAN);
     if f.is_nan() {
         f = if r.is_negative() {
@@ -83,6 +102,13 @@ pub fn floor_f64(r: &BigRational) -> f64 {
 
 /// The smallest f64 that is `≥ r` (+∞ when there is none).
 pub fn ceil_f64(r: &BigRational) -> f64 {
+    if let Some((f, o)) = small_quotient(r) {
+        return if o == std::cmp::Ordering::Less {
+            f.next_up()
+        } else {
+            f
+        };
+    }
     -floor_f64(&-r)
 }
 

@@ -137,6 +137,62 @@ pub fn count_roots_in(p: &ZPoly, lo: &BigRational, hi: &BigRational) -> usize {
     isolate_roots_in(p, lo, hi).len()
 }
 
+/// Whether `p` certainly has no real root in the open interval `(lo, hi)`, whose ends are
+/// f64 values (exact dyadics) or infinite: decided by Descartes' rule of signs on `p` carried
+/// onto the positive half-line, in f64 interval arithmetic. `false` means "not shown", never
+/// "there is a root".
+///
+/// The map onto `(0, ∞)` is `t = (lo + hi·x)/(1 + x)` for a bounded interval, `t = lo + x` or
+/// `t = hi − x` for a half-line; no sign variation in the carried coefficients means no positive
+/// root, hence no root of `p` in `(lo, hi)`. This rejects most of a slice's candidate event
+/// polynomials, whose roots lie outside the vertex arc being decomposed, without big-integer
+/// arithmetic.
+pub(crate) fn certainly_no_root_in(p: &ZPoly, lo: f64, hi: f64) -> bool {
+    let Some(n) = p.degree() else {
+        return false;
+    };
+    if lo.is_nan() || hi.is_nan() || lo >= hi || (lo.is_infinite() && hi.is_infinite()) {
+        return false;
+    }
+    let point = Interval::point;
+    // The carried polynomial Σ cᵢ·aⁱ·b^(n−i) for t = a/b, a and b linear in x.
+    let (a, b) = if hi.is_infinite() {
+        ([point(lo), point(1.0)], [point(1.0), point(0.0)])
+    } else if lo.is_infinite() {
+        ([point(hi), point(-1.0)], [point(1.0), point(0.0)])
+    } else {
+        ([point(lo), point(hi)], [point(1.0), point(1.0)])
+    };
+    // Multiplies the polynomial in q[..=deg] by the linear l, in place.
+    let times = |q: &mut [Interval], deg: usize, l: &[Interval; 2]| {
+        q[deg + 1] = q[deg] * l[1];
+        for j in (1..=deg).rev() {
+            q[j] = q[j] * l[0] + q[j - 1] * l[1];
+        }
+        q[0] = q[0] * l[0];
+    };
+    // Horner from the top, acc ← acc·a + cᵢ·b^(n−i), with the powers of b built alongside.
+    let mut acc = vec![Interval::zero(); n + 1];
+    let mut b_pow = vec![Interval::zero(); n + 1];
+    acc[0] = Interval::from_bigint(&p.coeffs()[n]);
+    b_pow[0] = point(1.0);
+    for i in (0..n).rev() {
+        let deg = n - 1 - i;
+        times(&mut acc, deg, &a);
+        times(&mut b_pow, deg, &b);
+        let c = Interval::from_bigint(&p.coeffs()[i]);
+        for (x, y) in acc.iter_mut().zip(&b_pow) {
+            *x = *x + c * *y;
+        }
+    }
+    let signs: Option<Vec<Sign>> = acc.iter().map(Interval::sign).collect();
+    let excluded = signs.is_some_and(|s| sign_variations(s.into_iter()) == 0);
+    if excluded {
+        kernel::record(Outcome::Filtered);
+    }
+    excluded
+}
+
 /// `2^b` as a rational.
 fn pow2(b: i64) -> BigRational {
     dyadic(&BigInt::one(), b)

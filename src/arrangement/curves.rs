@@ -170,31 +170,52 @@ impl RectCurves {
         let [Some(lower), Some(upper)] = sides else {
             return Err(DecompositionError::Algebra("a rectangle side is missing"));
         };
-        // Curves that coincide are one boundary: keep the first.
-        let mut kept: Vec<(Curve, (ZPoly, ZPoly))> = Vec::new();
-        for c in curves {
-            let m = mobius(&c.poly)?;
-            if !kept.iter().any(|(_, km)| meeting(km, &m).is_zero()) {
-                kept.push((c, m));
+        // Every pair's meeting polynomial, computed once: it finds the curves that coincide
+        // (one boundary: keep the first) and then where the kept ones cross.
+        let all_forms = curves
+            .iter()
+            .map(|c| mobius(&c.poly))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut all_pairs: Vec<Vec<ZPoly>> = (0..curves.len())
+            .map(|i| {
+                (0..curves.len())
+                    .map(|j| {
+                        if j > i {
+                            meeting(&all_forms[i], &all_forms[j])
+                        } else {
+                            ZPoly::default()
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut kept: Vec<usize> = Vec::new();
+        for j in 0..curves.len() {
+            if !kept.iter().any(|&i| all_pairs[i][j].is_zero()) {
+                kept.push(j);
             }
         }
-        let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|(_, m)| m.clone()).collect();
-        let curves: Vec<Curve> = kept.into_iter().map(|(c, _)| c).collect();
-        let pair = (0..curves.len())
+        let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|&i| all_forms[i].clone()).collect();
+        let degrees: Vec<usize> = kept.iter().map(|&i| curves[i].degrees.0).collect();
+        let pair = (0..kept.len())
             .map(|k| {
-                (0..curves.len())
+                (0..kept.len())
                     .map(|l| {
                         if l > k {
-                            (
-                                meeting(&forms[k], &forms[l]),
-                                curves[k].degrees.0 + curves[l].degrees.0,
-                            )
+                            let poly = std::mem::take(&mut all_pairs[kept[k]][kept[l]]);
+                            (poly, degrees[k] + degrees[l])
                         } else {
                             (ZPoly::default(), 0)
                         }
                     })
                     .collect()
             })
+            .collect();
+        let curves: Vec<Curve> = curves
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| kept.contains(i))
+            .map(|(_, c)| c)
             .collect();
         let side_forms = [
             mobius(&BiPoly::from_y(&lower.poly))?,
@@ -217,7 +238,7 @@ impl RectCurves {
     pub(crate) fn events(&self, x_arc: &(Angle, Angle), y_arc: &(Angle, Angle)) -> Vec<Angle> {
         let mut out: Vec<Angle> = Vec::new();
         let mut add = |p: &ZPoly, formal: usize, keep: &dyn Fn(&Angle) -> bool| {
-            for r in roots_in_arc(p, formal, x_arc) {
+            for r in Angle::roots_in_arc(p, formal, &x_arc.0, &x_arc.1) {
                 if keep(&r) {
                     out.push(r);
                 }
@@ -419,15 +440,6 @@ fn direction_enclosure(a: &Angle) -> [Interval; 2] {
             [Interval::point(1.0) - e * e, Interval::point(2.0) * e]
         }
     }
-}
-
-/// The roots of `p` (formal degree `formal` in the tan-half) strictly inside the open arc.
-fn roots_in_arc(p: &ZPoly, formal: usize, arc: &(Angle, Angle)) -> Vec<Angle> {
-    let inside = |r: &Angle| r.is_strictly_between_ccw(&arc.0, &arc.1);
-    Angle::roots_of(p, formal)
-        .into_iter()
-        .filter(inside)
-        .collect()
 }
 
 /// Sorts angles by their counter-clockwise offset from `start`.

@@ -257,8 +257,7 @@ impl Slice {
     /// contacts there.
     pub fn label_at(&self, phi1: &Angle, phi2: &Angle) -> Option<(StaticLabel, Vec<ContactKind>)> {
         let s = self.scene.with_phis(&[phi1.clone(), phi2.clone()]).ok()?;
-        let out = s.static_outcome::<ExactKernel>();
-        Some((out.label(), out.contacts))
+        Some(static_label(&s))
     }
 
     /// The full label (with the motion letter when there is no equilibrium) at a region's
@@ -284,11 +283,17 @@ impl Slice {
         ends.extend(events.iter().cloned());
         ends.push(x_arc.1.clone());
         let mut strips = Vec::new();
+        // One scene turned in place from sample to sample: φ₁ once a strip, φ₂ once a cell.
+        let mut labeller = self.scene.clone();
+        let not_rational = DecompositionError::Algebra("a sample point is not rational");
         for (j, w) in ends.windows(2).enumerate() {
             let sample = w[0].rational_between(&w[1]);
             let h = pair_of(&sample).ok_or(DecompositionError::Algebra(
                 "a strip sample is not rational",
             ))?;
+            labeller
+                .set_phi(0, &sample)
+                .map_err(|_| not_rational.clone())?;
             let y_dirs = self.arc_dirs[b].clone();
             // Over a rational φ₁ each curve is one exact direction: no square roots.
             let mut over: Vec<(Direction, usize)> = Vec::new();
@@ -313,11 +318,8 @@ impl Slice {
             let mut cells = Vec::new();
             for (i, yw) in ys.windows(2).enumerate() {
                 let sy = angle_between(&yw[0], &yw[1]);
-                let (label, contacts) =
-                    self.label_at(&sample, &sy)
-                        .ok_or(DecompositionError::Algebra(
-                            "a sample point is not rational",
-                        ))?;
+                labeller.set_phi(1, &sy).map_err(|_| not_rational.clone())?;
+                let (label, contacts) = static_label(&labeller);
                 if contacts != [ContactKind::Vertex(a), ContactKind::Vertex(b)] {
                     return Err(DecompositionError::Inconsistent { a, b });
                 }
@@ -516,6 +518,12 @@ impl Slice {
             self.cells[c].region = r;
         }
     }
+}
+
+/// The static label of a scene, decided by the exact kernel, with its contacts.
+fn static_label(scene: &Scene) -> (StaticLabel, Vec<ContactKind>) {
+    let out = scene.static_outcome::<ExactKernel>();
+    (out.label(), out.contacts)
 }
 
 /// Whether the open arcs `(p.0, p.1)` and `(q.0, q.1)`, both inside an arc starting at `start`,

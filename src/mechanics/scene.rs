@@ -177,11 +177,20 @@ impl Scene {
     pub fn with_phis(&self, phis: &[Angle]) -> Result<Scene, SceneError> {
         let mut next = self.clone();
         for (i, phi) in phis.iter().enumerate().take(next.surfaces.len()) {
-            let what = format!("φ of {}", next.surfaces[i].support.name());
-            next.inputs.phi[i] = tan_half_pair(phi, &what)?.map(Rat::new);
-            next.surfaces[i].phi = phi.clone();
+            next.set_phi(i, phi)?;
         }
         Ok(next)
+    }
+
+    /// Turns surface `i` (which must exist) to the angle `phi`, in place: labelling many
+    /// configurations of one scene this way copies nothing.
+    pub fn set_phi(&mut self, i: usize, phi: &Angle) -> Result<(), SceneError> {
+        let pair = tan_half_pair(phi, "").map_err(|_| SceneError::IrrationalAngle {
+            what: format!("φ of {}", self.surfaces[i].support.name()),
+        })?;
+        self.inputs.phi[i] = pair.map(Rat::new);
+        self.surfaces[i].phi = phi.clone();
+        Ok(())
     }
 
     /// The task's part between palm 1 at `phi1` and palm 2 at `phi2`.
