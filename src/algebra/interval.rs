@@ -255,15 +255,33 @@ impl Neg for Interval {
 impl Mul for Interval {
     type Output = Interval;
     fn mul(self, rhs: Interval) -> Interval {
-        // A point factor makes two of the four end products the same; two points, three.
-        if self.lo == self.hi && rhs.lo == rhs.hi {
-            let (lo, hi) = product_bounds(self.lo, rhs.lo);
-            return if lo.is_nan() || hi.is_nan() {
-                Interval::ENTIRE
-            } else {
-                Interval::new(lo, hi)
-            };
+        // A point factor makes the four end products two pairs of equal ones; two points make
+        // them all equal.
+        let (a, b) = match (self.lo == self.hi, rhs.lo == rhs.hi) {
+            (true, true) => {
+                let p = product_bounds(self.lo, rhs.lo);
+                (p, p)
+            }
+            (_, true) => (
+                product_bounds(self.lo, rhs.lo),
+                product_bounds(self.hi, rhs.lo),
+            ),
+            (true, false) => (
+                product_bounds(self.lo, rhs.lo),
+                product_bounds(self.lo, rhs.hi),
+            ),
+            (false, false) => return self.mul_general(rhs),
+        };
+        if [a.0, a.1, b.0, b.1].iter().any(|x| x.is_nan()) {
+            return Interval::ENTIRE;
         }
+        Interval::new(a.0.min(b.0), a.1.max(b.1))
+    }
+}
+
+impl Interval {
+    /// The product of two intervals of positive width: the hull of the four end products.
+    fn mul_general(self, rhs: Interval) -> Interval {
         let cands = [
             product_bounds(self.lo, rhs.lo),
             product_bounds(self.lo, rhs.hi),

@@ -11,8 +11,9 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
+use super::bounded::Bounded;
 use super::interval::Interval;
-use super::kernel::{self, Outcome};
+use super::kernel::{self, Outcome, Rat, Scalar};
 use super::poly::sign_variations;
 use super::rational::dyadic;
 use super::{Sign, ZPoly};
@@ -154,43 +155,54 @@ pub(crate) fn certainly_no_root_in(p: &ZPoly, lo: f64, hi: f64) -> bool {
     if lo.is_nan() || hi.is_nan() || lo >= hi || (lo.is_infinite() && hi.is_infinite()) {
         return false;
     }
-    let point = Interval::point;
-    // The carried polynomial Σ cᵢ·aⁱ·b^(n−i) for t = a/b, a and b linear in x.
-    let (a, b) = if hi.is_infinite() {
-        ([point(lo), point(1.0)], [point(1.0), point(0.0)])
-    } else if lo.is_infinite() {
-        ([point(hi), point(-1.0)], [point(1.0), point(0.0)])
-    } else {
-        ([point(lo), point(hi)], [point(1.0), point(1.0)])
-    };
-    // Multiplies the polynomial in q[..=deg] by the linear l, in place.
-    let times = |q: &mut [Interval], deg: usize, l: &[Interval; 2]| {
-        q[deg + 1] = q[deg] * l[1];
-        for j in (1..=deg).rev() {
-            q[j] = q[j] * l[0] + q[j - 1] * l[1];
-        }
-        q[0] = q[0] * l[0];
-    };
-    // Horner from the top, acc ← acc·a + cᵢ·b^(n−i), with the powers of b built alongside.
-    let mut acc = vec![Interval::zero(); n + 1];
-    let mut b_pow = vec![Interval::zero(); n + 1];
-    acc[0] = Interval::from_bigint(&p.coeffs()[n]);
-    b_pow[0] = point(1.0);
-    for i in (0..n).rev() {
-        let deg = n - 1 - i;
-        times(&mut acc, deg, &a);
-        times(&mut b_pow, deg, &b);
-        let c = Interval::from_bigint(&p.coeffs()[i]);
-        for (x, y) in acc.iter_mut().zip(&b_pow) {
-            *x = *x + c * *y;
-        }
-    }
-    let signs: Option<Vec<Sign>> = acc.iter().map(Interval::sign).collect();
+    // Error-bounded f64 first (a few flops an operation), outward-rounded intervals when that
+    // leaves a sign open.
+    let signs =
+        carried_signs::<Bounded>(p, n, lo, hi).or_else(|| carried_signs::<Interval>(p, n, lo, hi));
     let excluded = signs.is_some_and(|s| sign_variations(s.into_iter()) == 0);
     if excluded {
         kernel::record(Outcome::Filtered);
     }
     excluded
+}
+
+/// The signs of the coefficients of `p` (degree `n`) carried onto the positive half-line as in
+/// [`certainly_no_root_in`], or `None` when `S` cannot decide one of them.
+fn carried_signs<S: Scalar>(p: &ZPoly, n: usize, lo: f64, hi: f64) -> Option<Vec<Sign>> {
+    // lo and hi are exact dyadics; as rationals they enter S exactly.
+    let exact = |x: f64| Some(S::from_rat(&Rat::new(super::rational::f64_to_rational(x)?)));
+    let (one, zero) = (S::from_i64(1), S::from_i64(0));
+    // The carried polynomial Σ cᵢ·aⁱ·b^(n−i) for t = a/b, a and b linear in x.
+    let (a, b) = if hi.is_infinite() {
+        ([exact(lo)?, one.clone()], [one.clone(), zero.clone()])
+    } else if lo.is_infinite() {
+        ([exact(hi)?, S::from_i64(-1)], [one.clone(), zero.clone()])
+    } else {
+        ([exact(lo)?, exact(hi)?], [one.clone(), one.clone()])
+    };
+    // Multiplies the polynomial in q[..=deg] by the linear l, in place.
+    let times = |q: &mut [S], deg: usize, l: &[S; 2]| {
+        q[deg + 1] = q[deg].clone() * l[1].clone();
+        for j in (1..=deg).rev() {
+            q[j] = q[j].clone() * l[0].clone() + q[j - 1].clone() * l[1].clone();
+        }
+        q[0] = q[0].clone() * l[0].clone();
+    };
+    // Horner from the top, acc ← acc·a + cᵢ·b^(n−i), with the powers of b built alongside.
+    let mut acc = vec![zero.clone(); n + 1];
+    let mut b_pow = vec![zero; n + 1];
+    acc[0] = S::from_integer(&p.coeffs()[n]);
+    b_pow[0] = one;
+    for i in (0..n).rev() {
+        let deg = n - 1 - i;
+        times(&mut acc, deg, &a);
+        times(&mut b_pow, deg, &b);
+        let c = S::from_integer(&p.coeffs()[i]);
+        for (x, y) in acc.iter_mut().zip(&b_pow) {
+            *x = x.clone() + c.clone() * y.clone();
+        }
+    }
+    acc.iter().map(S::sign).collect()
 }
 
 /// `2^b` as a rational.

@@ -189,12 +189,12 @@ impl RectCurves {
                     .collect()
             })
             .collect();
-        let mut kept: Vec<usize> = Vec::new();
-        for j in 0..curves.len() {
-            if !kept.iter().any(|&i| all_pairs[i][j].is_zero()) {
+        let kept: Vec<usize> = (0..curves.len()).fold(Vec::new(), |mut kept, j| {
+            if !kept.iter().any(|&i: &usize| all_pairs[i][j].is_zero()) {
                 kept.push(j);
             }
-        }
+            kept
+        });
         let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|&i| all_forms[i].clone()).collect();
         let degrees: Vec<usize> = kept.iter().map(|&i| curves[i].degrees.0).collect();
         let pair = (0..kept.len())
@@ -358,9 +358,17 @@ impl RectCurves {
 /// cross product.
 pub type Direction = [BigInt; 2];
 
-/// `a × b`.
-pub(crate) fn cross(a: &Direction, b: &Direction) -> BigInt {
-    &a[0] * &b[1] - &a[1] * &b[0]
+/// The sign of `a × b`: in `i128` when every entry fits an `i64` (each product is then below
+/// 2¹²⁶ in magnitude, so neither it nor the difference overflows), in big integers otherwise.
+pub(crate) fn cross(a: &Direction, b: &Direction) -> Sign {
+    use num_traits::ToPrimitive;
+    let small = |x: &BigInt| x.to_i64().map(i128::from);
+    if let (Some(a0), Some(a1), Some(b0), Some(b1)) =
+        (small(&a[0]), small(&a[1]), small(&b[0]), small(&b[1]))
+    {
+        return Sign::from_ordering((a0 * b1).cmp(&(a1 * b0)));
+    }
+    Sign::from(&(&a[0] * &b[1] - &a[1] * &b[0]))
 }
 
 /// The homogeneous integer tan-half pair `(c, d)` of a rational angle: `(q, p)` for
@@ -383,6 +391,9 @@ pub(crate) fn pair_direction(h: &[BigInt; 2]) -> Direction {
 /// `Σ aⱼ dʲ c^(deg−j)`: the value of `p` (formal degree `deg`) at the pair `(c, d)`, times
 /// `c^deg`.
 fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
+    if let Some(v) = hom_eval_small(p, deg, h) {
+        return BigInt::from(v);
+    }
     let [c, d] = h;
     let mut acc = BigInt::zero();
     for j in (0..=deg).rev() {
@@ -391,15 +402,38 @@ fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
     acc
 }
 
+/// [`hom_eval`] in checked `i128` arithmetic, when the inputs fit an `i64` and nothing
+/// overflows (the usual case: strip samples are short dyadics).
+fn hom_eval_small(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> Option<i128> {
+    use num_traits::ToPrimitive;
+    let (c, d) = (i128::from(h[0].to_i64()?), i128::from(h[1].to_i64()?));
+    let mut c_pows = vec![1i128; deg + 1];
+    for i in 1..=deg {
+        c_pows[i] = c_pows[i - 1].checked_mul(c)?;
+    }
+    let mut acc = 0i128;
+    for j in (0..=deg).rev() {
+        let a = p
+            .coeffs()
+            .get(j)
+            .map_or(Some(0), |a| a.to_i64())
+            .map(i128::from)?;
+        acc = acc
+            .checked_mul(d)?
+            .checked_add(a.checked_mul(c_pows[deg - j])?)?;
+    }
+    Some(acc)
+}
+
 /// Whether `d` lies in the closed arc from `arc[0]` counter-clockwise to `arc[1]` (shorter than a
 /// half turn).
 fn in_closed_arc(d: &Direction, arc: &[Direction; 2]) -> bool {
-    !cross(&arc[0], d).is_negative() && !cross(d, &arc[1]).is_negative()
+    cross(&arc[0], d) != Sign::Negative && cross(d, &arc[1]) != Sign::Negative
 }
 
 /// Whether `d` lies strictly inside the arc.
 pub(crate) fn strictly_inside(d: &Direction, arc: &[Direction; 2]) -> bool {
-    cross(&arc[0], d).is_positive() && cross(d, &arc[1]).is_positive()
+    cross(&arc[0], d) == Sign::Positive && cross(d, &arc[1]) == Sign::Positive
 }
 
 /// A rational-tan-half angle pointing strictly between the directions `u` and `v` (`v` less
@@ -442,9 +476,11 @@ fn direction_enclosure(a: &Angle) -> [Interval; 2] {
     }
 }
 
-/// Sorts angles by their counter-clockwise offset from `start`.
+/// Sorts angles by their counter-clockwise offset from `start`: those at or after `start` come
+/// first, in increasing order, then those before it (past the wrap at 180°), in increasing
+/// order. The same order as [`cmp_along`], with fewer comparisons.
 pub(crate) fn sort_along(v: &mut [Angle], start: &Angle) {
-    v.sort_by(|a, b| cmp_along(start, a, b));
+    v.sort_by(|a, b| (a < start).cmp(&(b < start)).then_with(|| a.cmp(b)));
 }
 
 /// Orders two angles by their counter-clockwise offset from `start`.

@@ -27,11 +27,11 @@ mod text;
 
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::Zero;
+
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::Serialize;
 
-use crate::algebra::{Angle, ExactKernel};
+use crate::algebra::{Angle, ExactKernel, Sign};
 use crate::mechanics::{vertex_phi_range, BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
@@ -306,7 +306,7 @@ impl Slice {
                 }
             }
             // Inside an arc shorter than a half turn, u comes before v when u × v > 0.
-            over.sort_by(|p, q| cross(&q.0, &p.0).sign().cmp(&num_bigint::Sign::NoSign));
+            over.sort_by(|p, q| cross(&q.0, &p.0).cmp(&Sign::Zero));
             over.dedup_by(|p, q| cross(&p.0, &q.0).is_zero());
             let mut bounds = vec![Bound::Lower];
             bounds.extend(over.iter().map(|(_, k)| Bound::Curve(*k)));

@@ -86,7 +86,7 @@ impl Slice {
                         .curves
                         .direction_over(k, h, &self.arc_dirs[b])
                         .ok_or(missing)?;
-                    cross(&d, dy).sign().cmp(&num_bigint::Sign::NoSign)
+                    cross(&d, dy).cmp(&crate::algebra::Sign::Zero)
                 }
                 None => {
                     let y = r.curves.point_over(k, phi1, &r.y_arc)?.ok_or(missing)?;

@@ -159,7 +159,8 @@ impl Scene {
             .iter()
             .flatten()
             .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
-        let int = |x: &BigRational| (x * BigRational::from_integer(den.clone())).to_integer();
+        // den is a multiple of every denominator: the products are integers, with no gcd.
+        let int = |x: &BigRational| x.numer() * (&den / x.denom());
         let p: Vec<[BigInt; 2]> = pts.iter().map(|q| [int(&q[0]), int(&q[1])]).collect();
         let (n, t) = normal_tangent();
         // q·e∓ = q·n ∓ m·t̂ for μ = m/q.
@@ -234,8 +235,7 @@ impl Scene {
                 let d = self.world_offset(nb);
                 let diff = [&pts[surface][0] - &d[0], &pts[surface][1] - &d[1]];
                 let l = diff[0].denom().lcm(diff[1].denom());
-                let [dx, dy] =
-                    diff.map(|c| (c * BigRational::from_integer(l.clone())).to_integer());
+                let [dx, dy] = diff.map(|c| c.numer() * (&l / c.denom()));
                 let poly = lift(
                     &ZPoly::new(vec![dx.clone(), BigInt::from(2) * dy, -dx]),
                     surface == 0,
@@ -278,7 +278,8 @@ impl Scene {
             .iter()
             .flatten()
             .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
-        let int = |x: &BigRational| (x * BigRational::from_integer(den.clone())).to_integer();
+        // den is a multiple of every denominator: the products are integers, with no gcd.
+        let int = |x: &BigRational| x.numer() * (&den / x.denom());
         let at = |j: usize| -> [ZPoly; 2] {
             let v = part.vertex(j);
             let (x, y) = (int(&v[0]), int(&v[1]));
