@@ -601,6 +601,48 @@ mod tests {
     }
 
     #[test]
+    fn roots_in_an_arc_are_those_of_the_whole_circle_there() {
+        // Random quadratics and quartics (some with a root at 180°, some sharing the arc's
+        // ends) against every kind of arc: plain, through 180°, ending at 180°.
+        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = |m: i64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % (2 * m as u64 + 1)) as i64 - m
+        };
+        let d = |v: f64| Angle::from_degrees(v).angle;
+        let arcs = [
+            (d(20.0), d(110.0)),
+            (d(110.0), d(-160.0)),
+            (d(-70.0), d(20.0)),
+            (Angle::HalfTurn, d(-100.0)),
+            (d(100.0), Angle::HalfTurn),
+            (d(-45.0), d(45.0)),
+        ];
+        let mut found = 0;
+        for _ in 0..400 {
+            let degree = if next(1) == 0 { 4 } else { 2 };
+            let p = ZPoly::from_i64s(&(0..=degree).map(|_| next(40)).collect::<Vec<_>>());
+            let formal = degree + usize::from(next(1) == 0);
+            for (from, to) in &arcs {
+                let all: Vec<Angle> = Angle::roots_of(&p, formal)
+                    .into_iter()
+                    .filter(|r| r.is_strictly_between_ccw(from, to))
+                    .collect();
+                found += all.len();
+                assert_eq!(
+                    Angle::roots_in_arc(&p, formal, from, to),
+                    all,
+                    "{p} on {from}..{to}"
+                );
+            }
+        }
+        // The arcs do hold roots, so the test compares more than empty lists.
+        assert!(found > 100, "{found}");
+    }
+
+    #[test]
     fn circular_order() {
         let d = |x: f64| Angle::from_degrees(x).angle;
         assert!(d(-179.0) < d(-90.0) && d(-90.0) < d(0.0) && d(0.0) < d(179.0));
