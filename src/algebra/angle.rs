@@ -282,6 +282,44 @@ impl Angle {
         out
     }
 
+    /// The roots of `p` (formal degree `formal` in `t`) strictly inside the counter-clockwise
+    /// arc from `from` to `to`: those of [`Angle::roots_of`] there, in the same order.
+    ///
+    /// Most polynomials asked about have no root in the arc, and an f64 interval test
+    /// (Descartes' rule on the arc's tan-half range) shows that without isolating any root.
+    pub fn roots_in_arc(p: &ZPoly, formal: usize, from: &Angle, to: &Angle) -> Vec<Angle> {
+        if p.is_zero() {
+            return Vec::new();
+        }
+        let at_infinity = p.degree().unwrap_or(0) < formal;
+        let lower = |a: &Angle| {
+            a.tan_half()
+                .map_or(f64::NEG_INFINITY, |t| t.enclosure().lo())
+        };
+        let upper = |a: &Angle| a.tan_half().map_or(f64::INFINITY, |t| t.enclosure().hi());
+        // The arc's finite tan-halves, covered by one or two ranges with f64 ends.
+        let ranges = match from.cmp(to) {
+            Ordering::Less => vec![(lower(from), upper(to))],
+            Ordering::Equal => Vec::new(),
+            // Through 180°: above `from` and below `to` (an end at 180° leaves one side).
+            Ordering::Greater => vec![(lower(from), f64::INFINITY), (f64::NEG_INFINITY, upper(to))]
+                .into_iter()
+                .filter(|(lo, hi)| lo < hi)
+                .collect(),
+        };
+        let none_finite = from != to
+            && ranges
+                .iter()
+                .all(|&(lo, hi)| super::roots::certainly_no_root_in(p, lo, hi));
+        if none_finite && !(at_infinity && Angle::HalfTurn.is_strictly_between_ccw(from, to)) {
+            return Vec::new();
+        }
+        Self::roots_of(p, formal)
+            .into_iter()
+            .filter(|r| r.is_strictly_between_ccw(from, to))
+            .collect()
+    }
+
     /// The exact sign of `p` (formal degree `formal` in `t`) at this angle, in homogeneous
     /// form: `c^formal · p(d/c)` for the tan-half pair `(c, d)`.
     pub fn sign_of(&self, p: &ZPoly, formal: usize) -> Sign {
@@ -560,6 +598,48 @@ mod tests {
         assert!((i.tan_half().unwrap().to_f64() + (5f64.sqrt() - 1.0) / 2.0).abs() < 1e-15);
         let a = Angle::from_direction(&q(1), &q(1));
         assert!((a.to_degrees() - 45.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn roots_in_an_arc_are_those_of_the_whole_circle_there() {
+        // Random quadratics and quartics (some with a root at 180°, some sharing the arc's
+        // ends) against every kind of arc: plain, through 180°, ending at 180°.
+        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = |m: i64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % (2 * m as u64 + 1)) as i64 - m
+        };
+        let d = |v: f64| Angle::from_degrees(v).angle;
+        let arcs = [
+            (d(20.0), d(110.0)),
+            (d(110.0), d(-160.0)),
+            (d(-70.0), d(20.0)),
+            (Angle::HalfTurn, d(-100.0)),
+            (d(100.0), Angle::HalfTurn),
+            (d(-45.0), d(45.0)),
+        ];
+        let mut found = 0;
+        for _ in 0..400 {
+            let degree = if next(1) == 0 { 4 } else { 2 };
+            let p = ZPoly::from_i64s(&(0..=degree).map(|_| next(40)).collect::<Vec<_>>());
+            let formal = degree + usize::from(next(1) == 0);
+            for (from, to) in &arcs {
+                let all: Vec<Angle> = Angle::roots_of(&p, formal)
+                    .into_iter()
+                    .filter(|r| r.is_strictly_between_ccw(from, to))
+                    .collect();
+                found += all.len();
+                assert_eq!(
+                    Angle::roots_in_arc(&p, formal, from, to),
+                    all,
+                    "{p} on {from}..{to}"
+                );
+            }
+        }
+        // The arcs do hold roots, so the test compares more than empty lists.
+        assert!(found > 100, "{found}");
     }
 
     #[test]

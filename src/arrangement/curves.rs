@@ -170,31 +170,52 @@ impl RectCurves {
         let [Some(lower), Some(upper)] = sides else {
             return Err(DecompositionError::Algebra("a rectangle side is missing"));
         };
-        // Curves that coincide are one boundary: keep the first.
-        let mut kept: Vec<(Curve, (ZPoly, ZPoly))> = Vec::new();
-        for c in curves {
-            let m = mobius(&c.poly)?;
-            if !kept.iter().any(|(_, km)| meeting(km, &m).is_zero()) {
-                kept.push((c, m));
-            }
-        }
-        let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|(_, m)| m.clone()).collect();
-        let curves: Vec<Curve> = kept.into_iter().map(|(c, _)| c).collect();
-        let pair = (0..curves.len())
-            .map(|k| {
+        // Every pair's meeting polynomial, computed once: it finds the curves that coincide
+        // (one boundary: keep the first) and then where the kept ones cross.
+        let all_forms = curves
+            .iter()
+            .map(|c| mobius(&c.poly))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut all_pairs: Vec<Vec<ZPoly>> = (0..curves.len())
+            .map(|i| {
                 (0..curves.len())
+                    .map(|j| {
+                        if j > i {
+                            meeting(&all_forms[i], &all_forms[j])
+                        } else {
+                            ZPoly::default()
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let kept: Vec<usize> = (0..curves.len()).fold(Vec::new(), |mut kept, j| {
+            if !kept.iter().any(|&i: &usize| all_pairs[i][j].is_zero()) {
+                kept.push(j);
+            }
+            kept
+        });
+        let forms: Vec<(ZPoly, ZPoly)> = kept.iter().map(|&i| all_forms[i].clone()).collect();
+        let degrees: Vec<usize> = kept.iter().map(|&i| curves[i].degrees.0).collect();
+        let pair = (0..kept.len())
+            .map(|k| {
+                (0..kept.len())
                     .map(|l| {
                         if l > k {
-                            (
-                                meeting(&forms[k], &forms[l]),
-                                curves[k].degrees.0 + curves[l].degrees.0,
-                            )
+                            let poly = std::mem::take(&mut all_pairs[kept[k]][kept[l]]);
+                            (poly, degrees[k] + degrees[l])
                         } else {
                             (ZPoly::default(), 0)
                         }
                     })
                     .collect()
             })
+            .collect();
+        let curves: Vec<Curve> = curves
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| kept.contains(i))
+            .map(|(_, c)| c)
             .collect();
         let side_forms = [
             mobius(&BiPoly::from_y(&lower.poly))?,
@@ -217,7 +238,7 @@ impl RectCurves {
     pub(crate) fn events(&self, x_arc: &(Angle, Angle), y_arc: &(Angle, Angle)) -> Vec<Angle> {
         let mut out: Vec<Angle> = Vec::new();
         let mut add = |p: &ZPoly, formal: usize, keep: &dyn Fn(&Angle) -> bool| {
-            for r in roots_in_arc(p, formal, x_arc) {
+            for r in Angle::roots_in_arc(p, formal, &x_arc.0, &x_arc.1) {
                 if keep(&r) {
                     out.push(r);
                 }
@@ -337,9 +358,17 @@ impl RectCurves {
 /// cross product.
 pub type Direction = [BigInt; 2];
 
-/// `a × b`.
-pub(crate) fn cross(a: &Direction, b: &Direction) -> BigInt {
-    &a[0] * &b[1] - &a[1] * &b[0]
+/// The sign of `a × b`: in `i128` when every entry fits an `i64` (each product is then below
+/// 2¹²⁶ in magnitude, so neither it nor the difference overflows), in big integers otherwise.
+pub(crate) fn cross(a: &Direction, b: &Direction) -> Sign {
+    use num_traits::ToPrimitive;
+    let small = |x: &BigInt| x.to_i64().map(i128::from);
+    if let (Some(a0), Some(a1), Some(b0), Some(b1)) =
+        (small(&a[0]), small(&a[1]), small(&b[0]), small(&b[1]))
+    {
+        return Sign::from_ordering((a0 * b1).cmp(&(a1 * b0)));
+    }
+    Sign::from(&(&a[0] * &b[1] - &a[1] * &b[0]))
 }
 
 /// The homogeneous integer tan-half pair `(c, d)` of a rational angle: `(q, p)` for
@@ -362,6 +391,9 @@ pub(crate) fn pair_direction(h: &[BigInt; 2]) -> Direction {
 /// `Σ aⱼ dʲ c^(deg−j)`: the value of `p` (formal degree `deg`) at the pair `(c, d)`, times
 /// `c^deg`.
 fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
+    if let Some(v) = hom_eval_small(p, deg, h) {
+        return BigInt::from(v);
+    }
     let [c, d] = h;
     let mut acc = BigInt::zero();
     for j in (0..=deg).rev() {
@@ -370,15 +402,38 @@ fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
     acc
 }
 
+/// [`hom_eval`] in checked `i128` arithmetic, when the inputs fit an `i64` and nothing
+/// overflows (the usual case: strip samples are short dyadics).
+fn hom_eval_small(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> Option<i128> {
+    use num_traits::ToPrimitive;
+    let (c, d) = (i128::from(h[0].to_i64()?), i128::from(h[1].to_i64()?));
+    let mut c_pows = vec![1i128; deg + 1];
+    for i in 1..=deg {
+        c_pows[i] = c_pows[i - 1].checked_mul(c)?;
+    }
+    let mut acc = 0i128;
+    for j in (0..=deg).rev() {
+        let a = p
+            .coeffs()
+            .get(j)
+            .map_or(Some(0), |a| a.to_i64())
+            .map(i128::from)?;
+        acc = acc
+            .checked_mul(d)?
+            .checked_add(a.checked_mul(c_pows[deg - j])?)?;
+    }
+    Some(acc)
+}
+
 /// Whether `d` lies in the closed arc from `arc[0]` counter-clockwise to `arc[1]` (shorter than a
 /// half turn).
 fn in_closed_arc(d: &Direction, arc: &[Direction; 2]) -> bool {
-    !cross(&arc[0], d).is_negative() && !cross(d, &arc[1]).is_negative()
+    cross(&arc[0], d) != Sign::Negative && cross(d, &arc[1]) != Sign::Negative
 }
 
 /// Whether `d` lies strictly inside the arc.
 pub(crate) fn strictly_inside(d: &Direction, arc: &[Direction; 2]) -> bool {
-    cross(&arc[0], d).is_positive() && cross(d, &arc[1]).is_positive()
+    cross(&arc[0], d) == Sign::Positive && cross(d, &arc[1]) == Sign::Positive
 }
 
 /// A rational-tan-half angle pointing strictly between the directions `u` and `v` (`v` less
@@ -421,18 +476,11 @@ fn direction_enclosure(a: &Angle) -> [Interval; 2] {
     }
 }
 
-/// The roots of `p` (formal degree `formal` in the tan-half) strictly inside the open arc.
-fn roots_in_arc(p: &ZPoly, formal: usize, arc: &(Angle, Angle)) -> Vec<Angle> {
-    let inside = |r: &Angle| r.is_strictly_between_ccw(&arc.0, &arc.1);
-    Angle::roots_of(p, formal)
-        .into_iter()
-        .filter(inside)
-        .collect()
-}
-
-/// Sorts angles by their counter-clockwise offset from `start`.
+/// Sorts angles by their counter-clockwise offset from `start`: those at or after `start` come
+/// first, in increasing order, then those before it (past the wrap at 180°), in increasing
+/// order. The same order as [`cmp_along`], with fewer comparisons.
 pub(crate) fn sort_along(v: &mut [Angle], start: &Angle) {
-    v.sort_by(|a, b| cmp_along(start, a, b));
+    v.sort_by(|a, b| (a < start).cmp(&(b < start)).then_with(|| a.cmp(b)));
 }
 
 /// Orders two angles by their counter-clockwise offset from `start`.
