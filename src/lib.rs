@@ -21,8 +21,8 @@
 //!
 //! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → [`mechanics`] → [`arrangement`] →
 //! [`search`] → execution in a physics engine ([`sim`]), the [`zebra`] executive and
-//! [`render`]; [`figures`] regenerates the paper's figures from all of them, and [`batch`]
-//! plans many tasks at once.
+//! [`render`]; [`figures`] regenerates the paper's figures from all of them, [`batch`]
+//! plans many tasks at once, and [`compare`] measures the exact planner against numeric ones.
 
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
@@ -30,6 +30,7 @@
 pub mod algebra;
 pub mod arrangement;
 pub mod batch;
+pub mod compare;
 pub mod figures;
 pub mod mechanics;
 pub mod render;

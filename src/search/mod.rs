@@ -26,7 +26,7 @@ pub use motion::{
     MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, keeps_margin, plan, plan_judged, AcceptAll, Limit, Plan, PlanError, PlanOptions,
+    check_plan, closing_steps, keeps_margin, plan, plan_judged, planner_start, AcceptAll, Limit, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
     DEFAULT_TIME_BUDGET_S,
 };

@@ -744,26 +744,9 @@ fn samples_of(
     Some((samples, ends))
 }
 
-/// Plans a task by statics and geometry alone: [`plan_judged`] with [`AcceptAll`].
-pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
-    plan_judged(task, options, &AcceptAll)
-}
-
-/// Plans a task, asking `judge` about every step before it builds on it.
-///
-/// The task's margins make the plan robust. With friction factor F, every equilibrium is
-/// certified with friction μ/F (what holds with less friction holds with more), the TILT must
-/// slide the part even with μ₁·F, and there are no SLIDEs (a slip would need certifying at
-/// the highest friction too). With a boundary margin X > 0, every configuration the search
-/// reaches on vertex contacts keeps its label and contacts for X degrees either way along each
-/// of θ, φ₁ and φ₂ ([`keeps_margin`]).
-pub fn plan_judged(
-    task: &Task,
-    options: &PlanOptions,
-    judge: &dyn StepJudge,
-) -> Result<Plan, PlanError> {
-    let _span = tracing::info_span!("plan", task = %task.name).entered();
-    let started = std::time::Instant::now();
+/// Where the TILT leaves the part, `(θ, φ₁)`, after checking that the part rests on the start
+/// edge and that tilting palm 1 slides it (with the friction factor's higher μ₁).
+fn tilt_start(task: &Task) -> Result<(Angle, Angle), PlanError> {
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let task = &pessimistic(task);
     let part = &task.part;
@@ -784,6 +767,12 @@ pub fn plan_judged(
             ))
         }
     }
+    Ok((theta_c, phi1_t))
+}
+
+/// The planner's slices: the critical-event slices, the start and goal orientations, the
+/// catch orientation `theta_c`, and one every [`PlanOptions::slice_spacing_deg`].
+fn planner_stack(task: &Task, theta_c: &Angle, options: &PlanOptions) -> SliceStack {
     let mut extra = vec![theta_c.clone()];
     let spacing = options.slice_spacing_deg;
     if spacing > 0.0 {
@@ -794,7 +783,61 @@ pub fn plan_judged(
             }),
         );
     }
-    let stack = SliceStack::with_orientations(task, &extra);
+    SliceStack::with_orientations(task, &extra)
+}
+
+/// Where the planner starts, for other planners to start from the same place (the grid
+/// baseline of `compare`): the TILT's candidate catches in the order the planner tries them
+/// (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2 at
+/// each waiting angle; no label decided yet), and the planner's slice stack (nothing
+/// decomposed yet). Fails as [`plan`] does when the start does not rest or the TILT does not
+/// slide the part.
+pub fn planner_start(
+    task: &Task,
+    options: &PlanOptions,
+) -> Result<(Vec<Config>, SliceStack), PlanError> {
+    let (theta_c, phi1_t) = tilt_start(task)?;
+    let stack = planner_stack(&pessimistic(task), &theta_c, options);
+    let catches = catch_angles(&phi1_t)
+        .into_iter()
+        .map(|phi2| Config {
+            theta: theta_c.clone(),
+            phi: [phi1_t.clone(), phi2],
+        })
+        .collect();
+    Ok((catches, stack))
+}
+
+/// The planner's closing steps from a configuration (RELEASE, and TILT BACK), when a careful
+/// or gravity release works there, decided exactly as [`plan`] decides them.
+pub fn closing_steps(task: &Task, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
+    release(&pessimistic(task), &Outcomes::default(), c)
+}
+
+/// Plans a task by statics and geometry alone: [`plan_judged`] with [`AcceptAll`].
+pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
+    plan_judged(task, options, &AcceptAll)
+}
+
+/// Plans a task, asking `judge` about every step before it builds on it.
+///
+/// The task's margins make the plan robust. With friction factor F, every equilibrium is
+/// certified with friction μ/F (what holds with less friction holds with more), the TILT must
+/// slide the part even with μ₁·F, and there are no SLIDEs (a slip would need certifying at
+/// the highest friction too). With a boundary margin X > 0, every configuration the search
+/// reaches on vertex contacts keeps its label and contacts for X degrees either way along each
+/// of θ, φ₁ and φ₂ ([`keeps_margin`]).
+pub fn plan_judged(
+    task: &Task,
+    options: &PlanOptions,
+    judge: &dyn StepJudge,
+) -> Result<Plan, PlanError> {
+    let _span = tracing::info_span!("plan", task = %task.name).entered();
+    let started = std::time::Instant::now();
+    let (theta_c, phi1_t) = tilt_start(task)?;
+    let task = &pessimistic(task);
+    let part = &task.part;
+    let stack = planner_stack(task, &theta_c, options);
     let kin = Kinematics::new(task);
     let mut stats = SearchStats {
         slices: stack.len(),
