@@ -5,6 +5,7 @@ mod animate;
 mod batch;
 mod check;
 mod classify;
+mod compare;
 mod decompose;
 mod events;
 mod figures;
@@ -20,6 +21,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use twopalm::compare::CompareOptions;
 use twopalm::search::PlanOptions;
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
 use twopalm::task::MAX_ANGLE_DEG;
@@ -266,6 +268,50 @@ enum Command {
         #[arg(short, long)]
         out: Option<PathBuf>,
     },
+    /// Compare the exact planner with numeric ones on the same tasks: the exact planner and
+    /// kernel; the same predicates in plain f64 (labels only); and a grid-sampling baseline at
+    /// each --grid N, which labels N×N palm angles (φ₁, φ₂) on each of the planner's slices in
+    /// f64 and plans on the grid graph (neighbours joined when f64 allows both ends), with the
+    /// planner's TILT and release.
+    ///
+    /// Per task and method it reports: the planning time; whether a plan was found; whether
+    /// the plan passes the exact certificate checker (a grid plan's motions are certified
+    /// exactly first, and the first that crosses a label boundary is named); and how many
+    /// labels disagree with the exact decomposition, at its cells' sample points and at points
+    /// --offset-rad off its boundaries on either side (a grid's label at a point is its
+    /// nearest grid point's). Prints Markdown tables (per task, the checker's reasons, the
+    /// summary per method), or JSON with --json.
+    ///
+    /// TASK is a task file, or JSON Lines (a `.jsonl` file, one task per line, as
+    /// `twopalm generate` writes). Tasks with a boundary margin or a friction factor are
+    /// refused: the grid baseline has neither.
+    Compare {
+        /// Task files and `.jsonl` task lists.
+        #[arg(required = true)]
+        tasks: Vec<PathBuf>,
+        /// The grid baseline's sizes N (N×N palm angles per slice), comma-separated.
+        #[arg(long, value_delimiter = ',', default_value = "16,32,64,128", value_parser = clap::value_parser!(u64).range(4..=4096))]
+        grid: Vec<u64>,
+        /// How many of the planner's slices the label comparison decomposes, evenly spread.
+        #[arg(long, default_value_t = CompareOptions::default().label_slices)]
+        label_slices: usize,
+        /// How far the near-boundary points lie off the exact boundaries, radians,
+        /// comma-separated (each above 0, below 0.01).
+        #[arg(long, value_delimiter = ',', default_value = "1e-9,1e-12", value_parser = offset)]
+        offset_rad: Vec<f64>,
+        /// The exact planner's budget per task, in configurations expanded.
+        #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
+        max_expansions: usize,
+        /// The grid baseline's budget per task and N, in grid configurations expanded.
+        #[arg(long, default_value_t = CompareOptions::default().grid_max_expansions)]
+        grid_max_expansions: usize,
+        /// Tasks compared at once (1 keeps the timings free of each other's load).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1024))]
+        threads: u64,
+        /// Print the report as JSON instead of tables.
+        #[arg(long)]
+        json: bool,
+    },
     /// Compile a plan file to joint motions of two Zebra ZERO arms (or of the paper's
     /// four-degree-of-freedom device) and export them.
     ///
@@ -336,6 +382,16 @@ fn degrees(s: &str) -> Result<f64, String> {
         Ok(deg)
     } else {
         Err(format!("`{s}` is beyond ±{MAX_ANGLE_DEG}°"))
+    }
+}
+
+/// Parses a near-boundary offset: radians above 0 and below 0.01.
+fn offset(s: &str) -> Result<f64, String> {
+    let x = positive(s)?;
+    if x < 0.01 {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not below 0.01 rad: not near a boundary"))
     }
 }
 
@@ -512,6 +568,31 @@ pub(crate) fn main() -> ExitCode {
             Err(e @ zebra::Failure::Compile(_)) => return answer_no(e),
             other => other.map_err(Into::into),
         },
+        Command::Compare {
+            tasks,
+            grid,
+            label_slices,
+            offset_rad,
+            max_expansions,
+            grid_max_expansions,
+            threads,
+            json,
+        } => compare::run(&compare::Request {
+            tasks,
+            options: CompareOptions {
+                grids: grid.into_iter().map(|n| n as usize).collect(),
+                label_slices,
+                offsets_rad: offset_rad,
+                plan: PlanOptions {
+                    max_expansions,
+                    ..PlanOptions::default()
+                },
+                grid_max_expansions,
+            },
+            threads: threads as usize,
+            json,
+        })
+        .map_err(Into::into),
         Command::Figures { out } => figures::run(&out).map_err(Into::into),
         Command::Verify {
             plan,

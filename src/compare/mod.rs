@@ -325,3 +325,61 @@ pub fn compare_task(
         methods,
     }
 }
+
+/// One method over many tasks.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MethodSummary {
+    /// The method.
+    pub method: String,
+    /// Tasks run.
+    pub tasks: usize,
+    /// Plans found.
+    pub found: usize,
+    /// Plans that pass the exact checker.
+    pub passed: usize,
+    /// Plans the exact checker refuses, by [`GridFailure::class`].
+    pub failed: std::collections::BTreeMap<String, usize>,
+    /// The labels against the decomposition's, summed over the tasks.
+    pub labels: LabelReport,
+    /// The median planning time, ms (methods that plan).
+    pub median_plan_millis: Option<f64>,
+}
+
+/// Sums the reports of many tasks per method, in the order the methods first appear.
+pub fn summarize(reports: &[TaskReport]) -> Vec<MethodSummary> {
+    let mut out: Vec<MethodSummary> = Vec::new();
+    let mut times: Vec<Vec<f64>> = Vec::new();
+    for m in reports.iter().flat_map(|r| &r.methods) {
+        let at = match out.iter().position(|s| s.method == m.method) {
+            Some(at) => at,
+            None => {
+                out.push(MethodSummary {
+                    method: m.method.clone(),
+                    tasks: 0,
+                    found: 0,
+                    passed: 0,
+                    failed: Default::default(),
+                    labels: LabelReport::default(),
+                    median_plan_millis: None,
+                });
+                times.push(Vec::new());
+                out.len() - 1
+            }
+        };
+        let s = &mut out[at];
+        s.tasks += 1;
+        s.found += usize::from(m.found == Some(true));
+        match &m.checker {
+            Some(Verdict::Passes) => s.passed += 1,
+            Some(Verdict::Fails(f)) => *s.failed.entry(f.class.to_string()).or_default() += 1,
+            None => {}
+        }
+        s.labels.add(&m.labels);
+        times[at].extend(m.plan_millis);
+    }
+    for (s, mut t) in out.iter_mut().zip(times) {
+        t.sort_by(f64::total_cmp);
+        s.median_plan_millis = (!t.is_empty()).then(|| t[t.len() / 2]);
+    }
+    out
+}

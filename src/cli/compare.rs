@@ -1,0 +1,207 @@
+//! `twopalm compare`: the exact planner against the f64 kernel and the grid baseline.
+
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use twopalm::compare::{
+    check_margins, compare_task, summarize, Agreement, CompareOptions, MethodReport,
+    MethodSummary, TaskReport, Verdict,
+};
+use twopalm::task::{read_file, Task, TaskError};
+
+/// What `compare` was asked for.
+pub(crate) struct Request {
+    pub(crate) tasks: Vec<PathBuf>,
+    pub(crate) options: CompareOptions,
+    pub(crate) threads: usize,
+    pub(crate) json: bool,
+}
+
+/// Why `compare` failed.
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum Failure {
+    /// A task could not be read, or is not one compare runs.
+    #[error("{}: {source}", .path)]
+    Input {
+        /// The file, with the line for JSON Lines.
+        path: String,
+        /// Why.
+        source: TaskError,
+    },
+    /// The thread pool could not start.
+    #[error("cannot start {0} threads: {1}")]
+    Threads(usize, rayon::ThreadPoolBuildError),
+}
+
+/// The tasks of one argument: a task file, or JSON Lines (`.jsonl`, one task per line, as
+/// `twopalm generate` writes them).
+fn load(path: &Path) -> Result<Vec<Task>, Failure> {
+    let fail = |at: String| move |source| Failure::Input { path: at, source };
+    let shown = path.display().to_string();
+    let tasks = if path.extension().is_some_and(|e| e == "jsonl") {
+        let text = read_file(path).map_err(fail(shown.clone()))?;
+        let mut tasks = Vec::new();
+        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let at = format!("{shown} line {}", i + 1);
+            tasks.push(Task::from_json(line, &format!("line {}", i + 1)).map_err(fail(at))?);
+        }
+        tasks
+    } else {
+        vec![Task::load(path).map_err(fail(shown.clone()))?]
+    };
+    for t in &tasks {
+        check_margins(t).map_err(fail(format!("{shown} ({})", t.name)))?;
+    }
+    Ok(tasks)
+}
+
+pub(crate) fn run(req: &Request) -> Result<(), Failure> {
+    let mut tasks = Vec::new();
+    for p in &req.tasks {
+        tasks.extend(load(p)?);
+    }
+    let bar = super::progress(
+        Some(tasks.len() as u64),
+        "{bar:30} {pos}/{len} tasks, {elapsed} {msg}",
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(req.threads)
+        .build()
+        .map_err(|e| Failure::Threads(req.threads, e))?;
+    let reports: Vec<TaskReport> = pool.install(|| {
+        tasks
+            .par_iter()
+            .map(|t| {
+                let r = compare_task(t, &req.options, &|what| {
+                    bar.set_message(format!("{}: {what}", t.name))
+                });
+                bar.inc(1);
+                r
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+    let summary = summarize(&reports);
+    if req.json {
+        let value = serde_json::json!({
+            "grids": req.options.grids,
+            "label_slices": req.options.label_slices,
+            "offsets_rad": req.options.offsets_rad,
+            "tasks": reports,
+            "summary": summary,
+        });
+        super::emit(&(serde_json::to_string_pretty(&value).unwrap_or_default() + "\n"));
+    } else {
+        super::emit(&table(&reports, &summary, &req.options.offsets_rad));
+    }
+    Ok(())
+}
+
+fn agreement(a: &Agreement) -> String {
+    format!("{}/{}", a.wrong, a.points)
+}
+
+/// The checker column: pass, or the failure's class and step.
+fn verdict(m: &MethodReport) -> String {
+    match (&m.checker, m.found) {
+        (Some(Verdict::Passes), _) => "pass".into(),
+        (Some(Verdict::Fails(f)), _) => format!("FAIL step {} {}", f.step, f.class),
+        (None, Some(false)) => "–".into(),
+        (None, _) => "".into(),
+    }
+}
+
+fn ms(x: Option<f64>) -> String {
+    x.map_or("–".into(), |t| format!("{t:.0}"))
+}
+
+/// The Markdown tables: one row per task and method, the reasons of the checker's failures,
+/// and the summary per method.
+fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> String {
+    let mut s = String::new();
+    let near: String = offsets
+        .iter()
+        .map(|d| format!(" wrong near {d:e} rad |"))
+        .collect();
+    let rule: String = offsets.iter().map(|_| "---|").collect();
+    let _ = writeln!(
+        s,
+        "| task | method | plan ms | plan | checker | wrong at samples |{near}"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|{rule}");
+    let mut reasons = Vec::new();
+    for r in reports {
+        for m in &r.methods {
+            let plan = match (m.found, m.steps) {
+                (Some(true), Some(n)) => format!("{n} steps"),
+                (Some(false), _) => "no plan".into(),
+                _ => "".into(),
+            };
+            let near: String = m
+                .labels
+                .near
+                .iter()
+                .map(|a| format!(" {} |", agreement(a)))
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {plan} | {} | {} |{near}",
+                r.task,
+                m.method,
+                ms(m.plan_millis),
+                verdict(m),
+                agreement(&m.labels.samples)
+            );
+            if let Some(Verdict::Fails(f)) = &m.checker {
+                reasons.push(format!(
+                    "- {} {}: step {} ({}): {}",
+                    r.task, m.method, f.step, f.motion, f.reason
+                ));
+            }
+        }
+    }
+    if !reasons.is_empty() {
+        let _ = writeln!(s, "\nWhy the checker refused plans:\n");
+        for line in reasons {
+            let _ = writeln!(s, "{line}");
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\n| method | tasks | plans | pass checker | fail checker | median plan ms | wrong at samples |{near}"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|{rule}");
+    for m in summary {
+        let failed: usize = m.failed.values().sum();
+        let classes: Vec<String> = m.failed.iter().map(|(k, v)| format!("{v} {k}")).collect();
+        let failed = if classes.is_empty() {
+            failed.to_string()
+        } else {
+            format!("{failed} ({})", classes.join(", "))
+        };
+        let plans = if m.method == "f64" {
+            ("–".to_string(), "–".to_string(), "–".to_string())
+        } else {
+            (m.found.to_string(), m.passed.to_string(), failed)
+        };
+        let near: String = m
+            .labels
+            .near
+            .iter()
+            .map(|a| format!(" {} |", agreement(a)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} |{near}",
+            m.method,
+            m.tasks,
+            plans.0,
+            plans.1,
+            plans.2,
+            ms(m.median_plan_millis),
+            agreement(&m.labels.samples)
+        );
+    }
+    s
+}
