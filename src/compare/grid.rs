@@ -11,9 +11,11 @@
 //! exact checker judges.
 //!
 //! It starts and ends as the exact planner does, through the planner's public entry points: the
-//! TILT's catches of [`planner_start`] (the catch judged by f64 too), joined to the nearest grid
-//! points by a REGRIP of palm 1 and then of palm 2, and at every expanded grid point the
-//! exact planner's release test ([`closing_steps`]). The contacts' places on the palms are
+//! TILT's catches that the exact planner accepts ([`planner_start`]; f64 refuses them, since it
+//! misses palm 1's flush contact, and [`GridStats`] counts that), joined to the nearest grid
+//! points by a REGRIP of palm 1 and then of palm 2; at every expanded grid point, the exact
+//! planner's release test ([`closing_steps`]), there and at the end of each of the exact
+//! planner's moves towards a release ([`release_moves`]), each move trusted on its ends. The contacts' places on the palms are
 //! replayed with the planner's [`Kinematics`], so a grid plan keeps its contacts on the palms.
 //!
 //! The search is best-first on palm and part travel (degrees) plus a weight times the part's
@@ -31,7 +33,8 @@ use serde::Serialize;
 use crate::algebra::{Angle, F64Kernel};
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
 use crate::search::{
-    certify, check_plan, closing_steps, planner_start, resting_orientation, Certificate, Config,
+    certify, check_plan, closing_steps, landing_angles, planner_start, release_moves,
+    resting_orientation, slides, Certificate, Config,
     Kinematics, Motion, MotionKind, Piece, Plan, PlanError, PlanOptions, PlanRejection, Rejection, SearchStats,
     SliceStack, State, Step,
 };
@@ -73,6 +76,12 @@ pub struct GridStats {
     pub expanded: usize,
     /// Slices of the stack.
     pub slices: usize,
+    /// The exact planner's catches the search started from.
+    pub catches: usize,
+    /// Those of them where f64 finds no equilibrium (or both palms on one vertex): it misses
+    /// palm 1's flush contact with the start edge, so a grid planner judging its own catch
+    /// would never start.
+    pub catches_f64_refuses: usize,
 }
 
 /// A plan of the grid baseline: the exact planner's step format, each REGRIP and ROTATE
@@ -270,6 +279,9 @@ struct Node {
     steps: Vec<Step>,
 }
 
+/// What a SLIDE costs the search, in degrees of travel: as much as a 10° turn.
+const SLIDE_COST_DEG: f64 = 10.0;
+
 /// The signed turn from `a` to `b` (degrees), counter-clockwise when `ccw`.
 fn travel_deg(a: &Angle, b: &Angle, ccw: bool) -> f64 {
     let d = (b.to_degrees() - a.to_degrees()).rem_euclid(360.0);
@@ -322,16 +334,19 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
 
     // The roots: each catch f64 accepts, joined to the grid points around it by turning palm
     // 1 off the start edge, then palm 2.
-    for catch in catches {
+    for (catch, caught) in catches {
         let Some(k) = stack.index_of(&catch.theta) else {
             continue;
         };
-        let Some(held) = f64_outcome(task, &catch).filter(F64Outcome::allowed) else {
+        // The catch itself is the exact planner's: palm 1 lies flush on the start edge there,
+        // a tie f64 does not see.
+        let Some(held) = f64_outcome(task, &catch) else {
             continue;
         };
-        let Ok((_, caught)) = kin.tilt(&catch, options.plan.catch_gap_mm) else {
-            continue;
-        };
+        stats.catches += 1;
+        if !held.allowed() {
+            stats.catches_f64_refuses += 1;
+        }
         for (i, ccw1) in grid.around(&catch.phi[0]).into_iter().zip([false, true]) {
             let mid = Config {
                 theta: catch.theta.clone(),
@@ -381,20 +396,38 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
         return Err(GridError::NoCatch { stats });
     }
 
-    let mut releases: HashMap<Point, Option<Vec<Step>>> = HashMap::new();
+    let landing = landing_angles(task);
+    let mut releases: HashMap<String, Option<Vec<Step>>> = HashMap::new();
+    let mut closing = |c: &Config| {
+        releases
+            .entry(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
+            .or_insert_with(|| closing_steps(task, c).ok().flatten())
+            .clone()
+    };
     let (n, slices) = (grid.n(), grid.thetas.len());
     while let Some(Reverse((_, at))) = queue.pop() {
         let p = nodes[at].at;
         let config = grid.config(p);
-        let end = match releases.get(&p) {
-            Some(hit) => hit.clone(),
-            None => {
-                let end = closing_steps(task, &config).ok().flatten();
-                releases.insert(p, end.clone());
-                end
-            }
+        let Some(here) = grid.outcome(p) else {
+            continue;
         };
-        if let Some(end) = end {
+        // The goal: a release right here, or after one of the exact planner's moves towards a
+        // release, trusted (as every grid edge is) on its ends alone.
+        let mut ends: Vec<Vec<Step>> = closing(&config).into_iter().collect();
+        for m in release_moves(task, &config, here.contacts.first(), &landing) {
+            let (Some(close), Some(there)) = (closing(&m.end()), f64_outcome(task, &m.end()))
+            else {
+                continue;
+            };
+            let certificate = Box::new(belief(&m, &here, &there));
+            let mut steps = vec![Step::Move {
+                motion: m,
+                certificate,
+            }];
+            steps.extend(close);
+            ends.push(steps);
+        }
+        for end in ends {
             let mut state = Some(nodes[at].state);
             for step in &end {
                 state = state.and_then(|s| kin.replay(&s, step).ok().map(|r| r.1));
@@ -423,9 +456,6 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
             });
         }
         stats.expanded += 1;
-        let Some(here) = grid.outcome(p) else {
-            continue;
-        };
         let (k, i, j) = p;
         let moves = [
             (MotionKind::Regrip { palm: 0 }, (k, (i + 1) % n, j), true),
@@ -461,6 +491,21 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
                 key: (q, kin.placement(&state)),
                 cost: nodes[at].cost + travel,
                 at: q,
+                state,
+                parent: Some(at),
+                steps: vec![step],
+            };
+            push(&mut nodes, &mut queue, node);
+        }
+        // SLIDEs where f64's sliding modes allow them, to keep the contacts on the palms.
+        for step in slides(task, &kin, &nodes[at].state, &config, here.label) {
+            let Ok((_, state)) = kin.replay(&nodes[at].state, &step) else {
+                continue;
+            };
+            let node = Node {
+                key: (p, kin.placement(&state)),
+                cost: nodes[at].cost + SLIDE_COST_DEG,
+                at: p,
                 state,
                 parent: Some(at),
                 steps: vec![step],
@@ -518,8 +563,8 @@ pub struct GridFailure {
     pub motion: String,
     /// The class of failure: `leaves_equilibrium` (the motion crosses into a label without
     /// equilibrium), `same_vertex`, `contact_changes` (a ROTATE's pivot changes),
-    /// `still_palm_flush`, `malformed`, or `plan` (the plan-level check: TILT, release,
-    /// geometry).
+    /// `still_palm_flush`, `malformed`, `slide` (the label forbids a SLIDE's slip), or `plan`
+    /// (the rest of the plan-level check: TILT, release, geometry).
     pub class: &'static str,
     /// The checker's reason, with where along the motion and which label.
     pub reason: String,
@@ -571,7 +616,7 @@ impl From<PlanRejection> for GridFailure {
         GridFailure {
             step: e.step,
             motion: e.name.to_string(),
-            class: "plan",
+            class: if e.name == "SLIDE" { "slide" } else { "plan" },
             reason: e.reason,
         }
     }

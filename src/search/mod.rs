@@ -26,7 +26,8 @@ pub use motion::{
     MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, closing_steps, keeps_margin, plan, plan_judged, planner_start, AcceptAll, Limit, Plan, PlanError, PlanOptions,
+    check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
+    release_moves, slide_step, slides, AcceptAll, Limit, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
     DEFAULT_TIME_BUDGET_S,
 };

@@ -666,25 +666,66 @@ fn slide_to(
     target_mm: f64,
     drag: bool,
 ) -> Option<Step> {
-    // A slip certified at one friction may stick at a higher one: with a friction factor, no
-    // slides.
+    let label = memo.at(task, &node.config).ok()?.0;
+    slide_step(task, kin, &node.state, &node.config, label, palm, target_mm, drag)
+}
+
+/// A SLIDE at configuration `at` (with everything where `state` has it) that brings palm
+/// `palm`'s contact to `target_mm` along it (from its centre), when `label`, the static label
+/// at `at`, allows that slip: dragged by the other palm when `drag`, otherwise palm `palm`
+/// sliding under the still part. `None` when the slip is under [`SLIDE_MIN_MM`] or the label
+/// forbids it, or with a friction factor (a slip certified at one friction may stick at a
+/// higher one).
+#[allow(clippy::too_many_arguments)]
+pub fn slide_step(
+    task: &Task,
+    kin: &Kinematics,
+    state: &State,
+    at: &Config,
+    label: StaticLabel,
+    palm: usize,
+    target_mm: f64,
+    drag: bool,
+) -> Option<Step> {
     if task.margins.friction_factor != BigRational::from_integer(1.into()) {
         return None;
     }
-    let offset = node.state.contact_offset(kin, palm)?;
+    let offset = state.contact_offset(kin, palm)?;
     let by_mm = ((target_mm - offset) * 10.0).round() / 10.0;
     if by_mm.abs() < SLIDE_MIN_MM {
         return None;
     }
-    match memo.at(task, &node.config).ok()?.0 {
+    match label {
         StaticLabel::Equilibrium(bits) if bits.allows(palm, slip_of(by_mm)) => Some(Step::Slide {
             palm,
-            at: node.config.clone(),
+            at: at.clone(),
             by_mm,
             drag,
         }),
         _ => None,
     }
+}
+
+/// The SLIDEs the planner tries at `at` (see [`slide_step`]): the part slips along a palm to
+/// near either end of it or to its centre, dragged by the other palm or with this palm sliding
+/// under it.
+pub fn slides(
+    task: &Task,
+    kin: &Kinematics,
+    state: &State,
+    at: &Config,
+    label: StaticLabel,
+) -> Vec<Step> {
+    let mut out = Vec::new();
+    for palm in 0..2 {
+        let reach = kin.half(palm) - CLEARANCE_MM - 3.0;
+        for target in [-reach, 0.0, reach] {
+            for drag in [true, false] {
+                out.extend(slide_step(task, kin, state, at, label, palm, target, drag));
+            }
+        }
+    }
+    out
 }
 
 /// The shortest SLIDE the planner makes, mm.
@@ -786,25 +827,54 @@ fn planner_stack(task: &Task, theta_c: &Angle, options: &PlanOptions) -> SliceSt
     SliceStack::with_orientations(task, &extra)
 }
 
+/// The state after the TILT when palm 2, waiting at `catch`, catches the part: palm 1 flush
+/// on the start edge and palm 2 on a vertex off it (at one of the edge's ends the palms would
+/// meet in the corner), in a two-palm equilibrium decided exactly, the replayed TILT keeping
+/// to the palms. `None` when it does not catch it so.
+fn caught(
+    task: &Task,
+    memo: &Outcomes,
+    kin: &Kinematics,
+    catch: &Config,
+    gap_mm: f64,
+) -> Result<Option<State>, PlanError> {
+    let (label, cs) = memo.at(task, catch)?;
+    let off_edge = match cs.as_slice() {
+        [ContactKind::Edge(e), ContactKind::Vertex(v)] => {
+            *e == task.start_edge && !ContactKind::Edge(*e).vertices(task.part.len()).contains(v)
+        }
+        _ => false,
+    };
+    if !off_edge || !matches!(label, StaticLabel::Equilibrium(_)) {
+        return Ok(None);
+    }
+    Ok(kin.tilt(catch, gap_mm).ok().map(|(_, state)| state))
+}
+
 /// Where the planner starts, for other planners to start from the same place (the grid
-/// baseline of `compare`): the TILT's candidate catches in the order the planner tries them
-/// (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2 at
-/// each waiting angle; no label decided yet), and the planner's slice stack (nothing
-/// decomposed yet). Fails as [`plan`] does when the start does not rest or the TILT does not
-/// slide the part.
+/// baseline of `compare`): the TILT's catches the planner accepts, in the order it tries
+/// them (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2
+/// at each waiting angle that catches the part), each with the replayed state after the TILT,
+/// and the planner's slice stack (nothing decomposed yet). Fails as [`plan`] does when the
+/// start does not rest or the TILT does not slide the part.
 pub fn planner_start(
     task: &Task,
     options: &PlanOptions,
-) -> Result<(Vec<Config>, SliceStack), PlanError> {
+) -> Result<(Vec<(Config, State)>, SliceStack), PlanError> {
     let (theta_c, phi1_t) = tilt_start(task)?;
-    let stack = planner_stack(&pessimistic(task), &theta_c, options);
-    let catches = catch_angles(&phi1_t)
-        .into_iter()
-        .map(|phi2| Config {
+    let task = &pessimistic(task);
+    let stack = planner_stack(task, &theta_c, options);
+    let (memo, kin) = (Outcomes::default(), Kinematics::new(task));
+    let mut catches = Vec::new();
+    for phi2 in catch_angles(&phi1_t) {
+        let catch = Config {
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
-        })
-        .collect();
+        };
+        if let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? {
+            catches.push((catch, state));
+        }
+    }
     Ok((catches, stack))
 }
 
@@ -879,19 +949,7 @@ pub fn plan_judged(
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let (label, cs) = memo.at(task, &catch)?;
-        // Palm 2 must catch a vertex off the start edge: at one of its ends, the palms would
-        // meet in the corner.
-        let off_edge = match cs.as_slice() {
-            [ContactKind::Edge(e), ContactKind::Vertex(v)] => {
-                *e == task.start_edge && !ContactKind::Edge(*e).vertices(part.len()).contains(v)
-            }
-            _ => false,
-        };
-        if !off_edge || !matches!(label, StaticLabel::Equilibrium(_)) {
-            continue;
-        }
-        let Ok((_, state)) = kin.tilt(&catch, options.catch_gap_mm) else {
+        let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
             continue;
         };
         stats.catches += 1;
@@ -1023,19 +1081,11 @@ pub fn plan_judged(
                 next.push((end, steps, state));
             }
         }
-        // SLIDEs: the part slips along a palm to near either end of it or to its centre,
-        // dragged by the other palm or with this palm sliding under it.
-        for palm in 0..2 {
-            let reach = kin.half(palm) - CLEARANCE_MM - 3.0;
-            for target in [-reach, 0.0, reach] {
-                for drag in [true, false] {
-                    let node = &nodes[at];
-                    let Some(step) = slide_to(task, &memo, &kin, node, palm, target, drag) else {
-                        continue;
-                    };
-                    if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
-                        next.push((config.clone(), vec![step], state));
-                    }
+        if let Ok((label, _)) = memo.at(task, &config) {
+            let node = &nodes[at];
+            for step in slides(task, &kin, &node.state, &config, label) {
+                if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
+                    next.push((config.clone(), vec![step], state));
                 }
             }
         }
@@ -1094,7 +1144,7 @@ fn key_of(stack: &SliceStack, memo: &Outcomes, c: &Config) -> Result<String, Pla
 
 /// Palm-1 angles at which the part would rest on its goal edge, most robust first: the middle
 /// of the band of whole degrees where it rests (each decided exactly), and its quartiles.
-fn landing_angles(task: &Task) -> Vec<Angle> {
+pub fn landing_angles(task: &Task) -> Vec<Angle> {
     let band: Vec<Angle> = (-60..=60)
         .map(|k| Angle::dyadic_near_degrees(90.0 + f64::from(k), ANGLE_TOLERANCE_DEG))
         .filter(|phi| {
@@ -1128,6 +1178,66 @@ fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
     crate::mechanics::vertex_phi_range(task.part.vertices(), theta, (edge + 1) % n)
         .map(|(flush, _)| flush)
         .filter(|a| a.projective_rational_tan_half().is_some())
+}
+
+/// The motions the planner tries from `c` towards a release, not yet certified: onto the goal
+/// edge (palm 1 turns about its contact to lie flush on it, or the part turns until it does),
+/// and, with palm 1 on an end of the goal edge (`palm1` is palm 1's contact), towards a
+/// gravity release (palm 1 turns to an angle of `landing`, from [`landing_angles`], at which
+/// the part would rest on the goal edge, or the part turns just past its balance over that
+/// end).
+pub fn release_moves(
+    task: &Task,
+    c: &Config,
+    palm1: Option<&ContactKind>,
+    landing: &[Angle],
+) -> Vec<Motion> {
+    let mut out = Vec::new();
+    let goal = task.goal_edge;
+    if let Some(phi) = flush_phi(task, &c.theta, goal).filter(|p| p != &c.phi[0]) {
+        out.extend([true, false].map(|ccw| Motion {
+            kind: MotionKind::Regrip { palm: 0 },
+            start: c.clone(),
+            to: phi.clone(),
+            ccw,
+        }));
+    }
+    let goal_theta = resting_orientation(&task.part, goal);
+    let tilt = c.phi[0].checked_add(&Angle::from_tan_half(BigRational::from_integer(
+        (-1).into(),
+    )));
+    if let Some(theta) = tilt.and_then(|t| goal_theta.checked_add(&t)) {
+        if theta != c.theta {
+            out.extend([true, false].map(|ccw| Motion {
+                kind: MotionKind::Rotate,
+                start: c.clone(),
+                to: theta.clone(),
+                ccw,
+            }));
+        }
+    }
+    let n = task.part.len();
+    let ends = [goal, (goal + 1) % n];
+    let on_palm1 = palm1.map(|k| k.vertices(n)).unwrap_or_default();
+    for v in on_palm1.into_iter().filter(|v| ends.contains(v)) {
+        for to in past_balance(task, v) {
+            out.extend([true, false].map(|ccw| Motion {
+                kind: MotionKind::Rotate,
+                start: c.clone(),
+                to: to.clone(),
+                ccw,
+            }));
+        }
+        for to in landing {
+            out.extend([true, false].map(|ccw| Motion {
+                kind: MotionKind::Regrip { palm: 0 },
+                start: c.clone(),
+                to: to.clone(),
+                ccw,
+            }));
+        }
+    }
+    out
 }
 
 /// What the successors of a configuration are found with.
@@ -1177,69 +1287,9 @@ fn successors(
             Err(e) => Err(e.into()),
         }
     };
-    // Onto the goal edge: palm 1 turns about its contact to lie flush, or the part turns.
-    let goal = task.goal_edge;
-    if let Some(phi) = flush_phi(task, &c.theta, goal).filter(|p| p != &c.phi[0]) {
-        for ccw in [true, false] {
-            let m = Motion {
-                kind: MotionKind::Regrip { palm: 0 },
-                start: c.clone(),
-                to: phi.clone(),
-                ccw,
-            };
-            attempt(m, &mut out)?;
-        }
-    }
-    let goal_theta = resting_orientation(&task.part, goal);
-    let tilt = c.phi[0].checked_add(&Angle::from_tan_half(BigRational::from_integer(
-        (-1).into(),
-    )));
-    if let Some(theta) = tilt.and_then(|t| goal_theta.checked_add(&t)) {
-        if theta != c.theta {
-            for ccw in [true, false] {
-                let m = Motion {
-                    kind: MotionKind::Rotate,
-                    start: c.clone(),
-                    to: theta.clone(),
-                    ccw,
-                };
-                attempt(m, &mut out)?;
-            }
-        }
-    }
-    // Towards a gravity release: with palm 1 on an end of the goal edge, palm 1 turns to an
-    // angle at which the part would rest on the goal edge, or the part turns just past its
-    // balance over that end.
-    let n = task.part.len();
-    let ends = [goal, (goal + 1) % n];
-    let on_palm1 = here
-        .memo
-        .at(task, c)?
-        .1
-        .first()
-        .map(|k| k.vertices(n))
-        .unwrap_or_default();
-    for v in on_palm1.into_iter().filter(|v| ends.contains(v)) {
-        let mut moves: Vec<Motion> = Vec::new();
-        for to in past_balance(task, v) {
-            moves.extend([true, false].map(|ccw| Motion {
-                kind: MotionKind::Rotate,
-                start: c.clone(),
-                to: to.clone(),
-                ccw,
-            }));
-        }
-        for to in here.landing {
-            moves.extend([true, false].map(|ccw| Motion {
-                kind: MotionKind::Regrip { palm: 0 },
-                start: c.clone(),
-                to: to.clone(),
-                ccw,
-            }));
-        }
-        for m in moves {
-            attempt(m, &mut out)?;
-        }
+    let (_, contacts) = here.memo.at(task, c)?;
+    for m in release_moves(task, c, contacts.first(), here.landing) {
+        attempt(m, &mut out)?;
     }
     if slice_index.is_none() {
         return Ok(out);
