@@ -127,9 +127,9 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
     let rule: String = offsets.iter().map(|_| "---|").collect();
     let _ = writeln!(
         s,
-        "| task | method | plan ms | plan | checker | wrong at samples |{near}"
+        "| task | method | plan ms | plan | checker | wrong at samples |{near} wrong on flush sides |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|{rule}");
+    let _ = writeln!(s, "|---|---|---|---|---|---|{rule}---|");
     let mut reasons = Vec::new();
     for r in reports {
         for m in &r.methods {
@@ -146,12 +146,13 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
                 .collect();
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {plan} | {} | {} |{near}",
+                "| {} | {} | {} | {plan} | {} | {} |{near} {} |",
                 r.task,
                 m.method,
                 ms(m.plan_millis),
                 verdict(m),
-                agreement(&m.labels.samples)
+                agreement(&m.labels.samples),
+                agreement(&m.labels.flush)
             );
             if let Some(Verdict::Fails(f)) = &m.checker {
                 reasons.push(format!(
@@ -169,9 +170,9 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
     }
     let _ = writeln!(
         s,
-        "\n| method | tasks | plans | pass checker | fail checker | median plan ms | wrong at samples |{near}"
+        "\n| method | tasks | plans | pass checker | fail checker | median plan ms | wrong at samples |{near} wrong on flush sides |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|{rule}");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|{rule}---|");
     for m in summary {
         let failed: usize = m.failed.values().sum();
         let classes: Vec<String> = m.failed.iter().map(|(k, v)| format!("{v} {k}")).collect();
@@ -193,14 +194,15 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
             .collect();
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} |{near}",
+            "| {} | {} | {} | {} | {} | {} | {} |{near} {} |",
             m.method,
             m.tasks,
             plans.0,
             plans.1,
             plans.2,
             ms(m.median_plan_millis),
-            agreement(&m.labels.samples)
+            agreement(&m.labels.samples),
+            agreement(&m.labels.flush)
         );
     }
     s

@@ -8,8 +8,9 @@
 //! For each method it measures the time, whether a plan was found, whether the plan passes the
 //! exact certificate checker ([`check_plan`]; for a grid plan, every motion certified exactly
 //! first, see [`judge`]), and how many labels disagree with the exact decomposition at its
-//! cells' sample points and at points a tiny angle off its boundaries. A grid's label at a
-//! point is the label of the grid point nearest it: what the grid planner believes there.
+//! cells' sample points, at points a tiny angle off its boundaries, and exactly on the sides
+//! where a palm lies flush on an edge. A grid's label at a point is the label of the grid
+//! point nearest it: what the grid planner believes there.
 
 mod grid;
 mod labels;
@@ -102,6 +103,9 @@ pub struct LabelReport {
     pub samples: Agreement,
     /// At the near-boundary points, one entry per offset of [`CompareOptions::offsets_rad`].
     pub near: Vec<Agreement>,
+    /// Exactly on the rectangles' sides, where a palm lies flush on an edge (the truth there
+    /// is the exact kernel's, so the exact method agrees by construction).
+    pub flush: Agreement,
     /// The time to label all those points, ms.
     pub millis: f64,
 }
@@ -110,6 +114,7 @@ impl LabelReport {
     /// Adds another task's counts (for a summary).
     pub fn add(&mut self, other: &LabelReport) {
         self.samples.add(other.samples);
+        self.flush.add(other.flush);
         self.near.resize(other.near.len().max(self.near.len()), Agreement::default());
         for (a, b) in self.near.iter_mut().zip(&other.near) {
             a.add(*b);
@@ -193,6 +198,7 @@ fn count(
         let bucket = match p.kind {
             ProbeKind::Sample => &mut r.samples,
             ProbeKind::Near(i) => &mut r.near[i],
+            ProbeKind::Flush => &mut r.flush,
         };
         bucket.points += 1;
         if label(*k, p) != Some(p.truth) {
@@ -379,7 +385,12 @@ pub fn summarize(reports: &[TaskReport]) -> Vec<MethodSummary> {
     }
     for (s, mut t) in out.iter_mut().zip(times) {
         t.sort_by(f64::total_cmp);
-        s.median_plan_millis = (!t.is_empty()).then(|| t[t.len() / 2]);
+        let mid = t.len() / 2;
+        s.median_plan_millis = match t.len() {
+            0 => None,
+            n if n % 2 == 1 => Some(t[mid]),
+            _ => Some((t[mid - 1] + t[mid]) / 2.0),
+        };
     }
     out
 }
