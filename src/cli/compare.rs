@@ -16,6 +16,7 @@ pub(crate) struct Request {
     pub(crate) options: CompareOptions,
     pub(crate) threads: usize,
     pub(crate) json: bool,
+    pub(crate) json_out: Option<PathBuf>,
 }
 
 /// Why `compare` failed.
@@ -32,6 +33,9 @@ pub(crate) enum Failure {
     /// The thread pool could not start.
     #[error("cannot start {0} threads: {1}")]
     Threads(usize, rayon::ThreadPoolBuildError),
+    /// The JSON report could not be written.
+    #[error("{0}")]
+    Write(#[from] super::WriteError),
 }
 
 /// The tasks of one argument: a task file, or JSON Lines (`.jsonl`, one task per line, as
@@ -83,15 +87,19 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     });
     bar.finish_and_clear();
     let summary = summarize(&reports);
+    let value = serde_json::json!({
+        "grids": req.options.grids,
+        "label_slices": req.options.label_slices,
+        "offsets_rad": req.options.offsets_rad,
+        "tasks": reports,
+        "summary": summary,
+    });
+    let json = serde_json::to_string_pretty(&value).unwrap_or_default() + "\n";
+    if let Some(path) = &req.json_out {
+        super::write_output(path, &json)?;
+    }
     if req.json {
-        let value = serde_json::json!({
-            "grids": req.options.grids,
-            "label_slices": req.options.label_slices,
-            "offsets_rad": req.options.offsets_rad,
-            "tasks": reports,
-            "summary": summary,
-        });
-        super::emit(&(serde_json::to_string_pretty(&value).unwrap_or_default() + "\n"));
+        super::emit(&json);
     } else {
         super::emit(&table(&reports, &summary, &req.options.offsets_rad));
     }

@@ -311,6 +311,9 @@ enum Command {
         /// Print the report as JSON instead of tables.
         #[arg(long)]
         json: bool,
+        /// Also write the JSON report to this file (with the tables on stdout).
+        #[arg(long)]
+        json_out: Option<PathBuf>,
     },
     /// Compile a plan file to joint motions of two Zebra ZERO arms (or of the paper's
     /// four-degree-of-freedom device) and export them.
@@ -577,6 +580,7 @@ pub(crate) fn main() -> ExitCode {
             grid_max_expansions,
             threads,
             json,
+            json_out,
         } => compare::run(&compare::Request {
             tasks,
             options: CompareOptions {
@@ -591,6 +595,7 @@ pub(crate) fn main() -> ExitCode {
             },
             threads: threads as usize,
             json,
+            json_out,
         })
         .map_err(Into::into),
         Command::Figures { out } => figures::run(&out).map_err(Into::into),
