@@ -79,19 +79,19 @@ fn exact_rows_are_right_and_the_grid_plan_is_caught() {
 #[test]
 fn the_tables_name_every_method_and_the_failure() {
     let task = triangle_file("tables");
-    let out = twopalm(&[
-        "compare",
-        &task,
-        "--grid",
-        "16",
-        "--label-slices",
-        "1",
-    ]);
-    for row in ["| triangle | exact |", "| triangle | f64 |", "| triangle | grid 16 |"] {
+    let out = twopalm(&["compare", &task, "--grid", "16", "--label-slices", "1"]);
+    for row in [
+        "| triangle | exact |",
+        "| triangle | f64 |",
+        "| triangle | grid 16 |",
+    ] {
         assert!(out.contains(row), "{out}");
     }
     assert!(out.contains("Why the checker refused plans"), "{out}");
-    assert!(out.contains("| grid 16 | 1 | 1 | 0 | 1 (1 leaves_equilibrium) |"), "{out}");
+    assert!(
+        out.contains("| grid 16 | 1 | 1 | 0 | 1 (1 leaves_equilibrium) |"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -112,7 +112,11 @@ fn the_judge_passes_a_certified_plan_and_catches_a_crossing() {
         .position(|s| matches!(s, Step::Move { motion, .. } if matches!(motion.kind, MotionKind::Regrip { .. })))
         .expect("a REGRIP");
     let mut steps = exact.steps.clone();
-    let Step::Move { motion, certificate } = &steps[k] else {
+    let Step::Move {
+        motion,
+        certificate,
+    } = &steps[k]
+    else {
         unreachable!()
     };
     let mut motion = motion.clone();
@@ -147,7 +151,11 @@ fn bad_input_is_refused_with_a_reason() {
     );
     let err = twopalm_fails(&["compare", &margins], 1);
     assert!(err.contains("margins.boundary_deg"), "{err}");
-    let lines = plan_file(&dir, "tasks.jsonl", &format!("{TRIANGLE}\n{{\"name\": 3}}\n"));
+    let lines = plan_file(
+        &dir,
+        "tasks.jsonl",
+        &format!("{TRIANGLE}\n{{\"name\": 3}}\n"),
+    );
     let err = twopalm_fails(&["compare", &lines], 1);
     assert!(err.contains("tasks.jsonl line 2"), "{err}");
     let task = triangle_file("bad-usage");

@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 use twopalm::compare::{
-    check_margins, compare_task, summarize, Agreement, CompareOptions, MethodReport,
-    MethodSummary, TaskReport, Verdict,
+    check_margins, compare_task, summarize, Agreement, CompareOptions, MethodReport, MethodSummary,
+    TaskReport, Verdict,
 };
 use twopalm::task::{read_file, Task, TaskError};
 
@@ -46,7 +46,11 @@ fn load(path: &Path) -> Result<Vec<Task>, Failure> {
     let tasks = if path.extension().is_some_and(|e| e == "jsonl") {
         let text = read_file(path).map_err(fail(shown.clone()))?;
         let mut tasks = Vec::new();
-        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        for (i, line) in text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
             let at = format!("{shown} line {}", i + 1);
             tasks.push(Task::from_json(line, &format!("line {}", i + 1)).map_err(fail(at))?);
         }

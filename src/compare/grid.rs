@@ -34,9 +34,8 @@ use crate::algebra::{Angle, F64Kernel};
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
 use crate::search::{
     certify, check_plan, closing_steps, landing_angles, planner_start, release_moves,
-    resting_orientation, slides, Certificate, Config,
-    Kinematics, Motion, MotionKind, Piece, Plan, PlanError, PlanOptions, PlanRejection, Rejection, SearchStats,
-    SliceStack, State, Step,
+    resting_orientation, slides, Certificate, Config, Kinematics, Motion, MotionKind, Piece, Plan,
+    PlanError, PlanOptions, PlanRejection, Rejection, SearchStats, SliceStack, State, Step,
 };
 use crate::task::Task;
 
@@ -148,8 +147,7 @@ impl F64Outcome {
 
 /// The f64 outcome at a configuration.
 fn f64_outcome(task: &Task, c: &Config) -> Option<F64Outcome> {
-    let scene =
-        Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone()).ok()?;
+    let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone()).ok()?;
     let out = scene.static_outcome::<F64Kernel>();
     Some(F64Outcome {
         label: out.label(),
@@ -221,7 +219,10 @@ impl<'a> Grid<'a> {
             })
             .clone();
         let out = scene
-            .and_then(|s| s.with_phis(&[self.axis[i].clone(), self.axis[j].clone()]).ok())
+            .and_then(|s| {
+                s.with_phis(&[self.axis[i].clone(), self.axis[j].clone()])
+                    .ok()
+            })
             .map(|s| {
                 let out = s.static_outcome::<F64Kernel>();
                 F64Outcome {
@@ -385,7 +386,13 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
                     at: (k, i, j),
                     state: after2,
                     parent: None,
-                    steps: vec![Step::Tilt { catch: catch.clone() }, first.clone(), second],
+                    steps: vec![
+                        Step::Tilt {
+                            catch: catch.clone(),
+                        },
+                        first.clone(),
+                        second,
+                    ],
                 };
                 push(&mut nodes, &mut queue, node);
             }
@@ -459,9 +466,17 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
         let (k, i, j) = p;
         let moves = [
             (MotionKind::Regrip { palm: 0 }, (k, (i + 1) % n, j), true),
-            (MotionKind::Regrip { palm: 0 }, (k, (i + n - 1) % n, j), false),
+            (
+                MotionKind::Regrip { palm: 0 },
+                (k, (i + n - 1) % n, j),
+                false,
+            ),
             (MotionKind::Regrip { palm: 1 }, (k, i, (j + 1) % n), true),
-            (MotionKind::Regrip { palm: 1 }, (k, i, (j + n - 1) % n), false),
+            (
+                MotionKind::Regrip { palm: 1 },
+                (k, i, (j + n - 1) % n),
+                false,
+            ),
             (MotionKind::Rotate, ((k + 1) % slices, i, j), true),
             (MotionKind::Rotate, ((k + slices - 1) % slices, i, j), false),
         ];

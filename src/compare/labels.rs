@@ -121,7 +121,11 @@ pub(crate) fn probes(slice: &Slice, offsets_rad: &[f64]) -> Vec<Probe> {
                     }
                     for end in ends {
                         for &c in &strip.cells {
-                            add(angle_at(end + side), Some(slice.cells[c].sample.1.clone()), k);
+                            add(
+                                angle_at(end + side),
+                                Some(slice.cells[c].sample.1.clone()),
+                                k,
+                            );
                         }
                     }
                 }

@@ -115,7 +115,8 @@ impl LabelReport {
     pub fn add(&mut self, other: &LabelReport) {
         self.samples.add(other.samples);
         self.flush.add(other.flush);
-        self.near.resize(other.near.len().max(self.near.len()), Agreement::default());
+        self.near
+            .resize(other.near.len().max(self.near.len()), Agreement::default());
         for (a, b) in self.near.iter_mut().zip(&other.near) {
             a.add(*b);
         }
@@ -169,7 +170,9 @@ pub struct TaskReport {
 /// number that could not be decomposed.
 fn label_slices(stack: &SliceStack, count: usize) -> (Vec<(usize, &Slice)>, usize) {
     let len = stack.len();
-    let mut picked: Vec<usize> = (0..count.min(len)).map(|s| s * len / count.min(len)).collect();
+    let mut picked: Vec<usize> = (0..count.min(len))
+        .map(|s| s * len / count.min(len))
+        .collect();
     picked.dedup();
     let mut failed = 0;
     let mut out = Vec::new();
@@ -210,14 +213,12 @@ fn count(
 }
 
 /// Runs every method on one task. `progress` is told each method as it starts.
-pub fn compare_task(
-    task: &Task,
-    options: &CompareOptions,
-    progress: &dyn Fn(&str),
-) -> TaskReport {
+pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&str)) -> TaskReport {
     // Without a start (the part does not rest, or the TILT does not slide it) no method plans
     // and there are no slices to compare labels on.
-    let stack = planner_start(task, &options.plan).ok().map(|(_, stack)| stack);
+    let stack = planner_start(task, &options.plan)
+        .ok()
+        .map(|(_, stack)| stack);
     let (mut decomposed, mut failed) = (0, 0);
     let mut all: Vec<(usize, Probe)> = Vec::new();
     if let Some(stack) = &stack {

@@ -667,7 +667,16 @@ fn slide_to(
     drag: bool,
 ) -> Option<Step> {
     let label = memo.at(task, &node.config).ok()?.0;
-    slide_step(task, kin, &node.state, &node.config, label, palm, target_mm, drag)
+    slide_step(
+        task,
+        kin,
+        &node.state,
+        &node.config,
+        label,
+        palm,
+        target_mm,
+        drag,
+    )
 }
 
 /// A SLIDE at configuration `at` (with everything where `state` has it) that brings palm
