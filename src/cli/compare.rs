@@ -114,6 +114,13 @@ fn agreement(a: &Agreement) -> String {
     format!("{}/{}", a.wrong, a.points)
 }
 
+/// The near-boundary columns of a row.
+fn near_cells(near: &[Agreement]) -> String {
+    near.iter()
+        .map(|a| format!(" {} |", agreement(a)))
+        .collect()
+}
+
 /// The checker column: pass, or the failure's class and step.
 fn verdict(m: &MethodReport) -> String {
     match (&m.checker, m.found) {
@@ -150,12 +157,7 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
                 (Some(false), _) => "no plan".into(),
                 _ => "".into(),
             };
-            let near: String = m
-                .labels
-                .near
-                .iter()
-                .map(|a| format!(" {} |", agreement(a)))
-                .collect();
+            let near = near_cells(&m.labels.near);
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {plan} | {} | {} |{near} {} |",
@@ -198,12 +200,7 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
         } else {
             (m.found.to_string(), m.passed.to_string(), failed)
         };
-        let near: String = m
-            .labels
-            .near
-            .iter()
-            .map(|a| format!(" {} |", agreement(a)))
-            .collect();
+        let near = near_cells(&m.labels.near);
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} | {} |{near} {} |",

@@ -480,6 +480,7 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
             (MotionKind::Rotate, ((k + 1) % slices, i, j), true),
             (MotionKind::Rotate, ((k + slices - 1) % slices, i, j), false),
         ];
+        let mut children: Vec<(Point, f64, Step, State)> = Vec::new();
         for (kind, q, ccw) in moves {
             let Some(there) = grid.outcome(q).filter(F64Outcome::allowed) else {
                 continue;
@@ -499,28 +500,21 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
                 ccw,
             };
             let travel = travel_deg(m.from(), &m.to, ccw);
-            let Some((step, state)) = step_to(&nodes[at].state, m, &here, &there) else {
-                continue;
-            };
+            if let Some((step, state)) = step_to(&nodes[at].state, m, &here, &there) {
+                children.push((q, travel, step, state));
+            }
+        }
+        // SLIDEs where f64's sliding modes allow them, to keep the contacts on the palms.
+        for step in slides(task, &kin, &nodes[at].state, &config, here.label) {
+            if let Ok((_, state)) = kin.replay(&nodes[at].state, &step) {
+                children.push((p, SLIDE_COST_DEG, step, state));
+            }
+        }
+        for (q, travel, step, state) in children {
             let node = Node {
                 key: (q, kin.placement(&state)),
                 cost: nodes[at].cost + travel,
                 at: q,
-                state,
-                parent: Some(at),
-                steps: vec![step],
-            };
-            push(&mut nodes, &mut queue, node);
-        }
-        // SLIDEs where f64's sliding modes allow them, to keep the contacts on the palms.
-        for step in slides(task, &kin, &nodes[at].state, &config, here.label) {
-            let Ok((_, state)) = kin.replay(&nodes[at].state, &step) else {
-                continue;
-            };
-            let node = Node {
-                key: (p, kin.placement(&state)),
-                cost: nodes[at].cost + SLIDE_COST_DEG,
-                at: p,
                 state,
                 parent: Some(at),
                 steps: vec![step],

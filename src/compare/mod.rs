@@ -212,6 +212,29 @@ fn count(
     r
 }
 
+/// A planning method's report: its plan's length and the checker's verdict, or why there is
+/// no plan.
+fn planner_report(
+    method: String,
+    plan_millis: f64,
+    judged: Result<(usize, Verdict), impl std::fmt::Display>,
+    labels: LabelReport,
+) -> MethodReport {
+    let (steps, checker, no_plan) = match judged {
+        Ok((steps, verdict)) => (Some(steps), Some(verdict), None),
+        Err(e) => (None, None, Some(e.to_string())),
+    };
+    MethodReport {
+        method,
+        plan_millis: Some(plan_millis),
+        found: Some(steps.is_some()),
+        steps,
+        no_plan,
+        checker,
+        labels,
+    }
+}
+
 /// Runs every method on one task. `progress` is told each method as it starts.
 pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&str)) -> TaskReport {
     // Without a start (the part does not rest, or the TILT does not slide it) no method plans
@@ -246,29 +269,14 @@ pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&st
     let planned = plan(task, &options.plan);
     let plan_millis = started.elapsed().as_secs_f64() * 1e3;
     let labels = count(&all, offsets, |k, p| label_with(k, p, true));
-    methods.push(match planned {
-        Ok(p) => MethodReport {
-            method: "exact".into(),
-            plan_millis: Some(plan_millis),
-            found: Some(true),
-            steps: Some(p.steps.len()),
-            no_plan: None,
-            checker: Some(match check_plan(task, &p) {
-                Ok(()) => Verdict::Passes,
-                Err(e) => Verdict::Fails(GridFailure::from(e)),
-            }),
-            labels,
-        },
-        Err(e) => MethodReport {
-            method: "exact".into(),
-            plan_millis: Some(plan_millis),
-            found: Some(false),
-            steps: None,
-            no_plan: Some(e.to_string()),
-            checker: None,
-            labels,
-        },
+    let judged = planned.map(|p| {
+        let verdict = match check_plan(task, &p) {
+            Ok(()) => Verdict::Passes,
+            Err(e) => Verdict::Fails(GridFailure::from(e)),
+        };
+        (p.steps.len(), verdict)
     });
+    methods.push(planner_report("exact".into(), plan_millis, judged, labels));
 
     progress("f64 labels");
     methods.push(MethodReport {
@@ -301,29 +309,19 @@ pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&st
             }
             None => count(&[], offsets, |_, _| None),
         };
-        methods.push(match planned {
-            Ok(g) => MethodReport {
-                method: format!("grid {n}"),
-                plan_millis: Some(plan_millis),
-                found: Some(true),
-                steps: Some(g.steps.len()),
-                no_plan: None,
-                checker: Some(match judge(task, &g) {
-                    Ok(_) => Verdict::Passes,
-                    Err(f) => Verdict::Fails(f),
-                }),
-                labels,
-            },
-            Err(e) => MethodReport {
-                method: format!("grid {n}"),
-                plan_millis: Some(plan_millis),
-                found: Some(false),
-                steps: None,
-                no_plan: Some(e.to_string()),
-                checker: None,
-                labels,
-            },
+        let judged = planned.map(|g| {
+            let verdict = match judge(task, &g) {
+                Ok(_) => Verdict::Passes,
+                Err(f) => Verdict::Fails(f),
+            };
+            (g.steps.len(), verdict)
         });
+        methods.push(planner_report(
+            format!("grid {n}"),
+            plan_millis,
+            judged,
+            labels,
+        ));
     }
     TaskReport {
         task: task.name.clone(),
