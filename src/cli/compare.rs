@@ -146,9 +146,9 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
     let rule: String = offsets.iter().map(|_| "---|").collect();
     let _ = writeln!(
         s,
-        "| task | method | plan ms | plan | checker | wrong at samples |{near} wrong on flush sides |"
+        "| task | method | plan ms | plan | checker | wrong at samples |{near} wrong on flush sides | label ms |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|{rule}---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|{rule}---|---|");
     let mut reasons = Vec::new();
     for r in reports {
         for m in &r.methods {
@@ -160,13 +160,14 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
             let near = near_cells(&m.labels.near);
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {plan} | {} | {} |{near} {} |",
+                "| {} | {} | {} | {plan} | {} | {} |{near} {} | {} |",
                 r.task,
                 m.method,
                 ms(m.plan_millis),
                 verdict(m),
                 agreement(&m.labels.samples),
-                agreement(&m.labels.flush)
+                agreement(&m.labels.flush),
+                ms(Some(m.labels.millis))
             );
             if let Some(Verdict::Fails(f)) = &m.checker {
                 reasons.push(format!(
@@ -184,9 +185,9 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
     }
     let _ = writeln!(
         s,
-        "\n| method | tasks | plans | pass checker | fail checker | median plan ms | wrong at samples |{near} wrong on flush sides |"
+        "\n| method | tasks | plans | pass checker | fail checker | median plan ms | wrong at samples |{near} wrong on flush sides | label ms, total |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|{rule}---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|{rule}---|---|");
     for m in summary {
         let failed: usize = m.failed.values().sum();
         let classes: Vec<String> = m.failed.iter().map(|(k, v)| format!("{v} {k}")).collect();
@@ -203,7 +204,7 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
         let near = near_cells(&m.labels.near);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} |{near} {} |",
+            "| {} | {} | {} | {} | {} | {} | {} |{near} {} | {} |",
             m.method,
             m.tasks,
             plans.0,
@@ -211,7 +212,8 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
             plans.2,
             ms(m.median_plan_millis),
             agreement(&m.labels.samples),
-            agreement(&m.labels.flush)
+            agreement(&m.labels.flush),
+            ms(Some(m.labels.millis))
         );
     }
     s
