@@ -630,3 +630,71 @@ impl From<PlanRejection> for GridFailure {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mechanics::SlidingModes;
+
+    /// A grid step of `kind` from `from` to `to` degrees (REGRIP palm 1, or ROTATE).
+    fn step(kind: MotionKind, from: f64, to: f64, ccw: bool) -> Step {
+        let a = |d: f64| Angle::dyadic_near_degrees(d, 0.01);
+        let mut start = Config {
+            theta: a(0.0),
+            phi: [a(90.0), a(180.0)],
+        };
+        match kind {
+            MotionKind::Regrip { palm } => start.phi[palm] = a(from),
+            MotionKind::Rotate => start.theta = a(from),
+        }
+        let held = StaticLabel::Equilibrium(SlidingModes(0));
+        Step::Move {
+            motion: Motion {
+                kind,
+                start,
+                to: a(to),
+                ccw,
+            },
+            certificate: Box::new(Certificate {
+                cuts: Vec::new(),
+                pieces: Vec::new(),
+                ends: [held, held],
+            }),
+        }
+    }
+
+    fn ends(steps: &[Step]) -> Vec<(f64, f64, bool)> {
+        steps
+            .iter()
+            .map(|s| match s {
+                Step::Move { motion, .. } => (
+                    motion.from().to_degrees().round(),
+                    motion.to.to_degrees().round(),
+                    motion.ccw,
+                ),
+                other => panic!("{other}"),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn runs_of_one_kind_and_direction_merge_short_of_a_whole_turn() {
+        let palm1 = MotionKind::Regrip { palm: 0 };
+        let steps = vec![
+            step(palm1, 0.0, 10.0, true),
+            step(palm1, 10.0, 20.0, true),
+            step(palm1, 20.0, 30.0, true),
+            step(palm1, 30.0, 20.0, false),
+            step(MotionKind::Rotate, 0.0, 5.0, true),
+            step(MotionKind::Rotate, 5.0, 10.0, true),
+        ];
+        let merged = merge_runs(steps.clone(), 36, 72);
+        assert_eq!(
+            ends(&merged),
+            [(0.0, 30.0, true), (30.0, 20.0, false), (0.0, 10.0, true)]
+        );
+        // With 3 grid steps to the whole turn, a run stops at 2 steps.
+        let merged = merge_runs(steps, 3, 72);
+        assert_eq!(ends(&merged)[..2], [(0.0, 20.0, true), (20.0, 30.0, true)]);
+    }
+}
