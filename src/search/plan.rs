@@ -682,7 +682,7 @@ fn slide_to(
 /// A SLIDE at configuration `at` (with everything where `state` has it) that brings palm
 /// `palm`'s contact to `target_mm` along it (from its centre), when `label`, the static label
 /// at `at`, allows that slip: dragged by the other palm when `drag`, otherwise palm `palm`
-/// sliding under the still part. `None` when the slip is under [`SLIDE_MIN_MM`] or the label
+/// sliding under the still part. `None` when the slip is under the planner's shortest (2 mm), the label
 /// forbids it, or with a friction factor (a slip certified at one friction may stick at a
 /// higher one).
 #[allow(clippy::too_many_arguments)]
