@@ -271,15 +271,15 @@ enum Command {
     /// Compare the exact planner with numeric ones on the same tasks: the exact planner and
     /// kernel; the same predicates in plain f64 (labels only); and a grid-sampling baseline at
     /// each --grid N, which labels N×N palm angles (φ₁, φ₂) on each of the planner's slices in
-    /// f64 and plans on the grid graph (neighbours joined when f64 allows both ends), with the
-    /// planner's TILT and release.
+    /// f64 and plans on the grid graph (neighbours joined when f64 allows both ends), from the
+    /// exact planner's catches, with its release moves and slides.
     ///
     /// Per task and method it reports: the planning time; whether a plan was found; whether
     /// the plan passes the exact certificate checker (a grid plan's motions are certified
     /// exactly first, and the first that crosses a label boundary is named); and how many
-    /// labels disagree with the exact decomposition, at its cells' sample points and at points
-    /// --offset-rad off its boundaries on either side (a grid's label at a point is its
-    /// nearest grid point's). Prints Markdown tables (per task, the checker's reasons, the
+    /// labels disagree with the exact decomposition, at its cells' sample points, at points
+    /// --offset-rad off its boundaries on either side, and exactly on the sides where a palm
+    /// lies flush on an edge (a grid's label at a point is its nearest grid point's). Prints Markdown tables (per task, the checker's reasons, the
     /// summary per method), or JSON with --json.
     ///
     /// TASK is a task file, or JSON Lines (a `.jsonl` file, one task per line, as
