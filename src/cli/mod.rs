@@ -22,8 +22,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::compare::CompareOptions;
-use twopalm::search::PlanOptions;
+use twopalm::search::{PlanFile, PlanOptions};
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
+use twopalm::task::TaskError;
 use twopalm::task::MAX_ANGLE_DEG;
 
 /// Certified nonprehensile two-palm manipulation.
@@ -179,6 +180,11 @@ enum Command {
         /// as in the paper's Figure 5).
         #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().slide_cost, value_parser = non_negative)]
         slide_cost: f64,
+        /// Rank configurations by the paper's frictionless pre-planner: the length of a
+        /// zero-friction plan from a configuration's slice and contacts replaces its remaining
+        /// turn as the guess of what is still to do.
+        #[arg(long)]
+        frictionless_preplan: bool,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -194,8 +200,8 @@ enum Command {
     /// (a plan file that does not hold included), 2 usage error, 3 the plan fails in the
     /// nominal world or below --min-success.
     Verify {
-        /// The plan file (from `twopalm plan`).
-        plan: PathBuf,
+        #[command(flatten)]
+        input: PlanInput,
         /// How many perturbed trials to run (in parallel over the cores).
         #[arg(long, default_value_t = 100)]
         trials: usize,
@@ -223,11 +229,6 @@ enum Command {
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
-        /// Execute the trajectory without first re-checking the plan against its task
-        /// (re-certifying every step from the file's exact data): for hand-made trajectories
-        /// that no planner certified.
-        #[arg(long)]
-        unchecked: bool,
     },
     /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
     /// file's JSON), appending one result line per task to the output as it finishes: its
@@ -347,8 +348,8 @@ enum Command {
     /// script, no external files, works offline) that plays the plan, with play and pause, a
     /// time slider and the label of the step under way.
     Animate {
-        /// The plan file (from `twopalm plan`).
-        plan: PathBuf,
+        #[command(flatten)]
+        input: PlanInput,
         /// Where to write the viewer [default: NAME.html beside the plan].
         #[arg(short, long)]
         out: Option<PathBuf>,
@@ -438,6 +439,30 @@ pub(crate) fn write_output(path: &std::path::Path, text: &str) -> Result<(), Wri
         std::fs::create_dir_all(dir).map_err(fail)?;
     }
     std::fs::write(path, text).map_err(fail)
+}
+
+/// A plan file to read, re-checked against the task it echoes unless asked otherwise: every
+/// stage that executes or compiles a plan file reads it through this.
+#[derive(Debug, clap::Args)]
+pub(crate) struct PlanInput {
+    /// The plan file (from `twopalm plan`).
+    pub(crate) plan: PathBuf,
+    /// Use the plan without first re-checking it against its task (re-certifying every step
+    /// from the file's exact data and comparing its trajectory with the one the steps give):
+    /// for hand-made trajectories that no planner certified.
+    #[arg(long)]
+    pub(crate) unchecked: bool,
+}
+
+impl PlanInput {
+    /// The plan file, validated, and re-checked unless `--unchecked`.
+    pub(crate) fn load(&self) -> Result<PlanFile, TaskError> {
+        if self.unchecked {
+            PlanFile::load(&self.plan)
+        } else {
+            PlanFile::load_checked(&self.plan)
+        }
+    }
 }
 
 /// The path beside `file` with the same name and another suffix: `figure3.plan.json` gives
@@ -538,11 +563,11 @@ pub(crate) fn main() -> ExitCode {
         } => decompose::run(&task, theta, &decompose::Outputs { svg, json, dump })
             .map_err(Into::into),
         Command::Animate {
-            plan,
+            input,
             out,
             simulate,
         } => animate::run(&animate::Request {
-            plan,
+            input,
             out,
             simulate,
         }),
@@ -600,7 +625,7 @@ pub(crate) fn main() -> ExitCode {
         .map_err(Into::into),
         Command::Figures { out } => figures::run(&out).map_err(Into::into),
         Command::Verify {
-            plan,
+            input,
             trials,
             seed,
             report,
@@ -610,10 +635,9 @@ pub(crate) fn main() -> ExitCode {
             com_sigma_mm,
             squeeze_mm,
             min_success,
-            unchecked,
         } => {
             let req = verify::Request {
-                plan,
+                input,
                 trials,
                 seed,
                 report,
@@ -625,7 +649,6 @@ pub(crate) fn main() -> ExitCode {
                 },
                 squeeze_mm,
                 min_success,
-                unchecked,
             };
             match verify::run(&req) {
                 Err(e @ verify::Failure::Falls(_)) => return answer_no(e),
@@ -650,10 +673,12 @@ pub(crate) fn main() -> ExitCode {
             unambiguous,
             device,
             slide_cost,
+            frictionless_preplan,
         } => {
             let mut options = PlanOptions {
                 unambiguous,
                 slide_cost,
+                frictionless_preplan,
                 max_expansions,
                 time_budget_s,
                 memory_budget_mb,

@@ -7,12 +7,15 @@
 //!   [`check`], and [`walk`]/[`limit`], how far a motion can go.
 //! - [`RegionGraph`]: equilibrium regions of every slice, joined by certified REGRIP and ROTATE
 //!   edges.
+//! - [`plan`]: the planner, with the paper's frictionless pre-planner ([`Frictionless`]) as an
+//!   optional heuristic.
 
 mod events;
 mod file;
 mod graph;
 mod motion;
 mod plan;
+mod preplan;
 mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
@@ -23,14 +26,15 @@ pub use file::{
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
     certify, certify_with, check, limit, walk, walk_with, Certificate, Certifier, Config, Motion,
-    MotionKind, Piece, Rejection, Walk,
+    MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
     check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
     release_moves, slide_step, slides, AcceptAll, Limit, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
-    DEFAULT_TIME_BUDGET_S,
+    DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
+pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{
     Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,
     MAX_TURN_DEG_S, RETREAT_MM, SETTLE_S, SUB_STEP_DEG, SUB_STEP_MM,
