@@ -29,7 +29,8 @@ pub use motion::{
     MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, keeps_margin, plan, plan_judged, AcceptAll, Limit, Plan, PlanError, PlanOptions,
+    check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
+    release_moves, slide_step, slides, AcceptAll, Limit, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, DEFAULT_MEMORY_BUDGET_MB,
     DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
