@@ -35,9 +35,11 @@ fn the_figure3_block_with_friction_005_has_no_plan() {
         err.starts_with("error: no plan: the search expanded"),
         "{err}"
     );
-    // Everything reachable was explored: the answer is not a budget running out.
+    // Everything the search's motions reach was explored: the answer is not a budget running
+    // out, and it says that it is not a proof.
     assert!(
-        err.contains("every reachable equilibrium region was explored"),
+        err.contains("the search explored every configuration its motions reach, and none leads")
+            && err.contains("not a proof that no plan exists"),
         "{err}"
     );
 }

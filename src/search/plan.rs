@@ -437,20 +437,23 @@ pub enum PlanError {
         "no plan: the search expanded {} configurations ({} reached, {} motions certified, \
          {} slices, {} catches{}; the nearest came within {:.0}° of the goal orientation){}",
         .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
-        if .stats.judged > 0 { format!(", {} of {} simulated steps rejected", .stats.rejected, .stats.judged) } else { String::new() }
+        if .stats.judged > 0 { format!(", {} of {} judged steps rejected", .stats.rejected, .stats.judged) } else { String::new() }
             + &if .stats.ambiguous > 0 { format!(", {} ambiguous configurations passed over", .stats.ambiguous) } else { String::new() },
         .stats.closest_deg,
         if !*.exhausted { "; the expansion budget ran out" }
-        else if .stats.rejected + .stats.ambiguous > 0 { "; every reachable region was explored, \
-         and no sequence of these primitives that passes the simulation or ambiguity filters \
-         turns the part" }
-        else { "; every reachable equilibrium region was explored, so no sequence of \
-         these primitives turns the part: friction is likely too low to hold it while it turns" }
+        else if .stats.rejected + .stats.ambiguous > 0 { "; the search explored every \
+         configuration its motions reach, and none of the sequences that pass the step judge \
+         (simulation or device) and the ambiguity filter leads to a release" }
+        else { "; the search explored every configuration its motions reach, and none leads to a \
+         release: friction may be too low to hold the part while it turns. (The search tries a \
+         few motions from one configuration per region, contacts and palm placement, so this is \
+         not a proof that no plan exists)" }
     )]
     NotFound {
         /// What was explored.
         stats: SearchStats,
-        /// Whether every reachable region was explored (rather than the budget running out).
+        /// Whether every configuration the search's motions reach was explored (rather than the
+        /// budget running out).
         exhausted: bool,
     },
     /// The search stopped at its time or memory budget before it reached a release.
