@@ -139,30 +139,36 @@ fn main() {
         }
         let none = PerturbationModel::none();
         let alone = [
-            PerturbationModel {
-                palm_position_sigma_mm: defaults.palm_position_sigma_mm,
-                ..none.clone()
-            },
-            PerturbationModel {
-                palm_angle_sigma_deg: defaults.palm_angle_sigma_deg,
-                ..none.clone()
-            },
-            PerturbationModel {
-                friction_spread: defaults.friction_spread,
-                ..none.clone()
-            },
-            PerturbationModel {
-                com_sigma_mm: defaults.com_sigma_mm,
-                ..none.clone()
-            },
+            (
+                "palm positions alone, σ 0.5 mm",
+                PerturbationModel {
+                    palm_position_sigma_mm: defaults.palm_position_sigma_mm,
+                    ..none.clone()
+                },
+            ),
+            (
+                "palm angles alone, σ 0.5°",
+                PerturbationModel {
+                    palm_angle_sigma_deg: defaults.palm_angle_sigma_deg,
+                    ..none.clone()
+                },
+            ),
+            (
+                "friction alone, ±5%",
+                PerturbationModel {
+                    friction_spread: defaults.friction_spread,
+                    ..none.clone()
+                },
+            ),
+            (
+                "centre of mass alone, σ 0.3 mm",
+                PerturbationModel {
+                    com_sigma_mm: defaults.com_sigma_mm,
+                    ..none.clone()
+                },
+            ),
         ];
-        let names = [
-            "palm positions alone, σ 0.5 mm",
-            "palm angles alone, σ 0.5°",
-            "friction alone, ±5%",
-            "centre of mass alone, σ 0.3 mm",
-        ];
-        for (name, model) in names.iter().zip(&alone) {
+        for (name, model) in &alone {
             run(name.to_string(), model);
         }
     }
