@@ -455,7 +455,9 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
     }
     // Squares are 0, 1, 4 or 9 mod 16 and quadratic residues mod 63 and 65: most non-squares
     // are rejected here without a square root.
-    let residue = |m: u32| (&disc % BigInt::from(m)).to_u32().unwrap_or(0);
+    // One reduction modulo 16·63·65 gives all three residues (disc is positive here).
+    let r = (&disc % 65_520u32).to_u32().unwrap_or(0);
+    let residue = |m: u32| r % m;
     let qr = |x: u32, m: u32| (0..m).any(|k| k * k % m == x);
     if [0, 1, 4, 9].contains(&residue(16)) && qr(residue(63), 63) && qr(residue(65), 65) {
         let r = disc.sqrt();

@@ -190,10 +190,10 @@ impl BiPoly {
             // The 4×4 Sylvester determinant of two quadratics, written out.
             let (a0, a1, a2) = (self.coeff_y(0), self.coeff_y(1), self.coeff_y(2));
             let (b0, b1, b2) = (other.coeff_y(0), other.coeff_y(1), other.coeff_y(2));
-            let d20 = &(&a2 * &b0) - &(&a0 * &b2);
-            let d21 = &(&a2 * &b1) - &(&a1 * &b2);
-            let d10 = &(&a1 * &b0) - &(&a0 * &b1);
-            return &(&d20 * &d20) - &(&d21 * &d10);
+            let d20 = ZPoly::mul_sub(&a2, &b0, &a0, &b2);
+            let d21 = ZPoly::mul_sub(&a2, &b1, &a1, &b2);
+            let d10 = ZPoly::mul_sub(&a1, &b0, &a0, &b1);
+            return ZPoly::mul_sub(&d20, &d20, &d21, &d10);
         }
         let size = m + n;
         let mut rows = vec![vec![ZPoly::default(); size]; size];
@@ -281,19 +281,29 @@ impl BiPoly {
     }
 }
 
+/// `a ± b`, coefficient by coefficient in `y`, reusing `a`'s storage.
+fn add_or_sub(a: BiPoly, b: BiPoly, subtract: bool) -> BiPoly {
+    let mut out = a.by_y;
+    if out.len() < b.by_y.len() {
+        out.resize(b.by_y.len(), ZPoly::default());
+    }
+    for (x, y) in out.iter_mut().zip(&b.by_y) {
+        *x = if subtract { &*x - y } else { &*x + y };
+    }
+    BiPoly::new(out)
+}
+
 impl std::ops::Add for BiPoly {
     type Output = BiPoly;
     fn add(self, rhs: BiPoly) -> BiPoly {
-        let n = self.by_y.len().max(rhs.by_y.len());
-        BiPoly::new((0..n).map(|j| &self.coeff_y(j) + &rhs.coeff_y(j)).collect())
+        add_or_sub(self, rhs, false)
     }
 }
 
 impl std::ops::Sub for BiPoly {
     type Output = BiPoly;
     fn sub(self, rhs: BiPoly) -> BiPoly {
-        let n = self.by_y.len().max(rhs.by_y.len());
-        BiPoly::new((0..n).map(|j| &self.coeff_y(j) - &rhs.coeff_y(j)).collect())
+        add_or_sub(self, rhs, true)
     }
 }
 

@@ -89,7 +89,8 @@ impl Interval {
                 (low >> r) | (high << (64 - r))
             };
             let f = h as f64;
-            let scale = 2f64.powi(s as i32);
+            // 2^s exactly, from its bits (s < 936 here).
+            let scale = f64::from_bits((1023 + s) << 52);
             let (lo, hi) = (f.next_down() * scale, f.next_up() * scale);
             return if n.is_negative() {
                 Interval { lo: -hi, hi: -lo }

@@ -61,6 +61,12 @@ pub trait Scalar:
     fn from_i64(x: i64) -> Self {
         Self::from_integer(&BigInt::from(x))
     }
+    /// This representation of a finite f64, taken as an exact dyadic rational.
+    fn from_exact_f64(x: f64) -> Self {
+        Self::from_rat(&Rat::new(
+            f64_to_rational(x).expect("from_exact_f64 takes finite values"),
+        ))
+    }
     /// The sign, or `None` when this representation cannot decide it.
     fn sign(&self) -> Option<Sign>;
 }
@@ -89,6 +95,9 @@ impl Scalar for Bounded {
     fn from_i64(x: i64) -> Self {
         Bounded::input(x as f64, x.unsigned_abs() <= 1 << 53)
     }
+    fn from_exact_f64(x: f64) -> Self {
+        Bounded::input(x, true)
+    }
     fn sign(&self) -> Option<Sign> {
         Bounded::sign(self)
     }
@@ -101,6 +110,16 @@ impl Scalar for Interval {
     fn from_integer(x: &BigInt) -> Self {
         Interval::from_bigint(x)
     }
+    fn from_i64(x: i64) -> Self {
+        if x.unsigned_abs() <= 1 << 53 {
+            Interval::point(x as f64)
+        } else {
+            Interval::from_bigint(&BigInt::from(x))
+        }
+    }
+    fn from_exact_f64(x: f64) -> Self {
+        Interval::point(x)
+    }
     fn sign(&self) -> Option<Sign> {
         Interval::sign(self)
     }
@@ -112,6 +131,9 @@ impl Scalar for f64 {
     }
     fn from_integer(x: &BigInt) -> Self {
         bigint_to_f64(x)
+    }
+    fn from_exact_f64(x: f64) -> Self {
+        x
     }
     /// Plain f64 trusts the computed value; NaN counts as zero.
     fn sign(&self) -> Option<Sign> {

@@ -441,19 +441,34 @@ impl fmt::Debug for ZPoly {
     }
 }
 
+/// `a ± b` coefficient by coefficient, without cloning either side's coefficients.
+fn add_or_sub(a: &ZPoly, b: &ZPoly, subtract: bool) -> ZPoly {
+    let n = a.coeffs.len().max(b.coeffs.len());
+    ZPoly::new(
+        (0..n)
+            .map(|i| match (a.coeffs.get(i), b.coeffs.get(i)) {
+                (Some(x), Some(y)) if subtract => x - y,
+                (Some(x), Some(y)) => x + y,
+                (Some(x), None) => x.clone(),
+                (None, Some(y)) if subtract => -y,
+                (None, Some(y)) => y.clone(),
+                (None, None) => BigInt::zero(),
+            })
+            .collect(),
+    )
+}
+
 impl Add for &ZPoly {
     type Output = ZPoly;
     fn add(self, rhs: &ZPoly) -> ZPoly {
-        let n = self.coeffs.len().max(rhs.coeffs.len());
-        ZPoly::new((0..n).map(|i| self.coeff(i) + rhs.coeff(i)).collect())
+        add_or_sub(self, rhs, false)
     }
 }
 
 impl Sub for &ZPoly {
     type Output = ZPoly;
     fn sub(self, rhs: &ZPoly) -> ZPoly {
-        let n = self.coeffs.len().max(rhs.coeffs.len());
-        ZPoly::new((0..n).map(|i| self.coeff(i) - rhs.coeff(i)).collect())
+        add_or_sub(self, rhs, true)
     }
 }
 
@@ -470,6 +485,9 @@ impl Mul for &ZPoly {
         if self.is_zero() || rhs.is_zero() {
             return ZPoly::default();
         }
+        if let Some(out) = mul_small(&self.coeffs, &rhs.coeffs) {
+            return ZPoly::new(out);
+        }
         let mut out = vec![BigInt::zero(); self.coeffs.len() + rhs.coeffs.len() - 1];
         for (i, a) in self.coeffs.iter().enumerate() {
             for (j, b) in rhs.coeffs.iter().enumerate() {
@@ -478,6 +496,68 @@ impl Mul for &ZPoly {
         }
         ZPoly::new(out)
     }
+}
+
+impl ZPoly {
+    /// `a·b − c·d`: the 2 × 2 determinants that meeting polynomials and resultants are made
+    /// of. In checked `i128` arithmetic when every coefficient fits an `i64`, with one
+    /// big-integer conversion per coefficient of the result.
+    pub fn mul_sub(a: &ZPoly, b: &ZPoly, c: &ZPoly, d: &ZPoly) -> ZPoly {
+        if let Some(out) = mul_sub_small(a, b, c, d) {
+            return ZPoly::new(out);
+        }
+        &(a * b) - &(c * d)
+    }
+}
+
+/// [`ZPoly::mul_sub`] in `i128`, or `None` when a coefficient is too large or a sum overflows.
+fn mul_sub_small(a: &ZPoly, b: &ZPoly, c: &ZPoly, d: &ZPoly) -> Option<Vec<BigInt>> {
+    use num_traits::ToPrimitive;
+    let small = |p: &ZPoly| -> Option<Vec<i128>> {
+        p.coeffs
+            .iter()
+            .map(|x| x.to_i64().map(i128::from))
+            .collect()
+    };
+    let (a, b, c, d) = (small(a)?, small(b)?, small(c)?, small(d)?);
+    let len = |x: &[i128], y: &[i128]| {
+        if x.is_empty() || y.is_empty() {
+            0
+        } else {
+            x.len() + y.len() - 1
+        }
+    };
+    let mut out = vec![0i128; len(&a, &b).max(len(&c, &d))];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] = out[i + j].checked_add(x * y)?;
+        }
+    }
+    for (i, x) in c.iter().enumerate() {
+        for (j, y) in d.iter().enumerate() {
+            out[i + j] = out[i + j].checked_sub(x * y)?;
+        }
+    }
+    Some(out.into_iter().map(BigInt::from).collect())
+}
+
+/// The product of two coefficient lists in checked `i128` arithmetic, when every coefficient
+/// fits an `i64` (each product then fits, and only the sums can overflow): the usual case for
+/// a slice's curves, whose coefficients have about 53 bits, without a big-integer allocation
+/// per term.
+fn mul_small(a: &[BigInt], b: &[BigInt]) -> Option<Vec<BigInt>> {
+    use num_traits::ToPrimitive;
+    let small = |c: &[BigInt]| -> Option<Vec<i128>> {
+        c.iter().map(|x| x.to_i64().map(i128::from)).collect()
+    };
+    let (a, b) = (small(a)?, small(b)?);
+    let mut out = vec![0i128; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] = out[i + j].checked_add(x * y)?;
+        }
+    }
+    Some(out.into_iter().map(BigInt::from).collect())
 }
 
 impl Zero for ZPoly {
@@ -540,6 +620,28 @@ mod tests {
         let g = p.gcd(&ZPoly::from_roots(&[q(1, 1), q(5, 1)]));
         assert_eq!(g, ZPoly::from_i64s(&[-1, 1]));
         assert!(p.gcd(&ZPoly::from_i64s(&[7, 1])).is_constant());
+    }
+
+    #[test]
+    fn mul_sub_matches_the_products() {
+        let big = ZPoly::new(vec![BigInt::from(1) << 70, BigInt::from(-3)]);
+        let near = ZPoly::from_i64s(&[i64::MAX, i64::MIN, 5]);
+        let cases = [
+            ZPoly::from_i64s(&[1, -2, 3]),
+            ZPoly::from_i64s(&[0, 7]),
+            ZPoly::default(),
+            near.clone(),
+            big,
+        ];
+        for a in &cases {
+            for b in &cases {
+                for c in &cases {
+                    let expected = &(a * b) - &(c * &near);
+                    assert_eq!(ZPoly::mul_sub(a, b, c, &near), expected);
+                    assert_eq!(ZPoly::mul_sub(a, b, a, b), ZPoly::default());
+                }
+            }
+        }
     }
 
     #[test]

@@ -13,7 +13,7 @@ use num_traits::{One, Zero};
 
 use super::bounded::Bounded;
 use super::interval::Interval;
-use super::kernel::{self, Outcome, Rat, Scalar};
+use super::kernel::{self, Outcome, Scalar};
 use super::poly::sign_variations;
 use super::rational::dyadic;
 use super::{Sign, ZPoly};
@@ -169,8 +169,8 @@ pub(crate) fn certainly_no_root_in(p: &ZPoly, lo: f64, hi: f64) -> bool {
 /// The signs of the coefficients of `p` (degree `n`) carried onto the positive half-line as in
 /// [`certainly_no_root_in`], or `None` when `S` cannot decide one of them.
 fn carried_signs<S: Scalar>(p: &ZPoly, n: usize, lo: f64, hi: f64) -> Option<Vec<Sign>> {
-    // lo and hi are exact dyadics; as rationals they enter S exactly.
-    let exact = |x: f64| Some(S::from_rat(&Rat::new(super::rational::f64_to_rational(x)?)));
+    // lo and hi are exact dyadics, and enter S exactly.
+    let exact = |x: f64| x.is_finite().then(|| S::from_exact_f64(x));
     let (one, zero) = (S::from_i64(1), S::from_i64(0));
     // The carried polynomial Σ cᵢ·aⁱ·b^(n−i) for t = a/b, a and b linear in x.
     let (a, b) = if hi.is_infinite() {

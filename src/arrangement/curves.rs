@@ -14,7 +14,7 @@
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::{Signed, ToPrimitive, Zero};
 
 use crate::algebra::{Algebraic, Angle, BiPoly, Interval, Sign, ZPoly};
 use crate::mechanics::{Boundary, BoundaryKind, Scene};
@@ -74,7 +74,18 @@ fn mobius(p: &BiPoly) -> Result<(ZPoly, ZPoly), DecompositionError> {
 
 /// Where two antipodal curves meet: `c₁c₂' − c₂c₁'` (the resultant of their Möbius forms).
 fn meeting(p: &(ZPoly, ZPoly), q: &(ZPoly, ZPoly)) -> ZPoly {
-    &(&p.0 * &q.1) - &(&p.1 * &q.0)
+    ZPoly::mul_sub(&p.0, &q.1, &p.1, &q.0)
+}
+
+/// A polynomial in `t₁` whose roots are events of a rectangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Source {
+    /// Vertical line `i`.
+    Vertical(usize),
+    /// Where curves `k < l` meet.
+    Pair(usize, usize),
+    /// Where curve `k` meets side `s` (0 the lower, 1 the upper).
+    Side(usize, usize),
 }
 
 /// Where something lies on the rectangle's φ₂ range: a side, or a curve.
@@ -234,35 +245,49 @@ impl RectCurves {
     }
 
     /// Every φ₁ in the open arc `x_arc` where the rectangle's structure may change: vertical
-    /// lines, crossings of two curves, curves meeting a side, and 180°.
-    pub(crate) fn events(&self, x_arc: &(Angle, Angle), y_arc: &(Angle, Angle)) -> Vec<Angle> {
+    /// lines, crossings of two curves, curves meeting a side, and 180°; in order, each with the
+    /// polynomials found to vanish there.
+    pub(crate) fn events(
+        &self,
+        x_arc: &(Angle, Angle),
+        y_arc: &(Angle, Angle),
+    ) -> (Vec<Angle>, Vec<Vec<Source>>) {
         let mut out: Vec<Angle> = Vec::new();
-        let mut add = |p: &ZPoly, formal: usize, keep: &dyn Fn(&Angle) -> bool| {
+        let mut sources: Vec<Vec<Source>> = Vec::new();
+        // Each root goes in at its place (an equal one already there stays, with this source
+        // added), so that equal events from several polynomials are compared once.
+        let mut add = |p: &ZPoly, formal: usize, source: Source, keep: &dyn Fn(&Angle) -> bool| {
             for r in Angle::roots_in_arc(p, formal, &x_arc.0, &x_arc.1) {
                 if keep(&r) {
-                    out.push(r);
+                    match out.binary_search_by(|e| cmp_along(&x_arc.0, e, &r)) {
+                        Ok(i) => sources[i].push(source),
+                        Err(i) => {
+                            out.insert(i, r);
+                            sources.insert(i, vec![source]);
+                        }
+                    }
                 }
             }
         };
-        for v in &self.verticals {
-            add(&v.poly, 2, &|_| true);
+        for (i, v) in self.verticals.iter().enumerate() {
+            add(&v.poly, 2, Source::Vertical(i), &|_| true);
         }
         let ends = [direction_enclosure(&y_arc.0), direction_enclosure(&y_arc.1)];
         for (k, row) in self.pair.iter().enumerate() {
-            for (r, d) in row.iter().skip(k + 1) {
+            for (l, (r, d)) in row.iter().enumerate().skip(k + 1) {
                 // Two curves whose antipodal pairs coincide outside the vertex's φ₂ range
                 // change nothing in the rectangle.
-                add(r, *d, &|x| !self.certainly_outside(k, x, &ends));
+                add(r, *d, Source::Pair(k, l), &|x| {
+                    !self.certainly_outside(k, x, &ends)
+                });
             }
         }
-        for pair in &self.side {
-            for (r, d) in pair {
-                add(r, *d, &|_| true);
+        for (k, pair) in self.side.iter().enumerate() {
+            for (s, (r, d)) in pair.iter().enumerate() {
+                add(r, *d, Source::Side(k, s), &|_| true);
             }
         }
-        sort_along(&mut out, &x_arc.0);
-        out.dedup();
-        out
+        (out, sources)
     }
 
     /// Whether curve `k`'s antipodal pair over `x` certainly misses the closed φ₂ arc whose
@@ -308,13 +333,18 @@ impl RectCurves {
         [d, neg].into_iter().find(|v| in_closed_arc(v, arc))
     }
 
-    /// Whether two bounds (sides or curves) meet over the φ₁ value `x`.
-    pub(crate) fn meet(&self, u: Bound, v: Bound, x: &Angle) -> bool {
-        let zero = |(r, d): &(ZPoly, usize)| x.sign_of(r, *d) == Sign::Zero;
+    /// Whether two bounds (sides or curves) meet over the φ₁ value `x`, where the polynomials
+    /// `known` are known to vanish (the sources of an event): decided exactly either way.
+    pub(crate) fn meet(&self, u: Bound, v: Bound, x: &Angle, known: &[Source]) -> bool {
+        let zero = |source: Source, (r, d): &(ZPoly, usize)| {
+            known.contains(&source) || x.sign_of(r, *d) == Sign::Zero
+        };
         match (u.min(v), u.max(v)) {
-            (Bound::Curve(k), Bound::Curve(l)) if k != l => zero(&self.pair[k][l]),
-            (Bound::Lower, Bound::Curve(k)) => zero(&self.side[k][0]),
-            (Bound::Curve(k), Bound::Upper) => zero(&self.side[k][1]),
+            (Bound::Curve(k), Bound::Curve(l)) if k != l => {
+                zero(Source::Pair(k, l), &self.pair[k][l])
+            }
+            (Bound::Lower, Bound::Curve(k)) => zero(Source::Side(k, 0), &self.side[k][0]),
+            (Bound::Curve(k), Bound::Upper) => zero(Source::Side(k, 1), &self.side[k][1]),
             (a, b) => a == b,
         }
     }
@@ -361,7 +391,6 @@ pub type Direction = [BigInt; 2];
 /// The sign of `a × b`: in `i128` when every entry fits an `i64` (each product is then below
 /// 2¹²⁶ in magnitude, so neither it nor the difference overflows), in big integers otherwise.
 pub(crate) fn cross(a: &Direction, b: &Direction) -> Sign {
-    use num_traits::ToPrimitive;
     let small = |x: &BigInt| x.to_i64().map(i128::from);
     if let (Some(a0), Some(a1), Some(b0), Some(b1)) =
         (small(&a[0]), small(&a[1]), small(&b[0]), small(&b[1]))
@@ -405,7 +434,6 @@ fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
 /// [`hom_eval`] in checked `i128` arithmetic, when the inputs fit an `i64` and nothing
 /// overflows (the usual case: strip samples are short dyadics).
 fn hom_eval_small(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> Option<i128> {
-    use num_traits::ToPrimitive;
     let (c, d) = (i128::from(h[0].to_i64()?), i128::from(h[1].to_i64()?));
     let mut c_pows = vec![1i128; deg + 1];
     for i in 1..=deg {
@@ -447,12 +475,29 @@ pub(crate) fn angle_between(u: &Direction, v: &Direction) -> Angle {
     }
     let t = ((au + av) / 4.0).tan();
     if t.is_finite() {
+        let arc = [u.clone(), v.clone()];
+        let small_arc = [&u[0], &u[1], &v[0], &v[1]].map(|x| x.to_i64().map(i128::from));
         let mut scale = 1.0f64;
-        for _ in 0..64 {
-            if let Some(q) = crate::algebra::f64_to_rational((t * scale).round() / scale) {
+        for k in 0..64u32 {
+            let m = (t * scale).round();
+            // The candidate m/2ᵏ in lowest terms, in integers when they are small.
+            if let (true, [Some(u0), Some(u1), Some(v0), Some(v1)]) =
+                (m.abs() < 9.0e15 && k < 62, small_arc)
+            {
+                let m = m as i64;
+                let shift = m.trailing_zeros().min(k);
+                let (num, den) = (i128::from(m >> shift), 1i128 << (k - shift));
+                if let Some(inside) = strictly_inside_small(num, den, [u0, u1], [v0, v1]) {
+                    if inside {
+                        return Angle::from_tan_half(BigRational::new(num.into(), den.into()));
+                    }
+                    scale *= 2.0;
+                    continue;
+                }
+            }
+            if let Some(q) = crate::algebra::f64_to_rational(m / scale) {
                 let h = [q.denom().clone(), q.numer().clone()];
-                let d = pair_direction(&h);
-                if strictly_inside(&d, &[u.clone(), v.clone()]) {
+                if strictly_inside(&pair_direction(&h), &arc) {
                     return Angle::from_tan_half(q);
                 }
             }
@@ -463,6 +508,20 @@ pub(crate) fn angle_between(u: &Direction, v: &Direction) -> Angle {
     let q = |x: &BigInt| BigRational::from_integer(x.clone());
     Angle::from_direction(&q(&u[0]), &q(&u[1]))
         .rational_between(&Angle::from_direction(&q(&v[0]), &q(&v[1])))
+}
+
+/// [`strictly_inside`] for the direction of the tan-half `num/den` (`den > 0`) and the arc
+/// from `u` to `v`, in checked `i128` arithmetic; `None` on overflow.
+fn strictly_inside_small(num: i128, den: i128, u: [i128; 2], v: [i128; 2]) -> Option<bool> {
+    let d = [
+        den.checked_mul(den)?.checked_sub(num.checked_mul(num)?)?,
+        num.checked_mul(den)?.checked_mul(2)?,
+    ];
+    let cross = |a: [i128; 2], b: [i128; 2]| -> Option<Sign> {
+        let (x, y) = (a[0].checked_mul(b[1])?, a[1].checked_mul(b[0])?);
+        Some(Sign::from_ordering(x.cmp(&y)))
+    };
+    Some(cross(u, d)? == Sign::Positive && cross(d, v)? == Sign::Positive)
 }
 
 /// An f64 enclosure of a positive multiple of `(cos φ, sin φ)`.
@@ -478,23 +537,15 @@ fn direction_enclosure(a: &Angle) -> [Interval; 2] {
 
 /// Sorts angles by their counter-clockwise offset from `start`: those at or after `start` come
 /// first, in increasing order, then those before it (past the wrap at 180°), in increasing
-/// order. The same order as [`cmp_along`], with fewer comparisons.
+/// order: the order of [`cmp_along`].
 pub(crate) fn sort_along(v: &mut [Angle], start: &Angle) {
-    v.sort_by(|a, b| (a < start).cmp(&(b < start)).then_with(|| a.cmp(b)));
+    v.sort_by(|a, b| cmp_along(start, a, b));
 }
 
-/// Orders two angles by their counter-clockwise offset from `start`.
+/// Orders two angles by their counter-clockwise offset from `start`: those at or after
+/// `start` come first (in the circle's order from −180°), then those before it.
 pub(crate) fn cmp_along(start: &Angle, a: &Angle, b: &Angle) -> std::cmp::Ordering {
-    use std::cmp::Ordering;
-    if a == b {
-        Ordering::Equal
-    } else if a == start {
-        Ordering::Less
-    } else if b == start || b.is_strictly_between_ccw(start, a) {
-        Ordering::Greater
-    } else {
-        Ordering::Less
-    }
+    (a < start).cmp(&(b < start)).then_with(|| a.cmp(b))
 }
 
 /// An exact rational interval, for certified range enclosures.

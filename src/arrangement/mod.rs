@@ -32,7 +32,7 @@ use petgraph::graph::{NodeIndex, UnGraph};
 use serde::Serialize;
 
 use crate::algebra::{Angle, ExactKernel, Sign};
-use crate::mechanics::{vertex_phi_range, BoundaryKind, ContactKind, Label, Scene, StaticLabel};
+use crate::mechanics::{BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
 pub use curves::{Bound, Curve, Direction, Vertical};
@@ -40,7 +40,7 @@ pub use query::{Axis, Location};
 pub use text::{angle_text, direction_text};
 
 pub(crate) use curves::sort_along;
-use curves::{angle_between, cmp_along, cross, pair_of, strictly_inside, RectCurves};
+use curves::{angle_between, cmp_along, cross, pair_of, strictly_inside, RectCurves, Source};
 
 /// Why a slice cannot be decomposed.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -89,6 +89,8 @@ pub struct Rectangle {
     pub(crate) curves: RectCurves,
     /// The events strictly inside `x_arc`, in order.
     pub events: Vec<Angle>,
+    /// For each event, the polynomials of `curves` found to vanish there.
+    event_sources: Vec<Vec<Source>>,
     /// The strips, in order along `x_arc`.
     pub strips: Vec<Strip>,
 }
@@ -182,7 +184,8 @@ pub struct Region {
 #[derive(Clone, Debug)]
 pub struct Slice {
     scene: Scene,
-    /// The φ arc of each vertex (the same for both palms).
+    /// The φ arc of each vertex (the same for both palms), as
+    /// [`vertex_phi_range`](crate::mechanics::vertex_phi_range) gives it.
     pub arcs: Vec<(Angle, Angle)>,
     /// The same arcs' ends as exact directions (the inward normals of the edges).
     pub arc_dirs: Vec<[Direction; 2]>,
@@ -210,18 +213,33 @@ impl Slice {
     /// Decomposes the slice of a two-palm scene (its palm angles are ignored).
     pub fn from_scene(scene: Scene) -> Result<Slice, DecompositionError> {
         let n = scene.part().len();
-        let arcs: Vec<(Angle, Angle)> = (0..n)
-            .map(|j| vertex_phi_range(scene.part().vertices(), scene.theta(), j))
-            .collect::<Option<_>>()
-            .ok_or(DecompositionError::IrrationalTheta)?;
         // The inward normal of edge k, as an integer vector: the edge turned a quarter left.
-        let normal = |k: usize| -> Direction {
-            let (p, q) = (scene.world_offset(k), scene.world_offset(k + 1));
-            let v = [-(&q[1] - &p[1]), &q[0] - &p[0]];
-            let den = v[0].denom().lcm(v[1].denom());
-            v.map(|c| (c * BigRational::from_integer(den.clone())).to_integer())
-        };
-        let arc_dirs = (0..n).map(|j| [normal(j + n - 1), normal(j)]).collect();
+        let normals: Vec<Direction> = (0..n)
+            .map(|k| {
+                let (p, q) = (scene.world_offset(k), scene.world_offset(k + 1));
+                let v = [-(&q[1] - &p[1]), &q[0] - &p[0]];
+                let den = v[0].denom().lcm(v[1].denom());
+                v.map(|c| (c * BigRational::from_integer(den.clone())).to_integer())
+            })
+            .collect();
+        // Vertex j's φ arc runs between the normals of its two edges ([`vertex_phi_range`]);
+        // each normal's angle is found once, from the integer vector.
+        let normal_angles: Vec<Angle> = normals
+            .iter()
+            .map(|[x, y]| {
+                let q = |c: &num_bigint::BigInt| BigRational::from_integer(c.clone());
+                Angle::from_direction(&q(x), &q(y))
+            })
+            .collect();
+        let arcs = (0..n)
+            .map(|j| {
+                let i = (j + n - 1) % n;
+                (normal_angles[i].clone(), normal_angles[j].clone())
+            })
+            .collect();
+        let arc_dirs = (0..n)
+            .map(|j| [normals[(j + n - 1) % n].clone(), normals[j].clone()])
+            .collect();
         let mut slice = Slice {
             scene,
             arcs,
@@ -277,7 +295,7 @@ impl Slice {
         let x_arc = self.arcs[a].clone();
         let y_arc = self.arcs[b].clone();
         let curves = RectCurves::new(&self.scene, a, b)?;
-        let events = curves.events(&x_arc, &y_arc);
+        let (events, event_sources) = curves.events(&x_arc, &y_arc);
         let rect = self.rectangles.len();
         let mut ends = vec![x_arc.0.clone()];
         ends.extend(events.iter().cloned());
@@ -368,6 +386,7 @@ impl Slice {
             y_arc,
             curves,
             events,
+            event_sources,
             strips,
         });
         Ok(())
@@ -381,7 +400,10 @@ impl Slice {
             for (j, e) in r.events.iter().enumerate() {
                 let open = |s: &Strip| -> Vec<usize> {
                     (0..s.cells.len())
-                        .filter(|&i| !r.curves.meet(s.bounds[i], s.bounds[i + 1], e))
+                        .filter(|&i| {
+                            !r.curves
+                                .meet(s.bounds[i], s.bounds[i + 1], e, &r.event_sources[j])
+                        })
                         .map(|i| s.cells[i])
                         .collect()
                 };
@@ -413,29 +435,23 @@ impl Slice {
             // Across palm 1's side: φ₁ = the end of vertex a's arc, into vertex a + 1.
             if let Some(rj) = index((a + 1) % n, b) {
                 let x = &r.x_arc.1;
-                let left = self.side_intervals(ri, r.strips.len() - 1, x)?;
-                let right = self.side_intervals(rj, 0, x)?;
-                for (lc, llo, lhi) in &left {
-                    for (rc, rlo, rhi) in &right {
-                        if overlaps(&r.y_arc.0, (llo, lhi), (rlo, rhi)) {
-                            edges.push((*lc, *rc));
-                        }
-                    }
+                let (left, left_ends) = self.side_intervals(ri, r.strips.len() - 1, x)?;
+                let (right, right_ends) = self.side_intervals(rj, 0, x)?;
+                for (i, j) in overlapping(&r.y_arc.0, &left_ends, &right_ends) {
+                    edges.push((left[i], right[j]));
                 }
             }
             // Across palm 2's side: φ₂ = the end of vertex b's arc, into vertex b + 1.
             if let Some(rj) = index(a, (b + 1) % n) {
                 let other = &self.rectangles[rj];
-                for s in &r.strips {
-                    for t in &other.strips {
-                        if overlaps(
-                            &r.x_arc.0,
-                            (&s.x_range.0, &s.x_range.1),
-                            (&t.x_range.0, &t.x_range.1),
-                        ) {
-                            edges.push((*s.cells.last().unwrap_or(&0), t.cells[0]));
-                        }
-                    }
+                let ends = |r: &'_ Rectangle| -> Vec<Angle> {
+                    let mut e = vec![r.x_arc.0.clone()];
+                    e.extend(r.strips.iter().map(|s| s.x_range.1.clone()));
+                    e
+                };
+                for (i, j) in overlapping(&r.x_arc.0, &ends(r), &ends(other)) {
+                    let (s, t) = (&r.strips[i], &other.strips[j]);
+                    edges.push((*s.cells.last().unwrap_or(&0), t.cells[0]));
                 }
             }
         }
@@ -449,14 +465,15 @@ impl Slice {
         Ok(())
     }
 
-    /// The cells of strip `j` of rectangle `ri` with their closed φ₂ intervals over `x` (the
-    /// strip's end), skipping cells that shrink to a point there.
+    /// The cells of strip `j` of rectangle `ri` whose closed φ₂ intervals over `x` (the strip's
+    /// end) do not shrink to a point there, from the lower side up, with the ends of those
+    /// intervals: cell `i` spans `ends[i]..ends[i + 1]`.
     fn side_intervals(
         &self,
         ri: usize,
         j: usize,
         x: &Angle,
-    ) -> Result<Vec<(usize, Angle, Angle)>, DecompositionError> {
+    ) -> Result<(Vec<usize>, Vec<Angle>), DecompositionError> {
         let r = &self.rectangles[ri];
         let s = &r.strips[j];
         let mut ys = Vec::new();
@@ -472,10 +489,15 @@ impl Slice {
                 )?,
             });
         }
-        Ok((0..s.cells.len())
-            .filter(|&i| ys[i] != ys[i + 1])
-            .map(|i| (s.cells[i], ys[i].clone(), ys[i + 1].clone()))
-            .collect())
+        let mut cells = Vec::new();
+        let mut ends = vec![ys[0].clone()];
+        for i in 0..s.cells.len() {
+            if ys[i] != ys[i + 1] {
+                cells.push(s.cells[i]);
+                ends.push(ys[i + 1].clone());
+            }
+        }
+        Ok((cells, ends))
     }
 
     fn merge_regions(&mut self) {
@@ -526,19 +548,24 @@ fn static_label(scene: &Scene) -> (StaticLabel, Vec<ContactKind>) {
     (out.label(), out.contacts)
 }
 
-/// Whether the open arcs `(p.0, p.1)` and `(q.0, q.1)`, both inside an arc starting at `start`,
-/// overlap.
-fn overlaps(start: &Angle, p: (&Angle, &Angle), q: (&Angle, &Angle)) -> bool {
-    use std::cmp::Ordering::Less;
-    let lo = if cmp_along(start, p.0, q.0) == Less {
-        q.0
-    } else {
-        p.0
-    };
-    let hi = if cmp_along(start, p.1, q.1) == Less {
-        p.1
-    } else {
-        q.1
-    };
-    cmp_along(start, lo, hi) == Less
+/// The pairs `(i, j)` of overlapping open arcs when one arc starting at `start` is cut at `p`
+/// and at `q` (both in order along it, with the same first and last ends): arc `i` runs from
+/// `p[i]` to `p[i + 1]`. In increasing order of `i`, then `j`, found by one merge.
+fn overlapping(start: &Angle, p: &[Angle], q: &[Angle]) -> Vec<(usize, usize)> {
+    use std::cmp::Ordering;
+    let mut out = Vec::new();
+    let (mut i, mut j) = (0, 0);
+    // Arcs i and j overlap: both start before either ends. Step past whichever ends first.
+    while i + 1 < p.len() && j + 1 < q.len() {
+        out.push((i, j));
+        match cmp_along(start, &p[i + 1], &q[j + 1]) {
+            Ordering::Less => i += 1,
+            Ordering::Greater => j += 1,
+            Ordering::Equal => {
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    out
 }
