@@ -349,7 +349,13 @@ impl Algebraic {
 
     /// The sign of the number.
     pub fn sign(&self) -> Sign {
-        Sign::from_ordering(self.cmp(&Algebraic::from_i64(0)))
+        match &self.repr {
+            Repr::Rational(r) => Sign::from(r),
+            // An enclosure clear of zero decides without building a zero to compare with.
+            Repr::Root(r) if r.enc.lo() > 0.0 => Sign::Positive,
+            Repr::Root(r) if r.enc.hi() < 0.0 => Sign::Negative,
+            Repr::Root(_) => Sign::from_ordering(self.cmp(&Algebraic::from_i64(0))),
+        }
     }
 
     /// An f64 interval containing the number.
@@ -480,20 +486,34 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         return None;
     }
     let poly = Arc::new(p.clone());
+    // The signs at the bracket ends, which are f64 values: the coefficients' enclosures are
+    // found once for all four, and exact evaluation is the fallback.
+    let ci = [&c, &b, &a].map(Interval::from_bigint);
+    let sign_at = |x: f64, exact: &BigRational| {
+        let v = (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0];
+        match v.sign() {
+            Some(s) => {
+                super::kernel::record(super::kernel::Outcome::Filtered);
+                s
+            }
+            None => p.sign_at(exact),
+        }
+    };
     let mut out = Vec::new();
-    let mut prev_hi: Option<BigRational> = None;
+    let mut prev_hi = f64::NEG_INFINITY;
     for r in approx {
         let ulp = (r.abs().next_up() - r.abs()).max(f64::MIN_POSITIVE);
         let (lf, hf) = (r - 4096.0 * ulp, r + 4096.0 * ulp);
-        let (lo, hi) = (f64_to_rational(lf)?, f64_to_rational(hf)?);
-        if prev_hi.as_ref().is_some_and(|h| &lo <= h) {
+        // The ends are exact dyadics: comparing them in f64 is comparing the rationals.
+        if lf <= prev_hi {
             return None;
         }
-        let (sl, sh) = (p.sign_at(&lo), p.sign_at(&hi));
+        let (lo, hi) = (f64_to_rational(lf)?, f64_to_rational(hf)?);
+        let (sl, sh) = (sign_at(lf, &lo), sign_at(hf, &hi));
         if sl.is_zero() || sh.is_zero() || sl == sh {
             return None;
         }
-        prev_hi = Some(hi.clone());
+        prev_hi = hf;
         out.push(Algebraic {
             repr: Repr::Root(Root::with_enclosure(
                 Arc::clone(&poly),

@@ -55,12 +55,12 @@ impl Field {
 
     /// `c mod p`, read from the 64-bit digits, most significant first.
     fn reduce(&self, c: &BigInt) -> u64 {
-        let (sign, digits) = c.to_u64_digits();
         let two64 = self.fold(1u128 << 64);
-        let m = digits.iter().rev().fold(0u64, |acc, &d| {
+        // The digits are read in place, without copying them out.
+        let m = c.magnitude().iter_u64_digits().rev().fold(0u64, |acc, d| {
             self.fold(self.mul(acc, two64) as u128 + self.fold(d as u128) as u128)
         });
-        if sign == num_bigint::Sign::Minus {
+        if c.sign() == num_bigint::Sign::Minus {
             self.sub(0, m)
         } else {
             m

@@ -16,7 +16,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
-use crate::algebra::{Algebraic, Angle, BiPoly, Interval, Sign, ZPoly};
+use crate::algebra::{Algebraic, Angle, BiPoly, Bounded, Interval, Scalar, Sign, ZPoly};
 use crate::mechanics::{Boundary, BoundaryKind, Scene};
 
 use super::DecompositionError;
@@ -131,7 +131,8 @@ impl RectCurves {
                             poly: content.clone(),
                         });
                     }
-                    let rest = if content.is_zero() {
+                    // A constant content is 1 (it is primitive): nothing to divide by.
+                    let rest = if content.is_zero() || content.is_constant() {
                         poly
                     } else {
                         poly.div_x(&content)
@@ -389,13 +390,18 @@ impl RectCurves {
 pub type Direction = [BigInt; 2];
 
 /// The sign of `a × b`: in `i128` when every entry fits an `i64` (each product is then below
-/// 2¹²⁶ in magnitude, so neither it nor the difference overflows), in big integers otherwise.
+/// 2¹²⁶ in magnitude, so neither it nor the difference overflows), else by f64 with a certified
+/// error bound when that decides, in big integers otherwise.
 pub(crate) fn cross(a: &Direction, b: &Direction) -> Sign {
     let small = |x: &BigInt| x.to_i64().map(i128::from);
     if let (Some(a0), Some(a1), Some(b0), Some(b1)) =
         (small(&a[0]), small(&a[1]), small(&b[0]), small(&b[1]))
     {
         return Sign::from_ordering((a0 * b1).cmp(&(a1 * b0)));
+    }
+    let f = |x: &BigInt| <Bounded as Scalar>::from_integer(x);
+    if let Some(s) = (f(&a[0]) * f(&b[1]) - f(&a[1]) * f(&b[0])).sign() {
+        return s;
     }
     Sign::from(&(&a[0] * &b[1] - &a[1] * &b[0]))
 }
@@ -435,7 +441,9 @@ fn hom_eval(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> BigInt {
 /// overflows (the usual case: strip samples are short dyadics).
 fn hom_eval_small(p: &ZPoly, deg: usize, h: &[BigInt; 2]) -> Option<i128> {
     let (c, d) = (i128::from(h[0].to_i64()?), i128::from(h[1].to_i64()?));
-    let mut c_pows = vec![1i128; deg + 1];
+    // The curves' formal degrees in t₁ are at most 4.
+    let mut c_pows = [1i128; 9];
+    let c_pows = c_pows.get_mut(..=deg)?;
     for i in 1..=deg {
         c_pows[i] = c_pows[i - 1].checked_mul(c)?;
     }
@@ -489,7 +497,10 @@ pub(crate) fn angle_between(u: &Direction, v: &Direction) -> Angle {
                 let (num, den) = (i128::from(m >> shift), 1i128 << (k - shift));
                 if let Some(inside) = strictly_inside_small(num, den, [u0, u1], [v0, v1]) {
                     if inside {
-                        return Angle::from_tan_half(BigRational::new(num.into(), den.into()));
+                        // Already in lowest terms: den is a power of two and num odd (or
+                        // den = 1).
+                        let q = BigRational::new_raw(num.into(), den.into());
+                        return Angle::from_tan_half(q);
                     }
                     scale *= 2.0;
                     continue;
