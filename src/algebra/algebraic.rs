@@ -349,7 +349,13 @@ impl Algebraic {
 
     /// The sign of the number.
     pub fn sign(&self) -> Sign {
-        Sign::from_ordering(self.cmp(&Algebraic::from_i64(0)))
+        match &self.repr {
+            Repr::Rational(r) => Sign::from(r),
+            // An enclosure clear of zero decides without building a zero to compare with.
+            Repr::Root(r) if r.enc.lo() > 0.0 => Sign::Positive,
+            Repr::Root(r) if r.enc.hi() < 0.0 => Sign::Negative,
+            Repr::Root(_) => Sign::from_ordering(self.cmp(&Algebraic::from_i64(0))),
+        }
     }
 
     /// An f64 interval containing the number.
@@ -455,7 +461,9 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
     }
     // Squares are 0, 1, 4 or 9 mod 16 and quadratic residues mod 63 and 65: most non-squares
     // are rejected here without a square root.
-    let residue = |m: u32| (&disc % BigInt::from(m)).to_u32().unwrap_or(0);
+    // One reduction modulo 16·63·65 gives all three residues (disc is positive here).
+    let r = (&disc % 65_520u32).to_u32().unwrap_or(0);
+    let residue = |m: u32| r % m;
     let qr = |x: u32, m: u32| (0..m).any(|k| k * k % m == x);
     if [0, 1, 4, 9].contains(&residue(16)) && qr(residue(63), 63) && qr(residue(65), 65) {
         let r = disc.sqrt();
@@ -478,20 +486,34 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         return None;
     }
     let poly = Arc::new(p.clone());
+    // The signs at the bracket ends, which are f64 values: the coefficients' enclosures are
+    // found once for all four, and exact evaluation is the fallback.
+    let ci = [&c, &b, &a].map(Interval::from_bigint);
+    let sign_at = |x: f64, exact: &BigRational| {
+        let v = (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0];
+        match v.sign() {
+            Some(s) => {
+                super::kernel::record(super::kernel::Outcome::Filtered);
+                s
+            }
+            None => p.sign_at(exact),
+        }
+    };
     let mut out = Vec::new();
-    let mut prev_hi: Option<BigRational> = None;
+    let mut prev_hi = f64::NEG_INFINITY;
     for r in approx {
         let ulp = (r.abs().next_up() - r.abs()).max(f64::MIN_POSITIVE);
         let (lf, hf) = (r - 4096.0 * ulp, r + 4096.0 * ulp);
-        let (lo, hi) = (f64_to_rational(lf)?, f64_to_rational(hf)?);
-        if prev_hi.as_ref().is_some_and(|h| &lo <= h) {
+        // The ends are exact dyadics: comparing them in f64 is comparing the rationals.
+        if lf <= prev_hi {
             return None;
         }
-        let (sl, sh) = (p.sign_at(&lo), p.sign_at(&hi));
+        let (lo, hi) = (f64_to_rational(lf)?, f64_to_rational(hf)?);
+        let (sl, sh) = (sign_at(lf, &lo), sign_at(hf, &hi));
         if sl.is_zero() || sh.is_zero() || sl == sh {
             return None;
         }
-        prev_hi = Some(hi.clone());
+        prev_hi = hf;
         out.push(Algebraic {
             repr: Repr::Root(Root::with_enclosure(
                 Arc::clone(&poly),
