@@ -12,6 +12,7 @@
 //! its own ([`super::certify`]), so a missing event can only cost connectivity, never a wrong
 //! edge.
 
+use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use num_bigint::BigInt;
@@ -22,6 +23,8 @@ use serde::Serialize;
 use crate::algebra::{Angle, ZPoly};
 use crate::arrangement::{angle_text, DecompositionError, Slice};
 use crate::task::{Part, Task};
+
+use super::motion::{angle_key, AngleKey};
 
 /// Why an orientation is critical.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -119,6 +122,9 @@ pub struct SliceStack {
     pub events: Vec<ThetaEvent>,
     /// The slice orientations, in order from θ = 0°.
     pub thetas: Vec<Angle>,
+    /// The index of each rational orientation of `thetas`: the search looks up the slice of
+    /// every configuration it reaches.
+    index: HashMap<AngleKey, usize>,
     slices: Vec<OnceLock<Result<Slice, DecompositionError>>>,
 }
 
@@ -145,17 +151,27 @@ impl SliceStack {
         }
         thetas.sort_by(|a, b| a.cmp_from_zero(b));
         let slices = thetas.iter().map(|_| OnceLock::new()).collect();
+        let mut index = HashMap::new();
+        for (i, t) in thetas.iter().enumerate() {
+            if let Some(key) = angle_key(t) {
+                index.entry(key).or_insert(i);
+            }
+        }
         SliceStack {
             task: task.clone(),
             events,
             thetas,
+            index,
             slices,
         }
     }
 
     /// The slice at orientation `theta`, if there is one.
     pub fn index_of(&self, theta: &Angle) -> Option<usize> {
-        self.thetas.iter().position(|t| t == theta)
+        match angle_key(theta) {
+            Some(key) => self.index.get(&key).copied(),
+            None => self.thetas.iter().position(|t| t == theta),
+        }
     }
 
     /// Number of slices.

@@ -18,11 +18,10 @@ use std::collections::HashMap;
 use std::fmt;
 use std::rc::Rc;
 
-use num_rational::BigRational;
-
+use num_bigint::BigInt;
 use serde::Serialize;
 
-use crate::algebra::{Angle, ExactKernel};
+use crate::algebra::{Angle, ExactKernel, ZPoly};
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
 use crate::task::Task;
 
@@ -240,13 +239,20 @@ pub struct MotionCache<'a> {
     task: &'a Task,
     outcomes: RefCell<HashMap<ConfigKey, Outcome>>,
     roots: RefCell<HashMap<LineKey, Rc<[Angle]>>>,
+    /// The roots on the circle of one restricted polynomial (with its formal degree): many
+    /// boundary polynomials do not involve the coordinate a line fixes (a contact change or a
+    /// cone edge of the turning palm), so every line of a slice meets the same ones.
+    poly_roots: RefCell<HashMap<(ZPoly, usize), Rc<[Angle]>>>,
 }
 
 /// The static label and the contacts at a configuration.
 type Outcome = (StaticLabel, Vec<ContactKind>);
 
-/// An angle with a rational tan-half, as a hash key: the tan-half, `None` at 180°.
-type AngleKey = Option<BigRational>;
+/// An angle with a rational tan-half, as a hash key: the tan-half's numerator and denominator,
+/// `None` at 180°. `BigRational`'s own hash and equality expand continued fractions (a chain
+/// of big divisions); these hash and compare digits. A fraction that is not in lowest terms
+/// would only miss the cache: equal keys always mean equal values.
+pub(crate) type AngleKey = Option<(BigInt, BigInt)>;
 
 /// A configuration `(θ, φ₁, φ₂)` with rational tan-halves.
 type ConfigKey = [AngleKey; 3];
@@ -255,8 +261,10 @@ type ConfigKey = [AngleKey; 3];
 /// a rotation, `(θ, φ of the other palm)` for a REGRIP.
 type LineKey = (MotionKind, (usize, usize), [AngleKey; 2]);
 
-fn angle_key(a: &Angle) -> Option<AngleKey> {
-    a.projective_rational_tan_half().map(|t| t.cloned())
+/// The key of an angle with a rational tan-half; `None` for an irrational one.
+pub(crate) fn angle_key(a: &Angle) -> Option<AngleKey> {
+    a.projective_rational_tan_half()
+        .map(|t| t.map(|t| (t.numer().clone(), t.denom().clone())))
 }
 
 impl<'a> MotionCache<'a> {
@@ -266,6 +274,7 @@ impl<'a> MotionCache<'a> {
             task,
             outcomes: RefCell::default(),
             roots: RefCell::default(),
+            poly_roots: RefCell::default(),
         }
     }
 
@@ -341,6 +350,20 @@ impl<'a> Ctx<'a> {
             .with_phis(&start.phi)
             .map_err(|e| Rejection::Malformed(e.to_string()))?;
         Ok(Ctx { cache, base })
+    }
+
+    /// [`Angle::roots_of`], found once per polynomial.
+    fn roots_of(&self, p: ZPoly, formal: usize) -> Rc<[Angle]> {
+        let key = (p, formal);
+        if let Some(hit) = self.cache.poly_roots.borrow().get(&key) {
+            return Rc::clone(hit);
+        }
+        let roots: Rc<[Angle]> = Angle::roots_of(&key.0, formal).into();
+        self.cache
+            .poly_roots
+            .borrow_mut()
+            .insert(key, Rc::clone(&roots));
+        roots
     }
 
     /// The static outcome at a configuration.
@@ -430,7 +453,7 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
                 Rejection::Malformed("a rotation needs two palms at rational angles".into())
             })?;
             for tb in set {
-                out.extend(Angle::roots_of(&tb.poly, 2));
+                out.extend(ctx.roots_of(tb.poly, 2).iter().cloned());
             }
         }
         MotionKind::Regrip { palm } => {
@@ -440,7 +463,7 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
             for bd in scene.boundary_set_shared(a, b).iter() {
                 let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
                 if !p.is_zero() {
-                    out.extend(Angle::roots_of(&p, formal));
+                    out.extend(ctx.roots_of(p, formal).iter().cloned());
                 }
             }
         }
@@ -540,6 +563,19 @@ struct Followed {
     start_label: StaticLabel,
     /// The cut (or the start) where it failed, and why.
     failure: Option<(Angle, Rejection)>,
+    /// Which other motions along the same line from the same start fail just as this one.
+    fails: Fails,
+}
+
+/// Which motions along a followed motion's line, from its start, fail just as it does.
+enum Fails {
+    /// Every one: it fails at the start.
+    Always,
+    /// Those that go strictly past every one of these angles: the ends of the arcs that its
+    /// failing piece was sampled on. Up to there, following them makes the same probes.
+    Past(Vec<Angle>),
+    /// None known: it does not fail, or its failure depends on where it ends.
+    Unknown,
 }
 
 /// Follows a motion piece by piece. The cuts come from the vertex pair in contact: inside one
@@ -566,8 +602,10 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         pieces: Vec::new(),
         start_label,
         failure: None,
+        fails: Fails::Unknown,
     };
     if !matches!(start_label, StaticLabel::Equilibrium(_)) {
+        out.fails = Fails::Always;
         let at_deg = from.to_degrees();
         out.failure = Some((
             from,
@@ -593,15 +631,19 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         },
     };
     let mut i = 0;
+    // The ends of the arcs the piece after `pos` has been sampled on.
+    let mut toward: Vec<Angle> = Vec::new();
     loop {
         let next = ahead.get(i).cloned().unwrap_or_else(|| m.to.clone());
         let sample = m.rational_between(&pos, &next);
+        toward.push(next.clone());
         let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
         let piece = out.pieces.len() as isize;
         let here = vertex_pair(&contacts);
         if here != Some(pair) {
             if m.kind == MotionKind::Rotate {
                 out.failure = Some((pos, Rejection::ContactChanges { piece, contacts }));
+                out.fails = Fails::Past(toward);
                 return Ok(out);
             }
             if i == 0 && !out.pieces.is_empty() {
@@ -614,6 +656,7 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
                 After::Pair(p, cuts) => (pair, ahead) = (p, cuts),
                 After::SameVertex(vertex) => {
                     out.failure = Some((pos, Rejection::SameVertex { piece, vertex }));
+                    out.fails = Fails::Past(toward);
                     return Ok(out);
                 }
             }
@@ -629,6 +672,7 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
                     label,
                 },
             ));
+            out.fails = Fails::Past(toward);
             return Ok(out);
         }
         out.pieces.push(Piece {
@@ -641,6 +685,7 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         }
         out.cuts.push(next.clone());
         pos = next;
+        toward.clear();
         i += 1;
     }
 }
@@ -664,7 +709,13 @@ pub fn certify_with(task: &Task, scene: &Scene, m: &Motion) -> Result<Certificat
 pub struct Certifier<'a> {
     ctx: Ctx<'a>,
     start: Config,
+    /// The walks from the start, each followed once by kind and direction: a motion's
+    /// certificate is read off the walk along its line (see [`along`]).
+    walks: RefCell<HashMap<(MotionKind, bool), Walked>>,
 }
+
+/// A walk followed round the circle, or why it could not be.
+type Walked = Result<Rc<Followed>, Rejection>;
 
 impl<'a> Certifier<'a> {
     /// A certifier for motions from `start` of the cache's task, reusing `scene`'s cached
@@ -677,23 +728,104 @@ impl<'a> Certifier<'a> {
         Ok(Certifier {
             ctx: Ctx::sharing(cache, scene, start)?,
             start: start.clone(),
+            walks: RefCell::default(),
         })
     }
 
-    /// [`certify`] a motion from the start.
+    /// [`certify`] a motion from the start: read off the walk along its line and direction
+    /// when that walk holds up to the motion's end, followed on its own otherwise.
     pub fn certify(&self, m: &Motion) -> Result<Certificate, Rejection> {
         if m.start != self.start {
             return Err(Rejection::Malformed(
                 "the motion does not start where the certifier does".into(),
             ));
         }
+        if let Ok(walked) = self.around(m.kind, m.ccw) {
+            if let Some(cert) = along(&self.ctx, m, &walked)? {
+                return Ok(cert);
+            }
+        }
         certify_in(&self.ctx, m)
     }
 
     /// [`walk`] from the start.
     pub fn walk(&self, kind: MotionKind, ccw: bool) -> Result<Walk, Rejection> {
-        walk_in(&self.ctx, kind, &self.start, ccw)
+        let walked = self.around(kind, ccw)?;
+        Ok(walk_of(kind, &self.start, ccw, &walked))
     }
+
+    /// The walk of `kind` from the start round the circle, followed once.
+    fn around(&self, kind: MotionKind, ccw: bool) -> Walked {
+        if let Some(hit) = self.walks.borrow().get(&(kind, ccw)) {
+            return hit.clone();
+        }
+        let walked = around(&self.ctx, kind, &self.start, ccw).map(Rc::new);
+        self.walks.borrow_mut().insert((kind, ccw), walked.clone());
+        walked
+    }
+}
+
+/// The certificate of `m` read off `walked`, the walk from its start along its line and
+/// direction, when the walk's good pieces reach the motion's end, or the walk's failure when
+/// following `m` meets it just as the walk did; `None` when neither is known (or the motion
+/// does not move), and the motion must be followed on its own.
+///
+/// Following `m` meets exactly the walk's cuts before its end and, on each piece before the
+/// last, the walk's sample: its cuts are the same cached roots, and every probe before the last
+/// piece is the walk's. Only the last piece differs: it ends at the motion's end, so its sample
+/// is taken afresh, as following `m` takes it. When the contacts there are the walk's on that
+/// piece and the label an equilibrium, following `m` would push that piece and stop; anything
+/// else falls back to following it.
+fn along(ctx: &Ctx, m: &Motion, walked: &Followed) -> Result<Option<Certificate>, Rejection> {
+    let from = m.from();
+    if from == &m.to {
+        return Ok(None);
+    }
+    // The walk's cuts are in the motion's order from the start: those before the end first.
+    let j = walked
+        .cuts
+        .partition_point(|c| m.passes_between(from, c, &m.to));
+    let Some(held) = walked.pieces.get(j) else {
+        // The motion ends past the walk's last good piece: it fails as the walk does when it
+        // goes past every arc the walk's failing piece was sampled on.
+        let fails = match &walked.fails {
+            Fails::Always => true,
+            Fails::Past(ends) => ends.iter().all(|e| m.passes_between(from, e, &m.to)),
+            Fails::Unknown => false,
+        };
+        return match (&walked.failure, fails) {
+            (Some((_, why)), true) => Err(why.clone()),
+            _ => Ok(None),
+        };
+    };
+    let last_cut = if j == 0 { from } else { &walked.cuts[j - 1] };
+    let sample = m.rational_between(last_cut, &m.to);
+    let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
+    if vertex_pair(&contacts).is_none()
+        || contacts != held.contacts
+        || !matches!(label, StaticLabel::Equilibrium(_))
+    {
+        return Ok(None);
+    }
+    let (end_label, _) = ctx.outcome_at(&m.end())?;
+    if !matches!(end_label, StaticLabel::Equilibrium(_)) {
+        return Err(Rejection::LeavesEquilibrium {
+            piece: j as isize + 1,
+            at_deg: m.to.to_degrees(),
+            label: end_label,
+        });
+    }
+    let mut pieces = walked.pieces[..j].to_vec();
+    pieces.push(Piece {
+        sample,
+        contacts,
+        label,
+    });
+    Ok(Some(Certificate {
+        cuts: walked.cuts[..j].to_vec(),
+        pieces,
+        ends: [walked.start_label, end_label],
+    }))
 }
 
 fn certify_in(ctx: &Ctx, m: &Motion) -> Result<Certificate, Rejection> {
@@ -778,7 +910,12 @@ pub fn walk_with(
 }
 
 fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Walk, Rejection> {
-    // A motion from the start round to itself covers the whole circle but the start.
+    Ok(walk_of(kind, start, ccw, &around(ctx, kind, start, ccw)?))
+}
+
+/// A motion of `kind` from `start` followed round the whole circle but the start, as far as
+/// it stays certified.
+fn around(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Followed, Rejection> {
     let mut probe = Motion {
         kind,
         start: start.clone(),
@@ -786,8 +923,12 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
         ccw,
     };
     probe.to = probe.from().clone();
-    let f = follow(ctx, &probe)?;
-    let (stop, why) = f.failure.unzip();
+    follow(ctx, &probe)
+}
+
+/// The walk a motion of `kind` from `start` followed round the circle makes.
+fn walk_of(kind: MotionKind, start: &Config, ccw: bool, f: &Followed) -> Walk {
+    let (stop, why) = f.failure.clone().unzip();
     let farthest = f.pieces.last().map(|last| {
         let motion = Motion {
             kind,
@@ -803,11 +944,11 @@ fn walk_in(ctx: &Ctx, kind: MotionKind, start: &Config, ccw: bool) -> Result<Wal
         .prefix(f.pieces.len() - 1);
         (motion, certificate)
     });
-    Ok(Walk {
+    Walk {
         farthest,
         stop,
         why,
-    })
+    }
 }
 
 /// How far a motion of `kind` from `start` can go, `ccw` or not, keeping equilibrium (and, for
