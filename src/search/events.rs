@@ -24,7 +24,7 @@ use crate::algebra::{Angle, ZPoly};
 use crate::arrangement::{angle_text, DecompositionError, Slice};
 use crate::task::{Part, Task};
 
-use super::motion::{angle_key, AngleKey};
+use super::motion::{angle_key, ccw_arc, AngleKey};
 
 /// Why an orientation is critical.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -171,6 +171,20 @@ impl SliceStack {
         match angle_key(theta) {
             Some(key) => self.index.get(&key).copied(),
             None => self.thetas.iter().position(|t| t == theta),
+        }
+    }
+
+    /// The slice orientations a rotation from `from` passes strictly before `to` (round the
+    /// whole circle back to `from` when `to` is `None`), counter-clockwise when `ccw`, in the
+    /// order it passes them: two binary searches in the sorted orientations.
+    pub fn passed(&self, from: &Angle, to: Option<&Angle>, ccw: bool) -> Vec<Angle> {
+        let to = to.unwrap_or(from);
+        if ccw {
+            ccw_arc(&self.thetas, from, to)
+        } else {
+            let mut out = ccw_arc(&self.thetas, to, from);
+            out.reverse();
+            out
         }
     }
 

@@ -404,7 +404,7 @@ fn pair_cuts(
 /// the counter-clockwise arc from `from` to `to` (the whole circle but `from` when they are
 /// equal), in counter-clockwise order from `from`: two binary searches instead of a test and a
 /// sort of every angle.
-fn ccw_arc(sorted: &[Angle], from: &Angle, to: &Angle) -> Vec<Angle> {
+pub(crate) fn ccw_arc(sorted: &[Angle], from: &Angle, to: &Angle) -> Vec<Angle> {
     use std::cmp::Ordering::Greater;
     let after_from = sorted.partition_point(|r| r.cmp_from_zero(from) != Greater);
     let before_to = sorted.partition_point(|r| r.cmp_from_zero(to).is_lt());

@@ -749,7 +749,7 @@ const SLIDE_MIN_MM: f64 = 2.0;
 fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, Violation> {
     let mut s = *from;
     for step in steps {
-        s = kin.replay(&s, step)?.1;
+        s = kin.replay_end(&s, step)?;
     }
     Ok(s)
 }
@@ -763,8 +763,8 @@ fn placed(
     node: &Node,
     step: Step,
 ) -> Option<(Vec<Step>, State)> {
-    match kin.replay(&node.state, &step) {
-        Ok((_, end)) => Some((vec![step], end)),
+    match kin.replay_end(&node.state, &step) {
+        Ok(end) => Some((vec![step], end)),
         Err(Violation::OffPalm { palm, .. }) => {
             let slide = slide_to(task, memo, kin, node, palm, 0.0, false)?;
             let steps = vec![slide, step];
@@ -1361,21 +1361,7 @@ fn successors(
     // (a palm comes to lie flush on an edge).
     for ccw in [true, false] {
         let walked = certifier.walk(MotionKind::Rotate, ccw)?;
-        let reachable = |t: &Angle| match &walked.stop {
-            None => t != &c.theta,
-            Some(stop) if ccw => t.is_strictly_between_ccw(&c.theta, stop),
-            Some(stop) => t.is_strictly_between_ccw(stop, &c.theta),
-        };
-        let mut inside: Vec<Angle> = stack
-            .thetas
-            .iter()
-            .filter(|t| reachable(t))
-            .cloned()
-            .collect();
-        crate::arrangement::sort_along(&mut inside, &c.theta);
-        if !ccw {
-            inside.reverse();
-        }
+        let inside = stack.passed(&c.theta, walked.stop.as_ref(), ccw);
         let mut targets: Vec<Angle> = inside
             .first()
             .into_iter()

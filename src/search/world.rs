@@ -412,16 +412,13 @@ impl Kinematics {
         count: usize,
         dt_s: f64,
         mut next: impl FnMut(&State, usize) -> State,
-        out: &mut Vec<Sample>,
+        out: &mut Record,
     ) -> Result<State, Violation> {
         let mut s = *from;
         for k in 0..count {
             s = next(&s, k);
             self.check(&s)?;
-            out.push(Sample {
-                dt_s,
-                frame: s.frame(),
-            });
+            out.push(dt_s, &s);
         }
         Ok(s)
     }
@@ -443,7 +440,7 @@ impl Kinematics {
         by: f64,
         radius: f64,
         mut next: impl FnMut(&State, f64) -> State,
-        out: &mut Vec<Sample>,
+        out: &mut Record,
     ) -> Result<State, Violation> {
         let (count, dt) = Self::turning(by, radius);
         let per = by / count as f64;
@@ -517,10 +514,8 @@ impl Kinematics {
                 phi: p.phi + tilt,
             })
         });
-        let mut out = vec![Sample {
-            dt_s: 0.0,
-            frame: start.frame(),
-        }];
+        let mut out = Record::keeping();
+        out.push(0.0, &start);
         self.check(&start)?;
         let tilted = self.turn_steps(
             &start,
@@ -552,16 +547,24 @@ impl Kinematics {
             },
             &mut out,
         )?;
-        out.push(Sample {
-            dt_s: SETTLE_S,
-            frame: end.frame(),
-        });
-        Ok((out, end))
+        out.push(SETTLE_S, &end);
+        Ok((out.samples(), end))
     }
 
     /// Replays one step after the TILT from `from`: its samples and the state at its end.
     pub fn replay(&self, from: &State, step: &Step) -> Result<(Vec<Sample>, State), Violation> {
-        let mut out = Vec::new();
+        let mut out = Record::keeping();
+        let end = self.replay_into(from, step, &mut out)?;
+        Ok((out.samples(), end))
+    }
+
+    /// [`Kinematics::replay`] without its samples: the same sub-steps and checks, and the state
+    /// at the end. The search replays every motion it certifies and keeps only where it ends.
+    pub fn replay_end(&self, from: &State, step: &Step) -> Result<State, Violation> {
+        self.replay_into(from, step, &mut Record(None))
+    }
+
+    fn replay_into(&self, from: &State, step: &Step, out: &mut Record) -> Result<State, Violation> {
         let end = match step {
             Step::Tilt { .. } => unreachable!("the TILT is replayed by Kinematics::tilt"),
             Step::Move {
@@ -592,7 +595,7 @@ impl Kinematics {
                             s.palms[palm] = Some(p);
                             s
                         },
-                        &mut out,
+                        out,
                     )?
                 }
                 MotionKind::Rotate => {
@@ -615,7 +618,7 @@ impl Kinematics {
                             }
                             s
                         },
-                        &mut out,
+                        out,
                     )?
                 }
             },
@@ -642,7 +645,7 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?
             }
             Step::Release { mode, .. } => {
@@ -664,7 +667,7 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?;
                 s.palms[1] = None;
                 if let ReleaseMode::Gravity { pivot } = mode {
@@ -679,13 +682,10 @@ impl Kinematics {
                         by,
                         self.radius(),
                         |s, per| s.part_turned(self.world(s, *pivot), per),
-                        &mut out,
+                        out,
                     )?;
                 }
-                out.push(Sample {
-                    dt_s: SETTLE_S,
-                    frame: s.frame(),
-                });
+                out.push(SETTLE_S, &s);
                 s
             }
             Step::TiltBack { .. } => {
@@ -710,11 +710,34 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?
             }
         };
-        Ok((out, end))
+        Ok(end)
+    }
+}
+
+/// Where a replay's sub-steps go: kept as samples, or dropped when only the end matters.
+struct Record(Option<Vec<Sample>>);
+
+impl Record {
+    fn keeping() -> Record {
+        Record(Some(Vec::new()))
+    }
+
+    /// Records the state reached after `dt_s` seconds.
+    fn push(&mut self, dt_s: f64, s: &State) {
+        if let Some(v) = &mut self.0 {
+            v.push(Sample {
+                dt_s,
+                frame: s.frame(),
+            });
+        }
+    }
+
+    fn samples(self) -> Vec<Sample> {
+        self.0.unwrap_or_default()
     }
 }
 
