@@ -13,7 +13,7 @@
 //! edge.
 
 use std::collections::HashMap;
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -21,7 +21,7 @@ use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::algebra::{Angle, ZPoly};
-use crate::arrangement::{angle_text, DecompositionError, Slice};
+use crate::arrangement::{angle_text, DecompositionError, Location, Slice};
 use crate::task::{Part, Task};
 
 use super::motion::{angle_key, ccw_arc, AngleKey};
@@ -126,6 +126,9 @@ pub struct SliceStack {
     /// every configuration it reaches.
     index: HashMap<AngleKey, usize>,
     slices: Vec<OnceLock<Result<Slice, DecompositionError>>>,
+    /// [`SliceStack::region_at`]'s answers at rational palm angles: a search locates every
+    /// configuration it reaches, most of them twice.
+    regions: Mutex<HashMap<(usize, [AngleKey; 2]), Option<usize>>>,
 }
 
 impl SliceStack {
@@ -163,6 +166,7 @@ impl SliceStack {
             thetas,
             index,
             slices,
+            regions: Mutex::default(),
         }
     }
 
@@ -204,6 +208,30 @@ impl SliceStack {
             .get_or_init(|| Slice::new(&self.task, self.thetas[i].clone()))
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// The region of slice `i` whose cell holds the palm angles `phi`, when one does (not a
+    /// curve, an event or a rectangle side) and the slice decomposes.
+    pub fn region_at(&self, i: usize, phi: &[Angle; 2]) -> Option<usize> {
+        let locate = || {
+            let slice = self.slice(i).ok()?;
+            match slice.locate(&phi[0], &phi[1]).ok()? {
+                Location::Cell(cell) => Some(slice.cells[cell].region),
+                _ => None,
+            }
+        };
+        let Some(key) = angle_key(&phi[0]).zip(angle_key(&phi[1])) else {
+            return locate();
+        };
+        let key = (i, [key.0, key.1]);
+        if let Some(hit) = self.regions.lock().ok().and_then(|m| m.get(&key).copied()) {
+            return hit;
+        }
+        let region = locate();
+        if let Ok(mut m) = self.regions.lock() {
+            m.insert(key, region);
+        }
+        region
     }
 
     /// The task.

@@ -12,7 +12,7 @@
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
-use crate::arrangement::{DecompositionError, Location, Slice};
+use crate::arrangement::{DecompositionError, Slice};
 use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
@@ -138,10 +138,7 @@ impl RegionGraph {
 
     /// The node holding a configuration of slice `i`, if it lies inside an equilibrium cell.
     fn node_at(&self, i: usize, c: &Config) -> Option<NodeIndex> {
-        match self.slice(i).locate(&c.phi[0], &c.phi[1]).ok()? {
-            Location::Cell(cell) => self.node(i, self.slice(i).cells[cell].region),
-            _ => None,
-        }
+        self.node(i, self.stack.region_at(i, &c.phi)?)
     }
 
     /// The REGRIP edges out of slice `i`'s regions.

@@ -32,7 +32,6 @@ use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
 use crate::algebra::Angle;
-use crate::arrangement::Location;
 use crate::mechanics::{
     edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
 };
@@ -1191,14 +1190,10 @@ const NO_FRICTIONLESS_PLAN: f64 = 2.0;
 fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, PlanError> {
     // A slice that fails to decompose only costs the pruning: its configurations stand for
     // themselves.
-    if let Some(slice) = stack
-        .index_of(&c.theta)
-        .and_then(|i| stack.slice(i).ok().map(|s| (i, s)))
-    {
-        let (i, slice) = slice;
-        if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
+    if let Some(i) = stack.index_of(&c.theta) {
+        if let Some(region) = stack.region_at(i, &c.phi) {
             let (_, cs) = memo.outcome(c)?;
-            return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
+            return Ok(format!("{i}/{region}/{cs:?}"));
         }
     }
     Ok(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
@@ -1400,10 +1395,10 @@ fn successors(
                 }
                 let mut at = c.phi.clone();
                 at[palm] = piece.sample.clone();
-                let region = match slice {
-                    Some(slice) => match slice.locate(&at[0], &at[1]) {
-                        Ok(Location::Cell(cell)) => format!("{}", slice.cells[cell].region),
-                        _ => continue,
+                let region = match slice_index.filter(|_| slice.is_some()) {
+                    Some(i) => match stack.region_at(i, &at) {
+                        Some(region) => format!("{region}"),
+                        None => continue,
                     },
                     None => format!("{:?} {:?}", piece.contacts, piece.label),
                 };

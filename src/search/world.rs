@@ -296,7 +296,11 @@ impl Kinematics {
 
     /// The vertex a palm touches: the one extreme against its normal.
     fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
-        let (n, world) = (palm.normal(), self.placed(s));
+        self.extreme(&self.placed(s), palm.normal())
+    }
+
+    /// [`Kinematics::contact_vertex`] for the vertices placed by `world` and a palm normal `n`.
+    fn extreme(&self, world: &impl Fn(usize) -> V, n: V) -> usize {
         (0..self.vertices.len())
             .min_by(|&a, &b| n.dot(&world(a)).total_cmp(&n.dot(&world(b))))
             .expect("a part has vertices")
@@ -308,13 +312,8 @@ impl Kinematics {
         (centre - t, centre + t)
     }
 
-    /// The height of the part's lowest vertex above palm `p`'s surface line, mm.
-    fn gap(&self, s: &State, p: &Palm) -> f64 {
-        self.lowest(&self.placed(s), p.normal(), p.centre)
-    }
-
-    /// [`Kinematics::gap`] for the vertices placed by `world` and a palm surface line through
-    /// `centre` with normal `n`.
+    /// The height of the part's lowest vertex (placed by `world`) above a palm surface line
+    /// through `centre` with normal `n`, mm.
     fn lowest(&self, world: &impl Fn(usize) -> V, n: V, centre: V) -> f64 {
         (0..self.vertices.len())
             .map(|j| n.dot(&(world(j) - centre)))
@@ -581,17 +580,20 @@ impl Kinematics {
                         |s, per| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
+                            // The part stays still: its vertices are placed once per sub-step.
+                            let world = self.placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
                             let mid = Palm {
                                 phi: p.phi + per / 2.0,
                                 ..p
                             };
-                            let pivot = self.world(&s, self.contact_vertex(&s, &mid));
+                            let pivot = world(self.extreme(&world, mid.normal()));
                             p.centre = rotate_about(p.centre, pivot, per);
                             p.phi += per;
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
-                            p.centre += p.normal() * self.gap(&s, &p);
+                            let n = p.normal();
+                            p.centre += n * self.lowest(&world, n, p.centre);
                             s.palms[palm] = Some(p);
                             s
                         },
