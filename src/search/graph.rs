@@ -202,7 +202,8 @@ impl RegionGraph {
                 continue;
             };
             let start = sample_config(self.slice(i), region);
-            // Both rotations from one sample point share their roots.
+            // Both rotations from one sample point share their roots; each is the only motion
+            // along its line and direction, so it is certified alone rather than walked.
             let certifier = Certifier::new(cache, &scene, &start)?;
             for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
                 if j == i {
@@ -214,7 +215,7 @@ impl RegionGraph {
                     to: self.stack.thetas[j].clone(),
                     ccw,
                 };
-                let certificate = match certifier.certify(&motion) {
+                let certificate = match certifier.certify_alone(&motion) {
                     Ok(c) => c,
                     // The mechanics refuses this rotation: no edge.
                     Err(e) if e.is_refusal() => continue,

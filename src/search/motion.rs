@@ -22,7 +22,7 @@ use num_bigint::BigInt;
 use serde::Serialize;
 
 use crate::algebra::{Angle, ExactKernel, ZPoly};
-use crate::mechanics::{ContactKind, Scene, StaticLabel};
+use crate::mechanics::{Boundary, ContactKind, Scene, StaticLabel};
 use crate::task::Task;
 
 /// A configuration of the part and palms, with rational tan-half angles.
@@ -460,7 +460,14 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
             let other = m.start.phi[1 - palm]
                 .projective_rational_tan_half()
                 .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?;
-            for bd in scene.boundary_set_shared(a, b).iter() {
+            let free_degree = |bd: &Boundary| [bd.degrees.0, bd.degrees.1][palm];
+            // A polynomial of formal degree 0 in the turning palm's tan-half is a constant on
+            // the line: it vanishes nowhere or everywhere, and gives no cut either way.
+            for bd in scene
+                .boundary_set_shared(a, b)
+                .iter()
+                .filter(|bd| free_degree(bd) > 0)
+            {
                 let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
                 if !p.is_zero() {
                     out.extend(ctx.roots_of(p, formal).iter().cloned());
@@ -736,14 +743,24 @@ impl<'a> Certifier<'a> {
     /// when that walk holds up to the motion's end, followed on its own otherwise.
     pub fn certify(&self, m: &Motion) -> Result<Certificate, Rejection> {
         if m.start != self.start {
-            return Err(Rejection::Malformed(
-                "the motion does not start where the certifier does".into(),
-            ));
+            return self.certify_alone(m);
         }
         if let Ok(walked) = self.around(m.kind, m.ccw) {
             if let Some(cert) = along(&self.ctx, m, &walked)? {
                 return Ok(cert);
             }
+        }
+        certify_in(&self.ctx, m)
+    }
+
+    /// [`certify`] a motion from the start on its own, without walking its line: cheaper than
+    /// [`Certifier::certify`] for the one motion along its line and direction from the start,
+    /// and the same certificate.
+    pub fn certify_alone(&self, m: &Motion) -> Result<Certificate, Rejection> {
+        if m.start != self.start {
+            return Err(Rejection::Malformed(
+                "the motion does not start where the certifier does".into(),
+            ));
         }
         certify_in(&self.ctx, m)
     }
