@@ -22,7 +22,7 @@ use num_bigint::BigInt;
 use serde::Serialize;
 
 use crate::algebra::{Angle, ExactKernel, ZPoly};
-use crate::mechanics::{Boundary, ContactKind, Scene, StaticLabel};
+use crate::mechanics::{Boundary, BoundaryKind, ContactKind, Scene, StaticLabel};
 use crate::task::Task;
 
 /// A configuration of the part and palms, with rational tan-half angles.
@@ -239,9 +239,10 @@ pub struct MotionCache<'a> {
     task: &'a Task,
     outcomes: RefCell<HashMap<ConfigKey, Outcome>>,
     roots: RefCell<HashMap<LineKey, Rc<[Angle]>>>,
-    /// The roots on the circle of one restricted polynomial (with its formal degree): many
-    /// boundary polynomials do not involve the coordinate a line fixes (a contact change or a
-    /// cone edge of the turning palm), so every line of a slice meets the same ones.
+    /// The roots on the circle of one restricted polynomial (with its formal degree), for the
+    /// boundaries other than critical curves: most of them do not involve the coordinates a
+    /// line fixes (a contact change, or a cone edge of the turning palm), so many lines meet
+    /// the same ones.
     poly_roots: RefCell<HashMap<(ZPoly, usize), Rc<[Angle]>>>,
 }
 
@@ -352,18 +353,23 @@ impl<'a> Ctx<'a> {
         Ok(Ctx { cache, base })
     }
 
-    /// [`Angle::roots_of`], found once per polynomial.
-    fn roots_of(&self, p: ZPoly, formal: usize) -> Rc<[Angle]> {
+    /// [`Angle::roots_of`] of a boundary polynomial of kind `kind` restricted to a line, found
+    /// once per polynomial. A critical curve restricted to a line depends on the coordinates
+    /// the line fixes, and the cache of lines already holds its roots: it is not kept again.
+    fn roots_of(&self, kind: BoundaryKind, p: ZPoly, formal: usize) -> Vec<Angle> {
+        if matches!(kind, BoundaryKind::CriticalCurve { .. }) {
+            return Angle::roots_of(&p, formal);
+        }
         let key = (p, formal);
         if let Some(hit) = self.cache.poly_roots.borrow().get(&key) {
-            return Rc::clone(hit);
+            return hit.to_vec();
         }
         let roots: Rc<[Angle]> = Angle::roots_of(&key.0, formal).into();
         self.cache
             .poly_roots
             .borrow_mut()
             .insert(key, Rc::clone(&roots));
-        roots
+        roots.to_vec()
     }
 
     /// The static outcome at a configuration.
@@ -453,7 +459,7 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
                 Rejection::Malformed("a rotation needs two palms at rational angles".into())
             })?;
             for tb in set {
-                out.extend(ctx.roots_of(tb.poly, 2).iter().cloned());
+                out.extend(ctx.roots_of(tb.kind, tb.poly, 2));
             }
         }
         MotionKind::Regrip { palm } => {
@@ -470,7 +476,7 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
             {
                 let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
                 if !p.is_zero() {
-                    out.extend(ctx.roots_of(p, formal).iter().cloned());
+                    out.extend(ctx.roots_of(bd.kind, p, formal));
                 }
             }
         }
