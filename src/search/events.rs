@@ -128,8 +128,11 @@ pub struct SliceStack {
     slices: Vec<OnceLock<Result<Slice, DecompositionError>>>,
     /// [`SliceStack::region_at`]'s answers at rational palm angles: a search locates every
     /// configuration it reaches, most of them twice.
-    regions: Mutex<HashMap<(usize, [AngleKey; 2]), Option<usize>>>,
+    regions: Mutex<HashMap<PointKey, Option<usize>>>,
 }
+
+/// A point of a slice: the slice and the palm angles.
+type PointKey = (usize, [AngleKey; 2]);
 
 impl SliceStack {
     /// The stack for a task; nothing is decomposed yet.

@@ -243,8 +243,11 @@ pub struct MotionCache<'a> {
     /// boundaries other than critical curves: most of them do not involve the coordinates a
     /// line fixes (a contact change, or a cone edge of the turning palm), so many lines meet
     /// the same ones.
-    poly_roots: RefCell<HashMap<(ZPoly, usize), Rc<[Angle]>>>,
+    poly_roots: RefCell<HashMap<PolyKey, Rc<[Angle]>>>,
 }
+
+/// A polynomial restricted to a line, with its formal degree.
+type PolyKey = (ZPoly, usize);
 
 /// The static label and the contacts at a configuration.
 type Outcome = (StaticLabel, Vec<ContactKind>);
