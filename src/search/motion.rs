@@ -715,7 +715,7 @@ pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
 /// [`certify`], reusing a scene of the task at the start's orientation (and its cached
 /// boundary sets): for many motions from one slice.
 pub fn certify_with(task: &Task, scene: &Scene, m: &Motion) -> Result<Certificate, Rejection> {
-    Certifier::new(&MotionCache::new(task), scene, &m.start)?.certify(m)
+    Certifier::new(&MotionCache::new(task), scene, &m.start)?.certify_alone(m)
 }
 
 /// Certifies and walks many motions from one start, sharing the work: the boundary sets of
