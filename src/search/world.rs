@@ -158,16 +158,35 @@ impl Palm {
 pub struct State {
     com: V,
     theta: f64,
+    /// The rotation by `theta`, found once per orientation: every sub-step places the part's
+    /// vertices several times.
+    rot: Rotation2<f64>,
     palms: [Option<Palm>; 2],
     /// Which palms hold the part (touch it), as opposed to waiting or backing away.
     holding: [bool; 2],
 }
 
 impl State {
+    fn new(com: V, theta: f64, palms: [Option<Palm>; 2], holding: [bool; 2]) -> State {
+        State {
+            com,
+            theta,
+            rot: Rotation2::new(theta),
+            palms,
+            holding,
+        }
+    }
+
+    /// Sets the part's orientation.
+    fn set_theta(&mut self, theta: f64) {
+        self.theta = theta;
+        self.rot = Rotation2::new(theta);
+    }
+
     /// The state with the part turned by `by` radians about the world point `pivot`.
     fn part_turned(mut self, pivot: V, by: f64) -> State {
         self.com = rotate_about(self.com, pivot, by);
-        self.theta += by;
+        self.set_theta(self.theta + by);
         self
     }
 
@@ -290,7 +309,7 @@ impl Kinematics {
     /// Vertex `j`'s world position at a state, as a function of `j`: the part's rotation is
     /// found once for all its vertices.
     fn placed(&self, s: &State) -> impl Fn(usize) -> V + '_ {
-        let (com, rot) = (s.com, Rotation2::new(s.theta));
+        let (com, rot) = (s.com, s.rot);
         move |j| com + rot * self.vertices[j % self.vertices.len()]
     }
 
@@ -467,12 +486,7 @@ impl Kinematics {
             phi: rad(&catch.phi[0]),
         };
         let theta = rad(&catch.theta);
-        let mut s = State {
-            com: V::zeros(),
-            theta,
-            palms: [Some(p1), None],
-            holding: [true, false],
-        };
+        let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
         // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
         // palm 1's lower end.
         let (n1, t1) = (p1.normal(), p1.tangent());
@@ -504,7 +518,7 @@ impl Kinematics {
         };
         start.com += t1 * gap_mm;
         start.com = rotate_about(start.com, V::zeros(), tilt);
-        start.theta = self.start_theta;
+        start.set_theta(self.start_theta);
         // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
         // it waits at its catch pose relative to palm 1 and the part slides into it.
         start.palms = start.palms.map(|p| {
@@ -755,10 +769,10 @@ mod tests {
     /// The block (83 × 18 mm, centre of mass at the origin) on palm 1, and palm 2 standing
     /// upright (normal pointing left) at `x` mm, not holding.
     fn with_palm2_at(x: f64) -> State {
-        State {
-            com: V::new(0.0, 9.0),
-            theta: 0.0,
-            palms: [
+        State::new(
+            V::new(0.0, 9.0),
+            0.0,
+            [
                 Some(Palm {
                     centre: V::zeros(),
                     phi: std::f64::consts::FRAC_PI_2,
@@ -768,8 +782,8 @@ mod tests {
                     phi: std::f64::consts::PI,
                 }),
             ],
-            holding: [true, false],
-        }
+            [true, false],
+        )
     }
 
     #[test]
