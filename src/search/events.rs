@@ -12,7 +12,8 @@
 //! its own ([`super::certify`]), so a missing event can only cost connectivity, never a wrong
 //! edge.
 
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -20,8 +21,10 @@ use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::algebra::{Angle, ZPoly};
-use crate::arrangement::{angle_text, DecompositionError, Slice};
+use crate::arrangement::{angle_text, DecompositionError, Location, Slice};
 use crate::task::{Part, Task};
+
+use super::motion::{angle_key, ccw_arc, AngleKey};
 
 /// Why an orientation is critical.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -119,8 +122,17 @@ pub struct SliceStack {
     pub events: Vec<ThetaEvent>,
     /// The slice orientations, in order from θ = 0°.
     pub thetas: Vec<Angle>,
+    /// The index of each rational orientation of `thetas`: the search looks up the slice of
+    /// every configuration it reaches.
+    index: HashMap<AngleKey, usize>,
     slices: Vec<OnceLock<Result<Slice, DecompositionError>>>,
+    /// [`SliceStack::region_at`]'s answers at rational palm angles: a search locates every
+    /// configuration it reaches, most of them twice.
+    regions: Mutex<HashMap<PointKey, Option<usize>>>,
 }
+
+/// A point of a slice: the slice and the palm angles.
+type PointKey = (usize, [AngleKey; 2]);
 
 impl SliceStack {
     /// The stack for a task; nothing is decomposed yet.
@@ -145,17 +157,42 @@ impl SliceStack {
         }
         thetas.sort_by(|a, b| a.cmp_from_zero(b));
         let slices = thetas.iter().map(|_| OnceLock::new()).collect();
+        let mut index = HashMap::new();
+        for (i, t) in thetas.iter().enumerate() {
+            if let Some(key) = angle_key(t) {
+                index.entry(key).or_insert(i);
+            }
+        }
         SliceStack {
             task: task.clone(),
             events,
             thetas,
+            index,
             slices,
+            regions: Mutex::default(),
         }
     }
 
     /// The slice at orientation `theta`, if there is one.
     pub fn index_of(&self, theta: &Angle) -> Option<usize> {
-        self.thetas.iter().position(|t| t == theta)
+        match angle_key(theta) {
+            Some(key) => self.index.get(&key).copied(),
+            None => self.thetas.iter().position(|t| t == theta),
+        }
+    }
+
+    /// The slice orientations a rotation from `from` passes strictly before `to` (round the
+    /// whole circle back to `from` when `to` is `None`), counter-clockwise when `ccw`, in the
+    /// order it passes them: two binary searches in the sorted orientations.
+    pub fn passed(&self, from: &Angle, to: Option<&Angle>, ccw: bool) -> Vec<Angle> {
+        let to = to.unwrap_or(from);
+        if ccw {
+            ccw_arc(&self.thetas, from, to)
+        } else {
+            let mut out = ccw_arc(&self.thetas, to, from);
+            out.reverse();
+            out
+        }
     }
 
     /// Number of slices.
@@ -174,6 +211,30 @@ impl SliceStack {
             .get_or_init(|| Slice::new(&self.task, self.thetas[i].clone()))
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// The region of slice `i` whose cell holds the palm angles `phi`, when one does (not a
+    /// curve, an event or a rectangle side) and the slice decomposes.
+    pub fn region_at(&self, i: usize, phi: &[Angle; 2]) -> Option<usize> {
+        let locate = || {
+            let slice = self.slice(i).ok()?;
+            match slice.locate(&phi[0], &phi[1]).ok()? {
+                Location::Cell(cell) => Some(slice.cells[cell].region),
+                _ => None,
+            }
+        };
+        let Some(key) = angle_key(&phi[0]).zip(angle_key(&phi[1])) else {
+            return locate();
+        };
+        let key = (i, [key.0, key.1]);
+        if let Some(hit) = self.regions.lock().ok().and_then(|m| m.get(&key).copied()) {
+            return hit;
+        }
+        let region = locate();
+        if let Ok(mut m) = self.regions.lock() {
+            m.insert(key, region);
+        }
+        region
     }
 
     /// The task.

@@ -12,7 +12,7 @@
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
-use crate::arrangement::{DecompositionError, Location, Slice};
+use crate::arrangement::{DecompositionError, Slice};
 use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
@@ -138,10 +138,7 @@ impl RegionGraph {
 
     /// The node holding a configuration of slice `i`, if it lies inside an equilibrium cell.
     fn node_at(&self, i: usize, c: &Config) -> Option<NodeIndex> {
-        match self.slice(i).locate(&c.phi[0], &c.phi[1]).ok()? {
-            Location::Cell(cell) => self.node(i, self.slice(i).cells[cell].region),
-            _ => None,
-        }
+        self.node(i, self.stack.region_at(i, &c.phi)?)
     }
 
     /// The REGRIP edges out of slice `i`'s regions.
@@ -205,7 +202,8 @@ impl RegionGraph {
                 continue;
             };
             let start = sample_config(self.slice(i), region);
-            // Both rotations from one sample point share their roots.
+            // Both rotations from one sample point share their roots; each is the only motion
+            // along its line and direction, so it is certified alone rather than walked.
             let certifier = Certifier::new(cache, &scene, &start)?;
             for (j, ccw) in [((i + 1) % n, true), ((i + n - 1) % n, false)] {
                 if j == i {
@@ -217,7 +215,7 @@ impl RegionGraph {
                     to: self.stack.thetas[j].clone(),
                     ccw,
                 };
-                let certificate = match certifier.certify(&motion) {
+                let certificate = match certifier.certify_alone(&motion) {
                     Ok(c) => c,
                     // The mechanics refuses this rotation: no edge.
                     Err(e) if e.is_refusal() => continue,

@@ -32,7 +32,6 @@ use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
 use crate::algebra::Angle;
-use crate::arrangement::Location;
 use crate::mechanics::{
     edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
 };
@@ -749,7 +748,7 @@ const SLIDE_MIN_MM: f64 = 2.0;
 fn replay_all(kin: &Kinematics, from: &State, steps: &[Step]) -> Result<State, Violation> {
     let mut s = *from;
     for step in steps {
-        s = kin.replay(&s, step)?.1;
+        s = kin.replay_end(&s, step)?;
     }
     Ok(s)
 }
@@ -763,8 +762,8 @@ fn placed(
     node: &Node,
     step: Step,
 ) -> Option<(Vec<Step>, State)> {
-    match kin.replay(&node.state, &step) {
-        Ok((_, end)) => Some((vec![step], end)),
+    match kin.replay_end(&node.state, &step) {
+        Ok(end) => Some((vec![step], end)),
         Err(Violation::OffPalm { palm, .. }) => {
             let slide = slide_to(task, memo, kin, node, palm, 0.0, false)?;
             let steps = vec![slide, step];
@@ -1191,14 +1190,10 @@ const NO_FRICTIONLESS_PLAN: f64 = 2.0;
 fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, PlanError> {
     // A slice that fails to decompose only costs the pruning: its configurations stand for
     // themselves.
-    if let Some(slice) = stack
-        .index_of(&c.theta)
-        .and_then(|i| stack.slice(i).ok().map(|s| (i, s)))
-    {
-        let (i, slice) = slice;
-        if let Ok(Location::Cell(cell)) = slice.locate(&c.phi[0], &c.phi[1]) {
+    if let Some(i) = stack.index_of(&c.theta) {
+        if let Some(region) = stack.region_at(i, &c.phi) {
             let (_, cs) = memo.outcome(c)?;
-            return Ok(format!("{i}/{}/{cs:?}", slice.cells[cell].region));
+            return Ok(format!("{i}/{region}/{cs:?}"));
         }
     }
     Ok(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
@@ -1361,21 +1356,7 @@ fn successors(
     // (a palm comes to lie flush on an edge).
     for ccw in [true, false] {
         let walked = certifier.walk(MotionKind::Rotate, ccw)?;
-        let reachable = |t: &Angle| match &walked.stop {
-            None => t != &c.theta,
-            Some(stop) if ccw => t.is_strictly_between_ccw(&c.theta, stop),
-            Some(stop) => t.is_strictly_between_ccw(stop, &c.theta),
-        };
-        let mut inside: Vec<Angle> = stack
-            .thetas
-            .iter()
-            .filter(|t| reachable(t))
-            .cloned()
-            .collect();
-        crate::arrangement::sort_along(&mut inside, &c.theta);
-        if !ccw {
-            inside.reverse();
-        }
+        let inside = stack.passed(&c.theta, walked.stop.as_ref(), ccw);
         let mut targets: Vec<Angle> = inside
             .first()
             .into_iter()
@@ -1414,10 +1395,10 @@ fn successors(
                 }
                 let mut at = c.phi.clone();
                 at[palm] = piece.sample.clone();
-                let region = match slice {
-                    Some(slice) => match slice.locate(&at[0], &at[1]) {
-                        Ok(Location::Cell(cell)) => format!("{}", slice.cells[cell].region),
-                        _ => continue,
+                let region = match slice_index.filter(|_| slice.is_some()) {
+                    Some(i) => match stack.region_at(i, &at) {
+                        Some(region) => format!("{region}"),
+                        None => continue,
                     },
                     None => format!("{:?} {:?}", piece.contacts, piece.label),
                 };

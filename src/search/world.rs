@@ -158,16 +158,35 @@ impl Palm {
 pub struct State {
     com: V,
     theta: f64,
+    /// The rotation by `theta`, found once per orientation: every sub-step places the part's
+    /// vertices several times.
+    rot: Rotation2<f64>,
     palms: [Option<Palm>; 2],
     /// Which palms hold the part (touch it), as opposed to waiting or backing away.
     holding: [bool; 2],
 }
 
 impl State {
+    fn new(com: V, theta: f64, palms: [Option<Palm>; 2], holding: [bool; 2]) -> State {
+        State {
+            com,
+            theta,
+            rot: Rotation2::new(theta),
+            palms,
+            holding,
+        }
+    }
+
+    /// Sets the part's orientation.
+    fn set_theta(&mut self, theta: f64) {
+        self.theta = theta;
+        self.rot = Rotation2::new(theta);
+    }
+
     /// The state with the part turned by `by` radians about the world point `pivot`.
     fn part_turned(mut self, pivot: V, by: f64) -> State {
         self.com = rotate_about(self.com, pivot, by);
-        self.theta += by;
+        self.set_theta(self.theta + by);
         self
     }
 
@@ -290,13 +309,17 @@ impl Kinematics {
     /// Vertex `j`'s world position at a state, as a function of `j`: the part's rotation is
     /// found once for all its vertices.
     fn placed(&self, s: &State) -> impl Fn(usize) -> V + '_ {
-        let (com, rot) = (s.com, Rotation2::new(s.theta));
+        let (com, rot) = (s.com, s.rot);
         move |j| com + rot * self.vertices[j % self.vertices.len()]
     }
 
     /// The vertex a palm touches: the one extreme against its normal.
     fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
-        let (n, world) = (palm.normal(), self.placed(s));
+        self.extreme(&self.placed(s), palm.normal())
+    }
+
+    /// [`Kinematics::contact_vertex`] for the vertices placed by `world` and a palm normal `n`.
+    fn extreme(&self, world: &impl Fn(usize) -> V, n: V) -> usize {
         (0..self.vertices.len())
             .min_by(|&a, &b| n.dot(&world(a)).total_cmp(&n.dot(&world(b))))
             .expect("a part has vertices")
@@ -308,13 +331,8 @@ impl Kinematics {
         (centre - t, centre + t)
     }
 
-    /// The height of the part's lowest vertex above palm `p`'s surface line, mm.
-    fn gap(&self, s: &State, p: &Palm) -> f64 {
-        self.lowest(&self.placed(s), p.normal(), p.centre)
-    }
-
-    /// [`Kinematics::gap`] for the vertices placed by `world` and a palm surface line through
-    /// `centre` with normal `n`.
+    /// The height of the part's lowest vertex (placed by `world`) above a palm surface line
+    /// through `centre` with normal `n`, mm.
     fn lowest(&self, world: &impl Fn(usize) -> V, n: V, centre: V) -> f64 {
         (0..self.vertices.len())
             .map(|j| n.dot(&(world(j) - centre)))
@@ -412,16 +430,13 @@ impl Kinematics {
         count: usize,
         dt_s: f64,
         mut next: impl FnMut(&State, usize) -> State,
-        out: &mut Vec<Sample>,
+        out: &mut Record,
     ) -> Result<State, Violation> {
         let mut s = *from;
         for k in 0..count {
             s = next(&s, k);
             self.check(&s)?;
-            out.push(Sample {
-                dt_s,
-                frame: s.frame(),
-            });
+            out.push(dt_s, &s);
         }
         Ok(s)
     }
@@ -443,7 +458,7 @@ impl Kinematics {
         by: f64,
         radius: f64,
         mut next: impl FnMut(&State, f64) -> State,
-        out: &mut Vec<Sample>,
+        out: &mut Record,
     ) -> Result<State, Violation> {
         let (count, dt) = Self::turning(by, radius);
         let per = by / count as f64;
@@ -471,12 +486,7 @@ impl Kinematics {
             phi: rad(&catch.phi[0]),
         };
         let theta = rad(&catch.theta);
-        let mut s = State {
-            com: V::zeros(),
-            theta,
-            palms: [Some(p1), None],
-            holding: [true, false],
-        };
+        let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
         // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
         // palm 1's lower end.
         let (n1, t1) = (p1.normal(), p1.tangent());
@@ -508,7 +518,7 @@ impl Kinematics {
         };
         start.com += t1 * gap_mm;
         start.com = rotate_about(start.com, V::zeros(), tilt);
-        start.theta = self.start_theta;
+        start.set_theta(self.start_theta);
         // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
         // it waits at its catch pose relative to palm 1 and the part slides into it.
         start.palms = start.palms.map(|p| {
@@ -517,10 +527,8 @@ impl Kinematics {
                 phi: p.phi + tilt,
             })
         });
-        let mut out = vec![Sample {
-            dt_s: 0.0,
-            frame: start.frame(),
-        }];
+        let mut out = Record::keeping();
+        out.push(0.0, &start);
         self.check(&start)?;
         let tilted = self.turn_steps(
             &start,
@@ -552,16 +560,24 @@ impl Kinematics {
             },
             &mut out,
         )?;
-        out.push(Sample {
-            dt_s: SETTLE_S,
-            frame: end.frame(),
-        });
-        Ok((out, end))
+        out.push(SETTLE_S, &end);
+        Ok((out.samples(), end))
     }
 
     /// Replays one step after the TILT from `from`: its samples and the state at its end.
     pub fn replay(&self, from: &State, step: &Step) -> Result<(Vec<Sample>, State), Violation> {
-        let mut out = Vec::new();
+        let mut out = Record::keeping();
+        let end = self.replay_into(from, step, &mut out)?;
+        Ok((out.samples(), end))
+    }
+
+    /// [`Kinematics::replay`] without its samples: the same sub-steps and checks, and the state
+    /// at the end. The search replays every motion it certifies and keeps only where it ends.
+    pub fn replay_end(&self, from: &State, step: &Step) -> Result<State, Violation> {
+        self.replay_into(from, step, &mut Record(None))
+    }
+
+    fn replay_into(&self, from: &State, step: &Step, out: &mut Record) -> Result<State, Violation> {
         let end = match step {
             Step::Tilt { .. } => unreachable!("the TILT is replayed by Kinematics::tilt"),
             Step::Move {
@@ -578,21 +594,24 @@ impl Kinematics {
                         |s, per| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
+                            // The part stays still: its vertices are placed once per sub-step.
+                            let world = self.placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
                             let mid = Palm {
                                 phi: p.phi + per / 2.0,
                                 ..p
                             };
-                            let pivot = self.world(&s, self.contact_vertex(&s, &mid));
+                            let pivot = world(self.extreme(&world, mid.normal()));
                             p.centre = rotate_about(p.centre, pivot, per);
                             p.phi += per;
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
-                            p.centre += p.normal() * self.gap(&s, &p);
+                            let n = p.normal();
+                            p.centre += n * self.lowest(&world, n, p.centre);
                             s.palms[palm] = Some(p);
                             s
                         },
-                        &mut out,
+                        out,
                     )?
                 }
                 MotionKind::Rotate => {
@@ -615,7 +634,7 @@ impl Kinematics {
                             }
                             s
                         },
-                        &mut out,
+                        out,
                     )?
                 }
             },
@@ -642,7 +661,7 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?
             }
             Step::Release { mode, .. } => {
@@ -664,7 +683,7 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?;
                 s.palms[1] = None;
                 if let ReleaseMode::Gravity { pivot } = mode {
@@ -679,13 +698,10 @@ impl Kinematics {
                         by,
                         self.radius(),
                         |s, per| s.part_turned(self.world(s, *pivot), per),
-                        &mut out,
+                        out,
                     )?;
                 }
-                out.push(Sample {
-                    dt_s: SETTLE_S,
-                    frame: s.frame(),
-                });
+                out.push(SETTLE_S, &s);
                 s
             }
             Step::TiltBack { .. } => {
@@ -710,11 +726,34 @@ impl Kinematics {
                         }
                         s
                     },
-                    &mut out,
+                    out,
                 )?
             }
         };
-        Ok((out, end))
+        Ok(end)
+    }
+}
+
+/// Where a replay's sub-steps go: kept as samples, or dropped when only the end matters.
+struct Record(Option<Vec<Sample>>);
+
+impl Record {
+    fn keeping() -> Record {
+        Record(Some(Vec::new()))
+    }
+
+    /// Records the state reached after `dt_s` seconds.
+    fn push(&mut self, dt_s: f64, s: &State) {
+        if let Some(v) = &mut self.0 {
+            v.push(Sample {
+                dt_s,
+                frame: s.frame(),
+            });
+        }
+    }
+
+    fn samples(self) -> Vec<Sample> {
+        self.0.unwrap_or_default()
     }
 }
 
@@ -730,10 +769,10 @@ mod tests {
     /// The block (83 × 18 mm, centre of mass at the origin) on palm 1, and palm 2 standing
     /// upright (normal pointing left) at `x` mm, not holding.
     fn with_palm2_at(x: f64) -> State {
-        State {
-            com: V::new(0.0, 9.0),
-            theta: 0.0,
-            palms: [
+        State::new(
+            V::new(0.0, 9.0),
+            0.0,
+            [
                 Some(Palm {
                     centre: V::zeros(),
                     phi: std::f64::consts::FRAC_PI_2,
@@ -743,8 +782,8 @@ mod tests {
                     phi: std::f64::consts::PI,
                 }),
             ],
-            holding: [true, false],
-        }
+            [true, false],
+        )
     }
 
     #[test]
