@@ -305,6 +305,17 @@ const SCENES: &[(&str, &str, &str)] = &[
     ("part_clockwise", "part.vertices_mm", "clockwise"),
     ("truncated", "description", "is the file truncated?"),
     ("surfaces_object", "surfaces", "invalid type: map"),
+    // serde would take a struct from an array of its field values; a scene never means that.
+    (
+        "surface_array",
+        "surfaces[0]",
+        "invalid type: sequence, expected an object",
+    ),
+    (
+        "part_array",
+        "part",
+        "invalid type: sequence, expected an object",
+    ),
 ];
 
 /// The files of a folder under tests/bad_input, checked against a table's names so that none
@@ -806,6 +817,66 @@ fn malformed_plan_files_are_refused() {
         "trajectory[2].palm1",
         "beyond 1 km",
     );
+    // serde would take a struct from an array of its field values in order; a plan file
+    // never means that, so every nested object must be an object.
+    let as_array = |v: &mut Value| {
+        let fields: Vec<Value> = v.as_object().unwrap().values().cloned().collect();
+        *v = Value::Array(fields);
+    };
+    let rotate = first_step(good_plan(), "ROTATE", true);
+    for (name, path, field) in [
+        ("task_array", vec!["task"], "task".to_string()),
+        (
+            "end_array",
+            vec!["steps", "R", "end"],
+            format!("steps[{rotate}].end"),
+        ),
+        (
+            "angle_array",
+            vec!["steps", "R", "end", "theta"],
+            format!("steps[{rotate}].end.theta"),
+        ),
+        (
+            "certificate_array",
+            vec!["steps", "R", "certificate"],
+            format!("steps[{rotate}].certificate"),
+        ),
+        (
+            "piece_array",
+            vec!["steps", "R", "certificate", "pieces", "0"],
+            format!("steps[{rotate}].certificate.pieces[0]"),
+        ),
+        (
+            "sample_array",
+            vec!["trajectory", "2"],
+            "trajectory[2]".to_string(),
+        ),
+        (
+            "part_pose_array",
+            vec!["trajectory", "2", "part"],
+            "trajectory[2].part".to_string(),
+        ),
+        ("frame_array", vec!["frames", "1"], "frames[1]".to_string()),
+    ] {
+        bad_plan(
+            name,
+            |v| {
+                let mut at = v;
+                for key in &path {
+                    at = match *key {
+                        "R" => &mut at[rotate],
+                        k => match k.parse::<usize>() {
+                            Ok(i) => &mut at[i],
+                            Err(_) => &mut at[k],
+                        },
+                    };
+                }
+                as_array(at);
+            },
+            &field,
+            "invalid type: sequence, expected an object",
+        );
+    }
     bad_plan(
         "steps_map",
         |v| v["steps"] = json!({}),

@@ -38,8 +38,10 @@ struct SceneFile {
     name: Option<String>,
     #[serde(default)]
     description: Option<String>,
+    #[serde(deserialize_with = "crate::task::object")]
     part: PartFile,
     theta_deg: Decimal,
+    #[serde(deserialize_with = "crate::task::objects")]
     surfaces: Vec<SurfaceFile>,
 }
 

@@ -65,10 +65,13 @@ impl From<&Angle> for AngleJson {
 #[serde(deny_unknown_fields)]
 pub struct ConfigJson {
     /// The part's orientation.
+    #[serde(deserialize_with = "crate::task::object")]
     pub theta: AngleJson,
     /// Palm 1's normal angle.
+    #[serde(deserialize_with = "crate::task::object")]
     pub phi1: AngleJson,
     /// Palm 2's normal angle.
+    #[serde(deserialize_with = "crate::task::object")]
     pub phi2: AngleJson,
 }
 
@@ -87,6 +90,7 @@ impl From<&Config> for ConfigJson {
 #[serde(deny_unknown_fields)]
 pub struct PieceJson {
     /// The rational sample of the moving coordinate inside the piece.
+    #[serde(deserialize_with = "crate::task::object")]
     pub sample: AngleJson,
     /// The contacts there.
     pub contacts: Vec<ContactKind>,
@@ -99,8 +103,10 @@ pub struct PieceJson {
 #[serde(deny_unknown_fields)]
 pub struct CertificateJson {
     /// Where boundary polynomials vanish along the motion, in order.
+    #[serde(deserialize_with = "crate::task::objects")]
     pub cuts: Vec<AngleJson>,
     /// The pieces between cuts.
+    #[serde(deserialize_with = "crate::task::objects")]
     pub pieces: Vec<PieceJson>,
     /// The labels at the start and the end.
     pub ends: [String; 2],
@@ -141,8 +147,10 @@ pub struct StepJson {
     /// Whether only simulation can confirm it (the TILT's slide, a gravity release's fall).
     pub needs_simulation: bool,
     /// The configuration before (absent before the TILT and after the release).
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub start: Option<ConfigJson>,
     /// The configuration after.
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub end: Option<ConfigJson>,
     /// For REGRIP and ROTATE: the direction (`true` counter-clockwise).
     pub ccw: Option<bool>,
@@ -154,6 +162,7 @@ pub struct StepJson {
     pub pivot: Option<usize>,
     /// For REGRIP and ROTATE: the certificate. Other steps are certified by exact tests the
     /// checker repeats from `start` and `end` alone.
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub certificate: Option<CertificateJson>,
     /// The index in `trajectory` of the step's last sample.
     pub trajectory_end: usize,
@@ -166,10 +175,13 @@ pub struct SampleJson {
     /// Time from the start, s (3 decimals).
     pub t_s: f64,
     /// Palm 1's pose, or `null` while it is away.
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub palm1: Option<PoseJson>,
     /// Palm 2's pose, or `null` while it is away.
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub palm2: Option<PoseJson>,
     /// The expected part pose.
+    #[serde(deserialize_with = "crate::task::object")]
     pub part: PartJson,
 }
 
@@ -217,7 +229,11 @@ pub struct TaskJson {
     pub goal_edge: usize,
     /// The planning margins, when they are not the defaults (exact). The checker needs them:
     /// the certificates are decided with friction divided by the friction factor.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::task::optional_object"
+    )]
     pub margins: Option<MarginsJson>,
 }
 
@@ -240,14 +256,18 @@ pub struct PlanFile {
     /// [`PLAN_FORMAT`].
     pub format: String,
     /// The task.
+    #[serde(deserialize_with = "crate::task::object")]
     pub task: TaskJson,
     /// How far the part slides down palm 1 in the TILT, mm.
     pub catch_gap_mm: f64,
     /// The steps.
+    #[serde(deserialize_with = "crate::task::objects")]
     pub steps: Vec<StepJson>,
     /// One frame before the first step and one after each: for drawing.
+    #[serde(deserialize_with = "crate::task::objects")]
     pub frames: Vec<FrameJson>,
     /// The dense trajectory.
+    #[serde(deserialize_with = "crate::task::objects")]
     pub trajectory: Vec<SampleJson>,
 }
 
@@ -258,6 +278,7 @@ pub struct FrameJson {
     /// The step that ends here (`null` for the start).
     pub after_step: Option<usize>,
     /// The poses.
+    #[serde(deserialize_with = "crate::task::object")]
     pub sample: SampleJson,
 }
 

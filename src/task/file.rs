@@ -88,7 +88,7 @@ where
 }
 
 /// [`object`] for an optional field: `null` or absent is `None`.
-fn optional_object<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+pub(crate) fn optional_object<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
 where
     D: Deserializer<'de>,
     T: Deserialize<'de>,
@@ -107,6 +107,18 @@ where
         }
     }
     d.deserialize_option(V(std::marker::PhantomData))
+}
+
+/// [`object`] for each element of an array.
+pub(crate) fn objects<'de, D, T>(d: D) -> Result<Vec<T>, D::Error>
+where
+    D: Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    Ok(Vec::<Object<T>>::deserialize(d)?
+        .into_iter()
+        .map(|Object(t)| t)
+        .collect())
 }
 
 /// A document's top level, read from a JSON object only (see [`object`]).

@@ -24,7 +24,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
-pub(crate) use file::Object;
+pub(crate) use file::{object, objects, optional_object, Object};
 pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT, XY};
 pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
 
