@@ -118,7 +118,7 @@ fn check_exports(
     assert_eq!(moving, trajectory.joint_names);
     // The YAML is the same message.
     let yaml: JointTrajectory =
-        serde_yaml::from_str(&compiled.joint_trajectory().to_yaml()).expect("the YAML parses");
+        serde_norway::from_str(&compiled.joint_trajectory().to_yaml()).expect("the YAML parses");
     // The same message, to the last bits the two text parsers round differently.
     assert_eq!(yaml.header, trajectory.header);
     assert_eq!(yaml.joint_names, trajectory.joint_names);

@@ -155,7 +155,7 @@ impl JointTrajectory {
 
     /// YAML, as `ros2 topic echo` prints a message.
     pub fn to_yaml(&self) -> String {
-        serde_yaml::to_string(self).expect("a trajectory always serialises")
+        serde_norway::to_string(self).expect("a trajectory always serialises")
     }
 }
 
