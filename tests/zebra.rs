@@ -1,8 +1,10 @@
-//! The Zebra executive on the paper's plans: forward kinematics of the exported joint
+//! The Zebra executive on the paper's plans: the Figure 3 plan that `plan --device zebra`
+//! finds compiles for the default two-Zebra cell, and forward kinematics of its exported joint
 //! trajectory, computed from the exported URDF as parsed by `urdf-rs`, gives the plan's palm
 //! poses back; no point or spline segment breaks a limit; the URDF's joints are the
-//! trajectory's; a part far larger than the arms gets an error naming the step and the joint;
-//! and the four-degree-of-freedom device's verdict on both paper tasks.
+//! trajectory's; the default plans, and a part far larger than the arms, get an error naming
+//! the step and the joint; and the four-degree-of-freedom device's verdict on both paper
+//! tasks.
 
 mod common;
 
@@ -34,17 +36,24 @@ fn planned(name: &'static str) -> &'static (Task, twopalm::search::Plan, PlanFil
     })
 }
 
-/// The default cell with a wider elbow (down to −2.8 rad) and a wrist of ±6.3 rad: not a
-/// Zebra ZERO, but a cell today's paper plans fit, so the whole pipeline runs on them.
-fn wide_cell() -> ZebraCell {
-    let text = serde_json::to_string(&ZebraCell::default_cell()).unwrap();
-    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    for arm in v["arms"].as_array_mut().unwrap() {
-        arm["elbow"]["lower"] = serde_json::json!(-2.8);
-        arm["wrist"]["lower"] = serde_json::json!(-6.3);
-        arm["wrist"]["upper"] = serde_json::json!(6.3);
-    }
-    ZebraCell::from_json(&v.to_string()).unwrap()
+/// What the planner finds for each paper task when it builds only on steps the default
+/// two-Zebra cell can make (`twopalm plan --device zebra`, without the simulation judge): a
+/// plan and its file, or why there is none. Planned once per test binary.
+fn zebra_planned(name: &'static str) -> &'static Result<(Task, PlanFile), PlanError> {
+    static FIG3: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
+    static FIG4: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
+    let cell = match name {
+        "figure3" => &FIG3,
+        "figure4" => &FIG4,
+        _ => unreachable!(),
+    };
+    cell.get_or_init(|| {
+        let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
+        let judge = ZebraJudge::new(ZebraCell::default_cell());
+        let p = plan_judged(&task, &PlanOptions::default(), &judge)?;
+        let file = PlanFile::new(&task, &p).unwrap();
+        Ok((task, file))
+    })
 }
 
 /// Forward kinematics from a parsed URDF: the pose of `link` in the root frame for the given
@@ -222,35 +231,44 @@ fn check_exports(
 }
 
 #[test]
-fn the_paper_plans_compile_for_a_wide_cell_and_the_exports_replay_them() {
-    let device = Device::Zebra(Box::new(wide_cell()));
-    for name in ["figure3", "figure4"] {
-        let (_, _, file) = planned(name);
-        let compiled = compile(&PalmPath::from_plan_file(file), &device).unwrap();
-        let (mm, deg) = check_exports(&device, file, &compiled, ["left_palm", "right_palm"]);
-        eprintln!("{name}: tracking within {mm:.2e} mm and {deg:.2e}°");
-        // The library's own forward kinematics agrees with the URDF's.
-        let (lib_mm, lib_deg) = compiled.tracking_error(&device, &PalmPath::from_plan_file(file));
-        assert!(lib_mm <= 0.1 && lib_deg <= 0.1, "{lib_mm} mm, {lib_deg}°");
-        // One elbow branch per arm for the whole plan: the elbow never changes sign.
-        for elbow in [1, 4] {
-            let signs: Vec<bool> = compiled.positions.iter().map(|q| q[elbow] > 0.0).collect();
-            assert!(
-                signs.windows(2).all(|w| w[0] == w[1]),
-                "{name}: an elbow flips"
-            );
-        }
-        // The device is never faster than the plan: its quasi-static speeds bound the time.
-        let planned_s = file.trajectory.last().unwrap().t_s;
-        assert!(*compiled.times_s.last().unwrap() >= planned_s - 1e-6);
+fn the_figure3_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exports_replay_it() {
+    let Ok((_, file)) = zebra_planned("figure3") else {
+        panic!("plan --device zebra finds no Figure 3 plan");
+    };
+    // The plan holds: every motion certified again, and the independent checker.
+    file.check().unwrap();
+    let device = Device::Zebra(Box::new(ZebraCell::default_cell()));
+    let path = PalmPath::from_plan_file(file);
+    let compiled = compile(&path, &device).unwrap();
+    // Forward kinematics at every exported point, and every limit on the splines.
+    let (mm, deg) = check_exports(&device, file, &compiled, ["left_palm", "right_palm"]);
+    eprintln!(
+        "figure3: {} points, tracking within {mm:.2e} mm and {deg:.2e}°, {:.1} s, \
+         closest to a limit {:.1}% of a range",
+        compiled.times_s.len(),
+        compiled.times_s.last().unwrap(),
+        100.0 * compiled.min_margin
+    );
+    // The library's own forward kinematics agrees with the URDF's.
+    let (lib_mm, lib_deg) = compiled.tracking_error(&device, &path);
+    assert!(lib_mm <= 0.1 && lib_deg <= 0.1, "{lib_mm} mm, {lib_deg}°");
+    assert!(compiled.min_margin >= 0.0, "{}", compiled.min_margin);
+    // One elbow branch per arm for the whole plan: the elbow never changes sign.
+    for elbow in [1, 4] {
+        let signs: Vec<bool> = compiled.positions.iter().map(|q| q[elbow] > 0.0).collect();
+        assert!(signs.windows(2).all(|w| w[0] == w[1]), "an elbow flips");
     }
+    // The device is never faster than the plan: its quasi-static speeds bound the time.
+    let planned_s = file.trajectory.last().unwrap().t_s;
+    assert!(*compiled.times_s.last().unwrap() >= planned_s - 1e-6);
 }
 
 #[test]
-fn the_paper_plans_are_out_of_reach_of_the_default_zebra_cell_and_the_error_says_where() {
-    // Both plans turn palm 1 a whole turn about a nearly fixed point. The wrist, 85 mm from the
-    // palm centre, would sweep a circle 170 mm across, but the elbow's −1.6 to 0.4 rad keeps
-    // the wrist in a ring 350 to 490 mm from the shoulder, 140 mm wide.
+fn the_default_paper_plans_are_out_of_reach_of_the_default_zebra_cell_and_the_error_says_where() {
+    // The plans `plan` finds for any palms turn palm 1 a whole turn, while its centre moves
+    // little. The wrist, 85 mm from the palm centre, would sweep a circle 170 mm across, but
+    // the elbow's −1.6 to 0.4 rad keeps the wrist in a ring 350 to 490 mm from the shoulder,
+    // 140 mm wide.
     let cell = ZebraCell::default_cell();
     let names: Vec<String> = cell
         .arms
@@ -303,22 +321,18 @@ fn a_part_far_larger_than_the_arms_is_out_of_reach_at_a_named_step_and_joint() {
     let (_, _, file) = planned("figure3");
     // A 2.5 m block: the palms are metres apart.
     let big = scaled(file, 30.0);
-    for device in [
-        Device::Zebra(Box::new(ZebraCell::default_cell())),
-        Device::Zebra(Box::new(wide_cell())),
-    ] {
-        let e = compile(&PalmPath::from_plan_file(&big), &device).unwrap_err();
-        let CompileError::Unreachable(u) = &e else {
-            panic!("{e}");
-        };
-        let text = e.to_string();
-        assert!(u.joint.ends_with("_elbow"), "{text}");
-        assert!(text.contains("cannot reach"), "{text}");
-        assert!(
-            text.starts_with(&format!("step {} ({})", u.step, u.kind)),
-            "{text}"
-        );
-    }
+    let device = Device::Zebra(Box::new(ZebraCell::default_cell()));
+    let e = compile(&PalmPath::from_plan_file(&big), &device).unwrap_err();
+    let CompileError::Unreachable(u) = &e else {
+        panic!("{e}");
+    };
+    let text = e.to_string();
+    assert!(u.joint.ends_with("_elbow"), "{text}");
+    assert!(text.contains("cannot reach"), "{text}");
+    assert!(
+        text.starts_with(&format!("step {} ({})", u.step, u.kind)),
+        "{text}"
+    );
 }
 
 #[test]
@@ -392,17 +406,25 @@ fn bad_models_name_the_field() {
 fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
     let dir = std::env::temp_dir().join(format!("twopalm-zebra-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
+    let Ok((_, zebra_file)) = zebra_planned("figure3") else {
+        panic!("plan --device zebra finds no Figure 3 plan");
+    };
+    std::fs::write(dir.join("figure3.plan.json"), zebra_file.to_json()).unwrap();
     let (_, _, file) = planned("figure4");
-    let plan = dir.join("figure4.plan.json");
-    std::fs::write(&plan, file.to_json()).unwrap();
-    let model = dir.join("wide.json");
-    std::fs::write(&model, serde_json::to_string(&wide_cell()).unwrap()).unwrap();
+    std::fs::write(dir.join("figure4.plan.json"), file.to_json()).unwrap();
+    // The default model, as a file.
+    let model = dir.join("zebra.json");
+    std::fs::write(
+        &model,
+        serde_json::to_string(&ZebraCell::default_cell()).unwrap(),
+    )
+    .unwrap();
     let p = |f: &str| dir.join(f).display().to_string();
     let out = common::twopalm(&[
         "zebra",
-        &p("figure4.plan.json"),
+        &p("figure3.plan.json"),
         "--model",
-        &p("wide.json"),
+        &p("zebra.json"),
         "--yaml",
         &p("j.yaml"),
         "--csv",
@@ -411,14 +433,21 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
         &p("cell.urdf"),
     ]);
     assert!(out.contains("placement"), "{out}");
-    for f in ["figure4.joints.json", "j.yaml", "j.csv", "cell.urdf"] {
+    for f in ["figure3.joints.json", "j.yaml", "j.csv", "cell.urdf"] {
         assert!(dir.join(f).exists(), "{f}: {out}");
     }
     let urdf = std::fs::read_to_string(dir.join("cell.urdf")).unwrap();
     urdf_rs::read_from_string(&urdf).unwrap();
-    // The default cell cannot reach the plan: exit 3, naming the step and the joint.
+    // The default cell cannot reach the plan found for any palms: exit 3, naming the step and
+    // the joint.
     let err = common::twopalm_fails(&["zebra", &p("figure4.plan.json")], 3);
-    assert!(err.contains("step ") && err.contains("_elbow"), "{err}");
+    let joints = ZebraCell::default_cell()
+        .arms
+        .map(|a| a.joints().map(|j| j.name.clone()));
+    assert!(
+        err.contains("step ") && joints.iter().flatten().any(|j| err.contains(j.as_str())),
+        "{err}"
+    );
     let err = common::twopalm_fails(&["zebra", &p("figure4.plan.json"), "--device", "4dof"], 3);
     assert!(err.contains("need more freedom"), "{err}");
     // Bad input: exit 1, naming the field.
@@ -452,28 +481,27 @@ fn planning_for_a_device_builds_only_on_steps_it_can_execute() {
     for name in ["figure3", "figure4"] {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
         let four_dof = FourDofJudge::new(FourDof::default_device());
-        let zebra = ZebraJudge::new(ZebraCell::default_cell());
-        let judges: [(&str, &dyn StepJudge, Device); 2] = [
+        let results = [
             (
                 "4dof",
-                &four_dof,
+                plan_judged(&task, &PlanOptions::default(), &four_dof)
+                    .map(|p| PlanFile::new(&task, &p).unwrap()),
                 Device::FourDof(Box::new(FourDof::default_device())),
             ),
             (
                 "zebra",
-                &zebra,
+                zebra_planned(name).clone().map(|(_, file)| file),
                 Device::Zebra(Box::new(ZebraCell::default_cell())),
             ),
         ];
-        for (device_name, judge, device) in judges {
-            match plan_judged(&task, &PlanOptions::default(), judge) {
+        for (device_name, result, device) in results {
+            match result {
                 // A plan made of accepted steps compiles to the device as a whole.
-                Ok(p) => {
-                    let file = PlanFile::new(&task, &p).unwrap();
+                Ok(file) => {
                     compile(&PalmPath::from_plan_file(&file), &device).unwrap();
                     report.push_str(&format!(
                         "{name}, {device_name}: a plan of {} steps\n",
-                        p.steps.len()
+                        file.steps.len()
                     ));
                 }
                 Err(PlanError::NotFound { stats, exhausted }) => {
