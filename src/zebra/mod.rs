@@ -5,8 +5,11 @@
 //!   each other, a flat palm on each wrist. The default, `fixtures/zebra.json`, holds the
 //!   design's **approximate** Zebra ZERO figures (no manufacturer data is public): upper arm
 //!   300 mm, forearm to wrist 190 mm, wrist to palm centre 85 mm, shoulder −0.2 to 2.2 rad,
-//!   elbow −1.6 to 0.4 rad. The wrist range, the velocity and acceleration limits and the
-//!   base positions are that file's own assumptions. Replace it with a measured cell.
+//!   elbow −1.6 to 0.4 rad. The wrist range, the velocity and acceleration limits, the
+//!   base positions and the way each palm is mounted on its hand (along it, the wrist on the
+//!   palm's line, as the paper's Figure 3 draws it) are that file's own assumptions, chosen
+//!   so that `twopalm plan --device zebra` finds a Figure 3 plan the cell executes
+//!   (`docs/ZEBRA.md`). Replace it with a measured cell.
 //! - [`FourDof`]: the paper's section 1.2 device, `fixtures/four_dof.json`: palm 1 rotates
 //!   about a fixed point, palm 2 translates and rotates.
 //! - [`compile`]: places the plan in the cell (the placement whose worst joint margin is
