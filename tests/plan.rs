@@ -285,7 +285,13 @@ fn a_boundary_margin_is_kept_and_checked() {
     // Every motion's end keeps its label and contacts for 0.25° along each axis.
     for s in &robust.steps {
         if let Step::Move { motion, .. } = s {
-            assert!(twopalm::search::keeps_margin(&strict, &motion.end(), 0.25).unwrap());
+            assert!(twopalm::search::keeps_margin(
+                &strict,
+                &motion.end(),
+                0.25,
+                twopalm::algebra::KernelChoice::Exact
+            )
+            .unwrap());
         }
     }
     // Checked against a margin it was not planned for, the default plan may fail; if it does,

@@ -285,6 +285,51 @@ impl Kernel for F64Kernel {
     }
 }
 
+/// A kernel chosen at run time: what a slice, a motion cache or the planner decides its
+/// predicates with. One enum rather than a type parameter on every stage, so that the
+/// pipeline's types stay as they are; the choice is read once per predicate, which costs
+/// nothing next to the predicate.
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelChoice {
+    /// [`ExactKernel`]: every sign exact.
+    #[default]
+    Exact,
+    /// [`F64Kernel`]: every sign as plain f64 computes it.
+    F64,
+}
+
+impl KernelChoice {
+    /// The kernel's [`Kernel::NAME`]: `"exact"` or `"f64"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            KernelChoice::Exact => ExactKernel::NAME,
+            KernelChoice::F64 => F64Kernel::NAME,
+        }
+    }
+
+    /// Whether this is the exact kernel.
+    pub fn is_exact(&self) -> bool {
+        *self == KernelChoice::Exact
+    }
+
+    /// Decides the predicate with the chosen kernel.
+    pub fn decide<P: Predicate>(self, p: &P) -> P::Output {
+        match self {
+            KernelChoice::Exact => ExactKernel::decide(p),
+            KernelChoice::F64 => F64Kernel::decide(p),
+        }
+    }
+}
+
+impl fmt::Display for KernelChoice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// How a filtered decision was reached.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Outcome {

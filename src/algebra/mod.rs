@@ -6,8 +6,8 @@
 //! - [`Algebraic`]: real algebraic numbers with exact sign, comparison and equality.
 //! - [`BiPoly`]: bivariate integer polynomials, with evaluation and resultants.
 //! - [`Kernel`]: predicates written once over a [`Scalar`] and decided by the filtered
-//!   [`ExactKernel`] or the plain [`F64Kernel`]; [`filter_stats`] counts how often the f64
-//!   filter alone decided.
+//!   [`ExactKernel`] or the plain [`F64Kernel`], or by either chosen at run time
+//!   ([`KernelChoice`]); [`filter_stats`] counts how often the f64 filter alone decided.
 //! - [`Angle`]: exact angles as tan-half-angles, including 180° (`t = ∞`).
 //!
 //! f64 appears here only inside certified interval enclosures, and in conversions for drawing.
@@ -32,8 +32,8 @@ pub use bivariate::BiPoly;
 pub use bounded::Bounded;
 pub use interval::Interval;
 pub use kernel::{
-    filter_stats, reset_filter_stats, ExactKernel, F64Kernel, FilterStats, Kernel, Predicate, Rat,
-    Scalar,
+    filter_stats, reset_filter_stats, ExactKernel, F64Kernel, FilterStats, Kernel, KernelChoice,
+    Predicate, Rat, Scalar,
 };
 pub use poly::ZPoly;
 pub use rational::{

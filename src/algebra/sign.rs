@@ -3,6 +3,8 @@
 use std::cmp::Ordering;
 use std::ops::{Mul, Neg};
 
+use super::kernel::Scalar;
+
 /// The sign of an exact real value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Sign {
@@ -79,41 +81,39 @@ impl<T: num_traits::Signed> From<&T> for Sign {
     }
 }
 
-/// The exact sign of `a + b·√n` for rationals `a`, `b` and `n ≥ 0`: what comparing lengths
-/// (square roots of rational squared lengths) needs.
+/// The sign of `a + b·√n` for `n ≥ 0`, in the scalar `S` (`None` when a sign it reads is
+/// undecided there): what comparing lengths (square roots of rational squared lengths) needs.
+/// It reads only the signs of `a`, `b`, `n` and `a² − b²·n`, so a
+/// [`Predicate`](super::Predicate) can use it and a kernel decide it; in `BigRational` it is
+/// exact.
 ///
 /// ```
 /// use num_rational::BigRational;
 /// use twopalm::algebra::{sign_plus_sqrt, Sign};
 /// let q = |n: i64| BigRational::from_integer(n.into());
 /// // 3 − √8 > 0, 3 − √9 = 0, 3 − √10 < 0.
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(8)), Sign::Positive);
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(9)), Sign::Zero);
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(10)), Sign::Negative);
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(8)), Some(Sign::Positive));
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(9)), Some(Sign::Zero));
+/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(10)), Some(Sign::Negative));
 /// ```
-pub fn sign_plus_sqrt(
-    a: &num_rational::BigRational,
-    b: &num_rational::BigRational,
-    n: &num_rational::BigRational,
-) -> Sign {
-    use num_traits::{Signed, Zero};
-    debug_assert!(!n.is_negative(), "√n needs n ≥ 0");
-    let sa = Sign::from_ordering(a.cmp(&Zero::zero()));
-    let sb = if n.is_zero() {
+pub fn sign_plus_sqrt<S: Scalar>(a: &S, b: &S, n: &S) -> Option<Sign> {
+    let sa = a.sign()?;
+    let sb = if n.sign()? == Sign::Zero {
         Sign::Zero
     } else {
-        Sign::from_ordering(b.cmp(&Zero::zero()))
+        b.sign()?
     };
     if sb == Sign::Zero || sa == sb {
-        return if sa == Sign::Zero { sb } else { sa };
+        return Some(if sa == Sign::Zero { sb } else { sa });
     }
     if sa == Sign::Zero {
-        return sb;
+        return Some(sb);
     }
     // Opposite signs: the larger magnitude wins, compared squared.
-    match (a * a).cmp(&(b * b * n)) {
-        Ordering::Greater => sa,
-        Ordering::Less => sb,
-        Ordering::Equal => Sign::Zero,
-    }
+    let diff = a.clone() * a.clone() - b.clone() * b.clone() * n.clone();
+    Some(match diff.sign()? {
+        Sign::Positive => sa,
+        Sign::Negative => sb,
+        Sign::Zero => Sign::Zero,
+    })
 }

@@ -12,13 +12,15 @@
 //! - **strips** between events, each with a rational sample φ₁, and the curves over it sorted
 //!   exactly along φ₂ (each curve is the graph of a continuous function of φ₁ in the rectangle);
 //! - **cells** between consecutive curves of a strip, each with an exact rational sample point
-//!   and the label decided there by the exact kernel;
+//!   and the label decided there by the slice's kernel (exact unless asked otherwise:
+//!   [`Slice::with_kernel`]; the events and the curves' order are exact either way);
 //! - **adjacency** in a `petgraph` graph: across a curve inside a strip, across an event (cells
 //!   whose intervals over the event stay open), and across the sides of rectangles; cells of
 //!   equal static label that touch are merged into **regions**.
 //!
 //! The static label ([`StaticLabel`]: equilibrium with its sliding modes, or none) is certified
-//! constant on every cell. The motion letter of a no-equilibrium region ([`Slice::region_letter`])
+//! constant on every cell (decided by the exact kernel; the f64 kernel's label is only what
+//! plain f64 computes at the cell's sample). The motion letter of a no-equilibrium region ([`Slice::region_letter`])
 //! is the one at its sample point: its own boundaries are not in the decomposition.
 
 mod curves;
@@ -31,7 +33,7 @@ use num_rational::BigRational;
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::Serialize;
 
-use crate::algebra::{Angle, ExactKernel, Sign};
+use crate::algebra::{Angle, KernelChoice, Sign};
 use crate::mechanics::{BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
@@ -184,6 +186,8 @@ pub struct Region {
 #[derive(Clone, Debug)]
 pub struct Slice {
     scene: Scene,
+    /// What decides the cells' labels.
+    kernel: KernelChoice,
     /// The φ arc of each vertex (the same for both palms), as
     /// [`vertex_phi_range`](crate::mechanics::vertex_phi_range) gives it.
     pub arcs: Vec<(Angle, Angle)>,
@@ -204,14 +208,33 @@ pub struct Slice {
 impl Slice {
     /// Decomposes the slice of `task` at part orientation `theta` (rational tan-half).
     pub fn new(task: &Task, theta: Angle) -> Result<Slice, DecompositionError> {
+        Slice::with_kernel(task, theta, KernelChoice::Exact)
+    }
+
+    /// [`Slice::new`], with the cells' labels decided by `kernel`. Only the labels change:
+    /// the events, the curves' order in each strip and the cells are exact whatever the
+    /// kernel, since root isolation and algebraic numbers are not kernel predicates.
+    pub fn with_kernel(
+        task: &Task,
+        theta: Angle,
+        kernel: KernelChoice,
+    ) -> Result<Slice, DecompositionError> {
         let phi = Angle::from_tan_half(BigRational::from_integer(1.into()));
         let scene = Scene::two_palms(task, theta, phi.clone(), phi)
             .map_err(|_| DecompositionError::IrrationalTheta)?;
-        Slice::from_scene(scene)
+        Slice::from_scene_with(scene, kernel)
     }
 
     /// Decomposes the slice of a two-palm scene (its palm angles are ignored).
     pub fn from_scene(scene: Scene) -> Result<Slice, DecompositionError> {
+        Slice::from_scene_with(scene, KernelChoice::Exact)
+    }
+
+    /// [`Slice::from_scene`], with the cells' labels decided by `kernel`.
+    pub fn from_scene_with(
+        scene: Scene,
+        kernel: KernelChoice,
+    ) -> Result<Slice, DecompositionError> {
         let n = scene.part().len();
         // The inward normal of edge k, as an integer vector: the edge turned a quarter left.
         let normals: Vec<Direction> = (0..n)
@@ -242,6 +265,7 @@ impl Slice {
             .collect();
         let mut slice = Slice {
             scene,
+            kernel,
             arcs,
             arc_dirs,
             rectangles: Vec::new(),
@@ -266,16 +290,21 @@ impl Slice {
         &self.scene
     }
 
+    /// The kernel that decided the cells' labels.
+    pub fn kernel(&self) -> KernelChoice {
+        self.kernel
+    }
+
     /// The part orientation θ.
     pub fn theta(&self) -> &Angle {
         self.scene.theta()
     }
 
-    /// The static label at a rational point, decided directly by the mechanics, with the
-    /// contacts there.
+    /// The static label at a rational point, decided directly by the mechanics (with the
+    /// slice's kernel), with the contacts there.
     pub fn label_at(&self, phi1: &Angle, phi2: &Angle) -> Option<(StaticLabel, Vec<ContactKind>)> {
         let s = self.scene.with_phis(&[phi1.clone(), phi2.clone()]).ok()?;
-        Some(static_label(&s))
+        Some(static_label(&s, self.kernel))
     }
 
     /// The full label (with the motion letter when there is no equilibrium) at a region's
@@ -285,7 +314,7 @@ impl Slice {
         let c = &self.cells[self.regions[region].cells[0]];
         self.scene
             .with_phis(&[c.sample.0.clone(), c.sample.1.clone()])
-            .map(|s| s.label::<ExactKernel>())
+            .map(|s| s.label_of(&s.static_outcome_by(self.kernel)))
             .unwrap_or(Label::NoEquilibrium(
                 crate::mechanics::MotionCode::Inconsistent,
             ))
@@ -337,7 +366,7 @@ impl Slice {
             for (i, yw) in ys.windows(2).enumerate() {
                 let sy = angle_between(&yw[0], &yw[1]);
                 labeller.set_phi(1, &sy).map_err(|_| not_rational.clone())?;
-                let (label, contacts) = static_label(&labeller);
+                let (label, contacts) = static_label(&labeller, self.kernel);
                 if contacts != [ContactKind::Vertex(a), ContactKind::Vertex(b)] {
                     return Err(DecompositionError::Inconsistent { a, b });
                 }
@@ -542,9 +571,9 @@ impl Slice {
     }
 }
 
-/// The static label of a scene, decided by the exact kernel, with its contacts.
-fn static_label(scene: &Scene) -> (StaticLabel, Vec<ContactKind>) {
-    let out = scene.static_outcome::<ExactKernel>();
+/// The static label of a scene, decided by `kernel`, with its contacts.
+fn static_label(scene: &Scene, kernel: KernelChoice) -> (StaticLabel, Vec<ContactKind>) {
+    let out = scene.static_outcome_by(kernel);
     (out.label(), out.contacts)
 }
 

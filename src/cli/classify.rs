@@ -3,20 +3,11 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use twopalm::algebra::{Angle, ApproxAngle, ExactKernel, F64Kernel};
+use twopalm::algebra::{Angle, ApproxAngle, ExactKernel, F64Kernel, KernelChoice};
 use twopalm::mechanics::{
     load_scene, Classification, ContactKind, InitialMotion, LoadedScene, PointMode, Scene,
 };
 use twopalm::task::{parse_json, read_file, Task, TaskError};
-
-/// Which kernel decides the statics.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub(crate) enum KernelChoice {
-    /// Exact: certified f64 filters with exact rational fallback.
-    Exact,
-    /// Plain f64, as a numeric planner would.
-    F64,
-}
 
 pub(crate) struct Angles {
     pub(crate) theta: Option<f64>,

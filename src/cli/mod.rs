@@ -21,6 +21,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use twopalm::algebra::KernelChoice;
 use twopalm::compare::CompareOptions;
 use twopalm::search::{PlanFile, PlanOptions};
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
@@ -77,7 +78,7 @@ enum Command {
         phi2: Option<f64>,
         /// Which kernel decides the statics.
         #[arg(long, value_enum, default_value = "exact")]
-        kernel: classify::KernelChoice,
+        kernel: KernelArg,
         /// Print the classification as JSON.
         #[arg(long)]
         json: bool,
@@ -110,7 +111,8 @@ enum Command {
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
     /// input, 2 usage error, 3 no plan: none within the search bounds (--max-expansions,
     /// --time-budget-s, --memory-budget-mb), or none at all (the message says which, and what
-    /// was explored).
+    /// was explored), 4 with --kernel f64: the f64 planner found a plan, but the exact checker
+    /// refuses it (the message names the first failing step; nothing is written).
     Plan {
         /// The task file; the paper's Figure 3 task when absent.
         task: Option<PathBuf>,
@@ -185,6 +187,13 @@ enum Command {
         /// turn as the guess of what is still to do.
         #[arg(long)]
         frictionless_preplan: bool,
+        /// What decides the planner's predicates (labels, contacts, equilibrium, rest and
+        /// release tests). exact: certified f64 filters with an exact fallback. f64: plain
+        /// f64, the numeric twin that the exact planner is measured against (events and the
+        /// roots that cut each motion stay exact). Either way the plan is written only if the
+        /// exact checker accepts it; the plan file records "kernel": "f64".
+        #[arg(long, value_enum, default_value = "exact")]
+        kernel: KernelArg,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -531,6 +540,24 @@ pub(crate) fn emit(text: &str) {
     }
 }
 
+/// Which kernel decides the predicates, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum KernelArg {
+    /// Exact: certified f64 filters with exact rational fallback.
+    Exact,
+    /// Plain f64, as a numeric planner would.
+    F64,
+}
+
+impl From<KernelArg> for KernelChoice {
+    fn from(k: KernelArg) -> KernelChoice {
+        match k {
+            KernelArg::Exact => KernelChoice::Exact,
+            KernelArg::F64 => KernelChoice::F64,
+        }
+    }
+}
+
 /// Reports an answer of "no" (no plan, or a plan that fails in the engine): the work was done
 /// and the input was good, so the exit code is 3, not 1.
 fn answer_no(e: impl std::fmt::Display) -> ExitCode {
@@ -552,8 +579,13 @@ pub(crate) fn main() -> ExitCode {
             phi2,
             kernel,
             json,
-        } => classify::run(&file, &classify::Angles { theta, phi1, phi2 }, kernel, json)
-            .map_err(Into::into),
+        } => classify::run(
+            &file,
+            &classify::Angles { theta, phi1, phi2 },
+            kernel.into(),
+            json,
+        )
+        .map_err(Into::into),
         Command::Decompose {
             task,
             theta,
@@ -674,8 +706,10 @@ pub(crate) fn main() -> ExitCode {
             device,
             slide_cost,
             frictionless_preplan,
+            kernel,
         } => {
             let mut options = PlanOptions {
+                kernel: kernel.into(),
                 unambiguous,
                 slide_cost,
                 frictionless_preplan,
@@ -703,6 +737,10 @@ pub(crate) fn main() -> ExitCode {
             };
             match plan::run(&req) {
                 Err(e @ plan::Failure::NoPlan(_)) => return answer_no(e),
+                Err(e @ plan::Failure::Uncertified { .. }) => {
+                    eprintln!("error: {e}");
+                    return ExitCode::from(4);
+                }
                 other => other.map_err(Into::into),
             }
         }

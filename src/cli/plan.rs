@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use num_rational::BigRational;
-use twopalm::algebra::parse_decimal;
+use twopalm::algebra::{parse_decimal, KernelChoice};
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{
     check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, Sample, Step, StepJudge,
@@ -70,6 +70,20 @@ pub(crate) enum Failure {
     /// A plan was found but failed its own check: a bug, never an uncertified plan.
     #[error("the plan failed its check, so it is not written: {0}")]
     Check(String),
+    /// The planner with a non-exact kernel found a plan that the exact checker refuses: the
+    /// numeric twin was wrong somewhere, and an uncertified plan is never written.
+    #[error(
+        "the {kernel} kernel's plan ({steps} steps) fails the exact checker, so it is not \
+         written: {reason}"
+    )]
+    Uncertified {
+        /// The kernel that planned.
+        kernel: KernelChoice,
+        /// The plan's length.
+        steps: usize,
+        /// The checker's refusal.
+        reason: String,
+    },
     /// An output could not be written.
     #[error(transparent)]
     Write(#[from] super::WriteError),
@@ -145,7 +159,14 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     bar.finish_and_clear();
     let found = found?;
     let planned = started.elapsed();
-    check_plan(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
+    check_plan(&task, &found).map_err(|e| match found.kernel {
+        KernelChoice::Exact => Failure::Check(e.to_string()),
+        kernel => Failure::Uncertified {
+            kernel,
+            steps: found.steps.len(),
+            reason: e.to_string(),
+        },
+    })?;
     let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
     let out = req
         .out
@@ -165,9 +186,10 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     super::write_output(&html, &viewer)?;
     let s = &found.stats;
     let mut text = format!(
-        "{}: a plan of {} steps, found in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
+        "{}: a plan of {} steps, found with the {} kernel in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
         task.name,
         found.steps.len(),
+        found.kernel,
         planned.as_secs_f64(),
         s.expanded,
         s.reached,
@@ -191,7 +213,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     }
     let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
     text.push_str(&format!(
-        "checked: every step holds, replayed from its exact data\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
+        "checked: every step holds, replayed from its exact data by the exact checker\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
         out.display(),
         file.trajectory.len(),
         duration,

@@ -30,7 +30,7 @@ use std::collections::{BinaryHeap, HashMap, HashSet};
 
 use serde::Serialize;
 
-use crate::algebra::{Angle, F64Kernel};
+use crate::algebra::{Angle, F64Kernel, KernelChoice};
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
 use crate::search::{
     certify, check_plan, closing_steps, landing_angles, planner_start, release_moves,
@@ -403,7 +403,7 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
         return Err(GridError::NoCatch { stats });
     }
 
-    let landing = landing_angles(task);
+    let landing = landing_angles(task, KernelChoice::Exact);
     let mut releases: HashMap<String, Option<Vec<Step>>> = HashMap::new();
     let mut closing = |c: &Config| {
         releases
@@ -613,6 +613,8 @@ pub fn judge(task: &Task, grid: &GridPlan) -> Result<Plan, GridFailure> {
     let plan = Plan {
         steps,
         catch_gap_mm: grid.catch_gap_mm,
+        // Its motions were chosen on f64 labels; the certificates above are exact.
+        kernel: KernelChoice::F64,
         stats: SearchStats::default(),
     };
     check_plan(task, &plan).map_err(GridFailure::from)?;

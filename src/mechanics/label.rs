@@ -7,7 +7,7 @@ use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 use serde::Serialize;
 
-use crate::algebra::{ExactKernel, Kernel};
+use crate::algebra::{ExactKernel, F64Kernel, Kernel, KernelChoice};
 
 use super::boundary::{Boundary, BoundaryKind};
 use super::contact::ContactKind;
@@ -182,6 +182,14 @@ impl Scene {
         })
     }
 
+    /// [`Scene::static_outcome`] decided by a kernel chosen at run time.
+    pub fn static_outcome_by(&self, kernel: KernelChoice) -> StaticOutcome {
+        match kernel {
+            KernelChoice::Exact => self.static_outcome::<ExactKernel>(),
+            KernelChoice::F64 => self.static_outcome::<F64Kernel>(),
+        }
+    }
+
     /// The label, with the static part decided by `K` and the motion classification (when
     /// there is no equilibrium) decided exactly.
     pub fn label<K: Kernel>(&self) -> Label {
@@ -213,7 +221,13 @@ impl Scene {
     /// (`plan --simulate`), a REGRIP or ROTATE between two unambiguous configurations executed
     /// in the engine 61 times in 63, and one with an ambiguous end 14 times in 98.
     pub fn stays_unambiguously(&self) -> bool {
-        let statics = self.static_outcome::<ExactKernel>();
+        self.stays_unambiguously_by(KernelChoice::Exact)
+    }
+
+    /// [`Scene::stays_unambiguously`] with the statics decided by `kernel` (the contact modes
+    /// are decided exactly whatever the kernel).
+    pub fn stays_unambiguously_by(&self, kernel: KernelChoice) -> bool {
+        let statics = self.static_outcome_by(kernel);
         let at_rest = vec![InitialMotion::AtRest; self.surfaces().len()];
         statics.equilibrium && self.consistent_motions(&statics.contacts, &at_rest).len() == 1
     }

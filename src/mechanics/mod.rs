@@ -59,6 +59,8 @@ pub use contact::{vertex_phi_range, ContactKind};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
-pub use rest::{edge_rest, gravity_release, EdgeRest, ReleaseFailure};
+pub use rest::{
+    edge_rest, edge_rest_by, gravity_release, gravity_release_by, EdgeRest, ReleaseFailure,
+};
 pub use scene::{Scene, SceneError, Support, Surface};
 pub use statics::{ConeEdge, SlidingModes, SlipDir, StaticOutcome};

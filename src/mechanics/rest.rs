@@ -7,11 +7,10 @@
 //! (an edge of irrational length makes it so), but the weight seen from the part is rational.
 
 use num_rational::BigRational;
-use num_traits::Signed;
 use serde::Serialize;
 
-use crate::algebra::{sign_plus_sqrt, Angle, ExactKernel, Sign};
-use crate::task::{Part, Point};
+use crate::algebra::{sign_plus_sqrt, Angle, KernelChoice, Predicate, Rat, Scalar, Sign};
+use crate::task::Part;
 
 use super::contact::{direction, dot};
 use super::dynamics::MotionCode;
@@ -35,12 +34,13 @@ pub enum EdgeRest {
     Slides,
 }
 
-fn cross(a: &Point, b: &Point) -> BigRational {
-    &a[0] * &b[1] - &a[1] * &b[0]
+fn cross<S: Scalar>(a: &[S; 2], b: &[S; 2]) -> S {
+    a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone()
 }
 
-fn sign(x: &BigRational) -> Sign {
-    Sign::from(x)
+/// An exact point as kernel inputs.
+fn rat_point(p: &[BigRational; 2]) -> [Rat; 2] {
+    p.clone().map(Rat::new)
 }
 
 /// How the part fares lying flush on edge `edge` of a single palm whose contact normal is at
@@ -62,25 +62,61 @@ fn sign(x: &BigRational) -> Sign {
 /// assert_eq!(edge_rest(&task.part, 0, &tilt(20.0), mu), Some(EdgeRest::Slides));
 /// ```
 pub fn edge_rest(part: &Part, edge: usize, phi: &Angle, mu: &BigRational) -> Option<EdgeRest> {
+    edge_rest_by(KernelChoice::Exact, part, edge, phi, mu)
+}
+
+/// [`edge_rest`] with its signs decided by `kernel`.
+pub fn edge_rest_by(
+    kernel: KernelChoice,
+    part: &Part,
+    edge: usize,
+    phi: &Angle,
+    mu: &BigRational,
+) -> Option<EdgeRest> {
     let pair = tan_half_pair(phi, "φ").ok()?;
-    let [cos, sin] = direction(&pair);
-    if !sin.is_positive() {
-        return Some(EdgeRest::NotUnder);
-    }
     let n = part.len();
-    let (a, b) = (part.vertex(edge), part.vertex((edge + 1) % n));
-    let e = [&b[0] - &a[0], &b[1] - &a[1]];
-    let m = [-e[1].clone(), e[0].clone()];
-    let g = [&cos * &e[0] - &sin * &m[0], &cos * &e[1] - &sin * &m[1]];
-    // The weight's line through the centre of mass (the origin) separates the edge's ends.
-    let (sa, sb) = (sign(&cross(&g, a)), sign(&cross(&g, b)));
-    if sa == Sign::Zero || sa != -sb {
-        return Some(EdgeRest::Tips);
+    Some(kernel.decide(&RestPredicate {
+        pair: pair.map(Rat::new),
+        ends: [edge, (edge + 1) % n].map(|j| rat_point(part.vertex(j))),
+        mu: Rat::new(mu.clone()),
+    }))
+}
+
+/// [`edge_rest`]'s signs: the palm's tan-half pair, the edge's ends in the part's frame and μ.
+struct RestPredicate {
+    pair: [Rat; 2],
+    ends: [[Rat; 2]; 2],
+    mu: Rat,
+}
+
+impl Predicate for RestPredicate {
+    type Output = EdgeRest;
+    fn eval<S: Scalar>(&self) -> Option<EdgeRest> {
+        let [cos, sin] = direction(&self.pair.each_ref().map(S::from_rat));
+        if sin.sign()? != Sign::Positive {
+            return Some(EdgeRest::NotUnder);
+        }
+        let [a, b] = self.ends.each_ref().map(|p| p.each_ref().map(S::from_rat));
+        let e = [b[0].clone() - a[0].clone(), b[1].clone() - a[1].clone()];
+        let m = [-e[1].clone(), e[0].clone()];
+        let g = [
+            cos.clone() * e[0].clone() - sin.clone() * m[0].clone(),
+            cos.clone() * e[1].clone() - sin.clone() * m[1].clone(),
+        ];
+        // The weight's line through the centre of mass (the origin) separates the edge's ends.
+        let (sa, sb) = (cross(&g, &a).sign()?, cross(&g, &b).sign()?);
+        if sa == Sign::Zero || sa != -sb {
+            return Some(EdgeRest::Tips);
+        }
+        let abs_cos = match cos.sign()? {
+            Sign::Negative => -cos,
+            _ => cos,
+        };
+        if (abs_cos - S::from_rat(&self.mu) * sin).sign()? != Sign::Negative {
+            return Some(EdgeRest::Slides);
+        }
+        Some(EdgeRest::Rests)
     }
-    if cos.abs() >= mu * &sin {
-        return Some(EdgeRest::Slides);
-    }
-    Some(EdgeRest::Rests)
 }
 
 /// Why a gravity release is refused.
@@ -135,21 +171,41 @@ pub fn gravity_release(
     mu1: &BigRational,
     goal: usize,
 ) -> Result<usize, ReleaseFailure> {
+    gravity_release_by(KernelChoice::Exact, part, theta, phi1, mu1, goal)
+}
+
+/// [`gravity_release`] with its signs decided by `kernel`: the contact, the balance, the rest
+/// on the goal edge, the potential-energy test and the statics of the pivot test. Whether the
+/// released part pivots without slipping is the mechanics' motion classification, which is
+/// exact whatever the kernel.
+pub fn gravity_release_by(
+    kernel: KernelChoice,
+    part: &Part,
+    theta: &Angle,
+    phi1: &Angle,
+    mu1: &BigRational,
+    goal: usize,
+) -> Result<usize, ReleaseFailure> {
     let scene = Scene::one_palm(part.clone(), theta.clone(), phi1.clone(), mu1.clone())?;
     let n = part.len();
-    let contact = scene.static_outcome::<ExactKernel>().contacts[0];
-    let (v, w) = match contact {
+    let statics = scene.static_outcome_by(kernel);
+    let (v, w) = match statics.contacts[0] {
         ContactKind::Vertex(v) if v == goal => (v, (goal + 1) % n),
         ContactKind::Vertex(v) if v == (goal + 1) % n => (v, goal),
         other => return Err(ReleaseFailure::NotOnGoalEdge(other)),
     };
-    // World offsets from the centre of mass.
-    let (pv, pw) = (scene.world_offset(v), scene.world_offset(w));
-    let com_side = sign(&-pv[0].clone());
-    if com_side == Sign::Zero || com_side != sign(&(&pw[0] - &pv[0])) {
+    let [w_part, v_part] = [w, v].map(|j| part.vertex(j));
+    let l2 = (&w_part[0] - &v_part[0]).pow(2) + (&w_part[1] - &v_part[1]).pow(2);
+    let fall = kernel.decide(&FallPredicate {
+        offsets: [v, w].map(|j| rat_point(&scene.world_offset(j))),
+        pair: tan_half_pair(phi1, "φ of palm 1")?.map(Rat::new),
+        l2: Rat::new(l2),
+        d2: Rat::new(dot(w_part, w_part)),
+    });
+    if !fall.past_balance {
         return Err(ReleaseFailure::NotPastBalance { pivot: v });
     }
-    match edge_rest(part, goal, phi1, mu1) {
+    match edge_rest_by(kernel, part, goal, phi1, mu1) {
         Some(EdgeRest::Rests) => {}
         other => {
             return Err(ReleaseFailure::DoesNotRest(
@@ -157,42 +213,89 @@ pub fn gravity_release(
             ))
         }
     }
-    // Heights above the pivot. Now: the centre of mass at −pv_y. Landed, `w` lies on the palm at
-    // distance L = |w − v| from the pivot, along the palm's tangent ±t (the side `w` is on now),
-    // at height ±L·cos φ; tipping over `w` lifts the centre of mass to D = |w| above it.
-    let pair = tan_half_pair(phi1, "φ of palm 1")?;
-    let scale = dot(&pair, &pair);
-    let [cos, sin] = direction(&pair).map(|x| x / &scale);
-    let tangent = [-sin.clone(), cos.clone()];
-    let d = [&pw[0] - &pv[0], &pw[1] - &pv[1]];
-    let side = sign(&dot(&d, &tangent));
-    if side == Sign::Zero {
-        return Err(ReleaseFailure::NotPastBalance { pivot: v });
-    }
-    let side = BigRational::from_integer(side.to_i32().into());
-    let w_part = part.vertex(w);
-    let v_part = part.vertex(v);
-    let l2 = (&w_part[0] - &v_part[0]).pow(2) + (&w_part[1] - &v_part[1]).pow(2);
-    let d2 = dot(w_part, w_part);
-    // Need D > x with x = a + b·√L², a = −pv_y, b = −side·cos φ.
-    let a = -pv[1].clone();
-    let b = -(side * &cos);
-    let below = match sign_plus_sqrt(&a, &b, &l2) {
-        Sign::Negative => true,
-        // D² − x² = (D² − a² − b²L²) − 2ab·√L² must be positive.
-        _ => {
-            let r = &d2 - &a * &a - &b * &b * &l2;
-            let k = -(BigRational::from_integer(2.into()) * &a * &b);
-            sign_plus_sqrt(&r, &k, &l2) == Sign::Positive
-        }
-    };
-    if !below {
-        return Err(ReleaseFailure::RollsPast { far: w });
+    match fall.landing {
+        None => return Err(ReleaseFailure::NotPastBalance { pivot: v }),
+        Some(false) => return Err(ReleaseFailure::RollsPast { far: w }),
+        Some(true) => {}
     }
     // The dynamic test last: it is the dearest.
-    let label = scene.label::<ExactKernel>();
+    let label = scene.label_of(&statics);
     if label != Label::NoEquilibrium(MotionCode::Pivots) {
         return Err(ReleaseFailure::DoesNotPivot(label));
     }
     Ok(v)
+}
+
+/// The gravity release's geometry: the pivot `v` and the goal edge's other end `w` as world
+/// offsets from the centre of mass, palm 1's tan-half pair, `L² = |w − v|²` and `D² = |w|²`
+/// in the part's frame.
+struct FallPredicate {
+    offsets: [[Rat; 2]; 2],
+    pair: [Rat; 2],
+    l2: Rat,
+    d2: Rat,
+}
+
+/// What [`FallPredicate`] decides.
+struct Fall {
+    /// The centre of mass lies strictly beyond the pivot, horizontally, on the side of `w`.
+    past_balance: bool,
+    /// `None` when `w` lies on palm 1's normal through the pivot (the part would not turn
+    /// onto the palm); otherwise whether the energy test keeps the part from rolling on.
+    landing: Option<bool>,
+}
+
+impl Predicate for FallPredicate {
+    type Output = Fall;
+    fn eval<S: Scalar>(&self) -> Option<Fall> {
+        let [pv, pw] = self
+            .offsets
+            .each_ref()
+            .map(|p| p.each_ref().map(S::from_rat));
+        let com_side = (-pv[0].clone()).sign()?;
+        let past_balance =
+            com_side != Sign::Zero && com_side == (pw[0].clone() - pv[0].clone()).sign()?;
+        // Heights above the pivot. Now: the centre of mass at −pv_y. Landed, `w` lies on the
+        // palm at distance L = |w − v| from the pivot, along the palm's tangent ±t (the side
+        // `w` is on now), at height ±L·cos φ; tipping over `w` lifts the centre of mass to
+        // D = |w| above it. With (c, s) = k·(cos φ, sin φ) for k = |pair|² > 0, every test is
+        // multiplied through by a power of k, which no sign can see.
+        let pair = self.pair.each_ref().map(S::from_rat);
+        let k = dot(&pair, &pair);
+        let [c, s] = direction(&pair);
+        let d = [pw[0].clone() - pv[0].clone(), pw[1].clone() - pv[1].clone()];
+        let side = match dot(&d, &[-s, c.clone()]).sign()? {
+            Sign::Zero => {
+                return Some(Fall {
+                    past_balance,
+                    landing: None,
+                })
+            }
+            Sign::Positive => S::from_i64(1),
+            Sign::Negative => S::from_i64(-1),
+        };
+        let (l2, d2) = (S::from_rat(&self.l2), S::from_rat(&self.d2));
+        // Need D > x with x = a + b·√L², a = −pv_y, b = −side·cos φ; times k: a·k − side·c·√L².
+        let a = -pv[1].clone();
+        let below = match sign_plus_sqrt(
+            &(a.clone() * k.clone()),
+            &(-(side.clone() * c.clone())),
+            &l2,
+        )? {
+            Sign::Negative => true,
+            // D² − x² = (D² − a² − b²L²) − 2ab·√L² must be positive; times k².
+            _ => {
+                let kk = k.clone() * k.clone();
+                let r = d2 * kk.clone()
+                    - a.clone() * a.clone() * kk
+                    - c.clone() * c.clone() * l2.clone();
+                let twice = S::from_i64(2) * a * side * c * k;
+                sign_plus_sqrt(&r, &twice, &l2)? == Sign::Positive
+            }
+        };
+        Some(Fall {
+            past_balance,
+            landing: Some(below),
+        })
+    }
 }

@@ -20,7 +20,7 @@ use num_integer::Integer;
 use num_rational::BigRational;
 use serde::Serialize;
 
-use crate::algebra::{Angle, ZPoly};
+use crate::algebra::{Angle, KernelChoice, ZPoly};
 use crate::arrangement::{angle_text, DecompositionError, Location, Slice};
 use crate::task::{Part, Task};
 
@@ -115,9 +115,11 @@ pub fn resting_orientation(part: &Part, edge: usize) -> Angle {
 
 /// The slices the planner works with: one at a rational orientation strictly inside each gap
 /// between consecutive events, and the start and goal orientations when they are rational.
-/// Each slice is decomposed on first use and kept.
+/// Each slice is decomposed on first use and kept, its labels decided by the stack's kernel:
+/// one stack never holds slices of two kernels.
 pub struct SliceStack {
     task: Task,
+    kernel: KernelChoice,
     /// The critical orientations.
     pub events: Vec<ThetaEvent>,
     /// The slice orientations, in order from θ = 0°.
@@ -137,12 +139,13 @@ type PointKey = (usize, [AngleKey; 2]);
 impl SliceStack {
     /// The stack for a task; nothing is decomposed yet.
     pub fn new(task: &Task) -> SliceStack {
-        SliceStack::with_orientations(task, &[])
+        SliceStack::with_orientations(task, &[], KernelChoice::Exact)
     }
 
     /// The stack for a task with slices at `extra` orientations too (those with rational
-    /// tan-halves), such as the orientation a TILT leaves the part in.
-    pub fn with_orientations(task: &Task, extra: &[Angle]) -> SliceStack {
+    /// tan-halves), such as the orientation a TILT leaves the part in, their labels decided by
+    /// `kernel`.
+    pub fn with_orientations(task: &Task, extra: &[Angle], kernel: KernelChoice) -> SliceStack {
         let events = theta_events(&task.part);
         let mut thetas: Vec<Angle> = Vec::new();
         for (i, e) in events.iter().enumerate() {
@@ -165,6 +168,7 @@ impl SliceStack {
         }
         SliceStack {
             task: task.clone(),
+            kernel,
             events,
             thetas,
             index,
@@ -208,7 +212,7 @@ impl SliceStack {
     /// Slice `i`, decomposed on first use.
     pub fn slice(&self, i: usize) -> Result<&Slice, DecompositionError> {
         self.slices[i]
-            .get_or_init(|| Slice::new(&self.task, self.thetas[i].clone()))
+            .get_or_init(|| Slice::with_kernel(&self.task, self.thetas[i].clone(), self.kernel))
             .as_ref()
             .map_err(Clone::clone)
     }
@@ -240,6 +244,11 @@ impl SliceStack {
     /// The task.
     pub fn task(&self) -> &Task {
         &self.task
+    }
+
+    /// The kernel that decides the slices' labels.
+    pub fn kernel(&self) -> KernelChoice {
+        self.kernel
     }
 
     /// The events as text, one per line: the canonical form `twopalm events` prints.

@@ -9,7 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::algebra::Angle;
+use crate::algebra::{Angle, KernelChoice};
 use crate::arrangement::angle_text;
 use crate::mechanics::{ContactKind, StaticLabel};
 use crate::task::{Decimal, Margins, PartFile, PerPalm, Task, TaskError, TaskFile, XY};
@@ -260,6 +260,12 @@ pub struct PlanFile {
     pub task: TaskJson,
     /// How far the part slides down palm 1 in the TILT, mm.
     pub catch_gap_mm: f64,
+    /// The kernel that planned it ([`Plan::kernel`]). Written only when it is not the exact
+    /// kernel, so that exact plan files stay as they were; absent means exact. Either way the
+    /// file's plan passed the exact checker when it was written, and is checked again when it
+    /// is loaded ([`PlanFile::load_checked`]).
+    #[serde(default, skip_serializing_if = "KernelChoice::is_exact")]
+    pub kernel: KernelChoice,
     /// The steps.
     #[serde(deserialize_with = "crate::task::objects")]
     pub steps: Vec<StepJson>,
@@ -428,6 +434,7 @@ impl PlanFile {
                 }),
             },
             catch_gap_mm: plan.catch_gap_mm,
+            kernel: plan.kernel,
             steps,
             frames,
             trajectory,
@@ -670,6 +677,7 @@ impl PlanFile {
         Ok(Plan {
             steps,
             catch_gap_mm: self.catch_gap_mm,
+            kernel: self.kernel,
             stats: super::plan::SearchStats::default(),
         })
     }

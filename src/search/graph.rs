@@ -12,6 +12,7 @@
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
+use crate::algebra::KernelChoice;
 use crate::arrangement::{DecompositionError, Slice};
 use crate::mechanics::StaticLabel;
 use crate::task::Task;
@@ -82,7 +83,13 @@ impl RegionGraph {
     /// Builds the graph: every slice of the stack, its equilibrium regions, and the REGRIP and
     /// ROTATE edges between them.
     pub fn build(task: &Task) -> Result<RegionGraph, GraphError> {
-        let stack = SliceStack::new(task);
+        RegionGraph::build_with(task, KernelChoice::Exact)
+    }
+
+    /// [`RegionGraph::build`], with every label (the slices' cells and the motions' pieces)
+    /// decided by `kernel`.
+    pub fn build_with(task: &Task, kernel: KernelChoice) -> Result<RegionGraph, GraphError> {
+        let stack = SliceStack::with_orientations(task, &[], kernel);
         let mut graph = DiGraph::new();
         let mut nodes = Vec::new();
         for i in 0..stack.len() {
@@ -112,7 +119,7 @@ impl RegionGraph {
         };
         // One cache for every motion of the graph: the walks of one strip's cells share
         // their lines, and many walks pass the same pieces.
-        let cache = MotionCache::new(task);
+        let cache = MotionCache::with_kernel(task, kernel);
         for i in 0..g.stack.len() {
             let edges = g
                 .regrip_edges(&cache, i)?

@@ -25,8 +25,8 @@ pub use file::{
 };
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
-    certify, certify_with, check, limit, walk, walk_with, Certificate, Certifier, Config, Motion,
-    MotionCache, MotionKind, Piece, Rejection, Walk,
+    certify, certify_by, certify_with, check, limit, walk, walk_with, Certificate, Certifier,
+    Config, Motion, MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
     check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,

@@ -6,7 +6,8 @@
 //! palm translating on an arc about the other contact). Restricted to the motion, every boundary
 //! polynomial of every vertex pair is a univariate polynomial in the moving tan-half, so the
 //! motion is certified exactly: isolate all their roots on the arc (the *cuts*), and decide the
-//! static label at a rational point of each piece between cuts. Between cuts nothing can change;
+//! static label at a rational point of each piece between cuts (by the [`MotionCache`]'s kernel:
+//! exact unless a caller asks for f64, and always exact in [`check`]). Between cuts nothing can change;
 //! at a cut the equilibrium condition, being closed, holds when it holds on both sides (a flush
 //! edge adds generators, which only helps).
 //!
@@ -21,7 +22,7 @@ use std::rc::Rc;
 use num_bigint::BigInt;
 use serde::Serialize;
 
-use crate::algebra::{Angle, ExactKernel, ZPoly};
+use crate::algebra::{Angle, KernelChoice, ZPoly};
 use crate::mechanics::{Boundary, BoundaryKind, ContactKind, Scene, StaticLabel};
 use crate::task::Task;
 
@@ -235,8 +236,13 @@ impl Motion {
 /// or a ROTATE and then walks on along the same line, and the cells of one strip of a slice
 /// share their φ₁. The answers are the ones a fresh computation gives, so sharing them
 /// changes no certificate.
+///
+/// The static outcomes are decided by the cache's kernel, and so are the labels of every
+/// certificate made through it (the roots are exact whatever the kernel): a cache holds one
+/// kernel's answers only. [`check`] makes its own exact cache.
 pub struct MotionCache<'a> {
     task: &'a Task,
+    kernel: KernelChoice,
     outcomes: RefCell<HashMap<ConfigKey, Outcome>>,
     roots: RefCell<HashMap<LineKey, Rc<[Angle]>>>,
     /// The roots on the circle of one restricted polynomial (with its formal degree), for the
@@ -272,18 +278,30 @@ pub(crate) fn angle_key(a: &Angle) -> Option<AngleKey> {
 }
 
 impl<'a> MotionCache<'a> {
-    /// An empty cache for the motions of `task`.
+    /// An empty cache for the motions of `task`, deciding exactly.
     pub fn new(task: &'a Task) -> MotionCache<'a> {
+        MotionCache::with_kernel(task, KernelChoice::Exact)
+    }
+
+    /// An empty cache for the motions of `task`, its static outcomes decided by `kernel`.
+    pub fn with_kernel(task: &'a Task, kernel: KernelChoice) -> MotionCache<'a> {
         MotionCache {
             task,
+            kernel,
             outcomes: RefCell::default(),
             roots: RefCell::default(),
             poly_roots: RefCell::default(),
         }
     }
 
-    /// The static label and the contacts at a configuration, decided exactly once per
-    /// configuration (configurations with an irrational angle are decided every time).
+    /// The kernel that decides the cache's static outcomes.
+    pub fn kernel(&self) -> KernelChoice {
+        self.kernel
+    }
+
+    /// The static label and the contacts at a configuration, decided by the cache's kernel
+    /// once per configuration (configurations with an irrational angle are decided every
+    /// time).
     pub fn outcome(&self, c: &Config) -> Result<(StaticLabel, Vec<ContactKind>), Rejection> {
         self.outcome_in(None, c)
     }
@@ -311,7 +329,7 @@ impl<'a> MotionCache<'a> {
             ),
         }
         .map_err(|e| Rejection::Malformed(e.to_string()))?;
-        let out = scene.static_outcome::<ExactKernel>();
+        let out = scene.static_outcome_by(self.kernel);
         let out = (out.label(), out.contacts);
         if let Some(k) = key {
             self.outcomes.borrow_mut().insert(k, out.clone());
@@ -708,7 +726,12 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
 
 /// Builds the certificate of a motion, or says where it fails.
 pub fn certify(task: &Task, m: &Motion) -> Result<Certificate, Rejection> {
-    let cache = MotionCache::new(task);
+    certify_by(task, m, KernelChoice::Exact)
+}
+
+/// [`certify`], with the pieces' labels decided by `kernel` (its cuts are exact either way).
+pub fn certify_by(task: &Task, m: &Motion, kernel: KernelChoice) -> Result<Certificate, Rejection> {
+    let cache = MotionCache::with_kernel(task, kernel);
     certify_in(&Ctx::new(&cache, &m.start)?, m)
 }
 

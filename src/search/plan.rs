@@ -22,6 +22,19 @@
 //!
 //! Every step is replayed from its exact data by [`check_plan`], which shares nothing with the
 //! search but the motion checker [`check`](super::check).
+//!
+//! # The numeric twin
+//!
+//! [`PlanOptions::kernel`] chooses what decides the search's predicates: the exact kernel (the
+//! default), or plain f64 ([`KernelChoice::F64`]), the numeric planner the exact one is
+//! measured against. With f64, every sign the search reads is f64's: the slices' cell labels,
+//! the static outcome at every configuration and at every certificate's piece samples, the
+//! catch, the rest and release tests. What stays exact is what is not a sign of a predicate:
+//! the θ events, the slices' events and curve order, the roots that cut every motion into
+//! pieces, and the contact-mode dynamics (the gravity release's pivot test, and
+//! [`PlanOptions::unambiguous`]'s contact modes). A plan found with f64 carries certificates
+//! whose labels are f64's, so it is a certified plan only once [`check_plan`], which is exact
+//! whatever the planner used, accepts it.
 
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};
@@ -31,9 +44,10 @@ use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
-use crate::algebra::Angle;
+use crate::algebra::{Angle, KernelChoice};
 use crate::mechanics::{
-    edge_rest, gravity_release, ContactKind, EdgeRest, ReleaseFailure, Scene, SlipDir, StaticLabel,
+    edge_rest, edge_rest_by, gravity_release, gravity_release_by, ContactKind, EdgeRest,
+    ReleaseFailure, Scene, SlipDir, StaticLabel,
 };
 use crate::task::Task;
 
@@ -85,6 +99,10 @@ pub struct PlanOptions {
     /// remaining turn as the guess of what is still to do. Off by default (see
     /// `benches/plan.rs` for its effect on the paper's tasks).
     pub frictionless_preplan: bool,
+    /// What decides the search's predicates (see the module's "numeric twin"): exact by
+    /// default; [`KernelChoice::F64`] plans as a plain-f64 numeric planner would, and its plan
+    /// must then pass [`check_plan`] to be certified.
+    pub kernel: KernelChoice,
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -213,6 +231,7 @@ impl Default for PlanOptions {
             time_budget_s: DEFAULT_TIME_BUDGET_S,
             memory_budget_mb: DEFAULT_MEMORY_BUDGET_MB,
             frictionless_preplan: false,
+            kernel: KernelChoice::Exact,
         }
     }
 }
@@ -356,6 +375,8 @@ pub struct Plan {
     pub steps: Vec<Step>,
     /// How far the part slides down palm 1 in the TILT, mm.
     pub catch_gap_mm: f64,
+    /// The kernel that decided the planner's predicates ([`PlanOptions::kernel`]).
+    pub kernel: KernelChoice,
     /// What the search explored.
     pub stats: SearchStats,
 }
@@ -504,12 +525,18 @@ pub(crate) fn pessimistic(task: &Task) -> Task {
 /// Whether a configuration keeps its static label and its contacts for `margin_deg` degrees
 /// either way along each of θ, φ₁ and φ₂: each of the six short motions is certified exactly
 /// and all its pieces must match. Configurations in line contact are exempt (any turn ends the
-/// flush contact; the edge's two vertex pairs are what is checked after it).
-pub fn keeps_margin(task: &Task, c: &Config, margin_deg: f64) -> Result<bool, Rejection> {
+/// flush contact; the edge's two vertex pairs are what is checked after it). Labels are
+/// decided by `kernel`.
+pub fn keeps_margin(
+    task: &Task,
+    c: &Config,
+    margin_deg: f64,
+    kernel: KernelChoice,
+) -> Result<bool, Rejection> {
     if margin_deg <= 0.0 {
         return Ok(true);
     }
-    let (label, cs) = contacts(task, c)?;
+    let (label, cs) = MotionCache::with_kernel(task, kernel).outcome(c)?;
     if cs.iter().any(|k| matches!(k, ContactKind::Edge(_))) {
         return Ok(true);
     }
@@ -528,7 +555,7 @@ pub fn keeps_margin(task: &Task, c: &Config, margin_deg: f64) -> Result<bool, Re
             };
             let from = m.from().to_degrees();
             m.to = Angle::dyadic_near_degrees(from + sign * margin_deg, ANGLE_TOLERANCE_DEG);
-            let cert = match super::motion::certify(task, &m) {
+            let cert = match super::motion::certify_by(task, &m, kernel) {
                 Ok(cert) => cert,
                 Err(e) if e.is_refusal() => return Ok(false),
                 Err(e) => return Err(e),
@@ -800,11 +827,17 @@ fn samples_of(
 
 /// Where the TILT leaves the part, `(θ, φ₁)`, after checking that the part rests on the start
 /// edge and that tilting palm 1 slides it (with the friction factor's higher μ₁).
-fn tilt_start(task: &Task) -> Result<(Angle, Angle), PlanError> {
+fn tilt_start(task: &Task, kernel: KernelChoice) -> Result<(Angle, Angle), PlanError> {
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let task = &pessimistic(task);
     let part = &task.part;
-    match edge_rest(part, task.start_edge, &horizontal(), &task.friction[0]) {
+    match edge_rest_by(
+        kernel,
+        part,
+        task.start_edge,
+        &horizontal(),
+        &task.friction[0],
+    ) {
         Some(EdgeRest::Rests) => {}
         other => {
             return Err(PlanError::StartUnstable(
@@ -813,7 +846,7 @@ fn tilt_start(task: &Task) -> Result<(Angle, Angle), PlanError> {
         }
     }
     let (theta_c, phi1_t) = tilted(task, &mu1_high)?;
-    match edge_rest(part, task.start_edge, &phi1_t, &mu1_high) {
+    match edge_rest_by(kernel, part, task.start_edge, &phi1_t, &mu1_high) {
         Some(EdgeRest::Slides) => {}
         other => {
             return Err(PlanError::TiltDoesNotSlide(
@@ -837,7 +870,7 @@ fn planner_stack(task: &Task, theta_c: &Angle, options: &PlanOptions) -> SliceSt
             }),
         );
     }
-    SliceStack::with_orientations(task, &extra)
+    SliceStack::with_orientations(task, &extra, options.kernel)
 }
 
 /// The state after the TILT when palm 2, waiting at `catch`, catches the part: palm 1 flush
@@ -874,10 +907,13 @@ pub fn planner_start(
     task: &Task,
     options: &PlanOptions,
 ) -> Result<(Vec<(Config, State)>, SliceStack), PlanError> {
-    let (theta_c, phi1_t) = tilt_start(task)?;
+    let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
     let task = &pessimistic(task);
     let stack = planner_stack(task, &theta_c, options);
-    let (memo, kin) = (MotionCache::new(task), Kinematics::new(task));
+    let (memo, kin) = (
+        MotionCache::with_kernel(task, options.kernel),
+        Kinematics::new(task),
+    );
     let mut catches = Vec::new();
     for phi2 in catch_angles(&phi1_t) {
         let catch = Config {
@@ -918,7 +954,7 @@ pub fn plan_judged(
 ) -> Result<Plan, PlanError> {
     let _span = tracing::info_span!("plan", task = %task.name).entered();
     let started = std::time::Instant::now();
-    let (theta_c, phi1_t) = tilt_start(task)?;
+    let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
     let task = &pessimistic(task);
     let part = &task.part;
     let stack = planner_stack(task, &theta_c, options);
@@ -932,8 +968,8 @@ pub fn plan_judged(
     let mut seen: HashSet<String> = HashSet::new();
     // The search's configurations, and the lines its motions run along, recur: every exact
     // answer about them is found once.
-    let memo = MotionCache::new(task);
-    let landing = landing_angles(task);
+    let memo = MotionCache::with_kernel(task, options.kernel);
+    let landing = landing_angles(task, options.kernel);
     let margin = f(&task.margins.boundary_deg);
     // Best first: primitives so far plus a guess of those still needed , ties
     // in order of discovery.
@@ -1038,7 +1074,7 @@ pub fn plan_judged(
             let c = &nodes[at].config;
             let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
                 .map_err(|e| Rejection::Malformed(e.to_string()))?;
-            if !scene.stays_unambiguously() {
+            if !scene.stays_unambiguously_by(options.kernel) {
                 stats.ambiguous += 1;
                 seen.remove(&nodes[at].key);
                 continue;
@@ -1070,6 +1106,7 @@ pub fn plan_judged(
                 return Ok(Plan {
                     steps: chain.into_iter().rev().flatten().collect(),
                     catch_gap_mm: options.catch_gap_mm,
+                    kernel: options.kernel,
                     stats,
                 });
             }
@@ -1127,7 +1164,7 @@ pub fn plan_judged(
                 key_of(&stack, &memo, &end)?,
                 kin.placement(&state)
             );
-            if seen.contains(&key) || !keeps_margin(task, &end, margin)? {
+            if seen.contains(&key) || !keeps_margin(task, &end, margin, options.kernel)? {
                 continue;
             }
             seen.insert(key.clone());
@@ -1200,12 +1237,13 @@ fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, 
 }
 
 /// Palm-1 angles at which the part would rest on its goal edge, most robust first: the middle
-/// of the band of whole degrees where it rests (each decided exactly), and its quartiles.
-pub fn landing_angles(task: &Task) -> Vec<Angle> {
+/// of the band of whole degrees where it rests (each decided by `kernel`), and its quartiles.
+pub fn landing_angles(task: &Task, kernel: KernelChoice) -> Vec<Angle> {
     let band: Vec<Angle> = (-60..=60)
         .map(|k| Angle::dyadic_near_degrees(90.0 + f64::from(k), ANGLE_TOLERANCE_DEG))
         .filter(|phi| {
-            edge_rest(&task.part, task.goal_edge, phi, &task.friction[0]) == Some(EdgeRest::Rests)
+            let rest = edge_rest_by(kernel, &task.part, task.goal_edge, phi, &task.friction[0]);
+            rest == Some(EdgeRest::Rests)
         })
         .collect();
     let n = band.len();
@@ -1422,17 +1460,19 @@ fn successors(
     Ok(out)
 }
 
-/// The closing steps from a configuration, when a release works there.
+/// The closing steps from a configuration, when a release works there, decided by the
+/// cache's kernel.
 fn release(task: &Task, memo: &MotionCache, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
     let (_, cs) = memo.outcome(c)?;
     let goal = task.goal_edge;
+    let (part, mu1, kernel) = (&task.part, &task.friction[0], memo.kernel());
     let mode = if cs.first() == Some(&ContactKind::Edge(goal)) {
-        match edge_rest(&task.part, goal, &c.phi[0], &task.friction[0]) {
+        match edge_rest_by(kernel, part, goal, &c.phi[0], mu1) {
             Some(EdgeRest::Rests) => ReleaseMode::Careful,
             _ => return Ok(None),
         }
     } else {
-        match gravity_release(&task.part, &c.theta, &c.phi[0], &task.friction[0], goal) {
+        match gravity_release_by(kernel, part, &c.theta, &c.phi[0], mu1, goal) {
             Ok(pivot) => ReleaseMode::Gravity { pivot },
             Err(ReleaseFailure::Scene(e)) => return Err(Rejection::Malformed(e.to_string()).into()),
             Err(_) => return Ok(None),
@@ -1537,7 +1577,8 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                     ));
                 }
                 check(task, motion, certificate).map_err(|e| fail(e.to_string()))?;
-                if !keeps_margin(task, &motion.end(), margin).map_err(|e| fail(e.to_string()))? {
+                let keeps = keeps_margin(task, &motion.end(), margin, KernelChoice::Exact);
+                if !keeps.map_err(|e| fail(e.to_string()))? {
                     return Err(fail(format!(
                         "the end is closer than {margin}° to a label boundary"
                     )));
