@@ -137,3 +137,45 @@ fn margins_from_the_command_line_are_validated() {
     let err = common::twopalm_fails(&["plan", "--margin-deg", "abc"], 1);
     assert!(err.contains("--margin-deg"), "{err}");
 }
+
+#[test]
+fn plan_with_the_f64_kernel_answers_no_plan_and_writes_nothing() {
+    // The numeric twin on the Figure 3 task: plain f64 does not see palm 1 lying flush after
+    // the TILT, so it finds no catch (tests/numeric_twin.rs), and says so with exit 3.
+    let dir = scratch("f64");
+    let out = run(
+        &[
+            "plan",
+            "--kernel",
+            "f64",
+            "--simulate",
+            "none",
+            "-o",
+            "p.json",
+        ],
+        &dir,
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("no palm 2 angle catches the part"),
+        "{stderr}"
+    );
+    assert!(!dir.join("p.json").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_kernel_option_is_documented_and_checked() {
+    let err = common::twopalm_fails(&["plan", "--kernel", "f32"], 2);
+    assert!(err.contains("invalid value 'f32' for '--kernel"), "{err}");
+    assert!(err.contains("[possible values: exact, f64]"), "{err}");
+    let help = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+        .args(["plan", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(help.contains("--kernel <KERNEL>"), "{help}");
+    assert!(help.contains("the numeric twin"), "{help}");
+    assert!(help.contains("4 with --kernel f64"), "{help}");
+}

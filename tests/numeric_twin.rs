@@ -8,7 +8,7 @@ use twopalm::algebra::{Angle, ExactKernel, F64Kernel, KernelChoice};
 use twopalm::arrangement::Slice;
 use twopalm::mechanics::{edge_rest, edge_rest_by, ContactKind, EdgeRest, Scene};
 use twopalm::search::{
-    certify, certify_by, check, plan, planner_start, MotionCache, PlanError, PlanOptions,
+    certify, certify_by, check, plan, planner_start, MotionCache, PlanError, PlanFile, PlanOptions,
     Rejection, SliceStack, Step,
 };
 use twopalm::task::Task;
@@ -142,4 +142,27 @@ fn edge_rest_by_f64_misjudges_the_friction_limit() {
     }
     println!("plain f64 misjudges {wrong} of 77 limit tilts");
     assert!(wrong > 0);
+}
+
+/// A plan file says which kernel planned it when that is not the exact kernel, and reads it
+/// back; an exact plan's file has no such field, so exact plan files are as they were.
+#[test]
+fn the_plan_file_records_a_non_exact_kernel() {
+    let task = load("figure3");
+    let mut p = plan(&task, &PlanOptions::default()).unwrap();
+    let exact = PlanFile::new(&task, &p).unwrap().to_json();
+    assert!(!exact.contains("\"kernel\""));
+    p.kernel = KernelChoice::F64;
+    let file = PlanFile::new(&task, &p).unwrap();
+    let text = file.to_json();
+    assert!(text.contains("\"kernel\": \"f64\""), "{}", &text[..400]);
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../schemas/plan.schema.json")).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert!(jsonschema::validator_for(&schema).unwrap().is_valid(&json));
+    let back = PlanFile::from_json(&text).unwrap();
+    assert_eq!(back.kernel, KernelChoice::F64);
+    // Its steps are the exact plan's, so the exact re-check accepts it.
+    let (_, again) = back.check().unwrap();
+    assert_eq!(again.kernel, KernelChoice::F64);
 }
