@@ -1,11 +1,13 @@
 //! Benchmark of the certified slice decomposition of the paper's Figure 20 case: the 83 × 18
 //! block at θ = 20° with μ₁ = 0.25, μ₂ = 0.70. Target (issue "Certified slice
-//! decomposition"): median below 2 ms with the exact filtered kernel.
+//! decomposition"): median below 2 ms with the exact filtered kernel. The same slice with its
+//! cells labelled by the plain f64 kernel (the numeric twin, id `…/f64`) shows what the exact
+//! labels cost: the events and sections are exact either way.
 //!
 //! Run with `cargo bench --bench arrangement`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use twopalm::algebra::{filter_stats, reset_filter_stats, Angle};
+use twopalm::algebra::{filter_stats, reset_filter_stats, Angle, KernelChoice};
 use twopalm::arrangement::Slice;
 use twopalm::task::Task;
 
@@ -25,6 +27,9 @@ fn decomposition(c: &mut Criterion) {
     );
     c.bench_function("decompose/figure 20 slice (block, θ = 20°)", |b| {
         b.iter(|| Slice::new(&task, theta.clone()).unwrap())
+    });
+    c.bench_function("decompose/figure 20 slice (block, θ = 20°)/f64", |b| {
+        b.iter(|| Slice::with_kernel(&task, theta.clone(), KernelChoice::F64).unwrap())
     });
 }
 

@@ -7,11 +7,17 @@
 //! pre-planner ranking the search (`PlanOptions::frictionless_preplan`), which is also timed.
 //! Targets (issue "The two-palm planner"): Figure 3 under 200 ms, Figure 4 under 500 ms.
 //!
+//! The numeric twin (`PlanOptions::kernel` = f64, ids `…/f64`) runs the same planner with
+//! every predicate in plain f64. On both paper tasks it answers "no plan" at the TILT's catch
+//! (f64 does not see palm 1 lying flush), so its time is the time to that answer, not to a
+//! plan; the bench says which answer it timed.
+//!
 //! Run with `cargo bench --bench plan`.
 
 use std::time::Instant;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use twopalm::algebra::KernelChoice;
 use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;
 
@@ -59,6 +65,18 @@ fn planning(c: &mut Criterion) {
             &format!("plan/{} (frictionless pre-planner)", task.name),
             |b| b.iter(|| plan(&task, &preplanned).unwrap()),
         );
+        let twin = PlanOptions {
+            kernel: KernelChoice::F64,
+            ..weighted.clone()
+        };
+        let answer = match plan(&task, &twin) {
+            Ok(p) => format!("a plan of {} steps", p.steps.len()),
+            Err(e) => e.to_string(),
+        };
+        println!("{} (weighted, f64 kernel): {answer}", task.name);
+        c.bench_function(&format!("plan/{}/f64", task.name), |b| {
+            b.iter(|| plan(&task, &twin))
+        });
     }
 }
 

@@ -1,6 +1,7 @@
 //! `twopalm compare`: on a small task the exact rows show no checker failure and no wrong
-//! label, the grid baseline's plan that crosses a label boundary is caught by the exact
-//! checker (and a plan that does not is passed), and bad input gets a clear error.
+//! label, the f64 twin's answer is reported, the grid baseline's plan that crosses a label
+//! boundary is caught by the exact checker (and a plan that does not is passed), and bad
+//! input gets a clear error.
 
 mod common;
 
@@ -55,6 +56,18 @@ fn exact_rows_are_right_and_the_grid_plan_is_caught() {
         assert_eq!(wrong, Some(0), "{labels}");
     }
     assert_eq!(labels["flush"]["wrong"], 0, "{labels}");
+    // The numeric twin plans too, with every predicate in f64: after the TILT palm 1 lies
+    // flush on the start edge, a tie f64 does not see, so it finds no catch.
+    let twin = method(&report, "f64");
+    assert_eq!(twin["found"], false, "{twin}");
+    assert!(twin["plan_millis"].as_f64().is_some(), "{twin}");
+    assert!(
+        twin["no_plan"]
+            .as_str()
+            .unwrap()
+            .contains("no palm 2 angle catches the part"),
+        "{twin}"
+    );
     // The 16 × 16 grid trusts a REGRIP whose ends f64 labels as held; in between the part
     // falls, and the checker names the motion and the label it crosses into.
     let grid = method(&report, "grid 16");
@@ -92,6 +105,7 @@ fn the_tables_name_every_method_and_the_failure() {
         out.contains("| grid 16 | 1 | 1 | 0 | 1 (1 leaves_equilibrium) |"),
         "{out}"
     );
+    assert!(out.contains("| f64 | 1 | 0 | 0 | 0 |"), "{out}");
 }
 
 #[test]

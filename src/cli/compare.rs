@@ -1,4 +1,4 @@
-//! `twopalm compare`: the exact planner against the f64 kernel and the grid baseline.
+//! `twopalm compare`: the exact planner against its f64 twin and the grid baseline.
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -196,11 +196,7 @@ fn table(reports: &[TaskReport], summary: &[MethodSummary], offsets: &[f64]) -> 
         } else {
             format!("{failed} ({})", classes.join(", "))
         };
-        let plans = if m.method == "f64" {
-            ("–".to_string(), "–".to_string(), "–".to_string())
-        } else {
-            (m.found.to_string(), m.passed.to_string(), failed)
-        };
+        let plans = (m.found.to_string(), m.passed.to_string(), failed);
         let near = near_cells(&m.labels.near);
         let _ = writeln!(
             s,

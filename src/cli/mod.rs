@@ -279,7 +279,8 @@ enum Command {
         out: Option<PathBuf>,
     },
     /// Compare the exact planner with numeric ones on the same tasks: the exact planner and
-    /// kernel; the same predicates in plain f64 (labels only); and a grid-sampling baseline at
+    /// kernel; its numeric twin, the same planner with every predicate in plain f64 (as
+    /// `plan --kernel f64`); and a grid-sampling baseline at
     /// each --grid N, which labels N×N palm angles (φ₁, φ₂) on each of the planner's slices in
     /// f64 and plans on the grid graph (neighbours joined when f64 allows both ends), from the
     /// exact planner's catches, with its release moves and slides.

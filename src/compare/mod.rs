@@ -1,7 +1,9 @@
 //! The exact planner against numeric ones (`twopalm compare`, issue 10): on the same task,
 //!
 //! - **exact**: the certified planner ([`plan`]) and the exact kernel's labels;
-//! - **f64**: the same predicates decided by the plain f64 kernel ([`F64Kernel`]), labels only;
+//! - **f64**: the numeric twin: the same planner with every predicate decided by the plain f64
+//!   kernel ([`F64Kernel`], [`PlanOptions::kernel`]), its plan judged by [`check_plan`], and
+//!   that kernel's labels;
 //! - **grid N**: the grid-sampling baseline ([`grid_plan`]), which labels N×N palm angles per
 //!   slice in f64 and plans on the grid graph.
 //!
@@ -21,7 +23,7 @@ use num_rational::BigRational;
 use num_traits::{One, Zero};
 use serde::Serialize;
 
-use crate::algebra::{ExactKernel, F64Kernel};
+use crate::algebra::{ExactKernel, F64Kernel, KernelChoice};
 use crate::arrangement::Slice;
 use crate::mechanics::StaticLabel;
 use crate::search::{check_plan, plan, planner_start, PlanOptions, SliceStack};
@@ -139,9 +141,9 @@ pub enum Verdict {
 pub struct MethodReport {
     /// `exact`, `f64` or `grid N`.
     pub method: String,
-    /// The planner's wall time, ms (`None` for the f64 labels, which plan nothing).
+    /// The planner's wall time, ms.
     pub plan_millis: Option<f64>,
-    /// Whether a plan was found (`None` for the f64 labels).
+    /// Whether a plan was found.
     pub found: Option<bool>,
     /// The number of steps of the plan found.
     pub steps: Option<usize>,
@@ -264,30 +266,32 @@ pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&st
     };
     let mut methods = Vec::new();
 
-    progress("exact");
-    let started = Instant::now();
-    let planned = plan(task, &options.plan);
-    let plan_millis = started.elapsed().as_secs_f64() * 1e3;
-    let labels = count(&all, offsets, |k, p| label_with(k, p, true));
-    let judged = planned.map(|p| {
-        let verdict = match check_plan(task, &p) {
-            Ok(()) => Verdict::Passes,
-            Err(e) => Verdict::Fails(GridFailure::from(e)),
+    // The exact planner, then its numeric twin: the same planner and options, every
+    // predicate in f64. Both plans are judged by the exact checker.
+    for kernel in [KernelChoice::Exact, KernelChoice::F64] {
+        progress(kernel.name());
+        let twin = PlanOptions {
+            kernel,
+            ..options.plan.clone()
         };
-        (p.steps.len(), verdict)
-    });
-    methods.push(planner_report("exact".into(), plan_millis, judged, labels));
-
-    progress("f64 labels");
-    methods.push(MethodReport {
-        method: "f64".into(),
-        plan_millis: None,
-        found: None,
-        steps: None,
-        no_plan: None,
-        checker: None,
-        labels: count(&all, offsets, |k, p| label_with(k, p, false)),
-    });
+        let started = Instant::now();
+        let planned = plan(task, &twin);
+        let plan_millis = started.elapsed().as_secs_f64() * 1e3;
+        let labels = count(&all, offsets, |k, p| label_with(k, p, kernel.is_exact()));
+        let judged = planned.map(|p| {
+            let verdict = match check_plan(task, &p) {
+                Ok(()) => Verdict::Passes,
+                Err(e) => Verdict::Fails(GridFailure::from(e)),
+            };
+            (p.steps.len(), verdict)
+        });
+        methods.push(planner_report(
+            kernel.name().into(),
+            plan_millis,
+            judged,
+            labels,
+        ));
+    }
 
     for &n in &options.grids {
         progress(&format!("grid {n}"));
