@@ -20,8 +20,9 @@
 //!
 //! The static label ([`StaticLabel`]: equilibrium with its sliding modes, or none) is certified
 //! constant on every cell (decided by the exact kernel; the f64 kernel's label is only what
-//! plain f64 computes at the cell's sample). The motion letter of a no-equilibrium region ([`Slice::region_letter`])
-//! is the one at its sample point: its own boundaries are not in the decomposition.
+//! plain f64 computes at the cell's sample). The motion letter of a no-equilibrium region
+//! ([`Slice::region_letter`]) is the one at its sample point: its own boundaries are not in the
+//! decomposition.
 
 mod curves;
 mod query;

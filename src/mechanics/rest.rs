@@ -5,6 +5,8 @@
 //! Both are exact, and both work in the part's own frame, so they need no orientation θ: the
 //! part lying on edge `k` of a palm at angle φ sits at an orientation that is often irrational
 //! (an edge of irrational length makes it so), but the weight seen from the part is rational.
+//! Their signs are kernel predicates, so the numeric twin can decide them in plain f64
+//! ([`edge_rest_by`], [`gravity_release_by`]).
 
 use num_rational::BigRational;
 use serde::Serialize;
@@ -153,7 +155,7 @@ pub enum ReleaseFailure {
 /// `mu1`) alone under the part, the part pivots on palm 1's contact vertex onto edge `goal` and
 /// stays there. Returns the pivot vertex.
 ///
-/// The tests, all exact:
+/// The tests, all exact ([`gravity_release_by`] decides all but the pivot's motion by its kernel):
 /// - palm 1 touches one end `v` of the goal edge, and the centre of mass lies strictly beyond
 ///   `v` horizontally on the side of the edge's other end `w`, so gravity turns `w` down;
 /// - released, the part starts to pivot about `v` without slipping (the mechanics' motion
@@ -275,7 +277,8 @@ impl Predicate for FallPredicate {
             Sign::Negative => S::from_i64(-1),
         };
         let (l2, d2) = (S::from_rat(&self.l2), S::from_rat(&self.d2));
-        // Need D > x with x = a + b·√L², a = −pv_y, b = −side·cos φ; times k: a·k − side·c·√L².
+        // Need D > x with x = a + b·√L², a = −pv_y, b = −side·cos φ;
+        // times k: a·k − side·c·√L².
         let a = -pv[1].clone();
         let below = match sign_plus_sqrt(
             &(a.clone() * k.clone()),

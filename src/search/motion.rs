@@ -7,9 +7,9 @@
 //! polynomial of every vertex pair is a univariate polynomial in the moving tan-half, so the
 //! motion is certified exactly: isolate all their roots on the arc (the *cuts*), and decide the
 //! static label at a rational point of each piece between cuts (by the [`MotionCache`]'s kernel:
-//! exact unless a caller asks for f64, and always exact in [`check`]). Between cuts nothing can change;
-//! at a cut the equilibrium condition, being closed, holds when it holds on both sides (a flush
-//! edge adds generators, which only helps).
+//! exact unless a caller asks for f64, and always exact in [`check`]). Between cuts nothing can
+//! change; at a cut the equilibrium condition, being closed, holds when it holds on both sides
+//! (a flush edge adds generators, which only helps).
 //!
 //! [`certify`] builds the certificate; [`check`] replays a motion from its exact data alone and
 //! says whether a certificate is valid, or the first failing piece and why.
