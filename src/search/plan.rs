@@ -901,8 +901,8 @@ fn caught(
 /// baseline of `compare`): the TILT's catches the planner accepts, in the order it tries
 /// them (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2
 /// at each waiting angle that catches the part), each with the replayed state after the TILT,
-/// and the planner's slice stack (nothing decomposed yet). Fails as [`plan`] does when the
-/// start does not rest or the TILT does not slide the part.
+/// and the planner's slice stack (nothing decomposed yet), all decided by `options.kernel`.
+/// Fails as [`plan`] does when the start does not rest or the TILT does not slide the part.
 pub fn planner_start(
     task: &Task,
     options: &PlanOptions,
@@ -928,7 +928,8 @@ pub fn planner_start(
 }
 
 /// The planner's closing steps from a configuration (RELEASE, and TILT BACK), when a careful
-/// or gravity release works there, decided exactly as [`plan`] decides them.
+/// or gravity release works there, decided exactly, as [`plan`] decides them with the exact
+/// kernel.
 pub fn closing_steps(task: &Task, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
     let task = &pessimistic(task);
     release(task, &MotionCache::new(task), c)
