@@ -179,3 +179,37 @@ fn the_kernel_option_is_documented_and_checked() {
     assert!(help.contains("the numeric twin"), "{help}");
     assert!(help.contains("4 with --kernel f64"), "{help}");
 }
+
+#[test]
+fn an_f64_plan_the_exact_checker_refuses_exits_4_and_writes_nothing() {
+    // The kite of tests/numeric_twin.rs: the twin plans it, and the exact checker refuses the
+    // certificate of its step 6.
+    let dir = scratch("f64-refused");
+    let task = common::plan_file(
+        &dir,
+        "kite.json",
+        r#"{"name": "kite", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#,
+    );
+    let out = run(
+        &[
+            "plan",
+            &task,
+            "--kernel",
+            "f64",
+            "--simulate",
+            "none",
+            "-o",
+            "p.json",
+        ],
+        &dir,
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{stderr}");
+    assert!(
+        stderr.contains("the f64 kernel's plan (11 steps) fails the exact checker, so it is not written: step 6 (ROTATE)"),
+        "{stderr}"
+    );
+    assert!(!dir.join("p.json").exists());
+    assert!(!dir.join("kite.filmstrip.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

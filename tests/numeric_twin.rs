@@ -8,8 +8,8 @@ use twopalm::algebra::{Angle, ExactKernel, F64Kernel, KernelChoice};
 use twopalm::arrangement::Slice;
 use twopalm::mechanics::{edge_rest, edge_rest_by, ContactKind, EdgeRest, Scene};
 use twopalm::search::{
-    certify, certify_by, check, plan, planner_start, MotionCache, PlanError, PlanFile, PlanOptions,
-    Rejection, SliceStack, Step,
+    certify, certify_by, check, check_plan, plan, planner_start, MotionCache, PlanError, PlanFile,
+    PlanOptions, Rejection, SliceStack, Step,
 };
 use twopalm::task::Task;
 
@@ -165,4 +165,25 @@ fn the_plan_file_records_a_non_exact_kernel() {
     // Its steps are the exact plan's, so the exact re-check accepts it.
     let (_, again) = back.check().unwrap();
     assert_eq!(again.kernel, KernelChoice::F64);
+}
+
+/// A kite from `twopalm generate --count 400 --seed 2` (line 244) that the twin plans, but
+/// whose plan the exact checker refuses: at the end of one ROTATE the f64 kernel's label is
+/// not the exact one, so that certificate is not the motion's. The exact planner's plan of the
+/// same task passes.
+const KITE: &str = r#"{"name": "gen-2-244", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#;
+
+#[test]
+fn the_exact_checker_refuses_an_f64_plan_with_a_wrong_certificate() {
+    let task = Task::from_json(KITE, "gen-2-244").unwrap();
+    let exact = plan(&task, &PlanOptions::default()).unwrap();
+    check_plan(&task, &exact).unwrap();
+    let twin = plan(&task, &f64_options()).unwrap();
+    assert_eq!(twin.kernel, KernelChoice::F64);
+    let refusal = check_plan(&task, &twin).unwrap_err();
+    assert_eq!((refusal.step, refusal.name), (6, "ROTATE"), "{refusal}");
+    assert!(
+        refusal.reason.contains("the labels at the ends differ"),
+        "{refusal}"
+    );
 }
