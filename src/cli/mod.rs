@@ -149,6 +149,17 @@ enum Command {
         /// the palms may take any angle).
         #[arg(long)]
         paper_workspace: bool,
+        /// Keep each palm's normal angle in a window, degrees counter-clockwise from each
+        /// first to each second value: LO1,HI1,LO2,HI2 (overrides --paper-workspace). A window
+        /// short of a whole turn keeps a palm from turning round, which an arm holding it at
+        /// a fixed placement cannot follow.
+        #[arg(long, allow_hyphen_values = true, value_parser = phi_ranges)]
+        phi_range_deg: Option<[(f64, f64); 2]>,
+        /// Also tell configurations of one region apart by their palms' angles, rounded to
+        /// this many degrees (0: not at all). Finds plans the default pruning hides, such as
+        /// ones that keep the palms in a window, at many times the expansions.
+        #[arg(long, allow_hyphen_values = true, default_value_t = PlanOptions::default().angle_grain_deg, value_parser = non_negative)]
+        angle_grain_deg: f64,
         /// Robustness: every configuration on vertex contacts keeps its label and contacts for
         /// this many degrees either way along θ, φ₁ and φ₂ (overrides the task's
         /// margins.boundary_deg; 0 ≤ X < 10).
@@ -406,6 +417,18 @@ fn non_negative(s: &str) -> Result<f64, String> {
         Ok(x)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+/// Parses both palms' angle windows, `LO1,HI1,LO2,HI2` in degrees.
+fn phi_ranges(s: &str) -> Result<[(f64, f64); 2], String> {
+    let v = s
+        .split(',')
+        .map(finite)
+        .collect::<Result<Vec<f64>, String>>()?;
+    match v.as_slice() {
+        &[a, b, c, d] => Ok([(a, b), (c, d)]),
+        _ => Err(format!("`{s}` is not four angles LO1,HI1,LO2,HI2")),
     }
 }
 
@@ -667,6 +690,8 @@ pub(crate) fn main() -> ExitCode {
             slice_spacing_deg,
             heuristic_weight,
             paper_workspace,
+            phi_range_deg,
+            angle_grain_deg,
             margin_deg,
             friction_factor,
             simulate,
@@ -685,10 +710,14 @@ pub(crate) fn main() -> ExitCode {
                 catch_gap_mm,
                 slice_spacing_deg,
                 heuristic_weight,
+                angle_grain_deg,
                 ..PlanOptions::default()
             };
             if paper_workspace {
                 options.phi_range_deg = [(0.0, 180.0), (90.0, 270.0)];
+            }
+            if let Some(ranges) = phi_range_deg {
+                options.phi_range_deg = ranges;
             }
             let req = plan::Request {
                 task,

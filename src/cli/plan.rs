@@ -8,7 +8,8 @@ use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{
-    check_plan, plan_judged, AcceptAll, PlanError, PlanFile, PlanOptions, Sample, Step, StepJudge,
+    check_plan, plan_judged, AcceptAll, Lineage, PlanError, PlanFile, PlanOptions, Sample, Step,
+    StepJudge,
 };
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
@@ -39,7 +40,8 @@ pub(crate) struct Request {
 pub(crate) enum PlanDevice {
     /// Any: palms that take any pose.
     Any,
-    /// The two-Zebra cell (fixtures/zebra.json), with the plan's origin at a fixed placement.
+    /// The two-Zebra cell (fixtures/zebra.json), with the plan's origin at one placement for
+    /// the whole plan.
     Zebra,
     /// The paper's four-degree-of-freedom device (fixtures/four_dof.json): palm 1 only turns
     /// about its starting centre, palm 2 within the device's limits.
@@ -86,6 +88,10 @@ struct Watched<'a> {
 impl StepJudge for Watched<'_> {
     fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
         self.judge.accepts(steps, samples, ends)
+    }
+
+    fn accepts_at(&self, at: Lineage, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        self.judge.accepts_at(at, steps, samples, ends)
     }
 
     fn wants(&self, steps: &[Step]) -> bool {

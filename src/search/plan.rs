@@ -85,6 +85,13 @@ pub struct PlanOptions {
     /// remaining turn as the guess of what is still to do. Off by default (see
     /// `benches/plan.rs` for its effect on the paper's tasks).
     pub frictionless_preplan: bool,
+    /// Tell configurations of one region apart by their palms' angles, rounded to this grain,
+    /// degrees (0, the default, for none). The search enters each region once per contact
+    /// pair and contact placement, and the first way in it finds may turn a palm far round;
+    /// with a grain it also keeps other ways in, with the palms at other angles (counted with
+    /// their whole turns), which a device that cannot turn a palm far needs. It costs many
+    /// more expansions.
+    pub angle_grain_deg: f64,
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -213,6 +220,7 @@ impl Default for PlanOptions {
             time_budget_s: DEFAULT_TIME_BUDGET_S,
             memory_budget_mb: DEFAULT_MEMORY_BUDGET_MB,
             frictionless_preplan: false,
+            angle_grain_deg: 0.0,
         }
     }
 }
@@ -400,6 +408,26 @@ pub trait StepJudge {
         let _ = steps;
         true
     }
+
+    /// [`accepts`](StepJudge::accepts), told where the steps sit in the search, which is how
+    /// the planner asks. A judge whose verdict depends on the steps before them (a device
+    /// that must keep one placement for the whole plan) remembers what it found for the node
+    /// `at.to` and builds on what it found for `at.from`: the planner judges a node's steps
+    /// only after it accepted those of the node they lead from. By default, `accepts`.
+    fn accepts_at(&self, at: Lineage, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        let _ = at;
+        self.accepts(steps, samples, ends)
+    }
+}
+
+/// Where candidate steps sit in a search, for a [`StepJudge`]: the planner's numbers for the
+/// node they lead from and the node they lead to, unique within one search.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Lineage {
+    /// The node the steps start from; `None` for a TILT, which starts the plan.
+    pub from: Option<usize>,
+    /// The node they lead to; `None` for the closing steps, which lead nowhere further.
+    pub to: Option<usize>,
 }
 
 /// The judge that accepts every step: planning by statics and geometry alone.
@@ -985,11 +1013,7 @@ pub fn plan_judged(
             continue;
         };
         stats.catches += 1;
-        let key = format!(
-            "{} @{}",
-            key_of(&stack, &memo, &catch)?,
-            kin.placement(&state)
-        );
+        let key = node_key(&stack, &memo, &kin, options, &catch, &state)?;
         if !seen.insert(key.clone()) {
             continue;
         }
@@ -1014,7 +1038,7 @@ pub fn plan_judged(
 
     // Asks the judge about steps from a state (or the start), lazily: only for what the search
     // is about to build on.
-    let judged = |stats: &mut SearchStats, from: Option<&State>, steps: &[Step]| -> bool {
+    let judged = |stats: &mut SearchStats, at: Lineage, from: Option<&State>, steps: &[Step]| {
         if !judge.wants(steps) {
             return true;
         }
@@ -1022,7 +1046,7 @@ pub fn plan_judged(
             return false;
         };
         stats.judged += steps.len();
-        let ok = judge.accepts(steps, &samples, &ends);
+        let ok = judge.accepts_at(at, steps, &samples, &ends);
         if !ok {
             stats.rejected += steps.len();
             tracing::debug!(
@@ -1045,14 +1069,26 @@ pub fn plan_judged(
             }
         }
         let parent = nodes[at].parent.map(|p| nodes[p].state);
-        if !judged(&mut stats, parent.as_ref(), &nodes[at].steps) {
+        let lineage = Lineage {
+            from: nodes[at].parent,
+            to: Some(at),
+        };
+        if !judged(&mut stats, lineage, parent.as_ref(), &nodes[at].steps) {
             // Another way into the same region may still work.
             seen.remove(&nodes[at].key);
             continue;
         }
         if let Some(end) = release(task, &memo, &nodes[at].config)? {
             if replay_all(&kin, &nodes[at].state, &end).is_ok()
-                && judged(&mut stats, Some(&nodes[at].state), &end)
+                && judged(
+                    &mut stats,
+                    Lineage {
+                        from: Some(at),
+                        to: None,
+                    },
+                    Some(&nodes[at].state),
+                    &end,
+                )
             {
                 let mut chain = vec![end];
                 let mut i = Some(at);
@@ -1122,11 +1158,7 @@ pub fn plan_judged(
             }
         }
         for (end, steps, state) in next {
-            let key = format!(
-                "{} @{}",
-                key_of(&stack, &memo, &end)?,
-                kin.placement(&state)
-            );
+            let key = node_key(&stack, &memo, &kin, options, &end, &state)?;
             if seen.contains(&key) || !keeps_margin(task, &end, margin)? {
                 continue;
             }
@@ -1197,6 +1229,27 @@ fn key_of(stack: &SliceStack, memo: &MotionCache, c: &Config) -> Result<String, 
         }
     }
     Ok(format!("{} {} {}", c.theta, c.phi[0], c.phi[1]))
+}
+
+/// The search's `seen` key of a node: what its configuration stands for ([`key_of`]), where
+/// the contacts lie on the palms, and with [`PlanOptions::angle_grain_deg`] the palms' angles
+/// in the world, whole turns included, rounded to the grain.
+fn node_key(
+    stack: &SliceStack,
+    memo: &MotionCache,
+    kin: &Kinematics,
+    options: &PlanOptions,
+    c: &Config,
+    state: &State,
+) -> Result<String, PlanError> {
+    let mut key = format!("{} @{}", key_of(stack, memo, c)?, kin.placement(state));
+    let grain = options.angle_grain_deg;
+    if grain > 0.0 {
+        for palm in state.frame().palms.iter().flatten() {
+            key += &format!(" {}", (palm.phi_deg / grain).round() as i64);
+        }
+    }
+    Ok(key)
 }
 
 /// Palm-1 angles at which the part would rest on its goal edge, most robust first: the middle

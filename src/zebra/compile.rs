@@ -393,16 +393,9 @@ fn thinned(poses: &[[f64; 3]], stride: usize) -> Vec<[f64; 3]> {
     out
 }
 
-/// Chooses where the plan's origin goes in the cell: the placement whose worst joint margin
-/// (over both arms and every sample) is largest, found on a coarse grid over a thinned
-/// trajectory and refined on the whole one.
-fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
-    let score = |offset: [f64; 2], poses: &[Vec<[f64; 3]>; 2]| {
-        (0..2)
-            .map(|i| best_arm(&cell.arms[i], &poses[i], offset).margin)
-            .fold(f64::INFINITY, f64::min)
-    };
-    let coarse: [Vec<[f64; 3]>; 2] = std::array::from_fn(|i| thinned(&poses[i], 16));
+/// Where the plan's origin can go in the cell, mm: the lower left and upper right corners of
+/// a box.
+fn placement_box(cell: &ZebraCell) -> ([f64; 2], [f64; 2]) {
     // The plan's origin is near both palms, so within the reach of both shoulders.
     let reach = cell
         .arms
@@ -416,8 +409,57 @@ fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
             .fold(0.0, f64::max);
     let xs = cell.arms.each_ref().map(|a| a.base_mm[0]);
     let ys = cell.arms.each_ref().map(|a| a.base_mm[1]);
-    let (x0, x1) = (xs[0].min(xs[1]), xs[0].max(xs[1]));
-    let (y0, y1) = (ys[0].min(ys[1]) - reach, ys[0].max(ys[1]) + reach);
+    (
+        [xs[0].min(xs[1]), ys[0].min(ys[1]) - reach],
+        [xs[0].max(xs[1]), ys[0].max(ys[1]) + reach],
+    )
+}
+
+/// The placements of the plan's origin a planner judge tries, mm: a grid `spacing_mm` apart
+/// over the box where the origin can go.
+pub fn placement_grid(cell: &ZebraCell, spacing_mm: f64) -> Vec<[f64; 2]> {
+    let (lo, hi) = placement_box(cell);
+    let count = |k: usize| ((hi[k] - lo[k]) / spacing_mm).floor() as usize;
+    let (nx, ny) = (count(0), count(1));
+    (0..=nx)
+        .flat_map(|a| {
+            (0..=ny).map(move |b| [lo[0] + spacing_mm * a as f64, lo[1] + spacing_mm * b as f64])
+        })
+        .collect()
+}
+
+/// Which of `candidates`, placements of the plan's origin, let the cell reach every palm pose
+/// of `path` ([`zebra_reaches`]): their indices, in order.
+pub fn reaching_placements(
+    cell: &ZebraCell,
+    path: &PalmPath,
+    candidates: &[[f64; 2]],
+) -> Vec<usize> {
+    // Most candidates miss the first pose already, and that is one inverse kinematics per
+    // arm to find out.
+    let first = PalmPath {
+        samples: path.samples.iter().take(1).copied().collect(),
+        kinds: path.kinds.iter().take(1).cloned().collect(),
+        ends: vec![0],
+    };
+    (0..candidates.len())
+        .filter(|&k| {
+            zebra_reaches(cell, &first, candidates[k]) && zebra_reaches(cell, path, candidates[k])
+        })
+        .collect()
+}
+
+/// Chooses where the plan's origin goes in the cell: the placement whose worst joint margin
+/// (over both arms and every sample) is largest, found on a coarse grid over a thinned
+/// trajectory and refined on the whole one.
+fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
+    let score = |offset: [f64; 2], poses: &[Vec<[f64; 3]>; 2]| {
+        (0..2)
+            .map(|i| best_arm(&cell.arms[i], &poses[i], offset).margin)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let coarse: [Vec<[f64; 3]>; 2] = std::array::from_fn(|i| thinned(&poses[i], 16));
+    let ([x0, y0], [x1, y1]) = placement_box(cell);
     let grid = 24usize;
     let mut best = ([0.5 * (x0 + x1), 0.5 * (y0 + y1)], f64::NEG_INFINITY);
     for a in 0..=grid {
@@ -433,20 +475,38 @@ fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
         }
     }
     // Refine by pattern search on the whole trajectory, from half a grid cell down to 1 mm.
-    let mut step = 0.5 * ((x1 - x0) / grid as f64).max((y1 - y0) / grid as f64);
-    let mut at = (best.0, score(best.0, poses));
-    while step >= 1.0 {
-        let mut moved = false;
-        for d in [[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]] {
-            let offset = [at.0[0] + d[0] * step, at.0[1] + d[1] * step];
-            let s = score(offset, poses);
-            if s > at.1 {
-                at = (offset, s);
-                moved = true;
+    let refine = |from: [f64; 2]| {
+        let mut step = 0.5 * ((x1 - x0) / grid as f64).max((y1 - y0) / grid as f64);
+        let mut at = (from, score(from, poses));
+        while step >= 1.0 {
+            let mut moved = false;
+            for d in [[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]] {
+                let offset = [at.0[0] + d[0] * step, at.0[1] + d[1] * step];
+                let s = score(offset, poses);
+                if s > at.1 {
+                    at = (offset, s);
+                    moved = true;
+                }
+            }
+            if !moved {
+                step /= 2.0;
             }
         }
-        if !moved {
-            step /= 2.0;
+        at
+    };
+    let mut at = refine(best.0);
+    if at.1 < 0.0 {
+        // The coarse grid can miss a narrow region where the plan fits. The planner's judge
+        // tries the finer grid of `placement_grid`, so a plan it accepted fits at one of its
+        // points: start from the best of those whose first poses the arms reach.
+        let first: [Vec<[f64; 3]>; 2] = std::array::from_fn(|i| poses[i][..1].to_vec());
+        let fine = placement_grid(cell, super::judge::PLACEMENT_GRID_MM)
+            .into_iter()
+            .filter(|&o| score(o, &first) >= 0.0)
+            .map(|o| (o, score(o, poses)))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((o, _)) = fine.filter(|f| f.1 > at.1) {
+            at = refine(o);
         }
     }
     // A whole millimetre reads better, unless it costs margin the plan needs.

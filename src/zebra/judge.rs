@@ -1,9 +1,12 @@
 //! The planner's option to prefer plans a device can execute: a [`StepJudge`] the caller
 //! passes to [`plan_judged`](crate::search::plan_judged) (`search` never uses `zebra`).
 
-use crate::search::{Sample, Step, StepJudge};
+use std::collections::HashMap;
+use std::sync::Mutex;
 
-use super::compile::{compile, placement, zebra_reaches, PalmPath};
+use crate::search::{Lineage, Sample, Step, StepJudge};
+
+use super::compile::{compile, placement_grid, reaching_placements, PalmPath};
 use super::model::{Device, FourDof, ZebraCell};
 
 /// Whether an optional second judge accepts the steps (when it wants them at all).
@@ -64,22 +67,33 @@ impl StepJudge for FourDofJudge<'_> {
     }
 }
 
-/// Accepts the steps the two-Zebra cell can execute with the plan's origin at one fixed
-/// placement, each arm on its elbow-negative branch ([`zebra_reaches`]). The placement is
-/// the one [`compile`] would choose for the first TILT the planner asks about (the planner
-/// asks about a TILT before anything else); every later step is judged on its own at that
-/// placement, so a plan made of accepted steps compiles as a whole.
+/// Accepts the steps the two-Zebra cell can execute with the plan's origin at one placement
+/// for the whole plan, each arm on its elbow-negative branch ([`zebra_reaches`]). It tries
+/// the placements of a grid [`PLACEMENT_GRID_MM`] apart ([`placement_grid`]) and remembers,
+/// for every search node it accepts, those at which all the steps from the start to it are
+/// reachable; a node's steps are accepted when some of its parent's placements reach them
+/// too. So a plan made of accepted steps is reachable as a whole at some placement of the
+/// grid, and the placement is not settled before the plan is: the first TILT fits many.
 pub struct ZebraJudge<'a> {
     cell: ZebraCell,
-    placement: std::sync::OnceLock<[f64; 2]>,
+    grid: Vec<[f64; 2]>,
+    /// For each node accepted, the indices into `grid` of the placements that reach every
+    /// step up to it.
+    reaching: Mutex<HashMap<usize, Vec<u32>>>,
     then: Option<&'a dyn StepJudge>,
 }
+
+/// How far apart, mm, the placements [`ZebraJudge`] tries are. A plan whose best placement
+/// keeps every joint a few thousandths of a radian inside its limits has grid points nearby
+/// that work too (a millimetre moves a joint by about 1/400 rad at these reaches); a finer
+/// grid costs the judge its square.
+pub const PLACEMENT_GRID_MM: f64 = 5.0;
 
 impl std::fmt::Debug for ZebraJudge<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ZebraJudge")
             .field("cell", &self.cell.name)
-            .field("placement", &self.placement)
+            .field("placements", &self.grid.len())
             .field("then", &self.then.is_some())
             .finish()
     }
@@ -89,8 +103,9 @@ impl<'a> ZebraJudge<'a> {
     /// A judge for `cell`.
     pub fn new(cell: ZebraCell) -> ZebraJudge<'a> {
         ZebraJudge {
-            placement: std::sync::OnceLock::new(),
+            grid: placement_grid(&cell, PLACEMENT_GRID_MM),
             cell,
+            reaching: Mutex::default(),
             then: None,
         }
     }
@@ -102,24 +117,44 @@ impl<'a> ZebraJudge<'a> {
             ..self
         }
     }
-
-    /// Where it puts the plan's origin in the cell, mm, once it has seen a TILT.
-    pub fn placement(&self) -> Option<[f64; 2]> {
-        self.placement.get().copied()
-    }
 }
 
 impl StepJudge for ZebraJudge<'_> {
+    /// Whether the steps, as a plan of their own from the start, are reachable at some
+    /// placement.
     fn accepts(&self, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
-        let path = PalmPath::from_samples(steps, samples, ends);
-        let at = match (self.placement.get(), steps.first()) {
-            (Some(at), _) => *at,
-            (None, Some(Step::Tilt { .. })) => {
-                *self.placement.get_or_init(|| placement(&self.cell, &path))
+        self.accepts_at(Lineage::default(), steps, samples, ends)
+    }
+
+    fn accepts_at(&self, at: Lineage, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
+        let before: Vec<u32> = match at.from {
+            // Only a TILT can start a plan.
+            None if matches!(steps.first(), Some(Step::Tilt { .. })) => {
+                (0..self.grid.len() as u32).collect()
             }
-            // Nothing but a TILT can come first.
-            (None, _) => return false,
+            None => return false,
+            // A parent it never accepted has no placements.
+            Some(parent) => self
+                .reaching
+                .lock()
+                .expect("no judge panics holding the lock")
+                .get(&parent)
+                .cloned()
+                .unwrap_or_default(),
         };
-        zebra_reaches(&self.cell, &path, at) && also(self.then, steps, samples, ends)
+        let path = PalmPath::from_samples(steps, samples, ends);
+        let candidates: Vec<[f64; 2]> = before.iter().map(|&k| self.grid[k as usize]).collect();
+        let reached = reaching_placements(&self.cell, &path, &candidates);
+        if reached.is_empty() || !also(self.then, steps, samples, ends) {
+            return false;
+        }
+        if let Some(node) = at.to {
+            let kept = reached.into_iter().map(|k| before[k]).collect();
+            self.reaching
+                .lock()
+                .expect("no judge panics holding the lock")
+                .insert(node, kept);
+        }
+        true
     }
 }
