@@ -1,6 +1,6 @@
-//! The Zebra executive on the paper's plans: the Figure 3 plan that `plan --device zebra`
-//! finds compiles for the default two-Zebra cell, and forward kinematics of its exported joint
-//! trajectory, computed from the exported URDF as parsed by `urdf-rs`, gives the plan's palm
+//! The Zebra executive on the paper's plans: the Figure 3 and Figure 4 plans that `plan
+//! --device zebra` finds compile for the default two-Zebra cell, and forward kinematics of
+//! each exported joint trajectory, computed from the exported URDF as parsed by `urdf-rs`, gives the plan's palm
 //! poses back; no point or spline segment breaks a limit; the URDF's joints are the
 //! trajectory's; the default plans, and a part far larger than the arms, get an error naming
 //! the step and the joint; and the four-degree-of-freedom device's verdict on both paper
@@ -36,9 +36,28 @@ fn planned(name: &'static str) -> &'static (Task, twopalm::search::Plan, PlanFil
     })
 }
 
+/// The planner's options for each paper task on the default two-Zebra cell. Figure 3 takes
+/// the defaults. For Figure 4 the search keeps the palms in a window (palm 1 from −60° to
+/// 240°, palm 2 from 30° to 330°) and tells configurations apart by their palm angles to
+/// 20°, with room for the expansions that costs: with the default pruning it finds no plan
+/// for the cell (docs/ZEBRA.md). The command line is `twopalm plan fixtures/figure4.json
+/// --device zebra --angle-grain-deg 20 --phi-range-deg -60,240,30,330 --max-expansions 40000`.
+fn zebra_options(name: &str) -> PlanOptions {
+    match name {
+        "figure4" => PlanOptions {
+            angle_grain_deg: 20.0,
+            phi_range_deg: [(-60.0, 240.0), (30.0, 330.0)],
+            max_expansions: 40_000,
+            ..PlanOptions::default()
+        },
+        _ => PlanOptions::default(),
+    }
+}
+
 /// What the planner finds for each paper task when it builds only on steps the default
-/// two-Zebra cell can make (`twopalm plan --device zebra`, without the simulation judge): a
-/// plan and its file, or why there is none. Planned once per test binary.
+/// two-Zebra cell can make (`twopalm plan --device zebra`, without the simulation judge, with
+/// [`zebra_options`]): a plan and its file, or why there is none. Planned once per test
+/// binary.
 fn zebra_planned(name: &'static str) -> &'static Result<(Task, PlanFile), PlanError> {
     static FIG3: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
     static FIG4: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
@@ -50,7 +69,7 @@ fn zebra_planned(name: &'static str) -> &'static Result<(Task, PlanFile), PlanEr
     cell.get_or_init(|| {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
         let judge = ZebraJudge::new(ZebraCell::default_cell());
-        let p = plan_judged(&task, &PlanOptions::default(), &judge)?;
+        let p = plan_judged(&task, &zebra_options(name), &judge)?;
         let file = PlanFile::new(&task, &p).unwrap();
         Ok((task, file))
     })
@@ -230,10 +249,12 @@ fn check_exports(
     worst
 }
 
-#[test]
-fn the_figure3_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exports_replay_it() {
-    let Ok((_, file)) = zebra_planned("figure3") else {
-        panic!("plan --device zebra finds no Figure 3 plan");
+/// The acceptance test of one paper task's plan for the default cell: it holds, compiles,
+/// replays through the URDF within 0.1 mm and 0.1° at every exported point, and breaks no
+/// limit.
+fn the_plan_for_the_zebra_cell_compiles_and_the_exports_replay_it(name: &'static str) {
+    let Ok((_, file)) = zebra_planned(name) else {
+        panic!("plan --device zebra finds no {name} plan");
     };
     // The plan holds: every motion certified again, and the independent checker.
     file.check().unwrap();
@@ -243,11 +264,16 @@ fn the_figure3_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exp
     // Forward kinematics at every exported point, and every limit on the splines.
     let (mm, deg) = check_exports(&device, file, &compiled, ["left_palm", "right_palm"]);
     eprintln!(
-        "figure3: {} points, tracking within {mm:.2e} mm and {deg:.2e}°, {:.1} s, \
-         closest to a limit {:.1}% of a range",
+        "{name}: {} steps, {} points, placement {:?} mm, tracking within {mm:.2e} mm and \
+         {deg:.2e}°, {:.1} s, closest to a limit {:.1}% of a range, peak velocity {:.0}% and \
+         acceleration {:.0}% of their limits",
+        file.steps.len(),
         compiled.times_s.len(),
+        compiled.placement_mm,
         compiled.times_s.last().unwrap(),
-        100.0 * compiled.min_margin
+        100.0 * compiled.min_margin,
+        100.0 * compiled.peaks.velocity,
+        100.0 * compiled.peaks.acceleration
     );
     // The library's own forward kinematics agrees with the URDF's.
     let (lib_mm, lib_deg) = compiled.tracking_error(&device, &path);
@@ -261,6 +287,16 @@ fn the_figure3_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exp
     // The device is never faster than the plan: its quasi-static speeds bound the time.
     let planned_s = file.trajectory.last().unwrap().t_s;
     assert!(*compiled.times_s.last().unwrap() >= planned_s - 1e-6);
+}
+
+#[test]
+fn the_figure3_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exports_replay_it() {
+    the_plan_for_the_zebra_cell_compiles_and_the_exports_replay_it("figure3");
+}
+
+#[test]
+fn the_figure4_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exports_replay_it() {
+    the_plan_for_the_zebra_cell_compiles_and_the_exports_replay_it("figure4");
 }
 
 #[test]

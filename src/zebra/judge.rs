@@ -87,7 +87,7 @@ pub struct ZebraJudge<'a> {
 /// keeps every joint a few thousandths of a radian inside its limits has grid points nearby
 /// that work too (a millimetre moves a joint by about 1/400 rad at these reaches); a finer
 /// grid costs the judge its square.
-pub const PLACEMENT_GRID_MM: f64 = 5.0;
+pub const PLACEMENT_GRID_MM: f64 = 10.0;
 
 impl std::fmt::Debug for ZebraJudge<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
