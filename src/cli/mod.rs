@@ -182,7 +182,7 @@ enum Command {
         unambiguous: bool,
         /// Prefer plans a device can execute: the planner builds only on steps the device can
         /// make. zebra: the two-arm cell of fixtures/zebra.json reaches every palm pose with
-        /// the plan's origin at a fixed placement. 4dof: the paper's four-degree-of-freedom
+        /// the plan's origin at one placement for the whole plan. 4dof: the paper's four-degree-of-freedom
         /// device, palm 1 turning about its starting centre and palm 2 within the limits of
         /// fixtures/four_dof.json. Compile the plan with `twopalm zebra PLAN --device ...`.
         #[arg(long, value_enum, default_value = "any")]

@@ -8,8 +8,8 @@
 //!   elbow −1.6 to 0.4 rad. The wrist range, the velocity and acceleration limits, the
 //!   base positions and the way each palm is mounted on its hand (along it, the wrist on the
 //!   palm's line, as the paper's Figure 3 draws it) are that file's own assumptions, chosen
-//!   so that `twopalm plan --device zebra` finds a Figure 3 plan the cell executes
-//!   (`docs/ZEBRA.md`). Replace it with a measured cell.
+//!   so that `twopalm plan --device zebra` finds Figure 3 and Figure 4 plans the cell
+//!   executes (`docs/ZEBRA.md`). Replace it with a measured cell.
 //! - [`FourDof`]: the paper's section 1.2 device, `fixtures/four_dof.json`: palm 1 rotates
 //!   about a fixed point, palm 2 translates and rotates.
 //! - [`compile`]: places the plan in the cell (the placement whose worst joint margin is
@@ -22,7 +22,8 @@
 //!   YAML), CSV, and the device's URDF with palms, whose joint names match the trajectory's.
 //! - [`ZebraJudge`] and [`FourDofJudge`]: [`StepJudge`](crate::search::StepJudge)s that make
 //!   the planner build only on steps the device can execute (`twopalm plan --device
-//!   zebra|4dof`).
+//!   zebra|4dof`). The Zebra judge keeps, for each configuration the planner builds on, the
+//!   placements of a grid ([`placement_grid`]) at which every step so far is reachable.
 //!
 //! The plan's palm poses come from its trajectory samples, as the executor in `sim` reads them:
 //! a palm that is away (`null`) is held where it last was. Kinematics is f64 (drawing,
