@@ -12,7 +12,9 @@ use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-use twopalm::search::{plan, plan_judged, trajectory, PlanError, PlanFile, PlanOptions, StepJudge};
+use twopalm::search::{
+    plan, plan_judged, trajectory, Lineage, PlanError, PlanFile, PlanOptions, StepJudge,
+};
 use twopalm::task::Task;
 use twopalm::zebra::{
     compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, PalmPath,
@@ -417,6 +419,49 @@ fn the_four_dof_judge_accepts_the_tilt_and_rejects_a_step_that_moves_palm_1() {
     let compiled = compile(&PalmPath::from_plan_file(&block), &device).unwrap();
     check_exports(&device, &block, &compiled, ["palm1", "palm2"]);
     assert!(file.steps.len() > 1);
+}
+
+#[test]
+fn the_zebra_judge_builds_each_step_on_the_placements_it_kept_for_the_steps_before() {
+    let (task, p, _) = planned("figure3");
+    let (samples, ends) = trajectory(task, p).unwrap();
+    let judge = ZebraJudge::new(ZebraCell::default_cell());
+    // Step `k` alone, from where step `k - 1` left everything, as the planner hands it over.
+    let alone = |k: usize| {
+        let from = if k == 0 { 0 } else { ends[k - 1] };
+        let end = vec![ends[k] - from];
+        (&p.steps[k..=k], &samples[from..=ends[k]], end)
+    };
+    let at = |from: Option<usize>, to: usize| Lineage { from, to: Some(to) };
+    let (steps, s, e) = alone(0);
+    assert!(
+        judge.accepts_at(at(None, 0), steps, s, &e),
+        "the TILT fits somewhere"
+    );
+    // Step by step, the judge says what it says of the whole plan so far.
+    let mut accepted = 1;
+    for k in 1..p.steps.len() {
+        let (steps, s, e) = alone(k);
+        let chained = judge.accepts_at(at(Some(k - 1), k), steps, s, &e);
+        let whole = judge.accepts(&p.steps[..=k], &samples[..=ends[k]], &ends[..=k]);
+        assert_eq!(chained, whole, "step {k}");
+        if !chained {
+            break;
+        }
+        accepted += 1;
+    }
+    eprintln!("the judge accepts the first {accepted} steps");
+    // Both verdicts come up: the plan's first steps fit, and it turns palm 1 round later.
+    assert!(
+        accepted >= 2 && accepted < p.steps.len(),
+        "{accepted} steps"
+    );
+    // Nothing builds on a node it never accepted, and only a TILT starts a plan.
+    let (steps, s, e) = alone(1);
+    assert!(!judge.accepts_at(at(Some(1000), 1001), steps, s, &e));
+    assert!(!judge.accepts_at(at(None, 1002), steps, s, &e));
+    // The whole plan turns palm 1 round: no placement reaches it.
+    assert!(!judge.accepts(&p.steps, &samples, &ends));
 }
 
 #[test]
