@@ -83,10 +83,10 @@ pub struct ZebraJudge<'a> {
     then: Option<&'a dyn StepJudge>,
 }
 
-/// How far apart, mm, the placements [`ZebraJudge`] tries are. A plan whose best placement
-/// keeps every joint a few thousandths of a radian inside its limits has grid points nearby
-/// that work too (a millimetre moves a joint by about 1/400 rad at these reaches); a finer
-/// grid costs the judge its square.
+/// How far apart, mm, the placements [`ZebraJudge`] tries are. A plan that fits only a
+/// region narrower than this may fall between them. A grid half as fine costs the judge
+/// about four times the work; for the paper's Figure 4 task on the default cell, 5 mm found
+/// the same plan as 10 mm in 1.8 times the planning time (docs/ZEBRA.md).
 pub const PLACEMENT_GRID_MM: f64 = 10.0;
 
 impl std::fmt::Debug for ZebraJudge<'_> {
