@@ -142,26 +142,39 @@ fn margins_from_the_command_line_are_validated() {
 fn plan_with_the_f64_kernel_answers_no_plan_and_writes_nothing() {
     // The numeric twin on the Figure 3 task: plain f64 does not see palm 1 lying flush after
     // the TILT, so it finds no catch (tests/numeric_twin.rs), and says so with exit 3.
-    let dir = scratch("f64");
-    let out = run(
-        &[
-            "plan",
-            "--kernel",
-            "f64",
-            "--simulate",
-            "none",
-            "-o",
-            "p.json",
-        ],
-        &dir,
+    f64_plan_is_refused(
+        "f64",
+        None,
+        3,
+        "no palm 2 angle catches the part",
+        &["p.json"],
     );
+}
+
+/// Runs `plan [TASK] --kernel f64 --simulate none -o p.json` in scratch directory `name`, with
+/// the task file `task` (a name and its JSON) written there first, and asserts the exit
+/// code, a piece of the message and that none of `unwritten` exists afterwards.
+fn f64_plan_is_refused(
+    name: &str,
+    task: Option<(&str, &str)>,
+    code: i32,
+    message: &str,
+    unwritten: &[&str],
+) {
+    let dir = scratch(name);
+    let mut args = vec!["plan".to_string()];
+    if let Some((file, json)) = task {
+        args.push(common::plan_file(&dir, file, json));
+    }
+    args.extend(["--kernel", "f64", "--simulate", "none", "-o", "p.json"].map(String::from));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = run(&args, &dir);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(3), "{stderr}");
-    assert!(
-        stderr.contains("no palm 2 angle catches the part"),
-        "{stderr}"
-    );
-    assert!(!dir.join("p.json").exists());
+    assert_eq!(out.status.code(), Some(code), "{stderr}");
+    assert!(stderr.contains(message), "{stderr}");
+    for file in unwritten {
+        assert!(!dir.join(file).exists(), "{file} was written");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -184,32 +197,14 @@ fn the_kernel_option_is_documented_and_checked() {
 fn an_f64_plan_the_exact_checker_refuses_exits_4_and_writes_nothing() {
     // The kite of tests/numeric_twin.rs: the twin plans it, and the exact checker refuses the
     // certificate of its step 6.
-    let dir = scratch("f64-refused");
-    let task = common::plan_file(
-        &dir,
-        "kite.json",
-        r#"{"name": "kite", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#,
+    f64_plan_is_refused(
+        "f64-refused",
+        Some((
+            "kite.json",
+            r#"{"name": "kite", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#,
+        )),
+        4,
+        "the f64 kernel's plan (11 steps) fails the exact checker, so it is not written: step 6 (ROTATE)",
+        &["p.json", "kite.filmstrip.svg"],
     );
-    let out = run(
-        &[
-            "plan",
-            &task,
-            "--kernel",
-            "f64",
-            "--simulate",
-            "none",
-            "-o",
-            "p.json",
-        ],
-        &dir,
-    );
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(4), "{stderr}");
-    assert!(
-        stderr.contains("the f64 kernel's plan (11 steps) fails the exact checker, so it is not written: step 6 (ROTATE)"),
-        "{stderr}"
-    );
-    assert!(!dir.join("p.json").exists());
-    assert!(!dir.join("kite.filmstrip.svg").exists());
-    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -21,16 +21,24 @@ use twopalm::zebra::{
     ZebraCell, ZebraJudge,
 };
 
+/// The memo of paper task `name` ("figure3" or "figure4") among its two.
+fn paper_task<T>(
+    name: &str,
+    figure3: &'static OnceLock<T>,
+    figure4: &'static OnceLock<T>,
+) -> &'static OnceLock<T> {
+    match name {
+        "figure3" => figure3,
+        "figure4" => figure4,
+        _ => unreachable!("the paper tasks are figure3 and figure4"),
+    }
+}
+
 /// Each paper task is planned once per test binary: planning takes seconds.
 fn planned(name: &'static str) -> &'static (Task, twopalm::search::Plan, PlanFile) {
     static FIG3: OnceLock<(Task, twopalm::search::Plan, PlanFile)> = OnceLock::new();
     static FIG4: OnceLock<(Task, twopalm::search::Plan, PlanFile)> = OnceLock::new();
-    let cell = match name {
-        "figure3" => &FIG3,
-        "figure4" => &FIG4,
-        _ => unreachable!(),
-    };
-    cell.get_or_init(|| {
+    paper_task(name, &FIG3, &FIG4).get_or_init(|| {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
         let p = plan(&task, &PlanOptions::default()).unwrap();
         let file = PlanFile::new(&task, &p).unwrap();
@@ -63,12 +71,7 @@ fn zebra_options(name: &str) -> PlanOptions {
 fn zebra_planned(name: &'static str) -> &'static Result<(Task, PlanFile), PlanError> {
     static FIG3: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
     static FIG4: OnceLock<Result<(Task, PlanFile), PlanError>> = OnceLock::new();
-    let cell = match name {
-        "figure3" => &FIG3,
-        "figure4" => &FIG4,
-        _ => unreachable!(),
-    };
-    cell.get_or_init(|| {
+    paper_task(name, &FIG3, &FIG4).get_or_init(|| {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
         let judge = ZebraJudge::new(ZebraCell::default_cell());
         let p = plan_judged(&task, &zebra_options(name), &judge)?;
