@@ -208,3 +208,20 @@ fn an_f64_plan_the_exact_checker_refuses_exits_4_and_writes_nothing() {
         &["p.json", "kite.filmstrip.svg"],
     );
 }
+
+#[test]
+fn the_search_pruning_options_refuse_bad_values_naming_the_option() {
+    for (args, message) in [
+        (
+            &["plan", "--angle-grain-deg", "-5"][..],
+            "invalid value '-5' for '--angle-grain-deg",
+        ),
+        (
+            &["plan", "--phi-range-deg", "1,2,3"][..],
+            "is not four angles LO1,HI1,LO2,HI2",
+        ),
+    ] {
+        let err = common::twopalm_fails(args, 2);
+        assert!(err.contains(message), "{err}");
+    }
+}
