@@ -182,6 +182,11 @@ enum Command {
         /// the part could also slide or roll, and the engine then often does.
         #[arg(long)]
         unambiguous: bool,
+        /// Also try TURNs: the part and both palms turning together as one body, so the grasp
+        /// stays as it is and only gravity turns in it (certified by equilibrium at both ends
+        /// with the same contacts, a turn of under a half turn).
+        #[arg(long)]
+        turns: bool,
         /// Prefer plans a device can execute: the planner builds only on steps the device can
         /// make. zebra: the two-arm cell of fixtures/zebra.json reaches every palm pose with
         /// the plan's origin at one placement for the whole plan. 4dof: the paper's four-degree-of-freedom
@@ -729,6 +734,7 @@ pub(crate) fn main() -> ExitCode {
             friction_factor,
             simulate,
             unambiguous,
+            turns,
             device,
             slide_cost,
             frictionless_preplan,
@@ -737,6 +743,7 @@ pub(crate) fn main() -> ExitCode {
             let mut options = PlanOptions {
                 kernel: kernel.into(),
                 unambiguous,
+                turns,
                 slide_cost,
                 frictionless_preplan,
                 max_expansions,

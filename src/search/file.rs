@@ -138,7 +138,7 @@ impl From<&Certificate> for CertificateJson {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StepJson {
-    /// `TILT`, `REGRIP`, `ROTATE`, `SLIDE`, `RELEASE` or `TILT BACK`.
+    /// `TILT`, `REGRIP`, `ROTATE`, `TURN`, `SLIDE`, `RELEASE` or `TILT BACK`.
     pub kind: String,
     /// The palm that acts (1 or 2), when one does.
     pub palm: Option<usize>,
@@ -152,7 +152,7 @@ pub struct StepJson {
     /// The configuration after.
     #[serde(default, deserialize_with = "crate::task::optional_object")]
     pub end: Option<ConfigJson>,
-    /// For REGRIP and ROTATE: the direction (`true` counter-clockwise).
+    /// For REGRIP, ROTATE and TURN: the direction (`true` counter-clockwise).
     pub ccw: Option<bool>,
     /// For SLIDE: the slip along the palm, mm, and whether the other palm drags the part.
     pub slide_mm: Option<f64>,
@@ -387,6 +387,10 @@ impl PlanFile {
                         s.ccw = Some(motion.ccw);
                         s.certificate = Some(certificate.as_ref().into());
                         at = Some(motion.end());
+                    }
+                    Step::Turn { from, to, ccw } => {
+                        s.ccw = Some(*ccw);
+                        at = super::plan::turned(from, to, *ccw);
                     }
                     Step::Slide {
                         palm, by_mm, drag, ..
@@ -633,6 +637,24 @@ impl PlanFile {
                         certificate: Box::new(certificate),
                     }
                 }
+                "TURN" => {
+                    let from = need(&s.start, "start")?;
+                    let end = need(&s.end, "end")?;
+                    let ccw = s.ccw.ok_or_else(|| invalid(field("ccw"), "a TURN needs it".into()))?;
+                    if super::plan::turned(&from, &end.theta, ccw).as_ref() != Some(&end) {
+                        return Err(invalid(
+                            field("end"),
+                            "is not where a TURN from `start` ends: every angle turned by the \
+                             same amount, less than a half turn the way `ccw` says"
+                                .into(),
+                        ));
+                    }
+                    Step::Turn {
+                        from,
+                        to: end.theta,
+                        ccw,
+                    }
+                }
                 "SLIDE" => {
                     let drag = s.drag.ok_or_else(|| invalid(field("drag"), "a SLIDE needs it".into()))?;
                     let by_mm = s
@@ -665,7 +687,7 @@ impl PlanFile {
                 other => {
                     return Err(invalid(
                         field("kind"),
-                        format!("{other:?} is not a step kind (TILT, REGRIP, ROTATE, SLIDE, RELEASE or TILT BACK)"),
+                        format!("{other:?} is not a step kind (TILT, REGRIP, ROTATE, TURN, SLIDE, RELEASE or TILT BACK)"),
                     ))
                 }
             };

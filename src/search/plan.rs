@@ -41,6 +41,7 @@ use std::collections::{BinaryHeap, HashSet};
 use std::fmt;
 
 use num_rational::BigRational;
+use num_traits::{Signed, Zero};
 use serde::Serialize;
 
 use crate::algebra::to_f64 as f;
@@ -110,6 +111,9 @@ pub struct PlanOptions {
     /// their whole turns), which a device that cannot turn a palm far needs. It costs many
     /// more expansions.
     pub angle_grain_deg: f64,
+    /// Also try TURNs ([`Step::Turn`]): the part and both palms turning together, the grasp
+    /// unchanged and only gravity's direction turning in it. Off by default.
+    pub turns: bool,
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -240,6 +244,7 @@ impl Default for PlanOptions {
             frictionless_preplan: false,
             kernel: KernelChoice::Exact,
             angle_grain_deg: 0.0,
+            turns: false,
         }
     }
 }
@@ -289,6 +294,19 @@ pub enum Step {
         /// Whether the other palm drags the part (rather than palm `palm` sliding).
         drag: bool,
     },
+    /// The part and both palms turn together, as one rigid body about the part's centre of
+    /// mass, from `from` until the part's orientation is `to`, counter-clockwise when `ccw`,
+    /// by less than a half turn: the contacts stay where they are on the part and the palms,
+    /// and only gravity turns in the part's frame. Certified by equilibrium at both ends with
+    /// the same contacts (`turn_end`).
+    Turn {
+        /// The configuration at the start.
+        from: Config,
+        /// The part's orientation θ at the end.
+        to: Angle,
+        /// The direction.
+        ccw: bool,
+    },
     /// Palm 2 leaves the part at `at`.
     Release {
         /// Where.
@@ -313,6 +331,7 @@ impl Step {
                 MotionKind::Rotate => "ROTATE",
             },
             Step::Slide { .. } => "SLIDE",
+            Step::Turn { .. } => "TURN",
             Step::Release { .. } => "RELEASE",
             Step::TiltBack { .. } => "TILT BACK",
         }
@@ -359,6 +378,13 @@ impl fmt::Display for Step {
                 "SLIDE palm {} by {:.1} mm along itself, under the still part",
                 palm + 1,
                 -by_mm
+            ),
+            Step::Turn { from, to, ccw } => write!(
+                f,
+                "TURN the part and both palms together from θ = {:.6}° {} to {:.6}°",
+                deg(&from.theta),
+                if *ccw { "counter-clockwise" } else { "clockwise" },
+                deg(to)
             ),
             Step::Release { mode, .. } => match mode {
                 ReleaseMode::Careful => write!(f, "RELEASE: palm 2 leaves; the part rests on palm 1"),
@@ -681,6 +707,55 @@ pub(crate) fn tilted_back(c: &Config) -> Option<Config> {
         theta: c.theta.checked_add(&by)?,
         phi: [horizontal(), c.phi[1].checked_add(&by)?],
     })
+}
+
+/// The angle `-a`, when `a` has a rational tan-half (or is 180°).
+fn negated(a: &Angle) -> Option<Angle> {
+    Some(match a.projective_rational_tan_half()? {
+        Some(t) => Angle::from_tan_half(-t),
+        None => Angle::HalfTurn,
+    })
+}
+
+/// Where a TURN from `from` to the part orientation `to` ends (every angle of `from` turned by
+/// the same amount), when it turns less than a half turn in direction `ccw` and every angle is
+/// rational; `None` otherwise.
+pub(crate) fn turned(from: &Config, to: &Angle, ccw: bool) -> Option<Config> {
+    let by = to.checked_add(&negated(&from.theta)?)?;
+    // Less than a half turn the stated way: the turn's tan-half has the direction's sign.
+    match by.projective_rational_tan_half()? {
+        Some(t) if !t.is_zero() && t.is_positive() == ccw => {}
+        _ => return None,
+    }
+    Some(Config {
+        theta: to.clone(),
+        phi: [from.phi[0].checked_add(&by)?, from.phi[1].checked_add(&by)?],
+    })
+}
+
+/// The end of a TURN when the part is held all along it, decided by `memo`'s kernel: `None`
+/// when the turn is not less than a half turn the stated way, or an end has no equilibrium,
+/// or the ends' contacts differ.
+///
+/// Both ends suffice. The part, the palms and so the contacts and their friction cones are
+/// fixed relative to one another; only gravity's direction turns in the part's frame. The
+/// directions of gravity that some contact forces in the cones balance (with no torque
+/// about the centre of mass) form a convex cone of directions: an arc of at most a half turn,
+/// or the whole circle. A turn of less than a half turn whose two ends lie on that arc lies
+/// on it all along, since the arc holds one of the two ways between them and cannot hold the
+/// way longer than a half turn.
+pub(crate) fn turn_end(
+    memo: &MotionCache,
+    from: &Config,
+    to: &Angle,
+    ccw: bool,
+) -> Result<Option<Config>, Rejection> {
+    let Some(end) = turned(from, to, ccw) else {
+        return Ok(None);
+    };
+    let ((l0, c0), (l1, c1)) = (memo.outcome(from)?, memo.outcome(&end)?);
+    let held = |l: &StaticLabel| matches!(l, StaticLabel::Equilibrium(_));
+    Ok((held(&l0) && held(&l1) && c0 == c1).then_some(end))
 }
 
 fn horizontal() -> Angle {
@@ -1195,6 +1270,14 @@ pub fn plan_judged(
                 }
             }
         }
+        if options.turns {
+            let node = &nodes[at];
+            for (end, step) in turns(&memo, &stack, &space, &config)? {
+                if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
+                    next.push((end, vec![step], state));
+                }
+            }
+        }
         for (end, steps, state) in next {
             let key = node_key(&stack, &memo, &kin, options, &end, &state)?;
             if seen.contains(&key) || !keeps_margin(task, &end, margin, options.kernel)? {
@@ -1514,6 +1597,52 @@ fn successors(
     Ok(out)
 }
 
+/// The TURNs the planner tries from `c` ([`Step::Turn`]), with where each ends: each way,
+/// within a half turn, to the nearest slice and to the farthest slice at which the part is
+/// still held, and to where palm 1 is horizontal, when the palms' workspace allows.
+fn turns(
+    memo: &MotionCache,
+    stack: &SliceStack,
+    space: &Workspace,
+    c: &Config,
+) -> Result<Vec<(Config, Step)>, PlanError> {
+    let mut out = Vec::new();
+    let opposite = c.theta.checked_add(&Angle::HalfTurn);
+    let level = tilted_back(c).map(|l| l.theta);
+    for ccw in [true, false] {
+        // The ends where the part is held are the slices before the first one where it is
+        // not: they lie on one arc from the start (see `turn_end`).
+        let mut held = Vec::new();
+        for to in stack.passed(&c.theta, opposite.as_ref(), ccw) {
+            match turn_end(memo, c, &to, ccw)? {
+                Some(end) => held.push(end),
+                None => break,
+            }
+        }
+        let mut ends: Vec<Config> = held
+            .first()
+            .into_iter()
+            .chain(held.last())
+            .cloned()
+            .collect();
+        if let Some(to) = &level {
+            ends.extend(turn_end(memo, c, to, ccw)?);
+        }
+        ends.dedup();
+        for end in ends {
+            if (0..2).all(|p| space.allows_turn(p, &c.phi[p], &end.phi[p], ccw)) {
+                let step = Step::Turn {
+                    from: c.clone(),
+                    to: end.theta.clone(),
+                    ccw,
+                };
+                out.push((end, step));
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// The closing steps from a configuration, when a release works there, decided by the
 /// cache's kernel.
 fn release(task: &Task, memo: &MotionCache, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
@@ -1638,6 +1767,29 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                     )));
                 }
                 at = Some(motion.end());
+            }
+            Step::Turn { from, to, ccw } => {
+                if at.as_ref() != Some(from) {
+                    return Err(fail(
+                        "the turn does not start where the last step ended".into(),
+                    ));
+                }
+                let end = turn_end(&MotionCache::new(task), from, to, *ccw)
+                    .map_err(|e| fail(e.to_string()))?
+                    .ok_or_else(|| {
+                        fail(
+                            "the turn is not less than a half turn the stated way, or the part \
+                             is not held at both ends with the same contacts"
+                                .into(),
+                        )
+                    })?;
+                let keeps = keeps_margin(task, &end, margin, KernelChoice::Exact);
+                if !keeps.map_err(|e| fail(e.to_string()))? {
+                    return Err(fail(format!(
+                        "the end is closer than {margin}° to a label boundary"
+                    )));
+                }
+                at = Some(end);
             }
             Step::Slide {
                 palm,

@@ -664,6 +664,25 @@ impl Kinematics {
                     out,
                 )?
             }
+            Step::Turn { to, ccw, .. } => {
+                let by = turn(from.theta, rad(to), *ccw);
+                self.turn_steps(
+                    from,
+                    by,
+                    self.radius(),
+                    |s, per| {
+                        // Everything turns about the part's centre of mass, which stays put.
+                        let centre = s.com;
+                        let mut s = s.part_turned(centre, per);
+                        for p in s.palms.iter_mut().flatten() {
+                            p.centre = rotate_about(p.centre, centre, per);
+                            p.phi += per;
+                        }
+                        s
+                    },
+                    out,
+                )?
+            }
             Step::Release { mode, .. } => {
                 let p2 = from.palms[1].expect("palm 2 holds the part until the release");
                 let (count, dt) = Self::sliding(RETREAT_MM);

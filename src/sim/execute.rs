@@ -254,7 +254,7 @@ struct Span {
 
 /// Whether a step of this kind holds the part between both palms.
 fn grips(kind: &str) -> bool {
-    matches!(kind, "REGRIP" | "ROTATE" | "SLIDE")
+    matches!(kind, "REGRIP" | "ROTATE" | "TURN" | "SLIDE")
 }
 
 /// Executes a plan file once in the world `w`.
