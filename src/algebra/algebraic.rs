@@ -16,7 +16,7 @@ use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
-use super::rational::{ceil_f64, f64_to_rational, floor_f64, limit_denominator};
+use super::rational::{cmp_rational, ceil_f64, f64_to_rational, floor_f64, limit_denominator};
 use super::roots::{count_roots_in, isolate_real, RootInterval};
 use super::{Sign, ZPoly};
 
@@ -176,7 +176,7 @@ impl Root {
             ) else {
                 return Step::Stuck;
             };
-            if lo <= self.lo || hi >= self.hi {
+            if cmp_rational(&lo, &self.lo).is_le() || cmp_rational(&hi, &self.hi).is_ge() {
                 continue;
             }
             let (s_lo, s_hi) = (self.poly.sign_at(&lo), self.poly.sign_at(&hi));
@@ -208,10 +208,10 @@ impl Root {
         if ri.lo() > self.enc.hi() {
             return Ordering::Less;
         }
-        if r <= &self.lo {
+        if cmp_rational(r, &self.lo).is_le() {
             return Ordering::Greater;
         }
-        if r >= &self.hi {
+        if cmp_rational(r, &self.hi).is_ge() {
             return Ordering::Less;
         }
         match self.poly.sign_at(r) {
@@ -535,10 +535,10 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
     if b.enc.hi() < a.enc.lo() {
         return Ordering::Greater;
     }
-    if a.hi <= b.lo {
+    if cmp_rational(&a.hi, &b.lo).is_le() {
         return Ordering::Less;
     }
-    if b.hi <= a.lo {
+    if cmp_rational(&b.hi, &a.lo).is_le() {
         return Ordering::Greater;
     }
     let (mut a, mut b) = (a.clone(), b.clone());
@@ -567,10 +567,10 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
             Step::Exact(y) => return a.cmp_rational(&y),
             Step::Narrower | Step::Stuck => {}
         }
-        if a.hi <= b.lo {
+        if cmp_rational(&a.hi, &b.lo).is_le() {
             return Ordering::Less;
         }
-        if b.hi <= a.lo {
+        if cmp_rational(&b.hi, &a.lo).is_le() {
             return Ordering::Greater;
         }
     }
@@ -588,7 +588,7 @@ fn refine_step(r: &mut Root) -> Step {
 impl Ord for Algebraic {
     fn cmp(&self, other: &Self) -> Ordering {
         match (&self.repr, &other.repr) {
-            (Repr::Rational(a), Repr::Rational(b)) => a.cmp(b),
+            (Repr::Rational(a), Repr::Rational(b)) => cmp_rational(a, b),
             (Repr::Root(a), Repr::Rational(b)) => a.cmp_rational(b),
             (Repr::Rational(a), Repr::Root(b)) => b.cmp_rational(a).reverse(),
             (Repr::Root(a), Repr::Root(b)) => cmp_roots(a, b),

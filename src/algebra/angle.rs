@@ -12,7 +12,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-use super::rational::{f64_to_rational, limit_denominator};
+use super::rational::{cmp_rational, f64_to_rational, limit_denominator};
 use super::{Algebraic, Sign, ZPoly};
 
 /// The default bound on the denominator of a tan-half-angle made from degrees. A best
@@ -370,7 +370,7 @@ impl Angle {
                 let (mut a, mut b) = (a.clone(), b.clone());
                 loop {
                     let (lo, hi) = (upper(&a), lower(&b));
-                    if lo < hi {
+                    if cmp_rational(&lo, &hi).is_lt() {
                         return Angle::from_tan_half(shortest_dyadic_between(&lo, &hi));
                     }
                     // Not separated yet: halve both intervals.
@@ -399,7 +399,7 @@ pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRationa
                     break;
                 }
                 if let Some(q) = f64_to_rational(cand) {
-                    if &q > lo && &q < hi {
+                    if cmp_rational(&q, lo).is_gt() && cmp_rational(&q, hi).is_lt() {
                         return q;
                     }
                 }
@@ -419,7 +419,7 @@ pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRationa
         let s = BigRational::from_integer(scale.clone());
         let m = (lo * &s).floor() + BigRational::one();
         let cand = m / &s;
-        if &cand < hi {
+        if cmp_rational(&cand, hi).is_lt() {
             return cand;
         }
         scale <<= 1;
@@ -544,7 +544,7 @@ mod tests {
             let mut s = BigRational::one();
             loop {
                 let cand = ((lo * &s).floor() + BigRational::one()) / &s;
-                if &cand < hi {
+                if cmp_rational(&cand, hi).is_lt() {
                     return cand;
                 }
                 s *= q(2, 1);

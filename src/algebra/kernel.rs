@@ -41,7 +41,7 @@ use num_traits::ToPrimitive;
 use super::bounded::Bounded;
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
-use super::rational::f64_to_rational;
+use super::rational::{eq_rational, f64_to_rational};
 use super::Sign;
 
 /// A number type that predicates can be evaluated in.
@@ -162,7 +162,7 @@ impl Rat {
     pub fn new(exact: BigRational) -> Self {
         let enclosure = Interval::from_rational(&exact);
         let approx = exact.to_f64().unwrap_or(f64::NAN);
-        let approx_exact = f64_to_rational(approx).is_some_and(|a| a == exact);
+        let approx_exact = f64_to_rational(approx).is_some_and(|a| eq_rational(&a, &exact));
         Rat {
             exact,
             enclosure,

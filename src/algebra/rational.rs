@@ -35,6 +35,35 @@ pub(crate) fn dyadic(m: &BigInt, e: i64) -> BigRational {
     BigRational::new_raw(m >> shift, BigInt::one() << (e.unsigned_abs() - shift))
 }
 
+/// Compares two rationals exactly, faster than `BigRational`'s own `Ord`, which expands
+/// continued fractions (a big division per step) and which its `==` goes through too. Every
+/// `BigRational` here is in lowest terms with a positive denominator (`Ratio::new` and its
+/// arithmetic keep it so, and so do the crate's `new_raw` calls), so equal denominators
+/// compare by numerators and otherwise the cross products decide, in `i128` when every part
+/// fits in an `i64`.
+pub(crate) fn cmp_rational(a: &BigRational, b: &BigRational) -> std::cmp::Ordering {
+    let (an, ad, bn, bd) = (a.numer(), a.denom(), b.numer(), b.denom());
+    if ad == bd {
+        return an.cmp(bn);
+    }
+    if let (Some(an), Some(ad), Some(bn), Some(bd)) =
+        (an.to_i64(), ad.to_i64(), bn.to_i64(), bd.to_i64())
+    {
+        return (i128::from(an) * i128::from(bd)).cmp(&(i128::from(bn) * i128::from(ad)));
+    }
+    let sign = |n: &BigInt| n.sign();
+    match sign(an).cmp(&sign(bn)) {
+        std::cmp::Ordering::Equal => (an * bd).cmp(&(bn * ad)),
+        unequal => unequal,
+    }
+}
+
+/// Whether two rationals are equal: in lowest terms with positive denominators (see
+/// [`cmp_rational`]) they are equal exactly when their numerators and denominators are.
+pub(crate) fn eq_rational(a: &BigRational, b: &BigRational) -> bool {
+    a.denom() == b.denom() && a.numer() == b.numer()
+}
+
 /// A rational as the nearest f64, for drawing and reports (NaN if it is beyond f64's range,
 /// which validated inputs never are). Never for deciding a sign: that is the kernel's job.
 pub fn to_f64(x: &BigRational) -> f64 {
