@@ -137,19 +137,29 @@ type V = Vector2<f64>;
 struct Palm {
     centre: V,
     phi: f64,
+    /// The normal and the tangent at `phi`, found whenever `phi` changes: every sub-step
+    /// checks both palms, and most sub-steps turn one palm or none.
+    axes: (V, V),
 }
 
 impl Palm {
+    fn new(centre: V, phi: f64) -> Palm {
+        let (sin, cos) = phi.sin_cos();
+        Palm {
+            centre,
+            phi,
+            axes: (V::new(cos, sin), V::new(-sin, cos)),
+        }
+    }
+    /// The palm turned by `by` radians about its own centre.
+    fn turned(self, by: f64) -> Palm {
+        Palm::new(self.centre, self.phi + by)
+    }
     fn normal(&self) -> V {
-        self.axes().0
+        self.axes.0
     }
     fn tangent(&self) -> V {
-        self.axes().1
-    }
-    /// The normal and the tangent, from one evaluation of the sine and cosine.
-    fn axes(&self) -> (V, V) {
-        let (sin, cos) = self.phi.sin_cos();
-        (V::new(cos, sin), V::new(-sin, cos))
+        self.axes.1
     }
 }
 
@@ -343,7 +353,7 @@ impl Kinematics {
     /// the part's rotation and each palm's axes are found once.
     fn check(&self, s: &State) -> Result<(), Violation> {
         let world = self.placed(s);
-        let axes = s.palms.map(|p| p.map(|p| p.axes()));
+        let axes = s.palms.map(|p| p.map(|p| p.axes));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
                 continue;
@@ -481,10 +491,7 @@ impl Kinematics {
     /// end, and palm 2 touches it near palm 2's end nearer palm 1. Returns the samples, the
     /// first being the start.
     pub fn tilt(&self, catch: &Config, gap_mm: f64) -> Result<(Vec<Sample>, State), Violation> {
-        let p1 = Palm {
-            centre: V::zeros(),
-            phi: rad(&catch.phi[0]),
-        };
+        let p1 = Palm::new(V::zeros(), rad(&catch.phi[0]));
         let theta = rad(&catch.theta);
         let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
         // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
@@ -497,10 +504,7 @@ impl Kinematics {
         let target = -(self.half[0] - CLEARANCE_MM - 3.0);
         s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
         // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
-        let mut p2 = Palm {
-            centre: V::zeros(),
-            phi: rad(&catch.phi[1]),
-        };
+        let mut p2 = Palm::new(V::zeros(), rad(&catch.phi[1]));
         let contact = self.world(&s, self.contact_vertex(&s, &p2));
         let t2 = p2.tangent();
         let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
@@ -521,12 +525,9 @@ impl Kinematics {
         start.set_theta(self.start_theta);
         // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
         // it waits at its catch pose relative to palm 1 and the part slides into it.
-        start.palms = start.palms.map(|p| {
-            p.map(|p| Palm {
-                centre: rotate_about(p.centre, V::zeros(), tilt),
-                phi: p.phi + tilt,
-            })
-        });
+        start.palms = start
+            .palms
+            .map(|p| p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi + tilt)));
         let mut out = Record::keeping();
         out.push(0.0, &start);
         self.check(&start)?;
@@ -537,10 +538,7 @@ impl Kinematics {
             |s, per| {
                 let mut s = s.part_turned(V::zeros(), per);
                 s.palms = s.palms.map(|p| {
-                    p.map(|p| Palm {
-                        centre: rotate_about(p.centre, V::zeros(), per),
-                        phi: p.phi + per,
-                    })
+                    p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), per), p.phi + per))
                 });
                 s
             },
@@ -597,13 +595,10 @@ impl Kinematics {
                             // The part stays still: its vertices are placed once per sub-step.
                             let world = self.placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
-                            let mid = Palm {
-                                phi: p.phi + per / 2.0,
-                                ..p
-                            };
+                            let mid = p.turned(per / 2.0);
                             let pivot = world(self.extreme(&world, mid.normal()));
                             p.centre = rotate_about(p.centre, pivot, per);
-                            p.phi += per;
+                            p = p.turned(per);
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
                             let n = p.normal();
@@ -717,12 +712,12 @@ impl Kinematics {
                     |s, per| {
                         let mut s = s.part_turned(p1.centre, per);
                         if let Some(p) = &mut s.palms[0] {
-                            p.phi += per;
+                            *p = p.turned(per);
                         }
                         // Palm 2, when it has not let go, rides along.
                         if let Some(p) = &mut s.palms[1] {
                             p.centre = rotate_about(p.centre, p1.centre, per);
-                            p.phi += per;
+                            *p = p.turned(per);
                         }
                         s
                     },
@@ -773,14 +768,8 @@ mod tests {
             V::new(0.0, 9.0),
             0.0,
             [
-                Some(Palm {
-                    centre: V::zeros(),
-                    phi: std::f64::consts::FRAC_PI_2,
-                }),
-                Some(Palm {
-                    centre: V::new(x, 60.0),
-                    phi: std::f64::consts::PI,
-                }),
+                Some(Palm::new(V::zeros(), std::f64::consts::FRAC_PI_2)),
+                Some(Palm::new(V::new(x, 60.0), std::f64::consts::PI)),
             ],
             [true, false],
         )
@@ -806,20 +795,14 @@ mod tests {
         let kin = block();
         let mut s = with_palm2_at(50.0);
         // Palm 1 a millimetre below the part it holds: the replay would have lost contact.
-        s.palms[0] = Some(Palm {
-            centre: V::new(0.0, -1.0),
-            phi: std::f64::consts::FRAC_PI_2,
-        });
+        s.palms[0] = Some(Palm::new(V::new(0.0, -1.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
             kin.check(&s),
             Err(Violation::LostContact { palm: 0, .. })
         ));
         // Palm 1 under the block but shifted 20 mm: the far corner is 61.5 mm out, past the
         // 48 mm a 100 mm palm allows.
-        s.palms[0] = Some(Palm {
-            centre: V::new(20.0, 0.0),
-            phi: std::f64::consts::FRAC_PI_2,
-        });
+        s.palms[0] = Some(Palm::new(V::new(20.0, 0.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
             kin.check(&s),
             Err(Violation::OffPalm { palm: 0, .. })
