@@ -16,7 +16,7 @@ use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
-use super::rational::{cmp_rational, ceil_f64, f64_to_rational, floor_f64, limit_denominator};
+use super::rational::{ceil_f64, cmp_rational, f64_to_rational, floor_f64, limit_denominator};
 use super::roots::{count_roots_in, isolate_real, RootInterval};
 use super::{Sign, ZPoly};
 
@@ -550,8 +550,16 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
         a.poly.gcd(&b.poly)
     };
     if !g.is_constant() {
-        let lo = (&a.lo).max(&b.lo);
-        let hi = (&a.hi).min(&b.hi);
+        let lo = if cmp_rational(&a.lo, &b.lo).is_ge() {
+            &a.lo
+        } else {
+            &b.lo
+        };
+        let hi = if cmp_rational(&a.hi, &b.hi).is_le() {
+            &a.hi
+        } else {
+            &b.hi
+        };
         // Neither end of the overlap is a root of g: each end is an end of one of the intervals.
         if g.sign_at(lo) != g.sign_at(hi) {
             return Ordering::Equal;

@@ -61,7 +61,21 @@ pub struct Rotation {
 impl Rotation {
     /// Rotates the vector `(x, y)`.
     pub fn apply(&self, x: &BigRational, y: &BigRational) -> (BigRational, BigRational) {
-        (&self.cos * x - &self.sin * y, &self.sin * x + &self.cos * y)
+        let n = self.cos.denom();
+        if n != self.sin.denom() {
+            return (&self.cos * x - &self.sin * y, &self.sin * x + &self.cos * y);
+        }
+        // cos and sin share their denominator n (as they do unless a common factor cancels
+        // from one of them): over n·b·d each coordinate is one integer, reduced once, where
+        // the rational operations would take a gcd at every product and sum.
+        let (c, s) = (self.cos.numer(), self.sin.numer());
+        let (xn, xd, yn, yd) = (x.numer(), x.denom(), y.numer(), y.denom());
+        let (xs, ys) = (xn * yd, yn * xd);
+        let den = n * xd * yd;
+        (
+            BigRational::new(c * &xs - s * &ys, den.clone()),
+            BigRational::new(s * &xs + c * &ys, den),
+        )
     }
 }
 
@@ -233,10 +247,12 @@ impl Angle {
     /// assert_eq!(a.checked_add(&Angle::HalfTurn).unwrap().to_degrees(), -90.0);
     /// ```
     pub fn checked_add(&self, other: &Angle) -> Option<Angle> {
-        let pair = |a: &Angle| -> Option<[BigRational; 2]> {
+        // In integers: t = d/c with c > 0 is the pair (c, d), and 180° is (0, 1). Scaling a
+        // pair by a positive number scales c and d alike, so d/c is reduced once, at the end.
+        let pair = |a: &Angle| -> Option<[BigInt; 2]> {
             Some(match a.projective_rational_tan_half()? {
-                Some(t) => [BigRational::one(), t.clone()],
-                None => [BigRational::zero(), BigRational::one()],
+                Some(t) => [t.denom().clone(), t.numer().clone()],
+                None => [BigInt::zero(), BigInt::one()],
             })
         };
         let ([c1, d1], [c2, d2]) = (pair(self)?, pair(other)?);
@@ -245,7 +261,7 @@ impl Angle {
         Some(if c.is_zero() {
             Angle::HalfTurn
         } else {
-            Angle::from_tan_half(d / c)
+            Angle::from_tan_half(BigRational::new(d, c))
         })
     }
 
