@@ -83,6 +83,86 @@ impl Scalar for BigRational {
     }
 }
 
+/// An exact rational as a fraction `n/d` with `d > 0`, never reduced: the exact stage of
+/// [`ExactKernel`]. A predicate only reads signs, and the sign of `n/d` is the sign of `n`
+/// whatever common factor the two keep; `BigRational` instead takes a gcd at every product
+/// and sum, which cost more than a predicate's few products of somewhat larger integers.
+#[derive(Clone, Debug)]
+struct Fraction {
+    n: BigInt,
+    d: BigInt,
+}
+
+impl Fraction {
+    fn of(x: &BigRational) -> Self {
+        Fraction {
+            n: x.numer().clone(),
+            d: x.denom().clone(),
+        }
+    }
+}
+
+impl Add for Fraction {
+    type Output = Fraction;
+    fn add(self, o: Fraction) -> Fraction {
+        if self.d == o.d {
+            return Fraction {
+                n: self.n + o.n,
+                d: self.d,
+            };
+        }
+        Fraction {
+            n: self.n * &o.d + o.n * &self.d,
+            d: self.d * o.d,
+        }
+    }
+}
+
+impl Sub for Fraction {
+    type Output = Fraction;
+    fn sub(self, o: Fraction) -> Fraction {
+        self + -o
+    }
+}
+
+impl Mul for Fraction {
+    type Output = Fraction;
+    fn mul(self, o: Fraction) -> Fraction {
+        Fraction {
+            n: self.n * o.n,
+            d: self.d * o.d,
+        }
+    }
+}
+
+impl Neg for Fraction {
+    type Output = Fraction;
+    fn neg(self) -> Fraction {
+        Fraction {
+            n: -self.n,
+            d: self.d,
+        }
+    }
+}
+
+impl Scalar for Fraction {
+    fn from_rat(x: &Rat) -> Self {
+        Fraction::of(&x.exact)
+    }
+    fn from_integer(x: &BigInt) -> Self {
+        Fraction {
+            n: x.clone(),
+            d: BigInt::from(1),
+        }
+    }
+    fn from_exact_f64(x: f64) -> Self {
+        Fraction::of(&f64_to_rational(x).expect("from_exact_f64 takes finite values"))
+    }
+    fn sign(&self) -> Option<Sign> {
+        Some(Sign::from(&self.n))
+    }
+}
+
 impl Scalar for Bounded {
     fn from_rat(x: &Rat) -> Self {
         Bounded::input(x.approx, x.approx_exact)
@@ -253,7 +333,8 @@ pub trait Kernel: Copy + Default + fmt::Debug + Send + Sync + 'static {
     fn decide<P: Predicate>(p: &P) -> P::Output;
 }
 
-/// The exact kernel: error-bounded f64, then f64 intervals, then exact rationals.
+/// The exact kernel: error-bounded f64, then f64 intervals, then exact rationals (as
+/// unreduced fractions).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ExactKernel;
 
@@ -269,7 +350,7 @@ impl Kernel for ExactKernel {
             return out;
         }
         record(Outcome::Exact);
-        p.eval::<BigRational>()
+        p.eval::<Fraction>()
             .expect("exact rational signs are always decided")
     }
 }
