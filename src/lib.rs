@@ -38,3 +38,8 @@ pub mod search;
 pub mod sim;
 pub mod task;
 pub mod zebra;
+
+/// A hash map with foldhash's fast hasher in place of std's SipHash: the search's caches and
+/// the slice stack hash big-integer keys (exact angles, polynomials) by the thousand. Nothing
+/// depends on a map's iteration order (std's hasher is seeded at random on every run too).
+pub(crate) type HashMap<K, V> = std::collections::HashMap<K, V, foldhash::fast::RandomState>;

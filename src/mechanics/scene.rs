@@ -1,8 +1,8 @@
 //! A scene: the part at an orientation θ, touched by flat surfaces (the palms, or a table).
 
+use crate::HashMap;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::Serialize;

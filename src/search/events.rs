@@ -12,7 +12,7 @@
 //! its own ([`super::certify`]), so a missing event can only cost connectivity, never a wrong
 //! edge.
 
-use std::collections::HashMap;
+use crate::HashMap;
 use std::sync::{Mutex, OnceLock};
 
 use num_bigint::BigInt;
@@ -160,7 +160,7 @@ impl SliceStack {
         }
         thetas.sort_by(|a, b| a.cmp_from_zero(b));
         let slices = thetas.iter().map(|_| OnceLock::new()).collect();
-        let mut index = HashMap::new();
+        let mut index = HashMap::default();
         for (i, t) in thetas.iter().enumerate() {
             if let Some(key) = angle_key(t) {
                 index.entry(key).or_insert(i);

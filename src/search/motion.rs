@@ -14,8 +14,8 @@
 //! [`certify`] builds the certificate; [`check`] replays a motion from its exact data alone and
 //! says whether a certificate is valid, or the first failing piece and why.
 
+use crate::HashMap;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::fmt;
 use std::rc::Rc;
 
