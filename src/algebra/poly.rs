@@ -16,6 +16,29 @@ use super::interval::Interval;
 use super::kernel::{self, Outcome};
 use super::Sign;
 
+/// The greatest common divisor of two integers, nonnegative, as `Integer::gcd` gives it.
+/// num-bigint's gcd is binary (a big shift and subtraction per bit) and slow on word-sized
+/// values, which most coefficients are; here Euclid's remainders bring a big operand down to
+/// the size of the other at once (a content's running gcd is soon small), and machine words
+/// finish.
+pub(crate) fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    use num_traits::ToPrimitive;
+    let (mut a, mut b) = (a.abs(), b.abs());
+    loop {
+        if b.is_zero() {
+            return a;
+        }
+        if let (Some(x), Some(y)) = (a.to_u64(), b.to_u64()) {
+            return BigInt::from(x.gcd(&y));
+        }
+        if let (Some(x), Some(y)) = (a.to_u128(), b.to_u128()) {
+            return BigInt::from(x.gcd(&y));
+        }
+        let r = &a % &b;
+        (a, b) = (b, r);
+    }
+}
+
 /// A polynomial `c₀ + c₁x + … + cₙxⁿ` over ℤ, stored low degree first with no trailing zeros.
 ///
 /// ```
@@ -105,14 +128,7 @@ impl ZPoly {
     pub fn content(&self) -> BigInt {
         let mut g = BigInt::zero();
         for c in &self.coeffs {
-            // num-bigint's gcd is slow on word-sized values; most coefficients are.
-            g = match (
-                num_traits::ToPrimitive::to_u64(&g),
-                num_traits::ToPrimitive::to_u64(&c.abs()),
-            ) {
-                (Some(a), Some(b)) => BigInt::from(a.gcd(&b)),
-                _ => g.gcd(c),
-            };
+            g = gcd(&g, c);
             if g.is_one() {
                 break;
             }
