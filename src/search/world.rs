@@ -323,16 +323,27 @@ impl Kinematics {
         move |j| com + rot * self.vertices[j % self.vertices.len()]
     }
 
-    /// The vertex a palm touches: the one extreme against its normal.
-    fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
-        self.extreme(&self.placed(s), palm.normal())
+    /// Every vertex's world position at a state, in order. The checks walk these rather than
+    /// index [`Kinematics::placed`], which would place a vertex again at every use.
+    fn all_placed(&self, s: &State) -> impl Iterator<Item = V> + Clone + '_ {
+        let (com, rot) = (s.com, s.rot);
+        self.vertices.iter().map(move |v| com + rot * v)
     }
 
-    /// [`Kinematics::contact_vertex`] for the vertices placed by `world` and a palm normal `n`.
-    fn extreme(&self, world: &impl Fn(usize) -> V, n: V) -> usize {
-        (0..self.vertices.len())
-            .min_by(|&a, &b| n.dot(&world(a)).total_cmp(&n.dot(&world(b))))
+    /// The vertex a palm touches: the one extreme against its normal.
+    fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
+        Self::extreme(self.all_placed(s), palm.normal())
+    }
+
+    /// [`Kinematics::contact_vertex`] for the placed vertices `world` and a palm normal `n`:
+    /// the first of the lowest.
+    fn extreme(world: impl Iterator<Item = V>, n: V) -> usize {
+        world
+            .map(|w| n.dot(&w))
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
             .expect("a part has vertices")
+            .0
     }
 
     /// Palm `i`'s ends, for its centre and tangent.
@@ -341,24 +352,24 @@ impl Kinematics {
         (centre - t, centre + t)
     }
 
-    /// The height of the part's lowest vertex (placed by `world`) above a palm surface line
-    /// through `centre` with normal `n`, mm.
-    fn lowest(&self, world: &impl Fn(usize) -> V, n: V, centre: V) -> f64 {
-        (0..self.vertices.len())
-            .map(|j| n.dot(&(world(j) - centre)))
+    /// The height of the part's lowest vertex (of the placed vertices `world`) above a palm
+    /// surface line through `centre` with normal `n`, mm.
+    fn lowest(world: impl Iterator<Item = V>, n: V, centre: V) -> f64 {
+        world
+            .map(|w| n.dot(&(w - centre)))
             .fold(f64::INFINITY, f64::min)
     }
 
     /// The geometric checks at one state. Each sub-step of every replayed step comes here, so
     /// the part's rotation and each palm's axes are found once.
     fn check(&self, s: &State) -> Result<(), Violation> {
-        let world = self.placed(s);
+        let world = self.all_placed(s);
         let axes = s.palms.map(|p| p.map(|p| p.axes));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
                 continue;
             };
-            let lowest = self.lowest(&world, n, p.centre);
+            let lowest = Self::lowest(world.clone(), n, p.centre);
             // The replay keeps a holding palm on the part to rounding error; anything more is a
             // bug in the replay, reported rather than drawn.
             if lowest.abs() > TOUCH_MM {
@@ -367,8 +378,8 @@ impl Kinematics {
                     gap_mm: lowest,
                 });
             }
-            for j in 0..self.vertices.len() {
-                let w = world(j) - p.centre;
+            for w in world.clone() {
+                let w = w - p.centre;
                 if n.dot(&w) - lowest < TOUCH_MM {
                     let offset_mm = t.dot(&w);
                     if offset_mm.abs() > self.half[i] - CLEARANCE_MM {
@@ -593,16 +604,16 @@ impl Kinematics {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
                             // The part stays still: its vertices are placed once per sub-step.
-                            let world = self.placed(&s);
+                            let world = self.all_placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
                             let mid = p.turned(per / 2.0);
-                            let pivot = world(self.extreme(&world, mid.normal()));
+                            let pivot = self.world(&s, Self::extreme(world.clone(), mid.normal()));
                             p.centre = rotate_about(p.centre, pivot, per);
                             p = p.turned(per);
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
                             let n = p.normal();
-                            p.centre += n * self.lowest(&world, n, p.centre);
+                            p.centre += n * Self::lowest(world, n, p.centre);
                             s.palms[palm] = Some(p);
                             s
                         },
