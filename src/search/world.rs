@@ -133,33 +133,49 @@ pub enum Violation {
 
 type V = Vector2<f64>;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Palm {
-    centre: V,
-    phi: f64,
-    /// The normal and the tangent at `phi`, found whenever `phi` changes: every sub-step
-    /// checks both palms, and most sub-steps turn one palm or none.
-    axes: (V, V),
-}
+use palm::Palm;
 
-impl Palm {
-    fn new(centre: V, phi: f64) -> Palm {
-        let (sin, cos) = phi.sin_cos();
-        Palm {
-            centre,
-            phi,
-            axes: (V::new(cos, sin), V::new(-sin, cos)),
+/// A palm's pose, in a module of its own so that its angle and the axes found from it change
+/// together: nothing else can set the angle.
+mod palm {
+    use super::V;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub(super) struct Palm {
+        pub(super) centre: V,
+        phi: f64,
+        /// The normal and the tangent at `phi`, found whenever `phi` changes: every sub-step
+        /// checks both palms, and most sub-steps turn one palm or none.
+        axes: (V, V),
+    }
+
+    impl Palm {
+        pub(super) fn new(centre: V, phi: f64) -> Palm {
+            let (sin, cos) = phi.sin_cos();
+            Palm {
+                centre,
+                phi,
+                axes: (V::new(cos, sin), V::new(-sin, cos)),
+            }
         }
-    }
-    /// The palm turned by `by` radians about its own centre.
-    fn turned(self, by: f64) -> Palm {
-        Palm::new(self.centre, self.phi + by)
-    }
-    fn normal(&self) -> V {
-        self.axes.0
-    }
-    fn tangent(&self) -> V {
-        self.axes.1
+        /// The palm turned by `by` radians about its own centre.
+        pub(super) fn turned(self, by: f64) -> Palm {
+            Palm::new(self.centre, self.phi + by)
+        }
+        /// The palm's angle, radians.
+        pub(super) fn phi(&self) -> f64 {
+            self.phi
+        }
+        /// The normal and the tangent.
+        pub(super) fn axes(&self) -> (V, V) {
+            self.axes
+        }
+        pub(super) fn normal(&self) -> V {
+            self.axes.0
+        }
+        pub(super) fn tangent(&self) -> V {
+            self.axes.1
+        }
     }
 }
 
@@ -220,7 +236,7 @@ impl State {
                 p.map(|p| PalmPose {
                     x_mm: p.centre.x,
                     y_mm: p.centre.y,
-                    phi_deg: p.phi.to_degrees(),
+                    phi_deg: p.phi().to_degrees(),
                 })
             }),
         }
@@ -364,7 +380,7 @@ impl Kinematics {
     /// the part's rotation and each palm's axes are found once.
     fn check(&self, s: &State) -> Result<(), Violation> {
         let world = self.all_placed(s);
-        let axes = s.palms.map(|p| p.map(|p| p.axes));
+        let axes = s.palms.map(|p| p.map(|p| p.axes()));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
                 continue;
@@ -526,7 +542,7 @@ impl Kinematics {
             ..s
         };
         // Back up the slide and the tilt to the start.
-        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi;
+        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi();
         let mut start = State {
             holding: [true, false],
             ..catch_state
@@ -536,9 +552,9 @@ impl Kinematics {
         start.set_theta(self.start_theta);
         // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
         // it waits at its catch pose relative to palm 1 and the part slides into it.
-        start.palms = start
-            .palms
-            .map(|p| p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi + tilt)));
+        start.palms = start.palms.map(|p| {
+            p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi() + tilt))
+        });
         let mut out = Record::keeping();
         out.push(0.0, &start);
         self.check(&start)?;
@@ -549,7 +565,7 @@ impl Kinematics {
             |s, per| {
                 let mut s = s.part_turned(V::zeros(), per);
                 s.palms = s.palms.map(|p| {
-                    p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), per), p.phi + per))
+                    p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), per), p.phi() + per))
                 });
                 s
             },
@@ -595,7 +611,7 @@ impl Kinematics {
             } => match motion.kind {
                 MotionKind::Regrip { palm } => {
                     let p = from.palms[palm].expect("a regripping palm touches the part");
-                    let by = turn(p.phi, rad(&motion.to), motion.ccw);
+                    let by = turn(p.phi(), rad(&motion.to), motion.ccw);
                     self.turn_steps(
                         from,
                         by,
@@ -694,7 +710,7 @@ impl Kinematics {
                 s.palms[1] = None;
                 if let ReleaseMode::Gravity { pivot } = mode {
                     // The part pivots about palm 1's contact until the goal edge lies on it.
-                    let phi1 = from.palms[0].expect("palm 1 holds the part").phi;
+                    let phi1 = from.palms[0].expect("palm 1 holds the part").phi();
                     let landed = self.goal_theta + phi1 - std::f64::consts::FRAC_PI_2;
                     let by = (landed - s.theta + std::f64::consts::PI)
                         .rem_euclid(std::f64::consts::TAU)
@@ -713,7 +729,7 @@ impl Kinematics {
             Step::TiltBack { .. } => {
                 let p1 = from.palms[0].expect("palm 1 carries the part");
                 // The short way back: φ₁ accumulates whole turns over a plan.
-                let by = (std::f64::consts::FRAC_PI_2 - p1.phi + std::f64::consts::PI)
+                let by = (std::f64::consts::FRAC_PI_2 - p1.phi() + std::f64::consts::PI)
                     .rem_euclid(std::f64::consts::TAU)
                     - std::f64::consts::PI;
                 self.turn_steps(
