@@ -12,7 +12,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-use super::rational::{f64_to_rational, limit_denominator};
+use super::rational::{cmp_rational, f64_to_rational, limit_denominator};
 use super::{Algebraic, Sign, ZPoly};
 
 /// The default bound on the denominator of a tan-half-angle made from degrees. A best
@@ -61,7 +61,21 @@ pub struct Rotation {
 impl Rotation {
     /// Rotates the vector `(x, y)`.
     pub fn apply(&self, x: &BigRational, y: &BigRational) -> (BigRational, BigRational) {
-        (&self.cos * x - &self.sin * y, &self.sin * x + &self.cos * y)
+        let n = self.cos.denom();
+        if n != self.sin.denom() {
+            return (&self.cos * x - &self.sin * y, &self.sin * x + &self.cos * y);
+        }
+        // cos and sin share their denominator n (as they do unless a common factor cancels
+        // from one of them): over n·b·d each coordinate is one integer, reduced once, where
+        // the rational operations would take a gcd at every product and sum.
+        let (c, s) = (self.cos.numer(), self.sin.numer());
+        let (xn, xd, yn, yd) = (x.numer(), x.denom(), y.numer(), y.denom());
+        let (xs, ys) = (xn * yd, yn * xd);
+        let den = n * xd * yd;
+        (
+            BigRational::new(c * &xs - s * &ys, den.clone()),
+            BigRational::new(s * &xs + c * &ys, den),
+        )
     }
 }
 
@@ -233,10 +247,12 @@ impl Angle {
     /// assert_eq!(a.checked_add(&Angle::HalfTurn).unwrap().to_degrees(), -90.0);
     /// ```
     pub fn checked_add(&self, other: &Angle) -> Option<Angle> {
-        let pair = |a: &Angle| -> Option<[BigRational; 2]> {
+        // In integers: t = d/c with c > 0 is the pair (c, d), and 180° is (0, 1). Scaling a
+        // pair by a positive number scales c and d alike, so d/c is reduced once, at the end.
+        let pair = |a: &Angle| -> Option<[BigInt; 2]> {
             Some(match a.projective_rational_tan_half()? {
-                Some(t) => [BigRational::one(), t.clone()],
-                None => [BigRational::zero(), BigRational::one()],
+                Some(t) => [t.denom().clone(), t.numer().clone()],
+                None => [BigInt::zero(), BigInt::one()],
             })
         };
         let ([c1, d1], [c2, d2]) = (pair(self)?, pair(other)?);
@@ -245,7 +261,7 @@ impl Angle {
         Some(if c.is_zero() {
             Angle::HalfTurn
         } else {
-            Angle::from_tan_half(d / c)
+            Angle::from_tan_half(BigRational::new(d, c))
         })
     }
 
@@ -370,7 +386,7 @@ impl Angle {
                 let (mut a, mut b) = (a.clone(), b.clone());
                 loop {
                     let (lo, hi) = (upper(&a), lower(&b));
-                    if lo < hi {
+                    if cmp_rational(&lo, &hi).is_lt() {
                         return Angle::from_tan_half(shortest_dyadic_between(&lo, &hi));
                     }
                     // Not separated yet: halve both intervals.
@@ -399,7 +415,7 @@ pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRationa
                     break;
                 }
                 if let Some(q) = f64_to_rational(cand) {
-                    if &q > lo && &q < hi {
+                    if cmp_rational(&q, lo).is_gt() && cmp_rational(&q, hi).is_lt() {
                         return q;
                     }
                 }
@@ -419,7 +435,7 @@ pub fn shortest_dyadic_between(lo: &BigRational, hi: &BigRational) -> BigRationa
         let s = BigRational::from_integer(scale.clone());
         let m = (lo * &s).floor() + BigRational::one();
         let cand = m / &s;
-        if &cand < hi {
+        if cmp_rational(&cand, hi).is_lt() {
             return cand;
         }
         scale <<= 1;
@@ -544,7 +560,7 @@ mod tests {
             let mut s = BigRational::one();
             loop {
                 let cand = ((lo * &s).floor() + BigRational::one()) / &s;
-                if &cand < hi {
+                if cmp_rational(&cand, hi).is_lt() {
                     return cand;
                 }
                 s *= q(2, 1);

@@ -133,23 +133,49 @@ pub enum Violation {
 
 type V = Vector2<f64>;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Palm {
-    centre: V,
-    phi: f64,
-}
+use palm::Palm;
 
-impl Palm {
-    fn normal(&self) -> V {
-        self.axes().0
+/// A palm's pose, in a module of its own so that its angle and the axes found from it change
+/// together: nothing else can set the angle.
+mod palm {
+    use super::V;
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub(super) struct Palm {
+        pub(super) centre: V,
+        phi: f64,
+        /// The normal and the tangent at `phi`, found whenever `phi` changes: every sub-step
+        /// checks both palms, and most sub-steps turn one palm or none.
+        axes: (V, V),
     }
-    fn tangent(&self) -> V {
-        self.axes().1
-    }
-    /// The normal and the tangent, from one evaluation of the sine and cosine.
-    fn axes(&self) -> (V, V) {
-        let (sin, cos) = self.phi.sin_cos();
-        (V::new(cos, sin), V::new(-sin, cos))
+
+    impl Palm {
+        pub(super) fn new(centre: V, phi: f64) -> Palm {
+            let (sin, cos) = phi.sin_cos();
+            Palm {
+                centre,
+                phi,
+                axes: (V::new(cos, sin), V::new(-sin, cos)),
+            }
+        }
+        /// The palm turned by `by` radians about its own centre.
+        pub(super) fn turned(self, by: f64) -> Palm {
+            Palm::new(self.centre, self.phi + by)
+        }
+        /// The palm's angle, radians.
+        pub(super) fn phi(&self) -> f64 {
+            self.phi
+        }
+        /// The normal and the tangent.
+        pub(super) fn axes(&self) -> (V, V) {
+            self.axes
+        }
+        pub(super) fn normal(&self) -> V {
+            self.axes.0
+        }
+        pub(super) fn tangent(&self) -> V {
+            self.axes.1
+        }
     }
 }
 
@@ -210,7 +236,7 @@ impl State {
                 p.map(|p| PalmPose {
                     x_mm: p.centre.x,
                     y_mm: p.centre.y,
-                    phi_deg: p.phi.to_degrees(),
+                    phi_deg: p.phi().to_degrees(),
                 })
             }),
         }
@@ -313,16 +339,27 @@ impl Kinematics {
         move |j| com + rot * self.vertices[j % self.vertices.len()]
     }
 
-    /// The vertex a palm touches: the one extreme against its normal.
-    fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
-        self.extreme(&self.placed(s), palm.normal())
+    /// Every vertex's world position at a state, in order. The checks walk these rather than
+    /// index [`Kinematics::placed`], which would place a vertex again at every use.
+    fn all_placed(&self, s: &State) -> impl Iterator<Item = V> + Clone + '_ {
+        let (com, rot) = (s.com, s.rot);
+        self.vertices.iter().map(move |v| com + rot * v)
     }
 
-    /// [`Kinematics::contact_vertex`] for the vertices placed by `world` and a palm normal `n`.
-    fn extreme(&self, world: &impl Fn(usize) -> V, n: V) -> usize {
-        (0..self.vertices.len())
-            .min_by(|&a, &b| n.dot(&world(a)).total_cmp(&n.dot(&world(b))))
+    /// The vertex a palm touches: the one extreme against its normal.
+    fn contact_vertex(&self, s: &State, palm: &Palm) -> usize {
+        Self::extreme(self.all_placed(s), palm.normal())
+    }
+
+    /// [`Kinematics::contact_vertex`] for the placed vertices `world` and a palm normal `n`:
+    /// the first of the lowest.
+    fn extreme(world: impl Iterator<Item = V>, n: V) -> usize {
+        world
+            .map(|w| n.dot(&w))
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
             .expect("a part has vertices")
+            .0
     }
 
     /// Palm `i`'s ends, for its centre and tangent.
@@ -331,24 +368,24 @@ impl Kinematics {
         (centre - t, centre + t)
     }
 
-    /// The height of the part's lowest vertex (placed by `world`) above a palm surface line
-    /// through `centre` with normal `n`, mm.
-    fn lowest(&self, world: &impl Fn(usize) -> V, n: V, centre: V) -> f64 {
-        (0..self.vertices.len())
-            .map(|j| n.dot(&(world(j) - centre)))
+    /// The height of the part's lowest vertex (of the placed vertices `world`) above a palm
+    /// surface line through `centre` with normal `n`, mm.
+    fn lowest(world: impl Iterator<Item = V>, n: V, centre: V) -> f64 {
+        world
+            .map(|w| n.dot(&(w - centre)))
             .fold(f64::INFINITY, f64::min)
     }
 
     /// The geometric checks at one state. Each sub-step of every replayed step comes here, so
     /// the part's rotation and each palm's axes are found once.
     fn check(&self, s: &State) -> Result<(), Violation> {
-        let world = self.placed(s);
+        let world = self.all_placed(s);
         let axes = s.palms.map(|p| p.map(|p| p.axes()));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
                 continue;
             };
-            let lowest = self.lowest(&world, n, p.centre);
+            let lowest = Self::lowest(world.clone(), n, p.centre);
             // The replay keeps a holding palm on the part to rounding error; anything more is a
             // bug in the replay, reported rather than drawn.
             if lowest.abs() > TOUCH_MM {
@@ -357,8 +394,8 @@ impl Kinematics {
                     gap_mm: lowest,
                 });
             }
-            for j in 0..self.vertices.len() {
-                let w = world(j) - p.centre;
+            for w in world.clone() {
+                let w = w - p.centre;
                 if n.dot(&w) - lowest < TOUCH_MM {
                     let offset_mm = t.dot(&w);
                     if offset_mm.abs() > self.half[i] - CLEARANCE_MM {
@@ -481,10 +518,7 @@ impl Kinematics {
     /// end, and palm 2 touches it near palm 2's end nearer palm 1. Returns the samples, the
     /// first being the start.
     pub fn tilt(&self, catch: &Config, gap_mm: f64) -> Result<(Vec<Sample>, State), Violation> {
-        let p1 = Palm {
-            centre: V::zeros(),
-            phi: rad(&catch.phi[0]),
-        };
+        let p1 = Palm::new(V::zeros(), rad(&catch.phi[0]));
         let theta = rad(&catch.theta);
         let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
         // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
@@ -497,10 +531,7 @@ impl Kinematics {
         let target = -(self.half[0] - CLEARANCE_MM - 3.0);
         s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
         // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
-        let mut p2 = Palm {
-            centre: V::zeros(),
-            phi: rad(&catch.phi[1]),
-        };
+        let mut p2 = Palm::new(V::zeros(), rad(&catch.phi[1]));
         let contact = self.world(&s, self.contact_vertex(&s, &p2));
         let t2 = p2.tangent();
         let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
@@ -511,7 +542,7 @@ impl Kinematics {
             ..s
         };
         // Back up the slide and the tilt to the start.
-        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi;
+        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi();
         let mut start = State {
             holding: [true, false],
             ..catch_state
@@ -522,10 +553,7 @@ impl Kinematics {
         // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
         // it waits at its catch pose relative to palm 1 and the part slides into it.
         start.palms = start.palms.map(|p| {
-            p.map(|p| Palm {
-                centre: rotate_about(p.centre, V::zeros(), tilt),
-                phi: p.phi + tilt,
-            })
+            p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi() + tilt))
         });
         let mut out = Record::keeping();
         out.push(0.0, &start);
@@ -537,10 +565,7 @@ impl Kinematics {
             |s, per| {
                 let mut s = s.part_turned(V::zeros(), per);
                 s.palms = s.palms.map(|p| {
-                    p.map(|p| Palm {
-                        centre: rotate_about(p.centre, V::zeros(), per),
-                        phi: p.phi + per,
-                    })
+                    p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), per), p.phi() + per))
                 });
                 s
             },
@@ -586,7 +611,7 @@ impl Kinematics {
             } => match motion.kind {
                 MotionKind::Regrip { palm } => {
                     let p = from.palms[palm].expect("a regripping palm touches the part");
-                    let by = turn(p.phi, rad(&motion.to), motion.ccw);
+                    let by = turn(p.phi(), rad(&motion.to), motion.ccw);
                     self.turn_steps(
                         from,
                         by,
@@ -595,19 +620,16 @@ impl Kinematics {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
                             // The part stays still: its vertices are placed once per sub-step.
-                            let world = self.placed(&s);
+                            let world = self.all_placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
-                            let mid = Palm {
-                                phi: p.phi + per / 2.0,
-                                ..p
-                            };
-                            let pivot = world(self.extreme(&world, mid.normal()));
+                            let mid = p.turned(per / 2.0);
+                            let pivot = self.world(&s, Self::extreme(world.clone(), mid.normal()));
                             p.centre = rotate_about(p.centre, pivot, per);
-                            p.phi += per;
+                            p = p.turned(per);
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
                             let n = p.normal();
-                            p.centre += n * self.lowest(&world, n, p.centre);
+                            p.centre += n * Self::lowest(world, n, p.centre);
                             s.palms[palm] = Some(p);
                             s
                         },
@@ -707,7 +729,7 @@ impl Kinematics {
                 s.palms[1] = None;
                 if let ReleaseMode::Gravity { pivot } = mode {
                     // The part pivots about palm 1's contact until the goal edge lies on it.
-                    let phi1 = from.palms[0].expect("palm 1 holds the part").phi;
+                    let phi1 = from.palms[0].expect("palm 1 holds the part").phi();
                     let landed = self.goal_theta + phi1 - std::f64::consts::FRAC_PI_2;
                     let by = (landed - s.theta + std::f64::consts::PI)
                         .rem_euclid(std::f64::consts::TAU)
@@ -726,7 +748,7 @@ impl Kinematics {
             Step::TiltBack { .. } => {
                 let p1 = from.palms[0].expect("palm 1 carries the part");
                 // The short way back: φ₁ accumulates whole turns over a plan.
-                let by = (std::f64::consts::FRAC_PI_2 - p1.phi + std::f64::consts::PI)
+                let by = (std::f64::consts::FRAC_PI_2 - p1.phi() + std::f64::consts::PI)
                     .rem_euclid(std::f64::consts::TAU)
                     - std::f64::consts::PI;
                 self.turn_steps(
@@ -736,12 +758,12 @@ impl Kinematics {
                     |s, per| {
                         let mut s = s.part_turned(p1.centre, per);
                         if let Some(p) = &mut s.palms[0] {
-                            p.phi += per;
+                            *p = p.turned(per);
                         }
                         // Palm 2, when it has not let go, rides along.
                         if let Some(p) = &mut s.palms[1] {
                             p.centre = rotate_about(p.centre, p1.centre, per);
-                            p.phi += per;
+                            *p = p.turned(per);
                         }
                         s
                     },
@@ -792,14 +814,8 @@ mod tests {
             V::new(0.0, 9.0),
             0.0,
             [
-                Some(Palm {
-                    centre: V::zeros(),
-                    phi: std::f64::consts::FRAC_PI_2,
-                }),
-                Some(Palm {
-                    centre: V::new(x, 60.0),
-                    phi: std::f64::consts::PI,
-                }),
+                Some(Palm::new(V::zeros(), std::f64::consts::FRAC_PI_2)),
+                Some(Palm::new(V::new(x, 60.0), std::f64::consts::PI)),
             ],
             [true, false],
         )
@@ -825,20 +841,14 @@ mod tests {
         let kin = block();
         let mut s = with_palm2_at(50.0);
         // Palm 1 a millimetre below the part it holds: the replay would have lost contact.
-        s.palms[0] = Some(Palm {
-            centre: V::new(0.0, -1.0),
-            phi: std::f64::consts::FRAC_PI_2,
-        });
+        s.palms[0] = Some(Palm::new(V::new(0.0, -1.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
             kin.check(&s),
             Err(Violation::LostContact { palm: 0, .. })
         ));
         // Palm 1 under the block but shifted 20 mm: the far corner is 61.5 mm out, past the
         // 48 mm a 100 mm palm allows.
-        s.palms[0] = Some(Palm {
-            centre: V::new(20.0, 0.0),
-            phi: std::f64::consts::FRAC_PI_2,
-        });
+        s.palms[0] = Some(Palm::new(V::new(20.0, 0.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
             kin.check(&s),
             Err(Violation::OffPalm { palm: 0, .. })
