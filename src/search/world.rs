@@ -698,7 +698,7 @@ impl Kinematics {
                         let mut s = s.part_turned(centre, per);
                         for p in s.palms.iter_mut().flatten() {
                             p.centre = rotate_about(p.centre, centre, per);
-                            p.phi += per;
+                            *p = p.turned(per);
                         }
                         s
                     },
