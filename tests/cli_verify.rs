@@ -156,6 +156,23 @@ fn truncated_missing_and_nonsense_inputs_are_refused() {
     assert!(err.contains("friction_spread"), "{err}");
     let err = twopalm_fails(&["verify", &good, "--squeeze-mm", "5"], 1);
     assert!(err.contains("--squeeze-mm"), "{err}");
+    let err = twopalm_fails(
+        &["verify", &good, "--palm2-compliance-mm-per-weight", "0"],
+        1,
+    );
+    assert!(err.contains("--palm2-compliance-mm-per-weight"), "{err}");
+    let err = twopalm_fails(
+        &[
+            "verify",
+            &good,
+            "--palm2-compliance-mm-per-weight",
+            "2",
+            "--palm2-preload-weights",
+            "11",
+        ],
+        1,
+    );
+    assert!(err.contains("--palm2-preload-weights"), "{err}");
     twopalm_fails(&["verify", &good, "--trials", "-1"], 2);
     twopalm_fails(&["verify", &good, "--palm-angle-sigma-deg", "nan"], 2);
 }

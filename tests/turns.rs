@@ -9,7 +9,7 @@ use std::path::Path;
 use twopalm::algebra::{Angle, ExactKernel};
 use twopalm::mechanics::Scene;
 use twopalm::search::{check_plan, Config, Plan, PlanFile, Step};
-use twopalm::sim::{execute, ExecuteOptions, Perturbation};
+use twopalm::sim::{execute, Compliance, ExecuteOptions, Perturbation};
 use twopalm::task::Task;
 
 const PLAN: &str = "tests/plans/figure3_turns.plan.json";
@@ -137,4 +137,44 @@ fn the_checker_refuses_a_turn_past_where_the_grasp_holds() {
     let err = check_plan(&task, &plan).unwrap_err();
     assert_eq!(err.step, k);
     assert!(err.reason.contains("not held"), "{}", err.reason);
+}
+
+/// A compliant palm 2 (`verify --palm2-compliance-mm-per-weight 2`) carries the plan to its
+/// goal in the nominal world too, pressing with one part weight while both palms grip.
+#[test]
+fn a_compliant_palm_2_carries_the_turns_plan_to_its_goal() {
+    let (file, _, _) = checked();
+    let options = ExecuteOptions {
+        palm2_compliance: Some(Compliance {
+            mm_per_weight: 2.0,
+            preload_weights: 1.0,
+        }),
+        ..ExecuteOptions::default()
+    };
+    let run = execute(&file, &Perturbation::default(), &options).unwrap();
+    assert_eq!(run.failure, None, "the part ends on its goal edge");
+    let (mm, deg) = run.max_error;
+    assert!(mm < 2.0 && deg < 1.0, "tracking error {mm} mm, {deg}°");
+}
+
+#[test]
+fn compliance_out_of_range_is_refused_naming_the_field() {
+    let bad = |mm_per_weight, preload_weights| {
+        Compliance {
+            mm_per_weight,
+            preload_weights,
+        }
+        .validate()
+        .unwrap_err()
+    };
+    assert!(bad(0.0, 1.0).contains("mm_per_weight"));
+    assert!(bad(f64::NAN, 1.0).contains("mm_per_weight"));
+    assert!(bad(2.0, -1.0).contains("preload_weights"));
+    assert!(bad(2.0, 11.0).contains("preload_weights"));
+    assert!(Compliance {
+        mm_per_weight: 2.0,
+        preload_weights: 1.0
+    }
+    .validate()
+    .is_ok());
 }

@@ -251,6 +251,15 @@ enum Command {
         /// While both palms grip, palm 2 presses this far into the part, mm (0 to 2).
         #[arg(long, allow_hyphen_values = true, default_value_t = ExecuteOptions::default().squeeze_mm, value_parser = non_negative)]
         squeeze_mm: f64,
+        /// Make palm 2 compliant along its normal: it gives this far under the part's weight,
+        /// mm (above 0, at most 10). Without it palm 2 is rigid and follows its trajectory
+        /// exactly.
+        #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
+        palm2_compliance_mm_per_weight: Option<f64>,
+        /// With --palm2-compliance-mm-per-weight: how hard the compliant palm 2 presses while
+        /// both palms grip, in part weights (0 to 10).
+        #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = non_negative)]
+        palm2_preload_weights: f64,
         /// Exit 3 when the success rate is below this fraction (0 to 1).
         #[arg(long, allow_hyphen_values = true, value_parser = non_negative)]
         min_success: Option<f64>,
@@ -695,6 +704,8 @@ pub(crate) fn main() -> ExitCode {
             friction_spread,
             com_sigma_mm,
             squeeze_mm,
+            palm2_compliance_mm_per_weight,
+            palm2_preload_weights,
             min_success,
         } => {
             let req = verify::Request {
@@ -709,6 +720,12 @@ pub(crate) fn main() -> ExitCode {
                     com_sigma_mm,
                 },
                 squeeze_mm,
+                palm2_compliance: palm2_compliance_mm_per_weight.map(|mm_per_weight| {
+                    twopalm::sim::Compliance {
+                        mm_per_weight,
+                        preload_weights: palm2_preload_weights,
+                    }
+                }),
                 min_success,
             };
             match verify::run(&req) {

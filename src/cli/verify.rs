@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use serde::Serialize;
 use twopalm::sim::{
-    execute, monte_carlo, Deviation, EngineSettings, ExecuteError, ExecuteOptions, Perturbation,
-    PerturbationModel, Study,
+    execute, monte_carlo, Compliance, Deviation, EngineSettings, ExecuteError, ExecuteOptions,
+    Perturbation, PerturbationModel, Study,
 };
 use twopalm::task::TaskError;
 
@@ -23,6 +23,7 @@ pub(crate) struct Request {
     pub(crate) report: Option<PathBuf>,
     pub(crate) model: PerturbationModel,
     pub(crate) squeeze_mm: f64,
+    pub(crate) palm2_compliance: Option<Compliance>,
     pub(crate) min_success: Option<f64>,
 }
 
@@ -68,6 +69,8 @@ struct Report<'a> {
     track_mm: f64,
     track_deg: f64,
     goal_deg: f64,
+    /// `null` for a rigid palm 2.
+    palm2_compliance: Option<Compliance>,
     nominal: Nominal,
     monte_carlo: &'a Study,
 }
@@ -90,22 +93,44 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             req.squeeze_mm
         )));
     }
+    if let Some(c) = &req.palm2_compliance {
+        c.validate().map_err(|e| {
+            Failure::Parameter(
+                e.replace(
+                    "palm2_compliance.mm_per_weight",
+                    "--palm2-compliance-mm-per-weight",
+                )
+                .replace(
+                    "palm2_compliance.preload_weights",
+                    "--palm2-preload-weights",
+                ),
+            )
+        })?;
+    }
     let plan = req.input.load()?;
     let options = ExecuteOptions {
         squeeze_mm: req.squeeze_mm,
+        palm2_compliance: req.palm2_compliance,
         ..ExecuteOptions::default()
     };
     let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
     let e = &options.engine;
     let mut text = format!(
         "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
-         {} solver iterations, squeeze {} mm\n",
+         {} solver iterations, squeeze {} mm, palm 2 {}\n",
         req.input.plan.display(),
         plan.task.name,
         plan.steps.len(),
         e.dt_s * 1e3,
         e.solver_iterations,
         options.squeeze_mm,
+        match &options.palm2_compliance {
+            None => "rigid".to_string(),
+            Some(c) => format!(
+                "compliant ({} mm per weight, preload {} weights)",
+                c.mm_per_weight, c.preload_weights
+            ),
+        },
     );
     text.push_str(if req.input.unchecked {
         "  not re-checked against its task (--unchecked)\n"
@@ -188,6 +213,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
         track_mm: options.track_mm,
         track_deg: options.track_deg,
         goal_deg: options.goal_deg,
+        palm2_compliance: options.palm2_compliance,
         nominal: Nominal {
             success: nominal.succeeded(),
             failure: nominal.failure.as_ref().map(ToString::to_string),

@@ -79,6 +79,24 @@ pub struct PartShape {
 
 const MM: f64 = 1e-3;
 
+/// The part's areal density, kg/m² (a 1 m thick plate of water). Only ratios matter, since
+/// the palms are kinematic (or, compliant, scaled to the part).
+const AREAL_DENSITY_KG_M2: f64 = 1000.0;
+
+impl PartShape {
+    /// The part's mass in the engine, kg.
+    pub fn mass_kg(&self) -> f64 {
+        let v = &self.vertices_mm;
+        let twice_area_mm2: f64 = (0..v.len())
+            .map(|k| {
+                let (a, b) = (v[k], v[(k + 1) % v.len()]);
+                a[0] * b[1] - a[1] * b[0]
+            })
+            .sum();
+        AREAL_DENSITY_KG_M2 * twice_area_mm2.abs() / 2.0 * MM * MM
+    }
+}
+
 fn vector_mm(x_mm: f64, y_mm: f64) -> Vector {
     Vector::new(x_mm * MM, y_mm * MM)
 }
@@ -118,6 +136,9 @@ pub struct BodyId {
 pub struct Engine {
     world: PhysicsWorld,
     settings: EngineSettings,
+    /// Each compliant palm's anchor, the joint to its flat, and the spring's stiffness (N/m)
+    /// and damping.
+    springs: Vec<(RigidBodyHandle, ImpulseJointHandle, f64, f64)>,
 }
 
 impl std::fmt::Debug for Engine {
@@ -147,6 +168,7 @@ impl Engine {
         Engine {
             world,
             settings: settings.clone(),
+            springs: Vec::new(),
         }
     }
 
@@ -165,10 +187,7 @@ impl Engine {
             .map(|v| vector_mm(v[0], v[1]))
             .collect();
         let shape = SharedShape::convex_polyline(points)?;
-        // Areal density 1000 kg/m² (a 1 m thick plate of water); only ratios matter, since
-        // the palms are kinematic.
-        let density = 1000.0;
-        let props = shape.mass_properties(density);
+        let props = shape.mass_properties(AREAL_DENSITY_KG_M2);
         let com = vector_mm(part.center_of_mass_mm[0], part.center_of_mass_mm[1]);
         let shifted = MassProperties::new(com, props.mass(), props.principal_inertia());
         let body = RigidBodyBuilder::dynamic()
@@ -212,6 +231,68 @@ impl Engine {
             mu,
             pose,
         )
+    }
+
+    /// Adds a compliant palm: its flat is a dynamic body (of `mass_kg`, unaffected by
+    /// gravity) joined to a kinematic anchor at the commanded pose, rigidly along the palm and
+    /// in angle, and by a critically damped spring of `stiffness_n_per_mm` along its normal,
+    /// at rest with the flat on the anchor ([`Engine::set_preload`] moves that rest position).
+    /// The handle drives the anchor and touches with the flat.
+    pub fn add_compliant_palm(
+        &mut self,
+        length_mm: f64,
+        mu: f64,
+        pose: Pose2,
+        mass_kg: f64,
+        stiffness_n_per_mm: f64,
+    ) -> BodyId {
+        let t = self.settings.palm_thickness_mm;
+        let at = palm_box_pose(pose, t);
+        let anchor = self.world.insert_body(
+            RigidBodyBuilder::kinematic_position_based()
+                .pose(at)
+                .build(),
+        );
+        let flat = RigidBodyBuilder::dynamic()
+            .pose(at)
+            .gravity_scale(0.0)
+            .additional_mass_properties(MassProperties::new(
+                Vector::ZERO,
+                mass_kg,
+                mass_kg * (length_mm * MM).powi(2) / 12.0,
+            ))
+            .can_sleep(false)
+            .build();
+        let flat = self.world.insert_body(flat);
+        let collider = surface(
+            ColliderBuilder::cuboid(length_mm * MM / 2.0, t * MM / 2.0).density(0.0),
+            mu,
+        );
+        let collider = self.world.insert_collider(collider, Some(flat));
+        let k = stiffness_n_per_mm / MM;
+        let c = 2.0 * (k * mass_kg).sqrt();
+        let joint = GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::ANG_X)
+            .motor_model(JointAxis::LinY, MotorModel::ForceBased)
+            .motor_position(JointAxis::LinY, 0.0, k, c);
+        let joint = self.world.insert_impulse_joint(anchor, flat, joint);
+        self.springs.push((anchor, joint, k, c));
+        BodyId {
+            body: anchor,
+            collider,
+        }
+    }
+
+    /// Sets a compliant palm's preload: the spring's rest position beyond the anchor, along
+    /// the palm's normal, mm. No effect on a rigid palm.
+    pub fn set_preload(&mut self, palm: BodyId, preload_mm: f64) {
+        for &(anchor, joint, k, c) in &self.springs {
+            if anchor == palm.body {
+                if let Some(j) = self.world.impulse_joints.get_mut(joint, true) {
+                    j.data
+                        .set_motor_position(JointAxis::LinY, preload_mm * MM, k, c);
+                }
+            }
+        }
     }
 
     /// Adds a fixed flat (an incline or a table), posed like a palm.

@@ -61,6 +61,47 @@ pub struct ExecuteOptions {
     /// micrometres already press with many times the part's weight, and no squeeze we tried
     /// (1 µm to 0.3 mm) made the paper plans execute further.
     pub squeeze_mm: f64,
+    /// A compliant palm 2, or `None` (the default) for a rigid one that follows its
+    /// trajectory exactly.
+    pub palm2_compliance: Option<Compliance>,
+}
+
+/// A compliant palm 2, like the paper's hard-foam palm for Figure 3 or an arm's force-limited
+/// wrist: the palm keeps to its trajectory along itself and in angle, but along its normal it
+/// sits on a critically damped spring behind the commanded surface. While both palms grip the
+/// part, the spring's rest position moves into the part, ramped in and out as the squeeze
+/// is, so that palm 2 presses with a preload and a drift of the palms' positions changes the
+/// grip force instead of opening a gap or cutting into the part. The flat weighs a fifth of
+/// the part.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Compliance {
+    /// How far the spring gives under the part's weight, mm.
+    pub mm_per_weight: f64,
+    /// The preload while both palms grip, in part weights.
+    pub preload_weights: f64,
+}
+
+impl Compliance {
+    /// `Err` naming the field when a value is out of range: the give must be positive and at
+    /// most 10 mm per weight, the preload between 0 and 10 weights.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.mm_per_weight.is_finite()
+            && self.mm_per_weight > 0.0
+            && self.mm_per_weight <= 10.0)
+        {
+            return Err(format!(
+                "palm2_compliance.mm_per_weight: {} is not above 0 and at most 10 mm per weight",
+                self.mm_per_weight
+            ));
+        }
+        if !(self.preload_weights.is_finite() && (0.0..=10.0).contains(&self.preload_weights)) {
+            return Err(format!(
+                "palm2_compliance.preload_weights: {} is not between 0 and 10 weights",
+                self.preload_weights
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for ExecuteOptions {
@@ -72,6 +113,7 @@ impl Default for ExecuteOptions {
             track_deg: 1.0,
             goal_deg: 2.0,
             squeeze_mm: 0.0,
+            palm2_compliance: None,
         }
     }
 }
@@ -321,11 +363,17 @@ fn run(
     let part = engine.add_part(&part_shape, first.part)?;
     let palms: [BodyId; 2] = std::array::from_fn(|i| {
         let at = first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0));
-        let id = engine.add_palm(
-            world.palm_length_mm[i],
-            world.friction[i] * w.friction_scale[i],
-            perturbed(at, i, w, 0.0),
-        );
+        let mu = world.friction[i] * w.friction_scale[i];
+        let pose = perturbed(at, i, w, 0.0);
+        let id = match options.palm2_compliance {
+            Some(c) if i == 1 => {
+                let mass = part_shape.mass_kg();
+                let weight_n = mass * options.engine.gravity_m_s2;
+                let stiffness = weight_n / c.mm_per_weight;
+                engine.add_compliant_palm(world.palm_length_mm[i], mu, pose, mass / 5.0, stiffness)
+            }
+            _ => engine.add_palm(world.palm_length_mm[i], mu, pose),
+        };
         engine.set_present(id, first.palms[i].is_some());
         id
     });
@@ -355,11 +403,10 @@ fn run(
         (Some(&a), Some(&b)) => (start_of(a), end_of(b)),
         _ => (f64::INFINITY, f64::NEG_INFINITY),
     };
-    let squeeze = |t: f64| {
-        let ramp = ((t - grip_start) / SQUEEZE_RAMP_S)
+    let grip = |t: f64| {
+        ((t - grip_start) / SQUEEZE_RAMP_S)
             .min((grip_end - t) / SQUEEZE_RAMP_S)
-            .clamp(0.0, 1.0);
-        options.squeeze_mm * ramp
+            .clamp(0.0, 1.0)
     };
     let dt = options.engine.dt_s;
     let mut present = first.palms.map(|p| p.is_some());
@@ -389,7 +436,15 @@ fn run(
             for j in 0..2 {
                 match (a.palms[j], b.palms[j]) {
                     (Some(pa), Some(pb)) => {
-                        let press = if j == 1 { squeeze(now) } else { 0.0 };
+                        let press = if j == 1 {
+                            options.squeeze_mm * grip(now)
+                        } else {
+                            0.0
+                        };
+                        if let (1, Some(c)) = (j, options.palm2_compliance) {
+                            let preload_mm = c.preload_weights * c.mm_per_weight * grip(now);
+                            engine.set_preload(palms[1], preload_mm);
+                        }
                         let target = perturbed(lerp(pa, pb, s), j, w, press);
                         if present[j] {
                             engine.drive_palm(palms[j], target);
