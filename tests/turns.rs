@@ -1,7 +1,7 @@
 //! TURN: the part and both palms turning together as one body (`twopalm plan --turns`).
 //!
 //! `tests/plans/figure3_turns.plan.json` is the Figure 3 plan of
-//! `twopalm plan fixtures/figure3.json --turns --unambiguous` (release build, 171 s). Loading
+//! `twopalm plan fixtures/figure3.json --turns --unambiguous` (release build, 65 s). Loading
 //! it re-certifies every step from the file's exact data.
 
 use std::path::Path;

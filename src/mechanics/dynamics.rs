@@ -234,6 +234,17 @@ impl Scene {
         contacts: &[ContactKind],
         initial: &[InitialMotion],
     ) -> Vec<Motion> {
+        self.consistent_motions_up_to(contacts, initial, usize::MAX)
+    }
+
+    /// [`Scene::consistent_motions`], stopping once `limit` are found: whether there is more
+    /// than one needs only two.
+    pub(crate) fn consistent_motions_up_to(
+        &self,
+        contacts: &[ContactKind],
+        initial: &[InitialMotion],
+        limit: usize,
+    ) -> Vec<Motion> {
         let points = self.points(contacts);
         let inertia = self.part().inertia().clone();
         let options: Vec<Vec<PointMode>> = points
@@ -260,6 +271,9 @@ impl Scene {
                 .collect();
             if let Some(m) = solve_mode(&points, &modes, &sliding_start, &inertia) {
                 out.push(m);
+                if out.len() >= limit {
+                    return out;
+                }
             }
             // Next combination, odometer style.
             let mut k = 0;

@@ -229,7 +229,11 @@ impl Scene {
     pub fn stays_unambiguously_by(&self, kernel: KernelChoice) -> bool {
         let statics = self.static_outcome_by(kernel);
         let at_rest = vec![InitialMotion::AtRest; self.surfaces().len()];
-        statics.equilibrium && self.consistent_motions(&statics.contacts, &at_rest).len() == 1
+        statics.equilibrium
+            && self
+                .consistent_motions_up_to(&statics.contacts, &at_rest, 2)
+                .len()
+                == 1
     }
 
     /// The full classification, decided by `K` (statics) and exactly (motions, crossings and
