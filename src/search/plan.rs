@@ -1532,12 +1532,7 @@ fn successors(
     for ccw in [true, false] {
         let walked = certifier.walk(MotionKind::Rotate, ccw)?;
         let inside = stack.passed(&c.theta, walked.stop.as_ref(), ccw);
-        let mut targets: Vec<Angle> = inside
-            .first()
-            .into_iter()
-            .chain(inside.last())
-            .cloned()
-            .collect();
+        let mut targets = nearest_and_farthest(&inside);
         if let (Some(stop), Some(Rejection::ContactChanges { .. })) = (&walked.stop, &walked.why) {
             if stop.projective_rational_tan_half().is_some() {
                 targets.push(stop.clone());
@@ -1597,6 +1592,17 @@ fn successors(
     Ok(out)
 }
 
+/// The first and the last of a motion's targets along its line, in order: the nearest and
+/// the farthest (the same one twice when there is one).
+fn nearest_and_farthest<T: Clone>(targets: &[T]) -> Vec<T> {
+    targets
+        .first()
+        .into_iter()
+        .chain(targets.last())
+        .cloned()
+        .collect()
+}
+
 /// The TURNs the planner tries from `c` ([`Step::Turn`]), with where each ends: each way,
 /// within a half turn, to the nearest slice and to the farthest slice at which the part is
 /// still held, and to where palm 1 is horizontal, when the palms' workspace allows.
@@ -1619,12 +1625,7 @@ fn turns(
                 None => break,
             }
         }
-        let mut ends: Vec<Config> = held
-            .first()
-            .into_iter()
-            .chain(held.last())
-            .cloned()
-            .collect();
+        let mut ends = nearest_and_farthest(&held);
         if let Some(to) = &level {
             ends.extend(turn_end(memo, c, to, ccw)?);
         }
