@@ -171,6 +171,16 @@ fn compliance_out_of_range_is_refused_naming_the_field() {
     assert!(bad(f64::NAN, 1.0).contains("mm_per_weight"));
     assert!(bad(2.0, -1.0).contains("preload_weights"));
     assert!(bad(2.0, 11.0).contains("preload_weights"));
+    let (file, _, _) = checked();
+    let options = ExecuteOptions {
+        palm2_compliance: Some(Compliance {
+            mm_per_weight: -1.0,
+            preload_weights: 1.0,
+        }),
+        ..ExecuteOptions::default()
+    };
+    let err = execute(&file, &Perturbation::default(), &options).unwrap_err();
+    assert_eq!(err.field, "palm2_compliance.mm_per_weight");
     assert!(Compliance {
         mm_per_weight: 2.0,
         preload_weights: 1.0

@@ -305,6 +305,15 @@ pub fn execute(
     w: &Perturbation,
     options: &ExecuteOptions,
 ) -> Result<Execution, ExecuteError> {
+    if let Some(c) = &options.palm2_compliance {
+        c.validate().map_err(|e| {
+            let (field, reason) = e.split_once(": ").unwrap_or(("palm2_compliance", &e));
+            ExecuteError {
+                field: field.into(),
+                reason: reason.into(),
+            }
+        })?;
+    }
     let world = World::new(plan)?;
     if plan.trajectory.is_empty() {
         return Err(ExecuteError {
