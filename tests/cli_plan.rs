@@ -136,6 +136,21 @@ fn margins_from_the_command_line_are_validated() {
     assert!(err.contains("margins.friction_factor"), "{err}");
     let err = common::twopalm_fails(&["plan", "--margin-deg", "abc"], 1);
     assert!(err.contains("--margin-deg"), "{err}");
+    for (flag, value, reason) in [
+        ("--turn-margin-deg", "-1", "is negative"),
+        ("--turn-margin-deg", "45", "is not below 45°"),
+        ("--turn-margin-deg", "inf", "is not a finite number"),
+        ("--turn-friction-factor", "0.9", "is not between 1 and 2"),
+        ("--turn-friction-factor", "2.5", "is not between 1 and 2"),
+        ("--turn-friction-factor", "x", "is not a number"),
+        ("--slide-friction-factor", "0", "is not between 1 and 2"),
+    ] {
+        let err = common::twopalm_fails(&["plan", "--turns", flag, value], 2);
+        assert!(
+            err.contains(flag) && err.contains(reason),
+            "{flag} {value}: {err}"
+        );
+    }
 }
 
 #[test]

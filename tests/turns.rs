@@ -9,10 +9,17 @@ use std::path::Path;
 use twopalm::algebra::{Angle, ExactKernel};
 use twopalm::mechanics::Scene;
 use twopalm::search::{check_plan, Config, Plan, PlanFile, Step};
-use twopalm::sim::{execute, Compliance, ExecuteOptions, Perturbation};
+use twopalm::sim::{
+    execute, monte_carlo, Compliance, ExecuteOptions, Perturbation, PerturbationModel,
+};
 use twopalm::task::Task;
 
 const PLAN: &str = "tests/plans/figure3_turns.plan.json";
+
+/// The Figure 3 plan of `twopalm plan fixtures/figure3.json --turns --unambiguous
+/// --turn-margin-deg 5 --turn-friction-factor 1.1 --slide-friction-factor 1.2` (release
+/// build, 56 s): TURNs and a SLIDE planned with robustness margins.
+const ROBUST: &str = "tests/plans/figure3_robust.plan.json";
 
 fn checked() -> (PlanFile, Task, Plan) {
     let file = PlanFile::load(Path::new(PLAN)).expect("the plan file parses");
@@ -187,4 +194,39 @@ fn compliance_out_of_range_is_refused_naming_the_field() {
     }
     .validate()
     .is_ok());
+}
+
+/// Successes in the first 20 trials of seed 1 at the default perturbations, palm 2
+/// compliant (2.5 mm per weight, preload 1 weight).
+fn successes_of_20(path: &str) -> usize {
+    let file = PlanFile::load(Path::new(path)).unwrap();
+    let options = ExecuteOptions {
+        palm2_compliance: Some(Compliance {
+            mm_per_weight: 2.5,
+            preload_weights: 1.0,
+        }),
+        ..ExecuteOptions::default()
+    };
+    let study = monte_carlo(
+        &file,
+        &PerturbationModel::default(),
+        20,
+        1,
+        &options,
+        &|| {},
+    );
+    study.unwrap().successes
+}
+
+#[test]
+fn the_margins_make_the_turns_plan_survive_perturbed_worlds() {
+    let file = PlanFile::load(Path::new(ROBUST)).expect("the plan file parses");
+    let (task, plan) = file.check().expect("the plan file holds for its task");
+    check_plan(&task, &plan).unwrap();
+    assert!(turns(&plan).len() >= 4);
+    // Measured (release build): 20 of 20 with the margins, 14 of 20 without; over 100 trials
+    // 96 against 74 (docs/ROBUSTNESS.md).
+    let (robust, plain) = (successes_of_20(ROBUST), successes_of_20(PLAN));
+    assert!(robust >= 19, "{robust} of 20 with the margins");
+    assert!(plain <= 17, "{plain} of 20 without them");
 }

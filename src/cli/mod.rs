@@ -187,6 +187,20 @@ enum Command {
         /// with the same contacts, a turn of under a half turn).
         #[arg(long)]
         turns: bool,
+        /// Robustness of TURNs (with --turns): gravity may turn this many degrees beyond each
+        /// end of every TURN and the part is still held there with the same contacts
+        /// (0 ≤ X < 45).
+        #[arg(long, allow_hyphen_values = true, default_value_t = 0.0, value_parser = turn_margin_deg)]
+        turn_margin_deg: f64,
+        /// Robustness of TURNs (with --turns): the part is held all along every TURN, widened
+        /// by --turn-margin-deg, with each palm's friction coefficient divided by F (1 ≤ F ≤ 2).
+        #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = friction_margin)]
+        turn_friction_factor: f64,
+        /// Robustness of SLIDEs: every SLIDE's slip stays possible with the slipping palm's
+        /// friction coefficient multiplied or divided by F and the other palm's divided by F
+        /// (1 ≤ F ≤ 2).
+        #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = friction_margin)]
+        slide_friction_factor: f64,
         /// Prefer plans a device can execute: the planner builds only on steps the device can
         /// make. zebra: the two-arm cell of fixtures/zebra.json reaches every palm pose with
         /// the plan's origin at one placement for the whole plan. 4dof: the paper's four-degree-of-freedom
@@ -441,6 +455,26 @@ fn non_negative(s: &str) -> Result<f64, String> {
         Ok(x)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+/// Parses a TURN's margin: degrees, at least 0 and below 45.
+fn turn_margin_deg(s: &str) -> Result<f64, String> {
+    let x = non_negative(s)?;
+    if x < 45.0 {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not below 45°"))
+    }
+}
+
+/// Parses a friction margin's factor: from 1 to 2.
+fn friction_margin(s: &str) -> Result<f64, String> {
+    let x = finite(s)?;
+    if (1.0..=2.0).contains(&x) {
+        Ok(x)
+    } else {
+        Err(format!("`{s}` is not between 1 and 2"))
     }
 }
 
@@ -752,6 +786,9 @@ pub(crate) fn main() -> ExitCode {
             simulate,
             unambiguous,
             turns,
+            turn_margin_deg,
+            turn_friction_factor,
+            slide_friction_factor,
             device,
             slide_cost,
             frictionless_preplan,
@@ -761,6 +798,11 @@ pub(crate) fn main() -> ExitCode {
                 kernel: kernel.into(),
                 unambiguous,
                 turns,
+                turn_margin: twopalm::search::TurnMargin {
+                    deg: turn_margin_deg,
+                    friction_factor: turn_friction_factor,
+                },
+                slide_friction_factor,
                 slide_cost,
                 frictionless_preplan,
                 max_expansions,

@@ -114,6 +114,48 @@ pub struct PlanOptions {
     /// Also try TURNs ([`Step::Turn`]): the part and both palms turning together, the grasp
     /// unchanged and only gravity's direction turning in it. Off by default.
     pub turns: bool,
+    /// How far every TURN keeps from where the part would no longer be held
+    /// ([`TurnMargin`]); none by default.
+    pub turn_margin: TurnMargin,
+    /// Robustness of SLIDEs: every SLIDE's slip must stay possible with the slipping palm's
+    /// friction coefficient multiplied or divided by this and the other palm's divided by it
+    /// (1, the default, asks for nothing more than the label at the task's friction). A real
+    /// world's friction is never known exactly, and a SLIDE certified at one friction may
+    /// stick where the part should slip, or slip where it should stick.
+    pub slide_friction_factor: f64,
+}
+
+/// A TURN's robustness margin. The arc of gravity's directions in the grasp that a TURN
+/// sweeps, widened by `deg` degrees at each end, must lie where the part is held with the
+/// same contacts when each palm's friction coefficient is divided by `friction_factor`.
+///
+/// By the argument of the TURN's certificate (the directions of gravity the grasp holds form
+/// one arc), the two widened ends decide it. The certificate itself asks only for the plain
+/// TURN at the task's friction; the margin is the planner's, for the errors of a real world
+/// (a palm's angle turns gravity in the grasp; friction is never known exactly). `0` and `1`,
+/// the default, ask for nothing more.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TurnMargin {
+    /// How far beyond each end of the TURN gravity may turn, degrees (0 or more).
+    pub deg: f64,
+    /// The friction coefficients are divided by this (1 or more).
+    pub friction_factor: f64,
+}
+
+impl Default for TurnMargin {
+    fn default() -> Self {
+        TurnMargin {
+            deg: 0.0,
+            friction_factor: 1.0,
+        }
+    }
+}
+
+impl TurnMargin {
+    /// Whether the margin asks for nothing beyond the certificate.
+    pub fn is_none(&self) -> bool {
+        self.deg == 0.0 && self.friction_factor == 1.0
+    }
 }
 
 /// The default [`PlanOptions::time_budget_s`]: ten minutes, several times what the paper's
@@ -245,6 +287,8 @@ impl Default for PlanOptions {
             kernel: KernelChoice::Exact,
             angle_grain_deg: 0.0,
             turns: false,
+            turn_margin: TurnMargin::default(),
+            slide_friction_factor: 1.0,
         }
     }
 }
@@ -576,6 +620,48 @@ pub(crate) fn pessimistic(task: &Task) -> Task {
     t
 }
 
+/// The task with palm `i`'s friction coefficient multiplied by `factors[i]` (each exact: the
+/// binary value of the f64).
+fn friction_scaled(task: &Task, factors: [f64; 2]) -> Task {
+    let mut t = task.clone();
+    for (mu, f) in t.friction.iter_mut().zip(factors) {
+        if let Some(f) = BigRational::from_float(f) {
+            *mu = &*mu * f;
+        }
+    }
+    t
+}
+
+/// The tasks at the corners of a SLIDE's friction margin `f`, for a slip on palm 0 and for
+/// one on palm 1: the slipping palm's friction times `f` and divided by it, the other's
+/// divided by it (the second corner is the same for both palms).
+fn slide_corner_tasks(task: &Task, f: f64) -> [Task; 3] {
+    [
+        friction_scaled(task, [f, 1.0 / f]),
+        friction_scaled(task, [1.0 / f, 1.0 / f]),
+        friction_scaled(task, [1.0 / f, f]),
+    ]
+}
+
+/// Whether a SLIDE's slip stays possible at the corners of its friction margin: `corners`
+/// decide at [`slide_corner_tasks`].
+fn slide_keeps_margin(corners: &[MotionCache; 3], step: &Step) -> Result<bool, Rejection> {
+    let Step::Slide {
+        palm, at, by_mm, ..
+    } = step
+    else {
+        return Ok(true);
+    };
+    let slip = slip_of(*by_mm);
+    for memo in [&corners[2 * palm], &corners[1]] {
+        match memo.outcome(at)?.0 {
+            StaticLabel::Equilibrium(bits) if bits.allows(*palm, slip) => {}
+            _ => return Ok(false),
+        }
+    }
+    Ok(true)
+}
+
 /// Whether a configuration keeps its static label and its contacts for `margin_deg` degrees
 /// either way along each of θ, φ₁ and φ₂: each of the six short motions is certified exactly
 /// and all its pieces must match. Configurations in line contact are exempt (any turn ends the
@@ -753,9 +839,56 @@ pub(crate) fn turn_end(
     let Some(end) = turned(from, to, ccw) else {
         return Ok(None);
     };
-    let ((l0, c0), (l1, c1)) = (memo.outcome(from)?, memo.outcome(&end)?);
+    Ok(held_alike(memo, from, &end)?.then_some(end))
+}
+
+/// Whether the part is held at both configurations, with the same contacts, as `memo`
+/// decides.
+fn held_alike(memo: &MotionCache, a: &Config, b: &Config) -> Result<bool, Rejection> {
+    let ((l0, c0), (l1, c1)) = (memo.outcome(a)?, memo.outcome(b)?);
     let held = |l: &StaticLabel| matches!(l, StaticLabel::Equilibrium(_));
-    Ok((held(&l0) && held(&l1) && c0 == c1).then_some(end))
+    Ok(held(&l0) && held(&l1) && c0 == c1)
+}
+
+/// The check of a [`TurnMargin`]: the widening angle and a cache deciding outcomes at the
+/// margin's lowered friction.
+struct TurnCheck<'a> {
+    /// The margin as an exact angle (a dyadic tan-half near it), or `None` for no widening.
+    widen: Option<Angle>,
+    /// Decides at the lowered friction.
+    memo: &'a MotionCache<'a>,
+}
+
+impl TurnCheck<'_> {
+    /// Whether the TURN from `from` to `end` (the `ccw` way) keeps the margin: gravity's arc,
+    /// widened at both ends and still less than a half turn, holds the part at the lowered
+    /// friction with `from`'s contacts.
+    fn keeps(&self, from: &Config, end: &Config, ccw: bool) -> Result<bool, Rejection> {
+        let (back, ahead) = match &self.widen {
+            None => (Some(from.clone()), Some(end.clone())),
+            Some(m) => {
+                let minus = negated(m).expect("a rational angle negates");
+                let (b, a) = if ccw { (&minus, m) } else { (m, &minus) };
+                let back = from
+                    .theta
+                    .checked_add(b)
+                    .and_then(|to| turned(from, &to, !ccw));
+                let ahead = end
+                    .theta
+                    .checked_add(a)
+                    .and_then(|to| turned(end, &to, ccw));
+                (back, ahead)
+            }
+        };
+        let (Some(back), Some(ahead)) = (back, ahead) else {
+            return Ok(false);
+        };
+        if self.widen.is_some() && turned(&back, &ahead.theta, ccw).is_none() {
+            return Ok(false);
+        }
+        Ok(held_alike(self.memo, &back, &ahead)?
+            && self.memo.outcome(&back)?.1 == self.memo.outcome(from)?.1)
+    }
 }
 
 fn horizontal() -> Angle {
@@ -1073,6 +1206,18 @@ pub fn plan_judged(
     // The search's configurations, and the lines its motions run along, recur: every exact
     // answer about them is found once.
     let memo = MotionCache::with_kernel(task, options.kernel);
+    let lowered = 1.0 / options.turn_margin.friction_factor;
+    let turn_task = friction_scaled(task, [lowered; 2]);
+    let corner_tasks = slide_corner_tasks(task, options.slide_friction_factor);
+    let corners = corner_tasks
+        .each_ref()
+        .map(|t| MotionCache::with_kernel(t, options.kernel));
+    let turn_memo = MotionCache::with_kernel(&turn_task, options.kernel);
+    let turn_check = (!options.turn_margin.is_none()).then(|| TurnCheck {
+        widen: (options.turn_margin.deg > 0.0)
+            .then(|| Angle::dyadic_near_degrees(options.turn_margin.deg, ANGLE_TOLERANCE_DEG)),
+        memo: &turn_memo,
+    });
     let landing = landing_angles(task, options.kernel);
     let margin = f(&task.margins.boundary_deg);
     // Best first: primitives so far plus a guess of those still needed , ties
@@ -1265,6 +1410,9 @@ pub fn plan_judged(
         if let Ok((label, _)) = memo.outcome(&config) {
             let node = &nodes[at];
             for step in slides(task, &kin, &node.state, &config, label) {
+                if options.slide_friction_factor != 1.0 && !slide_keeps_margin(&corners, &step)? {
+                    continue;
+                }
                 if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
                     next.push((config.clone(), vec![step], state));
                 }
@@ -1272,7 +1420,7 @@ pub fn plan_judged(
         }
         if options.turns {
             let node = &nodes[at];
-            for (end, step) in turns(&memo, &stack, &space, &config)? {
+            for (end, step) in turns(&memo, turn_check.as_ref(), &stack, &space, &config)? {
                 if let Ok(state) = replay_all(&kin, &node.state, std::slice::from_ref(&step)) {
                     next.push((end, vec![step], state));
                 }
@@ -1608,6 +1756,7 @@ fn nearest_and_farthest<T: Clone>(targets: &[T]) -> Vec<T> {
 /// still held, and to where palm 1 is horizontal, when the palms' workspace allows.
 fn turns(
     memo: &MotionCache,
+    margin: Option<&TurnCheck>,
     stack: &SliceStack,
     space: &Workspace,
     c: &Config,
@@ -1618,16 +1767,26 @@ fn turns(
     for ccw in [true, false] {
         // The ends where the part is held are the slices before the first one where it is
         // not: they lie on one arc from the start (see `turn_end`).
+        // So do the ends that keep the margin, since the widened arcs grow with the turn.
+        let end_at = |to: &Angle| -> Result<Option<Config>, PlanError> {
+            let Some(end) = turn_end(memo, c, to, ccw)? else {
+                return Ok(None);
+            };
+            match margin {
+                Some(m) if !m.keeps(c, &end, ccw)? => Ok(None),
+                _ => Ok(Some(end)),
+            }
+        };
         let mut held = Vec::new();
         for to in stack.passed(&c.theta, opposite.as_ref(), ccw) {
-            match turn_end(memo, c, &to, ccw)? {
+            match end_at(&to)? {
                 Some(end) => held.push(end),
                 None => break,
             }
         }
         let mut ends = nearest_and_farthest(&held);
         if let Some(to) = &level {
-            ends.extend(turn_end(memo, c, to, ccw)?);
+            ends.extend(end_at(to)?);
         }
         ends.dedup();
         for end in ends {
@@ -1901,4 +2060,81 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::search::PlanFile;
+
+    /// A committed plan (`tests/plans/NAME`) and its task.
+    fn committed(name: &str) -> (Task, Plan) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/plans")
+            .join(name);
+        PlanFile::load(&path).unwrap().check().unwrap()
+    }
+
+    /// Whether each TURN of `plan` keeps the margin of `deg` degrees at friction / `factor`.
+    fn turns_keep(task: &Task, plan: &Plan, deg: f64, factor: f64) -> Vec<bool> {
+        let lowered = friction_scaled(task, [1.0 / factor; 2]);
+        let memo = MotionCache::new(&lowered);
+        let check = TurnCheck {
+            widen: (deg > 0.0).then(|| Angle::dyadic_near_degrees(deg, ANGLE_TOLERANCE_DEG)),
+            memo: &memo,
+        };
+        plan.steps
+            .iter()
+            .filter_map(|s| match s {
+                Step::Turn { from, to, ccw } => {
+                    let end = turned(from, to, *ccw).unwrap();
+                    Some(check.keeps(from, &end, *ccw).unwrap())
+                }
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Whether each SLIDE of `plan` keeps the friction margin `factor`.
+    fn slides_keep(task: &Task, plan: &Plan, factor: f64) -> Vec<bool> {
+        let tasks = slide_corner_tasks(task, factor);
+        let corners = tasks.each_ref().map(MotionCache::new);
+        plan.steps
+            .iter()
+            .filter(|s| matches!(s, Step::Slide { .. }))
+            .map(|s| slide_keeps_margin(&corners, s).unwrap())
+            .collect()
+    }
+
+    #[test]
+    fn a_turn_margin_widens_gravitys_arc_and_lowers_friction() {
+        // The plan of `--turns --unambiguous` without margins: its third TURN, −30° to 70°
+        // on the block's diagonal corners, ends within 5° of where the grasp lets go, and the
+        // engine drops the part there in 14 of 100 perturbed trials.
+        let (task, plan) = committed("figure3_turns.plan.json");
+        assert_eq!(turns_keep(&task, &plan, 0.0, 1.0), [true; 4]);
+        assert_eq!(turns_keep(&task, &plan, 2.0, 1.05), [true; 4]);
+        assert_eq!(
+            turns_keep(&task, &plan, 5.0, 1.0),
+            [true, true, false, true]
+        );
+        assert_eq!(
+            turns_keep(&task, &plan, 0.0, 1.2),
+            [true, true, false, true]
+        );
+        // The plan found with margins 5° and 1.1 keeps more than it was asked for.
+        let (task, plan) = committed("figure3_robust.plan.json");
+        assert_eq!(turns_keep(&task, &plan, 10.0, 1.1), [true; 6]);
+        assert_eq!(turns_keep(&task, &plan, 5.0, 1.2), [true; 6]);
+        assert!(!turns_keep(&task, &plan, 20.0, 1.0)[3]);
+    }
+
+    #[test]
+    fn a_slide_margin_asks_for_the_slip_at_the_friction_corners() {
+        let (task, plan) = committed("figure3_robust.plan.json");
+        assert_eq!(slides_keep(&task, &plan, 1.0), [true]);
+        assert_eq!(slides_keep(&task, &plan, 1.2), [true]);
+        assert_eq!(slides_keep(&task, &plan, 1.5), [true]);
+        assert_eq!(slides_keep(&task, &plan, 1.8), [false]);
+    }
 }

@@ -419,9 +419,14 @@ impl Kinematics {
         // A palm that is not holding the part (waiting for the catch, backing away) must not
         // cut into it. It may touch it: the catch ends in contact and the retreat starts there.
         for (i, palm) in s.palms.iter().enumerate() {
-            let (Some(p), Some((_, t))) = (palm.filter(|_| !s.holding[i]), axes[i]) else {
+            let (Some(p), Some((n, t))) = (palm.filter(|_| !s.holding[i]), axes[i]) else {
                 continue;
             };
+            // The usual case, and a cheap one: the whole part lies on the palm's side of its
+            // surface line, so no point of the palm is inside it.
+            if Self::lowest(world.clone(), n, p.centre) >= 0.0 {
+                continue;
+            }
             let (a, b) = self.ends(i, p.centre, t);
             let depth_mm = self.penetration(s, a, b);
             if depth_mm > TOUCH_MM {
