@@ -224,6 +224,10 @@ fn the_margins_make_the_turns_plan_survive_perturbed_worlds() {
     let (task, plan) = file.check().expect("the plan file holds for its task");
     check_plan(&task, &plan).unwrap();
     assert!(turns(&plan).len() >= 4);
+    let nominal = execute(&file, &Perturbation::default(), &ExecuteOptions::default()).unwrap();
+    assert_eq!(nominal.failure, None, "the part ends on its goal edge");
+    let (mm, deg) = nominal.max_error;
+    assert!(mm < 1.0 && deg < 1.0, "tracking error {mm} mm, {deg}°");
     // Measured (release build): 20 of 20 with the margins, 14 of 20 without; over 100 trials
     // 96 against 74 (docs/ROBUSTNESS.md).
     let (robust, plain) = (successes_of_20(ROBUST), successes_of_20(PLAN));
