@@ -144,6 +144,8 @@ fn margins_from_the_command_line_are_validated() {
         ("--turn-friction-factor", "2.5", "is not between 1 and 2"),
         ("--turn-friction-factor", "x", "is not a number"),
         ("--slide-friction-factor", "0", "is not between 1 and 2"),
+        ("--unambiguous-samples", "65", "not in 0..=64"),
+        ("--unambiguous-samples", "x", "invalid digit"),
     ] {
         let err = common::twopalm_fails(&["plan", "--turns", flag, value], 2);
         assert!(

@@ -182,6 +182,11 @@ enum Command {
         /// the part could also slide or roll, and the engine then often does.
         #[arg(long)]
         unambiguous: bool,
+        /// With --unambiguous: also check N configurations inside every REGRIP, ROTATE and
+        /// TURN, evenly spaced, and build only on motions where the part can only stay at each
+        /// (a sampled check, not a certificate; 0 checks only the configurations reached).
+        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u16).range(0..=64))]
+        unambiguous_samples: u16,
         /// Also try TURNs: the part and both palms turning together as one body, so the grasp
         /// stays as it is and only gravity turns in it (certified by equilibrium at both ends
         /// with the same contacts, a turn of under a half turn).
@@ -785,6 +790,7 @@ pub(crate) fn main() -> ExitCode {
             friction_factor,
             simulate,
             unambiguous,
+            unambiguous_samples,
             turns,
             turn_margin_deg,
             turn_friction_factor,
@@ -797,6 +803,7 @@ pub(crate) fn main() -> ExitCode {
             let mut options = PlanOptions {
                 kernel: kernel.into(),
                 unambiguous,
+                unambiguous_samples: usize::from(unambiguous_samples),
                 turns,
                 turn_margin: twopalm::search::TurnMargin {
                     deg: turn_margin_deg,

@@ -117,6 +117,13 @@ pub struct PlanOptions {
     /// How far every TURN keeps from where the part would no longer be held
     /// ([`TurnMargin`]); none by default.
     pub turn_margin: TurnMargin,
+    /// With [`PlanOptions::unambiguous`]: also check this many configurations inside each
+    /// REGRIP, ROTATE and TURN, evenly spaced (at angles with short dyadic tan-halves), and
+    /// build on the motion only when the part can only stay at every one of them. 0, the
+    /// default, checks the configurations the search reaches, not the motions between them.
+    /// A sampled check, not a certificate: it finds motions that pass through ambiguous
+    /// grasps, where the engine often rolls the part with the turning palm.
+    pub unambiguous_samples: usize,
     /// Robustness of SLIDEs: every SLIDE's slip must stay possible with the slipping palm's
     /// friction coefficient multiplied or divided by this and the other palm's divided by it
     /// (1, the default, asks for nothing more than the label at the task's friction). A real
@@ -288,6 +295,7 @@ impl Default for PlanOptions {
             angle_grain_deg: 0.0,
             turns: false,
             turn_margin: TurnMargin::default(),
+            unambiguous_samples: 0,
             slide_friction_factor: 1.0,
         }
     }
@@ -618,6 +626,36 @@ pub(crate) fn pessimistic(task: &Task) -> Task {
     let f = &task.margins.friction_factor;
     t.friction = task.friction.each_ref().map(|m| m / f);
     t
+}
+
+/// `count` configurations inside a REGRIP, ROTATE or TURN, evenly spaced along its sweep,
+/// each at the angle with the shortest dyadic tan-half within 0.01° of its place (none for
+/// other steps). A turn of exactly a half turn, which no motion makes, has none.
+fn inside_samples(step: &Step, count: usize) -> Vec<Config> {
+    let sweep = |from: f64, to: f64, ccw: bool| {
+        let d = if ccw {
+            (to - from).rem_euclid(360.0)
+        } else {
+            -(from - to).rem_euclid(360.0)
+        };
+        (1..=count).map(move |i| {
+            let deg = from + d * i as f64 / (count + 1) as f64;
+            Angle::dyadic_near_degrees(deg, ANGLE_TOLERANCE_DEG)
+        })
+    };
+    match step {
+        Step::Move { motion, .. } => sweep(
+            motion.from().to_degrees(),
+            motion.to.to_degrees(),
+            motion.ccw,
+        )
+        .map(|x| motion.at(&x))
+        .collect(),
+        Step::Turn { from, to, ccw } => sweep(from.theta.to_degrees(), to.to_degrees(), *ccw)
+            .filter_map(|x| turned(from, &x, *ccw))
+            .collect(),
+        _ => Vec::new(),
+    }
 }
 
 /// The task with palm `i`'s friction coefficient multiplied by `factors[i]` (each exact: the
@@ -1316,10 +1354,21 @@ pub fn plan_judged(
     };
     while let Some(Reverse((_, at))) = queue.pop() {
         if options.unambiguous && nodes[at].parent.is_some() {
-            let c = &nodes[at].config;
-            let scene = Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
-                .map_err(|e| Rejection::Malformed(e.to_string()))?;
-            if !scene.stays_unambiguously_by(options.kernel) {
+            let inside = nodes[at]
+                .steps
+                .iter()
+                .flat_map(|s| inside_samples(s, options.unambiguous_samples));
+            let mut ambiguous = false;
+            for c in std::iter::once(nodes[at].config.clone()).chain(inside) {
+                let scene =
+                    Scene::two_palms(task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
+                        .map_err(|e| Rejection::Malformed(e.to_string()))?;
+                if !scene.stays_unambiguously_by(options.kernel) {
+                    ambiguous = true;
+                    break;
+                }
+            }
+            if ambiguous {
                 stats.ambiguous += 1;
                 seen.remove(&nodes[at].key);
                 continue;
@@ -2127,6 +2176,47 @@ mod tests {
         assert_eq!(turns_keep(&task, &plan, 10.0, 1.1), [true; 6]);
         assert_eq!(turns_keep(&task, &plan, 5.0, 1.2), [true; 6]);
         assert!(!turns_keep(&task, &plan, 20.0, 1.0)[3]);
+    }
+
+    #[test]
+    fn inside_samples_lie_strictly_inside_each_motion() {
+        let (_, plan) = committed("figure3_robust.plan.json");
+        let mut seen = (0, 0);
+        for step in &plan.steps {
+            let inside = inside_samples(step, 3);
+            match step {
+                Step::Move { motion, .. } => {
+                    seen.0 += 1;
+                    assert_eq!(inside.len(), 3);
+                    for c in &inside {
+                        // Only the moving coordinate moves, and it lies strictly between.
+                        let x = match motion.kind {
+                            MotionKind::Regrip { palm } => &c.phi[palm],
+                            MotionKind::Rotate => &c.theta,
+                        };
+                        assert_eq!(&motion.at(x), c);
+                        let (a, b) = (motion.from(), &motion.to);
+                        let between = if motion.ccw {
+                            x.is_strictly_between_ccw(a, b)
+                        } else {
+                            x.is_strictly_between_ccw(b, a)
+                        };
+                        assert!(between, "{x:?} outside {a:?}..{b:?}");
+                    }
+                }
+                Step::Turn { from, to, ccw } => {
+                    seen.1 += 1;
+                    assert_eq!(inside.len(), 3);
+                    for c in &inside {
+                        assert_eq!(turned(from, &c.theta, *ccw).as_ref(), Some(c));
+                        assert_eq!(turned(c, to, *ccw), turned(from, to, *ccw));
+                    }
+                }
+                _ => assert!(inside.is_empty()),
+            }
+            assert!(inside_samples(step, 0).is_empty());
+        }
+        assert!(seen.0 >= 2 && seen.1 >= 4, "{seen:?}");
     }
 
     #[test]
