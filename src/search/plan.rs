@@ -143,9 +143,11 @@ pub struct PlanOptions {
 /// the default, ask for nothing more.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TurnMargin {
-    /// How far beyond each end of the TURN gravity may turn, degrees (0 or more).
+    /// How far beyond each end of the TURN gravity may turn, degrees: 0 to 45, as `twopalm
+    /// plan --turn-margin-deg` checks (0, or a value that is not a number, widens nothing).
     pub deg: f64,
-    /// The friction coefficients are divided by this (1 or more).
+    /// The friction coefficients are divided by this: 1 to 2, as `twopalm plan
+    /// --turn-friction-factor` checks (a value that is not a finite number lowers nothing).
     pub friction_factor: f64,
 }
 
