@@ -147,7 +147,7 @@ pub struct TurnMargin {
     /// plan --turn-margin-deg` checks (0, or a value that is not a number, widens nothing).
     pub deg: f64,
     /// The friction coefficients are divided by this: 1 to 2, as `twopalm plan
-    /// --turn-friction-factor` checks (a value that is not a finite number lowers nothing).
+    /// --turn-friction-factor` checks.
     pub friction_factor: f64,
 }
 
