@@ -39,5 +39,6 @@ pub use poly::ZPoly;
 pub use rational::{
     ceil_f64, f64_to_rational, floor_f64, limit_denominator, parse_decimal, to_f64,
 };
+pub(crate) use rational::{integer_difference, lcm};
 pub use roots::{count_roots_in, isolate_real_roots, isolate_roots_in, RootInterval};
 pub use sign::{sign_plus_sqrt, Sign};

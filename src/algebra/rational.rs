@@ -58,6 +58,44 @@ pub(crate) fn cmp_rational(a: &BigRational, b: &BigRational) -> std::cmp::Orderi
     }
 }
 
+/// The least common multiple of two integers, nonnegative, as `Integer::lcm` gives it, from
+/// [`gcd`](super::poly::gcd): num-bigint's own goes through its binary gcd, a big shift and
+/// subtraction per bit.
+pub(crate) fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
+    if a.is_zero() || b.is_zero() {
+        return BigInt::zero();
+    }
+    (a / super::poly::gcd(a, b) * b).abs()
+}
+
+/// `(p − q)·l` for `l` the least common multiple of the denominators of the two coordinates
+/// of `p − q` in lowest terms: the difference as the shortest integer vector along it.
+///
+/// The same integers as subtracting the `BigRational`s and clearing their denominators, but
+/// with one gcd instead of a binary gcd per subtraction and per lcm: over any common
+/// denominator `D > 0`, `p − q = (N₀, N₁)/D`, and `l = D/g` for `g = gcd(N₀, N₁, D)`.
+pub(crate) fn integer_difference(p: &[BigRational; 2], q: &[BigRational; 2]) -> [BigInt; 2] {
+    // Each coordinate as an unreduced fraction n/d, d > 0.
+    let sub = |a: &BigRational, b: &BigRational| -> (BigInt, BigInt) {
+        if a.denom() == b.denom() {
+            (a.numer() - b.numer(), a.denom().clone())
+        } else {
+            (
+                a.numer() * b.denom() - b.numer() * a.denom(),
+                a.denom() * b.denom(),
+            )
+        }
+    };
+    let ((n0, d0), (n1, d1)) = (sub(&p[0], &q[0]), sub(&p[1], &q[1]));
+    let (n0, n1, d) = if d0 == d1 {
+        (n0, n1, d0)
+    } else {
+        (n0 * &d1, n1 * &d0, d0 * d1)
+    };
+    let g = super::poly::gcd(&super::poly::gcd(&n0, &n1), &d);
+    [n0 / &g, n1 / &g]
+}
+
 /// Whether two rationals are equal: in lowest terms with positive denominators (see
 /// [`cmp_rational`]) they are equal exactly when their numerators and denominators are.
 pub(crate) fn eq_rational(a: &BigRational, b: &BigRational) -> bool {

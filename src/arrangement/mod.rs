@@ -28,13 +28,12 @@ mod curves;
 mod query;
 mod text;
 
-use num_integer::Integer;
 use num_rational::BigRational;
 
 use petgraph::graph::{NodeIndex, UnGraph};
 use serde::Serialize;
 
-use crate::algebra::{Angle, KernelChoice, Sign};
+use crate::algebra::{integer_difference, Angle, KernelChoice, Sign};
 use crate::mechanics::{BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
@@ -241,9 +240,9 @@ impl Slice {
         let normals: Vec<Direction> = (0..n)
             .map(|k| {
                 let (p, q) = (scene.world_offset(k), scene.world_offset(k + 1));
-                let v = [-(&q[1] - &p[1]), &q[0] - &p[0]];
-                let den = v[0].denom().lcm(v[1].denom());
-                v.map(|c| (c * BigRational::from_integer(den.clone())).to_integer())
+                let [p0, p1] = p;
+                let [q0, q1] = q;
+                integer_difference(&[p1, q0], &[q1, p0])
             })
             .collect();
         // Vertex j's φ arc runs between the normals of its two edges ([`vertex_phi_range`]);

@@ -22,7 +22,7 @@ use num_traits::{One, Zero};
 use serde::Serialize;
 
 use crate::algebra::linalg::det3;
-use crate::algebra::{BiPoly, Sign, ZPoly};
+use crate::algebra::{integer_difference, lcm, BiPoly, Sign, ZPoly};
 
 use super::scene::{tan_half_pair, Scene};
 use super::statics::ConeEdge;
@@ -158,7 +158,7 @@ impl Scene {
         let den = pts
             .iter()
             .flatten()
-            .fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+            .fold(BigInt::one(), |l, c| lcm(&l, c.denom()));
         // den is a multiple of every denominator: the products are integers, with no gcd.
         let int = |x: &BigRational| x.numer() * (&den / x.denom());
         let p: Vec<[BigInt; 2]> = pts.iter().map(|q| [int(&q[0]), int(&q[1])]).collect();
@@ -232,10 +232,7 @@ impl Scene {
             for nb in [(v + n_vertices - 1) % n_vertices, (v + 1) % n_vertices] {
                 // n·(p_v − p_nb) with n = (1 − t², 2t), over a positive denominator (its sign
                 // says which vertex is lower against the palm).
-                let d = self.world_offset(nb);
-                let diff = [&pts[surface][0] - &d[0], &pts[surface][1] - &d[1]];
-                let l = diff[0].denom().lcm(diff[1].denom());
-                let [dx, dy] = diff.map(|c| c.numer() * (&l / c.denom()));
+                let [dx, dy] = integer_difference(&pts[surface], &self.world_offset(nb));
                 let poly = lift(
                     &ZPoly::new(vec![dx.clone(), BigInt::from(2) * dy, -dx]),
                     surface == 0,
