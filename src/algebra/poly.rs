@@ -526,6 +526,30 @@ impl ZPoly {
     }
 }
 
+impl ZPoly {
+    /// `a·s + b·t` for integers `s` and `t`: the linear combinations a boundary polynomial is
+    /// built of. In `i128` when every input fits an `i64` (each product then fits, and so does
+    /// their sum), with one big-integer conversion per coefficient of the result.
+    pub fn scale_add(a: &ZPoly, s: &BigInt, b: &ZPoly, t: &BigInt) -> ZPoly {
+        use num_traits::ToPrimitive;
+        let n = a.coeffs.len().max(b.coeffs.len());
+        if let (Some(s), Some(t)) = (s.to_i64(), t.to_i64()) {
+            let term = |p: &ZPoly, i: usize, k: i64| -> Option<i128> {
+                p.coeffs
+                    .get(i)
+                    .map_or(Some(0), |c| c.to_i64().map(|c| i128::from(c) * i128::from(k)))
+            };
+            let small: Option<Vec<BigInt>> = (0..n)
+                .map(|i| Some(BigInt::from(term(a, i, s)? + term(b, i, t)?)))
+                .collect();
+            if let Some(out) = small {
+                return ZPoly::new(out);
+            }
+        }
+        &a.scale(s) + &b.scale(t)
+    }
+}
+
 /// [`ZPoly::mul_sub`] in `i128`, or `None` when a coefficient is too large or a sum overflows.
 fn mul_sub_small(a: &ZPoly, b: &ZPoly, c: &ZPoly, d: &ZPoly) -> Option<Vec<BigInt>> {
     use num_traits::ToPrimitive;

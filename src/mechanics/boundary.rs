@@ -187,7 +187,7 @@ impl Scene {
             let mu = &self.surfaces()[surface].mu;
             let (m, q) = (mu.numer().clone(), mu.denom().clone());
             let m = if e == ConeEdge::Minus { -m } else { m };
-            [0, 1].map(|k| &n[k].scale(&q) + &t[k].scale(&m))
+            [0, 1].map(|k| ZPoly::scale_add(&n[k], &q, &t[k], &m))
         };
         let mut out = Vec::new();
         for e1 in ConeEdge::BOTH {
@@ -195,10 +195,15 @@ impl Scene {
             // det(g, w₁, w₂) = −(d₁ₓ·p₂ₓ·d₂ᵧ + (d₁ₓ·(p₁ᵧ − p₂ᵧ) − d₁ᵧ·p₁ₓ)·d₂ₓ): a sum of two
             // products of a polynomial in t₁ and one in t₂.
             let a = d1x.scale(&p[1][0]);
-            let b = &d1x.scale(&(&p[0][1] - &p[1][1])) - &d1y.scale(&p[0][0]);
+            let b = ZPoly::scale_add(&d1x, &(&p[0][1] - &p[1][1]), &d1y, &-&p[0][0]);
             for e2 in ConeEdge::BOTH {
                 let [d2x, d2y] = dir(1, e2);
-                let poly = -(BiPoly::outer(&a, &d2y) + BiPoly::outer(&b, &d2x));
+                // The coefficient of t₂ʲ is −(a·d₂ᵧ[j] + b·d₂ₓ[j]).
+                let poly = BiPoly::new(
+                    (0..d2x.coeffs().len().max(d2y.coeffs().len()))
+                        .map(|j| ZPoly::scale_add(&a, &-d2y.coeff(j), &b, &-d2x.coeff(j)))
+                        .collect(),
+                );
                 debug_assert_eq!(poly, det3(&[g.clone(), wrench(0, e1), wrench(1, e2)]));
                 out.push(Boundary {
                     kind: BoundaryKind::CriticalCurve {
@@ -214,9 +219,12 @@ impl Scene {
             let other = 1 - surface;
             for e in ConeEdge::BOTH {
                 // The edge line through this contact passes through the other contact point.
-                let [dx, dy] = edge(surface, e);
+                let [dx, dy] = dir(surface, e);
                 let off = [&p[other][0] - &p[surface][0], &p[other][1] - &p[surface][1]];
-                let poly = dx * constant(&off[1]) - dy * constant(&off[0]);
+                let poly = lift(
+                    &ZPoly::scale_add(&dx, &off[1], &dy, &-&off[0]),
+                    surface == 0,
+                );
                 out.push(Boundary {
                     kind: BoundaryKind::EdgeThroughOtherContact { surface, edge: e },
                     poly,
