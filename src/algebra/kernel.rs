@@ -41,7 +41,7 @@ use num_traits::ToPrimitive;
 use super::bounded::Bounded;
 use super::interval::Interval;
 use super::poly::bigint_to_f64;
-use super::rational::{eq_rational, f64_to_rational};
+use super::rational::{eq_rational, f64_to_rational, small_quotient};
 use super::Sign;
 
 /// A number type that predicates can be evaluated in.
@@ -241,6 +241,21 @@ impl Rat {
     /// Wraps an exact rational.
     pub fn new(exact: BigRational) -> Self {
         let enclosure = Interval::from_rational(&exact);
+        // Both parts exact in f64 (strip and cell samples are short dyadics): the quotient is
+        // the nearest f64, as `to_f64` gives it, and it is the value itself exactly when the
+        // remainder vanishes. The value is then in lowest terms equal to its dyadic form when
+        // the denominator is a power of two and the numerator odd (or the denominator 1).
+        if let Some((approx, o)) = small_quotient(&exact) {
+            let parts = (exact.numer().to_i64(), exact.denom().to_i64());
+            let approx_exact = o.is_eq()
+                && matches!(parts, (Some(n), Some(d)) if d == 1 || (n % 2 != 0 && d.count_ones() == 1));
+            return Rat {
+                exact,
+                enclosure,
+                approx,
+                approx_exact,
+            };
+        }
         let approx = exact.to_f64().unwrap_or(f64::NAN);
         let approx_exact = f64_to_rational(approx).is_some_and(|a| eq_rational(&a, &exact));
         Rat {
@@ -475,6 +490,29 @@ mod tests {
 
     fn rat(x: f64) -> Rat {
         Rat::new(BigRational::from_float(x).unwrap())
+    }
+
+    #[test]
+    fn small_rationals_wrap_as_the_general_conversion_does() {
+        let q = |n: i64, d: i64| BigRational::new_raw(n.into(), d.into());
+        for exact in [
+            q(0, 1),
+            q(0, 4),
+            q(1, 1),
+            q(-3, 4),
+            q(6, 4),
+            q(6, 3),
+            q(1, 3),
+            q(-170453, 966687),
+            q((1 << 53) - 1, 1 << 20),
+        ] {
+            let approx = exact.to_f64().unwrap();
+            let approx_exact = f64_to_rational(approx).is_some_and(|a| eq_rational(&a, &exact));
+            let r = Rat::new(exact.clone());
+            assert_eq!(r.approx.to_bits(), approx.to_bits(), "{exact}");
+            assert_eq!(r.approx_exact, approx_exact, "{exact}");
+            assert_eq!(r.enclosure, Interval::from_rational(&exact), "{exact}");
+        }
     }
 
     /// The classic near-collinear orientation test (after Kettner et al., "Classroom examples
