@@ -8,6 +8,14 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// `m` and `e` with `x = m·2^e` exactly, for finite `x`.
 fn decompose(x: f64) -> Option<(BigInt, i64)> {
+    let (negative, m, e) = decompose_words(x)?;
+    let m = BigInt::from(m);
+    Some((if negative { -m } else { m }, e))
+}
+
+/// The sign, the magnitude's mantissa `m` and the exponent `e` with `|x| = m·2^e`, for finite
+/// `x`.
+fn decompose_words(x: f64) -> Option<(bool, u64, i64)> {
     if !x.is_finite() {
         return None;
     }
@@ -19,8 +27,7 @@ fn decompose(x: f64) -> Option<(BigInt, i64)> {
     } else {
         (frac | (1 << 52), exp - 1075)
     };
-    let m = BigInt::from(m);
-    Some((if x < 0.0 { -m } else { m }, e))
+    Some((x < 0.0, m, e))
 }
 
 /// `m·2^e` in lowest terms, without a gcd: only powers of two can cancel.
@@ -110,7 +117,26 @@ pub fn to_f64(x: &BigRational) -> f64 {
 
 /// The exact rational value of a finite f64, or `None` for NaN and infinities.
 pub fn f64_to_rational(x: f64) -> Option<BigRational> {
-    decompose(x).map(|(m, e)| dyadic(&m, e))
+    let (negative, m, e) = decompose_words(x)?;
+    if m == 0 {
+        return Some(BigRational::zero());
+    }
+    // The mantissa made odd in a machine word: the same lowest terms as `dyadic` gives, with
+    // no big shifts.
+    let tz = m.trailing_zeros();
+    let (m, e) = (m >> tz, e + i64::from(tz));
+    let m = if negative {
+        -BigInt::from(m)
+    } else {
+        BigInt::from(m)
+    };
+    Some(if e >= 0 {
+        BigRational::from_integer(m << e as u64)
+    } else if e > -64 {
+        BigRational::new_raw(m, BigInt::from(1u64 << -e))
+    } else {
+        BigRational::new_raw(m, BigInt::one() << e.unsigned_abs())
+    })
 }
 
 /// Compares a finite f64 with a rational exactly, in integers.
@@ -272,6 +298,32 @@ mod tests {
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn f64_to_rational_gives_the_lowest_terms_of_the_big_integer_way() {
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.25,
+            -0.1,
+            1e300,
+            -1e-300,
+            f64::MIN_POSITIVE,
+            5e-324,
+            2f64.powi(63),
+            2f64.powi(-63),
+            2f64.powi(-64),
+            123456.789,
+        ] {
+            let (m, e) = decompose(x).unwrap();
+            let want = dyadic(&m, e);
+            let got = f64_to_rational(x).unwrap();
+            assert!(got.numer() == want.numer() && got.denom() == want.denom(), "{x}");
+        }
+        assert!(f64_to_rational(f64::NAN).is_none());
     }
 
     #[test]
