@@ -3,6 +3,7 @@
 
 use num_rational::BigRational;
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 use crate::algebra::{Angle, Scalar, Sign};
 
@@ -30,15 +31,19 @@ impl ContactKind {
 
 /// The scene's geometry in a scalar type: world offsets of the vertices and each surface's normal
 /// and tangent, all scaled by positive factors (which no cone or sign test can see).
+///
+/// A frame is built for every predicate a slice's cell asks (two a cell), and its few vertices
+/// and surfaces are kept inline: the heap allocations cost more than the f64 filter's
+/// arithmetic.
 pub(crate) struct Frame<S> {
     /// `(1 + s²)·R(θ)·vⱼ`.
-    pub(crate) p: Vec<[S; 2]>,
+    pub(crate) p: SmallVec<[[S; 2]; 8]>,
     /// A positive multiple of each surface's contact normal `(cos φ, sin φ)`.
-    pub(crate) n: Vec<[S; 2]>,
+    pub(crate) n: SmallVec<[[S; 2]; 2]>,
     /// The same multiple of each tangent `(−sin φ, cos φ)`.
-    pub(crate) t: Vec<[S; 2]>,
+    pub(crate) t: SmallVec<[[S; 2]; 2]>,
     /// Each surface's μ.
-    pub(crate) mu: Vec<S>,
+    pub(crate) mu: SmallVec<[S; 2]>,
 }
 
 /// `(c² − d², 2cd)`: a positive multiple of `(cos φ, sin φ)` for `tan(φ/2) = d/c`.
@@ -69,7 +74,7 @@ impl<S: Scalar> Frame<S> {
                 ]
             })
             .collect();
-        let n: Vec<[S; 2]> = inputs
+        let n: SmallVec<[[S; 2]; 2]> = inputs
             .phi
             .iter()
             .map(|h| direction(&h.each_ref().map(S::from_rat)))
@@ -82,26 +87,34 @@ impl<S: Scalar> Frame<S> {
     /// What surface `i` touches: the vertex minimising `nᵢ·pⱼ`, or the edge when two tie.
     pub(crate) fn contact(&self, i: usize) -> Option<ContactKind> {
         let n = &self.n[i];
-        let heights: Vec<S> = self.p.iter().map(|p| dot(n, p)).collect();
-        let mut best = 0;
-        let mut ties = vec![0];
-        for j in 1..heights.len() {
-            match (heights[j].clone() - heights[best].clone()).sign()? {
+        let mut vertices = self.p.iter();
+        let mut lowest = dot(n, vertices.next()?);
+        // The vertices tied lowest so far: the first two, and how many.
+        let (mut ties, mut count) = ([0, 0], 1);
+        for (j, p) in vertices.enumerate().map(|(j, p)| (j + 1, p)) {
+            let height = dot(n, p);
+            match (height.clone() - lowest.clone()).sign()? {
                 Sign::Negative => {
-                    best = j;
-                    ties = vec![j];
+                    lowest = height;
+                    (ties, count) = ([j, 0], 1);
                 }
-                Sign::Zero => ties.push(j),
+                Sign::Zero => {
+                    if count < 2 {
+                        ties[count] = j;
+                    }
+                    count += 1;
+                }
                 Sign::Positive => {}
             }
         }
         let m = self.p.len();
-        Some(match ties.as_slice() {
-            [j] => ContactKind::Vertex(*j),
+        let [a, b] = ties;
+        Some(match count {
+            1 => ContactKind::Vertex(a),
             // A strictly convex polygon has at most two vertices on a supporting line, and
             // they are neighbours.
-            [a, b] if (a + 1) % m == *b => ContactKind::Edge(*a),
-            [a, b] if (b + 1) % m == *a => ContactKind::Edge(*b),
+            2 if (a + 1) % m == b => ContactKind::Edge(a),
+            2 if (b + 1) % m == a => ContactKind::Edge(b),
             _ => return None,
         })
     }

@@ -7,6 +7,7 @@
 //! slipping contact to the one edge that opposes the slip.
 
 use serde::Serialize;
+use smallvec::SmallVec;
 
 use crate::algebra::linalg::det3;
 use crate::algebra::{Predicate, Scalar, Sign};
@@ -226,16 +227,25 @@ pub(crate) fn contact_forces<S: Scalar>(
     i: usize,
     contact: ContactKind,
     edges: &[ConeEdge],
-) -> Vec<(usize, [S; 2])> {
+) -> Generators<S> {
     let m = f.p.len();
-    let mut out = Vec::new();
-    for j in contact.vertices(m) {
+    let vertices = match contact {
+        ContactKind::Vertex(j) => [j, j],
+        ContactKind::Edge(k) => [k, (k + 1) % m],
+    };
+    let count = if matches!(contact, ContactKind::Vertex(_)) { 1 } else { 2 };
+    let mut out = Generators::new();
+    for &j in &vertices[..count] {
         for &e in edges {
             out.push((j, edge_dir(f, i, e)));
         }
     }
     out
 }
+
+/// Force generators `(vertex, direction)`: two palms' contacts give at most eight, kept inline
+/// (a slice labels hundreds of cells, each with a few such lists).
+pub(crate) type Generators<S> = SmallVec<[(usize, [S; 2]); 8]>;
 
 /// Whether forces along `gens` (each applied at a part vertex) can balance the weight.
 ///
@@ -254,10 +264,10 @@ pub(crate) fn forces_hold_weight<S: Scalar>(
         if !f.p[j][0].sign()?.is_zero() {
             return Some(false);
         }
-        let dirs: Vec<[S; 2]> = gens.iter().map(|(_, d)| d.clone()).collect();
+        let dirs: SmallVec<[[S; 2]; 8]> = gens.iter().map(|(_, d)| d.clone()).collect();
         return points_up(&dirs);
     }
-    let wrenches: Vec<[S; 3]> = gens.iter().map(|(k, d)| wrench(&f.p[*k], d)).collect();
+    let wrenches: SmallVec<[[S; 3]; 8]> = gens.iter().map(|(k, d)| wrench(&f.p[*k], d)).collect();
     holds_weight(&wrenches)
 }
 
@@ -313,7 +323,7 @@ impl Predicate for StaticPredicate<'_> {
     fn eval<S: Scalar>(&self) -> Option<StaticOutcome> {
         let f = Frame::<S>::new(self.inputs);
         let contacts = self.contacts.to_vec();
-        let all: Vec<(usize, [S; 2])> = (0..f.n.len())
+        let all: Generators<S> = (0..f.n.len())
             .flat_map(|i| contact_forces(&f, i, contacts[i], &ConeEdge::BOTH))
             .collect();
         let equilibrium = forces_hold_weight(&f, &all)?;
