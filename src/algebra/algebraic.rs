@@ -445,6 +445,20 @@ impl Algebraic {
     }
 }
 
+/// The squares modulo `m ≤ 128`, as a bit mask: bit `x` is set when `x ≡ k²` for some `k`.
+const fn squares_mod(m: u32) -> u128 {
+    let mut mask = 0u128;
+    let mut k = 0;
+    while k < m {
+        mask |= 1 << (k * k % m);
+        k += 1;
+    }
+    mask
+}
+
+const SQUARES_MOD_63: u128 = squares_mod(63);
+const SQUARES_MOD_65: u128 = squares_mod(65);
+
 /// The real roots of a quadratic, in increasing order, without root isolation: the exact
 /// discriminant decides how many there are and whether they are rational; irrational roots get
 /// brackets a few thousand ulps wide around their f64 values, checked exactly. `None` when a
@@ -464,8 +478,11 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
     // One reduction modulo 16·63·65 gives all three residues (disc is positive here).
     let r = (&disc % 65_520u32).to_u32().unwrap_or(0);
     let residue = |m: u32| r % m;
-    let qr = |x: u32, m: u32| (0..m).any(|k| k * k % m == x);
-    if [0, 1, 4, 9].contains(&residue(16)) && qr(residue(63), 63) && qr(residue(65), 65) {
+    let qr = |x: u32, squares: u128| (squares >> x) & 1 == 1;
+    if [0, 1, 4, 9].contains(&residue(16))
+        && qr(residue(63), SQUARES_MOD_63)
+        && qr(residue(65), SQUARES_MOD_65)
+    {
         let r = disc.sqrt();
         if &r * &r == disc {
             let mut roots = vec![

@@ -116,6 +116,11 @@ impl RectCurves {
         let mut curves = Vec::new();
         let mut verticals = Vec::new();
         let mut sides: [Option<Side>; 2] = [None, None];
+        // The critical curve of palm 1's edge σ and palm 2's edge τ is −(a_σ(t₁)·e_τy(t₂) +
+        // b_σ(t₁)·e_τx(t₂)) (see `Scene::boundary_set`), and for either τ its coefficients in t₂
+        // span the same rational combinations of a_σ and b_σ: their content, a primitive gcd
+        // with a positive leading coefficient, depends on σ alone. Found once for each σ.
+        let mut contents: [Option<ZPoly>; 2] = [None, None];
         for Boundary {
             kind,
             poly,
@@ -123,8 +128,11 @@ impl RectCurves {
         } in scene.boundary_set_shared(a, b).iter().cloned()
         {
             match kind {
-                BoundaryKind::CriticalCurve { .. } => {
-                    let content = poly.content_x();
+                BoundaryKind::CriticalCurve { edge1, .. } => {
+                    let content = contents[edge1 as usize]
+                        .get_or_insert_with(|| poly.content_x())
+                        .clone();
+                    debug_assert_eq!(content, poly.content_x());
                     if !content.is_constant() && !content.is_zero() {
                         verticals.push(Vertical {
                             kind,
