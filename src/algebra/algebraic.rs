@@ -14,7 +14,9 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
+use super::bounded::Bounded;
 use super::interval::Interval;
+use super::kernel::Scalar;
 use super::poly::bigint_to_f64;
 use super::rational::{ceil_f64, cmp_rational, f64_to_rational, floor_f64, limit_denominator};
 use super::roots::{count_roots_in, isolate_real, RootInterval};
@@ -503,12 +505,19 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         return None;
     }
     let poly = Arc::new(p.clone());
-    // The signs at the bracket ends, which are f64 values: the coefficients' enclosures are
-    // found once for all four, and exact evaluation is the fallback.
-    let ci = [&c, &b, &a].map(Interval::from_bigint);
+    // The signs at the bracket ends, which are f64 values: the coefficients' conversions are
+    // found once for all four. The bracket ends lie thousands of ulps from the roots, so the
+    // error-bounded f64 evaluation (a few flops an operation) nearly always decides;
+    // outward-rounded intervals, then exact evaluation, are the fallbacks.
+    let cb = [&c, &b, &a].map(<Bounded as Scalar>::from_integer);
     let sign_at = |x: f64, exact: &BigRational| {
-        let v = (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0];
-        match v.sign() {
+        let xb = Bounded::input(x, true);
+        let vb = (cb[2] * xb + cb[1]) * xb + cb[0];
+        let v = || {
+            let ci = [&c, &b, &a].map(Interval::from_bigint);
+            (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0]
+        };
+        match vb.sign().or_else(|| v().sign()) {
             Some(s) => {
                 super::kernel::record(super::kernel::Outcome::Filtered);
                 s
