@@ -392,6 +392,80 @@ impl RectCurves {
     }
 }
 
+/// A point of the φ₂ circle over a fixed φ₁ = x, as a direction. Over a rational x it is an
+/// integer vector (see [`RectCurves::direction_over`]); over an irrational x a vector of
+/// polynomials in t₁ (formal degree `deg`) evaluated at x, so with coordinates in ℚ(x):
+/// comparing two points is then the sign of one polynomial at x, with no fibre polynomial to
+/// build and no root to isolate.
+#[derive(Clone, Debug)]
+pub(crate) enum FibrePoint {
+    /// Over a rational φ₁.
+    Exact(Direction),
+    /// Over an irrational φ₁.
+    Over { v: [ZPoly; 2], deg: usize },
+}
+
+impl FibrePoint {
+    /// The sign of `self × other` over x (both over the same x): positive when `other` lies
+    /// less than a half turn counter-clockwise of `self`.
+    pub(crate) fn cross(&self, other: &FibrePoint, x: &Angle) -> Sign {
+        let over = |p: &FibrePoint| match p {
+            FibrePoint::Exact(d) => (d.clone().map(ZPoly::constant), 0),
+            FibrePoint::Over { v, deg } => (v.clone(), *deg),
+        };
+        match (self, other) {
+            (FibrePoint::Exact(a), FibrePoint::Exact(b)) => cross(a, b),
+            _ => {
+                let ((u, du), (v, dv)) = (over(self), over(other));
+                sign_over(x, &ZPoly::mul_sub(&u[0], &v[1], &u[1], &v[0]), du + dv)
+            }
+        }
+    }
+}
+
+/// The sign at the irrational angle `x` of `p` with formal degree `deg`.
+fn sign_over(x: &Angle, p: &ZPoly, deg: usize) -> Sign {
+    match x {
+        Angle::TanHalf(t) => t.sign_of(p),
+        Angle::HalfTurn => x.sign_of(p, deg),
+    }
+}
+
+impl RectCurves {
+    /// Curve `k`'s point over `x` inside the closed φ₂ arc whose ends point along `arc`, if it
+    /// has one there: of its antipodal pair `±(c₁, 2c₂)` over `x`, the one in the arc. The
+    /// same point as [`RectCurves::point_over`] finds, as a direction.
+    pub(crate) fn fibre_point(
+        &self,
+        k: usize,
+        x: &Angle,
+        arc: &[Direction; 2],
+    ) -> Option<FibrePoint> {
+        if let Some(h) = pair_of(x) {
+            return self.direction_over(k, &h, arc).map(FibrePoint::Exact);
+        }
+        let (c1, c2) = &self.forms[k];
+        let deg = self.curves[k].degrees.0;
+        let d = FibrePoint::Over {
+            v: [c1.clone(), c2.scale(&BigInt::from(2))],
+            deg,
+        };
+        let [from, to] = arc.clone().map(FibrePoint::Exact);
+        // d is in the closed arc when from × d ≥ 0 and d × to ≥ 0, and −d when both are ≤ 0.
+        // Both zero would make d parallel to both ends of an arc shorter than a half turn:
+        // d vanishes over x, and the curve has no point there.
+        match (from.cross(&d, x), d.cross(&to, x)) {
+            (Sign::Zero, Sign::Zero) => None,
+            (s, t) if s != Sign::Negative && t != Sign::Negative => Some(d),
+            (s, t) if s != Sign::Positive && t != Sign::Positive => Some(FibrePoint::Over {
+                v: [-c1, c2.scale(&BigInt::from(-2))],
+                deg,
+            }),
+            _ => None,
+        }
+    }
+}
+
 /// A direction: a nonzero integer vector standing for the angle it points at. Fibre points over
 /// rational φ₁ are directions, exactly, with no square roots: comparing two is the sign of a
 /// cross product.

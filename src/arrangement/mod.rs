@@ -28,6 +28,8 @@ mod curves;
 mod query;
 mod text;
 
+use std::cmp::Ordering;
+
 use num_rational::BigRational;
 
 use petgraph::graph::{NodeIndex, UnGraph};
@@ -42,7 +44,9 @@ pub use query::{Axis, Location};
 pub use text::{angle_text, direction_text};
 
 pub(crate) use curves::sort_along;
-use curves::{angle_between, cmp_along, cross, pair_of, strictly_inside, RectCurves, Source};
+use curves::{
+    angle_between, cmp_along, cross, pair_of, strictly_inside, FibrePoint, RectCurves, Source,
+};
 
 /// Why a slice cannot be decomposed.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -466,7 +470,13 @@ impl Slice {
                 let x = &r.x_arc.1;
                 let (left, left_ends) = self.side_intervals(ri, r.strips.len() - 1, x)?;
                 let (right, right_ends) = self.side_intervals(rj, 0, x)?;
-                for (i, j) in overlapping(&r.y_arc.0, &left_ends, &right_ends) {
+                // Along the φ₂ arc (shorter than a half turn), u comes before v when u × v > 0.
+                let order = |i: usize, j: usize| match left_ends[i].cross(&right_ends[j], x) {
+                    Sign::Positive => Ordering::Less,
+                    Sign::Zero => Ordering::Equal,
+                    Sign::Negative => Ordering::Greater,
+                };
+                for (i, j) in overlapping(left_ends.len(), right_ends.len(), order) {
                     edges.push((left[i], right[j]));
                 }
             }
@@ -478,7 +488,9 @@ impl Slice {
                     e.extend(r.strips.iter().map(|s| s.x_range.1.clone()));
                     e
                 };
-                for (i, j) in overlapping(&r.x_arc.0, &ends(r), &ends(other)) {
+                let (p, q) = (ends(r), ends(other));
+                let order = |i: usize, j: usize| cmp_along(&r.x_arc.0, &p[i], &q[j]);
+                for (i, j) in overlapping(p.len(), q.len(), order) {
                     let (s, t) = (&r.strips[i], &other.strips[j]);
                     edges.push((*s.cells.last().unwrap_or(&0), t.cells[0]));
                 }
@@ -502,15 +514,16 @@ impl Slice {
         ri: usize,
         j: usize,
         x: &Angle,
-    ) -> Result<(Vec<usize>, Vec<Angle>), DecompositionError> {
+    ) -> Result<(Vec<usize>, Vec<FibrePoint>), DecompositionError> {
         let r = &self.rectangles[ri];
         let s = &r.strips[j];
+        let arc = &self.arc_dirs[r.pair.1];
         let mut ys = Vec::new();
         for b in &s.bounds {
             ys.push(match b {
-                Bound::Lower => r.y_arc.0.clone(),
-                Bound::Upper => r.y_arc.1.clone(),
-                Bound::Curve(k) => r.curves.point_over(*k, x, &r.y_arc)?.ok_or(
+                Bound::Lower => FibrePoint::Exact(arc[0].clone()),
+                Bound::Upper => FibrePoint::Exact(arc[1].clone()),
+                Bound::Curve(k) => r.curves.fibre_point(*k, x, arc).ok_or(
                     DecompositionError::Inconsistent {
                         a: r.pair.0,
                         b: r.pair.1,
@@ -521,7 +534,7 @@ impl Slice {
         let mut cells = Vec::new();
         let mut ends = vec![ys[0].clone()];
         for i in 0..s.cells.len() {
-            if ys[i] != ys[i + 1] {
+            if ys[i].cross(&ys[i + 1], x) != Sign::Zero {
                 cells.push(s.cells[i]);
                 ends.push(ys[i + 1].clone());
             }
@@ -577,17 +590,21 @@ fn static_label(scene: &Scene, kernel: KernelChoice) -> (StaticLabel, Vec<Contac
     (out.label(), out.contacts)
 }
 
-/// The pairs `(i, j)` of overlapping open arcs when one arc starting at `start` is cut at `p`
-/// and at `q` (both in order along it, with the same first and last ends): arc `i` runs from
-/// `p[i]` to `p[i + 1]`. In increasing order of `i`, then `j`, found by one merge.
-fn overlapping(start: &Angle, p: &[Angle], q: &[Angle]) -> Vec<(usize, usize)> {
-    use std::cmp::Ordering;
+/// The pairs `(i, j)` of overlapping open arcs when one arc is cut at `p` and at `q` (both in
+/// order along it, with the same first and last ends, `p_len` and `q_len` cuts): arc `i` runs
+/// from `p[i]` to `p[i + 1]`, and `cmp(i, j)` orders `p[i]` against `q[j]` along the arc. In
+/// increasing order of `i`, then `j`, found by one merge.
+fn overlapping(
+    p_len: usize,
+    q_len: usize,
+    cmp: impl Fn(usize, usize) -> Ordering,
+) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     let (mut i, mut j) = (0, 0);
     // Arcs i and j overlap: both start before either ends. Step past whichever ends first.
-    while i + 1 < p.len() && j + 1 < q.len() {
+    while i + 1 < p_len && j + 1 < q_len {
         out.push((i, j));
-        match cmp_along(start, &p[i + 1], &q[j + 1]) {
+        match cmp(i + 1, j + 1) {
             Ordering::Less => i += 1,
             Ordering::Greater => j += 1,
             Ordering::Equal => {
