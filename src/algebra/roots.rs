@@ -8,6 +8,7 @@
 //! an interval that excludes zero, or by exact integers when the first pass cannot tell.
 
 use num_bigint::BigInt;
+use smallvec::SmallVec;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
@@ -168,7 +169,7 @@ pub(crate) fn certainly_no_root_in(p: &ZPoly, lo: f64, hi: f64) -> bool {
 
 /// The signs of the coefficients of `p` (degree `n`) carried onto the positive half-line as in
 /// [`certainly_no_root_in`], or `None` when `S` cannot decide one of them.
-fn carried_signs<S: Scalar>(p: &ZPoly, n: usize, lo: f64, hi: f64) -> Option<Vec<Sign>> {
+fn carried_signs<S: Scalar>(p: &ZPoly, n: usize, lo: f64, hi: f64) -> Option<SmallVec<[Sign; 9]>> {
     // lo and hi are exact dyadics, and enter S exactly.
     let exact = |x: f64| x.is_finite().then(|| S::from_exact_f64(x));
     let (one, zero) = (S::from_i64(1), S::from_i64(0));
@@ -188,9 +189,10 @@ fn carried_signs<S: Scalar>(p: &ZPoly, n: usize, lo: f64, hi: f64) -> Option<Vec
         }
         q[0] = q[0].clone() * l[0].clone();
     };
-    // Horner from the top, acc ← acc·a + cᵢ·b^(n−i), with the powers of b built alongside.
-    let mut acc = vec![zero.clone(); n + 1];
-    let mut b_pow = vec![zero; n + 1];
+    // Horner from the top, acc ← acc·a + cᵢ·b^(n−i), with the powers of b built alongside;
+    // inline for a slice's polynomials (degree at most 8), which each get this test once.
+    let mut acc: SmallVec<[S; 9]> = smallvec::smallvec![zero.clone(); n + 1];
+    let mut b_pow: SmallVec<[S; 9]> = smallvec::smallvec![zero; n + 1];
     acc[0] = S::from_integer(&p.coeffs()[n]);
     b_pow[0] = one;
     for i in (0..n).rev() {
