@@ -535,9 +535,9 @@ impl ZPoly {
         let n = a.coeffs.len().max(b.coeffs.len());
         if let (Some(s), Some(t)) = (s.to_i64(), t.to_i64()) {
             let term = |p: &ZPoly, i: usize, k: i64| -> Option<i128> {
-                p.coeffs
-                    .get(i)
-                    .map_or(Some(0), |c| c.to_i64().map(|c| i128::from(c) * i128::from(k)))
+                p.coeffs.get(i).map_or(Some(0), |c| {
+                    c.to_i64().map(|c| i128::from(c) * i128::from(k))
+                })
             };
             let small: Option<Vec<BigInt>> = (0..n)
                 .map(|i| Some(BigInt::from(term(a, i, s)? + term(b, i, t)?)))

@@ -321,7 +321,10 @@ mod tests {
             let (m, e) = decompose(x).unwrap();
             let want = dyadic(&m, e);
             let got = f64_to_rational(x).unwrap();
-            assert!(got.numer() == want.numer() && got.denom() == want.denom(), "{x}");
+            assert!(
+                got.numer() == want.numer() && got.denom() == want.denom(),
+                "{x}"
+            );
         }
         assert!(f64_to_rational(f64::NAN).is_none());
     }

@@ -8,9 +8,9 @@
 //! an interval that excludes zero, or by exact integers when the first pass cannot tell.
 
 use num_bigint::BigInt;
-use smallvec::SmallVec;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
+use smallvec::SmallVec;
 
 use super::bounded::Bounded;
 use super::interval::Interval;

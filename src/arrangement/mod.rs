@@ -523,12 +523,14 @@ impl Slice {
             ys.push(match b {
                 Bound::Lower => FibrePoint::Exact(arc[0].clone()),
                 Bound::Upper => FibrePoint::Exact(arc[1].clone()),
-                Bound::Curve(k) => r.curves.fibre_point(*k, x, arc).ok_or(
-                    DecompositionError::Inconsistent {
-                        a: r.pair.0,
-                        b: r.pair.1,
-                    },
-                )?,
+                Bound::Curve(k) => {
+                    r.curves
+                        .fibre_point(*k, x, arc)
+                        .ok_or(DecompositionError::Inconsistent {
+                            a: r.pair.0,
+                            b: r.pair.1,
+                        })?
+                }
             });
         }
         let mut cells = Vec::new();

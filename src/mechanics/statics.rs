@@ -233,7 +233,11 @@ pub(crate) fn contact_forces<S: Scalar>(
         ContactKind::Vertex(j) => [j, j],
         ContactKind::Edge(k) => [k, (k + 1) % m],
     };
-    let count = if matches!(contact, ContactKind::Vertex(_)) { 1 } else { 2 };
+    let count = if matches!(contact, ContactKind::Vertex(_)) {
+        1
+    } else {
+        2
+    };
     let mut out = Generators::new();
     for &j in &vertices[..count] {
         for &e in edges {
