@@ -220,31 +220,26 @@ pub struct StaticOutcome {
     pub sliding: SlidingModes,
 }
 
-/// The force generators of surface `i`'s contact: `(vertex, direction)` for the given edges at
-/// each contact point.
-pub(crate) fn contact_forces<S: Scalar>(
+/// Appends the force generators of surface `i`'s contact to `out`: `(vertex, direction)` for
+/// the given edges at each contact point. Lists built from several contacts are filled in
+/// place, where returning and extending would copy each inline list.
+fn push_contact_forces<S: Scalar>(
+    out: &mut Generators<S>,
     f: &Frame<S>,
     i: usize,
     contact: ContactKind,
     edges: &[ConeEdge],
-) -> Generators<S> {
+) {
     let m = f.p.len();
-    let vertices = match contact {
-        ContactKind::Vertex(j) => [j, j],
-        ContactKind::Edge(k) => [k, (k + 1) % m],
+    let (vertices, count) = match contact {
+        ContactKind::Vertex(j) => ([j, j], 1),
+        ContactKind::Edge(k) => ([k, (k + 1) % m], 2),
     };
-    let count = if matches!(contact, ContactKind::Vertex(_)) {
-        1
-    } else {
-        2
-    };
-    let mut out = Generators::new();
     for &j in &vertices[..count] {
         for &e in edges {
             out.push((j, edge_dir(f, i, e)));
         }
     }
-    out
 }
 
 /// Force generators `(vertex, direction)`: two palms' contacts give at most eight, kept inline
@@ -327,18 +322,20 @@ impl Predicate for StaticPredicate<'_> {
     fn eval<S: Scalar>(&self) -> Option<StaticOutcome> {
         let f = Frame::<S>::new(self.inputs);
         let contacts = self.contacts.to_vec();
-        let all: Generators<S> = (0..f.n.len())
-            .flat_map(|i| contact_forces(&f, i, contacts[i], &ConeEdge::BOTH))
-            .collect();
+        let mut all = Generators::new();
+        for (i, &contact) in contacts.iter().enumerate() {
+            push_contact_forces(&mut all, &f, i, contact, &ConeEdge::BOTH);
+        }
         let equilibrium = forces_hold_weight(&f, &all)?;
         let mut sliding = 0u8;
         if equilibrium {
             for (i, &slipping) in contacts.iter().enumerate() {
                 for dir in SlipDir::BOTH {
-                    let mut gens = contact_forces(&f, i, slipping, &[dir.opposing_edge()]);
+                    let mut gens = Generators::new();
+                    push_contact_forces(&mut gens, &f, i, slipping, &[dir.opposing_edge()]);
                     for (j, &other) in contacts.iter().enumerate() {
                         if j != i {
-                            gens.extend(contact_forces(&f, j, other, &ConeEdge::BOTH));
+                            push_contact_forces(&mut gens, &f, j, other, &ConeEdge::BOTH);
                         }
                     }
                     if forces_hold_weight(&f, &gens)? {
