@@ -417,17 +417,9 @@ impl FibrePoint {
             (FibrePoint::Exact(a), FibrePoint::Exact(b)) => cross(a, b),
             _ => {
                 let ((u, du), (v, dv)) = (over(self), over(other));
-                sign_over(x, &ZPoly::mul_sub(&u[0], &v[1], &u[1], &v[0]), du + dv)
+                x.sign_of(&ZPoly::mul_sub(&u[0], &v[1], &u[1], &v[0]), du + dv)
             }
         }
-    }
-}
-
-/// The sign at the irrational angle `x` of `p` with formal degree `deg`.
-fn sign_over(x: &Angle, p: &ZPoly, deg: usize) -> Sign {
-    match x {
-        Angle::TanHalf(t) => t.sign_of(p),
-        Angle::HalfTurn => x.sign_of(p, deg),
     }
 }
 
