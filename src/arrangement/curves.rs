@@ -338,8 +338,12 @@ impl RectCurves {
         if d[0].is_zero() && d[1].is_zero() {
             return None;
         }
-        let neg = [-d[0].clone(), -d[1].clone()];
-        [d, neg].into_iter().find(|v| in_closed_arc(v, arc))
+        if in_closed_arc(&d, arc) {
+            return Some(d);
+        }
+        // The antipode, negated only when it is needed.
+        let [x, y] = d;
+        Some([-x, -y]).filter(|v| in_closed_arc(v, arc))
     }
 
     /// Whether two bounds (sides or curves) meet over the φ₁ value `x`, where the polynomials
