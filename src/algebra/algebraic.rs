@@ -14,7 +14,9 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
+use super::bounded::Bounded;
 use super::interval::Interval;
+use super::kernel::Scalar;
 use super::poly::bigint_to_f64;
 use super::rational::{ceil_f64, cmp_rational, f64_to_rational, floor_f64, limit_denominator};
 use super::roots::{count_roots_in, isolate_real, RootInterval};
@@ -445,6 +447,20 @@ impl Algebraic {
     }
 }
 
+/// The squares modulo `m ≤ 128`, as a bit mask: bit `x` is set when `x ≡ k²` for some `k`.
+const fn squares_mod(m: u32) -> u128 {
+    let mut mask = 0u128;
+    let mut k = 0;
+    while k < m {
+        mask |= 1 << (k * k % m);
+        k += 1;
+    }
+    mask
+}
+
+const SQUARES_MOD_63: u128 = squares_mod(63);
+const SQUARES_MOD_65: u128 = squares_mod(65);
+
 /// The real roots of a quadratic, in increasing order, without root isolation: the exact
 /// discriminant decides how many there are and whether they are rational; irrational roots get
 /// brackets a few thousand ulps wide around their f64 values, checked exactly. `None` when a
@@ -464,8 +480,11 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
     // One reduction modulo 16·63·65 gives all three residues (disc is positive here).
     let r = (&disc % 65_520u32).to_u32().unwrap_or(0);
     let residue = |m: u32| r % m;
-    let qr = |x: u32, m: u32| (0..m).any(|k| k * k % m == x);
-    if [0, 1, 4, 9].contains(&residue(16)) && qr(residue(63), 63) && qr(residue(65), 65) {
+    let qr = |x: u32, squares: u128| (squares >> x) & 1 == 1;
+    if [0, 1, 4, 9].contains(&residue(16))
+        && qr(residue(63), SQUARES_MOD_63)
+        && qr(residue(65), SQUARES_MOD_65)
+    {
         let r = disc.sqrt();
         if &r * &r == disc {
             let mut roots = vec![
@@ -486,12 +505,19 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         return None;
     }
     let poly = Arc::new(p.clone());
-    // The signs at the bracket ends, which are f64 values: the coefficients' enclosures are
-    // found once for all four, and exact evaluation is the fallback.
-    let ci = [&c, &b, &a].map(Interval::from_bigint);
+    // The signs at the bracket ends, which are f64 values: the coefficients' conversions are
+    // found once for all four. The bracket ends lie thousands of ulps from the roots, so the
+    // error-bounded f64 evaluation (a few flops an operation) nearly always decides;
+    // outward-rounded intervals, then exact evaluation, are the fallbacks.
+    let cb = [&c, &b, &a].map(<Bounded as Scalar>::from_integer);
     let sign_at = |x: f64, exact: &BigRational| {
-        let v = (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0];
-        match v.sign() {
+        let xb = Bounded::input(x, true);
+        let vb = (cb[2] * xb + cb[1]) * xb + cb[0];
+        let v = || {
+            let ci = [&c, &b, &a].map(Interval::from_bigint);
+            (ci[2] * Interval::point(x) + ci[1]) * Interval::point(x) + ci[0]
+        };
+        match vb.sign().or_else(|| v().sign()) {
             Some(s) => {
                 super::kernel::record(super::kernel::Outcome::Filtered);
                 s

@@ -8,6 +8,14 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// `m` and `e` with `x = m·2^e` exactly, for finite `x`.
 fn decompose(x: f64) -> Option<(BigInt, i64)> {
+    let (negative, m, e) = decompose_words(x)?;
+    let m = BigInt::from(m);
+    Some((if negative { -m } else { m }, e))
+}
+
+/// The sign, the magnitude's mantissa `m` and the exponent `e` with `|x| = m·2^e`, for finite
+/// `x`.
+fn decompose_words(x: f64) -> Option<(bool, u64, i64)> {
     if !x.is_finite() {
         return None;
     }
@@ -19,8 +27,7 @@ fn decompose(x: f64) -> Option<(BigInt, i64)> {
     } else {
         (frac | (1 << 52), exp - 1075)
     };
-    let m = BigInt::from(m);
-    Some((if x < 0.0 { -m } else { m }, e))
+    Some((x < 0.0, m, e))
 }
 
 /// `m·2^e` in lowest terms, without a gcd: only powers of two can cancel.
@@ -58,6 +65,44 @@ pub(crate) fn cmp_rational(a: &BigRational, b: &BigRational) -> std::cmp::Orderi
     }
 }
 
+/// The least common multiple of two integers, nonnegative, as `Integer::lcm` gives it, from
+/// [`gcd`](super::poly::gcd): num-bigint's own goes through its binary gcd, a big shift and
+/// subtraction per bit.
+pub(crate) fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
+    if a.is_zero() || b.is_zero() {
+        return BigInt::zero();
+    }
+    (a / super::poly::gcd(a, b) * b).abs()
+}
+
+/// `(p − q)·l` for `l` the least common multiple of the denominators of the two coordinates
+/// of `p − q` in lowest terms: the difference as the shortest integer vector along it.
+///
+/// The same integers as subtracting the `BigRational`s and clearing their denominators, but
+/// with one gcd instead of a binary gcd per subtraction and per lcm: over any common
+/// denominator `D > 0`, `p − q = (N₀, N₁)/D`, and `l = D/g` for `g = gcd(N₀, N₁, D)`.
+pub(crate) fn integer_difference(p: &[BigRational; 2], q: &[BigRational; 2]) -> [BigInt; 2] {
+    // Each coordinate as an unreduced fraction n/d, d > 0.
+    let sub = |a: &BigRational, b: &BigRational| -> (BigInt, BigInt) {
+        if a.denom() == b.denom() {
+            (a.numer() - b.numer(), a.denom().clone())
+        } else {
+            (
+                a.numer() * b.denom() - b.numer() * a.denom(),
+                a.denom() * b.denom(),
+            )
+        }
+    };
+    let ((n0, d0), (n1, d1)) = (sub(&p[0], &q[0]), sub(&p[1], &q[1]));
+    let (n0, n1, d) = if d0 == d1 {
+        (n0, n1, d0)
+    } else {
+        (n0 * &d1, n1 * &d0, d0 * d1)
+    };
+    let g = super::poly::gcd(&super::poly::gcd(&n0, &n1), &d);
+    [n0 / &g, n1 / &g]
+}
+
 /// Whether two rationals are equal: in lowest terms with positive denominators (see
 /// [`cmp_rational`]) they are equal exactly when their numerators and denominators are.
 pub(crate) fn eq_rational(a: &BigRational, b: &BigRational) -> bool {
@@ -72,7 +117,26 @@ pub fn to_f64(x: &BigRational) -> f64 {
 
 /// The exact rational value of a finite f64, or `None` for NaN and infinities.
 pub fn f64_to_rational(x: f64) -> Option<BigRational> {
-    decompose(x).map(|(m, e)| dyadic(&m, e))
+    let (negative, m, e) = decompose_words(x)?;
+    if m == 0 {
+        return Some(BigRational::zero());
+    }
+    // The mantissa made odd in a machine word: the same lowest terms as `dyadic` gives, with
+    // no big shifts.
+    let tz = m.trailing_zeros();
+    let (m, e) = (m >> tz, e + i64::from(tz));
+    let m = if negative {
+        -BigInt::from(m)
+    } else {
+        BigInt::from(m)
+    };
+    Some(if e >= 0 {
+        BigRational::from_integer(m << e as u64)
+    } else if e > -64 {
+        BigRational::new_raw(m, BigInt::from(1u64 << -e))
+    } else {
+        BigRational::new_raw(m, BigInt::one() << e.unsigned_abs())
+    })
 }
 
 /// Compares a finite f64 with a rational exactly, in integers.
@@ -234,6 +298,35 @@ mod tests {
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn f64_to_rational_gives_the_lowest_terms_of_the_big_integer_way() {
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.25,
+            -0.1,
+            1e300,
+            -1e-300,
+            f64::MIN_POSITIVE,
+            5e-324,
+            2f64.powi(63),
+            2f64.powi(-63),
+            2f64.powi(-64),
+            123456.789,
+        ] {
+            let (m, e) = decompose(x).unwrap();
+            let want = dyadic(&m, e);
+            let got = f64_to_rational(x).unwrap();
+            assert!(
+                got.numer() == want.numer() && got.denom() == want.denom(),
+                "{x}"
+            );
+        }
+        assert!(f64_to_rational(f64::NAN).is_none());
     }
 
     #[test]

@@ -116,6 +116,11 @@ impl RectCurves {
         let mut curves = Vec::new();
         let mut verticals = Vec::new();
         let mut sides: [Option<Side>; 2] = [None, None];
+        // The critical curve of palm 1's edge σ and palm 2's edge τ is −(a_σ(t₁)·e_τy(t₂) +
+        // b_σ(t₁)·e_τx(t₂)) (see `Scene::boundary_set`), and for either τ its coefficients in t₂
+        // span the same rational combinations of a_σ and b_σ: their content, a primitive gcd
+        // with a positive leading coefficient, depends on σ alone. Found once for each σ.
+        let mut contents: [Option<ZPoly>; 2] = [None, None];
         for Boundary {
             kind,
             poly,
@@ -123,8 +128,11 @@ impl RectCurves {
         } in scene.boundary_set_shared(a, b).iter().cloned()
         {
             match kind {
-                BoundaryKind::CriticalCurve { .. } => {
-                    let content = poly.content_x();
+                BoundaryKind::CriticalCurve { edge1, .. } => {
+                    let content = contents[edge1 as usize]
+                        .get_or_insert_with(|| poly.content_x())
+                        .clone();
+                    debug_assert_eq!(content, poly.content_x());
                     if !content.is_constant() && !content.is_zero() {
                         verticals.push(Vertical {
                             kind,
@@ -330,8 +338,12 @@ impl RectCurves {
         if d[0].is_zero() && d[1].is_zero() {
             return None;
         }
-        let neg = [-d[0].clone(), -d[1].clone()];
-        [d, neg].into_iter().find(|v| in_closed_arc(v, arc))
+        if in_closed_arc(&d, arc) {
+            return Some(d);
+        }
+        // The antipode, negated only when it is needed.
+        let [x, y] = d;
+        Some([-x, -y]).filter(|v| in_closed_arc(v, arc))
     }
 
     /// Whether two bounds (sides or curves) meet over the φ₁ value `x`, where the polynomials
@@ -380,6 +392,72 @@ impl RectCurves {
             _ => Err(DecompositionError::Algebra(
                 "a curve meets a vertex range twice over one φ₁",
             )),
+        }
+    }
+}
+
+/// A point of the φ₂ circle over a fixed φ₁ = x, as a direction. Over a rational x it is an
+/// integer vector (see [`RectCurves::direction_over`]); over an irrational x a vector of
+/// polynomials in t₁ (formal degree `deg`) evaluated at x, so with coordinates in ℚ(x):
+/// comparing two points is then the sign of one polynomial at x, with no fibre polynomial to
+/// build and no root to isolate.
+#[derive(Clone, Debug)]
+pub(crate) enum FibrePoint {
+    /// Over a rational φ₁.
+    Exact(Direction),
+    /// Over an irrational φ₁.
+    Over { v: [ZPoly; 2], deg: usize },
+}
+
+impl FibrePoint {
+    /// The sign of `self × other` over x (both over the same x): positive when `other` lies
+    /// less than a half turn counter-clockwise of `self`.
+    pub(crate) fn cross(&self, other: &FibrePoint, x: &Angle) -> Sign {
+        let over = |p: &FibrePoint| match p {
+            FibrePoint::Exact(d) => (d.clone().map(ZPoly::constant), 0),
+            FibrePoint::Over { v, deg } => (v.clone(), *deg),
+        };
+        match (self, other) {
+            (FibrePoint::Exact(a), FibrePoint::Exact(b)) => cross(a, b),
+            _ => {
+                let ((u, du), (v, dv)) = (over(self), over(other));
+                x.sign_of(&ZPoly::mul_sub(&u[0], &v[1], &u[1], &v[0]), du + dv)
+            }
+        }
+    }
+}
+
+impl RectCurves {
+    /// Curve `k`'s point over `x` inside the closed φ₂ arc whose ends point along `arc`, if it
+    /// has one there: of its antipodal pair `±(c₁, 2c₂)` over `x`, the one in the arc. The
+    /// same point as [`RectCurves::point_over`] finds, as a direction.
+    pub(crate) fn fibre_point(
+        &self,
+        k: usize,
+        x: &Angle,
+        arc: &[Direction; 2],
+    ) -> Option<FibrePoint> {
+        if let Some(h) = pair_of(x) {
+            return self.direction_over(k, &h, arc).map(FibrePoint::Exact);
+        }
+        let (c1, c2) = &self.forms[k];
+        let deg = self.curves[k].degrees.0;
+        let d = FibrePoint::Over {
+            v: [c1.clone(), c2.scale(&BigInt::from(2))],
+            deg,
+        };
+        let [from, to] = arc.clone().map(FibrePoint::Exact);
+        // d is in the closed arc when from × d ≥ 0 and d × to ≥ 0, and −d when both are ≤ 0.
+        // Both zero would make d parallel to both ends of an arc shorter than a half turn:
+        // d vanishes over x, and the curve has no point there.
+        match (from.cross(&d, x), d.cross(&to, x)) {
+            (Sign::Zero, Sign::Zero) => None,
+            (s, t) if s != Sign::Negative && t != Sign::Negative => Some(d),
+            (s, t) if s != Sign::Positive && t != Sign::Positive => Some(FibrePoint::Over {
+                v: [-c1, c2.scale(&BigInt::from(-2))],
+                deg,
+            }),
+            _ => None,
         }
     }
 }
