@@ -235,6 +235,23 @@ pub struct TaskJson {
         deserialize_with = "crate::task::optional_object"
     )]
     pub margins: Option<MarginsJson>,
+    /// The table the part starts on, when it starts on one (exact).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::task::optional_object"
+    )]
+    pub table: Option<TableJson>,
+}
+
+/// The table as the plan file echoes it (exact decimals as text).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableJson {
+    /// Friction between the part and the table.
+    pub mu: String,
+    /// The gap between the table's edge and the part at the start, mm.
+    pub x_mm: String,
 }
 
 /// The planning margins as the plan file echoes them (exact decimals as text).
@@ -311,21 +328,7 @@ fn pose_json(f: &Frame, t_s: f64) -> SampleJson {
 /// The trajectory of a plan: every sample of every step, with the index of each step's last
 /// sample.
 pub fn trajectory(task: &Task, plan: &Plan) -> Result<(Vec<Sample>, Vec<usize>), Violation> {
-    let kin = Kinematics::new(task);
-    let mut samples = Vec::new();
-    let mut ends = Vec::new();
-    let mut state = None;
-    for step in &plan.steps {
-        let (more, end) = match (step, &state) {
-            (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm)?,
-            (_, Some(s)) => kin.replay(s, step)?,
-            (_, None) => unreachable!("a checked plan starts with its TILT"),
-        };
-        samples.extend(more);
-        ends.push(samples.len() - 1);
-        state = Some(end);
-    }
-    Ok((samples, ends))
+    Kinematics::new(task).replay_steps(None, &plan.steps, plan.catch_gap_mm)
 }
 
 fn text(x: &num_rational::BigRational) -> String {
@@ -373,6 +376,10 @@ impl PlanFile {
                     trajectory_end: end_index,
                 };
                 match step {
+                    Step::Push { at: push } => {
+                        s.palm = Some(2);
+                        s.start = Some(push.into());
+                    }
                     Step::Tilt { catch } => {
                         s.palm = Some(1);
                         at = Some(catch.clone());
@@ -435,6 +442,10 @@ impl PlanFile {
                     tilt_deg: text(&task.margins.tilt_deg),
                     boundary_deg: text(&task.margins.boundary_deg),
                     friction_factor: text(&task.margins.friction_factor),
+                }),
+                table: task.table.as_ref().map(|t| TableJson {
+                    mu: text(&t.mu),
+                    x_mm: text(&t.x_mm),
                 }),
             },
             catch_gap_mm: plan.catch_gap_mm,
@@ -517,6 +528,13 @@ impl PlanFile {
             start_edge: t.start_edge,
             goal_edge: t.goal_edge,
             margins,
+            table: match &t.table {
+                None => None,
+                Some(table) => Some(crate::task::TableFile {
+                    mu: exact("task.table.mu".into(), &table.mu)?,
+                    x_mm: Some(exact("task.table.x_mm".into(), &table.x_mm)?),
+                }),
+            },
         };
         Task::from_file(file, &t.name).map_err(|e| match e {
             TaskError::Invalid { field, reason } => TaskError::Invalid {
@@ -578,6 +596,9 @@ impl PlanFile {
                 })
             };
             let step = match s.kind.as_str() {
+                "PUSH" => Step::Push {
+                    at: need(&s.start, "start")?,
+                },
                 "TILT" => Step::Tilt {
                     catch: need(&s.end, "end")?,
                 },
@@ -687,7 +708,7 @@ impl PlanFile {
                 other => {
                     return Err(invalid(
                         field("kind"),
-                        format!("{other:?} is not a step kind (TILT, REGRIP, ROTATE, TURN, SLIDE, RELEASE or TILT BACK)"),
+                        format!("{other:?} is not a step kind (PUSH, TILT, REGRIP, ROTATE, TURN, SLIDE, RELEASE or TILT BACK)"),
                     ))
                 }
             };

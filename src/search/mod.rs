@@ -21,7 +21,8 @@ mod world;
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use file::{
     trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, MarginsJson, PartJson,
-    PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, MAX_EXACT_BITS, PLAN_FORMAT,
+    PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TableJson, TaskJson, MAX_EXACT_BITS,
+    PLAN_FORMAT,
 };
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{
@@ -29,13 +30,14 @@ pub use motion::{
     Config, Motion, MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
+    check_plan, closing_steps, keeps_margin, push_holds, landing_angles, plan, plan_judged, planner_start,
     release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError, PlanOptions,
     PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin, DEFAULT_MEMORY_BUDGET_MB,
     DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
 pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{
-    Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM, MAX_SPEED_MM_S,
-    MAX_TURN_DEG_S, RETREAT_MM, SETTLE_S, SUB_STEP_DEG, SUB_STEP_MM,
+    table_edge, Frame, Kinematics, PalmPose, PartPose, Sample, State, Violation, CLEARANCE_MM,
+    LIFT_MM, MAX_SPEED_MM_S, MAX_TURN_DEG_S, RETREAT_MM, SETTLE_S, STEP_DOWN_MM, SUB_STEP_DEG,
+    SUB_STEP_MM, TABLE_GAP_MM, TABLE_LENGTH_MM,
 };

@@ -320,6 +320,17 @@ pub enum ReleaseMode {
 /// One step of a plan.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Step {
+    /// The pick-up, first when the part starts on a table: palm 2, at `at.phi[1]`, pushes the
+    /// part, lying on the start edge (θ = `at.theta`), along the table and onto palm 1, which
+    /// waits horizontal beside the table's edge, a little below its top; palm 2 backs away
+    /// and palm 1 lifts the part for the TILT. Palm 2 sticks while the part slips, on the
+    /// table and on palm 1: [`push_holds`] certifies both. The step down from the table onto
+    /// palm 1 is dynamic.
+    Push {
+        /// The configuration: the part on the start edge, the surface under it horizontal
+        /// (`at.phi[0]` = 90°), palm 2 at `at.phi[1]`.
+        at: Config,
+    },
     /// Palm 1 tilts from horizontal (φ₁ = 90°, the part at its start orientation) to
     /// `catch.phi[0]`, turning the part with it until it slides onto palm 2, which waits at
     /// `catch.phi[1]`; the part ends at `catch`, flush on palm 1. The slide is dynamic.
@@ -379,6 +390,7 @@ impl Step {
     /// The step's name, as the paper writes it.
     pub fn name(&self) -> &'static str {
         match self {
+            Step::Push { .. } => "PUSH",
             Step::Tilt { .. } => "TILT",
             Step::Move { motion, .. } => match motion.kind {
                 MotionKind::Regrip { .. } => "REGRIP",
@@ -395,7 +407,8 @@ impl Step {
     pub fn needs_simulation(&self) -> bool {
         matches!(
             self,
-            Step::Tilt { .. }
+            Step::Push { .. }
+                | Step::Tilt { .. }
                 | Step::Release {
                     mode: ReleaseMode::Gravity { .. },
                     ..
@@ -408,6 +421,11 @@ impl fmt::Display for Step {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let deg = |a: &Angle| a.to_degrees();
         match self {
+            Step::Push { at } => write!(
+                f,
+                "PUSH: palm 2 at φ₂ = {:.6}° pushes the part along the table onto palm 1, which lifts it",
+                deg(&at.phi[1])
+            ),
             Step::Tilt { catch } => write!(
                 f,
                 "TILT palm 1 to φ₁ = {:.6}°; the part slides onto palm 2 at φ₂ = {:.6}° (θ = {:.6}°)",
@@ -598,6 +616,9 @@ pub enum PlanError {
         /// The budget used up.
         limit: Limit,
     },
+    /// The part starts on a table, and palm 2 cannot push it onto palm 1 at any angle tried.
+    #[error("no PUSH gets the part off the table onto palm 1: {0}")]
+    NoPush(String),
     /// The task is outside what the planner handles yet.
     #[error("unsupported task: {0}")]
     Unsupported(String),
@@ -619,6 +640,60 @@ fn catch_angles(phi1: &Angle) -> Vec<Angle> {
         }
     }
     out
+}
+
+/// The palm 2 angles tried for a PUSH, in order: nearly square to the table, leaning onto the
+/// part's upper corner, first, then steeper (rational, from degrees).
+fn push_angles() -> Vec<Angle> {
+    [185.0, 190.0, 200.0, 210.0, 225.0]
+        .map(|deg| Angle::dyadic_near_degrees(deg, ANGLE_TOLERANCE_DEG))
+        .to_vec()
+}
+
+/// Whether palm 2, at `at.phi[1]`, can push the part lying on the start edge along the
+/// surface under it towards palm 1 (along the horizontal surface's tangent `+t`), sticking
+/// while the part slips: decided by `kernel` on the table and on palm 1, each time with the
+/// slipping surface's friction multiplied by the task's friction factor and palm 2's divided
+/// by it, so that the margin covers both ways. The part must also rest on the table on the
+/// start edge. `task` is the task as given, not [`pessimistic`]. `Err` says why not.
+pub fn push_holds(task: &Task, at: &Config, kernel: KernelChoice) -> Result<(), String> {
+    let table = task
+        .table
+        .as_ref()
+        .ok_or("a PUSH needs a table, and the task has none")?;
+    let part = &task.part;
+    if at.theta != resting_orientation(part, task.start_edge) || at.phi[0] != horizontal() {
+        return Err("the part does not lie on the start edge on a horizontal surface".into());
+    }
+    match edge_rest_by(kernel, part, task.start_edge, &horizontal(), &table.mu) {
+        Some(EdgeRest::Rests) => {}
+        other => {
+            return Err(format!(
+                "the part does not rest on the table on the start edge: {other:?}"
+            ))
+        }
+    }
+    let factor = &task.margins.friction_factor;
+    for (mu, surface) in [(&table.mu, "the table"), (&task.friction[0], "palm 1")] {
+        let mut t = task.clone();
+        t.friction = [mu * factor, &task.friction[1] / factor];
+        let (label, cs) = MotionCache::with_kernel(&t, kernel)
+            .outcome(at)
+            .map_err(|e| e.to_string())?;
+        if cs.first() != Some(&ContactKind::Edge(task.start_edge)) {
+            return Err(format!("on {surface}, the part touches it at {cs:?}"));
+        }
+        match label {
+            StaticLabel::Equilibrium(bits) if bits.allows(0, SlipDir::Plus) => {}
+            _ => {
+                return Err(format!(
+                    "on {surface}, the label {} does not let palm 2 push the part towards palm 1",
+                    label.letter()
+                ))
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The task whose equilibria the certificates decide: friction divided by the task's friction
@@ -1085,20 +1160,7 @@ fn samples_of(
     steps: &[Step],
     gap_mm: f64,
 ) -> Option<(Vec<Sample>, Vec<usize>)> {
-    let mut samples = Vec::new();
-    let mut ends = Vec::new();
-    let mut state = from.copied();
-    for step in steps {
-        let (more, end) = match (step, &state) {
-            (Step::Tilt { catch }, _) => kin.tilt(catch, gap_mm).ok()?,
-            (_, Some(s)) => kin.replay(s, step).ok()?,
-            (_, None) => return None,
-        };
-        samples.extend(more);
-        ends.push(samples.len() - 1);
-        state = Some(end);
-    }
-    Some((samples, ends))
+    kin.replay_steps(from, steps, gap_mm).ok()
 }
 
 /// Where the TILT leaves the part, `(θ, φ₁)`, after checking that the part rests on the start
@@ -1173,6 +1235,30 @@ fn caught(
     Ok(kin.tilt(catch, gap_mm).ok().map(|(_, state)| state))
 }
 
+/// The PUSH configurations that [`push_holds`] certifies, in the order [`push_angles`] tries
+/// them, when the task starts on a table (`None` otherwise). `task` is the task as given.
+fn pushes(task: &Task, kernel: KernelChoice) -> Result<Option<Vec<Config>>, PlanError> {
+    if task.table.is_none() {
+        return Ok(None);
+    }
+    let mut found = Vec::new();
+    let mut why = Vec::new();
+    for phi2 in push_angles() {
+        let at = Config {
+            theta: resting_orientation(&task.part, task.start_edge),
+            phi: [horizontal(), phi2],
+        };
+        match push_holds(task, &at, kernel) {
+            Ok(()) => found.push(at),
+            Err(e) => why.push(format!("φ₂ = {:.0}°: {e}", at.phi[1].to_degrees())),
+        }
+    }
+    if found.is_empty() {
+        return Err(PlanError::NoPush(why.join("; ")));
+    }
+    Ok(Some(found))
+}
+
 /// Where the planner starts, for other planners to start from the same place (the grid
 /// baseline of `compare`): the TILT's catches the planner accepts, in the order it tries
 /// them (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2
@@ -1232,6 +1318,7 @@ pub fn plan_judged(
     let _span = tracing::info_span!("plan", task = %task.name).entered();
     let started = std::time::Instant::now();
     let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
+    let pushes = pushes(task, options.kernel)?;
     let task = &pessimistic(task);
     let part = &task.part;
     let stack = planner_stack(task, &theta_c, options);
@@ -1309,6 +1396,19 @@ pub fn plan_judged(
         let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
             continue;
         };
+        let mut steps = vec![Step::Tilt {
+            catch: catch.clone(),
+        }];
+        if let Some(pushes) = &pushes {
+            // The first PUSH whose pick-up reaches this TILT's start.
+            let Some(at) = pushes
+                .iter()
+                .find(|at| kin.pickup(at, &catch, options.catch_gap_mm).is_ok())
+            else {
+                continue;
+            };
+            steps.insert(0, Step::Push { at: at.clone() });
+        }
         stats.catches += 1;
         let key = node_key(&stack, &memo, &kin, options, &catch, &state)?;
         if !seen.insert(key.clone()) {
@@ -1321,7 +1421,7 @@ pub fn plan_judged(
             config: catch.clone(),
             state,
             parent: None,
-            steps: vec![Step::Tilt { catch }],
+            steps,
         });
     }
     tracing::debug!(
@@ -1912,6 +2012,7 @@ pub struct PlanRejection {
 /// the catch holds it, every motion's certificate is valid and each motion starts where the
 /// last ended, the release works, and the part ends on the goal edge on a horizontal palm 1.
 pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
+    let given = task;
     let mu1_high = &task.friction[0] * &task.margins.friction_factor;
     let margin = f(&task.margins.boundary_deg);
     let task = &pessimistic(task);
@@ -1933,10 +2034,23 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
                 "the plan goes on after palm 1 is back to horizontal".into(),
             ));
         }
+        if k == 0 && task.table.is_some() && !matches!(step, Step::Push { .. }) {
+            return Err(fail(
+                "the part starts on the table: a PUSH must come first".into(),
+            ));
+        }
         match step {
-            Step::Tilt { catch } => {
+            Step::Push { at } => {
                 if k != 0 {
-                    return Err(fail("a TILT must come first".into()));
+                    return Err(fail("a PUSH must come first".into()));
+                }
+                push_holds(given, at, KernelChoice::Exact).map_err(fail)?;
+            }
+            Step::Tilt { catch } => {
+                if k != usize::from(task.table.is_some()) {
+                    return Err(fail(
+                        "a TILT must come first, or right after the PUSH off a table".into(),
+                    ));
                 }
                 if edge_rest(part, task.start_edge, &horizontal(), mu1) != Some(EdgeRest::Rests) {
                     return Err(fail("the part does not rest on the start edge".into()));
@@ -2094,6 +2208,10 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
         // Where everything is: the geometric checks of every step, after its mechanics.
         state = Some(
             match (step, &state) {
+                (Step::Push { at }, _) => match plan.steps.get(k + 1) {
+                    Some(Step::Tilt { catch }) => kin.pickup(at, catch, plan.catch_gap_mm),
+                    _ => return Err(fail("a PUSH must be followed by its TILT".into())),
+                },
                 (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm),
                 (_, Some(s)) => kin.replay(s, step),
                 (_, None) => return Err(fail("the plan must start with a TILT".into())),

@@ -53,6 +53,24 @@ pub const MAX_TURN_DEG_S: f64 = 10.0;
 /// After a dynamic step (the TILT's slide and catch, a release), the palms hold still this
 /// long, s, so the part comes to rest before the next step starts.
 pub const SETTLE_S: f64 = 0.5;
+/// How far below the table top palm 1's surface waits beside the table for a PUSH, mm: the
+/// part steps down onto it, so that small errors in the palm's height cannot leave a ledge
+/// for the part to catch on.
+pub const STEP_DOWN_MM: f64 = 2.0;
+/// How far palm 1 lifts the part after a PUSH, before the TILT, mm.
+pub const LIFT_MM: f64 = 150.0;
+/// The gap between palm 1's end and the table's edge during a PUSH, mm.
+pub const TABLE_GAP_MM: f64 = 1.0;
+/// The length of the table, mm (drawn and simulated; the replay treats it as endless).
+pub const TABLE_LENGTH_MM: f64 = 400.0;
+
+/// Where the table is, for a palm 1 of usable length `palm1_mm`: the x of its edge (the end
+/// next to palm 1) and the y of its top, mm. Palm 1's surface centre is at the origin at the
+/// TILT's start, so the table lies [`LIFT_MM`] below, less the [`STEP_DOWN_MM`] step, and
+/// extends away from palm 1 to the right.
+pub fn table_edge(palm1_mm: f64) -> (f64, f64) {
+    (palm1_mm / 2.0 + TABLE_GAP_MM, STEP_DOWN_MM - LIFT_MM)
+}
 
 /// A palm's pose.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -129,6 +147,19 @@ pub enum Violation {
         /// Their distance, mm.
         distance_mm: f64,
     },
+    /// The steps are not in an order that can be placed: a plan starts with its TILT, or
+    /// with a PUSH and then its TILT.
+    #[error("{0}")]
+    Unordered(&'static str),
+    /// The part or a palm would come down to the table after the pick-up, or the part would
+    /// not fit on palm 1 at the end of the PUSH.
+    #[error("{what} would come {depth_mm:.2} mm too close to the table (clearance {CLEARANCE_MM} mm)")]
+    HitsTable {
+        /// The part, or which palm.
+        what: &'static str,
+        /// How far inside the clearance, mm.
+        depth_mm: f64,
+    },
 }
 
 type V = Vector2<f64>;
@@ -190,6 +221,9 @@ pub struct State {
     palms: [Option<Palm>; 2],
     /// Which palms hold the part (touch it), as opposed to waiting or backing away.
     holding: [bool; 2],
+    /// Whether the part has been picked up off the table, so that nothing may come down to
+    /// it again (always false without a table).
+    lifted: bool,
 }
 
 impl State {
@@ -200,6 +234,7 @@ impl State {
             rot: Rotation2::new(theta),
             palms,
             holding,
+            lifted: false,
         }
     }
 
@@ -247,6 +282,8 @@ impl State {
 pub struct Kinematics {
     vertices: Vec<V>,
     half: [f64; 2],
+    /// The part's distance from the table's edge at the start, mm, when it starts on a table.
+    table_x_mm: Option<f64>,
     start_edge: usize,
     start_theta: f64,
     goal_theta: f64,
@@ -304,6 +341,7 @@ impl Kinematics {
                 .map(|v| V::new(f(&v[0]), f(&v[1])))
                 .collect(),
             half: task.palm_length_mm.each_ref().map(|l| f(l) / 2.0),
+            table_x_mm: task.table.as_ref().map(|t| f(&t.x_mm)),
             start_edge: task.start_edge,
             start_theta: rad(&resting_orientation(&task.part, task.start_edge)),
             goal_theta: rad(&resting_orientation(&task.part, task.goal_edge)),
@@ -416,6 +454,9 @@ impl Kinematics {
                 return Err(Violation::PalmsMeet { distance_mm });
             }
         }
+        if s.lifted {
+            self.check_table(s)?;
+        }
         // A palm that is not holding the part (waiting for the catch, backing away) must not
         // cut into it. It may touch it: the catch ends in contact and the retreat starts there.
         for (i, palm) in s.palms.iter().enumerate() {
@@ -431,6 +472,48 @@ impl Kinematics {
             let depth_mm = self.penetration(s, a, b);
             if depth_mm > TOUCH_MM {
                 return Err(Violation::CutsPart { palm: i, depth_mm });
+            }
+        }
+        Ok(())
+    }
+
+    /// After the pick-up, the part and both palms must keep [`CLEARANCE_MM`] above the table's
+    /// top wherever they are over it.
+    fn check_table(&self, s: &State) -> Result<(), Violation> {
+        let (edge, top) = table_edge(2.0 * self.half[0]);
+        let x0 = edge - CLEARANCE_MM;
+        // The lowest point of segment `pq` over the table, if any of it is.
+        let lowest = |p: V, q: V| -> Option<f64> {
+            let (p, q) = if p.x <= q.x { (p, q) } else { (q, p) };
+            if q.x < x0 {
+                return None;
+            }
+            let p = if p.x < x0 {
+                p + (q - p) * ((x0 - p.x) / (q.x - p.x))
+            } else {
+                p
+            };
+            Some(p.y.min(q.y))
+        };
+        let mut segments: Vec<(&'static str, V, V)> = Vec::new();
+        let world: Vec<V> = self.all_placed(s).collect();
+        for (j, &w) in world.iter().enumerate() {
+            segments.push(("the part", w, world[(j + 1) % world.len()]));
+        }
+        for (i, p) in s.palms.iter().enumerate() {
+            if let Some(p) = p {
+                let (a, b) = self.ends(i, p.centre, p.tangent());
+                segments.push((["palm 1", "palm 2"][i], a, b));
+            }
+        }
+        for (what, a, b) in segments {
+            if let Some(y) = lowest(a, b) {
+                if y < top + CLEARANCE_MM {
+                    return Err(Violation::HitsTable {
+                        what,
+                        depth_mm: top + CLEARANCE_MM - y,
+                    });
+                }
             }
         }
         Ok(())
@@ -523,43 +606,10 @@ impl Kinematics {
     /// end, and palm 2 touches it near palm 2's end nearer palm 1. Returns the samples, the
     /// first being the start.
     pub fn tilt(&self, catch: &Config, gap_mm: f64) -> Result<(Vec<Sample>, State), Violation> {
-        let p1 = Palm::new(V::zeros(), rad(&catch.phi[0]));
-        let theta = rad(&catch.theta);
-        let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
-        // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
-        // palm 1's lower end.
-        let (n1, t1) = (p1.normal(), p1.tangent());
-        let m = self.vertices.len();
-        let (a, b) = (self.start_edge, (self.start_edge + 1) % m);
-        let q = |j: usize| Rotation2::new(theta) * self.vertices[j];
-        let lower = if q(a).dot(&t1) < q(b).dot(&t1) { a } else { b };
-        let target = -(self.half[0] - CLEARANCE_MM - 3.0);
-        s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
-        // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
-        let mut p2 = Palm::new(V::zeros(), rad(&catch.phi[1]));
-        let contact = self.world(&s, self.contact_vertex(&s, &p2));
-        let t2 = p2.tangent();
-        let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
-        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
-        s.palms[1] = Some(p2);
-        let catch_state = State {
-            holding: [true, true],
-            ..s
-        };
-        // Back up the slide and the tilt to the start.
+        let (start, catch_state) = self.tilt_ends(catch, gap_mm);
+        let p1 = catch_state.palms[0].expect("palm 1 carries the part");
+        let t1 = p1.tangent();
         let tilt = std::f64::consts::FRAC_PI_2 - p1.phi();
-        let mut start = State {
-            holding: [true, false],
-            ..catch_state
-        };
-        start.com += t1 * gap_mm;
-        start.com = rotate_about(start.com, V::zeros(), tilt);
-        start.set_theta(self.start_theta);
-        // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
-        // it waits at its catch pose relative to palm 1 and the part slides into it.
-        start.palms = start.palms.map(|p| {
-            p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi() + tilt))
-        });
         let mut out = Record::keeping();
         out.push(0.0, &start);
         self.check(&start)?;
@@ -594,6 +644,259 @@ impl Kinematics {
         Ok((out.samples(), end))
     }
 
+    /// The TILT's start (the part on horizontal palm 1, palm 2 waiting) and its catch (the
+    /// part held by both palms), as [`Kinematics::tilt`] describes them.
+    fn tilt_ends(&self, catch: &Config, gap_mm: f64) -> (State, State) {
+        let p1 = Palm::new(V::zeros(), rad(&catch.phi[0]));
+        let theta = rad(&catch.theta);
+        let mut s = State::new(V::zeros(), theta, [Some(p1), None], [true, false]);
+        // A part picked up off a table starts the TILT lifted clear of it.
+        s.lifted = self.table_x_mm.is_some();
+        // Lay the start edge on palm 1 with its lower (down-slope) end CLEARANCE + 3 mm from
+        // palm 1's lower end.
+        let (n1, t1) = (p1.normal(), p1.tangent());
+        let m = self.vertices.len();
+        let (a, b) = (self.start_edge, (self.start_edge + 1) % m);
+        let q = |j: usize| Rotation2::new(theta) * self.vertices[j];
+        let lower = if q(a).dot(&t1) < q(b).dot(&t1) { a } else { b };
+        let target = -(self.half[0] - CLEARANCE_MM - 3.0);
+        s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
+        // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
+        let mut p2 = Palm::new(V::zeros(), rad(&catch.phi[1]));
+        let contact = self.world(&s, self.contact_vertex(&s, &p2));
+        let t2 = p2.tangent();
+        let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
+        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
+        s.palms[1] = Some(p2);
+        let catch_state = State {
+            holding: [true, true],
+            ..s
+        };
+        // Back up the slide and the tilt to the start.
+        let tilt = std::f64::consts::FRAC_PI_2 - p1.phi();
+        let mut start = State {
+            holding: [true, false],
+            ..catch_state
+        };
+        start.com += t1 * gap_mm;
+        start.com = rotate_about(start.com, V::zeros(), tilt);
+        start.set_theta(self.start_theta);
+        // Palm 2 turns with palm 1 about palm 1's centre (the two palms move as one V), so
+        // it waits at its catch pose relative to palm 1 and the part slides into it.
+        start.palms = start.palms.map(|p| {
+            p.map(|p| Palm::new(rotate_about(p.centre, V::zeros(), tilt), p.phi() + tilt))
+        });
+        (start, catch_state)
+    }
+
+    /// The pick-up before the TILT: palm 2 at `push.phi[1]` pushes the part, lying on the
+    /// table on the start edge, along the table and onto palm 1, which waits horizontal
+    /// beside the table's edge, [`STEP_DOWN_MM`] below its top ([`table_edge`]); the part
+    /// comes to lie where the TILT starts, [`LIFT_MM`] lower. Palm 2 backs away along its
+    /// normal, palm 1 lifts the part by [`LIFT_MM`] (palm 2 rising beside it), and palm 2
+    /// moves to where it waits for the TILT (`catch`, with the TILT's slide of `gap_mm`). Returns the samples,
+    /// the first being the part on the table with palm 2 touching it, and the TILT's start.
+    ///
+    /// The part's step down from the table onto palm 1 is dynamic: the samples put its
+    /// height between the two surfaces in proportion to how much of it is over palm 1.
+    pub fn pickup(
+        &self,
+        push: &Config,
+        catch: &Config,
+        gap_mm: f64,
+    ) -> Result<(Vec<Sample>, State), Violation> {
+        let x_mm = self
+            .table_x_mm
+            .expect("a pick-up is planned only for a task with a table");
+        let (ready, _) = self.tilt_ends(catch, gap_mm);
+        let (edge, _) = table_edge(2.0 * self.half[0]);
+        let down = V::new(0.0, -LIFT_MM);
+        let p1 = ready.palms[0].expect("palm 1 carries the part");
+        let mut on_palm = State {
+            palms: [Some(Palm::new(p1.centre + down, p1.phi())), None],
+            holding: [false, true],
+            lifted: false,
+            ..ready
+        };
+        on_palm.com += down;
+        // Palm 2 touches the vertex it pushes near its end nearer the table.
+        let mut p2 = Palm::new(V::zeros(), rad(&push.phi[1]));
+        let contact = self.world(&on_palm, self.contact_vertex(&on_palm, &p2));
+        let t2 = p2.tangent();
+        let toward = if t2.y < 0.0 { 1.0 } else { -1.0 };
+        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
+        on_palm.palms[1] = Some(p2);
+        let extent = |s: &State| {
+            self.all_placed(s)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+                    (lo.min(w.x), hi.max(w.x))
+                })
+        };
+        let (left, right) = extent(&on_palm);
+        if right > edge - CLEARANCE_MM {
+            return Err(Violation::HitsTable {
+                what: "the part",
+                depth_mm: right - (edge - CLEARANCE_MM),
+            });
+        }
+        let by = edge + x_mm - left;
+        // Everything that moves with the part during the push: the part and palm 2.
+        let placed_at = |x: f64| {
+            let mut s = on_palm;
+            let shift = V::new(x, 0.0);
+            s.com += shift;
+            let (lo, hi) = extent(&s);
+            let over_palm = ((edge - lo) / (hi - lo)).clamp(0.0, 1.0);
+            let lift = V::new(0.0, STEP_DOWN_MM * (1.0 - over_palm));
+            s.com += lift;
+            if let Some(p) = &mut s.palms[1] {
+                p.centre += shift + lift;
+            }
+            s
+        };
+        let start = placed_at(by);
+        let lowest_palm2 = {
+            let p = start.palms[1].expect("palm 2 pushes");
+            let (a, b) = self.ends(1, p.centre, p.tangent());
+            a.y.min(b.y)
+        };
+        let (_, top) = table_edge(2.0 * self.half[0]);
+        if lowest_palm2 < top + CLEARANCE_MM {
+            return Err(Violation::HitsTable {
+                what: "palm 2",
+                depth_mm: top + CLEARANCE_MM - lowest_palm2,
+            });
+        }
+        let mut out = Record::keeping();
+        out.push(0.0, &start);
+        self.check(&start)?;
+        let (count, dt) = Self::sliding(by);
+        let pushed = self.steps(
+            &start,
+            count,
+            dt,
+            |_, k| {
+                let mut s = placed_at(by * (1.0 - (k + 1) as f64 / count as f64));
+                // Palm 1 holds the part once it lies wholly on it, at the end.
+                s.holding[0] = k + 1 == count;
+                s
+            },
+            &mut out,
+        )?;
+        out.push(SETTLE_S, &pushed);
+        // Palm 2 backs away along its normal.
+        let (count, dt) = Self::sliding(RETREAT_MM);
+        let away = -p2.normal() * (RETREAT_MM / count as f64);
+        let backed = State {
+            holding: [true, false],
+            ..pushed
+        };
+        let backed = self.steps(
+            &backed,
+            count,
+            dt,
+            |s, _| {
+                let mut s = *s;
+                if let Some(p) = &mut s.palms[1] {
+                    p.centre += away;
+                }
+                s
+            },
+            &mut out,
+        )?;
+        // Palm 1 lifts the part.
+        let (count, dt) = Self::sliding(LIFT_MM);
+        let up = -down / count as f64;
+        let lifted = self.steps(
+            &backed,
+            count,
+            dt,
+            |s, _| {
+                let mut s = *s;
+                s.com += up;
+                for p in s.palms.iter_mut().flatten() {
+                    p.centre += up;
+                }
+                s
+            },
+            &mut out,
+        )?;
+        // Palm 2 moves to where it waits for the TILT, clear of the table from now on: to
+        // RETREAT_MM short of that pose along its normal, then in along the normal.
+        let to = ready.palms[1].expect("palm 2 waits for the TILT");
+        let short = Palm::new(to.centre - to.normal() * RETREAT_MM, to.phi());
+        let mut moving = lifted;
+        moving.lifted = true;
+        let moved = self.palm2_travel(&moving, short, &mut out)?;
+        self.palm2_travel(&moved, to, &mut out)?;
+        Ok((out.samples(), ready))
+    }
+
+    /// Palm 2, not holding the part, moves straight from where it is to `to`, turning the
+    /// short way, at the speed limits.
+    fn palm2_travel(&self, from: &State, to: Palm, out: &mut Record) -> Result<State, Violation> {
+        let start = from.palms[1].expect("palm 2 is in the world");
+        let by_phi = turn(start.phi(), to.phi(), true);
+        let by_phi = if by_phi > std::f64::consts::PI {
+            by_phi - std::f64::consts::TAU
+        } else {
+            by_phi
+        };
+        let travel = to.centre - start.centre;
+        let (moves, _) = Self::sliding(travel.norm());
+        let (turns, _) = Self::turning(by_phi, 0.0);
+        let count = moves.max(turns);
+        let dt = (travel.norm() / MAX_SPEED_MM_S).max(by_phi.abs().to_degrees() / MAX_TURN_DEG_S)
+            / count as f64;
+        self.steps(
+            from,
+            count,
+            dt,
+            |s, k| {
+                let mut s = *s;
+                let u = (k + 1) as f64 / count as f64;
+                s.palms[1] = Some(Palm::new(
+                    start.centre + travel * u,
+                    start.phi() + by_phi * u,
+                ));
+                s
+            },
+            out,
+        )
+    }
+
+    /// Replays `steps` from `from` (from nothing when they start with the TILT or a PUSH):
+    /// every sample, and the index of each step's last sample.
+    pub fn replay_steps(
+        &self,
+        from: Option<&State>,
+        steps: &[Step],
+        gap_mm: f64,
+    ) -> Result<(Vec<Sample>, Vec<usize>), Violation> {
+        let mut samples = Vec::new();
+        let mut ends = Vec::new();
+        let mut state = from.copied();
+        for (k, step) in steps.iter().enumerate() {
+            let (more, end) = match (step, &state) {
+                (Step::Push { at }, _) => match steps.get(k + 1) {
+                    Some(Step::Tilt { catch }) => self.pickup(at, catch, gap_mm)?,
+                    _ => return Err(Violation::Unordered("a PUSH must be followed by its TILT")),
+                },
+                (Step::Tilt { catch }, _) => self.tilt(catch, gap_mm)?,
+                (_, Some(s)) => self.replay(s, step)?,
+                (_, None) => {
+                    return Err(Violation::Unordered(
+                        "a plan starts with its TILT, or with a PUSH and then its TILT",
+                    ))
+                }
+            };
+            samples.extend(more);
+            ends.push(samples.len() - 1);
+            state = Some(end);
+        }
+        Ok((samples, ends))
+    }
+
     /// Replays one step after the TILT from `from`: its samples and the state at its end.
     pub fn replay(&self, from: &State, step: &Step) -> Result<(Vec<Sample>, State), Violation> {
         let mut out = Record::keeping();
@@ -610,6 +913,7 @@ impl Kinematics {
     fn replay_into(&self, from: &State, step: &Step, out: &mut Record) -> Result<State, Violation> {
         let end = match step {
             Step::Tilt { .. } => unreachable!("the TILT is replayed by Kinematics::tilt"),
+            Step::Push { .. } => unreachable!("the PUSH is replayed by Kinematics::pickup"),
             Step::Move {
                 motion,
                 certificate,

@@ -10,7 +10,9 @@ use std::str::FromStr;
 use num_rational::BigRational;
 
 use crate::algebra::to_f64;
-use crate::search::{PlanFile, PoseJson, Sample, Step, StepJudge};
+use crate::search::{
+    table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM,
+};
 use crate::task::Task;
 
 use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
@@ -199,6 +201,8 @@ struct World {
     part: PartShape,
     friction: [f64; 2],
     palm_length_mm: [f64; 2],
+    /// The table's friction, when the part starts on a table.
+    table_mu: Option<f64>,
 }
 
 impl World {
@@ -238,6 +242,11 @@ impl World {
             },
             friction: per_palm("friction", &t.friction)?,
             palm_length_mm: per_palm("palm_length_mm", &t.palm_length_mm)?,
+            table_mu: t
+                .table
+                .as_ref()
+                .map(|table| number("task.table.mu", &table.mu))
+                .transpose()?,
         })
     }
 }
@@ -370,6 +379,15 @@ fn run(
     let mut part_shape = world.part.clone();
     part_shape.center_of_mass_mm = w.com_offset_mm;
     let part = engine.add_part(&part_shape, first.part)?;
+    if let Some(mu) = world.table_mu {
+        // Where the plan put it; the trials' errors move the palms, not the table.
+        let (edge, top) = table_edge(world.palm_length_mm[0]);
+        engine.add_fixed(
+            TABLE_LENGTH_MM,
+            mu,
+            Pose2::new(edge + TABLE_LENGTH_MM / 2.0, top, 90.0),
+        );
+    }
     let palms: [BodyId; 2] = std::array::from_fn(|i| {
         let at = first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0));
         let mu = world.friction[i] * w.friction_scale[i];
@@ -574,6 +592,7 @@ impl SimJudge {
                 },
                 friction: task.friction.each_ref().map(to_f64),
                 palm_length_mm: task.palm_length_mm.each_ref().map(to_f64),
+                table_mu: task.table.as_ref().map(|t| to_f64(&t.mu)),
             },
             options: options.clone(),
             dynamic_only: false,

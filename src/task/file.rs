@@ -156,6 +156,23 @@ pub struct TaskFile {
     /// Planning margins.
     #[serde(default, deserialize_with = "optional_object")]
     pub margins: Option<MarginsFile>,
+    /// When given, the part starts lying on a fixed table on the start edge, and the plan
+    /// begins by picking it up.
+    #[serde(default, deserialize_with = "optional_object")]
+    pub table: Option<TableFile>,
+}
+
+/// A fixed horizontal table the part starts on. Palm 1 waits beside the table's edge, its
+/// surface just below the table top, for palm 2 to push the part onto it.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TableFile {
+    /// Coulomb friction between the part and the table.
+    pub mu: Decimal,
+    /// How far the part lies from the table's edge (the gap between the edge and the part's
+    /// nearest point), mm. Default 20.
+    #[serde(default)]
+    pub x_mm: Option<Decimal>,
 }
 
 /// The part: a convex polygon and its mass properties.

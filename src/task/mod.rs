@@ -25,7 +25,9 @@ use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
 pub(crate) use file::{object, objects, optional_object, Object};
-pub use file::{Decimal, MarginsFile, PartFile, PerPalm, TaskFile, MAX_DECIMAL_EXPONENT, XY};
+pub use file::{
+    Decimal, MarginsFile, PartFile, PerPalm, TableFile, TaskFile, MAX_DECIMAL_EXPONENT, XY,
+};
 pub use part::{EdgeStability, Part, Point, BARELY_STABLE_DEG};
 
 /// The most vertices a part may have.
@@ -118,6 +120,41 @@ pub struct Task {
     pub goal_edge: usize,
     /// Planning margins.
     pub margins: Margins,
+    /// The table the part starts on, when it does not start on palm 1.
+    pub table: Option<Table>,
+}
+
+/// A fixed horizontal table the part starts lying on, validated.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Table {
+    /// Coulomb friction between the part and the table. Exact.
+    pub mu: BigRational,
+    /// The gap between the table's edge and the part's nearest point at the start, mm. Exact.
+    pub x_mm: BigRational,
+}
+
+/// The default [`Table::x_mm`], mm.
+pub const DEFAULT_TABLE_X_MM: i64 = 20;
+
+impl Table {
+    fn from_file(file: &TableFile) -> Result<Table, TaskError> {
+        let mu = check_friction("table.mu", &file.mu.0)?;
+        let x_mm = match &file.x_mm {
+            None => int(DEFAULT_TABLE_X_MM),
+            Some(x) if x.0.is_negative() || x.0 > int(MAX_COORDINATE_MM) => {
+                return Err(TaskError::invalid(
+                    "table.x_mm",
+                    format!(
+                        "the part's distance from the table's edge must be between 0 and \
+                         {MAX_COORDINATE_MM} mm, got {}",
+                        decimal_text(&x.0)
+                    ),
+                ))
+            }
+            Some(x) => x.0.clone(),
+        };
+        Ok(Table { mu, x_mm })
+    }
 }
 
 fn int(n: i64) -> BigRational {
@@ -192,6 +229,7 @@ impl Task {
             ));
         }
         let margins = validate_margins(file.margins.as_ref())?;
+        let table = file.table.as_ref().map(Table::from_file).transpose()?;
         Ok(Task {
             name: file.name.unwrap_or_else(|| default_name.to_string()),
             description: file.description,
@@ -201,6 +239,7 @@ impl Task {
             start_edge: file.start_edge,
             goal_edge: file.goal_edge,
             margins,
+            table,
         })
     }
 }

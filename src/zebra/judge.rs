@@ -128,8 +128,8 @@ impl StepJudge for ZebraJudge<'_> {
 
     fn accepts_at(&self, at: Lineage, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
         let before: Vec<u32> = match at.from {
-            // Only a TILT can start a plan.
-            None if matches!(steps.first(), Some(Step::Tilt { .. })) => {
+            // Only a TILT, or a PUSH off a table, can start a plan.
+            None if matches!(steps.first(), Some(Step::Tilt { .. } | Step::Push { .. })) => {
                 (0..self.grid.len() as u32).collect()
             }
             None => return false,
