@@ -130,6 +130,21 @@ const TASKS: &[(&str, &str, &str)] = &[
         "margins.friction_factor",
         "between 1 and 2",
     ),
+    // The table a part may start on.
+    ("table_mu_zero", "table.mu", "must be positive"),
+    ("table_mu_absurd", "table.mu", "absurd: at most 10"),
+    ("table_x_negative", "table.x_mm", "between 0 and"),
+    (
+        "table_unknown_field",
+        "table.height_mm",
+        "unknown field `height_mm`",
+    ),
+    ("table_missing_mu", "table", "missing field `mu`"),
+    (
+        "table_array",
+        "table",
+        "invalid type: sequence, expected an object",
+    ),
     // Unknown, missing and repeated fields.
     ("unknown_top_field", "gravity", "unknown field `gravity`"),
     (

@@ -279,6 +279,20 @@ pub fn captioned_filmstrip_svg(task: &Task, plan: &PlanFile, text: FigureText) -
             PANEL - 4.0,
             PANEL
         );
+        if task.table.is_some() {
+            // The table's edge and top, out to the panel's right side: the part starts on it.
+            let (edge, top) = crate::search::table_edge(2.0 * outline.half(0));
+            let (x, y) = px((edge, top));
+            let right = ox + PANEL - 4.0;
+            if x < right && (oy..oy + PANEL).contains(&y) {
+                let _ = writeln!(
+                    svg,
+                    r##"<rect class="table" x="{x:.1}" y="{y:.1}" width="{:.1}" height="{:.1}" fill="#c8c8c8" stroke="#888"/>"##,
+                    right - x,
+                    (6.0 * scale).min(oy + PANEL - y)
+                );
+            }
+        }
         let s = &fr.sample;
         let part = outline.part_world(&s.part);
         let drawn: Vec<(f64, f64)> = part.iter().map(|&p| px(p)).collect();

@@ -1,0 +1,156 @@
+//! Picking the part up off a table: the PUSH, which puts it on palm 1 for the TILT.
+//!
+//! `tests/plans/figure3_table.plan.json` is the plan of `twopalm plan
+//! fixtures/figure3_table.json --turns --unambiguous --turn-margin-deg 5
+//! --turn-friction-factor 1.1 --slide-friction-factor 1.2` (release build, 34 s): the Figure 3
+//! block lying on a table (μ 0.3), pushed onto palm 1, lifted, and stood on a short edge.
+//! Loading it re-certifies every step from the file's exact data.
+
+use std::path::Path;
+
+use num_rational::BigRational;
+
+use twopalm::algebra::Angle;
+use twopalm::search::{
+    check_plan, plan, push_holds, resting_orientation, table_edge, Config, PlanFile, PlanOptions,
+    Step, STEP_DOWN_MM,
+};
+use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
+use twopalm::sim::PerturbationModel;
+use twopalm::task::Task;
+
+const PLAN: &str = "tests/plans/figure3_table.plan.json";
+const TASK: &str = "fixtures/figure3_table.json";
+
+fn task() -> Task {
+    Task::load(Path::new(TASK)).unwrap()
+}
+
+/// The PUSH configuration: the block on its long edge, palm 2 at `deg`.
+fn push_at(task: &Task, deg: f64) -> Config {
+    Config {
+        theta: resting_orientation(&task.part, task.start_edge),
+        phi: [
+            Angle::from_degrees(90.0).angle,
+            Angle::from_degrees(deg).angle,
+        ],
+    }
+}
+
+#[test]
+fn the_table_plan_pushes_the_block_onto_palm_1_then_tilts_and_passes_the_checker() {
+    let file = PlanFile::load(Path::new(PLAN)).expect("the plan file parses");
+    let (task, plan) = file.check().expect("the plan file holds for its task");
+    check_plan(&task, &plan).unwrap();
+    assert!(matches!(plan.steps[0], Step::Push { .. }));
+    assert!(matches!(plan.steps[1], Step::Tilt { .. }));
+    assert!(file.steps[0].needs_simulation, "the step down is dynamic");
+    // At the start the block lies on the table, the task's 20 mm from its edge, palm 1
+    // waiting horizontal beside the table STEP_DOWN_MM below its top.
+    let first = &file.trajectory[0];
+    let (edge, top) = table_edge(100.0);
+    let part = &first.part;
+    assert!((part.theta_deg - 0.0).abs() < 1e-9);
+    assert!((part.y_mm - 9.0 - top).abs() < 1e-6, "the block's centre is 9 mm above the top");
+    assert!((part.x_mm - 41.5 - edge - 20.0).abs() < 1e-6, "{}", part.x_mm);
+    let palm1 = first.palm1.as_ref().unwrap();
+    assert!((palm1.phi_deg - 90.0).abs() < 1e-9);
+    assert!((palm1.y_mm - (top - STEP_DOWN_MM)).abs() < 1e-6);
+    assert!(palm1.x_mm + 50.0 < edge, "palm 1 ends before the table's edge");
+    assert!(first.palm2.is_some(), "palm 2 touches the block, ready to push");
+}
+
+#[test]
+fn without_its_push_the_plan_fails_the_checker_for_a_task_on_a_table() {
+    let file = PlanFile::load(Path::new(PLAN)).unwrap();
+    let (task, mut plan) = file.check().unwrap();
+    plan.steps.remove(0);
+    let err = check_plan(&task, &plan).unwrap_err();
+    assert_eq!(err.step, 0);
+    assert!(err.reason.contains("a PUSH must come first"), "{err}");
+}
+
+#[test]
+fn the_push_is_certified_on_the_table_and_on_palm_1_and_refused_where_it_cannot_slide() {
+    let task = task();
+    push_holds(&task, &push_at(&task, 185.0), Default::default()).unwrap();
+    // A grippy table (μ 5; 3 still slides): pushed at its upper corner, the block would tip
+    // rather than slide.
+    let mut grippy = task.clone();
+    grippy.table.as_mut().unwrap().mu = BigRational::from_integer(5.into());
+    let err = push_holds(&grippy, &push_at(&grippy, 185.0), Default::default()).unwrap_err();
+    assert!(err.contains("the table"), "{err}");
+    // Palm 1 as grippy: the push would stop at the table's edge.
+    let mut sticky_palm = task.clone();
+    sticky_palm.friction[0] = BigRational::from_integer(5.into());
+    let err = push_holds(&sticky_palm, &push_at(&task, 185.0), Default::default()).unwrap_err();
+    assert!(err.contains("palm 1"), "{err}");
+    // Not a task on a table.
+    let mut no_table = task.clone();
+    no_table.table = None;
+    let err = push_holds(&no_table, &push_at(&task, 185.0), Default::default()).unwrap_err();
+    assert!(err.contains("needs a table"), "{err}");
+}
+
+#[test]
+fn a_task_on_a_table_is_planned_from_a_push_with_the_default_options() {
+    let task = task();
+    let found = plan(&task, &PlanOptions::default()).unwrap();
+    assert!(matches!(found.steps[0], Step::Push { .. }));
+    check_plan(&task, &found).unwrap();
+    // Without the table the same task is planned from the TILT, as before.
+    let mut on_palm = task.clone();
+    on_palm.table = None;
+    let found = plan(&on_palm, &PlanOptions::default()).unwrap();
+    assert!(matches!(found.steps[0], Step::Tilt { .. }));
+}
+
+/// Palm 2 compliant along its normal, 2.5 mm per part weight, preload 1 weight: the setting
+/// the robust Figure 3 plan is measured at (docs/ROBUSTNESS.md).
+fn compliant() -> ExecuteOptions {
+    ExecuteOptions {
+        palm2_compliance: Some(Compliance {
+            mm_per_weight: 2.5,
+            preload_weights: 1.0,
+        }),
+        ..ExecuteOptions::default()
+    }
+}
+
+#[test]
+fn in_the_engine_the_block_is_picked_up_off_the_table_and_stood_on_its_goal_edge() {
+    let file = PlanFile::load(Path::new(PLAN)).unwrap();
+    let nominal = execute(&file, &Perturbation::default(), &compliant()).unwrap();
+    assert_eq!(nominal.failure, None, "the part ends on its goal edge");
+    // Measured (release build): 20 of the first 20 trials of seed 1; over 100 trials, 95 of
+    // seed 1 and 95 of seed 2 (docs/ROBUSTNESS.md).
+    let study = monte_carlo(
+        &file,
+        &PerturbationModel::default(),
+        20,
+        1,
+        &compliant(),
+        &|| {},
+    )
+    .unwrap();
+    assert!(study.successes >= 18, "{} of 20", study.successes);
+}
+
+#[test]
+fn every_task_fixture_follows_the_task_schema() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../schemas/task.schema.json")).unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    for path in ["fixtures/figure3.json", "fixtures/figure4.json", TASK] {
+        let task: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let errors: Vec<String> = validator.iter_errors(&task).map(|e| e.to_string()).collect();
+        assert!(errors.is_empty(), "{path}: {errors:?}");
+    }
+    for bad in ["table_x_negative", "table_unknown_field", "table_missing_mu"] {
+        let path = format!("tests/bad_input/tasks/{bad}.json");
+        let task: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert!(!validator.is_valid(&task), "{path} should not follow the schema");
+    }
+}
