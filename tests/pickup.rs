@@ -15,8 +15,8 @@ use twopalm::search::{
     check_plan, plan, push_holds, resting_orientation, table_edge, Config, PlanFile, PlanOptions,
     Step, STEP_DOWN_MM,
 };
-use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
 use twopalm::sim::PerturbationModel;
+use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
 use twopalm::task::Task;
 
 const PLAN: &str = "tests/plans/figure3_table.plan.json";
@@ -51,13 +51,26 @@ fn the_table_plan_pushes_the_block_onto_palm_1_then_tilts_and_passes_the_checker
     let (edge, top) = table_edge(100.0);
     let part = &first.part;
     assert!((part.theta_deg - 0.0).abs() < 1e-9);
-    assert!((part.y_mm - 9.0 - top).abs() < 1e-6, "the block's centre is 9 mm above the top");
-    assert!((part.x_mm - 41.5 - edge - 20.0).abs() < 1e-6, "{}", part.x_mm);
+    assert!(
+        (part.y_mm - 9.0 - top).abs() < 1e-6,
+        "the block's centre is 9 mm above the top"
+    );
+    assert!(
+        (part.x_mm - 41.5 - edge - 20.0).abs() < 1e-6,
+        "{}",
+        part.x_mm
+    );
     let palm1 = first.palm1.as_ref().unwrap();
     assert!((palm1.phi_deg - 90.0).abs() < 1e-9);
     assert!((palm1.y_mm - (top - STEP_DOWN_MM)).abs() < 1e-6);
-    assert!(palm1.x_mm + 50.0 < edge, "palm 1 ends before the table's edge");
-    assert!(first.palm2.is_some(), "palm 2 touches the block, ready to push");
+    assert!(
+        palm1.x_mm + 50.0 < edge,
+        "palm 1 ends before the table's edge"
+    );
+    assert!(
+        first.palm2.is_some(),
+        "palm 2 touches the block, ready to push"
+    );
 }
 
 #[test]
@@ -144,13 +157,23 @@ fn every_task_fixture_follows_the_task_schema() {
     for path in ["fixtures/figure3.json", "fixtures/figure4.json", TASK] {
         let task: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-        let errors: Vec<String> = validator.iter_errors(&task).map(|e| e.to_string()).collect();
+        let errors: Vec<String> = validator
+            .iter_errors(&task)
+            .map(|e| e.to_string())
+            .collect();
         assert!(errors.is_empty(), "{path}: {errors:?}");
     }
-    for bad in ["table_x_negative", "table_unknown_field", "table_missing_mu"] {
+    for bad in [
+        "table_x_negative",
+        "table_unknown_field",
+        "table_missing_mu",
+    ] {
         let path = format!("tests/bad_input/tasks/{bad}.json");
         let task: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-        assert!(!validator.is_valid(&task), "{path} should not follow the schema");
+        assert!(
+            !validator.is_valid(&task),
+            "{path} should not follow the schema"
+        );
     }
 }

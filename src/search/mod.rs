@@ -30,10 +30,10 @@ pub use motion::{
     Config, Motion, MotionCache, MotionKind, Piece, Rejection, Walk,
 };
 pub use plan::{
-    check_plan, closing_steps, keeps_margin, push_holds, landing_angles, plan, plan_judged, planner_start,
-    release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError, PlanOptions,
-    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin, DEFAULT_MEMORY_BUDGET_MB,
-    DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
+    check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
+    push_holds, release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError,
+    PlanOptions, PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin,
+    DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
 pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{

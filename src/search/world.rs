@@ -153,7 +153,9 @@ pub enum Violation {
     Unordered(&'static str),
     /// The part or a palm would come down to the table after the pick-up, or the part would
     /// not fit on palm 1 at the end of the PUSH.
-    #[error("{what} would come {depth_mm:.2} mm too close to the table (clearance {CLEARANCE_MM} mm)")]
+    #[error(
+        "{what} would come {depth_mm:.2} mm too close to the table (clearance {CLEARANCE_MM} mm)"
+    )]
     HitsTable {
         /// The part, or which palm.
         what: &'static str,
