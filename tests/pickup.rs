@@ -1,4 +1,5 @@
-//! Picking the part up off a table: the PUSH, which puts it on palm 1 for the TILT.
+//! Picking the part up off a table: the PUSH, which puts it on palm 1 for the TILT, and the
+//! TIP, certified but not planned with yet.
 //!
 //! `tests/plans/figure3_table.plan.json` is the plan of `twopalm plan
 //! fixtures/figure3_table.json --turns --unambiguous --turn-margin-deg 5
@@ -11,9 +12,10 @@ use std::path::Path;
 use num_rational::BigRational;
 
 use twopalm::algebra::Angle;
+use twopalm::mechanics::ContactKind;
 use twopalm::search::{
-    check_plan, plan, push_holds, resting_orientation, table_edge, Config, PlanFile, PlanOptions,
-    Step, STEP_DOWN_MM,
+    certify_tip, check_plan, plan, push_holds, resting_orientation, table_edge, Config, Motion,
+    MotionKind, PlanFile, PlanOptions, Rejection, Step, STEP_DOWN_MM,
 };
 use twopalm::sim::PerturbationModel;
 use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
@@ -176,4 +178,56 @@ fn every_task_fixture_follows_the_task_schema() {
             "{path} should not follow the schema"
         );
     }
+}
+/// A TIP of the Figure 3 block standing on its short edge 1 on the table, turned `by_deg`
+/// counter-clockwise about its table corner, palm 2 at `palm2_deg` on its upper corner.
+fn tip(task: &Task, palm2_deg: f64, by_deg: f64) -> Motion {
+    let upright = resting_orientation(&task.part, 1);
+    Motion {
+        kind: MotionKind::Rotate,
+        start: Config {
+            theta: upright.clone(),
+            phi: [
+                Angle::from_degrees(90.0).angle,
+                Angle::from_degrees(palm2_deg).angle,
+            ],
+        },
+        to: upright
+            .checked_add(&Angle::from_degrees(by_deg).angle)
+            .unwrap(),
+        ccw: true,
+    }
+}
+
+#[test]
+fn a_tip_is_certified_up_to_the_balance_point_and_no_further() {
+    let mut task = task();
+    task.start_edge = 1;
+    // The centre of mass is over the corner 12.24° (atan(9 / 41.5)) from upright.
+    for by in [2.0, 10.0, 12.0] {
+        let c = certify_tip(&task, &tip(&task, 200.0, by)).unwrap();
+        assert!(c
+            .pieces
+            .iter()
+            .all(|p| p.contacts == [ContactKind::Vertex(1), ContactKind::Vertex(3)]));
+    }
+    match certify_tip(&task, &tip(&task, 200.0, 14.0)) {
+        Err(Rejection::LeavesEquilibrium { at_deg, .. }) => {
+            assert!(at_deg + 90.0 > 12.24, "{at_deg}")
+        }
+        other => panic!("{other:?}"),
+    }
+    // Palm 2 at 185° leans on the upper corner only for 5°, then on the lower one.
+    assert!(matches!(
+        certify_tip(&task, &tip(&task, 185.0, 10.0)),
+        Err(Rejection::ContactChanges { .. })
+    ));
+    // A TIP turns about the table, and needs one.
+    let mut not_about_table = tip(&task, 200.0, 10.0);
+    not_about_table.start.phi[0] = Angle::from_degrees(60.0).angle;
+    assert!(certify_tip(&task, &not_about_table).is_err());
+    let mut no_table = task.clone();
+    no_table.table = None;
+    let err = certify_tip(&no_table, &tip(&task, 200.0, 10.0)).unwrap_err();
+    assert!(err.to_string().contains("needs a table"), "{err}");
 }

@@ -9,11 +9,14 @@
 //!   edges.
 //! - [`plan`]: the planner, with the paper's frictionless pre-planner ([`Frictionless`]) as an
 //!   optional heuristic.
+//! - Picking the part up off a table: the PUSH ([`push_holds`]), which the planner starts a
+//!   task on a table with, and the TIP ([`certify_tip`]).
 
 mod events;
 mod file;
 mod graph;
 mod motion;
+mod pickup;
 mod plan;
 mod preplan;
 mod world;
@@ -29,11 +32,12 @@ pub use motion::{
     certify, certify_by, certify_with, check, limit, walk, walk_with, Certificate, Certifier,
     Config, Motion, MotionCache, MotionKind, Piece, Rejection, Walk,
 };
+pub use pickup::{certify_tip, push_holds};
 pub use plan::{
     check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
-    push_holds, release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError,
-    PlanOptions, PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin,
-    DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
+    release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError, PlanOptions,
+    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin, DEFAULT_MEMORY_BUDGET_MB,
+    DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
 pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{

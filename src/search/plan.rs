@@ -56,6 +56,7 @@ use super::events::{resting_orientation, SliceStack};
 use super::motion::{
     check, Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection,
 };
+use super::pickup::{push_holds, pushes};
 use super::preplan::Frictionless;
 use super::world::{Kinematics, Sample, State, Violation, CLEARANCE_MM};
 
@@ -278,7 +279,7 @@ impl Workspace {
 /// How far the planner's own round angles (slice orientations, catch and tilt angles,
 /// workspace limits) may sit from the round number of degrees: they are dyadic tan-halves
 /// within this, exact in f64 and so cheap for the filtered kernel.
-const ANGLE_TOLERANCE_DEG: f64 = 0.01;
+pub(super) const ANGLE_TOLERANCE_DEG: f64 = 0.01;
 
 impl Default for PlanOptions {
     fn default() -> Self {
@@ -642,60 +643,6 @@ fn catch_angles(phi1: &Angle) -> Vec<Angle> {
     out
 }
 
-/// The palm 2 angles tried for a PUSH, in order: nearly square to the table, leaning onto the
-/// part's upper corner, first, then steeper (rational, from degrees).
-fn push_angles() -> Vec<Angle> {
-    [185.0, 190.0, 200.0, 210.0, 225.0]
-        .map(|deg| Angle::dyadic_near_degrees(deg, ANGLE_TOLERANCE_DEG))
-        .to_vec()
-}
-
-/// Whether palm 2, at `at.phi[1]`, can push the part lying on the start edge along the
-/// surface under it towards palm 1 (along the horizontal surface's tangent `+t`), sticking
-/// while the part slips: decided by `kernel` on the table and on palm 1, each time with the
-/// slipping surface's friction multiplied by the task's friction factor and palm 2's divided
-/// by it, so that the margin covers both ways. The part must also rest on the table on the
-/// start edge. `task` is the task as given, not [`pessimistic`]. `Err` says why not.
-pub fn push_holds(task: &Task, at: &Config, kernel: KernelChoice) -> Result<(), String> {
-    let table = task
-        .table
-        .as_ref()
-        .ok_or("a PUSH needs a table, and the task has none")?;
-    let part = &task.part;
-    if at.theta != resting_orientation(part, task.start_edge) || at.phi[0] != horizontal() {
-        return Err("the part does not lie on the start edge on a horizontal surface".into());
-    }
-    match edge_rest_by(kernel, part, task.start_edge, &horizontal(), &table.mu) {
-        Some(EdgeRest::Rests) => {}
-        other => {
-            return Err(format!(
-                "the part does not rest on the table on the start edge: {other:?}"
-            ))
-        }
-    }
-    let factor = &task.margins.friction_factor;
-    for (mu, surface) in [(&table.mu, "the table"), (&task.friction[0], "palm 1")] {
-        let mut t = task.clone();
-        t.friction = [mu * factor, &task.friction[1] / factor];
-        let (label, cs) = MotionCache::with_kernel(&t, kernel)
-            .outcome(at)
-            .map_err(|e| e.to_string())?;
-        if cs.first() != Some(&ContactKind::Edge(task.start_edge)) {
-            return Err(format!("on {surface}, the part touches it at {cs:?}"));
-        }
-        match label {
-            StaticLabel::Equilibrium(bits) if bits.allows(0, SlipDir::Plus) => {}
-            _ => {
-                return Err(format!(
-                    "on {surface}, the label {} does not let palm 2 push the part towards palm 1",
-                    label.letter()
-                ))
-            }
-        }
-    }
-    Ok(())
-}
-
 /// The task whose equilibria the certificates decide: friction divided by the task's friction
 /// factor.
 pub(crate) fn pessimistic(task: &Task) -> Task {
@@ -1006,7 +953,7 @@ impl TurnCheck<'_> {
     }
 }
 
-fn horizontal() -> Angle {
+pub(super) fn horizontal() -> Angle {
     Angle::from_tan_half(BigRational::from_integer(1.into()))
 }
 
@@ -1233,30 +1180,6 @@ fn caught(
         return Ok(None);
     }
     Ok(kin.tilt(catch, gap_mm).ok().map(|(_, state)| state))
-}
-
-/// The PUSH configurations that [`push_holds`] certifies, in the order [`push_angles`] tries
-/// them, when the task starts on a table (`None` otherwise). `task` is the task as given.
-fn pushes(task: &Task, kernel: KernelChoice) -> Result<Option<Vec<Config>>, PlanError> {
-    if task.table.is_none() {
-        return Ok(None);
-    }
-    let mut found = Vec::new();
-    let mut why = Vec::new();
-    for phi2 in push_angles() {
-        let at = Config {
-            theta: resting_orientation(&task.part, task.start_edge),
-            phi: [horizontal(), phi2],
-        };
-        match push_holds(task, &at, kernel) {
-            Ok(()) => found.push(at),
-            Err(e) => why.push(format!("φ₂ = {:.0}°: {e}", at.phi[1].to_degrees())),
-        }
-    }
-    if found.is_empty() {
-        return Err(PlanError::NoPush(why.join("; ")));
-    }
-    Ok(Some(found))
 }
 
 /// Where the planner starts, for other planners to start from the same place (the grid
