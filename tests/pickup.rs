@@ -3,7 +3,7 @@
 //!
 //! `tests/plans/figure3_table.plan.json` is the plan of `twopalm plan
 //! fixtures/figure3_table.json --turns --unambiguous --turn-margin-deg 5
-//! --turn-friction-factor 1.1 --slide-friction-factor 1.2` (release build, 34 s): the Figure 3
+//! --turn-friction-factor 1.1 --slide-friction-factor 1.2` (release build, 34–38 s): the Figure 3
 //! block lying on a table (μ 0.3), pushed onto palm 1, lifted, and stood on a short edge.
 //! Loading it re-certifies every step from the file's exact data.
 
