@@ -126,6 +126,27 @@ pub(super) const EMPTY_BOX: ((f64, f64), (f64, f64)) = (
     (f64::NEG_INFINITY, f64::NEG_INFINITY),
 );
 
+/// The table a part starts on, for a palm 1 of half length `half1` mm: a grey slab 6 mm
+/// deep under its top, from its edge out to the picture's `(right, bottom)` corner, drawn
+/// through `px` (world mm to picture) at `scale`; nothing when it is out of the picture.
+pub(super) fn table_svg(
+    half1: f64,
+    px: impl Fn((f64, f64)) -> (f64, f64),
+    (right, bottom): (f64, f64),
+    scale: f64,
+) -> String {
+    let (edge, top) = crate::search::table_edge(2.0 * half1);
+    let (x, y) = px((edge, top));
+    if x >= right || y >= bottom {
+        return String::new();
+    }
+    format!(
+        r##"<rect class="table" x="{x:.1}" y="{y:.1}" width="{:.1}" height="{:.1}" fill="#c8c8c8" stroke="#888"/>"##,
+        right - x,
+        (6.0 * scale).min(bottom - y)
+    ) + "\n"
+}
+
 /// A palm's surface ends, world mm.
 fn palm_ends(p: &PoseJson, half: f64) -> [(f64, f64); 2] {
     let phi = p.phi_deg.to_radians();
@@ -280,18 +301,12 @@ pub fn captioned_filmstrip_svg(task: &Task, plan: &PlanFile, text: FigureText) -
             PANEL
         );
         if task.table.is_some() {
-            // The table's edge and top, out to the panel's right side: the part starts on it.
-            let (edge, top) = crate::search::table_edge(2.0 * outline.half(0));
-            let (x, y) = px((edge, top));
-            let right = ox + PANEL - 4.0;
-            if x < right && (oy..oy + PANEL).contains(&y) {
-                let _ = writeln!(
-                    svg,
-                    r##"<rect class="table" x="{x:.1}" y="{y:.1}" width="{:.1}" height="{:.1}" fill="#c8c8c8" stroke="#888"/>"##,
-                    right - x,
-                    (6.0 * scale).min(oy + PANEL - y)
-                );
-            }
+            svg.push_str(&table_svg(
+                outline.half(0),
+                px,
+                (ox + PANEL - 4.0, oy + PANEL),
+                scale,
+            ));
         }
         let s = &fr.sample;
         let part = outline.part_world(&s.part);

@@ -14,7 +14,8 @@ use serde::Serialize;
 
 use super::escape;
 use super::filmstrip::{
-    contact_vertex, heading, palm_svg, part_svg, Outline, EMPTY_BOX, PALM_COLOURS, PART_COLOURS,
+    contact_vertex, heading, palm_svg, part_svg, table_svg, Outline, EMPTY_BOX, PALM_COLOURS,
+    PART_COLOURS,
 };
 use crate::search::{PartJson, PlanFile, PoseJson};
 use crate::task::TaskError;
@@ -163,6 +164,13 @@ pub fn viewer_html(plan: &PlanFile, simulated: &[PartJson]) -> Result<String, Ta
         svg,
         r##"<rect width="100%" height="100%" fill="white" stroke="#bbb"/>"##
     );
+    if plan.task.table.is_some() {
+        let px = |(x, y): (f64, f64)| {
+            let [x, y, _] = place(x, y, 0.0);
+            (x, y)
+        };
+        svg.push_str(&table_svg(outline.half(0), px, (WIDTH, HEIGHT), scale));
+    }
     for (i, pose) in [&first.palm1, &first.palm2].into_iter().enumerate() {
         let shown = pose.as_ref().map(palm_place);
         let _ = writeln!(
