@@ -231,3 +231,47 @@ fn a_tip_is_certified_up_to_the_balance_point_and_no_further() {
     let err = certify_tip(&no_table, &tip(&task, 200.0, 10.0)).unwrap_err();
     assert!(err.to_string().contains("needs a table"), "{err}");
 }
+
+/// The committed table plan's JSON, edited by `edit`, checked against its task: the error.
+fn edited(edit: impl Fn(&mut serde_json::Value)) -> twopalm::task::TaskError {
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(PLAN).unwrap()).unwrap();
+    edit(&mut v);
+    match PlanFile::from_json(&v.to_string()) {
+        Ok(file) => file.check().map(|_| ()).unwrap_err(),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn a_table_plan_edited_is_refused_naming_the_field() {
+    let field = |e: twopalm::task::TaskError| (e.field().to_string(), e.to_string());
+    // Without its table the PUSH has nothing to push along.
+    let (f, why) = field(edited(|v| {
+        v["task"].as_object_mut().unwrap().remove("table");
+    }));
+    assert!(
+        f == "steps[0]" && why.contains("a PUSH needs a table"),
+        "{f}: {why}"
+    );
+    // On a table this grippy the block tips rather than slides.
+    let (f, why) = field(edited(|v| v["task"]["table"]["mu"] = "5".into()));
+    assert!(
+        f == "steps[0]" && why.contains("does not let palm 2 push"),
+        "{f}: {why}"
+    );
+    // The part elsewhere on the table: a longer push, so the steps' samples are not where the
+    // file has them.
+    let (f, why) = field(edited(|v| v["task"]["table"]["x_mm"] = "30".into()));
+    assert!(
+        f == "steps[0]" && why.contains("is not the step"),
+        "{f}: {why}"
+    );
+    let (f, why) = field(edited(|v| v["task"]["table"]["mu"] = "-1".into()));
+    assert!(
+        f == "task.table.mu" && why.contains("must be positive"),
+        "{f}: {why}"
+    );
+    let (f, _) = field(edited(|v| v["task"]["table"]["colour"] = "grey".into()));
+    assert!(f.starts_with("task.table"), "{f}");
+}
