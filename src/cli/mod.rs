@@ -104,7 +104,9 @@ enum Command {
         dump: Option<PathBuf>,
     },
     /// Plan a task: TILT, then certified REGRIP, ROTATE and SLIDE steps, then RELEASE, from the
-    /// start edge to the goal edge. The plan is checked step by step from its exact data before
+    /// start edge to the goal edge. A task whose part starts lying on a table (its `table`
+    /// field) starts with a PUSH: palm 2 pushes the part off the table onto palm 1, which
+    /// lifts it for the TILT. The plan is checked step by step from its exact data before
     /// it is written, as a plan file (JSON, see schemas/plan.schema.json), a filmstrip (SVG)
     /// and the animated viewer (HTML, see `twopalm animate`).
     ///
