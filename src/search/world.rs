@@ -786,26 +786,7 @@ impl Kinematics {
             &mut out,
         )?;
         out.push(SETTLE_S, &pushed);
-        // Palm 2 backs away along its normal.
-        let (count, dt) = Self::sliding(RETREAT_MM);
-        let away = -p2.normal() * (RETREAT_MM / count as f64);
-        let backed = State {
-            holding: [true, false],
-            ..pushed
-        };
-        let backed = self.steps(
-            &backed,
-            count,
-            dt,
-            |s, _| {
-                let mut s = *s;
-                if let Some(p) = &mut s.palms[1] {
-                    p.centre += away;
-                }
-                s
-            },
-            &mut out,
-        )?;
+        let backed = self.palm2_backs_away(&pushed, &mut out)?;
         // Palm 1 lifts the part.
         let (count, dt) = Self::sliding(LIFT_MM);
         let up = -down / count as f64;
@@ -832,6 +813,30 @@ impl Kinematics {
         let moved = self.palm2_travel(&moving, short, &mut out)?;
         self.palm2_travel(&moved, to, &mut out)?;
         Ok((out.samples(), ready))
+    }
+
+    /// Palm 2 lets go of the part and backs [`RETREAT_MM`] away along its normal.
+    fn palm2_backs_away(&self, from: &State, out: &mut Record) -> Result<State, Violation> {
+        let p2 = from.palms[1].expect("palm 2 holds the part until it lets go");
+        let (count, dt) = Self::sliding(RETREAT_MM);
+        let away = -p2.normal() * (RETREAT_MM / count as f64);
+        let letting_go = State {
+            holding: [from.holding[0], false],
+            ..*from
+        };
+        self.steps(
+            &letting_go,
+            count,
+            dt,
+            |s, _| {
+                let mut s = *s;
+                if let Some(p) = &mut s.palms[1] {
+                    p.centre += away;
+                }
+                s
+            },
+            out,
+        )
     }
 
     /// Palm 2, not holding the part, moves straight from where it is to `to`, turning the
@@ -1017,26 +1022,7 @@ impl Kinematics {
                 )?
             }
             Step::Release { mode, .. } => {
-                let p2 = from.palms[1].expect("palm 2 holds the part until the release");
-                let (count, dt) = Self::sliding(RETREAT_MM);
-                let away = -p2.normal() * (RETREAT_MM / count as f64);
-                let letting_go = State {
-                    holding: [true, false],
-                    ..*from
-                };
-                let mut s = self.steps(
-                    &letting_go,
-                    count,
-                    dt,
-                    |s, _| {
-                        let mut s = *s;
-                        if let Some(p) = &mut s.palms[1] {
-                            p.centre += away;
-                        }
-                        s
-                    },
-                    out,
-                )?;
+                let mut s = self.palm2_backs_away(from, out)?;
                 s.palms[1] = None;
                 if let ReleaseMode::Gravity { pivot } = mode {
                     // The part pivots about palm 1's contact until the goal edge lies on it.
