@@ -263,7 +263,7 @@ enum Command {
         /// Standard deviation of each palm's angle error, degrees.
         #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().palm_angle_sigma_deg, value_parser = non_negative)]
         palm_angle_sigma_deg: f64,
-        /// Each palm's friction is scaled by a factor uniform in 1 ± this.
+        /// Each palm's friction, and the table's, is scaled by a factor uniform in 1 ± this.
         #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().friction_spread, value_parser = non_negative)]
         friction_spread: f64,
         /// Standard deviation of the centre of mass's displacement, per axis, mm.

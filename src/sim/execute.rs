@@ -27,6 +27,9 @@ pub struct Perturbation {
     pub friction_scale: [f64; 2],
     /// Where the part's true centre of mass is, relative to the planned one, mm (part frame).
     pub com_offset_mm: [f64; 2],
+    /// The table's true friction coefficient over the planned one (when the part starts on a
+    /// table).
+    pub table_friction_scale: f64,
 }
 
 impl Default for Perturbation {
@@ -37,6 +40,7 @@ impl Default for Perturbation {
             palm_angle_deg: [0.0; 2],
             friction_scale: [1.0; 2],
             com_offset_mm: [0.0; 2],
+            table_friction_scale: 1.0,
         }
     }
 }
@@ -378,11 +382,11 @@ fn run(
     part_shape.center_of_mass_mm = w.com_offset_mm;
     let part = engine.add_part(&part_shape, first.part)?;
     if let Some(mu) = world.table_mu {
-        // Where the plan put it; the trials' errors move the palms, not the table.
+        // Where the plan put it: the trials' errors move the palms, not the table.
         let (edge, top) = table_edge(world.palm_length_mm[0]);
         engine.add_fixed(
             TABLE_LENGTH_MM,
-            mu,
+            mu * w.table_friction_scale,
             Pose2::new(edge + TABLE_LENGTH_MM / 2.0, top, 90.0),
         );
     }

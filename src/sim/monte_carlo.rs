@@ -23,7 +23,8 @@ pub struct PerturbationModel {
     pub palm_position_sigma_mm: f64,
     /// Standard deviation of each palm's angle error, degrees.
     pub palm_angle_sigma_deg: f64,
-    /// Each palm's friction coefficient is scaled by a factor uniform in `1 ± this`.
+    /// Each palm's friction coefficient, and the table's, is scaled by a factor uniform in
+    /// `1 ± this`.
     pub friction_spread: f64,
     /// Standard deviation of the centre of mass's displacement, per axis, mm.
     pub com_sigma_mm: f64,
@@ -120,11 +121,14 @@ impl PerturbationModel {
             1.0 + spread * (2.0 * rng.random::<f64>() - 1.0),
             1.0 + spread * (2.0 * rng.random::<f64>() - 1.0),
         ];
+        // Drawn last, so that every other draw of a trial is what it was before tables.
+        let table_friction_scale = 1.0 + spread * (2.0 * rng.random::<f64>() - 1.0);
         Perturbation {
             palm_offset_mm,
             palm_angle_deg,
             friction_scale,
             com_offset_mm,
+            table_friction_scale,
         }
     }
 }
@@ -159,6 +163,8 @@ pub struct PerturbationJson {
     pub friction_scale: [f64; 2],
     /// The centre of mass's offset, mm.
     pub com_offset_mm: [f64; 2],
+    /// The table's friction scale.
+    pub table_friction_scale: f64,
 }
 
 impl From<&Perturbation> for PerturbationJson {
@@ -168,6 +174,7 @@ impl From<&Perturbation> for PerturbationJson {
             palm_angle_deg: p.palm_angle_deg,
             friction_scale: p.friction_scale,
             com_offset_mm: p.com_offset_mm,
+            table_friction_scale: p.table_friction_scale,
         }
     }
 }
