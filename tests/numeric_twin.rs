@@ -35,7 +35,7 @@ fn the_f64_twin_finds_no_catch_on_either_paper_task() {
         let (catches, _) = planner_start(&task, &PlanOptions::default()).unwrap();
         assert!(!catches.is_empty(), "{name}: the exact planner catches");
         let f64_cache = MotionCache::with_kernel(&task, KernelChoice::F64);
-        for (catch, _) in &catches {
+        for (catch, _, _) in &catches {
             let (_, exact) = MotionCache::new(&task).outcome(catch).unwrap();
             let (_, f) = f64_cache.outcome(catch).unwrap();
             assert_eq!(exact[0], ContactKind::Edge(task.start_edge), "{name}");

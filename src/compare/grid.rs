@@ -335,7 +335,7 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
 
     // The roots: each catch f64 accepts, joined to the grid points around it by turning palm
     // 1 off the start edge, then palm 2.
-    for (catch, caught) in catches {
+    for (catch, start, caught) in catches {
         let Some(k) = stack.index_of(&catch.theta) else {
             continue;
         };
@@ -386,13 +386,11 @@ pub fn grid_plan(task: &Task, options: &GridOptions) -> Result<GridPlan, GridErr
                     at: (k, i, j),
                     state: after2,
                     parent: None,
-                    steps: vec![
-                        Step::Tilt {
-                            catch: catch.clone(),
-                        },
-                        first.clone(),
-                        second,
-                    ],
+                    steps: start
+                        .iter()
+                        .cloned()
+                        .chain([first.clone(), second])
+                        .collect(),
                 };
                 push(&mut nodes, &mut queue, node);
             }

@@ -36,8 +36,8 @@ pub use pickup::{certify_tip, push_holds};
 pub use plan::{
     check_plan, closing_steps, keeps_margin, landing_angles, plan, plan_judged, planner_start,
     release_moves, slide_step, slides, AcceptAll, Limit, Lineage, Plan, PlanError, PlanOptions,
-    PlanRejection, ReleaseMode, SearchStats, Step, StepJudge, TurnMargin, DEFAULT_MEMORY_BUDGET_MB,
-    DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
+    PlanRejection, ReleaseMode, SearchStats, Start, Step, StepJudge, TurnMargin,
+    DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
 pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use world::{

@@ -1182,17 +1182,45 @@ fn caught(
     Ok(kin.tilt(catch, gap_mm).ok().map(|(_, state)| state))
 }
 
+/// A start of the search, as [`planner_start`] gives it: the TILT's catch, the steps that
+/// reach it, and the state after them.
+pub type Start = (Config, Vec<Step>, State);
+
+/// The steps that bring the part from its start to `catch`: the TILT, after the first of
+/// `pushes` whose pick-up reaches the TILT's start when the part starts on a table. `None`
+/// when none does.
+fn steps_to(
+    kin: &Kinematics,
+    pushes: Option<&[Config]>,
+    catch: &Config,
+    gap_mm: f64,
+) -> Option<Vec<Step>> {
+    let tilt = Step::Tilt {
+        catch: catch.clone(),
+    };
+    let Some(pushes) = pushes else {
+        return Some(vec![tilt]);
+    };
+    let at = pushes
+        .iter()
+        .find(|at| kin.pickup(at, catch, gap_mm).is_ok())?;
+    Some(vec![Step::Push { at: at.clone() }, tilt])
+}
+
 /// Where the planner starts, for other planners to start from the same place (the grid
 /// baseline of `compare`): the TILT's catches the planner accepts, in the order it tries
 /// them (palm 1 at its friction angle plus the tilt margin, the part turned with it, palm 2
-/// at each waiting angle that catches the part), each with the replayed state after the TILT,
-/// and the planner's slice stack (nothing decomposed yet), all decided by `options.kernel`.
-/// Fails as [`plan`] does when the start does not rest or the TILT does not slide the part.
+/// at each waiting angle that catches the part), each with the steps that reach it (the
+/// TILT, after the PUSH off the table when the part starts on one) and the replayed state
+/// after the TILT, and the planner's slice stack (nothing decomposed yet), all decided by
+/// `options.kernel`. Fails as [`plan`] does when the start does not rest, the TILT does not
+/// slide the part, or no PUSH gets it off its table.
 pub fn planner_start(
     task: &Task,
     options: &PlanOptions,
-) -> Result<(Vec<(Config, State)>, SliceStack), PlanError> {
+) -> Result<(Vec<Start>, SliceStack), PlanError> {
     let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
+    let pushes = pushes(task, options.kernel)?;
     let task = &pessimistic(task);
     let stack = planner_stack(task, &theta_c, options);
     let (memo, kin) = (
@@ -1205,8 +1233,11 @@ pub fn planner_start(
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        if let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? {
-            catches.push((catch, state));
+        let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
+            continue;
+        };
+        if let Some(steps) = steps_to(&kin, pushes.as_deref(), &catch, options.catch_gap_mm) {
+            catches.push((catch, steps, state));
         }
     }
     Ok((catches, stack))
@@ -1319,19 +1350,9 @@ pub fn plan_judged(
         let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
             continue;
         };
-        let mut steps = vec![Step::Tilt {
-            catch: catch.clone(),
-        }];
-        if let Some(pushes) = &pushes {
-            // The first PUSH whose pick-up reaches this TILT's start.
-            let Some(at) = pushes
-                .iter()
-                .find(|at| kin.pickup(at, &catch, options.catch_gap_mm).is_ok())
-            else {
-                continue;
-            };
-            steps.insert(0, Step::Push { at: at.clone() });
-        }
+        let Some(steps) = steps_to(&kin, pushes.as_deref(), &catch, options.catch_gap_mm) else {
+            continue;
+        };
         stats.catches += 1;
         let key = node_key(&stack, &memo, &kin, options, &catch, &state)?;
         if !seen.insert(key.clone()) {
