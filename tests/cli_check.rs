@@ -77,3 +77,21 @@ fn figure4_json_report() {
     // Exact values are snapshotted as they are; f64 ones, from libm, to 9 significant digits.
     insta::assert_snapshot!("check_figure4", common::snapshot_json(&report));
 }
+
+#[test]
+fn a_task_on_a_table_says_so_in_text_and_json() {
+    let report = check(&["fixtures/figure3_table.json"]);
+    assert!(
+        report.contains("the part starts on a table: μ = 0.3 (exact 3/10)")
+            && report.contains("20 mm from its edge"),
+        "{report}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&check(&["fixtures/figure3_table.json", "--json"])).unwrap();
+    assert_eq!(json["table"]["mu"], "3/10");
+    assert_eq!(json["table"]["x_mm"], 20.0);
+    // A task on palm 1 has no table in its report.
+    let json: serde_json::Value =
+        serde_json::from_str(&check(&["fixtures/figure3.json", "--json"])).unwrap();
+    assert!(json.get("table").is_none());
+}

@@ -97,6 +97,16 @@ fn report_text(task: &Task) -> String {
         f(&task.palm_length_mm[0]),
         f(&task.palm_length_mm[1])
     );
+    if let Some(t) = &task.table {
+        let _ = writeln!(
+            s,
+            "the part starts on a table: μ = {} (exact {}), friction angle {:.3}°, {} mm from its edge; the plan starts with a PUSH onto palm 1",
+            f(&t.mu),
+            t.mu,
+            friction_angle_deg(&t.mu),
+            f(&t.x_mm)
+        );
+    }
     let _ = writeln!(s, "edges (resting on a horizontal palm):");
     let verts = part.input_vertices();
     for st in part.stabilities() {
@@ -156,7 +166,7 @@ fn report_json(task: &Task) -> serde_json::Value {
             })
         })
         .collect();
-    json!({
+    let mut report = json!({
         "name": task.name,
         "vertices": part.len(),
         "area_mm2": {"value": f(part.area()), "exact": part.area().to_string()},
@@ -168,5 +178,10 @@ fn report_json(task: &Task) -> serde_json::Value {
         "start_edge": task.start_edge,
         "goal_edge": task.goal_edge,
         "edges": edges,
-    })
+    });
+    // Only a task on a table has one, so the reports of other tasks are as they were.
+    if let Some(t) = &task.table {
+        report["table"] = json!({"mu": t.mu.to_string(), "angle_deg": friction_angle_deg(&t.mu), "x_mm": f(&t.x_mm)});
+    }
+    report
 }
