@@ -275,3 +275,92 @@ fn a_table_plan_edited_is_refused_naming_the_field() {
     let (f, _) = field(edited(|v| v["task"]["table"]["colour"] = "grey".into()));
     assert!(f.starts_with("task.table"), "{f}");
 }
+
+/// The TIP of [`tip`] (palm 2 at 200°) by `by_deg` as a hand-made trajectory: the block
+/// standing on edge 1 on the table, its bottom-left corner 50 mm from the table's edge, turned
+/// about that corner in steps of 0.25° at 10°/s, palm 2 moving with the corner it touches,
+/// then held still for 0.5 s. No planner made it, so it runs unchecked.
+fn tip_trajectory(by_deg: f64) -> PlanFile {
+    use twopalm::search::{PartJson, PoseJson, SampleJson, StepJson};
+    let mut file = PlanFile::load(Path::new(PLAN)).unwrap();
+    file.task.start_edge = 1;
+    let (edge, top) = table_edge(100.0);
+    let pivot = (edge + 50.0, top);
+    // Block vertices about the centre of mass, world frame, standing on edge 1 (θ = −90°):
+    // the bottom-left corner is vertex 1 and the top-right one vertex 3.
+    let com0 = (pivot.0 + 9.0, pivot.1 + 41.5);
+    let corner0 = (pivot.0 + 18.0, pivot.1 + 83.0);
+    let (phi2, half) = (200f64.to_radians(), 50.0);
+    let tangent = (-phi2.sin(), phi2.cos());
+    // Palm 2's centre puts the corner 5 mm from its lower end.
+    let centre0 = (
+        corner0.0 + tangent.0 * (half - 5.0) * -1.0 * tangent.1.signum(),
+        corner0.1 + tangent.1 * (half - 5.0) * -1.0 * tangent.1.signum(),
+    );
+    let turned = |p: (f64, f64), by: f64| {
+        let (s, c) = by.sin_cos();
+        let (dx, dy) = (p.0 - pivot.0, p.1 - pivot.1);
+        (pivot.0 + c * dx - s * dy, pivot.1 + s * dx + c * dy)
+    };
+    let sample = |t_s: f64, by_deg: f64| {
+        let by = by_deg.to_radians();
+        let (com, corner) = (turned(com0, by), turned(corner0, by));
+        SampleJson {
+            t_s,
+            palm1: None,
+            palm2: Some(PoseJson {
+                x_mm: centre0.0 + corner.0 - corner0.0,
+                y_mm: centre0.1 + corner.1 - corner0.1,
+                phi_deg: 200.0,
+            }),
+            part: PartJson {
+                x_mm: com.0,
+                y_mm: com.1,
+                theta_deg: -90.0 + by_deg,
+            },
+        }
+    };
+    let count = (by_deg / 0.25).round() as usize;
+    let mut trajectory: Vec<SampleJson> = (0..=count)
+        .map(|k| sample(k as f64 * 0.025, k as f64 * 0.25))
+        .collect();
+    trajectory.push(sample(count as f64 * 0.025 + 0.5, by_deg));
+    file.steps.truncate(1);
+    let step: &mut StepJson = &mut file.steps[0];
+    step.kind = "TIP".into();
+    step.needs_simulation = false;
+    step.trajectory_end = trajectory.len() - 1;
+    file.frames.truncate(1);
+    file.trajectory = trajectory;
+    file
+}
+
+#[test]
+fn in_the_engine_a_certified_tip_is_followed_within_1_mm_and_1_degree() {
+    let mut task = task();
+    task.start_edge = 1;
+    certify_tip(&task, &tip(&task, 200.0, 10.0)).unwrap();
+    let run = execute(
+        &tip_trajectory(10.0),
+        &Perturbation::default(),
+        &ExecuteOptions::default(),
+    )
+    .unwrap();
+    let (mm, deg) = run.max_error;
+    assert!(run.first_deviation.is_none(), "{:?}", run.first_deviation);
+    assert!(mm < 1.0 && deg < 1.0, "tracking error {mm} mm, {deg}°");
+    assert!(
+        (run.final_pose.angle_deg + 80.0).abs() < 1.0,
+        "{:?}",
+        run.final_pose
+    );
+    // Past its balance point the block falls away from palm 2, as the certificate says.
+    certify_tip(&task, &tip(&task, 200.0, 20.0)).unwrap_err();
+    let run = execute(
+        &tip_trajectory(20.0),
+        &Perturbation::default(),
+        &ExecuteOptions::default(),
+    )
+    .unwrap();
+    assert!(run.first_deviation.is_some(), "{:?}", run.max_error);
+}
