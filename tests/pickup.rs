@@ -294,8 +294,8 @@ fn tip_trajectory(by_deg: f64) -> PlanFile {
     let tangent = (-phi2.sin(), phi2.cos());
     // Palm 2's centre puts the corner 5 mm from its lower end.
     let centre0 = (
-        corner0.0 + tangent.0 * (half - 5.0) * -1.0 * tangent.1.signum(),
-        corner0.1 + tangent.1 * (half - 5.0) * -1.0 * tangent.1.signum(),
+        corner0.0 + tangent.0 * (half - 5.0) * tangent.1.signum(),
+        corner0.1 + tangent.1 * (half - 5.0) * tangent.1.signum(),
     );
     let turned = |p: (f64, f64), by: f64| {
         let (s, c) = by.sin_cos();
