@@ -133,6 +133,68 @@ pub struct PlanOptions {
     pub slide_friction_factor: f64,
 }
 
+impl PlanOptions {
+    /// Checks every option's range, as the command line's flags do: the budgets and lengths
+    /// finite, the time budget above 0, the spacings, weights, gap and costs not negative, a
+    /// TURN margin in [0°, 45°) and the friction factors in [1, 2]. The error names the field.
+    ///
+    /// ```
+    /// use twopalm::search::{PlanError, PlanOptions};
+    /// assert!(PlanOptions::default().validate().is_ok());
+    /// let bad = PlanOptions { catch_gap_mm: -1.0, ..PlanOptions::default() };
+    /// assert!(matches!(bad.validate(), Err(PlanError::BadOption { field: "catch_gap_mm", .. })));
+    /// ```
+    pub fn validate(&self) -> Result<(), PlanError> {
+        let bad = |field: &'static str, reason: String| Err(PlanError::BadOption { field, reason });
+        if !(self.time_budget_s.is_finite() && self.time_budget_s > 0.0) {
+            return bad(
+                "time_budget_s",
+                format!("{} is not a finite number above 0", self.time_budget_s),
+            );
+        }
+        for (field, x) in [
+            ("catch_gap_mm", self.catch_gap_mm),
+            ("slice_spacing_deg", self.slice_spacing_deg),
+            ("heuristic_weight", self.heuristic_weight),
+            ("angle_grain_deg", self.angle_grain_deg),
+            ("slide_cost", self.slide_cost),
+        ] {
+            if !(x.is_finite() && x >= 0.0) {
+                return bad(field, format!("{x} is not a finite number of at least 0"));
+            }
+        }
+        if self
+            .phi_range_deg
+            .iter()
+            .any(|(a, b)| !(a.is_finite() && b.is_finite()))
+        {
+            return bad(
+                "phi_range_deg",
+                format!("{:?} is not finite", self.phi_range_deg),
+            );
+        }
+        let deg = self.turn_margin.deg;
+        if !(deg.is_finite() && (0.0..45.0).contains(&deg)) {
+            return bad(
+                "turn_margin.deg",
+                format!("{deg} is not at least 0 and below 45"),
+            );
+        }
+        for (field, f) in [
+            (
+                "turn_margin.friction_factor",
+                self.turn_margin.friction_factor,
+            ),
+            ("slide_friction_factor", self.slide_friction_factor),
+        ] {
+            if !(1.0..=2.0).contains(&f) {
+                return bad(field, format!("{f} is not between 1 and 2"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A TURN's robustness margin. The arc of gravity's directions in the grasp that a TURN
 /// sweeps, widened by `deg` degrees at each end, must lie where the part is held with the
 /// same contacts when each palm's friction coefficient is divided by `friction_factor`.
@@ -620,6 +682,14 @@ pub enum PlanError {
     /// The part starts on a table, and palm 2 cannot push it onto palm 1 at any angle tried.
     #[error("no PUSH gets the part off the table onto palm 1: {0}")]
     NoPush(String),
+    /// An option is out of its range ([`PlanOptions::validate`]).
+    #[error("bad planner option {field}: {reason}")]
+    BadOption {
+        /// The [`PlanOptions`] field.
+        field: &'static str,
+        /// Why.
+        reason: String,
+    },
     /// The task is outside what the planner handles yet.
     #[error("unsupported task: {0}")]
     Unsupported(String),
@@ -1219,6 +1289,7 @@ pub fn planner_start(
     task: &Task,
     options: &PlanOptions,
 ) -> Result<(Vec<Start>, SliceStack), PlanError> {
+    options.validate()?;
     let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
     let pushes = pushes(task, options.kernel)?;
     let task = &pessimistic(task);
@@ -1271,6 +1342,7 @@ pub fn plan_judged(
 ) -> Result<Plan, PlanError> {
     let _span = tracing::info_span!("plan", task = %task.name).entered();
     let started = std::time::Instant::now();
+    options.validate()?;
     let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
     let pushes = pushes(task, options.kernel)?;
     let task = &pessimistic(task);
@@ -2179,6 +2251,109 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
 mod tests {
     use super::*;
     use crate::search::PlanFile;
+
+    #[test]
+    fn every_option_out_of_range_is_refused_naming_its_field() {
+        let d = PlanOptions::default;
+        let cases: Vec<(PlanOptions, &str)> = vec![
+            (
+                PlanOptions {
+                    time_budget_s: 0.0,
+                    ..d()
+                },
+                "time_budget_s",
+            ),
+            (
+                PlanOptions {
+                    time_budget_s: f64::NAN,
+                    ..d()
+                },
+                "time_budget_s",
+            ),
+            (
+                PlanOptions {
+                    catch_gap_mm: -1.0,
+                    ..d()
+                },
+                "catch_gap_mm",
+            ),
+            (
+                PlanOptions {
+                    slice_spacing_deg: f64::INFINITY,
+                    ..d()
+                },
+                "slice_spacing_deg",
+            ),
+            (
+                PlanOptions {
+                    heuristic_weight: -0.5,
+                    ..d()
+                },
+                "heuristic_weight",
+            ),
+            (
+                PlanOptions {
+                    angle_grain_deg: f64::NAN,
+                    ..d()
+                },
+                "angle_grain_deg",
+            ),
+            (
+                PlanOptions {
+                    slide_cost: -1.0,
+                    ..d()
+                },
+                "slide_cost",
+            ),
+            (
+                PlanOptions {
+                    phi_range_deg: [(0.0, f64::NAN), (0.0, 360.0)],
+                    ..d()
+                },
+                "phi_range_deg",
+            ),
+            (
+                PlanOptions {
+                    turn_margin: TurnMargin {
+                        deg: 45.0,
+                        friction_factor: 1.0,
+                    },
+                    ..d()
+                },
+                "turn_margin.deg",
+            ),
+            (
+                PlanOptions {
+                    turn_margin: TurnMargin {
+                        deg: 0.0,
+                        friction_factor: 0.9,
+                    },
+                    ..d()
+                },
+                "turn_margin.friction_factor",
+            ),
+            (
+                PlanOptions {
+                    slide_friction_factor: 2.5,
+                    ..d()
+                },
+                "slide_friction_factor",
+            ),
+        ];
+        let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
+        for (options, field) in cases {
+            match options.validate() {
+                Err(PlanError::BadOption { field: f, .. }) => assert_eq!(f, field),
+                other => panic!("{field}: {other:?}"),
+            }
+            // The planner refuses them before it starts.
+            assert!(matches!(
+                plan(&task, &options),
+                Err(PlanError::BadOption { .. })
+            ));
+        }
+        assert!(d().validate().is_ok());
+    }
 
     /// A committed plan (`tests/plans/NAME`) and its task.
     fn committed(name: &str) -> (Task, Plan) {
