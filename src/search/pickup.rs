@@ -12,7 +12,7 @@ use crate::task::Task;
 
 use super::events::resting_orientation;
 use super::motion::{certify, Certificate, Config, Motion, MotionCache, MotionKind, Rejection};
-use super::plan::{horizontal, PlanError, ANGLE_TOLERANCE_DEG};
+use super::plan::{horizontal, pessimistic, PlanError, ANGLE_TOLERANCE_DEG};
 
 /// The palm 2 angles tried for a PUSH, in order: nearly square to the table, leaning onto the
 /// part's upper corner, first, then steeper (rational, from degrees).
@@ -96,11 +96,9 @@ pub(super) fn pushes(task: &Task, kernel: KernelChoice) -> Result<Option<Vec<Con
 /// divided by the task's friction factor as the certificates decide equilibria. `None`
 /// without a table.
 fn on_table(task: &Task) -> Option<Task> {
-    let table = task.table.as_ref()?;
     let mut t = task.clone();
-    let f = &task.margins.friction_factor;
-    t.friction = [&table.mu / f, &task.friction[1] / f];
-    Some(t)
+    t.friction[0] = task.table.as_ref()?.mu.clone();
+    Some(pessimistic(&t))
 }
 
 /// Certifies a TIP: palm 2 pivots the part about its table contact, turning it from

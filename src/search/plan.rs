@@ -206,11 +206,12 @@ impl PlanOptions {
 /// the default, ask for nothing more.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TurnMargin {
-    /// How far beyond each end of the TURN gravity may turn, degrees: 0 to 45, as `twopalm
-    /// plan --turn-margin-deg` checks (0, or a value that is not a number, widens nothing).
+    /// How far beyond each end of the TURN gravity may turn, degrees: at least 0 and below
+    /// 45, as [`PlanOptions::validate`] and `twopalm plan --turn-margin-deg` check (0 widens
+    /// nothing).
     pub deg: f64,
-    /// The friction coefficients are divided by this: 1 to 2, as `twopalm plan
-    /// --turn-friction-factor` checks.
+    /// The friction coefficients are divided by this: 1 to 2, as [`PlanOptions::validate`]
+    /// and `twopalm plan --turn-friction-factor` check.
     pub friction_factor: f64,
 }
 
@@ -2223,17 +2224,9 @@ pub fn check_plan(task: &Task, plan: &Plan) -> Result<(), PlanRejection> {
         }
         // Where everything is: the geometric checks of every step, after its mechanics.
         state = Some(
-            match (step, &state) {
-                (Step::Push { at }, _) => match plan.steps.get(k + 1) {
-                    Some(Step::Tilt { catch }) => kin.pickup(at, catch, plan.catch_gap_mm),
-                    _ => return Err(fail("a PUSH must be followed by its TILT".into())),
-                },
-                (Step::Tilt { catch }, _) => kin.tilt(catch, plan.catch_gap_mm),
-                (_, Some(s)) => kin.replay(s, step),
-                (_, None) => return Err(fail("the plan must start with a TILT".into())),
-            }
-            .map_err(|e| fail(e.to_string()))?
-            .1,
+            kin.replay_nth(state.as_ref(), &plan.steps, k, plan.catch_gap_mm)
+                .map_err(|e| fail(e.to_string()))?
+                .1,
         );
     }
     if !done {

@@ -306,6 +306,12 @@ fn turn(a: f64, b: f64, ccw: bool) -> f64 {
     }
 }
 
+/// A turn of `by` radians taken the short way: the same direction modulo a whole turn, in
+/// [−π, π).
+fn short_way(by: f64) -> f64 {
+    (by + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
 fn rotate_about(p: V, pivot: V, by: f64) -> V {
     pivot + Rotation2::new(by) * (p - pivot)
 }
@@ -497,25 +503,22 @@ impl Kinematics {
             };
             Some(p.y.min(q.y))
         };
-        let mut segments: Vec<(&'static str, V, V)> = Vec::new();
-        let world: Vec<V> = self.all_placed(s).collect();
-        for (j, &w) in world.iter().enumerate() {
-            segments.push(("the part", w, world[(j + 1) % world.len()]));
+        let too_low = |what: &'static str, a: V, b: V| match lowest(a, b) {
+            Some(y) if y < top + CLEARANCE_MM => Err(Violation::HitsTable {
+                what,
+                depth_mm: top + CLEARANCE_MM - y,
+            }),
+            _ => Ok(()),
+        };
+        let n = self.vertices.len();
+        let world = self.placed(s);
+        for j in 0..n {
+            too_low("the part", world(j), world(j + 1))?;
         }
         for (i, p) in s.palms.iter().enumerate() {
             if let Some(p) = p {
                 let (a, b) = self.ends(i, p.centre, p.tangent());
-                segments.push((["palm 1", "palm 2"][i], a, b));
-            }
-        }
-        for (what, a, b) in segments {
-            if let Some(y) = lowest(a, b) {
-                if y < top + CLEARANCE_MM {
-                    return Err(Violation::HitsTable {
-                        what,
-                        depth_mm: top + CLEARANCE_MM - y,
-                    });
-                }
+                too_low(["palm 1", "palm 2"][i], a, b)?;
             }
         }
         Ok(())
@@ -664,12 +667,7 @@ impl Kinematics {
         let target = -(self.half[0] - CLEARANCE_MM - 3.0);
         s.com = -n1 * q(lower).dot(&n1) + t1 * (target - q(lower).dot(&t1));
         // Palm 2 touches its contact vertex with that vertex near its end nearer palm 1.
-        let mut p2 = Palm::new(V::zeros(), rad(&catch.phi[1]));
-        let contact = self.world(&s, self.contact_vertex(&s, &p2));
-        let t2 = p2.tangent();
-        let toward = if t2.dot(&n1) < 0.0 { 1.0 } else { -1.0 };
-        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
-        s.palms[1] = Some(p2);
+        s.palms[1] = Some(self.palm2_touching(&s, rad(&catch.phi[1]), -n1));
         let catch_state = State {
             holding: [true, true],
             ..s
@@ -711,7 +709,7 @@ impl Kinematics {
             .table_x_mm
             .expect("a pick-up is planned only for a task with a table");
         let (ready, _) = self.tilt_ends(catch, gap_mm);
-        let (edge, _) = table_edge(2.0 * self.half[0]);
+        let (edge, top) = table_edge(2.0 * self.half[0]);
         let down = V::new(0.0, -LIFT_MM);
         let p1 = ready.palms[0].expect("palm 1 carries the part");
         let mut on_palm = State {
@@ -722,11 +720,7 @@ impl Kinematics {
         };
         on_palm.com += down;
         // Palm 2 touches the vertex it pushes near its end nearer the table.
-        let mut p2 = Palm::new(V::zeros(), rad(&push.phi[1]));
-        let contact = self.world(&on_palm, self.contact_vertex(&on_palm, &p2));
-        let t2 = p2.tangent();
-        let toward = if t2.y < 0.0 { 1.0 } else { -1.0 };
-        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
+        let p2 = self.palm2_touching(&on_palm, rad(&push.phi[1]), V::new(0.0, -1.0));
         on_palm.palms[1] = Some(p2);
         let extent = |s: &State| {
             self.all_placed(s)
@@ -762,7 +756,6 @@ impl Kinematics {
             let (a, b) = self.ends(1, p.centre, p.tangent());
             a.y.min(b.y)
         };
-        let (_, top) = table_edge(2.0 * self.half[0]);
         if lowest_palm2 < top + CLEARANCE_MM {
             return Err(Violation::HitsTable {
                 what: "palm 2",
@@ -815,6 +808,17 @@ impl Kinematics {
         Ok((out.samples(), ready))
     }
 
+    /// Palm 2 at angle `phi` (radians) touching the part's vertex extreme against its normal,
+    /// that vertex CLEARANCE_MM + 3 mm from the palm's end that lies towards `towards`.
+    fn palm2_touching(&self, s: &State, phi: f64, towards: V) -> Palm {
+        let mut p2 = Palm::new(V::zeros(), phi);
+        let contact = self.world(s, self.contact_vertex(s, &p2));
+        let t2 = p2.tangent();
+        let toward = if t2.dot(&towards) > 0.0 { 1.0 } else { -1.0 };
+        p2.centre = contact - t2 * (toward * (self.half[1] - CLEARANCE_MM - 3.0));
+        p2
+    }
+
     /// Palm 2 lets go of the part and backs [`RETREAT_MM`] away along its normal.
     fn palm2_backs_away(&self, from: &State, out: &mut Record) -> Result<State, Violation> {
         let p2 = from.palms[1].expect("palm 2 holds the part until it lets go");
@@ -843,12 +847,7 @@ impl Kinematics {
     /// short way, at the speed limits.
     fn palm2_travel(&self, from: &State, to: Palm, out: &mut Record) -> Result<State, Violation> {
         let start = from.palms[1].expect("palm 2 is in the world");
-        let by_phi = turn(start.phi(), to.phi(), true);
-        let by_phi = if by_phi > std::f64::consts::PI {
-            by_phi - std::f64::consts::TAU
-        } else {
-            by_phi
-        };
+        let by_phi = short_way(to.phi() - start.phi());
         let travel = to.centre - start.centre;
         let (moves, _) = Self::sliding(travel.norm());
         let (turns, _) = Self::turning(by_phi, 0.0);
@@ -883,25 +882,36 @@ impl Kinematics {
         let mut samples = Vec::new();
         let mut ends = Vec::new();
         let mut state = from.copied();
-        for (k, step) in steps.iter().enumerate() {
-            let (more, end) = match (step, &state) {
-                (Step::Push { at }, _) => match steps.get(k + 1) {
-                    Some(Step::Tilt { catch }) => self.pickup(at, catch, gap_mm)?,
-                    _ => return Err(Violation::Unordered("a PUSH must be followed by its TILT")),
-                },
-                (Step::Tilt { catch }, _) => self.tilt(catch, gap_mm)?,
-                (_, Some(s)) => self.replay(s, step)?,
-                (_, None) => {
-                    return Err(Violation::Unordered(
-                        "a plan starts with its TILT, or with a PUSH and then its TILT",
-                    ))
-                }
-            };
+        for k in 0..steps.len() {
+            let (more, end) = self.replay_nth(state.as_ref(), steps, k, gap_mm)?;
             samples.extend(more);
             ends.push(samples.len() - 1);
             state = Some(end);
         }
         Ok((samples, ends))
+    }
+
+    /// Replays `steps[k]` from `from`, the state the steps before it left (`None` before the
+    /// first): the TILT from the start, a PUSH up to the start of the TILT that follows it,
+    /// any other step from `from`.
+    pub fn replay_nth(
+        &self,
+        from: Option<&State>,
+        steps: &[Step],
+        k: usize,
+        gap_mm: f64,
+    ) -> Result<(Vec<Sample>, State), Violation> {
+        match (&steps[k], from) {
+            (Step::Push { at }, _) => match steps.get(k + 1) {
+                Some(Step::Tilt { catch }) => self.pickup(at, catch, gap_mm),
+                _ => Err(Violation::Unordered("a PUSH must be followed by its TILT")),
+            },
+            (Step::Tilt { catch }, _) => self.tilt(catch, gap_mm),
+            (step, Some(s)) => self.replay(s, step),
+            (_, None) => Err(Violation::Unordered(
+                "a plan starts with its TILT, or with a PUSH and then its TILT",
+            )),
+        }
     }
 
     /// Replays one step after the TILT from `from`: its samples and the state at its end.
@@ -1028,9 +1038,7 @@ impl Kinematics {
                     // The part pivots about palm 1's contact until the goal edge lies on it.
                     let phi1 = from.palms[0].expect("palm 1 holds the part").phi();
                     let landed = self.goal_theta + phi1 - std::f64::consts::FRAC_PI_2;
-                    let by = (landed - s.theta + std::f64::consts::PI)
-                        .rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
+                    let by = short_way(landed - s.theta);
                     s = self.turn_steps(
                         &s,
                         by,
@@ -1045,9 +1053,7 @@ impl Kinematics {
             Step::TiltBack { .. } => {
                 let p1 = from.palms[0].expect("palm 1 carries the part");
                 // The short way back: φ₁ accumulates whole turns over a plan.
-                let by = (std::f64::consts::FRAC_PI_2 - p1.phi() + std::f64::consts::PI)
-                    .rem_euclid(std::f64::consts::TAU)
-                    - std::f64::consts::PI;
+                let by = short_way(std::f64::consts::FRAC_PI_2 - p1.phi());
                 self.turn_steps(
                     from,
                     by,
