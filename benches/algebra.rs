@@ -3,6 +3,8 @@
 //! Run with `cargo bench --bench algebra`. Targets (issue "Exact algebra kernel"): each below
 //! 20 µs median.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use num_bigint::BigInt;
 use twopalm::algebra::{isolate_real_roots, Algebraic, ZPoly};

@@ -6,6 +6,8 @@
 //!
 //! Run with `cargo bench --bench arrangement`.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::algebra::{filter_stats, reset_filter_stats, Angle, KernelChoice};
 use twopalm::arrangement::Slice;

@@ -4,6 +4,8 @@
 //!
 //! Run with `cargo bench --bench mechanics`.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::algebra::{filter_stats, reset_filter_stats, Angle, ExactKernel, F64Kernel};
 use twopalm::mechanics::Scene;

@@ -16,6 +16,8 @@
 
 use std::time::Instant;
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::algebra::KernelChoice;
 use twopalm::search::{plan, PlanOptions};

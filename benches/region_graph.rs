@@ -6,6 +6,8 @@
 //!
 //! Run with `cargo bench --bench region_graph`.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::algebra::KernelChoice;
 use twopalm::search::RegionGraph;

@@ -9,6 +9,8 @@
 
 use std::time::Instant;
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::search::{plan, PlanFile, PlanOptions};
 use twopalm::sim::{

@@ -10,6 +10,10 @@
 
 use std::time::Instant;
 
+// The benches' allocator, the command line's (its times are the same programs').
+#[path = "../benches/common/mod.rs"]
+mod common;
+
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use twopalm::algebra::Angle;
