@@ -126,30 +126,30 @@ impl BiPoly {
     /// The polynomial in `y` obtained at the rational `x = r`: a positive multiple of `P(r, y)`,
     /// with integer coefficients (not made primitive, which costs more than it saves).
     pub fn eval_x(&self, r: &BigRational) -> ZPoly {
-        let dx = self.degree_x().unwrap_or(0);
         // Each coefficient, homogenised to the common degree dx, is an integer multiple of
-        // its exact value by den^dx > 0.
-        let den_pad = |c: &ZPoly| {
-            let pad = dx - c.degree().unwrap_or(0);
-            c.eval_homogeneous(r) * num_traits::pow(r.denom().clone(), pad)
-        };
+        // its exact value by den^dx > 0; the weights of its terms are shared by all of them.
+        let w = homogeneous_weights(r, self.degree_x().unwrap_or(0));
+        ZPoly::new(self.by_y.iter().map(|c| weighted(c.coeffs(), &w)).collect())
+    }
+
+    /// The polynomial in `x` obtained at the rational `y = r`, as [`BiPoly::eval_x`]: a
+    /// positive multiple of `P(x, r)` by den^dy.
+    pub fn eval_y(&self, r: &BigRational) -> ZPoly {
+        let w = homogeneous_weights(r, self.by_y.len().saturating_sub(1));
+        let dx = self.degree_x().map_or(0, |d| d + 1);
         ZPoly::new(
-            self.by_y
-                .iter()
-                .map(|c| {
-                    if c.is_zero() {
-                        BigInt::zero()
-                    } else {
-                        den_pad(c)
+            (0..dx)
+                .map(|i| {
+                    let mut acc = BigInt::zero();
+                    for (c, w) in self.by_y.iter().zip(&w) {
+                        if let Some(a) = c.coeffs().get(i) {
+                            acc += a * w;
+                        }
                     }
+                    acc
                 })
                 .collect(),
         )
-    }
-
-    /// The polynomial in `x` obtained at the rational `y = r`, as [`BiPoly::eval_x`].
-    pub fn eval_y(&self, r: &BigRational) -> ZPoly {
-        self.swap().eval_x(r)
     }
 
     /// The exact sign of `P(x, y)` at an algebraic `x` and a rational `y`.
@@ -281,6 +281,34 @@ impl BiPoly {
     }
 }
 
+/// `numⁱ·den^(d−i)` for `i = 0, …, d`, where `r = num/den`: a polynomial of degree at most `d`
+/// takes the value `P(r)·den^d` as the sum of its coefficients times these.
+fn homogeneous_weights(r: &BigRational, d: usize) -> Vec<BigInt> {
+    let mut den_pows = vec![BigInt::one()];
+    for k in 0..d {
+        let next = &den_pows[k] * r.denom();
+        den_pows.push(next);
+    }
+    let mut num_pow = BigInt::one();
+    let mut w = Vec::with_capacity(d + 1);
+    for i in 0..=d {
+        w.push(&num_pow * &den_pows[d - i]);
+        if i < d {
+            num_pow *= r.numer();
+        }
+    }
+    w
+}
+
+/// `Σ cᵢ·wᵢ`.
+fn weighted(c: &[BigInt], w: &[BigInt]) -> BigInt {
+    let mut acc = BigInt::zero();
+    for (c, w) in c.iter().zip(w) {
+        acc += c * w;
+    }
+    acc
+}
+
 /// `a ± b`, coefficient by coefficient in `y`, reusing `a`'s storage.
 fn add_or_sub(a: BiPoly, b: BiPoly, subtract: bool) -> BiPoly {
     let mut out = a.by_y;
@@ -380,6 +408,23 @@ mod tests {
             assert_eq!(p.sign_at_rational(&x, &y), Sign::from(&exact));
             assert_eq!(p.eval_y(&y).sign_at(&x), Sign::from(&exact));
         }
+    }
+
+    #[test]
+    fn evaluations_are_the_homogenised_values() {
+        // Both are P at the rational times the denominator to the degree in that variable:
+        // checked against Horner on each coefficient (eval_x) and through the swap (eval_y).
+        let p = BiPoly::from_terms(&[(3, 1, 5), (1, 2, -3), (0, 0, 2), (2, 0, -7), (0, 3, 1)]);
+        for r in [q(1, 2), q(-7, 3), q(0, 1), q(123_456_789, 987_654_321)] {
+            let dx = p.degree_x().unwrap();
+            let horner = p.by_y.iter().map(|c| {
+                let pad = dx - c.degree().unwrap_or(0);
+                c.eval_homogeneous(&r) * num_traits::pow(r.denom().clone(), pad)
+            });
+            assert_eq!(p.eval_x(&r), ZPoly::new(horner.collect()));
+            assert_eq!(p.eval_y(&r), p.swap().eval_x(&r));
+        }
+        assert!(BiPoly::new(vec![]).eval_y(&q(1, 2)).is_zero());
     }
 
     #[test]

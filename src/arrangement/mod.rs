@@ -272,7 +272,7 @@ impl Slice {
             kernel,
             arcs,
             arc_dirs,
-            rectangles: Vec::new(),
+            rectangles: Vec::with_capacity(n * (n - 1)),
             cells: Vec::new(),
             pieces: Vec::new(),
             regions: Vec::new(),
@@ -330,10 +330,11 @@ impl Slice {
         let curves = RectCurves::new(&self.scene, a, b)?;
         let (events, event_sources) = curves.events(&x_arc, &y_arc);
         let rect = self.rectangles.len();
-        let mut ends = vec![x_arc.0.clone()];
+        let mut ends = Vec::with_capacity(events.len() + 2);
+        ends.push(x_arc.0.clone());
         ends.extend(events.iter().cloned());
         ends.push(x_arc.1.clone());
-        let mut strips = Vec::new();
+        let mut strips = Vec::with_capacity(ends.len() - 1);
         // One scene turned in place from sample to sample: φ₁ once a strip, φ₂ once a cell.
         let mut labeller = self.scene.clone();
         let not_rational = DecompositionError::Algebra("a sample point is not rational");
@@ -359,14 +360,16 @@ impl Slice {
             // Inside an arc shorter than a half turn, u comes before v when u × v > 0.
             over.sort_by(|p, q| cross(&q.0, &p.0).cmp(&Sign::Zero));
             over.dedup_by(|p, q| cross(&p.0, &q.0).is_zero());
-            let mut bounds = vec![Bound::Lower];
+            let mut bounds = Vec::with_capacity(over.len() + 2);
+            bounds.push(Bound::Lower);
             bounds.extend(over.iter().map(|(_, k)| Bound::Curve(*k)));
             bounds.push(Bound::Upper);
             let positions: Vec<Direction> = over.into_iter().map(|(d, _)| d).collect();
-            let mut ys = vec![y_dirs[0].clone()];
+            let mut ys = Vec::with_capacity(positions.len() + 2);
+            ys.push(y_dirs[0].clone());
             ys.extend(positions.iter().cloned());
             ys.push(y_dirs[1].clone());
-            let mut cells = Vec::new();
+            let mut cells = Vec::with_capacity(ys.len() - 1);
             for (i, yw) in ys.windows(2).enumerate() {
                 let sy = angle_between(&yw[0], &yw[1]);
                 labeller.set_phi(1, &sy).map_err(|_| not_rational.clone())?;

@@ -294,22 +294,24 @@ impl Scene {
                 ZPoly::new(vec![y.clone(), BigInt::from(2) * &x, -y]),
             ]
         };
-        // Fixed directions, as integer vectors.
-        let int_dir = |v: [BigRational; 2]| -> [BigInt; 2] {
-            let d = v[0].denom().lcm(v[1].denom());
-            v.map(|c| (c * BigRational::from_integer(d.clone())).to_integer())
-        };
+        // Fixed directions, as integer vectors: each palm's normal and its friction cone's
+        // edges, positive multiples of the exact ones (only the signs of the polynomials below
+        // matter, and each is linear in every direction it uses). With φ's tan-half p/q the
+        // normal is q²·(cos φ, sin φ) = (q² − p², 2pq); at 180°, (−1, 0). In integers, with no
+        // gcd: the rational form reduced every product.
         let dirs = |i: usize| -> Option<([BigInt; 2], [[BigInt; 2]; 2])> {
             let s = &self.surfaces()[i];
-            let [c, d] = tan_half_pair(&s.phi, "φ").ok()?;
-            let n = [
-                &c * &c - &d * &d,
-                BigRational::from_integer(2.into()) * &c * &d,
-            ];
-            let t = [-n[1].clone(), n[0].clone()];
-            let e = [-s.mu.clone(), s.mu.clone()]
-                .map(|k| int_dir([&n[0] + &k * &t[0], &n[1] + &k * &t[1]]));
-            Some((int_dir(n), e))
+            let (c, d) = match s.phi.projective_rational_tan_half()? {
+                Some(t) => (t.denom().clone(), t.numer().clone()),
+                None => (BigInt::zero(), BigInt::one()),
+            };
+            let n = [&c * &c - &d * &d, BigInt::from(2) * &c * &d];
+            let t = [-&n[1], n[0].clone()];
+            // μ = m/k with k > 0: k·n ± m·t, a positive multiple of n ± μ·t.
+            let (m, k) = (s.mu.numer(), s.mu.denom());
+            let kn = [k * &n[0], k * &n[1]];
+            let e = [-m, m.clone()].map(|m| [&kn[0] + &m * &t[0], &kn[1] + &m * &t[1]]);
+            Some((n, e))
         };
         let (n1, e1) = dirs(0)?;
         let (n2, e2) = dirs(1)?;
