@@ -423,12 +423,17 @@ impl Kinematics {
     }
 
     /// The geometric checks at one state. Each sub-step of every replayed step comes here, so
-    /// the part's rotation and each palm's axes are found once.
-    fn check(&self, s: &State) -> Result<(), Violation> {
+    /// the part's rotation and each palm's axes are found once. `passed`, a holding palm whose
+    /// contact checks already passed with the part and that palm exactly where they are now,
+    /// is not checked again: the same f64 operations on the same values decide the same way.
+    fn check(&self, s: &State, passed: Option<usize>) -> Result<(), Violation> {
         let world = self.all_placed(s);
         let axes = s.palms.map(|p| p.map(|p| p.axes()));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
+                continue;
+            };
+            if passed == Some(i) {
                 continue;
             };
             let lowest = Self::lowest(world.clone(), n, p.centre);
@@ -559,13 +564,28 @@ impl Kinematics {
         from: &State,
         count: usize,
         dt_s: f64,
+        next: impl FnMut(&State, usize) -> State,
+        out: &mut Record,
+    ) -> Result<State, Violation> {
+        self.steps_holding(from, count, dt_s, next, out, None)
+    }
+
+    /// [`Kinematics::steps`] for a change that moves neither the part nor palm `still`, a
+    /// holding palm: its contact checks pass or fail at the first sub-step as at every other,
+    /// so only the first makes them (a REGRIP turns one palm under a part that stays put).
+    fn steps_holding(
+        &self,
+        from: &State,
+        count: usize,
+        dt_s: f64,
         mut next: impl FnMut(&State, usize) -> State,
         out: &mut Record,
+        still: Option<usize>,
     ) -> Result<State, Violation> {
         let mut s = *from;
         for k in 0..count {
             s = next(&s, k);
-            self.check(&s)?;
+            self.check(&s, still.filter(|_| k > 0))?;
             out.push(dt_s, &s);
         }
         Ok(s)
@@ -617,7 +637,7 @@ impl Kinematics {
         let tilt = std::f64::consts::FRAC_PI_2 - p1.phi();
         let mut out = Record::keeping();
         out.push(0.0, &start);
-        self.check(&start)?;
+        self.check(&start, None)?;
         let tilted = self.turn_steps(
             &start,
             -tilt,
@@ -764,7 +784,7 @@ impl Kinematics {
         }
         let mut out = Record::keeping();
         out.push(0.0, &start);
-        self.check(&start)?;
+        self.check(&start, None)?;
         let (count, dt) = Self::sliding(by);
         let pushed = self.steps(
             &start,
@@ -938,11 +958,13 @@ impl Kinematics {
                 MotionKind::Regrip { palm } => {
                     let p = from.palms[palm].expect("a regripping palm touches the part");
                     let by = turn(p.phi(), rad(&motion.to), motion.ccw);
-                    self.turn_steps(
+                    let (count, dt) = Self::turning(by, 2.0 * self.half[palm]);
+                    let per = by / count as f64;
+                    self.steps_holding(
                         from,
-                        by,
-                        2.0 * self.half[palm],
-                        |s, per| {
+                        count,
+                        dt,
+                        |s, _| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
                             // The part stays still: its vertices are placed once per sub-step.
@@ -960,6 +982,7 @@ impl Kinematics {
                             s
                         },
                         out,
+                        Some(1 - palm),
                     )?
                 }
                 MotionKind::Rotate => {
