@@ -5,7 +5,7 @@ use num_rational::BigRational;
 use serde::{Deserialize, Serialize};
 use smallvec::SmallVec;
 
-use crate::algebra::{Angle, Scalar, Sign};
+use crate::algebra::{Angle, Rotation, Scalar, Sign};
 
 use super::scene::Inputs;
 
@@ -133,12 +133,21 @@ pub fn vertex_phi_range(
 ) -> Option<(Angle, Angle)> {
     let r = theta.rotation()?;
     let n = vertices.len();
-    let inward = |k: usize| {
-        let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
-        // The edge vector turned a quarter left points into a counter-clockwise polygon.
-        let (ex, ey) = (&b[0] - &a[0], &b[1] - &a[1]);
-        let (x, y) = r.apply(&-ey, &ex);
-        Angle::from_direction(&x, &y)
-    };
-    Some((inward(j + n - 1), inward(j)))
+    Some((inward(vertices, &r, j + n - 1), inward(vertices, &r, j)))
+}
+
+/// The angle of edge `k`'s inward normal at orientation θ, exact: the palm angle at which a
+/// surface lies flush on that edge. `None` when θ's rotation is not rational.
+pub fn flush_angle(vertices: &[[BigRational; 2]], theta: &Angle, k: usize) -> Option<Angle> {
+    Some(inward(vertices, &theta.rotation()?, k))
+}
+
+/// Edge `k`'s inward normal turned by `r`, as an angle.
+fn inward(vertices: &[[BigRational; 2]], r: &Rotation, k: usize) -> Angle {
+    let n = vertices.len();
+    let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
+    // The edge vector turned a quarter left points into a counter-clockwise polygon.
+    let (ex, ey) = (&b[0] - &a[0], &b[1] - &a[1]);
+    let (x, y) = r.apply(&-ey, &ex);
+    Angle::from_direction(&x, &y)
 }

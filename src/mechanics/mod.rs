@@ -55,7 +55,7 @@ mod scene;
 mod statics;
 
 pub use boundary::{Boundary, BoundaryKind, ThetaBoundary};
-pub use contact::{vertex_phi_range, ContactKind};
+pub use contact::{flush_angle, vertex_phi_range, ContactKind};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};

@@ -1722,9 +1722,7 @@ fn past_balance(task: &Task, v: usize) -> Vec<Angle> {
 
 /// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta`.
 fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
-    let n = task.part.len();
-    crate::mechanics::vertex_phi_range(task.part.vertices(), theta, (edge + 1) % n)
-        .map(|(flush, _)| flush)
+    crate::mechanics::flush_angle(task.part.vertices(), theta, edge)
         .filter(|a| a.projective_rational_tan_half().is_some())
 }
 
