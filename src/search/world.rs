@@ -1150,10 +1150,10 @@ mod tests {
     #[test]
     fn a_waiting_palm_may_touch_the_part_but_not_cut_into_it() {
         let kin = block();
-        assert_eq!(kin.check(&with_palm2_at(50.0)), Ok(()));
+        assert_eq!(kin.check(&with_palm2_at(50.0), None), Ok(()));
         // Touching the block's right side exactly is allowed: the catch ends there.
-        assert_eq!(kin.check(&with_palm2_at(41.5)), Ok(()));
-        match kin.check(&with_palm2_at(30.0)) {
+        assert_eq!(kin.check(&with_palm2_at(41.5), None), Ok(()));
+        match kin.check(&with_palm2_at(30.0), None) {
             // The palm's lower end, at (30, 10), lies 8 mm below the block's top: its deepest.
             Err(Violation::CutsPart { palm: 1, depth_mm }) => {
                 assert!((depth_mm - 8.0).abs() < 1e-6, "{depth_mm}")
@@ -1169,14 +1169,16 @@ mod tests {
         // Palm 1 a millimetre below the part it holds: the replay would have lost contact.
         s.palms[0] = Some(Palm::new(V::new(0.0, -1.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
-            kin.check(&s),
+            kin.check(&s, None),
             Err(Violation::LostContact { palm: 0, .. })
         ));
+        // Told that palm 1's checks already passed at this pose, the check leaves them out.
+        assert_eq!(kin.check(&s, Some(0)), Ok(()));
         // Palm 1 under the block but shifted 20 mm: the far corner is 61.5 mm out, past the
         // 48 mm a 100 mm palm allows.
         s.palms[0] = Some(Palm::new(V::new(20.0, 0.0), std::f64::consts::FRAC_PI_2));
         assert!(matches!(
-            kin.check(&s),
+            kin.check(&s, None),
             Err(Violation::OffPalm { palm: 0, .. })
         ));
     }
