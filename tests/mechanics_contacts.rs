@@ -1,7 +1,7 @@
 //! Contacts and the φ range over which a vertex stays a palm's contact.
 
 use twopalm::algebra::{Angle, ExactKernel};
-use twopalm::mechanics::{vertex_phi_range, ContactKind, Scene};
+use twopalm::mechanics::{flush_angle, vertex_phi_range, ContactKind, Scene};
 use twopalm::task::Task;
 
 #[test]
@@ -49,5 +49,27 @@ fn the_contact_lies_inside_its_range() {
             }
         }
         assert!(checked > 300);
+    }
+}
+
+/// The flush palm angle of an edge is θ plus its normal's angle in the part's frame when that
+/// is rational, the normal turned by θ otherwise: the two agree, exactly, on both paper parts.
+#[test]
+fn flush_angles_agree_with_the_vertex_arcs() {
+    for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let vertices = task.part.vertices();
+        let n = vertices.len();
+        for deg in [-170.0, -19.015, 0.0, 35.0, 90.0, 137.5] {
+            let theta = Angle::from_degrees(deg).angle;
+            for k in 0..n {
+                let (arc_start, _) = vertex_phi_range(vertices, &theta, (k + 1) % n).unwrap();
+                assert_eq!(
+                    flush_angle(vertices, &theta, k).unwrap(),
+                    arc_start,
+                    "{path}: edge {k} at {deg}°"
+                );
+            }
+        }
     }
 }

@@ -139,15 +139,29 @@ pub fn vertex_phi_range(
 /// The angle of edge `k`'s inward normal at orientation θ, exact: the palm angle at which a
 /// surface lies flush on that edge. `None` when θ's rotation is not rational.
 pub fn flush_angle(vertices: &[[BigRational; 2]], theta: &Angle, k: usize) -> Option<Angle> {
-    Some(inward(vertices, &theta.rotation()?, k))
+    let r = theta.rotation()?;
+    // With a rational tan-half in the part's frame (an edge of rational length), the angle is
+    // θ plus that one, a sum of two fractions: turning the normal and finding its angle
+    // again takes a square root.
+    let (x, y) = inward_normal(vertices, k);
+    let in_part = Angle::from_direction(&x, &y);
+    Some(match theta.checked_add(&in_part) {
+        Some(sum) => sum,
+        None => inward(vertices, &r, k),
+    })
+}
+
+/// Edge `k`'s inward normal in the part's frame: the edge vector turned a quarter left, which
+/// points into a counter-clockwise polygon.
+fn inward_normal(vertices: &[[BigRational; 2]], k: usize) -> (BigRational, BigRational) {
+    let n = vertices.len();
+    let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
+    (&a[1] - &b[1], &b[0] - &a[0])
 }
 
 /// Edge `k`'s inward normal turned by `r`, as an angle.
 fn inward(vertices: &[[BigRational; 2]], r: &Rotation, k: usize) -> Angle {
-    let n = vertices.len();
-    let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
-    // The edge vector turned a quarter left points into a counter-clockwise polygon.
-    let (ex, ey) = (&b[0] - &a[0], &b[1] - &a[1]);
-    let (x, y) = r.apply(&-ey, &ex);
+    let (x, y) = inward_normal(vertices, k);
+    let (x, y) = r.apply(&x, &y);
     Angle::from_direction(&x, &y)
 }
