@@ -2,6 +2,7 @@
 //! vertex stays the contact.
 
 use num_rational::BigRational;
+use num_traits::Zero;
 use serde::{Deserialize, Serialize};
 use smallvec::SmallVec;
 
@@ -144,11 +145,25 @@ pub fn flush_angle(vertices: &[[BigRational; 2]], theta: &Angle, k: usize) -> Op
     // θ plus that one, a sum of two fractions: turning the normal and finding its angle
     // again takes a square root.
     let (x, y) = inward_normal(vertices, k);
-    let in_part = Angle::from_direction(&x, &y);
-    Some(match theta.checked_add(&in_part) {
-        Some(sum) => sum,
-        None => inward(vertices, &r, k),
-    })
+    Some(
+        match rational_direction(&x, &y).and_then(|a| theta.checked_add(&a)) {
+            Some(sum) => sum,
+            None => inward(vertices, &r, k),
+        },
+    )
+}
+
+/// The angle of the direction `(x, y)` when its tan-half is rational, `(√(x² + y²) − x)/y`:
+/// when `x² + y²` is the square of a rational.
+fn rational_direction(x: &BigRational, y: &BigRational) -> Option<Angle> {
+    if y.is_zero() {
+        return Some(Angle::from_direction(x, y));
+    }
+    let r2 = x * x + y * y;
+    // In lowest terms, a square of a rational has a square numerator and denominator.
+    let root = |n: &num_bigint::BigInt| Some(n.sqrt()).filter(|s| &(s * s) == n);
+    let r = BigRational::new(root(r2.numer())?, root(r2.denom())?);
+    Some(Angle::from_tan_half((r - x) / y))
 }
 
 /// Edge `k`'s inward normal in the part's frame: the edge vector turned a quarter left, which
