@@ -435,7 +435,7 @@ impl Kinematics {
             };
             if passed == Some(i) {
                 continue;
-            };
+            }
             let lowest = Self::lowest(world.clone(), n, p.centre);
             // The replay keeps a holding palm on the part to rounding error; anything more is a
             // bug in the replay, reported rather than drawn.
