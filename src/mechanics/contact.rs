@@ -140,17 +140,14 @@ pub fn vertex_phi_range(
 /// The angle of edge `k`'s inward normal at orientation θ, exact: the palm angle at which a
 /// surface lies flush on that edge. `None` when θ's rotation is not rational.
 pub fn flush_angle(vertices: &[[BigRational; 2]], theta: &Angle, k: usize) -> Option<Angle> {
-    let r = theta.rotation()?;
     // With a rational tan-half in the part's frame (an edge of rational length), the angle is
     // θ plus that one, a sum of two fractions: turning the normal and finding its angle
     // again takes a square root.
     let (x, y) = inward_normal(vertices, k);
-    Some(
-        match rational_direction(&x, &y).and_then(|a| theta.checked_add(&a)) {
-            Some(sum) => sum,
-            None => inward(vertices, &r, k),
-        },
-    )
+    if let Some(sum) = rational_direction(&x, &y).and_then(|a| theta.checked_add(&a)) {
+        return Some(sum);
+    }
+    Some(inward(vertices, &theta.rotation()?, k))
 }
 
 /// The angle of the direction `(x, y)` when its tan-half is rational, `(√(x² + y²) − x)/y`:
