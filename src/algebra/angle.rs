@@ -9,6 +9,7 @@ use std::cmp::Ordering;
 use std::fmt;
 
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
@@ -222,17 +223,34 @@ impl Angle {
 
     /// The exact rotation by this angle, when its tan-half is rational (or it is 180°).
     pub fn rotation(&self) -> Option<Rotation> {
-        let (c, s) = self.direction()?;
-        let norm = match self {
-            Angle::HalfTurn => BigRational::one(),
-            Angle::TanHalf(_) => {
-                let t = self.rational_tan_half()?;
-                BigRational::one() + t * t
+        let Some(t) = self.projective_rational_tan_half()? else {
+            return Some(Rotation {
+                cos: -BigRational::one(),
+                sin: BigRational::zero(),
+            });
+        };
+        // With t = p/q in lowest terms, cos = (q² − p²)/(q² + p²) and sin = 2pq/(q² + p²).
+        // Both fractions share the factor 2 when p and q are odd, and no other (a prime
+        // dividing q² + p² and pq would divide both p and q): they are reduced in integers,
+        // where rational operations would take a gcd of big numbers at every step.
+        let (p, q) = (t.numer(), t.denom());
+        let (pp, qq) = (p * p, q * q);
+        let (mut c, mut s, mut n) = (&qq - &pp, BigInt::from(2) * p * q, qq + pp);
+        if p.is_odd() && q.is_odd() {
+            for x in [&mut c, &mut s, &mut n] {
+                *x >>= 1;
+            }
+        }
+        let reduced = |x: BigInt, n: &BigInt| {
+            if x.is_zero() {
+                BigRational::zero()
+            } else {
+                BigRational::new_raw(x, n.clone())
             }
         };
         Some(Rotation {
-            cos: c / &norm,
-            sin: s / &norm,
+            cos: reduced(c, &n),
+            sin: reduced(s, &n),
         })
     }
 
@@ -656,6 +674,41 @@ mod tests {
         }
         // The arcs do hold roots, so the test compares more than empty lists.
         assert!(found > 100, "{found}");
+    }
+
+    #[test]
+    fn rotations_are_the_reduced_cosine_and_sine() {
+        // Against the rational formulas, for odd and even parts, signs, 0, ±1 and 180°.
+        for (p, q) in [
+            (0, 1),
+            (1, 1),
+            (-1, 1),
+            (1, 3),
+            (3, 5),
+            (-7, 9),
+            (2, 3),
+            (-4, 7),
+            (5, 2),
+        ] {
+            let t = BigRational::new(p.into(), q.into());
+            let norm = BigRational::one() + &t * &t;
+            let r = Angle::from_tan_half(t.clone()).rotation().unwrap();
+            assert_eq!(r.cos, (BigRational::one() - &t * &t) / &norm, "cos at {t}");
+            assert_eq!(
+                r.sin,
+                BigRational::from_integer(2.into()) * &t / &norm,
+                "sin at {t}"
+            );
+            // Lowest terms, as the rational operations give.
+            for x in [&r.cos, &r.sin] {
+                assert!(x.numer().gcd(x.denom()).is_one(), "{x} at {t}");
+            }
+        }
+        let half = Angle::HalfTurn.rotation().unwrap();
+        assert_eq!(
+            (half.cos, half.sin),
+            (-BigRational::one(), BigRational::zero())
+        );
     }
 
     #[test]
