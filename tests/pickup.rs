@@ -245,35 +245,49 @@ fn edited(edit: impl Fn(&mut serde_json::Value)) -> twopalm::task::TaskError {
 
 #[test]
 fn a_table_plan_edited_is_refused_naming_the_field() {
-    let field = |e: twopalm::task::TaskError| (e.field().to_string(), e.to_string());
+    // The plan with one edit is refused, naming `field` (or a field under it, for an empty
+    // `reason`) with a message that says `reason`.
+    let refused = |edit: &dyn Fn(&mut serde_json::Value), field: &str, reason: &str| {
+        let e = edited(edit);
+        let (f, why) = (e.field().to_string(), e.to_string());
+        let named = if reason.is_empty() {
+            f.starts_with(field)
+        } else {
+            f == field
+        };
+        assert!(named && why.contains(reason), "{f}: {why}");
+    };
     // Without its table the PUSH has nothing to push along.
-    let (f, why) = field(edited(|v| {
-        v["task"].as_object_mut().unwrap().remove("table");
-    }));
-    assert!(
-        f == "steps[0]" && why.contains("a PUSH needs a table"),
-        "{f}: {why}"
+    refused(
+        &|v| {
+            v["task"].as_object_mut().unwrap().remove("table");
+        },
+        "steps[0]",
+        "a PUSH needs a table",
     );
     // On a table this grippy the block tips rather than slides.
-    let (f, why) = field(edited(|v| v["task"]["table"]["mu"] = "5".into()));
-    assert!(
-        f == "steps[0]" && why.contains("does not let palm 2 push"),
-        "{f}: {why}"
+    refused(
+        &|v| v["task"]["table"]["mu"] = "5".into(),
+        "steps[0]",
+        "does not let palm 2 push",
     );
     // The part elsewhere on the table: a longer push, so the steps' samples are not where the
     // file has them.
-    let (f, why) = field(edited(|v| v["task"]["table"]["x_mm"] = "30".into()));
-    assert!(
-        f == "steps[0]" && why.contains("is not the step"),
-        "{f}: {why}"
+    refused(
+        &|v| v["task"]["table"]["x_mm"] = "30".into(),
+        "steps[0]",
+        "is not the step",
     );
-    let (f, why) = field(edited(|v| v["task"]["table"]["mu"] = "-1".into()));
-    assert!(
-        f == "task.table.mu" && why.contains("must be positive"),
-        "{f}: {why}"
+    refused(
+        &|v| v["task"]["table"]["mu"] = "-1".into(),
+        "task.table.mu",
+        "must be positive",
     );
-    let (f, _) = field(edited(|v| v["task"]["table"]["colour"] = "grey".into()));
-    assert!(f.starts_with("task.table"), "{f}");
+    refused(
+        &|v| v["task"]["table"]["colour"] = "grey".into(),
+        "task.table",
+        "",
+    );
 }
 
 /// The TIP of [`tip`] (palm 2 at 200°) by `by_deg` as a hand-made trajectory: the block
