@@ -265,7 +265,15 @@ type Outcome = (StaticLabel, Vec<ContactKind>);
 pub(crate) type AngleKey = Option<(BigInt, BigInt)>;
 
 /// A configuration `(θ, φ₁, φ₂)` with rational tan-halves.
-type ConfigKey = [AngleKey; 3];
+pub(crate) type ConfigKey = [AngleKey; 3];
+
+/// A configuration as a hash key, when its three angles have rational tan-halves.
+pub(crate) fn config_key(c: &Config) -> Option<ConfigKey> {
+    match [&c.theta, &c.phi[0], &c.phi[1]].map(angle_key) {
+        [Some(t), Some(p1), Some(p2)] => Some([t, p1, p2]),
+        _ => None,
+    }
+}
 
 /// A kind of motion, a vertex pair, and the coordinates the motion keeps fixed: `(φ₁, φ₂)` for
 /// a rotation, `(θ, φ of the other palm)` for a REGRIP.
@@ -309,10 +317,7 @@ impl<'a> MotionCache<'a> {
     /// [`MotionCache::outcome`]; `base`, a scene of the task, saves building one when it is at
     /// the configuration's orientation.
     fn outcome_in(&self, base: Option<&Scene>, c: &Config) -> Result<Outcome, Rejection> {
-        let key: Option<ConfigKey> = match [&c.theta, &c.phi[0], &c.phi[1]].map(angle_key) {
-            [Some(t), Some(p1), Some(p2)] => Some([t, p1, p2]),
-            _ => None,
-        };
+        let key = config_key(c);
         if let Some(hit) = key
             .as_ref()
             .and_then(|k| self.outcomes.borrow().get(k).cloned())

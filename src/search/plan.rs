@@ -51,10 +51,12 @@ use crate::mechanics::{
     ReleaseFailure, Scene, SlipDir, StaticLabel,
 };
 use crate::task::Task;
+use crate::HashMap;
 
 use super::events::{resting_orientation, SliceStack};
 use super::motion::{
-    check, Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection,
+    check, config_key, Certificate, Certifier, Config, ConfigKey, Motion, MotionCache, MotionKind,
+    Rejection,
 };
 use super::pickup::{push_holds, pushes};
 use super::preplan::Frictionless;
@@ -1412,6 +1414,7 @@ pub fn plan_judged(
     };
 
     let space = Workspace::new(options);
+    let mut motions_from = MotionsFrom::default();
     for phi2 in catch_angles(&phi1_t) {
         if !space.contains(0, &phi1_t) || !space.contains(1, &phi2) {
             continue;
@@ -1565,7 +1568,7 @@ pub fn plan_judged(
             memo: &memo,
             landing: &landing,
         };
-        for (motion, certificate) in successors(task, &here, &config, &mut stats)? {
+        for (motion, certificate) in motions_from.get(task, &here, &config, &mut stats)? {
             let end = motion.end();
             let step = Step::Move {
                 motion,
@@ -1793,6 +1796,36 @@ struct Here<'a> {
     memo: &'a MotionCache<'a>,
     /// [`landing_angles`] of the task.
     landing: &'a [Angle],
+}
+
+/// [`successors`] found once per configuration: the search comes back to many configurations
+/// with the contacts elsewhere on the palms (after a SLIDE), and the certified motions out of
+/// a configuration do not depend on where the contacts lie.
+#[derive(Default)]
+struct MotionsFrom(HashMap<ConfigKey, (Vec<(Motion, Certificate)>, usize)>);
+
+impl MotionsFrom {
+    /// [`successors`] of `c`, counting the motions certified into `stats` as if they were
+    /// certified again.
+    fn get(
+        &mut self,
+        task: &Task,
+        here: &Here,
+        c: &Config,
+        stats: &mut SearchStats,
+    ) -> Result<Vec<(Motion, Certificate)>, PlanError> {
+        let key = config_key(c);
+        if let Some((out, certified)) = key.as_ref().and_then(|k| self.0.get(k)) {
+            stats.certified += certified;
+            return Ok(out.clone());
+        }
+        let before = stats.certified;
+        let out = successors(task, here, c, stats)?;
+        if let Some(key) = key {
+            self.0.insert(key, (out.clone(), stats.certified - before));
+        }
+        Ok(out)
+    }
 }
 
 /// The certified motions out of a configuration: every REGRIP into each region it reaches,
