@@ -427,7 +427,16 @@ impl Kinematics {
     /// contact checks already passed with the part and that palm exactly where they are now,
     /// is not checked again: the same f64 operations on the same values decide the same way.
     fn check(&self, s: &State, passed: Option<usize>) -> Result<(), Violation> {
-        let world = self.all_placed(s);
+        self.check_placed(s, self.all_placed(s), passed)
+    }
+
+    /// [`Kinematics::check`] with the part's vertices already placed at `world`.
+    fn check_placed(
+        &self,
+        s: &State,
+        world: impl Iterator<Item = V> + Clone,
+        passed: Option<usize>,
+    ) -> Result<(), Violation> {
         let axes = s.palms.map(|p| p.map(|p| p.axes()));
         for (i, palm) in s.palms.iter().enumerate() {
             let (Some(p), Some((n, t))) = (palm.filter(|_| s.holding[i]), axes[i]) else {
@@ -564,15 +573,22 @@ impl Kinematics {
         from: &State,
         count: usize,
         dt_s: f64,
-        next: impl FnMut(&State, usize) -> State,
+        mut next: impl FnMut(&State, usize) -> State,
         out: &mut Record,
     ) -> Result<State, Violation> {
-        self.steps_holding(from, count, dt_s, next, out, None)
+        let mut s = *from;
+        for k in 0..count {
+            s = next(&s, k);
+            self.check(&s, None)?;
+            out.push(dt_s, &s);
+        }
+        Ok(s)
     }
 
-    /// [`Kinematics::steps`] for a change that moves neither the part nor palm `still`, a
-    /// holding palm: its contact checks pass or fail at the first sub-step as at every other,
-    /// so only the first makes them (a REGRIP turns one palm under a part that stays put).
+    /// [`Kinematics::steps`] for a change that moves neither the part, whose vertices are
+    /// placed at `world`, nor palm `still`, a holding palm: its contact checks pass or fail at
+    /// the first sub-step as at every other, so only the first makes them (a REGRIP turns one
+    /// palm under a part that stays put).
     fn steps_holding(
         &self,
         from: &State,
@@ -580,12 +596,13 @@ impl Kinematics {
         dt_s: f64,
         mut next: impl FnMut(&State, usize) -> State,
         out: &mut Record,
-        still: Option<usize>,
+        (still, world): (usize, &[V]),
     ) -> Result<State, Violation> {
         let mut s = *from;
         for k in 0..count {
             s = next(&s, k);
-            self.check(&s, still.filter(|_| k > 0))?;
+            let passed = (k > 0).then_some(still);
+            self.check_placed(&s, world.iter().copied(), passed)?;
             out.push(dt_s, &s);
         }
         Ok(s)
@@ -960,6 +977,10 @@ impl Kinematics {
                     let by = turn(p.phi(), rad(&motion.to), motion.ccw);
                     let (count, dt) = Self::turning(by, 2.0 * self.half[palm]);
                     let per = by / count as f64;
+                    // The part stays still: its vertices are placed once, and each sub-step
+                    // turns the palm by the same rotation.
+                    let world: Vec<V> = self.all_placed(from).collect();
+                    let turn = Rotation2::new(per);
                     self.steps_holding(
                         from,
                         count,
@@ -967,22 +988,20 @@ impl Kinematics {
                         |s, _| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
-                            // The part stays still: its vertices are placed once per sub-step.
-                            let world = self.all_placed(&s);
                             // The pivot: the vertex the palm touches half-way through the sub-step.
                             let mid = p.turned(per / 2.0);
-                            let pivot = self.world(&s, Self::extreme(world.clone(), mid.normal()));
-                            p.centre = rotate_about(p.centre, pivot, per);
+                            let pivot = world[Self::extreme(world.iter().copied(), mid.normal())];
+                            p.centre = pivot + turn * (p.centre - pivot);
                             p = p.turned(per);
                             // Rolling past an edge mid-sub-step leaves a gap of order the
                             // sub-step squared; close it so the palm stays on the part.
                             let n = p.normal();
-                            p.centre += n * Self::lowest(world, n, p.centre);
+                            p.centre += n * Self::lowest(world.iter().copied(), n, p.centre);
                             s.palms[palm] = Some(p);
                             s
                         },
                         out,
-                        Some(1 - palm),
+                        (1 - palm, &world),
                     )?
                 }
                 MotionKind::Rotate => {
@@ -1015,25 +1034,41 @@ impl Kinematics {
                 let p = from.palms[*palm].expect("the part slips on a palm that touches it");
                 let (count, dt) = Self::sliding(*by_mm);
                 let per = p.tangent() * (by_mm / count as f64);
-                self.steps(
-                    from,
-                    count,
-                    dt,
-                    |s, _| {
-                        let mut s = *s;
-                        if *drag {
-                            // The part and the dragging palm move together along the palm.
+                if *drag {
+                    // The part and the dragging palm move together along the palm.
+                    self.steps(
+                        from,
+                        count,
+                        dt,
+                        |s, _| {
+                            let mut s = *s;
                             s.com += per;
                             if let Some(q) = &mut s.palms[1 - palm] {
                                 q.centre += per;
                             }
-                        } else if let Some(q) = &mut s.palms[*palm] {
-                            q.centre -= per;
-                        }
-                        s
-                    },
-                    out,
-                )?
+                            s
+                        },
+                        out,
+                    )?
+                } else {
+                    // The palm slides out from under the part, which stays put with the other
+                    // palm.
+                    let world: Vec<V> = self.all_placed(from).collect();
+                    self.steps_holding(
+                        from,
+                        count,
+                        dt,
+                        |s, _| {
+                            let mut s = *s;
+                            if let Some(q) = &mut s.palms[*palm] {
+                                q.centre -= per;
+                            }
+                            s
+                        },
+                        out,
+                        (1 - palm, &world),
+                    )?
+                }
             }
             Step::Turn { to, ccw, .. } => {
                 let by = turn(from.theta, rad(to), *ccw);
