@@ -327,15 +327,26 @@ fn segment_distance(a0: V, a1: V, b0: V, b1: V) -> f64 {
     if s1 * s2 < 0.0 && s3 * s4 < 0.0 {
         return 0.0;
     }
+    // The squared distance from `p` to segment `q0q1`. Where the nearest point is an end,
+    // `t` is what clamping the quotient would give, without dividing; and the square root of
+    // the least of the four is the least of their square roots.
     let point_seg = |p: V, q0: V, q1: V| {
         let d = q1 - q0;
-        let t = ((p - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-        (q0 + d * t - p).norm()
+        let (along, length2) = ((p - q0).dot(&d), d.norm_squared());
+        let t = if along <= 0.0 {
+            0.0
+        } else if along >= length2 {
+            1.0
+        } else {
+            along / length2
+        };
+        (q0 + d * t - p).norm_squared()
     };
     point_seg(a0, b0, b1)
         .min(point_seg(a1, b0, b1))
         .min(point_seg(b0, a0, a1))
         .min(point_seg(b1, a0, a1))
+        .sqrt()
 }
 
 impl Kinematics {
