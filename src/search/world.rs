@@ -44,6 +44,11 @@ pub const SUB_STEP_DEG: f64 = 0.25;
 pub const SUB_STEP_MM: f64 = 0.5;
 /// How close to a holding palm's surface a vertex counts as touching it, mm.
 const TOUCH_MM: f64 = 1e-3;
+/// More than the rounding error of a distance found in f64 between points of the scene, mm
+/// (its coordinates are at most a few hundred millimetres, so that error is near 10⁻¹³ mm):
+/// a distance found otherwise that exceeds the clearance by this much leaves
+/// [`segment_distance`] above the clearance too.
+const ROUNDING_MM: f64 = 1e-6;
 /// How far a released palm backs away along its normal before it counts as gone, mm.
 pub const RETREAT_MM: f64 = 20.0;
 /// Quasi-static speed limits of the trajectory: palm travel, mm/s, and palm turning, °/s.
@@ -479,12 +484,22 @@ impl Kinematics {
                 }
             }
         }
-        if let ([Some(a), Some(b)], [Some((_, ta)), Some((_, tb))]) = (&s.palms, axes) {
+        if let ([Some(a), Some(b)], [Some((na, ta)), Some((nb, tb))]) = (&s.palms, axes) {
             let (a0, a1) = self.ends(0, a.centre, ta);
             let (b0, b1) = self.ends(1, b.centre, tb);
-            let distance_mm = segment_distance(a0, a1, b0, b1);
-            if distance_mm < CLEARANCE_MM {
-                return Err(Violation::PalmsMeet { distance_mm });
+            // Mostly each palm lies wholly to one side of the other's surface line, farther
+            // than the clearance: then the segments are apart, and their distance need not be
+            // found.
+            let beyond = |p: V, n: V, q0: V, q1: V| {
+                let (h0, h1) = (n.dot(&(q0 - p)), n.dot(&(q1 - p)));
+                h0.min(h1).max(-h0.max(h1))
+            };
+            let apart = beyond(a0, na, b0, b1).max(beyond(b0, nb, a0, a1));
+            if apart < CLEARANCE_MM + ROUNDING_MM {
+                let distance_mm = segment_distance(a0, a1, b0, b1);
+                if distance_mm < CLEARANCE_MM {
+                    return Err(Violation::PalmsMeet { distance_mm });
+                }
             }
         }
         if s.lifted {
