@@ -611,22 +611,23 @@ impl Kinematics {
         Ok(s)
     }
 
-    /// [`Kinematics::steps`] for a change that moves neither the part, whose vertices are
-    /// placed at `world`, nor palm `still`, a holding palm: its contact checks pass or fail at
-    /// the first sub-step as at every other, so only the first makes them (a REGRIP turns one
-    /// palm under a part that stays put).
+    /// [`Kinematics::steps`] for a change that moves neither the part nor palm `still`, a
+    /// holding palm (a REGRIP turns one palm under a part that stays put). The part's vertices
+    /// are placed once, and `next` gets them with each state. The still palm's contact checks
+    /// pass or fail at the first sub-step as at every other, so only the first makes them.
     fn steps_holding(
         &self,
         from: &State,
         count: usize,
         dt_s: f64,
-        mut next: impl FnMut(&State, usize) -> State,
+        mut next: impl FnMut(&State, &[V]) -> State,
         out: &mut Record,
-        (still, world): (usize, &[V]),
+        still: usize,
     ) -> Result<State, Violation> {
+        let world: Vec<V> = self.all_placed(from).collect();
         let mut s = *from;
         for k in 0..count {
-            s = next(&s, k);
+            s = next(&s, &world);
             let passed = (k > 0).then_some(still);
             self.check_placed(&s, world.iter().copied(), passed)?;
             out.push(dt_s, &s);
@@ -1003,15 +1004,13 @@ impl Kinematics {
                     let by = turn(p.phi(), rad(&motion.to), motion.ccw);
                     let (count, dt) = Self::turning(by, 2.0 * self.half[palm]);
                     let per = by / count as f64;
-                    // The part stays still: its vertices are placed once, and each sub-step
-                    // turns the palm by the same rotation.
-                    let world: Vec<V> = self.all_placed(from).collect();
+                    // Each sub-step turns the palm by the same rotation.
                     let turn = Rotation2::new(per);
                     self.steps_holding(
                         from,
                         count,
                         dt,
-                        |s, _| {
+                        |s, world| {
                             let mut s = *s;
                             let mut p = s.palms[palm].expect("the palm stays");
                             // The pivot: the vertex the palm touches half-way through the sub-step.
@@ -1027,7 +1026,7 @@ impl Kinematics {
                             s
                         },
                         out,
-                        (1 - palm, &world),
+                        1 - palm,
                     )?
                 }
                 MotionKind::Rotate => {
@@ -1079,7 +1078,6 @@ impl Kinematics {
                 } else {
                     // The palm slides out from under the part, which stays put with the other
                     // palm.
-                    let world: Vec<V> = self.all_placed(from).collect();
                     self.steps_holding(
                         from,
                         count,
@@ -1092,7 +1090,7 @@ impl Kinematics {
                             s
                         },
                         out,
-                        (1 - palm, &world),
+                        1 - palm,
                     )?
                 }
             }
