@@ -321,6 +321,24 @@ fn rotate_about(p: V, pivot: V, by: f64) -> V {
     pivot + Rotation2::new(by) * (p - pivot)
 }
 
+/// The distance between two palms' surfaces, each its ends and its normal, when it is under
+/// [`CLEARANCE_MM`]: [`segment_distance`], found only when needed. Mostly each palm lies
+/// wholly to one side of the other's surface line, farther than the clearance plus
+/// [`ROUNDING_MM`]; then the segments are farther apart than that, and the distance
+/// `segment_distance` would find (to f64's rounding) is above the clearance.
+fn closer_than_clearance(((a0, a1), na): ((V, V), V), ((b0, b1), nb): ((V, V), V)) -> Option<f64> {
+    // How far segment `q0q1` lies beyond the line through `p` with normal `n` (0 or less
+    // when it reaches the line).
+    let beyond = |p: V, n: V, q0: V, q1: V| {
+        let (h0, h1) = (n.dot(&(q0 - p)), n.dot(&(q1 - p)));
+        h0.min(h1).max(-h0.max(h1))
+    };
+    if beyond(a0, na, b0, b1).max(beyond(b0, nb, a0, a1)) >= CLEARANCE_MM + ROUNDING_MM {
+        return None;
+    }
+    Some(segment_distance(a0, a1, b0, b1)).filter(|&d| d < CLEARANCE_MM)
+}
+
 /// The distance between segments `a0a1` and `b0b1`.
 fn segment_distance(a0: V, a1: V, b0: V, b1: V) -> f64 {
     let cross = |u: V, v: V| u.x * v.y - u.y * v.x;
@@ -485,21 +503,10 @@ impl Kinematics {
             }
         }
         if let ([Some(a), Some(b)], [Some((na, ta)), Some((nb, tb))]) = (&s.palms, axes) {
-            let (a0, a1) = self.ends(0, a.centre, ta);
-            let (b0, b1) = self.ends(1, b.centre, tb);
-            // Mostly each palm lies wholly to one side of the other's surface line, farther
-            // than the clearance: then the segments are apart, and their distance need not be
-            // found.
-            let beyond = |p: V, n: V, q0: V, q1: V| {
-                let (h0, h1) = (n.dot(&(q0 - p)), n.dot(&(q1 - p)));
-                h0.min(h1).max(-h0.max(h1))
-            };
-            let apart = beyond(a0, na, b0, b1).max(beyond(b0, nb, a0, a1));
-            if apart < CLEARANCE_MM + ROUNDING_MM {
-                let distance_mm = segment_distance(a0, a1, b0, b1);
-                if distance_mm < CLEARANCE_MM {
-                    return Err(Violation::PalmsMeet { distance_mm });
-                }
+            let a = (self.ends(0, a.centre, ta), na);
+            let b = (self.ends(1, b.centre, tb), nb);
+            if let Some(distance_mm) = closer_than_clearance(a, b) {
+                return Err(Violation::PalmsMeet { distance_mm });
             }
         }
         if s.lifted {
@@ -1186,6 +1193,81 @@ impl Record {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A few thousand pairs of 100 mm palms, at random poses within 300 mm and some very near
+    /// each other, from a fixed seed.
+    fn palm_pairs() -> Vec<[((V, V), V); 2]> {
+        let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut unit = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let palm = |centre: V, phi: f64| {
+            let (n, t) = (V::new(phi.cos(), phi.sin()), V::new(-phi.sin(), phi.cos()));
+            ((centre - t * 50.0, centre + t * 50.0), n)
+        };
+        (0..4000)
+            .map(|k| {
+                let a = palm(V::zeros(), unit() * std::f64::consts::TAU);
+                // Every other pair has palm 2's centre within a few millimetres of a point of
+                // palm 1, so that many pairs come closer than the clearance.
+                let ((a0, a1), _) = a;
+                let (along, dx, dy) = (unit(), unit() - 0.5, unit() - 0.5);
+                let centre = if k % 2 == 0 {
+                    V::new(dx, dy) * 300.0
+                } else {
+                    a0 + (a1 - a0) * along + V::new(dx, dy) * 6.0
+                };
+                [a, palm(centre, unit() * std::f64::consts::TAU)]
+            })
+            .collect()
+    }
+
+    /// `segment_distance` as first written: each point-to-segment distance with its own
+    /// division and square root.
+    fn segment_distance_as_written(a0: V, a1: V, b0: V, b1: V) -> f64 {
+        let cross = |u: V, v: V| u.x * v.y - u.y * v.x;
+        let (da, db) = (a1 - a0, b1 - b0);
+        let (s1, s2) = (cross(da, b0 - a0), cross(da, b1 - a0));
+        let (s3, s4) = (cross(db, a0 - b0), cross(db, a1 - b0));
+        if s1 * s2 < 0.0 && s3 * s4 < 0.0 {
+            return 0.0;
+        }
+        let point_seg = |p: V, q0: V, q1: V| {
+            let d = q1 - q0;
+            let t = ((p - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+            (q0 + d * t - p).norm()
+        };
+        point_seg(a0, b0, b1)
+            .min(point_seg(a1, b0, b1))
+            .min(point_seg(b0, a0, a1))
+            .min(point_seg(b1, a0, a1))
+    }
+
+    #[test]
+    fn the_palms_distance_is_the_one_first_written_and_found_whenever_under_the_clearance() {
+        let (mut close, mut crossing) = (0, 0);
+        let pairs = palm_pairs();
+        for &[a, b] in &pairs {
+            let ((a0, a1), (b0, b1)) = (a.0, b.0);
+            let d = segment_distance_as_written(a0, a1, b0, b1);
+            assert_eq!(segment_distance(a0, a1, b0, b1).to_bits(), d.to_bits());
+            assert_eq!(closer_than_clearance(a, b), (d < CLEARANCE_MM).then_some(d));
+            close += usize::from(d < CLEARANCE_MM);
+            crossing += usize::from(d == 0.0);
+        }
+        println!(
+            "{} pairs: {close} closer than the clearance, {crossing} crossing",
+            pairs.len()
+        );
+        // The pairs try both answers, and crossing palms too.
+        assert!(
+            close > 100 && crossing > 50,
+            "{close} close, {crossing} crossing"
+        );
+    }
 
     fn block() -> Kinematics {
         let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
