@@ -562,7 +562,9 @@ pub struct SearchStats {
     pub expanded: usize,
     /// Configurations reached (regions entered, or configurations off any region).
     pub reached: usize,
-    /// Motions certified.
+    /// Motions certified out of the configurations expanded. A configuration expanded again
+    /// (the contacts elsewhere on the palms) counts its motions again, though they are
+    /// certified once and kept.
     pub certified: usize,
     /// Slices of the stack.
     pub slices: usize,
