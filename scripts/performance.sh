@@ -10,7 +10,7 @@
 #     paper tasks and 50 generated ones);
 #   - batch throughput (`twopalm batch` over 1000 generated tasks, every core).
 #
-# Usage: scripts/performance.sh [ROUNDS]   (default 3; about 30 minutes on 2 cores)
+# Usage: scripts/performance.sh [ROUNDS]   (default 3; 7 minutes on 2 cores once built)
 #        QUICK=1 scripts/performance.sh    (one round, 10 and 100 generated tasks, the
 #                                           scaling example's graphs up to n = 6: a check
 #                                           that the script runs, not figures to quote)
