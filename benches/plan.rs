@@ -2,9 +2,10 @@
 //! kernel, statics and geometry alone ([`plan`], which accepts every step: no physics engine,
 //! unlike `twopalm plan`'s default `--simulate dynamic`), default options (weighted best-first
 //! search). Each plan decomposes its own slices: nothing is shared between iterations. It also
-//! plans each task once with plain fewest-primitives-first search (heuristic weight 0; it takes
-//! tens of seconds), to show what the heuristic buys, and once with the frictionless
-//! pre-planner ranking the search (`PlanOptions::frictionless_preplan`), which is also timed.
+//! plans each task once with plain fewest-primitives-first search (heuristic weight 0; on
+//! Figure 3 it runs out of its 4000 expansions), to show what the heuristic buys, and once
+//! with the frictionless pre-planner ranking the search (`PlanOptions::frictionless_preplan`),
+//! which is also timed.
 //! Targets (issue "The two-palm planner"): Figure 3 under 200 ms, Figure 4 under 500 ms.
 //!
 //! The numeric twin (`PlanOptions::kernel` = f64, ids `…/f64`) runs the same planner with
