@@ -12,6 +12,8 @@
 //! - [`Scene::label`] and [`Scene::classify`] combine them into a [`Label`];
 //! - [`edge_rest`] and [`gravity_release`] judge the part alone on palm 1: resting on an
 //!   edge of a tilted palm, and falling onto its goal edge;
+//! - [`frictionless_holds`] decides whether three contacts balance the weight by normal forces
+//!   alone (a frictionless cradle, which holds whatever the friction);
 //! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
 //!   label can change inside a vertex-pair rectangle.
 //!
@@ -47,6 +49,7 @@
 
 mod boundary;
 mod contact;
+mod cradle;
 mod dynamics;
 mod file;
 mod label;
@@ -56,6 +59,9 @@ mod statics;
 
 pub use boundary::{Boundary, BoundaryKind, ThetaBoundary};
 pub use contact::{flush_angle, vertex_phi_range, ContactKind};
+pub use cradle::{
+    frictionless_forces, frictionless_holds, rational_direction, FrictionlessContact,
+};
 pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
 pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};

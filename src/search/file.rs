@@ -294,6 +294,35 @@ pub struct PlanFile {
     pub trajectory: Vec<SampleJson>,
 }
 
+impl TaskJson {
+    /// The echo of `task` that a plan file carries: its numbers exactly, as text.
+    pub fn of(task: &Task) -> TaskJson {
+        let part = &task.part;
+        TaskJson {
+            name: task.name.clone(),
+            vertices_mm: part
+                .input_vertices()
+                .iter()
+                .map(|v| [text(&v[0]), text(&v[1])])
+                .collect(),
+            center_of_mass_mm: part.input_center_of_mass().each_ref().map(text),
+            friction: task.friction.each_ref().map(text),
+            palm_length_mm: task.palm_length_mm.each_ref().map(text),
+            start_edge: task.start_edge,
+            goal_edge: task.goal_edge,
+            margins: (task.margins != Margins::default()).then(|| MarginsJson {
+                tilt_deg: text(&task.margins.tilt_deg),
+                boundary_deg: text(&task.margins.boundary_deg),
+                friction_factor: text(&task.margins.friction_factor),
+            }),
+            table: task.table.as_ref().map(|t| TableJson {
+                mu: text(&t.mu),
+                x_mm: text(&t.x_mm),
+            }),
+        }
+    }
+}
+
 /// A frame for drawing: the poses, and the palm contacts' vertices.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -423,31 +452,9 @@ impl PlanFile {
                 s
             })
             .collect();
-        let part = &task.part;
         Ok(PlanFile {
             format: PLAN_FORMAT.to_string(),
-            task: TaskJson {
-                name: task.name.clone(),
-                vertices_mm: part
-                    .input_vertices()
-                    .iter()
-                    .map(|v| [text(&v[0]), text(&v[1])])
-                    .collect(),
-                center_of_mass_mm: part.input_center_of_mass().each_ref().map(text),
-                friction: task.friction.each_ref().map(text),
-                palm_length_mm: task.palm_length_mm.each_ref().map(text),
-                start_edge: task.start_edge,
-                goal_edge: task.goal_edge,
-                margins: (task.margins != Margins::default()).then(|| MarginsJson {
-                    tilt_deg: text(&task.margins.tilt_deg),
-                    boundary_deg: text(&task.margins.boundary_deg),
-                    friction_factor: text(&task.margins.friction_factor),
-                }),
-                table: task.table.as_ref().map(|t| TableJson {
-                    mu: text(&t.mu),
-                    x_mm: text(&t.x_mm),
-                }),
-            },
+            task: TaskJson::of(task),
             catch_gap_mm: plan.catch_gap_mm,
             kernel: plan.kernel,
             steps,
