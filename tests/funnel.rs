@@ -1,0 +1,174 @@
+//! Funnel plans (`sim::funnel`): a corner of the two palms tumbles the part, and a
+//! frictionless cradle pivots palm 1 onto the goal edge. The engine judges them; these tests
+//! assert what it says about both paper tasks, and the errors.
+
+use std::path::Path;
+
+use twopalm::mechanics::{frictionless_holds, rational_direction};
+use twopalm::sim::funnel::{funnel_plan, FunnelError, FunnelOptions, Side};
+use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel};
+use twopalm::task::Task;
+
+fn task(name: &str) -> Task {
+    Task::load(Path::new(&format!("fixtures/{name}.json"))).expect("the fixture loads")
+}
+
+/// The Figure 3 corner: the wall at palm 1's left end, square to it.
+fn figure3_options() -> FunnelOptions {
+    FunnelOptions {
+        side: Side::Left,
+        corner_deg: 90.0,
+        ..FunnelOptions::default()
+    }
+}
+
+/// Runs the plan nominally and in the first `trials` worlds of seed 1; the nominal tracking
+/// error and the successes.
+fn judged(funnel: &twopalm::sim::funnel::Funnel, trials: usize) -> ((f64, f64), usize) {
+    let options = ExecuteOptions::default();
+    let nominal = execute(&funnel.plan, &Perturbation::default(), &options).expect("it runs");
+    assert!(nominal.succeeded(), "nominal world: {:?}", nominal.failure);
+    let study = monte_carlo(
+        &funnel.plan,
+        &PerturbationModel::default(),
+        trials,
+        1,
+        &options,
+        &|| {},
+    )
+    .expect("it runs");
+    (nominal.max_error, study.successes)
+}
+
+#[test]
+fn figure4_tumbles_onto_edge_1_and_a_cradle_on_edge_0_turns_palm_1_onto_edge_2() {
+    let t = task("figure4");
+    let funnel = funnel_plan(&t, &FunnelOptions::default()).expect("a funnel plan");
+    assert_eq!(funnel.tumbled_onto, 1);
+    let c = funnel.cradle.as_ref().expect("edge 1 is not the goal");
+    assert_eq!((c.palm2_edge, c.pivot), (0, 2));
+    assert!(
+        c.margin > 0.3,
+        "the cradle's smallest normal force: {}",
+        c.margin
+    );
+    let kinds: Vec<&str> = funnel.plan.steps.iter().map(|s| s.kind.as_str()).collect();
+    assert_eq!(
+        kinds,
+        [
+            "TUMBLE",
+            "TUMBLE",
+            "RELEASE",
+            "MOVE",
+            "APPROACH",
+            "TURN",
+            "REGRIP",
+            "TURN",
+            "RELEASE",
+            "TILT BACK"
+        ]
+    );
+    // Measured: 100 of 100 at seeds 1 and 2 (examples/funnel); the first 20 here.
+    let ((mm, deg), successes) = judged(&funnel, 20);
+    assert!(mm < 1.0 && deg < 1.0, "tracking {mm} mm, {deg}°");
+    assert!(successes >= 19, "{successes} of 20");
+}
+
+#[test]
+fn figure3_tumbles_straight_onto_its_goal_edge() {
+    let t = task("figure3");
+    let funnel = funnel_plan(&t, &figure3_options()).expect("a funnel plan");
+    assert_eq!(funnel.tumbled_onto, 3);
+    assert!(funnel.cradle.is_none());
+    let ((mm, deg), successes) = judged(&funnel, 20);
+    assert!(mm < 1.0 && deg < 1.0, "tracking {mm} mm, {deg}°");
+    assert!(successes >= 19, "{successes} of 20");
+}
+
+#[test]
+fn a_tumble_onto_an_edge_away_from_the_goal_is_an_error() {
+    // The Figure 3 block tipped the other way stands on edge 1, opposite its goal edge 3.
+    let t = task("figure3");
+    let o = FunnelOptions {
+        side: Side::Right,
+        ..figure3_options()
+    };
+    match funnel_plan(&t, &o) {
+        Err(FunnelError::NotNextToGoal { edge: 1, goal: 3 }) => {}
+        other => panic!("expected NotNextToGoal, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_options_name_the_field() {
+    let t = task("figure4");
+    let cases: [(&str, FunnelOptions); 5] = [
+        (
+            "corner_deg",
+            FunnelOptions {
+                corner_deg: 0.0,
+                ..Default::default()
+            },
+        ),
+        (
+            "corner_deg",
+            FunnelOptions {
+                corner_deg: f64::NAN,
+                ..Default::default()
+            },
+        ),
+        (
+            "turn_deg",
+            FunnelOptions {
+                turn_deg: 200.0,
+                ..Default::default()
+            },
+        ),
+        (
+            "from_crease_mm",
+            FunnelOptions {
+                from_crease_mm: -1.0,
+                ..Default::default()
+            },
+        ),
+        (
+            "wall_gap_mm",
+            FunnelOptions {
+                wall_gap_mm: 1e3,
+                ..Default::default()
+            },
+        ),
+    ];
+    for (field, o) in cases {
+        match funnel_plan(&t, &o) {
+            Err(FunnelError::BadOption { field: f, reason }) => {
+                assert_eq!(f, field, "{reason}")
+            }
+            other => panic!("{field}: expected BadOption, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_exact_cradle_test_tells_a_cradle_from_a_ledge() {
+    // The Figure 4 cradle: palm 2 flush on edge 0, palm 1 on vertex 2 with the normal of
+    // edge 1 (the pivot's start); gravity at −71° in the part holds it, gravity at +109°
+    // (the other way) does not.
+    let t = task("figure4");
+    let v = t.part.vertices();
+    let inward = |e: usize| {
+        let (a, b) = (&v[e], &v[(e + 1) % v.len()]);
+        [&a[1] - &b[1], &b[0] - &a[0]]
+    };
+    let three = [
+        (v[0].clone(), inward(0)),
+        (v[1].clone(), inward(0)),
+        (v[2].clone(), inward(1)),
+    ];
+    assert!(frictionless_holds(&three, &rational_direction(-71.0), true));
+    assert!(!frictionless_holds(
+        &three,
+        &rational_direction(109.0),
+        false
+    ));
+}
