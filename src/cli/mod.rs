@@ -9,6 +9,7 @@ mod compare;
 mod decompose;
 mod events;
 mod figures;
+mod funnel;
 mod plan;
 mod verify;
 mod zebra;
@@ -24,6 +25,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use twopalm::algebra::KernelChoice;
 use twopalm::compare::CompareOptions;
 use twopalm::search::{PlanFile, PlanOptions};
+use twopalm::sim::funnel::{FunnelOptions, Side};
 use twopalm::sim::{ExecuteOptions, PerturbationModel};
 use twopalm::task::TaskError;
 use twopalm::task::MAX_ANGLE_DEG;
@@ -231,6 +233,43 @@ enum Command {
         /// exact checker accepts it; the plan file records "kernel": "f64".
         #[arg(long, value_enum, default_value = "exact")]
         kernel: KernelArg,
+    },
+    /// Build a funnel plan: palm 1 as a floor and palm 2 as a wall form a fixed corner that
+    /// turns about its crease and back, tumbling the part onto another edge; when that edge is
+    /// next to the goal edge, palm 2 comes in flush on a third edge and, with gravity balanced
+    /// by normal forces alone (a frictionless cradle, confirmed exactly), palm 1 turns about
+    /// their shared vertex onto the goal edge, and palm 1 tilts back to horizontal. The
+    /// tumble is dynamic: the engine's nominal run says where it leaves the part, and its
+    /// poses are the plan's expected ones. Writes a plan file for `twopalm verify`, which
+    /// checks it by building it again.
+    ///
+    /// The defaults are the corner that tumbles the Figure 4 block from edge 0 to edge 1;
+    /// for Figure 3: --side left --corner-deg 90.
+    Funnel {
+        /// The task file.
+        task: PathBuf,
+        /// Where palm 2's wall stands: at palm 1's right end (the corner turns clockwise) or
+        /// its left end (counter-clockwise).
+        #[arg(long, value_enum, default_value = "right")]
+        side: SideArg,
+        /// The corner's inside angle between palm 1 and palm 2, degrees.
+        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().corner_deg)]
+        corner_deg: f64,
+        /// How far the corner turns before it turns back, degrees (0 to 180).
+        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().turn_deg)]
+        turn_deg: f64,
+        /// How far the start edge's end nearer the wall lies from the crease, mm.
+        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().from_crease_mm)]
+        from_crease_mm: f64,
+        /// How far palm 1 runs on past the crease, under the wall's foot, mm.
+        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().palm1_past_crease_mm)]
+        past_crease_mm: f64,
+        /// How far up the wall from the crease palm 2's end lies, mm.
+        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().wall_gap_mm)]
+        wall_gap_mm: f64,
+        /// Where to write the plan [default: NAME.funnel.plan.json].
+        #[arg(short, long)]
+        out: Option<PathBuf>,
     },
     /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
     /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
@@ -544,12 +583,16 @@ pub(crate) struct PlanInput {
 
 impl PlanInput {
     /// The plan file, validated, and re-checked unless `--unchecked`.
+    /// A funnel plan (`twopalm funnel`) is checked by building it again.
     pub(crate) fn load(&self) -> Result<PlanFile, TaskError> {
-        if self.unchecked {
-            PlanFile::load(&self.plan)
-        } else {
-            PlanFile::load_checked(&self.plan)
+        let file = PlanFile::load(&self.plan)?;
+        if !self.unchecked {
+            match file.funnel {
+                Some(_) => drop(twopalm::sim::funnel::check_file(&file)?),
+                None => drop(file.check()?),
+            }
         }
+        Ok(file)
     }
 }
 
@@ -635,6 +678,15 @@ impl From<KernelArg> for KernelChoice {
             KernelArg::F64 => KernelChoice::F64,
         }
     }
+}
+
+/// Where a funnel's wall stands, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum SideArg {
+    /// At palm 1's right end.
+    Right,
+    /// At palm 1's left end.
+    Left,
 }
 
 /// Reports an answer of "no" (no plan, or a plan that fails in the engine): the work was done
@@ -735,6 +787,30 @@ pub(crate) fn main() -> ExitCode {
         })
         .map_err(Into::into),
         Command::Figures { out } => figures::run(&out).map_err(Into::into),
+        Command::Funnel {
+            task,
+            side,
+            corner_deg,
+            turn_deg,
+            from_crease_mm,
+            past_crease_mm,
+            wall_gap_mm,
+            out,
+        } => funnel::run(
+            &task,
+            &FunnelOptions {
+                side: match side {
+                    SideArg::Right => Side::Right,
+                    SideArg::Left => Side::Left,
+                },
+                corner_deg,
+                turn_deg,
+                from_crease_mm,
+                palm1_past_crease_mm: past_crease_mm,
+                wall_gap_mm,
+            },
+            out.as_deref(),
+        ),
         Command::Verify {
             input,
             trials,

@@ -134,6 +134,9 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     );
     text.push_str(if req.input.unchecked {
         "  not re-checked against its task (--unchecked)\n"
+    } else if plan.funnel.is_some() {
+        "  re-checked: a funnel plan, built again from its task and corner (the tumble run \
+         again in the nominal world, the cradle confirmed exactly) and compared\n"
     } else {
         "  re-checked: every step holds for its task, certified again from the file's exact data\n"
     });

@@ -292,6 +292,33 @@ pub struct PlanFile {
     /// The dense trajectory.
     #[serde(deserialize_with = "crate::task::objects")]
     pub trajectory: Vec<SampleJson>,
+    /// Present when the plan is a funnel plan (`sim::funnel`): the corner that made it. Its
+    /// steps carry no certificates; `sim::funnel::check_file` rebuilds it from the task and
+    /// these options and compares, and [`PlanFile::check`] refuses it.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::task::optional_object"
+    )]
+    pub funnel: Option<FunnelJson>,
+}
+
+/// The corner of a funnel plan, as the plan file records it (`sim::funnel::FunnelOptions`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FunnelJson {
+    /// `right` or `left`: where palm 2's wall stands.
+    pub side: String,
+    /// The corner's inside angle, degrees.
+    pub corner_deg: f64,
+    /// How far it turns before turning back, degrees.
+    pub turn_deg: f64,
+    /// The start edge's nearer end from the crease, mm.
+    pub from_crease_mm: f64,
+    /// How far palm 1 runs on past the crease, mm.
+    pub palm1_past_crease_mm: f64,
+    /// How far up the wall palm 2's end lies, mm.
+    pub wall_gap_mm: f64,
 }
 
 impl TaskJson {
@@ -460,6 +487,7 @@ impl PlanFile {
             steps,
             frames,
             trajectory,
+            funnel: None,
         })
     }
 
@@ -560,6 +588,14 @@ impl PlanFile {
     /// file's rounding). So an edited certificate, configuration or trajectory, or a plan
     /// file for another task, is refused with the field at fault.
     pub fn check(&self) -> Result<(Task, Plan), TaskError> {
+        if self.funnel.is_some() {
+            return Err(invalid(
+                "funnel".into(),
+                "marks a funnel plan, whose steps carry no certificates; \
+                 sim::funnel::check_file checks it"
+                    .into(),
+            ));
+        }
         let task = self.task()?;
         let plan = self.exact_plan(&task)?;
         super::plan::check_plan(&task, &plan).map_err(|e| {

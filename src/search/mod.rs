@@ -23,9 +23,9 @@ mod world;
 
 pub use events::{resting_orientation, theta_events, EventKind, SliceStack, ThetaEvent};
 pub use file::{
-    trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, MarginsJson, PartJson,
-    PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TableJson, TaskJson, MAX_EXACT_BITS,
-    PLAN_FORMAT,
+    trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, FunnelJson, MarginsJson,
+    PartJson, PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TableJson, TaskJson,
+    MAX_EXACT_BITS, PLAN_FORMAT,
 };
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
 pub use motion::{

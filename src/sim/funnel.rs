@@ -28,8 +28,11 @@ use num_rational::BigRational;
 use num_traits::ToPrimitive;
 
 use super::{execute, ExecuteError, ExecuteOptions, Failure, Perturbation};
-use crate::search::{PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT};
+use crate::search::{
+    FunnelJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+};
 use crate::task::Task;
+use crate::task::TaskError;
 
 /// Samples are this far apart, s.
 const DT_S: f64 = 0.04;
@@ -47,6 +50,9 @@ const APPROACH_FROM_MM: f64 = 40.0;
 const SHARED_VERTEX_GAP_MM: f64 = 3.0;
 /// How far palm 1 must reach beyond the goal edge's far vertex after the pivot, mm.
 const REACH_MARGIN_MM: f64 = 2.0;
+/// The smallest normal force, in part weights, the search accepts for a cradle: a grasp
+/// that barely balances is no funnel (and rounding could decide it).
+const MIN_CRADLE_MARGIN: f64 = 0.05;
 /// The release tilt keeps friction this many times what holds the part on tilted palm 1.
 const RELEASE_FRICTION_FACTOR: f64 = 2.0;
 
@@ -89,6 +95,106 @@ impl Default for FunnelOptions {
             wall_gap_mm: 6.0,
         }
     }
+}
+
+impl From<&FunnelOptions> for FunnelJson {
+    fn from(o: &FunnelOptions) -> FunnelJson {
+        FunnelJson {
+            side: match o.side {
+                Side::Right => "right",
+                Side::Left => "left",
+            }
+            .into(),
+            corner_deg: o.corner_deg,
+            turn_deg: o.turn_deg,
+            from_crease_mm: o.from_crease_mm,
+            palm1_past_crease_mm: o.palm1_past_crease_mm,
+            wall_gap_mm: o.wall_gap_mm,
+        }
+    }
+}
+
+impl TryFrom<&FunnelJson> for FunnelOptions {
+    type Error = TaskError;
+    fn try_from(j: &FunnelJson) -> Result<FunnelOptions, TaskError> {
+        let side = match j.side.as_str() {
+            "right" => Side::Right,
+            "left" => Side::Left,
+            other => {
+                return Err(TaskError::Invalid {
+                    field: "funnel.side".into(),
+                    reason: format!("{other:?} is not \"right\" or \"left\""),
+                })
+            }
+        };
+        Ok(FunnelOptions {
+            side,
+            corner_deg: j.corner_deg,
+            turn_deg: j.turn_deg,
+            from_crease_mm: j.from_crease_mm,
+            palm1_past_crease_mm: j.palm1_past_crease_mm,
+            wall_gap_mm: j.wall_gap_mm,
+        })
+    }
+}
+
+/// Checks a funnel plan file before it is executed, as [`PlanFile::check`] checks a planned
+/// one: it rebuilds the plan from the task the file echoes and the corner it records (the
+/// nominal tumble run again, the cradle confirmed exactly again) and requires the file's
+/// steps and trajectory to be those (poses within 10⁻⁶ mm and degrees). Errors name the
+/// field at fault.
+pub fn check_file(file: &PlanFile) -> Result<Funnel, TaskError> {
+    let invalid = |field: String, reason: String| TaskError::Invalid { field, reason };
+    let o: FunnelOptions = file
+        .funnel
+        .as_ref()
+        .ok_or_else(|| invalid("funnel".into(), "is missing: not a funnel plan".into()))?
+        .try_into()?;
+    let task = file.task()?;
+    let again = funnel_plan(&task, &o)
+        .map_err(|e| invalid("funnel".into(), format!("gives no funnel plan: {e}")))?;
+    let (a, b) = (&file.steps, &again.plan.steps);
+    if a.len() != b.len() {
+        return Err(invalid(
+            "steps".into(),
+            format!("has {} steps; the funnel has {}", a.len(), b.len()),
+        ));
+    }
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        if x.kind != y.kind || x.trajectory_end != y.trajectory_end {
+            return Err(invalid(
+                format!("steps[{k}]"),
+                "is not the funnel's step".into(),
+            ));
+        }
+    }
+    let (a, b) = (&file.trajectory, &again.plan.trajectory);
+    if a.len() != b.len() {
+        return Err(invalid(
+            "trajectory".into(),
+            format!("has {} samples; the funnel has {}", a.len(), b.len()),
+        ));
+    }
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-6;
+    let pose = |p: &Option<PoseJson>, q: &Option<PoseJson>| match (p, q) {
+        (Some(p), Some(q)) => {
+            close(p.x_mm, q.x_mm) && close(p.y_mm, q.y_mm) && close(p.phi_deg, q.phi_deg)
+        }
+        (None, None) => true,
+        _ => false,
+    };
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        let part = close(x.part.x_mm, y.part.x_mm)
+            && close(x.part.y_mm, y.part.y_mm)
+            && close(x.part.theta_deg, y.part.theta_deg);
+        if !(close(x.t_s, y.t_s) && pose(&x.palm1, &y.palm1) && pose(&x.palm2, &y.palm2) && part) {
+            return Err(invalid(
+                format!("trajectory[{i}]"),
+                "is not the funnel's sample".into(),
+            ));
+        }
+    }
+    Ok(again)
 }
 
 /// The cradle that pivots palm 1 onto the goal edge.
@@ -222,6 +328,12 @@ pub fn cradle_margin(contacts: &[(V2, f64); 3], gravity_deg: f64) -> Option<f64>
         Vector3::new(n[0], n[1], p[0] * n[1] - p[1] * n[0])
     };
     let a = Matrix3::from_columns(&[col(&contacts[0]), col(&contacts[1]), col(&contacts[2])]);
+    // Parallel normals, or normals through one point, leave the forces undetermined; in f64
+    // that shows as a determinant lost in rounding, not as exactly zero.
+    let scale: f64 = a.column_iter().map(|c| c.norm()).product();
+    if a.determinant().abs() <= 1e-9 * scale {
+        return None;
+    }
     let g = unit(gravity_deg);
     let lambda = a.lu().solve(&Vector3::new(-g[0], -g[1], 0.0))?;
     Some(lambda.min())
@@ -333,7 +445,7 @@ impl Builder {
     fn last(&self) -> &SampleJson {
         self.samples.last().expect("a funnel starts with a sample")
     }
-    fn file(&self, task: &Task) -> PlanFile {
+    fn file(&self, task: &Task, o: &FunnelOptions) -> PlanFile {
         PlanFile {
             format: PLAN_FORMAT.to_string(),
             task: TaskJson::of(task),
@@ -342,6 +454,7 @@ impl Builder {
             steps: self.steps.clone(),
             frames: vec![],
             trajectory: self.samples.clone(),
+            funnel: Some(o.into()),
         }
     }
 }
@@ -457,7 +570,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
     };
     tumble(task, &part, o, &mut b);
     // Where the nominal tumble leaves the part: run it with palm 2 gone at the end.
-    let mut probe = b.file(task);
+    let mut probe = b.file(task, o);
     let mut gone = b.last().clone();
     gone.t_s += DT_S;
     gone.palm2 = None;
@@ -498,7 +611,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
         Some(cradle(task, &part, edge, com, theta, &mut b)?)
     };
     Ok(Funnel {
-        plan: b.file(task),
+        plan: b.file(task, o),
         tumbled_onto: edge,
         cradle,
     })
@@ -548,7 +661,7 @@ fn cradle(
             // The TURN into the cradle: gravity from the resting edge's normal to g inside
             // the wedge of the two flush palms.
             let into = best_margin(&[part.flush(edge)[0], part.flush(edge)[1], c0, c1], g);
-            if margin > 0.0
+            if margin >= MIN_CRADLE_MARGIN
                 && into.is_some_and(|m| m >= 0.0)
                 && best.as_ref().is_none_or(|c| margin > c.margin)
             {
