@@ -68,7 +68,8 @@ fn figure4_tumbles_onto_edge_1_and_a_cradle_on_edge_0_turns_palm_1_onto_edge_2()
             "TILT BACK"
         ]
     );
-    // Measured: 100 of 100 at seeds 1 and 2 (examples/funnel); the first 20 here.
+    // Measured: 100 of 100 at seeds 1 and 2 (`twopalm verify`, docs/ROBUSTNESS.md); the
+    // first 20 here.
     let ((mm, deg), successes) = judged(&funnel, 20);
     assert!(mm < 1.0 && deg < 1.0, "tracking {mm} mm, {deg}°");
     assert!(successes >= 19, "{successes} of 20");
@@ -102,7 +103,7 @@ fn a_tumble_onto_an_edge_away_from_the_goal_is_an_error() {
 #[test]
 fn bad_options_name_the_field() {
     let t = task("figure4");
-    let cases: [(&str, FunnelOptions); 5] = [
+    let cases: [(&str, FunnelOptions); 6] = [
         (
             "corner_deg",
             FunnelOptions {
@@ -128,6 +129,15 @@ fn bad_options_name_the_field() {
             "from_crease_mm",
             FunnelOptions {
                 from_crease_mm: -1.0,
+                ..Default::default()
+            },
+        ),
+        (
+            // The 60° wall leans over the block: 8 mm from the crease, vertex 2 would start
+            // inside palm 2.
+            "from_crease_mm",
+            FunnelOptions {
+                from_crease_mm: 8.0,
                 ..Default::default()
             },
         ),

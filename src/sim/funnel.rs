@@ -29,7 +29,8 @@ use num_traits::ToPrimitive;
 
 use super::{execute, ExecuteError, ExecuteOptions, Failure, Perturbation};
 use crate::search::{
-    FunnelJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+    FrameJson, FunnelJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson,
+    PLAN_FORMAT,
 };
 use crate::task::Task;
 use crate::task::TaskError;
@@ -50,6 +51,8 @@ const APPROACH_FROM_MM: f64 = 40.0;
 const SHARED_VERTEX_GAP_MM: f64 = 3.0;
 /// How far palm 1 must reach beyond the goal edge's far vertex after the pivot, mm.
 const REACH_MARGIN_MM: f64 = 2.0;
+/// How far inside palm 2's wall every vertex of the part must start, mm.
+const WALL_CLEARANCE_MM: f64 = 1.0;
 /// The smallest normal force, in part weights, the search accepts for a cradle: a grasp
 /// that barely balances is no funnel (and rounding could decide it).
 const MIN_CRADLE_MARGIN: f64 = 0.05;
@@ -90,7 +93,7 @@ impl Default for FunnelOptions {
             side: Side::Right,
             corner_deg: 60.0,
             turn_deg: 120.0,
-            from_crease_mm: 8.0,
+            from_crease_mm: 20.0,
             palm1_past_crease_mm: 15.0,
             wall_gap_mm: 6.0,
         }
@@ -452,7 +455,19 @@ impl Builder {
             catch_gap_mm: 0.0,
             kernel: Default::default(),
             steps: self.steps.clone(),
-            frames: vec![],
+            // One frame before the first step and one after each, as a planned file has.
+            frames: std::iter::once((None, 0))
+                .chain(
+                    self.steps
+                        .iter()
+                        .enumerate()
+                        .map(|(k, s)| (Some(k), s.trajectory_end)),
+                )
+                .map(|(after_step, i)| FrameJson {
+                    after_step,
+                    sample: self.samples[i].clone(),
+                })
+                .collect(),
             trajectory: self.samples.clone(),
             funnel: Some(o.into()),
         }
@@ -466,7 +481,7 @@ fn count(amount: f64, per_sample: f64) -> usize {
 
 /// The corner's tumble: the part on its start edge on horizontal palm 1, the wall at one
 /// end; the corner turns by `turn_deg` about its crease and back; palm 2 backs away.
-fn tumble(task: &Task, part: &Part, o: &FunnelOptions, b: &mut Builder) {
+fn tumble(task: &Task, part: &Part, o: &FunnelOptions, b: &mut Builder) -> Result<(), FunnelError> {
     let s = match o.side {
         Side::Right => 1.0,
         Side::Left => -1.0,
@@ -486,6 +501,21 @@ fn tumble(task: &Task, part: &Part, o: &FunnelOptions, b: &mut Builder) {
     };
     let palm2 = scale(unit(wall_deg), o.wall_gap_mm + half(1));
     let phi2 = wall_deg + s * 90.0;
+    // The wall must start clear of the part: every vertex on its inner side.
+    let n2 = unit(phi2);
+    for (k, &v) in part.v.iter().enumerate() {
+        let depth = dot(add(com0, turned(v, theta0)), n2);
+        if depth < WALL_CLEARANCE_MM {
+            return Err(FunnelError::BadOption {
+                field: "from_crease_mm",
+                reason: format!(
+                    "{} leaves vertex {k} {:.1} mm from palm 2's wall at the start (at least \
+                     {WALL_CLEARANCE_MM} mm): start the part farther from the crease",
+                    o.from_crease_mm, depth
+                ),
+            });
+        }
+    }
     let at = |alpha: f64, away: f64, present: bool| {
         let p1 = turned(palm1, alpha);
         let p2 = sub(turned(palm2, alpha), scale(unit(phi2 + alpha), away));
@@ -536,6 +566,7 @@ fn tumble(task: &Task, part: &Part, o: &FunnelOptions, b: &mut Builder) {
         b.push(p1, p2, c);
     }
     b.end_step("RELEASE", "palm 2 backs away from the corner".into(), false);
+    Ok(())
 }
 
 /// Builds the funnel plan for `task`: the tumble, and the cradle when the tumble's edge is
@@ -568,7 +599,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
         samples: vec![],
         steps: vec![],
     };
-    tumble(task, &part, o, &mut b);
+    tumble(task, &part, o, &mut b)?;
     // Where the nominal tumble leaves the part: run it with palm 2 gone at the end.
     let mut probe = b.file(task, o);
     let mut gone = b.last().clone();
