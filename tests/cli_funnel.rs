@@ -15,7 +15,7 @@ fn figure4(dir: &std::path::Path) -> String {
     let plan = dir.join("figure4.funnel.plan.json").display().to_string();
     let out = twopalm(&["funnel", "fixtures/figure4.json", "-o", &plan]);
     assert!(
-        out.contains("the corner tumbles the part from edge 0 onto edge 1"),
+        out.contains("tumbles the part from edge 0 onto edge 1"),
         "{out}"
     );
     assert!(out.contains("palm 2 flush on edge 0"), "{out}");
@@ -90,6 +90,18 @@ fn bad_funnel_options_are_refused() {
 fn a_corner_that_leaves_no_cradle_says_so() {
     // The Figure 3 block in Figure 4's corner: no frictionless cradle turns palm 1 onto its
     // goal edge from where the tumble leaves it.
-    let err = twopalm_fails(&["funnel", "fixtures/figure3.json", "-o", "/dev/null"], 1);
+    let err = twopalm_fails(
+        &[
+            "funnel",
+            "fixtures/figure3.json",
+            "--side",
+            "right",
+            "--corner-deg",
+            "60",
+            "-o",
+            "/dev/null",
+        ],
+        1,
+    );
     assert!(err.contains("no frictionless cradle"), "{err}");
 }

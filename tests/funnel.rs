@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use twopalm::mechanics::{frictionless_holds, rational_direction};
-use twopalm::sim::funnel::{funnel_plan, FunnelError, FunnelOptions, Side};
+use twopalm::sim::funnel::{funnel_plan, search_funnel, FunnelError, FunnelOptions, Side};
 use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel};
 use twopalm::task::Task;
 
@@ -181,4 +181,25 @@ fn the_exact_cradle_test_tells_a_cradle_from_a_ledge() {
         &rational_direction(109.0),
         false
     ));
+}
+
+#[test]
+fn trying_corners_finds_both_paper_funnels() {
+    for (name, side, corner_deg) in [
+        ("figure4", Side::Right, 60.0),
+        ("figure3", Side::Left, 90.0),
+    ] {
+        let mut tried = 0;
+        let (funnel, k) = search_funnel(&task(name), &FunnelOptions::default(), 10, &mut |_, _| {
+            tried += 1
+        })
+        .expect("a funnel");
+        let o: FunnelOptions = funnel.plan.funnel.as_ref().unwrap().try_into().unwrap();
+        assert_eq!(
+            (o.side, o.corner_deg, o.turn_deg),
+            (side, corner_deg, 120.0),
+            "{name}"
+        );
+        assert_eq!(k, 10, "{name}: {k} of 10 after {tried} corners");
+    }
 }

@@ -1,25 +1,79 @@
-//! `twopalm funnel`: build a funnel plan (`sim::funnel`) and write its plan file.
+//! `twopalm funnel`: build a funnel plan (`sim::funnel`), with a given corner or by trying
+//! corners, and write its plan file.
 
 use std::path::{Path, PathBuf};
 
-use twopalm::sim::funnel::{funnel_plan, FunnelOptions};
+use twopalm::sim::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side};
 use twopalm::task::Task;
+
+/// Which corner.
+pub(crate) enum How {
+    /// This one.
+    Corner(FunnelOptions),
+    /// Try corners with these distances, each judged by this many perturbed runs.
+    Search {
+        /// The distances (the side, corner and turn are tried).
+        base: FunnelOptions,
+        /// Perturbed runs per corner.
+        trials: usize,
+    },
+}
+
+fn describe(o: &FunnelOptions) -> String {
+    let side = match o.side {
+        Side::Right => "right",
+        Side::Left => "left",
+    };
+    format!(
+        "the {side} corner of {}°, turned {}°",
+        o.corner_deg, o.turn_deg
+    )
+}
 
 pub(crate) fn run(
     task_path: &Path,
-    options: &FunnelOptions,
+    how: &How,
     out: Option<&Path>,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let task = Task::load(task_path)?;
-    eprintln!(
-        "building a funnel plan for {}: the nominal tumble runs in the engine …",
-        task.name
-    );
-    let funnel = funnel_plan(&task, options)?;
+    let (funnel, judged): (Funnel, Option<(usize, usize)>) = match how {
+        How::Corner(o) => {
+            eprintln!(
+                "building a funnel plan for {} with {}: the nominal tumble runs in the engine …",
+                task.name,
+                describe(o)
+            );
+            (funnel_plan(&task, o)?, None)
+        }
+        How::Search { base, trials } => {
+            eprintln!(
+                "trying corners for {}, each judged by {trials} perturbed runs …",
+                task.name
+            );
+            let mut report = |o: &FunnelOptions, k: Option<usize>| match k {
+                None => eprintln!("  {}: no plan that works in the nominal world", describe(o)),
+                Some(k) => eprintln!("  {}: {k} of {trials} perturbed runs succeed", describe(o)),
+            };
+            let (f, k) = search_funnel(&task, base, *trials, &mut report)?;
+            (f, Some((k, *trials)))
+        }
+    };
+    let o: FunnelOptions = funnel
+        .plan
+        .funnel
+        .as_ref()
+        .ok_or("a funnel plan records its corner")?
+        .try_into()?;
     let mut text = format!(
-        "the corner tumbles the part from edge {} onto edge {}\n",
-        task.start_edge, funnel.tumbled_onto
+        "{} tumbles the part from edge {} onto edge {}",
+        describe(&o),
+        task.start_edge,
+        funnel.tumbled_onto
     );
+    if let Some((k, n)) = judged {
+        text += &format!(" ({k} of {n} perturbed runs, seed 1001, end on the goal edge)");
+    }
+    text += "\n";
     if let Some(c) = &funnel.cradle {
         text += &format!(
             "cradle: palm 2 flush on edge {}; palm 1 turns about vertex {} onto edge {} with \

@@ -243,21 +243,25 @@ enum Command {
     /// poses are the plan's expected ones. Writes a plan file for `twopalm verify`, which
     /// checks it by building it again.
     ///
-    /// The defaults are the corner that tumbles the Figure 4 block from edge 0 to edge 1;
-    /// for Figure 3: --side left --corner-deg 90.
+    /// Without --side, --corner-deg and --turn-deg it tries corners (both sides; 60, 90, 45,
+    /// 75, 105 and 120°; turns of 120, 90 and 150°) and keeps the first whose plan ends on
+    /// the goal edge in the nominal world and in all --trials-per-corner perturbed runs (seed
+    /// 1001, not verify's), or else the best.
     Funnel {
         /// The task file.
         task: PathBuf,
         /// Where palm 2's wall stands: at palm 1's right end (the corner turns clockwise) or
-        /// its left end (counter-clockwise).
-        #[arg(long, value_enum, default_value = "right")]
-        side: SideArg,
-        /// The corner's inside angle between palm 1 and palm 2, degrees.
-        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().corner_deg)]
-        corner_deg: f64,
-        /// How far the corner turns before it turns back, degrees (0 to 180).
-        #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().turn_deg)]
-        turn_deg: f64,
+        /// its left end (counter-clockwise) [default: right, or searched].
+        #[arg(long, value_enum)]
+        side: Option<SideArg>,
+        /// The corner's inside angle between palm 1 and palm 2, degrees [default: 60, or
+        /// searched].
+        #[arg(long, allow_hyphen_values = true)]
+        corner_deg: Option<f64>,
+        /// How far the corner turns before it turns back, degrees, 0 to 180 [default: 120,
+        /// or searched].
+        #[arg(long, allow_hyphen_values = true)]
+        turn_deg: Option<f64>,
         /// How far the start edge's end nearer the wall lies from the crease, mm.
         #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().from_crease_mm)]
         from_crease_mm: f64,
@@ -267,6 +271,9 @@ enum Command {
         /// How far up the wall from the crease palm 2's end lies, mm.
         #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().wall_gap_mm)]
         wall_gap_mm: f64,
+        /// When searching: the perturbed runs that judge each corner.
+        #[arg(long, default_value_t = 10)]
+        trials_per_corner: usize,
         /// Where to write the plan [default: NAME.funnel.plan.json].
         #[arg(short, long)]
         out: Option<PathBuf>,
@@ -795,22 +802,32 @@ pub(crate) fn main() -> ExitCode {
             from_crease_mm,
             past_crease_mm,
             wall_gap_mm,
+            trials_per_corner,
             out,
-        } => funnel::run(
-            &task,
-            &FunnelOptions {
+        } => {
+            let searched = side.is_none() && corner_deg.is_none() && turn_deg.is_none();
+            let d = FunnelOptions::default();
+            let options = FunnelOptions {
                 side: match side {
-                    SideArg::Right => Side::Right,
-                    SideArg::Left => Side::Left,
+                    Some(SideArg::Left) => Side::Left,
+                    _ => Side::Right,
                 },
-                corner_deg,
-                turn_deg,
+                corner_deg: corner_deg.unwrap_or(d.corner_deg),
+                turn_deg: turn_deg.unwrap_or(d.turn_deg),
                 from_crease_mm,
                 palm1_past_crease_mm: past_crease_mm,
                 wall_gap_mm,
-            },
-            out.as_deref(),
-        ),
+            };
+            let how = if searched {
+                funnel::How::Search {
+                    base: options,
+                    trials: trials_per_corner,
+                }
+            } else {
+                funnel::How::Corner(options)
+            };
+            funnel::run(&task, &how, out.as_deref())
+        }
         Command::Verify {
             input,
             trials,

@@ -100,6 +100,37 @@ impl Default for FunnelOptions {
     }
 }
 
+impl FunnelOptions {
+    /// Checks every option's range; the error names the option.
+    pub fn validate(&self) -> Result<(), FunnelError> {
+        let o = self;
+        let bad =
+            |field: &'static str, reason: String| Err(FunnelError::BadOption { field, reason });
+        if !(o.corner_deg > 0.0 && o.corner_deg < 180.0) {
+            return bad(
+                "corner_deg",
+                format!("{} is not between 0 and 180", o.corner_deg),
+            );
+        }
+        if !(0.0..=180.0).contains(&o.turn_deg) {
+            return bad(
+                "turn_deg",
+                format!("{} is not between 0 and 180", o.turn_deg),
+            );
+        }
+        for (field, x) in [
+            ("from_crease_mm", o.from_crease_mm),
+            ("palm1_past_crease_mm", o.palm1_past_crease_mm),
+            ("wall_gap_mm", o.wall_gap_mm),
+        ] {
+            if !(0.0..=100.0).contains(&x) {
+                return bad(field, format!("{x} is not a distance from 0 to 100 mm"));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl From<&FunnelOptions> for FunnelJson {
     fn from(o: &FunnelOptions) -> FunnelJson {
         FunnelJson {
@@ -262,6 +293,9 @@ pub enum FunnelError {
     /// The exact statics does not confirm the cradle the floating-point search chose.
     #[error("the exact statics does not confirm the cradle: {0}")]
     NotCertified(String),
+    /// No corner tried gives a plan that works in the nominal world.
+    #[error("no corner tried gives a funnel plan that works in the nominal world")]
+    NoCorner,
     /// Palm 1 is too short for the pivot.
     #[error(
         "after the pivot palm 1 would not reach past vertex {vertex}: lengthen \
@@ -569,31 +603,70 @@ fn tumble(task: &Task, part: &Part, o: &FunnelOptions, b: &mut Builder) -> Resul
     Ok(())
 }
 
+/// The corners [`search_funnel`] tries, in order: both sides, then corner angles, then turns.
+pub const SEARCH_CORNERS_DEG: [f64; 6] = [60.0, 90.0, 45.0, 75.0, 105.0, 120.0];
+/// The turns [`search_funnel`] tries for each corner.
+pub const SEARCH_TURNS_DEG: [f64; 3] = [120.0, 90.0, 150.0];
+/// The seed of the trials that judge a candidate: not `verify`'s default, so that the
+/// trials that choose a funnel are not the ones that measure it.
+pub const SEARCH_SEED: u64 = 1001;
+
+/// A funnel plan found by trying corners: each side, corner angle and turn of
+/// [`SEARCH_CORNERS_DEG`] and [`SEARCH_TURNS_DEG`] (the distances of `base`), each built with [`funnel_plan`], kept when its nominal run
+/// ends on the goal edge and judged by `trials` perturbed runs at `verify`'s default
+/// perturbations ([`SEARCH_SEED`]). It returns the first that succeeds in all of them, or
+/// else the best, with how many succeeded; `progress` hears of every candidate.
+/// [`FunnelError::NoCorner`] when no corner gives a plan that works in the nominal world.
+pub fn search_funnel(
+    task: &Task,
+    base: &FunnelOptions,
+    trials: usize,
+    progress: &mut dyn FnMut(&FunnelOptions, Option<usize>),
+) -> Result<(Funnel, usize), FunnelError> {
+    base.validate()?;
+    let mut best: Option<(Funnel, usize)> = None;
+    for side in [Side::Right, Side::Left] {
+        for corner_deg in SEARCH_CORNERS_DEG {
+            for turn_deg in SEARCH_TURNS_DEG {
+                let o = FunnelOptions {
+                    side,
+                    corner_deg,
+                    turn_deg,
+                    ..base.clone()
+                };
+                let works = funnel_plan(task, &o).ok().filter(|f| {
+                    execute(
+                        &f.plan,
+                        &Perturbation::default(),
+                        &ExecuteOptions::default(),
+                    )
+                    .is_ok_and(|e| e.succeeded())
+                });
+                let Some(f) = works else {
+                    progress(&o, None);
+                    continue;
+                };
+                let model = super::PerturbationModel::default();
+                let options = ExecuteOptions::default();
+                let k = super::monte_carlo(&f.plan, &model, trials, SEARCH_SEED, &options, &|| {})
+                    .map_or(0, |s| s.successes);
+                progress(&o, Some(k));
+                if k == trials {
+                    return Ok((f, k));
+                }
+                if best.as_ref().is_none_or(|(_, b)| k > *b) {
+                    best = Some((f, k));
+                }
+            }
+        }
+    }
+    best.ok_or(FunnelError::NoCorner)
+}
+
 /// Builds the funnel plan for `task`: the tumble, and the cradle when the tumble's edge is
 /// next to the goal edge. The nominal world decides where the tumble leaves the part.
 pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError> {
-    let bad = |field: &'static str, reason: String| Err(FunnelError::BadOption { field, reason });
-    if !(o.corner_deg > 0.0 && o.corner_deg < 180.0) {
-        return bad(
-            "corner_deg",
-            format!("{} is not between 0 and 180", o.corner_deg),
-        );
-    }
-    if !(0.0..=180.0).contains(&o.turn_deg) {
-        return bad(
-            "turn_deg",
-            format!("{} is not between 0 and 180", o.turn_deg),
-        );
-    }
-    for (field, x) in [
-        ("from_crease_mm", o.from_crease_mm),
-        ("palm1_past_crease_mm", o.palm1_past_crease_mm),
-        ("wall_gap_mm", o.wall_gap_mm),
-    ] {
-        if !(0.0..=100.0).contains(&x) {
-            return bad(field, format!("{x} is not a distance from 0 to 100 mm"));
-        }
-    }
+    o.validate()?;
     let part = Part::new(task);
     let mut b = Builder {
         samples: vec![],
