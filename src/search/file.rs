@@ -168,6 +168,32 @@ pub struct StepJson {
     pub trajectory_end: usize,
 }
 
+impl StepJson {
+    /// A step of kind `kind` that ends at trajectory sample `trajectory_end`, with no palm,
+    /// configurations or certificate.
+    pub fn bare(
+        kind: &str,
+        description: String,
+        needs_simulation: bool,
+        trajectory_end: usize,
+    ) -> StepJson {
+        StepJson {
+            kind: kind.into(),
+            palm: None,
+            description,
+            needs_simulation,
+            start: None,
+            end: None,
+            ccw: None,
+            slide_mm: None,
+            drag: None,
+            pivot: None,
+            certificate: None,
+            trajectory_end,
+        }
+    }
+}
+
 /// A trajectory sample.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -418,18 +444,13 @@ impl PlanFile {
             .zip(&ends)
             .map(|(step, &end_index)| {
                 let mut s = StepJson {
-                    kind: step.name().to_string(),
-                    palm: None,
-                    description: step.to_string(),
-                    needs_simulation: step.needs_simulation(),
                     start: at.as_ref().map(ConfigJson::from),
-                    end: None,
-                    ccw: None,
-                    slide_mm: None,
-                    drag: None,
-                    pivot: None,
-                    certificate: None,
-                    trajectory_end: end_index,
+                    ..StepJson::bare(
+                        step.name(),
+                        step.to_string(),
+                        step.needs_simulation(),
+                        end_index,
+                    )
                 };
                 match step {
                     Step::Push { at: push } => {

@@ -464,20 +464,9 @@ impl Builder {
         });
     }
     fn end_step(&mut self, kind: &str, description: String, dynamic: bool) {
-        self.steps.push(StepJson {
-            kind: kind.into(),
-            palm: None,
-            description,
-            needs_simulation: dynamic,
-            start: None,
-            end: None,
-            ccw: None,
-            slide_mm: None,
-            drag: None,
-            pivot: None,
-            certificate: None,
-            trajectory_end: self.samples.len() - 1,
-        });
+        let end = self.samples.len() - 1;
+        self.steps
+            .push(StepJson::bare(kind, description, dynamic, end));
     }
     fn last(&self) -> &SampleJson {
         self.samples.last().expect("a funnel starts with a sample")
