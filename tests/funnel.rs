@@ -203,3 +203,16 @@ fn trying_corners_finds_both_paper_funnels() {
         assert_eq!(k, 10, "{name}: {k} of 10 after {tried} corners");
     }
 }
+
+#[test]
+fn a_part_on_a_table_is_refused() {
+    let t = task("figure3_table");
+    assert!(matches!(
+        funnel_plan(&t, &figure3_options()),
+        Err(FunnelError::StartsOnTable)
+    ));
+    assert!(matches!(
+        search_funnel(&t, &FunnelOptions::default(), 1, &mut |_, _| {}),
+        Err(FunnelError::StartsOnTable)
+    ));
+}

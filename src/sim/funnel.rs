@@ -293,6 +293,11 @@ pub enum FunnelError {
     /// The exact statics does not confirm the cradle the floating-point search chose.
     #[error("the exact statics does not confirm the cradle: {0}")]
     NotCertified(String),
+    /// The task's part starts on a table; a funnel plan starts with it on palm 1.
+    #[error(
+        "the part starts on a table (task.table); a funnel plan starts with it lying on palm 1"
+    )]
+    StartsOnTable,
     /// No corner tried gives a plan that works in the nominal world.
     #[error("no corner tried gives a funnel plan that works in the nominal world")]
     NoCorner,
@@ -613,6 +618,9 @@ pub fn search_funnel(
     progress: &mut dyn FnMut(&FunnelOptions, Option<usize>),
 ) -> Result<(Funnel, usize), FunnelError> {
     base.validate()?;
+    if task.table.is_some() {
+        return Err(FunnelError::StartsOnTable);
+    }
     let mut best: Option<(Funnel, usize)> = None;
     for side in [Side::Right, Side::Left] {
         for corner_deg in SEARCH_CORNERS_DEG {
@@ -656,6 +664,9 @@ pub fn search_funnel(
 /// next to the goal edge. The nominal world decides where the tumble leaves the part.
 pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError> {
     o.validate()?;
+    if task.table.is_some() {
+        return Err(FunnelError::StartsOnTable);
+    }
     let part = Part::new(task);
     let mut b = Builder {
         samples: vec![],
