@@ -1,14 +1,18 @@
 //! Funnel plans: the two palms held as a corner that tumbles the part onto a new edge, then,
 //! when that edge is next to the goal, a cradle that pivots palm 1 onto the goal edge
-//! (`docs/ROBUSTNESS.md`, "Funnels").
+//! (`docs/ROBUSTNESS.md`, "Funnels"). [`funnel_plan`] builds one for a given corner,
+//! [`search_funnel`] tries corners, and [`check_file`] checks a funnel plan file by building
+//! it again (`twopalm funnel`, `twopalm verify`).
 //!
-//! Nothing here is certified. The corner's tumble is dynamic: only the engine says where the
-//! part ends, and the plan's expected poses for it are the nominal run's. The cradle is
-//! designed in f64 with the frictionless statics of [`cradle_margin`]: gravity is balanced
-//! by normal forces alone, all strictly positive, so every motion of the part raises its
-//! centre of mass and the part can only stay, whatever the friction. An engine outcome is a
-//! measurement, never a certificate; the plan file this builds is not one the exact checker
-//! accepts (`twopalm verify --unchecked` runs it).
+//! The corner's tumble is not certified: it is dynamic, only the engine says where the part
+//! ends, and the plan's expected poses for it are the nominal run's. The cradle is a
+//! frictionless one: gravity is balanced by normal forces alone, all strictly positive, so
+//! every motion of the part raises its centre of mass and the part can only stay, whatever
+//! the friction. The search ranks cradles in f64 ([`cradle_margin`]); every end of the
+//! cradle's steps is then confirmed in exact rationals
+//! ([`crate::mechanics::frictionless_holds`]) before the plan is built. The exact checker of
+//! planned files ([`PlanFile::check`]) refuses a funnel plan: its steps carry no
+//! certificates of that kind.
 //!
 //! The cradle's steps, after the corner has turned back and palm 2 has backed away:
 //! 1. palm 2 moves round to the part's side and comes in flush on a third edge `X`;
@@ -251,7 +255,7 @@ pub struct Cradle {
 /// A funnel plan and what its design found.
 #[derive(Clone, Debug)]
 pub struct Funnel {
-    /// The plan, ready for [`execute`] and [`super::monte_carlo`].
+    /// The plan, ready for [`execute()`] and [`super::monte_carlo()`].
     pub plan: PlanFile,
     /// The edge the nominal tumble leaves the part on.
     pub tumbled_onto: usize,
