@@ -27,7 +27,7 @@ fn push_angles() -> Vec<Angle> {
 /// while the part slips: decided by `kernel` on the table and on palm 1, each time with the
 /// slipping surface's friction multiplied by the task's friction factor and palm 2's divided
 /// by it, so that the margin covers both ways. The part must also rest on the table on the
-/// start edge. `task` is the task as given, not [`pessimistic`]. `Err` says why not.
+/// start edge. `task` is the task as given, not the pessimistic one the search plans with. `Err` says why not.
 pub fn push_holds(task: &Task, at: &Config, kernel: KernelChoice) -> Result<(), String> {
     let table = task
         .table

@@ -68,7 +68,7 @@ impl StepJudge for FourDofJudge<'_> {
 }
 
 /// Accepts the steps the two-Zebra cell can execute with the plan's origin at one placement
-/// for the whole plan, each arm on its elbow-negative branch ([`zebra_reaches`]). It tries
+/// for the whole plan, each arm on its elbow-negative branch ([`zebra_reaches`](super::zebra_reaches)). It tries
 /// the placements of a grid [`PLACEMENT_GRID_MM`] apart ([`placement_grid`]) and remembers,
 /// for every search node it accepts, those at which all the steps from the start to it are
 /// reachable; a node's steps are accepted when some of its parent's placements reach them
