@@ -48,7 +48,7 @@ fn figure4_tumbles_onto_edge_1_and_a_cradle_on_edge_0_turns_palm_1_onto_edge_2()
     let c = funnel.cradle.as_ref().expect("edge 1 is not the goal");
     assert_eq!((c.palm2_edge, c.pivot), (0, 2));
     assert!(
-        c.margin > 0.3,
+        c.margin > 0.15,
         "the cradle's smallest normal force: {}",
         c.margin
     );

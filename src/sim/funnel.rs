@@ -50,9 +50,12 @@ const HOLD_S: f64 = 0.5;
 /// How far palm 2 backs away from the part, mm.
 const BACK_AWAY_MM: f64 = 60.0;
 /// Where palm 2 starts its approach, mm along its normal.
-const APPROACH_FROM_MM: f64 = 40.0;
-/// How far palm 2's end stays from a vertex it shares with palm 1's edges, mm.
-const SHARED_VERTEX_GAP_MM: f64 = 3.0;
+const APPROACH_FROM_MM: f64 = 15.0;
+/// How far palm 2's end stays from a vertex it shares with palm 1's edges, mm (rounded up
+/// to a thousandth of the edge, so that its end is a rational point of the edge).
+const SHARED_VERTEX_GAP_MM: f64 = 8.0;
+/// How far apart the two palms' bodies must stay whenever both are there, mm.
+const PALM_CLEARANCE_MM: f64 = 0.5;
 /// How far palm 1 must reach beyond the goal edge's far vertex after the pivot, mm.
 const REACH_MARGIN_MM: f64 = 2.0;
 /// How far inside palm 2's wall every vertex of the part must start, mm.
@@ -240,6 +243,9 @@ pub fn check_file(file: &PlanFile) -> Result<Funnel, TaskError> {
 pub struct Cradle {
     /// The edge palm 2 lies flush on.
     pub palm2_edge: usize,
+    /// The stretch of that edge palm 2 touches, as fractions (thousandths) of the way from
+    /// its first vertex: palm 2 ends short of a vertex the resting or goal edge shares.
+    pub palm2_span: [f64; 2],
     /// The vertex palm 1 turns about.
     pub pivot: usize,
     /// The direction of gravity in the part's frame during the pivot, degrees.
@@ -297,6 +303,16 @@ pub enum FunnelError {
     /// The exact statics does not confirm the cradle the floating-point search chose.
     #[error("the exact statics does not confirm the cradle: {0}")]
     NotCertified(String),
+    /// The palms' bodies would come closer than [`PALM_CLEARANCE_MM`] (or cross).
+    #[error("the palms would come within {PALM_CLEARANCE_MM} mm of each other in step {step} ({kind}), at t = {t_s:.2} s")]
+    PalmsMeet {
+        /// The step.
+        step: usize,
+        /// Its kind.
+        kind: String,
+        /// When.
+        t_s: f64,
+    },
     /// The task's part starts on a table; a funnel plan starts with it on palm 1.
     #[error(
         "the part starts on a table (task.table); a funnel plan starts with it lying on palm 1"
@@ -404,6 +420,18 @@ fn best_margin(contacts: &[(V2, f64)], gravity_deg: f64) -> Option<f64> {
     best
 }
 
+/// The stretch of edge `x` palm 2 touches: all of it, but [`SHARED_VERTEX_GAP_MM`] short
+/// (rounded up to a thousandth) of an end vertex palm 1's edges share.
+fn palm2_span(part: &Part, x: usize, short_at_start: bool, short_at_end: bool) -> [f64; 2] {
+    let (a, b) = part.ends(x);
+    let len = dot(sub(b, a), sub(b, a)).sqrt();
+    let t = (SHARED_VERTEX_GAP_MM / len * 1000.0).ceil() / 1000.0;
+    [
+        if short_at_start { t } else { 0.0 },
+        if short_at_end { 1.0 - t } else { 1.0 },
+    ]
+}
+
 /// The part's geometry in f64, relative to its centre of mass.
 struct Part {
     v: Vec<V2>,
@@ -438,6 +466,14 @@ impl Part {
         let (a, b) = self.ends(e);
         let m = self.normal_deg(e) + 180.0;
         [(a, m), (b, m)]
+    }
+    /// The two contacts of a palm flush on edge `e` over the stretch `span` (fractions of
+    /// the way from its first vertex).
+    fn flush_span(&self, e: usize, span: [f64; 2]) -> [(V2, f64); 2] {
+        let (a, b) = self.ends(e);
+        let m = self.normal_deg(e) + 180.0;
+        let at = |t: f64| add(a, scale(sub(b, a), t));
+        [(at(span[0]), m), (at(span[1]), m)]
     }
     /// The orientation θ at which gravity points along `gravity_deg` in the part's frame.
     fn theta_for(gravity_deg: f64) -> f64 {
@@ -718,6 +754,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
         let com = [rest.x_mm, floor - lowest];
         Some(cradle(task, &part, edge, com, theta, &mut b)?)
     };
+    palms_apart(task, &b)?;
     Ok(Funnel {
         plan: b.file(task, o),
         tumbled_onto: edge,
@@ -760,8 +797,10 @@ fn cradle(
     // Palm 2's edge and gravity's direction: the cradle that holds the part best at both
     // ends of the pivot, on a 1° grid.
     let mut best: Option<Cradle> = None;
+    let touches = |k: usize| [edge, goal].iter().any(|&e| e == k || (e + 1) % n == k);
     for x in (0..n).filter(|&x| x != edge && x != goal && x != pivot && (x + 1) % n != pivot) {
-        let [c0, c1] = part.flush(x);
+        let span = palm2_span(part, x, touches(x), touches((x + 1) % n));
+        let [c0, c1] = part.flush_span(x, span);
         for g in -180..180 {
             let g = f64::from(g);
             let at = |m: f64| cradle_margin(&[c0, c1, (w, m + 180.0)], g).unwrap_or(-1.0);
@@ -775,6 +814,7 @@ fn cradle(
             {
                 best = Some(Cradle {
                     palm2_edge: x,
+                    palm2_span: span,
                     pivot,
                     gravity_deg: g,
                     margin,
@@ -801,12 +841,8 @@ fn cradle(
         t.min(len - t)
     };
     let max_tilt = (mu1 / RELEASE_FRICTION_FACTOR).atan().to_degrees();
-    let wedge_end = [
-        part.flush(goal)[0],
-        part.flush(goal)[1],
-        part.flush(x)[0],
-        part.flush(x)[1],
-    ];
+    let [x0, x1] = part.flush_span(x, c.palm2_span);
+    let wedge_end = [part.flush(goal)[0], part.flush(goal)[1], x0, x1];
     c.release_tilt_deg = (0..=max_tilt.floor() as i32)
         .map(f64::from)
         .filter(|&t| best_margin(&wedge_end, g_rest + from_side * t).is_some_and(|m| m >= 0.0))
@@ -824,16 +860,16 @@ fn cradle(
     if dot(sub(part.v[far], p1_after), along).abs() > half1 - REACH_MARGIN_MM {
         return Err(FunnelError::TooShort { vertex: far });
     }
-    // Palm 2 flush on X, its end clear of a vertex it shares with the resting or goal edge.
+    // Palm 2 flush on X, its end at its span's end by a vertex it shares with the resting or
+    // goal edge.
     let (xa, xb) = part.ends(x);
     let x_len = dot(sub(xb, xa), sub(xb, xa)).sqrt();
     let x_dir = scale(sub(xb, xa), 1.0 / x_len);
-    let touches = |k: usize| [edge, goal].iter().any(|&e| e == k || (e + 1) % n == k);
     let half2 = task.palm_length_mm[1].to_f64().unwrap_or(0.0) / 2.0;
     let p2_centre = if touches(x) {
-        add(xa, scale(x_dir, SHARED_VERTEX_GAP_MM + half2))
+        add(x0.0, scale(x_dir, half2))
     } else if touches((x + 1) % n) {
-        sub(xb, scale(x_dir, SHARED_VERTEX_GAP_MM + half2))
+        sub(x1.0, scale(x_dir, half2))
     } else {
         scale(add(xa, xb), 0.5)
     };
@@ -989,7 +1025,19 @@ fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), FunnelError> {
     };
     let contact = |p: &crate::task::Point, e: usize| (p.clone(), inward(e));
     let (x, goal) = (c.palm2_edge, task.goal_edge);
-    let (xa, xb) = end(x);
+    // Palm 2's contacts: the ends of its span of X, exact rational points of the edge.
+    let (xa, xb) = {
+        let (a, b) = end(x);
+        let at = |t: f64| {
+            let t = BigRational::new(
+                num_bigint::BigInt::from((t * 1000.0).round() as i64),
+                num_bigint::BigInt::from(1000),
+            );
+            [&a[0] + &t * (&b[0] - &a[0]), &a[1] + &t * (&b[1] - &a[1])]
+        };
+        (at(c.palm2_span[0]), at(c.palm2_span[1]))
+    };
+    let (xa, xb) = (&xa, &xb);
     let w = &v[c.pivot];
     let g = rational_direction(c.gravity_deg);
     let fail = |what: String| Err(FunnelError::NotCertified(what));
@@ -1060,4 +1108,108 @@ fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), FunnelError> {
         return fail("the part resting on the goal edge at the end".into());
     }
     Ok(())
+}
+
+/// A palm's body as the engine builds it: its contact surface and, behind it, its thickness.
+fn palm_body(p: &PoseJson, length_mm: f64, thickness_mm: f64) -> [V2; 4] {
+    let n = unit(p.phi_deg);
+    let t = [-n[1], n[0]];
+    let c = [p.x_mm, p.y_mm];
+    let (a, b) = (
+        sub(c, scale(t, length_mm / 2.0)),
+        add(c, scale(t, length_mm / 2.0)),
+    );
+    let back = scale(n, -thickness_mm);
+    [a, b, add(b, back), add(a, back)]
+}
+
+/// The distance between two convex quadrilaterals, 0 when they overlap.
+fn quad_distance(p: &[V2; 4], q: &[V2; 4]) -> f64 {
+    let edges = |r: &[V2; 4]| {
+        (0..4)
+            .map(move |i| (r[i], r[(i + 1) % 4]))
+            .collect::<Vec<_>>()
+    };
+    // Separating axes: the edge normals of both.
+    let separated = edges(p).iter().chain(&edges(q)).any(|(a, b)| {
+        let axis = [b[1] - a[1], a[0] - b[0]];
+        let span = |r: &[V2; 4]| {
+            r.iter()
+                .map(|&v| dot(v, axis))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let ((p0, p1), (q0, q1)) = (span(p), span(q));
+        p1 < q0 || q1 < p0
+    });
+    if !separated {
+        return 0.0;
+    }
+    let point_segment = |x: V2, (a, b): (V2, V2)| {
+        let d = sub(b, a);
+        let t = (dot(sub(x, a), d) / dot(d, d)).clamp(0.0, 1.0);
+        let e = sub(x, add(a, scale(d, t)));
+        dot(e, e).sqrt()
+    };
+    let mut best = f64::INFINITY;
+    for e in edges(q) {
+        for &v in p {
+            best = best.min(point_segment(v, e));
+        }
+    }
+    for e in edges(p) {
+        for &v in q {
+            best = best.min(point_segment(v, e));
+        }
+    }
+    best
+}
+
+/// Whether the palms' bodies stay [`PALM_CLEARANCE_MM`] apart wherever both are there: the
+/// engine lets kinematic palms pass through each other, real palms do not.
+fn palms_apart(task: &Task, b: &Builder) -> Result<(), FunnelError> {
+    let thickness = super::EngineSettings::default().palm_thickness_mm;
+    let length = |i: usize| task.palm_length_mm[i].to_f64().unwrap_or(0.0);
+    let mut step = 0;
+    for (i, s) in b.samples.iter().enumerate() {
+        while b.steps[step].trajectory_end < i {
+            step += 1;
+        }
+        if let (Some(p1), Some(p2)) = (&s.palm1, &s.palm2) {
+            let d = quad_distance(
+                &palm_body(p1, length(0), thickness),
+                &palm_body(p2, length(1), thickness),
+            );
+            if d < PALM_CLEARANCE_MM {
+                return Err(FunnelError::PalmsMeet {
+                    step,
+                    kind: b.steps[step].kind.clone(),
+                    t_s: s.t_s,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn palm_bodies_that_cross_are_at_distance_zero_and_apart_ones_at_their_gap() {
+        let pose = |x_mm: f64, y_mm: f64, phi_deg: f64| PoseJson {
+            x_mm,
+            y_mm,
+            phi_deg,
+        };
+        // Palm 1 horizontal, its body 4 mm below y = 0; palm 2 vertical through it, and then
+        // 10 mm above it facing down (its body above its surface).
+        let p1 = palm_body(&pose(0.0, 0.0, 90.0), 100.0, 4.0);
+        let crossing = palm_body(&pose(0.0, 0.0, 180.0), 100.0, 4.0);
+        let above = palm_body(&pose(0.0, 10.0, -90.0), 100.0, 4.0);
+        assert_eq!(quad_distance(&p1, &crossing), 0.0);
+        assert!((quad_distance(&p1, &above) - 10.0).abs() < 1e-9);
+    }
 }
