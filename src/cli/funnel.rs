@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use twopalm::sim::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side};
+use twopalm::sim::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions};
 use twopalm::task::Task;
 
 /// Which corner.
@@ -20,13 +20,11 @@ pub(crate) enum How {
 }
 
 fn describe(o: &FunnelOptions) -> String {
-    let side = match o.side {
-        Side::Right => "right",
-        Side::Left => "left",
-    };
     format!(
-        "the {side} corner of {}°, turned {}°",
-        o.corner_deg, o.turn_deg
+        "the {} corner of {}°, turned {}°",
+        o.side.name(),
+        o.corner_deg,
+        o.turn_deg
     )
 }
 

@@ -75,6 +75,16 @@ pub enum Side {
     Left,
 }
 
+impl Side {
+    /// `right` or `left`, as the plan file and the command line write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Right => "right",
+            Side::Left => "left",
+        }
+    }
+}
+
 /// The corner that tumbles the part.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FunnelOptions {
@@ -141,11 +151,7 @@ impl FunnelOptions {
 impl From<&FunnelOptions> for FunnelJson {
     fn from(o: &FunnelOptions) -> FunnelJson {
         FunnelJson {
-            side: match o.side {
-                Side::Right => "right",
-                Side::Left => "left",
-            }
-            .into(),
+            side: o.side.name().into(),
             corner_deg: o.corner_deg,
             turn_deg: o.turn_deg,
             from_crease_mm: o.from_crease_mm,
