@@ -27,13 +27,12 @@ use crate::mechanics::{
     scene_from_json, BoundaryKind, Classification, ConeEdge, ContactKind, InitialMotion, Label,
     LoadedScene, Scene, SceneError, SlipDir, Support,
 };
+use crate::plan::{check_plan, Plan, PlanFile, ReleaseMode, Step};
 use crate::render::{
     captioned_filmstrip_svg, captioned_slice_svg, cones_svg, flip_svg, notation_svg, snapshots_svg,
     FigureText, FlipFrame, Snapshot,
 };
-use crate::search::{
-    check_plan, plan_judged, Plan, PlanError, PlanFile, PlanOptions, ReleaseMode, Step,
-};
+use crate::search::{plan_judged, PlanError, PlanOptions};
 use crate::sim::section5::{run, Outcome, Section5Error, Section5Options, Section5Run};
 use crate::sim::{
     run_flip, ExecuteOptions, FlipError, FlipOptions, FlipRun, FlipTrajectory, SimJudge,

@@ -33,6 +33,7 @@ pub mod batch;
 pub mod compare;
 pub mod figures;
 pub mod mechanics;
+pub mod plan;
 pub mod render;
 pub mod search;
 pub mod sim;

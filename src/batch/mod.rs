@@ -31,7 +31,8 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::search::{check_plan, plan, PlanError, PlanOptions};
+use crate::plan::check_plan;
+use crate::search::{plan, PlanError, PlanOptions};
 use crate::task::{Part, Task};
 
 /// One shard of a batch: lines `K, K + N, K + 2N, …` (counting lines from 1), `K` in `1..=N`.

@@ -3,8 +3,8 @@
 
 use std::path::PathBuf;
 
+use twopalm::plan::{PartJson, PlanFile};
 use twopalm::render::viewer_html;
-use twopalm::search::{PartJson, PlanFile};
 use twopalm::sim::{execute, ExecuteError, ExecuteOptions, Perturbation};
 
 /// What `animate` was asked for.

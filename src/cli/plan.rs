@@ -6,11 +6,9 @@ use std::time::Instant;
 
 use num_rational::BigRational;
 use twopalm::algebra::{parse_decimal, KernelChoice};
+use twopalm::plan::{check_plan, AcceptAll, Lineage, PlanFile, Sample, Step, StepJudge};
 use twopalm::render::{filmstrip_svg, viewer_html};
-use twopalm::search::{
-    check_plan, plan_judged, AcceptAll, Lineage, PlanError, PlanFile, PlanOptions, Sample, Step,
-    StepJudge,
-};
+use twopalm::search::{plan_judged, PlanError, PlanOptions};
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
 use twopalm::zebra::{FourDof, FourDofJudge, ZebraCell, ZebraJudge};

@@ -32,10 +32,13 @@ use serde::Serialize;
 
 use crate::algebra::{Angle, F64Kernel, KernelChoice};
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
+use crate::plan::{
+    certify, check_plan, resting_orientation, Certificate, Config, Kinematics, Motion, MotionKind,
+    Piece, Plan, PlanRejection, Rejection, SearchStats, State, Step,
+};
 use crate::search::{
-    certify, check_plan, closing_steps, landing_angles, planner_start, release_moves,
-    resting_orientation, slides, Certificate, Config, Kinematics, Motion, MotionKind, Piece, Plan,
-    PlanError, PlanOptions, PlanRejection, Rejection, SearchStats, SliceStack, State, Step,
+    closing_steps, landing_angles, planner_start, release_moves, slides, PlanError, PlanOptions,
+    SliceStack,
 };
 use crate::task::Task;
 

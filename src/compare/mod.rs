@@ -26,7 +26,8 @@ use serde::Serialize;
 use crate::algebra::{ExactKernel, F64Kernel, KernelChoice};
 use crate::arrangement::Slice;
 use crate::mechanics::StaticLabel;
-use crate::search::{check_plan, plan, planner_start, PlanOptions, SliceStack};
+use crate::plan::check_plan;
+use crate::search::{plan, planner_start, PlanOptions, SliceStack};
 use crate::task::{Task, TaskError};
 
 pub use grid::{grid_plan, judge, GridError, GridFailure, GridOptions, GridPlan, GridStats};

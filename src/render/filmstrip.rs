@@ -12,7 +12,7 @@ use std::str::FromStr;
 use num_rational::BigRational;
 
 use crate::algebra::to_f64 as f;
-use crate::search::{PartJson, PlanFile, PoseJson};
+use crate::plan::{PartJson, PlanFile, PoseJson};
 use crate::task::{Task, TaskError};
 
 use super::{caption_height, caption_lines, escape, wrap, write_caption, FigureText};
@@ -103,7 +103,7 @@ impl Outline {
     /// Grows the box `(lo, hi)` around the part and the palms of one sample.
     pub(super) fn grow(
         &self,
-        s: &crate::search::SampleJson,
+        s: &crate::plan::SampleJson,
         lo: &mut (f64, f64),
         hi: &mut (f64, f64),
     ) {
@@ -135,7 +135,7 @@ pub(super) fn table_svg(
     (right, bottom): (f64, f64),
     scale: f64,
 ) -> String {
-    let (edge, top) = crate::search::table_edge(2.0 * half1);
+    let (edge, top) = crate::plan::table_edge(2.0 * half1);
     let (x, y) = px((edge, top));
     if x >= right || y >= bottom {
         return String::new();

@@ -17,7 +17,7 @@ use super::filmstrip::{
     contact_vertex, heading, palm_svg, part_svg, table_svg, Outline, EMPTY_BOX, PALM_COLOURS,
     PART_COLOURS,
 };
-use crate::search::{PartJson, PlanFile, PoseJson};
+use crate::plan::{PartJson, PlanFile, PoseJson};
 use crate::task::TaskError;
 
 const WIDTH: f64 = 760.0;

@@ -9,7 +9,7 @@
 //! Not covered yet: coincidences of two events of a slice (a crossing meeting a line or a
 //! rectangle side, three curves through one point) and edge-flush orientations at curve or line
 //! events. Correctness does not depend on them: every motion between slices is certified on
-//! its own ([`super::certify`]), so a missing event can only cost connectivity, never a wrong
+//! its own ([`certify`](crate::plan::certify)), so a missing event can only cost connectivity, never a wrong
 //! edge.
 
 use crate::HashMap;
@@ -24,7 +24,7 @@ use crate::algebra::{Angle, KernelChoice, ZPoly};
 use crate::arrangement::{angle_text, DecompositionError, Location, Slice};
 use crate::task::{Part, Task};
 
-use super::motion::{angle_key, ccw_arc, AngleKey};
+use crate::plan::{angle_key, ccw_arc, resting_orientation, AngleKey};
 
 /// Why an orientation is critical.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -105,12 +105,6 @@ pub fn theta_events(part: &Part) -> Vec<ThetaEvent> {
         }
     }
     out
-}
-
-/// The orientation at which the part rests on edge `edge` on a horizontal palm 1.
-pub fn resting_orientation(part: &Part, edge: usize) -> Angle {
-    let e = part.edge_vector(edge);
-    Angle::from_direction(&e[0], &-e[1].clone())
 }
 
 /// The slices the planner works with: one at a rational orientation strictly inside each gap

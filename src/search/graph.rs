@@ -8,7 +8,7 @@
 //!   to the neighbouring slice's orientation with the palms fixed; the region it arrives in gets
 //!   an edge.
 //!
-//! Every edge carries its motion and certificate; [`super::check`] replays any of them.
+//! Every edge carries its motion and certificate; [`check`](crate::plan::check) replays any of them.
 
 use petgraph::graph::{DiGraph, NodeIndex};
 
@@ -18,7 +18,7 @@ use crate::mechanics::StaticLabel;
 use crate::task::Task;
 
 use super::events::SliceStack;
-use super::motion::{Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection};
+use crate::plan::{Certificate, Certifier, Config, Motion, MotionCache, MotionKind, Rejection};
 
 /// A node: region `region` of slice `slice`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -136,7 +136,7 @@ impl Frictionless {
         let n = vertices.len();
         let m = thetas.len();
         let rad: Vec<f64> = thetas.iter().map(Angle::to_radians).collect();
-        let goal = super::events::resting_orientation(&task.part, task.goal_edge).to_radians();
+        let goal = crate::plan::resting_orientation(&task.part, task.goal_edge).to_radians();
         let goal_ends = [task.goal_edge, (task.goal_edge + 1) % n];
         let index = |k: usize, a: usize, b: usize| (k * n + a) * n + b;
         let mut feasible = vec![false; m * n * n];
@@ -237,7 +237,7 @@ mod tests {
     #[test]
     fn the_figure3_block_has_frictionless_plans() {
         let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
-        let stack = super::super::SliceStack::new(&task);
+        let stack = crate::search::SliceStack::new(&task);
         let pre = Frictionless::new(&task, &stack.thetas);
         let n = task.part.len();
         let all: Vec<Option<f64>> = (0..stack.len())

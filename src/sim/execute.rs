@@ -10,7 +10,7 @@ use std::str::FromStr;
 use num_rational::BigRational;
 
 use crate::algebra::to_f64;
-use crate::search::{table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM};
+use crate::plan::{table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM};
 use crate::task::Task;
 
 use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};

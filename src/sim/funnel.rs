@@ -32,7 +32,7 @@ use num_rational::BigRational;
 use num_traits::ToPrimitive;
 
 use super::{execute, ExecuteError, ExecuteOptions, Failure, Perturbation};
-use crate::search::{
+use crate::plan::{
     FrameJson, FunnelJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson,
     PLAN_FORMAT,
 };

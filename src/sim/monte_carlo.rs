@@ -12,7 +12,7 @@ use rand_distr::{Distribution, Normal};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::search::PlanFile;
+use crate::plan::PlanFile;
 
 use super::execute::{execute, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation};
 

@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use crate::search::{PlanFile, PoseJson, Sample, Step};
+use crate::plan::{PlanFile, PoseJson, Sample, Step};
 
 use super::kinematics::{Elbow, OutOfReach};
 use super::model::{Arm, Device, FourDof, Joint, ZebraCell};
@@ -65,7 +65,7 @@ impl PalmPath {
     }
 
     /// The trajectory of candidate steps, as the planner hands them to a
-    /// [`StepJudge`](crate::search::StepJudge).
+    /// [`StepJudge`](crate::plan::StepJudge).
     pub fn from_samples(steps: &[Step], samples: &[Sample], ends: &[usize]) -> PalmPath {
         PalmPath {
             samples: samples

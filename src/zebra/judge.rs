@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::sync::Mutex;
 
-use crate::search::{Lineage, Sample, Step, StepJudge};
+use crate::plan::{Lineage, Sample, Step, StepJudge};
 
 use super::compile::{compile, placement_grid, reaching_placements, PalmPath};
 use super::model::{Device, FourDof, ZebraCell};

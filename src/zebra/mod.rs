@@ -20,7 +20,7 @@
 //!   the joint. For the four-DOF device it names the steps that need more freedom.
 //! - Exports: [`JointTrajectory`] (ROS 2 `trajectory_msgs/msg/JointTrajectory`, as JSON and
 //!   YAML), CSV, and the device's URDF with palms, whose joint names match the trajectory's.
-//! - [`ZebraJudge`] and [`FourDofJudge`]: [`StepJudge`](crate::search::StepJudge)s that make
+//! - [`ZebraJudge`] and [`FourDofJudge`]: [`StepJudge`](crate::plan::StepJudge)s that make
 //!   the planner build only on steps the device can execute (`twopalm plan --device
 //!   zebra|4dof`). The Zebra judge keeps, for each configuration the planner builds on, the
 //!   placements of a grid ([`placement_grid`]) at which every step so far is reachable.

@@ -32,9 +32,9 @@ use crate::algebra::Angle;
 use crate::mechanics::ContactKind;
 use crate::task::Task;
 
-use super::events::resting_orientation;
+use super::config::resting_orientation;
 use super::motion::{Config, MotionKind};
-use super::plan::{ReleaseMode, Step};
+use super::step::{ReleaseMode, Step};
 
 /// How far every contact stays inside its palm's ends, and the palms from each other, mm.
 pub const CLEARANCE_MM: f64 = 2.0;

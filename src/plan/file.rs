@@ -17,7 +17,7 @@ use num_rational::BigRational;
 use num_traits::Signed;
 
 use super::motion::{Certificate, Config, MotionKind};
-use super::plan::{Plan, ReleaseMode, Step};
+use super::step::{Plan, ReleaseMode, Step};
 use super::world::{Frame, Kinematics, Sample, Violation};
 
 /// The format name and version written into every plan file.
@@ -474,7 +474,7 @@ impl PlanFile {
                     }
                     Step::Turn { from, to, ccw } => {
                         s.ccw = Some(*ccw);
-                        at = super::plan::turned(from, to, *ccw);
+                        at = super::config::turned(from, to, *ccw);
                     }
                     Step::Slide {
                         palm, by_mm, drag, ..
@@ -493,7 +493,7 @@ impl PlanFile {
                     Step::TiltBack { .. } => {
                         s.palm = Some(1);
                         // With palm 2 still holding, the whole configuration turns.
-                        at = at.as_ref().and_then(super::plan::tilted_back);
+                        at = at.as_ref().and_then(super::config::tilted_back);
                     }
                 }
                 s.end = at.as_ref().map(ConfigJson::from);
@@ -619,7 +619,7 @@ impl PlanFile {
         }
         let task = self.task()?;
         let plan = self.exact_plan(&task)?;
-        super::plan::check_plan(&task, &plan).map_err(|e| {
+        super::check::check_plan(&task, &plan).map_err(|e| {
             invalid(
                 format!("steps[{}]", e.step),
                 format!("the plan does not hold for its task: {e}"),
@@ -638,7 +638,7 @@ impl PlanFile {
     /// The exact steps the file stands for, with each motion certified afresh and compared
     /// with the file's certificate.
     fn exact_plan(&self, task: &Task) -> Result<Plan, TaskError> {
-        let judged = super::plan::pessimistic(task);
+        let judged = super::margin::pessimistic(task);
         let mut steps = Vec::with_capacity(self.steps.len());
         // Palm 1's angle where the last configuration had it: a TILT BACK after a gravity
         // release starts there.
@@ -726,7 +726,7 @@ impl PlanFile {
                     let from = need(&s.start, "start")?;
                     let end = need(&s.end, "end")?;
                     let ccw = s.ccw.ok_or_else(|| invalid(field("ccw"), "a TURN needs it".into()))?;
-                    if super::plan::turned(&from, &end.theta, ccw).as_ref() != Some(&end) {
+                    if super::config::turned(&from, &end.theta, ccw).as_ref() != Some(&end) {
                         return Err(invalid(
                             field("end"),
                             "is not where a TURN from `start` ends: every angle turned by the \
@@ -785,7 +785,7 @@ impl PlanFile {
             steps,
             catch_gap_mm: self.catch_gap_mm,
             kernel: self.kernel,
-            stats: super::plan::SearchStats::default(),
+            stats: super::step::SearchStats::default(),
         })
     }
 

@@ -1,0 +1,71 @@
+//! TODO
+
+use num_rational::BigRational;
+use num_traits::{Signed, Zero};
+
+use super::motion::Config;
+use crate::algebra::Angle;
+
+/// How far the planner's own round angles (slice orientations, catch and tilt angles,
+/// workspace limits) may sit from the round number of degrees: they are dyadic tan-halves
+/// within this, exact in f64 and so cheap for the filtered kernel.
+pub const ANGLE_TOLERANCE_DEG: f64 = 0.01;
+
+/// A configuration turned rigidly until palm 1 is horizontal: the part and both palms turn
+/// together by 90° − φ₁ (about palm 1's centre in the world), as in a TILT BACK with palm 2
+/// riding along. `None` when that turn has no rational tan-half.
+pub(crate) fn tilted_back(c: &Config) -> Option<Config> {
+    let by = match &c.phi[0] {
+        // φ₁ = 180°: turn by −90°.
+        Angle::HalfTurn => Angle::from_tan_half(BigRational::from_integer((-1).into())),
+        Angle::TanHalf(t) => {
+            // tan((90° − φ₁)/2) = (1 − t)/(1 + t).
+            let t = t.as_rational()?;
+            let one = BigRational::from_integer(1.into());
+            let below = &one + t;
+            if below == BigRational::from_integer(0.into()) {
+                Angle::HalfTurn
+            } else {
+                Angle::from_tan_half((&one - t) / below)
+            }
+        }
+    };
+    Some(Config {
+        theta: c.theta.checked_add(&by)?,
+        phi: [horizontal(), c.phi[1].checked_add(&by)?],
+    })
+}
+
+/// The angle `-a`, when `a` has a rational tan-half (or is 180°).
+pub(crate) fn negated(a: &Angle) -> Option<Angle> {
+    Some(match a.projective_rational_tan_half()? {
+        Some(t) => Angle::from_tan_half(-t),
+        None => Angle::HalfTurn,
+    })
+}
+
+/// Where a TURN from `from` to the part orientation `to` ends (every angle of `from` turned by
+/// the same amount), when it turns less than a half turn in direction `ccw` and every angle is
+/// rational; `None` otherwise.
+pub(crate) fn turned(from: &Config, to: &Angle, ccw: bool) -> Option<Config> {
+    let by = to.checked_add(&negated(&from.theta)?)?;
+    // Less than a half turn the stated way: the turn's tan-half has the direction's sign.
+    match by.projective_rational_tan_half()? {
+        Some(t) if !t.is_zero() && t.is_positive() == ccw => {}
+        _ => return None,
+    }
+    Some(Config {
+        theta: to.clone(),
+        phi: [from.phi[0].checked_add(&by)?, from.phi[1].checked_add(&by)?],
+    })
+}
+
+pub(crate) fn horizontal() -> Angle {
+    Angle::from_tan_half(BigRational::from_integer(1.into()))
+}
+
+/// The orientation at which the part rests on edge `edge` on a horizontal palm 1.
+pub fn resting_orientation(part: &crate::task::Part, edge: usize) -> Angle {
+    let e = part.edge_vector(edge);
+    Angle::from_direction(&e[0], &-e[1].clone())
+}
