@@ -7,16 +7,25 @@ use twopalm::render::viewer_html;
 use twopalm::search::{PartJson, PlanFile};
 use twopalm::sim::{execute, ExecuteError, ExecuteOptions, Perturbation};
 
-/// What `animate` was asked for.
-pub(crate) struct Request {
-    pub(crate) input: super::PlanInput,
-    pub(crate) out: Option<PathBuf>,
-    pub(crate) simulate: bool,
+use super::common::{beside, emit, write_output, PlanInput};
+
+/// The flags of `twopalm animate`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct AnimateArgs {
+    #[command(flatten)]
+    input: PlanInput,
+    /// Where to write the viewer [default: NAME.html beside the plan].
+    #[arg(short, long)]
+    out: Option<PathBuf>,
+    /// Also execute the plan once in the physics engine (rapier2d-f64, nominal world) and
+    /// show the simulated part, as an outline, beside the planned one.
+    #[arg(long)]
+    simulate: bool,
 }
 
 /// The part's poses in the plan's nominal execution, one per trajectory sample, and a line
 /// saying how the execution ended.
-pub(crate) fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), ExecuteError> {
+fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), ExecuteError> {
     let run = execute(plan, &Perturbation::default(), &ExecuteOptions::default())?;
     let poses = run
         .samples
@@ -34,30 +43,32 @@ pub(crate) fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), Exec
     Ok((poses, outcome))
 }
 
-/// Writes the viewer. Every failure is bad input or an unwritable output (exit 1): the plan
-/// file's errors name the field, as `verify`'s do.
-pub(crate) fn run(req: &Request) -> Result<(), Box<dyn std::error::Error>> {
-    let plan = req.input.load()?;
-    let out = req
-        .out
-        .clone()
-        .unwrap_or_else(|| super::beside(&req.input.plan, "html"));
-    let (poses, outcome) = if req.simulate {
-        let (poses, outcome) = simulated(&plan)?;
-        (
-            poses,
-            format!("; simulated in rapier2d-f64, nominal world: {outcome}"),
-        )
-    } else {
-        (Vec::new(), String::new())
-    };
-    super::write_output(&out, &viewer_html(&plan, &poses)?)?;
-    super::emit(&format!(
-        "wrote {} ({}: {} steps, {} samples{outcome})\n",
-        out.display(),
-        plan.task.name,
-        plan.steps.len(),
-        plan.trajectory.len(),
-    ));
-    Ok(())
+impl AnimateArgs {
+    /// Writes the viewer. Every failure is bad input or an unwritable output (exit 1): the plan
+    /// file's errors name the field, as `verify`'s do.
+    pub(crate) fn run(&self) -> Result<(), Box<dyn std::error::Error>> {
+        let plan = self.input.load()?;
+        let out = self
+            .out
+            .clone()
+            .unwrap_or_else(|| beside(&self.input.plan, "html"));
+        let (poses, outcome) = if self.simulate {
+            let (poses, outcome) = simulated(&plan)?;
+            (
+                poses,
+                format!("; simulated in rapier2d-f64, nominal world: {outcome}"),
+            )
+        } else {
+            (Vec::new(), String::new())
+        };
+        write_output(&out, &viewer_html(&plan, &poses)?)?;
+        emit(&format!(
+            "wrote {} ({}: {} steps, {} samples{outcome})\n",
+            out.display(),
+            plan.task.name,
+            plan.steps.len(),
+            plan.trajectory.len(),
+        ));
+        Ok(())
+    }
 }

@@ -1,6 +1,6 @@
 //! `twopalm check`: validate a task and describe its part.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use num_rational::BigRational;
 use serde_json::json;
@@ -8,23 +8,37 @@ use serde_json::json;
 use twopalm::algebra::to_f64 as f;
 use twopalm::task::{Task, TaskError};
 
+use super::common::emit;
+
+/// The flags of `twopalm check`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct CheckArgs {
+    /// The task file (JSON), e.g. fixtures/figure4.json.
+    task: PathBuf,
+    /// Print the report as JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
 /// Friction angle atan μ in degrees.
 fn friction_angle_deg(mu: &BigRational) -> f64 {
     f(mu).atan().to_degrees()
 }
 
-pub(crate) fn run(path: &Path, as_json: bool) -> Result<(), TaskError> {
-    let task = Task::load(path)?;
-    if as_json {
-        super::emit(
-            &(serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default() + "\n"),
-        );
-    } else {
-        super::emit(&report_text(&task));
+impl CheckArgs {
+    /// Validates the task and prints its report.
+    pub(crate) fn run(&self) -> Result<(), TaskError> {
+        let task = Task::load(&self.task)?;
+        if self.json {
+            emit(&(serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default() + "\n"));
+        } else {
+            emit(&report_text(&task));
+        }
+        Ok(())
     }
-    Ok(())
 }
 
+/// The role of edge `k` in the task, as the text report marks it.
 fn role(task: &Task, k: usize) -> &'static str {
     if k == task.start_edge {
         "  <- start"
@@ -35,6 +49,7 @@ fn role(task: &Task, k: usize) -> &'static str {
     }
 }
 
+/// The report as text.
 fn report_text(task: &Task) -> String {
     use std::fmt::Write;
     let part = &task.part;
@@ -147,6 +162,7 @@ fn report_text(task: &Task) -> String {
     s
 }
 
+/// The report as JSON.
 fn report_json(task: &Task) -> serde_json::Value {
     let part = &task.part;
     let pt = |p: &[BigRational; 2]| json!({"x": f(&p[0]), "y": f(&p[1]), "exact": [p[0].to_string(), p[1].to_string()]});

@@ -1,7 +1,7 @@
 //! `twopalm classify`: the mechanics of one configuration.
 
 use std::fmt::Write;
-use std::path::Path;
+use std::path::PathBuf;
 
 use twopalm::algebra::{Angle, ApproxAngle, ExactKernel, F64Kernel, KernelChoice};
 use twopalm::mechanics::{
@@ -9,12 +9,32 @@ use twopalm::mechanics::{
 };
 use twopalm::task::{parse_json, read_file, Task, TaskError};
 
-pub(crate) struct Angles {
-    pub(crate) theta: Option<f64>,
-    pub(crate) phi1: Option<f64>,
-    pub(crate) phi2: Option<f64>,
+use super::common::{emit, KernelArg};
+use super::parse;
+
+/// The flags of `twopalm classify`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct ClassifyArgs {
+    /// A task file or a scene file.
+    file: PathBuf,
+    /// Part orientation θ, degrees (task files only).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::degrees)]
+    theta: Option<f64>,
+    /// Palm 1's contact-normal angle φ₁, degrees; 90 is horizontal under the part.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::degrees)]
+    phi1: Option<f64>,
+    /// Palm 2's contact-normal angle φ₂, degrees.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::degrees)]
+    phi2: Option<f64>,
+    /// Which kernel decides the statics.
+    #[arg(long, value_enum, default_value = "exact")]
+    kernel: KernelArg,
+    /// Print the classification as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
+/// The error for a task file without the angle `--FLAG`.
 fn missing(flag: &str) -> TaskError {
     TaskError::Json {
         field: format!("--{flag}"),
@@ -22,7 +42,9 @@ fn missing(flag: &str) -> TaskError {
     }
 }
 
-fn load(path: &Path, a: &Angles) -> Result<LoadedScene, TaskError> {
+/// The scene to classify: a scene file as it is, or a task file at the flags' angles.
+fn load(a: &ClassifyArgs) -> Result<LoadedScene, TaskError> {
+    let path = &a.file;
     let text = read_file(path)?;
     let value: serde_json::Value = parse_json(&text)?;
     if value.get("surfaces").is_some() {
@@ -61,29 +83,27 @@ fn load(path: &Path, a: &Angles) -> Result<LoadedScene, TaskError> {
     })
 }
 
-pub(crate) fn run(
-    path: &Path,
-    angles: &Angles,
-    kernel: KernelChoice,
-    json: bool,
-) -> Result<(), TaskError> {
-    let loaded = load(path, angles)?;
-    let c = match kernel {
-        KernelChoice::Exact => loaded.scene.classify::<ExactKernel>(&loaded.initial),
-        KernelChoice::F64 => loaded.scene.classify::<F64Kernel>(&loaded.initial),
-    };
-    if json {
-        super::emit(
-            &(serde_json::to_string_pretty(&report_json(&loaded, &c)).unwrap_or_default()
-                + "
-"),
-        );
-    } else {
-        super::emit(&report_text(&loaded, &c));
+impl ClassifyArgs {
+    /// Classifies the configuration and prints the report.
+    pub(crate) fn run(&self) -> Result<(), TaskError> {
+        let loaded = load(self)?;
+        let c = match KernelChoice::from(self.kernel) {
+            KernelChoice::Exact => loaded.scene.classify::<ExactKernel>(&loaded.initial),
+            KernelChoice::F64 => loaded.scene.classify::<F64Kernel>(&loaded.initial),
+        };
+        if self.json {
+            emit(
+                &(serde_json::to_string_pretty(&report_json(&loaded, &c)).unwrap_or_default()
+                    + "\n"),
+            );
+        } else {
+            emit(&report_text(&loaded, &c));
+        }
+        Ok(())
     }
-    Ok(())
 }
 
+/// An angle as requested and as made exact, in the JSON report.
 fn angle_json(a: &ApproxAngle) -> serde_json::Value {
     serde_json::json!({
         "requested_deg": a.requested_deg,
@@ -112,6 +132,7 @@ fn report_json(l: &LoadedScene, c: &Classification) -> serde_json::Value {
     })
 }
 
+/// Where vertex `j` of the part lies, in the text report.
 fn vertex_text(l: &LoadedScene, j: usize) -> String {
     let p = l.scene.world_offset(j);
     let f = |x: &num_rational::BigRational| num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
@@ -122,6 +143,7 @@ fn vertex_text(l: &LoadedScene, j: usize) -> String {
     )
 }
 
+/// The text report.
 fn report_text(l: &LoadedScene, c: &Classification) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{} ({} kernel)", l.name, c.kernel);

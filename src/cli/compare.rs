@@ -8,15 +8,43 @@ use twopalm::compare::{
     check_margins, compare_task, summarize, Agreement, CompareOptions, MethodReport, MethodSummary,
     TaskReport, Verdict,
 };
+use twopalm::search::PlanOptions;
 use twopalm::task::{read_file, Task, TaskError};
 
-/// What `compare` was asked for.
-pub(crate) struct Request {
-    pub(crate) tasks: Vec<PathBuf>,
-    pub(crate) options: CompareOptions,
-    pub(crate) threads: usize,
-    pub(crate) json: bool,
-    pub(crate) json_out: Option<PathBuf>,
+use super::common::{emit, progress, write_output, WriteError};
+use super::parse;
+
+/// The flags of `twopalm compare`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct CompareArgs {
+    /// Task files and `.jsonl` task lists.
+    #[arg(required = true)]
+    tasks: Vec<PathBuf>,
+    /// The grid baseline's sizes N (N×N palm angles per slice), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "16,32,64,128", value_parser = clap::value_parser!(u64).range(4..=4096))]
+    grid: Vec<u64>,
+    /// How many of the planner's slices the label comparison decomposes, evenly spread.
+    #[arg(long, default_value_t = CompareOptions::default().label_slices)]
+    label_slices: usize,
+    /// How far the near-boundary points lie off the exact boundaries, radians,
+    /// comma-separated (each above 0, below 0.01).
+    #[arg(long, value_delimiter = ',', default_value = "1e-9,1e-12", value_parser = parse::offset)]
+    offset_rad: Vec<f64>,
+    /// The exact planner's budget per task, in configurations expanded.
+    #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
+    max_expansions: usize,
+    /// The grid baseline's budget per task and N, in grid configurations expanded.
+    #[arg(long, default_value_t = CompareOptions::default().grid_max_expansions)]
+    grid_max_expansions: usize,
+    /// Tasks compared at once (1 keeps the timings free of each other's load).
+    #[arg(long, default_value_t = 1, value_parser = parse::threads())]
+    threads: usize,
+    /// Print the report as JSON instead of tables.
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON report to this file (with the tables on stdout).
+    #[arg(long)]
+    json_out: Option<PathBuf>,
 }
 
 /// Why `compare` failed.
@@ -35,8 +63,11 @@ pub(crate) enum Failure {
     Threads(usize, rayon::ThreadPoolBuildError),
     /// The JSON report could not be written.
     #[error("{0}")]
-    Write(#[from] super::WriteError),
+    Write(#[from] WriteError),
 }
+
+/// Every failure of `compare` exits 1.
+impl super::CommandError for Failure {}
 
 /// The tasks of one argument: a task file, or JSON Lines (`.jsonl`, one task per line, as
 /// `twopalm generate` writes them).
@@ -64,52 +95,71 @@ fn load(path: &Path) -> Result<Vec<Task>, Failure> {
     Ok(tasks)
 }
 
-pub(crate) fn run(req: &Request) -> Result<(), Failure> {
-    let mut tasks = Vec::new();
-    for p in &req.tasks {
-        tasks.extend(load(p)?);
+impl CompareArgs {
+    /// The comparison's options, from the flags.
+    fn options(&self) -> CompareOptions {
+        CompareOptions {
+            grids: self.grid.iter().map(|&n| n as usize).collect(),
+            label_slices: self.label_slices,
+            offsets_rad: self.offset_rad.clone(),
+            plan: PlanOptions {
+                max_expansions: self.max_expansions,
+                ..PlanOptions::default()
+            },
+            grid_max_expansions: self.grid_max_expansions,
+        }
     }
-    let bar = super::progress(
-        Some(tasks.len() as u64),
-        "{bar:30} {pos}/{len} tasks, {elapsed} {msg}",
-    );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(req.threads)
-        .build()
-        .map_err(|e| Failure::Threads(req.threads, e))?;
-    let reports: Vec<TaskReport> = pool.install(|| {
-        tasks
-            .par_iter()
-            .map(|t| {
-                let r = compare_task(t, &req.options, &|what| {
-                    bar.set_message(format!("{}: {what}", t.name))
-                });
-                bar.inc(1);
-                r
-            })
-            .collect()
-    });
-    bar.finish_and_clear();
-    let summary = summarize(&reports);
-    let value = serde_json::json!({
-        "grids": req.options.grids,
-        "label_slices": req.options.label_slices,
-        "offsets_rad": req.options.offsets_rad,
-        "tasks": reports,
-        "summary": summary,
-    });
-    let json = serde_json::to_string_pretty(&value).unwrap_or_default() + "\n";
-    if let Some(path) = &req.json_out {
-        super::write_output(path, &json)?;
+
+    /// Compares the methods on every task and prints the report.
+    pub(crate) fn run(&self) -> Result<(), Failure> {
+        let options = self.options();
+        let mut tasks = Vec::new();
+        for p in &self.tasks {
+            tasks.extend(load(p)?);
+        }
+        let bar = progress(
+            Some(tasks.len() as u64),
+            "{bar:30} {pos}/{len} tasks, {elapsed} {msg}",
+        );
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.threads)
+            .build()
+            .map_err(|e| Failure::Threads(self.threads, e))?;
+        let reports: Vec<TaskReport> = pool.install(|| {
+            tasks
+                .par_iter()
+                .map(|t| {
+                    let r = compare_task(t, &options, &|what| {
+                        bar.set_message(format!("{}: {what}", t.name))
+                    });
+                    bar.inc(1);
+                    r
+                })
+                .collect()
+        });
+        bar.finish_and_clear();
+        let summary = summarize(&reports);
+        let value = serde_json::json!({
+            "grids": options.grids,
+            "label_slices": options.label_slices,
+            "offsets_rad": options.offsets_rad,
+            "tasks": reports,
+            "summary": summary,
+        });
+        let json = serde_json::to_string_pretty(&value).unwrap_or_default() + "\n";
+        if let Some(path) = &self.json_out {
+            write_output(path, &json)?;
+        }
+        if self.json {
+            emit(&json);
+        } else {
+            emit(&table(&reports, &summary, &options.offsets_rad));
+        }
+        Ok(())
     }
-    if req.json {
-        super::emit(&json);
-    } else {
-        super::emit(&table(&reports, &summary, &req.options.offsets_rad));
-    }
-    Ok(())
 }
 
+/// A label agreement as "wrong/points".
 fn agreement(a: &Agreement) -> String {
     format!("{}/{}", a.wrong, a.points)
 }
@@ -131,6 +181,7 @@ fn verdict(m: &MethodReport) -> String {
     }
 }
 
+/// Milliseconds, or a dash for none.
 fn ms(x: Option<f64>) -> String {
     x.map_or("–".into(), |t| format!("{t:.0}"))
 }

@@ -12,19 +12,53 @@ use twopalm::sim::{
 };
 use twopalm::task::TaskError;
 
+use super::common::{beside, emit, progress, write_output, PlanInput, WriteError};
+use super::parse;
+
 /// The format name and version of a verification report.
 const REPORT_FORMAT: &str = "twopalm-verify/1";
 
-/// What `verify` was asked for.
-pub(crate) struct Request {
-    pub(crate) input: super::PlanInput,
-    pub(crate) trials: usize,
-    pub(crate) seed: u64,
-    pub(crate) report: Option<PathBuf>,
-    pub(crate) model: PerturbationModel,
-    pub(crate) squeeze_mm: f64,
-    pub(crate) palm2_compliance: Option<Compliance>,
-    pub(crate) min_success: Option<f64>,
+/// The flags of `twopalm verify`.
+#[derive(Debug, clap::Args)]
+pub(crate) struct VerifyArgs {
+    #[command(flatten)]
+    input: PlanInput,
+    /// How many perturbed trials to run (in parallel over the cores).
+    #[arg(long, default_value_t = 100)]
+    trials: usize,
+    /// The seed: the same seed gives the same trials.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Where to write the report [default: NAME.verify.json beside the plan].
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Standard deviation of each palm's position error, per axis, mm.
+    #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().palm_position_sigma_mm, value_parser = parse::non_negative)]
+    palm_position_sigma_mm: f64,
+    /// Standard deviation of each palm's angle error, degrees.
+    #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().palm_angle_sigma_deg, value_parser = parse::non_negative)]
+    palm_angle_sigma_deg: f64,
+    /// Each palm's friction, and the table's, is scaled by a factor uniform in 1 ± this.
+    #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().friction_spread, value_parser = parse::non_negative)]
+    friction_spread: f64,
+    /// Standard deviation of the centre of mass's displacement, per axis, mm.
+    #[arg(long, allow_hyphen_values = true, default_value_t = PerturbationModel::default().com_sigma_mm, value_parser = parse::non_negative)]
+    com_sigma_mm: f64,
+    /// While both palms grip, palm 2 presses this far into the part, mm (0 to 2).
+    #[arg(long, allow_hyphen_values = true, default_value_t = ExecuteOptions::default().squeeze_mm, value_parser = parse::non_negative)]
+    squeeze_mm: f64,
+    /// Make palm 2 compliant along its normal: it gives this far under the part's weight,
+    /// mm (above 0, at most 10). Without it palm 2 is rigid and follows its trajectory
+    /// exactly.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::non_negative)]
+    palm2_compliance_mm_per_weight: Option<f64>,
+    /// With --palm2-compliance-mm-per-weight: how hard the compliant palm 2 presses while
+    /// both palms grip, in part weights (0 to 10).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = parse::non_negative)]
+    palm2_preload_weights: f64,
+    /// Exit 3 when the success rate is below this fraction (0 to 1).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::non_negative)]
+    min_success: Option<f64>,
 }
 
 /// Why `verify` failed.
@@ -45,7 +79,17 @@ pub(crate) enum Failure {
     Falls(String),
     /// The report could not be written.
     #[error(transparent)]
-    Write(#[from] super::WriteError),
+    Write(#[from] WriteError),
+}
+
+/// A plan that falls is an answer of "no" (exit 3); any other failure exits 1.
+impl super::CommandError for Failure {
+    fn exit_code(&self) -> u8 {
+        match self {
+            Failure::Falls(_) => 3,
+            _ => 1,
+        }
+    }
 }
 
 /// The nominal execution in a report.
@@ -75,50 +119,76 @@ struct Report<'a> {
     monte_carlo: &'a Study,
 }
 
+/// A fraction as a percentage.
 fn percent(x: f64) -> String {
     format!("{:.1}%", 100.0 * x)
 }
 
-fn report_path(req: &Request) -> PathBuf {
-    req.report
-        .clone()
-        .unwrap_or_else(|| super::beside(&req.input.plan, "verify.json"))
-}
+impl VerifyArgs {
+    /// Where the report goes.
+    fn report_path(&self) -> PathBuf {
+        self.report
+            .clone()
+            .unwrap_or_else(|| beside(&self.input.plan, "verify.json"))
+    }
 
-pub(crate) fn run(req: &Request) -> Result<(), Failure> {
-    req.model.validate().map_err(Failure::Parameter)?;
-    if !(req.squeeze_mm.is_finite() && (0.0..=2.0).contains(&req.squeeze_mm)) {
-        return Err(Failure::Parameter(format!(
-            "--squeeze-mm: {} is not between 0 and 2 mm",
-            req.squeeze_mm
-        )));
+    /// The perturbations of the Monte Carlo trials.
+    fn model(&self) -> PerturbationModel {
+        PerturbationModel {
+            palm_position_sigma_mm: self.palm_position_sigma_mm,
+            palm_angle_sigma_deg: self.palm_angle_sigma_deg,
+            friction_spread: self.friction_spread,
+            com_sigma_mm: self.com_sigma_mm,
+        }
     }
-    if let Some(c) = &req.palm2_compliance {
-        c.validate().map_err(|e| {
-            Failure::Parameter(
-                e.replace(
-                    "palm2_compliance.mm_per_weight",
-                    "--palm2-compliance-mm-per-weight",
+
+    /// Palm 2's compliance, or `None` for a rigid palm 2.
+    fn palm2_compliance(&self) -> Option<Compliance> {
+        self.palm2_compliance_mm_per_weight
+            .map(|mm_per_weight| Compliance {
+                mm_per_weight,
+                preload_weights: self.palm2_preload_weights,
+            })
+    }
+
+    /// Executes the plan, nominally and in the trials, prints the results and writes the
+    /// report.
+    pub(crate) fn run(&self) -> Result<(), Failure> {
+        let model = self.model();
+        let palm2_compliance = self.palm2_compliance();
+        model.validate().map_err(Failure::Parameter)?;
+        if !(self.squeeze_mm.is_finite() && (0.0..=2.0).contains(&self.squeeze_mm)) {
+            return Err(Failure::Parameter(format!(
+                "--squeeze-mm: {} is not between 0 and 2 mm",
+                self.squeeze_mm
+            )));
+        }
+        if let Some(c) = &palm2_compliance {
+            c.validate().map_err(|e| {
+                Failure::Parameter(
+                    e.replace(
+                        "palm2_compliance.mm_per_weight",
+                        "--palm2-compliance-mm-per-weight",
+                    )
+                    .replace(
+                        "palm2_compliance.preload_weights",
+                        "--palm2-preload-weights",
+                    ),
                 )
-                .replace(
-                    "palm2_compliance.preload_weights",
-                    "--palm2-preload-weights",
-                ),
-            )
-        })?;
-    }
-    let plan = req.input.load()?;
-    let options = ExecuteOptions {
-        squeeze_mm: req.squeeze_mm,
-        palm2_compliance: req.palm2_compliance,
-        ..ExecuteOptions::default()
-    };
-    let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
-    let e = &options.engine;
-    let mut text = format!(
+            })?;
+        }
+        let plan = self.input.load()?;
+        let options = ExecuteOptions {
+            squeeze_mm: self.squeeze_mm,
+            palm2_compliance: palm2_compliance,
+            ..ExecuteOptions::default()
+        };
+        let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
+        let e = &options.engine;
+        let mut text = format!(
         "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
          {} solver iterations, squeeze {} mm, palm 2 {}\n",
-        req.input.plan.display(),
+        self.input.plan.display(),
         plan.task.name,
         plan.steps.len(),
         e.dt_s * 1e3,
@@ -132,7 +202,7 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
             ),
         },
     );
-    text.push_str(if req.input.unchecked {
+        text.push_str(if self.input.unchecked {
         "  not re-checked against its task (--unchecked)\n"
     } else if plan.funnel.is_some() {
         "  re-checked: a funnel plan, built again from its task and corner (the tumble run \
@@ -140,119 +210,120 @@ pub(crate) fn run(req: &Request) -> Result<(), Failure> {
     } else {
         "  re-checked: every step holds for its task, certified again from the file's exact data\n"
     });
-    let started = Instant::now();
-    let nominal = execute(&plan, &Perturbation::default(), &options)?;
-    match &nominal.failure {
-        None => text.push_str("nominal world: the part ends on its goal edge\n"),
-        Some(f) => text.push_str(&format!("nominal world: FAILS: {f}\n")),
-    }
-    text.push_str(&format!(
-        "  largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
-        nominal.max_error.0, nominal.max_error.1
-    ));
-    if let Some(d) = &nominal.first_deviation {
+        let started = Instant::now();
+        let nominal = execute(&plan, &Perturbation::default(), &options)?;
+        match &nominal.failure {
+            None => text.push_str("nominal world: the part ends on its goal edge\n"),
+            Some(f) => text.push_str(&format!("nominal world: FAILS: {f}\n")),
+        }
         text.push_str(&format!(
-            "  first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
-             {:.2} mm, {:.2}°; {}\n",
-            options.track_mm,
-            options.track_deg,
-            d.step,
-            d.kind,
-            d.t_s,
-            d.error_mm,
-            d.error_deg,
-            d.why
+            "  largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
+            nominal.max_error.0, nominal.max_error.1
         ));
-    }
-    let bar = super::progress(
-        Some(req.trials as u64),
-        "{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})",
-    );
-    let done = AtomicUsize::new(0);
-    let study = monte_carlo(&plan, &req.model, req.trials, req.seed, &options, &|| {
-        done.fetch_add(1, Ordering::Relaxed);
-        bar.inc(1);
-    })?;
-    bar.finish_and_clear();
-    let m = &req.model;
-    text.push_str(&format!(
-        "{} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre of \
+        if let Some(d) = &nominal.first_deviation {
+            text.push_str(&format!(
+                "  first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
+             {:.2} mm, {:.2}°; {}\n",
+                options.track_mm,
+                options.track_deg,
+                d.step,
+                d.kind,
+                d.t_s,
+                d.error_mm,
+                d.error_deg,
+                d.why
+            ));
+        }
+        let bar = progress(
+            Some(self.trials as u64),
+            "{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})",
+        );
+        let done = AtomicUsize::new(0);
+        let study = monte_carlo(&plan, &model, self.trials, self.seed, &options, &|| {
+            done.fetch_add(1, Ordering::Relaxed);
+            bar.inc(1);
+        })?;
+        bar.finish_and_clear();
+        let m = &model;
+        text.push_str(&format!(
+            "{} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre of \
          mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
-        study.trials,
-        study.seed,
-        m.palm_position_sigma_mm,
-        m.palm_angle_sigma_deg,
-        percent(m.friction_spread),
-        m.com_sigma_mm,
-        study.successes,
-        percent(study.rate()),
-        percent(study.ci95.0),
-        percent(study.ci95.1),
-    ));
-    for (title, counts) in [
-        (
-            "failure modes (where the part fell, or how it ended)",
-            &study.modes,
-        ),
-        (
-            "where trials first left the plan (a palm's position error alone can do it)",
-            &study.departures,
-        ),
-    ] {
-        if !counts.is_empty() {
-            text.push_str(&format!("{title}:\n"));
-            for (what, count) in counts {
-                text.push_str(&format!("  {count:>5}  {what}\n"));
+            study.trials,
+            study.seed,
+            m.palm_position_sigma_mm,
+            m.palm_angle_sigma_deg,
+            percent(m.friction_spread),
+            m.com_sigma_mm,
+            study.successes,
+            percent(study.rate()),
+            percent(study.ci95.0),
+            percent(study.ci95.1),
+        ));
+        for (title, counts) in [
+            (
+                "failure modes (where the part fell, or how it ended)",
+                &study.modes,
+            ),
+            (
+                "where trials first left the plan (a palm's position error alone can do it)",
+                &study.departures,
+            ),
+        ] {
+            if !counts.is_empty() {
+                text.push_str(&format!("{title}:\n"));
+                for (what, count) in counts {
+                    text.push_str(&format!("  {count:>5}  {what}\n"));
+                }
             }
         }
-    }
-    let path = report_path(req);
-    let report = Report {
-        format: REPORT_FORMAT,
-        plan: req.input.plan.display().to_string(),
-        task: &plan.task.name,
-        engine: &options.engine,
-        settle_s: options.settle_s,
-        track_mm: options.track_mm,
-        track_deg: options.track_deg,
-        goal_deg: options.goal_deg,
-        palm2_compliance: options.palm2_compliance,
-        nominal: Nominal {
-            success: nominal.succeeded(),
-            failure: nominal.failure.as_ref().map(ToString::to_string),
-            max_error_mm: nominal.max_error.0,
-            max_error_deg: nominal.max_error.1,
-            first_deviation: nominal.first_deviation.clone(),
-        },
-        monte_carlo: &study,
-    };
-    let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
-    json.push('\n');
-    super::write_output(&path, &json)?;
-    text.push_str(&format!(
-        "wrote {} ({} executions in {:.1} s on {} threads)\n",
-        path.display(),
-        study.trials + 1,
-        started.elapsed().as_secs_f64(),
-        rayon::current_num_threads()
-    ));
-    super::emit(&text);
-    if let Some(f) = &nominal.failure {
-        let left = nominal.first_deviation.as_ref().map_or(String::new(), |d| {
-            format!(" (it first left the plan in step {} {})", d.step, d.kind)
-        });
-        return Err(Failure::Falls(format!(
-            "the plan fails in the nominal world: {f}{left}"
-        )));
-    }
-    if let Some(min) = req.min_success {
-        if study.rate() < min {
+        let path = self.report_path();
+        let report = Report {
+            format: REPORT_FORMAT,
+            plan: self.input.plan.display().to_string(),
+            task: &plan.task.name,
+            engine: &options.engine,
+            settle_s: options.settle_s,
+            track_mm: options.track_mm,
+            track_deg: options.track_deg,
+            goal_deg: options.goal_deg,
+            palm2_compliance: options.palm2_compliance,
+            nominal: Nominal {
+                success: nominal.succeeded(),
+                failure: nominal.failure.as_ref().map(ToString::to_string),
+                max_error_mm: nominal.max_error.0,
+                max_error_deg: nominal.max_error.1,
+                first_deviation: nominal.first_deviation.clone(),
+            },
+            monte_carlo: &study,
+        };
+        let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
+        json.push('\n');
+        write_output(&path, &json)?;
+        text.push_str(&format!(
+            "wrote {} ({} executions in {:.1} s on {} threads)\n",
+            path.display(),
+            study.trials + 1,
+            started.elapsed().as_secs_f64(),
+            rayon::current_num_threads()
+        ));
+        emit(&text);
+        if let Some(f) = &nominal.failure {
+            let left = nominal.first_deviation.as_ref().map_or(String::new(), |d| {
+                format!(" (it first left the plan in step {} {})", d.step, d.kind)
+            });
             return Err(Failure::Falls(format!(
-                "the success rate {} is below --min-success {}",
-                percent(study.rate()),
-                percent(min)
+                "the plan fails in the nominal world: {f}{left}"
             )));
         }
+        if let Some(min) = self.min_success {
+            if study.rate() < min {
+                return Err(Failure::Falls(format!(
+                    "the success rate {} is below --min-success {}",
+                    percent(study.rate()),
+                    percent(min)
+                )));
+            }
+        }
+        Ok(())
     }
-    Ok(())
 }
