@@ -89,8 +89,8 @@ impl BatchArgs {
         bar.finish_and_clear();
         eprintln!(
             "{}: {} tasks in shard {}/{}, {} already done; this run: {} plans ({} failed the \
-         checker), {} without a plan, {} unsupported, {} invalid lines, in {:.1} s \
-         ({:.1} tasks/s on {} threads)",
+             checker), {} without a plan, {} unsupported, {} invalid lines, in {:.1} s \
+             ({:.1} tasks/s on {} threads)",
             out.display(),
             summary.in_shard,
             self.shard.index,

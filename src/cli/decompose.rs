@@ -67,16 +67,16 @@ impl DecomposeArgs {
             theta.error_deg
         );
         let _ = writeln!(
-        s,
-        "  {} valid rectangles, {} cells, {} curve pieces, {} adjacencies, {} regions; {:.1} ms, {:.1}% of signs decided by the f64 filters",
-        slice.rectangles.len(),
-        slice.cells.len(),
-        slice.pieces.len(),
-        slice.graph.edge_count(),
-        slice.regions.len(),
-        elapsed.as_secs_f64() * 1e3,
-        100.0 * stats.filter_rate()
-    );
+            s,
+            "  {} valid rectangles, {} cells, {} curve pieces, {} adjacencies, {} regions; {:.1} ms, {:.1}% of signs decided by the f64 filters",
+            slice.rectangles.len(),
+            slice.cells.len(),
+            slice.pieces.len(),
+            slice.graph.edge_count(),
+            slice.regions.len(),
+            elapsed.as_secs_f64() * 1e3,
+            100.0 * stats.filter_rate()
+        );
         let _ = writeln!(
             s,
             "  regions (label: the paper's code at the region's sample point):"

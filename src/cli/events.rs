@@ -20,10 +20,10 @@ impl EventsArgs {
         let task = Task::load(&self.task)?;
         let stack = SliceStack::new(&task);
         let mut s = format!(
-        "{}: {} critical orientations (classes covered: a vertex on the centre-of-mass vertical, an edge horizontal)\n",
-        task.name,
-        stack.events.len()
-    );
+            "{}: {} critical orientations (classes covered: a vertex on the centre-of-mass vertical, an edge horizontal)\n",
+            task.name,
+            stack.events.len()
+        );
         s.push_str(&stack.events_text());
         s.push_str(&format!("{} slices at:\n", stack.len()));
         for t in &stack.thetas {

@@ -154,8 +154,8 @@ impl FunnelArgs {
         if let Some(c) = &funnel.cradle {
             text += &format!(
                 "cradle: palm 2 flush on edge {}; palm 1 turns about vertex {} onto edge {} with \
-             gravity at {}° in the part (smallest normal force {:.3} part weights, frictionless, \
-             confirmed exactly); palm 2 leaves with palm 1 {}° from horizontal\n",
+                 gravity at {}° in the part (smallest normal force {:.3} part weights, frictionless, \
+                 confirmed exactly); palm 2 leaves with palm 1 {}° from horizontal\n",
                 c.palm2_edge, c.pivot, task.goal_edge, c.gravity_deg, c.margin, c.release_tilt_deg
             );
         }

@@ -343,21 +343,21 @@ impl PlanArgs {
         write_output(&html, &viewer)?;
         let s = &found.stats;
         let mut text = format!(
-        "{}: a plan of {} steps, found with the {} kernel in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
-        task.name,
-        found.steps.len(),
-        found.kernel,
-        planned.as_secs_f64(),
-        s.expanded,
-        s.reached,
-        s.certified,
-        s.slices,
-        if s.judged > 0 {
-            format!("; {} steps simulated, {} rejected", s.judged, s.rejected)
-        } else {
-            String::new()
-        }
-    );
+            "{}: a plan of {} steps, found with the {} kernel in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
+            task.name,
+            found.steps.len(),
+            found.kernel,
+            planned.as_secs_f64(),
+            s.expanded,
+            s.reached,
+            s.certified,
+            s.slices,
+            if s.judged > 0 {
+                format!("; {} steps simulated, {} rejected", s.judged, s.rejected)
+            } else {
+                String::new()
+            }
+        );
         for (k, step) in found.steps.iter().enumerate() {
             let dynamic = if step.needs_simulation() && self.simulate != Simulate::None {
                 "  [dynamic: confirmed in simulation]"
@@ -370,13 +370,13 @@ impl PlanArgs {
         }
         let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
         text.push_str(&format!(
-        "checked: every step holds, replayed from its exact data by the exact checker\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
-        out.display(),
-        file.trajectory.len(),
-        duration,
-        svg.display(),
-        html.display()
-    ));
+            "checked: every step holds, replayed from its exact data by the exact checker\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
+            out.display(),
+            file.trajectory.len(),
+            duration,
+            svg.display(),
+            html.display()
+        ));
         emit(&text);
         Ok(())
     }

@@ -180,36 +180,36 @@ impl VerifyArgs {
         let plan = self.input.load()?;
         let options = ExecuteOptions {
             squeeze_mm: self.squeeze_mm,
-            palm2_compliance: palm2_compliance,
+            palm2_compliance,
             ..ExecuteOptions::default()
         };
         let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
         let e = &options.engine;
         let mut text = format!(
-        "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
-         {} solver iterations, squeeze {} mm, palm 2 {}\n",
-        self.input.plan.display(),
-        plan.task.name,
-        plan.steps.len(),
-        e.dt_s * 1e3,
-        e.solver_iterations,
-        options.squeeze_mm,
-        match &options.palm2_compliance {
-            None => "rigid".to_string(),
-            Some(c) => format!(
-                "compliant ({} mm per weight, preload {} weights)",
-                c.mm_per_weight, c.preload_weights
-            ),
-        },
-    );
+            "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
+             {} solver iterations, squeeze {} mm, palm 2 {}\n",
+            self.input.plan.display(),
+            plan.task.name,
+            plan.steps.len(),
+            e.dt_s * 1e3,
+            e.solver_iterations,
+            options.squeeze_mm,
+            match &options.palm2_compliance {
+                None => "rigid".to_string(),
+                Some(c) => format!(
+                    "compliant ({} mm per weight, preload {} weights)",
+                    c.mm_per_weight, c.preload_weights
+                ),
+            },
+        );
         text.push_str(if self.input.unchecked {
-        "  not re-checked against its task (--unchecked)\n"
-    } else if plan.funnel.is_some() {
-        "  re-checked: a funnel plan, built again from its task and corner (the tumble run \
-         again in the nominal world, the cradle confirmed exactly) and compared\n"
-    } else {
-        "  re-checked: every step holds for its task, certified again from the file's exact data\n"
-    });
+            "  not re-checked against its task (--unchecked)\n"
+        } else if plan.funnel.is_some() {
+            "  re-checked: a funnel plan, built again from its task and corner (the tumble run \
+             again in the nominal world, the cradle confirmed exactly) and compared\n"
+        } else {
+            "  re-checked: every step holds for its task, certified again from the file's exact data\n"
+        });
         let started = Instant::now();
         let nominal = execute(&plan, &Perturbation::default(), &options)?;
         match &nominal.failure {
@@ -223,7 +223,7 @@ impl VerifyArgs {
         if let Some(d) = &nominal.first_deviation {
             text.push_str(&format!(
                 "  first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
-             {:.2} mm, {:.2}°; {}\n",
+                 {:.2} mm, {:.2}°; {}\n",
                 options.track_mm,
                 options.track_deg,
                 d.step,
@@ -247,7 +247,7 @@ impl VerifyArgs {
         let m = &model;
         text.push_str(&format!(
             "{} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre of \
-         mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
+             mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
             study.trials,
             study.seed,
             m.palm_position_sigma_mm,

@@ -125,9 +125,9 @@ impl ZebraArgs {
                 .join(", ")
         );
         text.push_str(&format!(
-        "placement: the plan's origin (palm 1's centre at the start) at ({:.0}, {:.0}) mm in the cell\n",
-        compiled.placement_mm[0], compiled.placement_mm[1]
-    ));
+            "placement: the plan's origin (palm 1's centre at the start) at ({:.0}, {:.0}) mm in the cell\n",
+            compiled.placement_mm[0], compiled.placement_mm[1]
+        ));
         if let Some(e) = compiled.elbows {
             text.push_str(&format!(
                 "elbow branches: arm 1 {}, arm 2 {}, each kept for the whole plan\n",
@@ -136,12 +136,12 @@ impl ZebraArgs {
         }
         let (mm, deg) = compiled.tracking_error(&device, &path);
         text.push_str(&format!(
-        "forward kinematics gives the plan's palm poses back within {mm:.1e} mm and {deg:.1e}°\n"
-    ));
+            "forward kinematics gives the plan's palm poses back within {mm:.1e} mm and {deg:.1e}°\n"
+        ));
         text.push_str(&format!(
             "closest approach to a joint limit: {:.1}% of that joint's range\n\
-         timed: {:.1} s (the plan's own timing is {:.1} s); peak velocity {:.0}% and peak \
-         acceleration {:.0}% of their limits\n",
+             timed: {:.1} s (the plan's own timing is {:.1} s); peak velocity {:.0}% and peak \
+             acceleration {:.0}% of their limits\n",
             100.0 * compiled.min_margin,
             duration,
             planned,
