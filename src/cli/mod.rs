@@ -170,8 +170,9 @@ enum Command {
 
 /// A command's error, and the exit code it ends the process with.
 pub(crate) trait CommandError: std::fmt::Display {
-    /// 1 when the input is bad or the work fails; an error that is an answer of "no" (the work
-    /// was done and the input was good) says 3, and one of its own meaning another code.
+    /// 1 by default: the input is bad or the work failed. An error that is an answer of "no"
+    /// says 3, since the work was done and the input was good; `plan` says 4 for a plan of the
+    /// f64 kernel that the exact checker refuses.
     fn exit_code(&self) -> u8 {
         1
     }
