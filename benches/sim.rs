@@ -12,7 +12,8 @@ use std::time::Instant;
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use twopalm::search::{plan, PlanFile, PlanOptions};
+use twopalm::plan::PlanFile;
+use twopalm::search::{plan, PlanOptions};
 use twopalm::sim::{
     execute, monte_carlo, Engine, EngineSettings, ExecuteOptions, PartShape, Perturbation,
     PerturbationModel, Pose2,

@@ -16,7 +16,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use twopalm::search::PlanFile;
+use twopalm::plan::PlanFile;
 use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel, Study};
 
 struct Args {

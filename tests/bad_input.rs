@@ -16,7 +16,7 @@ use std::sync::OnceLock;
 
 use common::{error_line, twopalm_fails};
 use serde_json::{json, Value};
-use twopalm::search::PlanFile;
+use twopalm::plan::PlanFile;
 
 /// Each bad task file (tests/bad_input/tasks/NAME.json), the field its error names first, and
 /// the reason the error gives. `a|b` accepts either reason, for a file that commands reading

@@ -7,7 +7,8 @@ mod common;
 
 use common::{plan_file, scratch, twopalm, twopalm_fails};
 use twopalm::compare::{judge, GridPlan, GridStats};
-use twopalm::search::{plan, Certificate, MotionKind, PlanOptions, Step};
+use twopalm::plan::{Certificate, MotionKind, Step};
+use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;
 
 /// A triangle resting on its long base (from `twopalm generate --seed 7`): the exact planner

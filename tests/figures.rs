@@ -21,7 +21,7 @@ use twopalm::figures::{
 use twopalm::mechanics::{
     BoundaryKind, Classification, ConeEdge, ContactKind, Label, MotionCode, Scene, SlipDir, Support,
 };
-use twopalm::search::{check_plan, ReleaseMode, Step};
+use twopalm::plan::{check_plan, ReleaseMode, Step};
 use twopalm::sim::section5::{palm_motion, Outcome, PalmMotion};
 
 type Q = BigRational;
@@ -240,7 +240,7 @@ fn figures_3_4_and_5_are_checked_plans_and_figure_5_slides_three_times() {
         check_plan(&p.task, &p.plan).unwrap();
         assert_eq!(p.plan.steps[0].name(), "TILT", "figure {}", p.figure);
     }
-    let slides = |p: &twopalm::search::Plan| p.steps.iter().filter(|s| s.name() == "SLIDE").count();
+    let slides = |p: &twopalm::plan::Plan| p.steps.iter().filter(|s| s.name() == "SLIDE").count();
     let (p4, p5) = (&plans[1].plan, &plans[2].plan);
     assert!(slides(p5) >= 3, "figure 5 has {} SLIDEs", slides(p5));
     // The cheaper SLIDE is what makes the difference: Figure 5 slides more than Figure 4.

@@ -8,7 +8,7 @@ use num_rational::BigRational;
 use twopalm::algebra::Angle;
 use twopalm::arrangement::Slice;
 use twopalm::mechanics::{Scene, StaticLabel};
-use twopalm::search::{certify, check, limit, Config, Motion, MotionKind, Rejection};
+use twopalm::plan::{certify, check, limit, Config, Motion, MotionKind, Rejection};
 use twopalm::task::Task;
 
 type Q = BigRational;

@@ -7,10 +7,10 @@ use num_rational::BigRational;
 use twopalm::algebra::{Angle, ExactKernel, F64Kernel, KernelChoice};
 use twopalm::arrangement::Slice;
 use twopalm::mechanics::{edge_rest, edge_rest_by, ContactKind, EdgeRest, Scene};
-use twopalm::search::{
-    certify, certify_by, check, check_plan, plan, planner_start, MotionCache, PlanError, PlanFile,
-    PlanOptions, Rejection, SliceStack, Step,
+use twopalm::plan::{
+    certify, certify_by, check, check_plan, MotionCache, PlanFile, Rejection, Step,
 };
+use twopalm::search::{plan, planner_start, PlanError, PlanOptions, SliceStack};
 use twopalm::task::Task;
 
 fn load(name: &str) -> Task {

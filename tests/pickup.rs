@@ -13,10 +13,11 @@ use num_rational::BigRational;
 
 use twopalm::algebra::Angle;
 use twopalm::mechanics::ContactKind;
-use twopalm::search::{
-    certify_tip, check_plan, plan, push_holds, resting_orientation, table_edge, Config, Motion,
-    MotionKind, PlanFile, PlanOptions, Rejection, Step, STEP_DOWN_MM,
+use twopalm::plan::{
+    certify_tip, check_plan, push_holds, resting_orientation, table_edge, Config, Motion,
+    MotionKind, PlanFile, Rejection, Step, STEP_DOWN_MM,
 };
+use twopalm::search::{plan, PlanOptions};
 use twopalm::sim::PerturbationModel;
 use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
 use twopalm::task::Task;
@@ -295,7 +296,7 @@ fn a_table_plan_edited_is_refused_naming_the_field() {
 /// about that corner in steps of 0.25° at 10°/s, palm 2 moving with the corner it touches,
 /// then held still for 0.5 s. No planner made it, so it runs unchecked.
 fn tip_trajectory(by_deg: f64) -> PlanFile {
-    use twopalm::search::{PartJson, PoseJson, SampleJson, StepJson};
+    use twopalm::plan::{PartJson, PoseJson, SampleJson, StepJson};
     let mut file = PlanFile::load(Path::new(PLAN)).unwrap();
     file.task.start_edge = 1;
     let (edge, top) = table_edge(100.0);

@@ -9,10 +9,9 @@ use std::sync::OnceLock;
 use num_rational::BigRational;
 use twopalm::algebra::Angle;
 use twopalm::mechanics::gravity_release;
+use twopalm::plan::{check_plan, MotionKind, Plan, PlanFile, ReleaseMode, Step};
 use twopalm::render::filmstrip_svg;
-use twopalm::search::{
-    check_plan, plan, MotionKind, Plan, PlanError, PlanFile, PlanOptions, ReleaseMode, Step,
-};
+use twopalm::search::{plan, PlanError, PlanOptions};
 use twopalm::task::{Part, Task};
 
 fn load(name: &str) -> Task {
@@ -285,7 +284,7 @@ fn a_boundary_margin_is_kept_and_checked() {
     // Every motion's end keeps its label and contacts for 0.25° along each axis.
     for s in &robust.steps {
         if let Step::Move { motion, .. } = s {
-            assert!(twopalm::search::keeps_margin(
+            assert!(twopalm::plan::keeps_margin(
                 &strict,
                 &motion.end(),
                 0.25,

@@ -9,7 +9,8 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use twopalm::algebra::{Angle, ExactKernel};
 use twopalm::mechanics::{Scene, StaticLabel};
-use twopalm::search::{certify, check, walk, Motion, MotionKind, RegionGraph, Rejection};
+use twopalm::plan::{certify, check, walk, Motion, MotionKind, Rejection};
+use twopalm::search::RegionGraph;
 use twopalm::task::Task;
 
 type Q = BigRational;

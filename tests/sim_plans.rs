@@ -3,7 +3,8 @@
 
 mod common;
 
-use twopalm::search::{plan, Kinematics, PlanFile, PlanOptions, Step, StepJudge};
+use twopalm::plan::{Kinematics, PlanFile, Step, StepJudge};
+use twopalm::search::{plan, PlanOptions};
 use twopalm::sim::{
     execute, monte_carlo, ExecuteOptions, Failure, Perturbation, PerturbationModel, SimJudge,
 };

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use twopalm::algebra::{Angle, ExactKernel};
 use twopalm::mechanics::Scene;
-use twopalm::search::{check_plan, Config, Plan, PlanFile, Step};
+use twopalm::plan::{check_plan, Config, Plan, PlanFile, Step};
 use twopalm::sim::{
     execute, monte_carlo, Compliance, ExecuteOptions, Perturbation, PerturbationModel,
 };

@@ -12,9 +12,8 @@ use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-use twopalm::search::{
-    plan, plan_judged, trajectory, Lineage, PlanError, PlanFile, PlanOptions, StepJudge,
-};
+use twopalm::plan::{trajectory, Lineage, PlanFile, StepJudge};
+use twopalm::search::{plan, plan_judged, PlanError, PlanOptions};
 use twopalm::task::Task;
 use twopalm::zebra::{
     compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, PalmPath,
@@ -35,9 +34,9 @@ fn paper_task<T>(
 }
 
 /// Each paper task is planned once per test binary: planning takes seconds.
-fn planned(name: &'static str) -> &'static (Task, twopalm::search::Plan, PlanFile) {
-    static FIG3: OnceLock<(Task, twopalm::search::Plan, PlanFile)> = OnceLock::new();
-    static FIG4: OnceLock<(Task, twopalm::search::Plan, PlanFile)> = OnceLock::new();
+fn planned(name: &'static str) -> &'static (Task, twopalm::plan::Plan, PlanFile) {
+    static FIG3: OnceLock<(Task, twopalm::plan::Plan, PlanFile)> = OnceLock::new();
+    static FIG4: OnceLock<(Task, twopalm::plan::Plan, PlanFile)> = OnceLock::new();
     paper_task(name, &FIG3, &FIG4).get_or_init(|| {
         let task = Task::load(format!("fixtures/{name}.json").as_ref()).unwrap();
         let p = plan(&task, &PlanOptions::default()).unwrap();
