@@ -32,6 +32,7 @@ pub mod arrangement;
 pub mod batch;
 pub mod compare;
 pub mod figures;
+pub mod funnel;
 pub mod mechanics;
 pub mod plan;
 pub mod render;

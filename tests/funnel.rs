@@ -1,11 +1,11 @@
-//! Funnel plans (`sim::funnel`): a corner of the two palms tumbles the part, and a
+//! Funnel plans (`funnel`): a corner of the two palms tumbles the part, and a
 //! frictionless cradle pivots palm 1 onto the goal edge. The engine judges them; these tests
 //! assert what it says about both paper tasks, and the errors.
 
 use std::path::Path;
 
+use twopalm::funnel::{funnel_plan, search_funnel, FunnelError, FunnelOptions, Side};
 use twopalm::mechanics::{frictionless_holds, rational_direction};
-use twopalm::sim::funnel::{funnel_plan, search_funnel, FunnelError, FunnelOptions, Side};
 use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel};
 use twopalm::task::Task;
 
@@ -24,7 +24,7 @@ fn figure3_options() -> FunnelOptions {
 
 /// Runs the plan nominally and in the first `trials` worlds of seed 1; the nominal tracking
 /// error and the successes.
-fn judged(funnel: &twopalm::sim::funnel::Funnel, trials: usize) -> ((f64, f64), usize) {
+fn judged(funnel: &twopalm::funnel::Funnel, trials: usize) -> ((f64, f64), usize) {
     let options = ExecuteOptions::default();
     let nominal = execute(&funnel.plan, &Perturbation::default(), &options).expect("it runs");
     assert!(nominal.succeeded(), "nominal world: {:?}", nominal.failure);

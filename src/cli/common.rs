@@ -30,7 +30,7 @@ impl PlanInput {
         let file = PlanFile::load(&self.plan)?;
         if !self.unchecked {
             match file.funnel {
-                Some(_) => drop(twopalm::sim::funnel::check_file(&file)?),
+                Some(_) => drop(twopalm::funnel::check_file(&file)?),
                 None => drop(file.check()?),
             }
         }

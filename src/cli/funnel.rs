@@ -1,9 +1,9 @@
-//! `twopalm funnel`: build a funnel plan (`sim::funnel`), with a given corner or by trying
+//! `twopalm funnel`: build a funnel plan (`funnel`), with a given corner or by trying
 //! corners, and write its plan file.
 
 use std::path::{Path, PathBuf};
 
-use twopalm::sim::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side};
+use twopalm::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side};
 use twopalm::task::Task;
 
 use super::common::{emit, write_output};

@@ -1,4 +1,6 @@
-//! TODO
+//! The check of a whole plan: every step replayed from its exact data alone, its mechanics
+//! (rest, slide, catch, certified motions, TURNs, release) and then its geometry (where
+//! everything is), in order, naming the first step that fails.
 
 use num_rational::BigRational;
 

@@ -1,4 +1,7 @@
-//! TODO
+//! Exact configurations turned rigidly: the orientation a part rests at on an edge, palm 1
+//! horizontal, a configuration turned as one body (a TURN's end) or tilted back until palm 1
+//! is horizontal (a TILT BACK with palm 2 riding along). Every angle stays a rational
+//! tan-half, so each result is an exact scene input.
 
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};

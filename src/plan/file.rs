@@ -318,8 +318,8 @@ pub struct PlanFile {
     /// The dense trajectory.
     #[serde(deserialize_with = "crate::task::objects")]
     pub trajectory: Vec<SampleJson>,
-    /// Present when the plan is a funnel plan (`sim::funnel`): the corner that made it. Its
-    /// steps carry no certificates; `sim::funnel::check_file` rebuilds it from the task and
+    /// Present when the plan is a funnel plan (`funnel`): the corner that made it. Its
+    /// steps carry no certificates; `funnel::check_file` rebuilds it from the task and
     /// these options and compares, and [`PlanFile::check`] refuses it.
     #[serde(
         default,
@@ -329,7 +329,7 @@ pub struct PlanFile {
     pub funnel: Option<FunnelJson>,
 }
 
-/// The corner of a funnel plan, as the plan file records it (`sim::funnel::FunnelOptions`).
+/// The corner of a funnel plan, as the plan file records it (`funnel::FunnelOptions`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FunnelJson {
@@ -613,7 +613,7 @@ impl PlanFile {
             return Err(invalid(
                 "funnel".into(),
                 "marks a funnel plan, whose steps carry no certificates; \
-                 sim::funnel::check_file checks it"
+                 funnel::check_file checks it"
                     .into(),
             ));
         }

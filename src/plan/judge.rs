@@ -1,4 +1,6 @@
-//! TODO
+//! How an executor is asked about candidate steps while a planner searches: a [`StepJudge`]
+//! (the physics engine, a device's reach) accepts or refuses each step with the steps that
+//! led to it, so the planner builds only on steps it can execute.
 
 use super::step::Step;
 use super::world::Sample;

@@ -1,4 +1,6 @@
-//! TODO
+//! The robustness margins a certificate is decided at: equilibria with each palm's friction
+//! divided by the task's friction factor ([`pessimistic`]), and a configuration that keeps its
+//! label and contacts for a margin either way along θ, φ₁ and φ₂ ([`keeps_margin`]).
 
 use super::config::ANGLE_TOLERANCE_DEG;
 use super::motion::{Config, Motion, MotionCache, MotionKind, Rejection};

@@ -1,4 +1,5 @@
-//! TODO
+//! The plan's steps, by the paper's names (TILT, REGRIP, ROTATE, SLIDE, RELEASE, TILT BACK,
+//! with the TURN and the PUSH), and the plan they make, with what the search did to find it.
 
 use std::fmt;
 
@@ -28,7 +29,7 @@ pub enum Step {
     /// part, lying on the start edge (θ = `at.theta`), along the table and onto palm 1, which
     /// waits horizontal beside the table's edge, a little below its top; palm 2 backs away
     /// and palm 1 lifts the part for the TILT. Palm 2 sticks while the part slips, on the
-    /// table and on palm 1: [`push_holds`] certifies both. The step down from the table onto
+    /// table and on palm 1: [`push_holds`](super::push_holds) certifies both. The step down from the table onto
     /// palm 1 is dynamic.
     Push {
         /// The configuration: the part on the start edge, the surface under it horizontal
@@ -185,7 +186,7 @@ pub struct Plan {
     pub steps: Vec<Step>,
     /// How far the part slides down palm 1 in the TILT, mm.
     pub catch_gap_mm: f64,
-    /// The kernel that decided the planner's predicates ([`PlanOptions::kernel`]).
+    /// The kernel that decided the planner's predicates ([`PlanOptions::kernel`](crate::search::PlanOptions::kernel)).
     pub kernel: KernelChoice,
     /// What the search explored.
     pub stats: SearchStats,
@@ -206,11 +207,11 @@ pub struct SearchStats {
     pub certified: usize,
     /// Slices of the stack.
     pub slices: usize,
-    /// Candidate steps the [`StepJudge`] ran, and those it rejected.
+    /// Candidate steps the [`StepJudge`](super::StepJudge) ran, and those it rejected.
     pub judged: usize,
     /// See `judged`.
     pub rejected: usize,
-    /// Configurations passed over as ambiguous ([`PlanOptions::unambiguous`]).
+    /// Configurations passed over as ambiguous ([`PlanOptions::unambiguous`](crate::search::PlanOptions::unambiguous)).
     pub ambiguous: usize,
     /// How far, degrees, the expanded configuration nearest the goal orientation was from it.
     pub closest_deg: f64,

@@ -1,4 +1,5 @@
-//! TODO
+//! The TURN's certificate: the part and both palms turn together, so only gravity turns in
+//! the part's frame, and equilibrium with the same contacts at both ends holds all along.
 
 use super::config::turned;
 use super::motion::{Config, MotionCache, Rejection};

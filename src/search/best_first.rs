@@ -1,4 +1,6 @@
-//! TODO
+//! The best-first search over exact configurations: primitives so far plus a weighted guess
+//! of those still needed, one entry per region, each step judged before it is built on, and
+//! the plan checked from its exact data before it is returned ([`plan_judged`]).
 
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashSet};

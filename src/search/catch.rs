@@ -1,4 +1,6 @@
-//! TODO
+//! The start of every plan: the TILT to palm 1's friction angle plus the task's margin, the
+//! palm 2 angles that catch the sliding part in a two-palm equilibrium, and the slices the
+//! search then works in ([`planner_start`]).
 
 use num_rational::BigRational;
 
@@ -192,7 +194,7 @@ pub(super) fn steps_to(
 /// at each waiting angle that catches the part), each with the steps that reach it (the
 /// TILT, after the PUSH off the table when the part starts on one) and the replayed state
 /// after the TILT, and the planner's slice stack (nothing decomposed yet), all decided by
-/// `options.kernel`. Fails as [`plan`] does when the start does not rest, the TILT does not
+/// `options.kernel`. Fails as [`plan`](super::plan) does when the start does not rest, the TILT does not
 /// slide the part, or no PUSH gets it off its table.
 pub fn planner_start(
     task: &Task,

@@ -1,4 +1,6 @@
-//! TODO
+//! The search's robustness checks beyond a single certificate: configurations sampled inside
+//! each motion, the friction corners a SLIDE's slip must survive, and the widened, lower
+//! friction arc a TURN must hold on.
 
 use num_rational::BigRational;
 

@@ -1,4 +1,5 @@
-//! TODO
+//! Why there is no plan: [`PlanError`], each variant a reason a user can act on (the
+//! catch, the search space exhausted, a bound hit, a task the planner cannot take).
 
 use super::options::Limit;
 use crate::mechanics::EdgeRest;
@@ -61,10 +62,10 @@ pub enum PlanError {
     /// The part starts on a table, and palm 2 cannot push it onto palm 1 at any angle tried.
     #[error("no PUSH gets the part off the table onto palm 1: {0}")]
     NoPush(String),
-    /// An option is out of its range ([`PlanOptions::validate`]).
+    /// An option is out of its range ([`PlanOptions::validate`](super::PlanOptions::validate)).
     #[error("bad planner option {field}: {reason}")]
     BadOption {
-        /// The [`PlanOptions`] field.
+        /// The [`PlanOptions`](super::PlanOptions) field.
         field: &'static str,
         /// Why.
         reason: String,

@@ -1,4 +1,6 @@
-//! TODO
+//! What the planner is asked to do and within what bounds: [`PlanOptions`] with their
+//! validation, the TURN margin, the palms' angle windows, and the time and memory budgets
+//! that stop a search.
 
 use std::fmt;
 
@@ -27,7 +29,7 @@ pub struct PlanOptions {
     /// left, as in the paper's figures (the paper's fixtures find no plan that way yet).
     pub phi_range_deg: [(f64, f64); 2],
     /// Build only on configurations where the part, at rest, can only stay
-    /// ([`Scene::stays_unambiguously`], decided exactly at the configuration; the motions
+    /// ([`Scene::stays_unambiguously`](crate::mechanics::Scene::stays_unambiguously), decided exactly at the configuration; the motions
     /// between them are not certified for it). Off by default.
     pub unambiguous: bool,
     /// What a SLIDE costs the search, in primitives (1 by default, like every other step).
@@ -42,14 +44,14 @@ pub struct PlanOptions {
     /// it the search stops with [`PlanError::OverBudget`]. Where the system does not report
     /// it (not Linux), only the time and expansion budgets apply.
     pub memory_budget_mb: u64,
-    /// Rank configurations by the paper's frictionless pre-planner ([`Frictionless`]): the
+    /// Rank configurations by the paper's frictionless pre-planner ([`Frictionless`](super::Frictionless)): the
     /// length of a zero-friction plan from the configuration's slice and contacts replaces the
     /// remaining turn as the guess of what is still to do. Off by default (see
     /// `benches/plan.rs` for its effect on the paper's tasks).
     pub frictionless_preplan: bool,
     /// What decides the search's predicates (see the module's "numeric twin"): exact by
     /// default; [`KernelChoice::F64`] plans as a plain-f64 numeric planner would, and its plan
-    /// must then pass [`check_plan`] to be certified.
+    /// must then pass [`check_plan`](crate::plan::check_plan) to be certified.
     pub kernel: KernelChoice,
     /// Tell configurations of one region apart by their palms' angles, rounded to this grain,
     /// degrees (0, the default, for none). The search enters each region once per contact
@@ -58,7 +60,7 @@ pub struct PlanOptions {
     /// their whole turns), which a device that cannot turn a palm far needs. It costs many
     /// more expansions.
     pub angle_grain_deg: f64,
-    /// Also try TURNs ([`Step::Turn`]): the part and both palms turning together, the grasp
+    /// Also try TURNs ([`Step::Turn`](crate::plan::Step::Turn)): the part and both palms turning together, the grasp
     /// unchanged and only gravity's direction turning in it. Off by default.
     pub turns: bool,
     /// How far every TURN keeps from where the part would no longer be held

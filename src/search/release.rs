@@ -1,4 +1,6 @@
-//! TODO
+//! The end of every plan: the RELEASE onto the goal edge, careful (palm 1 flush on it holds
+//! the part alone) or by gravity (palm 1 at one end of it, the part pivoting down), and the
+//! TILT BACK to horizontal; with the palm 1 angles that land the part there.
 
 use num_rational::BigRational;
 
@@ -13,7 +15,7 @@ use crate::plan::{ReleaseMode, Step};
 use crate::task::Task;
 
 /// The planner's closing steps from a configuration (RELEASE, and TILT BACK), when a careful
-/// or gravity release works there, decided exactly, as [`plan`] decides them with the exact
+/// or gravity release works there, decided exactly, as [`plan`](super::plan) decides them with the exact
 /// kernel.
 pub fn closing_steps(task: &Task, c: &Config) -> Result<Option<Vec<Step>>, PlanError> {
     let task = &pessimistic(task);

@@ -1,4 +1,5 @@
-//! TODO
+//! SLIDEs: the part slipping along one palm while the other holds still, where the static
+//! label lets it slip that way (the paper's sliding labels), by a chosen distance.
 
 use num_rational::BigRational;
 

@@ -1,4 +1,6 @@
-//! TODO
+//! The motions out of one configuration: every certified REGRIP of either palm, each way,
+//! into each region the turn reaches, the ROTATEs to the neighbouring slices, and the TURNs,
+//! each kept only where the palms' windows allow it.
 
 use super::events::SliceStack;
 use super::margin::TurnCheck;

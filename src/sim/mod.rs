@@ -7,14 +7,11 @@
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
 //! - [`flip`]: the paper's Figure 6, one accelerating palm flipping a block upright.
-//! - [`funnel`]: funnel plans, a corner of the two palms tumbling the part and a
-//!   frictionless cradle pivoting it onto the goal edge; designed in f64, judged by the engine.
 //! - [`section5`]: the paper's section 5 book-placing figures (table and palm) run and judged.
 
 pub mod engine;
 pub mod execute;
 pub mod flip;
-pub mod funnel;
 pub mod monte_carlo;
 pub mod section5;
 

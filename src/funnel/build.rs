@@ -1,0 +1,284 @@
+//! Building a funnel plan: the corner tumble run in the engine, then the cradle's steps,
+//! sampled into the plan file's trajectory with the palms kept apart throughout
+//! ([`funnel_plan`]).
+
+use num_traits::ToPrimitive;
+
+use crate::plan::{
+    FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+};
+use crate::sim::{execute, ExecuteOptions, Failure, Perturbation};
+use crate::task::Task;
+
+use super::cradle::cradle;
+use super::geometry::{
+    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline, V2,
+};
+use super::{
+    Funnel, FunnelError, FunnelOptions, Side, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
+    TURN_RATE_DEG_S, WALL_CLEARANCE_MM,
+};
+
+/// The trajectory being built, with its steps.
+pub(super) struct Builder {
+    pub(super) samples: Vec<SampleJson>,
+    pub(super) steps: Vec<StepJson>,
+}
+
+/// The world pose of a palm given in the part's frame (its surface centre and outward
+/// normal's angle) when the part's centre of mass is at `com` with orientation `theta`.
+pub(super) fn palm_pose(com: V2, theta: f64, centre: V2, normal_deg: f64) -> PoseJson {
+    let c = add(com, turned(centre, theta));
+    PoseJson {
+        x_mm: c[0],
+        y_mm: c[1],
+        phi_deg: theta + normal_deg + 180.0,
+    }
+}
+
+impl Builder {
+    pub(super) fn push(
+        &mut self,
+        palm1: Option<PoseJson>,
+        palm2: Option<PoseJson>,
+        part: PartJson,
+    ) {
+        let t_s = self.samples.len() as f64 * DT_S;
+        self.samples.push(SampleJson {
+            t_s,
+            palm1,
+            palm2,
+            part,
+        });
+    }
+    pub(super) fn end_step(&mut self, kind: &str, description: String, dynamic: bool) {
+        let end = self.samples.len() - 1;
+        self.steps
+            .push(StepJson::bare(kind, description, dynamic, end));
+    }
+    pub(super) fn last(&self) -> &SampleJson {
+        self.samples.last().expect("a funnel starts with a sample")
+    }
+    pub(super) fn file(&self, task: &Task, o: &FunnelOptions) -> PlanFile {
+        PlanFile {
+            format: PLAN_FORMAT.to_string(),
+            task: TaskJson::of(task),
+            catch_gap_mm: 0.0,
+            kernel: Default::default(),
+            steps: self.steps.clone(),
+            // One frame before the first step and one after each, as a planned file has.
+            frames: std::iter::once((None, 0))
+                .chain(
+                    self.steps
+                        .iter()
+                        .enumerate()
+                        .map(|(k, s)| (Some(k), s.trajectory_end)),
+                )
+                .map(|(after_step, i)| FrameJson {
+                    after_step,
+                    sample: self.samples[i].clone(),
+                })
+                .collect(),
+            trajectory: self.samples.clone(),
+            funnel: Some(o.into()),
+        }
+    }
+}
+
+/// How many sub-steps a move of `amount` takes at `per_sample` per sample (at least one).
+pub(super) fn count(amount: f64, per_sample: f64) -> usize {
+    ((amount.abs() / per_sample).ceil() as usize).max(1)
+}
+
+/// The corner's tumble: the part on its start edge on horizontal palm 1, the wall at one
+/// end; the corner turns by `turn_deg` about its crease and back; palm 2 backs away.
+pub(super) fn tumble(
+    task: &Task,
+    part: &Outline,
+    o: &FunnelOptions,
+    b: &mut Builder,
+) -> Result<(), FunnelError> {
+    let s = match o.side {
+        Side::Right => 1.0,
+        Side::Left => -1.0,
+    };
+    let (a, e) = part.ends(task.start_edge);
+    let theta0 = -angle(sub(e, a));
+    // The start edge's end nearer the wall, from the crease.
+    let near = turned(if s > 0.0 { e } else { a }, theta0);
+    let com0 = [-s * o.from_crease_mm - near[0], -near[1]];
+    let half = |i: usize| task.palm_length_mm[i].to_f64().unwrap_or(0.0) / 2.0;
+    let palm1 = [s * (o.palm1_past_crease_mm - half(0)), 0.0];
+    // The wall rises from the crease at the corner angle from the floor.
+    let wall_deg = if s > 0.0 {
+        180.0 - o.corner_deg
+    } else {
+        o.corner_deg
+    };
+    let palm2 = scale(unit(wall_deg), o.wall_gap_mm + half(1));
+    let phi2 = wall_deg + s * 90.0;
+    // The wall must start clear of the part: every vertex on its inner side.
+    let n2 = unit(phi2);
+    for (k, &v) in part.v.iter().enumerate() {
+        let depth = dot(add(com0, turned(v, theta0)), n2);
+        if depth < WALL_CLEARANCE_MM {
+            return Err(FunnelError::BadOption {
+                field: "from_crease_mm",
+                reason: format!(
+                    "{} leaves vertex {k} {:.1} mm from palm 2's wall at the start (at least \
+                     {WALL_CLEARANCE_MM} mm): start the part farther from the crease",
+                    o.from_crease_mm, depth
+                ),
+            });
+        }
+    }
+    let at = |alpha: f64, away: f64, present: bool| {
+        let p1 = turned(palm1, alpha);
+        let p2 = sub(turned(palm2, alpha), scale(unit(phi2 + alpha), away));
+        let c = turned(com0, alpha);
+        (
+            Some(PoseJson {
+                x_mm: p1[0],
+                y_mm: p1[1],
+                phi_deg: 90.0 + alpha,
+            }),
+            present.then_some(PoseJson {
+                x_mm: p2[0],
+                y_mm: p2[1],
+                phi_deg: phi2 + alpha,
+            }),
+            PartJson {
+                x_mm: c[0],
+                y_mm: c[1],
+                theta_deg: theta0 + alpha,
+            },
+        )
+    };
+    let turn = -s * o.turn_deg;
+    let n = count(turn, TURN_RATE_DEG_S * DT_S);
+    let hold = (HOLD_S / DT_S) as usize;
+    for (k, (from, to)) in [(0.0, turn), (turn, 0.0)].into_iter().enumerate() {
+        for i in usize::from(k > 0)..=n {
+            let (p1, p2, c) = at(from + (to - from) * i as f64 / n as f64, 0.0, true);
+            b.push(p1, p2, c);
+        }
+        for _ in 0..hold {
+            let (p1, p2, c) = at(to, 0.0, true);
+            b.push(p1, p2, c);
+        }
+        let what = if k == 0 {
+            format!(
+                "TUMBLE: the corner of palms 1 and 2 turns {:.0}° about its crease",
+                o.turn_deg
+            )
+        } else {
+            "TUMBLE: the corner turns back until palm 1 is horizontal".to_string()
+        };
+        b.end_step("TUMBLE", what, true);
+    }
+    let n = count(BACK_AWAY_MM, 1.2);
+    for i in 1..=n {
+        let (p1, p2, c) = at(0.0, BACK_AWAY_MM * i as f64 / n as f64, true);
+        b.push(p1, p2, c);
+    }
+    b.end_step("RELEASE", "palm 2 backs away from the corner".into(), false);
+    Ok(())
+}
+
+/// Builds the funnel plan for `task`: the tumble, and the cradle when the tumble's edge is
+/// next to the goal edge. The nominal world decides where the tumble leaves the part.
+pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError> {
+    o.validate()?;
+    if task.table.is_some() {
+        return Err(FunnelError::StartsOnTable);
+    }
+    let part = Outline::new(task);
+    let mut b = Builder {
+        samples: vec![],
+        steps: vec![],
+    };
+    tumble(task, &part, o, &mut b)?;
+    // Where the nominal tumble leaves the part: run it with palm 2 gone at the end.
+    let mut probe = b.file(task, o);
+    let mut gone = b.last().clone();
+    gone.t_s += DT_S;
+    gone.palm2 = None;
+    probe.trajectory.push(gone);
+    probe
+        .steps
+        .last_mut()
+        .expect("the tumble has steps")
+        .trajectory_end += 1;
+    let nominal = execute(&probe, &Perturbation::default(), &ExecuteOptions::default())?;
+    // The tumble's expected poses are the nominal run's.
+    for (s, sim) in b.samples.iter_mut().zip(&nominal.samples) {
+        s.part = PartJson {
+            x_mm: sim.part.x_mm,
+            y_mm: sim.part.y_mm,
+            theta_deg: sim.part.angle_deg,
+        };
+    }
+    let rest = nominal.final_pose;
+    let edge = match &nominal.failure {
+        None => task.goal_edge,
+        Some(Failure::WrongEdge { edge }) => *edge,
+        Some(f) => return Err(FunnelError::Tumble(f.to_string())),
+    };
+    let cradle = if edge == task.goal_edge {
+        leave(&mut b);
+        None
+    } else {
+        // The resting orientation exactly, and the centre of mass above palm 1's surface.
+        let theta = Outline::theta_for(part.normal_deg(edge));
+        let lowest = part
+            .v
+            .iter()
+            .map(|&v| turned(v, theta)[1])
+            .fold(f64::INFINITY, f64::min);
+        let floor = b.last().palm1.as_ref().map_or(0.0, |p| p.y_mm);
+        let com = [rest.x_mm, floor - lowest];
+        Some(cradle(task, &part, edge, com, theta, &mut b)?)
+    };
+    palms_apart(task, &b)?;
+    Ok(Funnel {
+        plan: b.file(task, o),
+        tumbled_onto: edge,
+        cradle,
+    })
+}
+
+/// Palm 2 goes for good: a second without it.
+pub(super) fn leave(b: &mut Builder) {
+    let last = b.last().clone();
+    for _ in 0..25 {
+        b.push(last.palm1.clone(), None, last.part.clone());
+    }
+    b.end_step("RELEASE", "palm 2 is away".into(), false);
+}
+
+/// Whether the palms' bodies stay [`PALM_CLEARANCE_MM`] apart wherever both are there: the
+/// engine lets kinematic palms pass through each other, real palms do not.
+pub(super) fn palms_apart(task: &Task, b: &Builder) -> Result<(), FunnelError> {
+    let thickness = crate::sim::EngineSettings::default().palm_thickness_mm;
+    let length = |i: usize| task.palm_length_mm[i].to_f64().unwrap_or(0.0);
+    let mut step = 0;
+    for (i, s) in b.samples.iter().enumerate() {
+        while b.steps[step].trajectory_end < i {
+            step += 1;
+        }
+        if let (Some(p1), Some(p2)) = (&s.palm1, &s.palm2) {
+            let d = quad_distance(
+                &palm_body(p1, length(0), thickness),
+                &palm_body(p2, length(1), thickness),
+            );
+            if d < PALM_CLEARANCE_MM {
+                return Err(FunnelError::PalmsMeet {
+                    step,
+                    kind: b.steps[step].kind.clone(),
+                    t_s: s.t_s,
+                });
+            }
+        }
+    }
+    Ok(())
+}
