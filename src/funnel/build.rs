@@ -5,90 +5,20 @@
 use num_traits::ToPrimitive;
 
 use crate::plan::{
-    FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+    PartJson, PoseJson,
 };
 use crate::sim::{execute, ExecuteOptions, Failure, Perturbation};
 use crate::task::Task;
 
 use super::cradle::cradle;
 use super::geometry::{
-    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline, V2,
+    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline,
 };
+use super::trajectory::{count, Builder};
 use super::{
     Funnel, FunnelError, FunnelOptions, Side, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
     TURN_RATE_DEG_S, WALL_CLEARANCE_MM,
 };
-
-/// The trajectory being built, with its steps.
-pub(super) struct Builder {
-    pub(super) samples: Vec<SampleJson>,
-    pub(super) steps: Vec<StepJson>,
-}
-
-/// The world pose of a palm given in the part's frame (its surface centre and outward
-/// normal's angle) when the part's centre of mass is at `com` with orientation `theta`.
-pub(super) fn palm_pose(com: V2, theta: f64, centre: V2, normal_deg: f64) -> PoseJson {
-    let c = add(com, turned(centre, theta));
-    PoseJson {
-        x_mm: c[0],
-        y_mm: c[1],
-        phi_deg: theta + normal_deg + 180.0,
-    }
-}
-
-impl Builder {
-    pub(super) fn push(
-        &mut self,
-        palm1: Option<PoseJson>,
-        palm2: Option<PoseJson>,
-        part: PartJson,
-    ) {
-        let t_s = self.samples.len() as f64 * DT_S;
-        self.samples.push(SampleJson {
-            t_s,
-            palm1,
-            palm2,
-            part,
-        });
-    }
-    pub(super) fn end_step(&mut self, kind: &str, description: String, dynamic: bool) {
-        let end = self.samples.len() - 1;
-        self.steps
-            .push(StepJson::bare(kind, description, dynamic, end));
-    }
-    pub(super) fn last(&self) -> &SampleJson {
-        self.samples.last().expect("a funnel starts with a sample")
-    }
-    pub(super) fn file(&self, task: &Task, o: &FunnelOptions) -> PlanFile {
-        PlanFile {
-            format: PLAN_FORMAT.to_string(),
-            task: TaskJson::of(task),
-            catch_gap_mm: 0.0,
-            kernel: Default::default(),
-            steps: self.steps.clone(),
-            // One frame before the first step and one after each, as a planned file has.
-            frames: std::iter::once((None, 0))
-                .chain(
-                    self.steps
-                        .iter()
-                        .enumerate()
-                        .map(|(k, s)| (Some(k), s.trajectory_end)),
-                )
-                .map(|(after_step, i)| FrameJson {
-                    after_step,
-                    sample: self.samples[i].clone(),
-                })
-                .collect(),
-            trajectory: self.samples.clone(),
-            funnel: Some(o.into()),
-        }
-    }
-}
-
-/// How many sub-steps a move of `amount` takes at `per_sample` per sample (at least one).
-pub(super) fn count(amount: f64, per_sample: f64) -> usize {
-    ((amount.abs() / per_sample).ceil() as usize).max(1)
-}
 
 /// The corner's tumble: the part on its start edge on horizontal palm 1, the wall at one
 /// end; the corner turns by `turn_deg` about its crease and back; palm 2 backs away.

@@ -9,8 +9,8 @@ use num_traits::ToPrimitive;
 use crate::plan::{PartJson, PoseJson};
 use crate::task::Task;
 
-use super::build::{count, palm_pose, Builder};
 use super::geometry::{add, diff, dot, scale, sub, turned, unit, Outline, V2};
+use super::trajectory::{count, palm_pose, Builder};
 use super::{
     Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, HOLD_S, MIN_CRADLE_MARGIN,
     REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR, SHARED_VERTEX_GAP_MM, TILT_BACK_RATE_DEG_S,

@@ -32,6 +32,7 @@ mod check;
 mod cradle;
 mod geometry;
 mod search;
+mod trajectory;
 
 pub use build::funnel_plan;
 pub use check::check_file;

@@ -1,4 +1,4 @@
-//! The plan file (DESIGN section 9): the task echoed, the steps with their exact data and
+//! The plan file (docs/MECHANICS.md §9): the task echoed, the steps with their exact data and
 //! certificates, a frame per step for drawing, and the dense palm trajectory at quasi-static
 //! speeds with the expected part pose. Its JSON Schema is `schemas/plan.schema.json`.
 //!

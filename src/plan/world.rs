@@ -3,7 +3,7 @@
 //! The certificates decide the mechanics from the angles alone; positions are a separate,
 //! geometric matter. This module places the palms and the part in the world (millimetres,
 //! f64, for drawing and for the trajectory), replays each step in small sub-steps, and checks
-//! the geometry every certificate also needs (DESIGN section 6): every contact lies on its
+//! the geometry every certificate also needs (docs/MECHANICS.md §6): every contact lies on its
 //! palm's usable length, the two palms stay apart, and a palm that is not holding the part
 //! does not cut into it.
 //!

@@ -11,6 +11,7 @@ use super::margin::{
     friction_scaled, inside_samples, slide_corner_tasks, slide_keeps_margin, TurnCheck,
 };
 use super::no_plan::PlanError;
+use super::node::Node;
 use super::options::{over_budget, PlanOptions, Workspace};
 use super::pickup::pushes;
 use super::preplan::Frictionless;
@@ -27,19 +28,6 @@ use crate::plan::{Config, MotionCache, Rejection};
 use crate::plan::{Kinematics, Sample, State, Violation};
 use crate::plan::{Plan, SearchStats, Step};
 use crate::task::Task;
-
-/// A search node: a configuration, where everything is, and how it was reached.
-pub(super) struct Node {
-    /// Its key in the search's `seen` set.
-    pub(super) key: String,
-    /// The cost of the steps from the start: one per primitive, [`PlanOptions::slide_cost`]
-    /// per SLIDE.
-    pub(super) cost: f64,
-    pub(super) config: Config,
-    pub(super) state: State,
-    pub(super) parent: Option<usize>,
-    pub(super) steps: Vec<Step>,
-}
 
 /// Replays steps from a state, one after another.
 pub(super) fn replay_all(
@@ -455,4 +443,114 @@ pub(super) fn node_key(
         }
     }
     Ok(key)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::search::TurnMargin;
+    use crate::task::Task;
+
+    #[test]
+    fn every_option_out_of_range_is_refused_naming_its_field() {
+        let d = PlanOptions::default;
+        let cases: Vec<(PlanOptions, &str)> = vec![
+            (
+                PlanOptions {
+                    time_budget_s: 0.0,
+                    ..d()
+                },
+                "time_budget_s",
+            ),
+            (
+                PlanOptions {
+                    time_budget_s: f64::NAN,
+                    ..d()
+                },
+                "time_budget_s",
+            ),
+            (
+                PlanOptions {
+                    catch_gap_mm: -1.0,
+                    ..d()
+                },
+                "catch_gap_mm",
+            ),
+            (
+                PlanOptions {
+                    slice_spacing_deg: f64::INFINITY,
+                    ..d()
+                },
+                "slice_spacing_deg",
+            ),
+            (
+                PlanOptions {
+                    heuristic_weight: -0.5,
+                    ..d()
+                },
+                "heuristic_weight",
+            ),
+            (
+                PlanOptions {
+                    angle_grain_deg: f64::NAN,
+                    ..d()
+                },
+                "angle_grain_deg",
+            ),
+            (
+                PlanOptions {
+                    slide_cost: -1.0,
+                    ..d()
+                },
+                "slide_cost",
+            ),
+            (
+                PlanOptions {
+                    phi_range_deg: [(0.0, f64::NAN), (0.0, 360.0)],
+                    ..d()
+                },
+                "phi_range_deg",
+            ),
+            (
+                PlanOptions {
+                    turn_margin: TurnMargin {
+                        deg: 45.0,
+                        friction_factor: 1.0,
+                    },
+                    ..d()
+                },
+                "turn_margin.deg",
+            ),
+            (
+                PlanOptions {
+                    turn_margin: TurnMargin {
+                        deg: 0.0,
+                        friction_factor: 0.9,
+                    },
+                    ..d()
+                },
+                "turn_margin.friction_factor",
+            ),
+            (
+                PlanOptions {
+                    slide_friction_factor: 2.5,
+                    ..d()
+                },
+                "slide_friction_factor",
+            ),
+        ];
+        let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
+        for (options, field) in cases {
+            match options.validate() {
+                Err(PlanError::BadOption { field: f, .. }) => assert_eq!(f, field),
+                other => panic!("{field}: {other:?}"),
+            }
+            // The planner refuses them before it starts.
+            assert!(matches!(
+                plan(&task, &options),
+                Err(PlanError::BadOption { .. })
+            ));
+        }
+        assert!(d().validate().is_ok());
+    }
 }

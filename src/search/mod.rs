@@ -47,6 +47,7 @@ mod events;
 mod graph;
 mod margin;
 mod no_plan;
+mod node;
 mod options;
 mod pickup;
 mod preplan;
@@ -58,10 +59,9 @@ pub use best_first::{plan, plan_judged};
 pub use catch::{planner_start, Start};
 pub use events::{theta_events, EventKind, SliceStack, ThetaEvent};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
-pub use no_plan::PlanError;
+pub use no_plan::{Limit, PlanError};
 pub use options::{
-    Limit, PlanOptions, TurnMargin, DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S,
-    MEMORY_CHECK_EVERY,
+    PlanOptions, TurnMargin, DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };
 pub use preplan::{Frictionless, GOAL_WINDOW_DEG};
 pub use release::{closing_steps, landing_angles, release_moves};

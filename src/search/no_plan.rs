@@ -1,7 +1,8 @@
 //! Why there is no plan: [`PlanError`], each variant a reason a user can act on (the
 //! catch, the search space exhausted, a bound hit, a task the planner cannot take).
 
-use super::options::Limit;
+use std::fmt;
+
 use crate::mechanics::EdgeRest;
 use crate::plan::Rejection;
 use crate::plan::SearchStats;
@@ -76,4 +77,36 @@ pub enum PlanError {
     /// A motion could not be examined at all.
     #[error("motion: {0}")]
     Motion(#[from] Rejection),
+}
+
+/// A budget the search stopped at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// The wall-clock budget, seconds.
+    Time {
+        /// The budget.
+        budget_s: f64,
+    },
+    /// The memory budget: the resident set size, MB.
+    Memory {
+        /// The budget.
+        budget_mb: u64,
+        /// The resident set size when the search stopped.
+        resident_mb: u64,
+    },
+}
+
+impl fmt::Display for Limit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Limit::Time { budget_s } => write!(f, "time budget of {budget_s} s"),
+            Limit::Memory {
+                budget_mb,
+                resident_mb,
+            } => write!(
+                f,
+                "memory budget of {budget_mb} MB (the process holds {resident_mb} MB)"
+            ),
+        }
+    }
 }

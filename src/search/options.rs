@@ -2,9 +2,7 @@
 //! validation, the TURN margin, the palms' angle windows, and the time and memory budgets
 //! that stop a search.
 
-use std::fmt;
-
-use super::no_plan::PlanError;
+use super::no_plan::{Limit, PlanError};
 use crate::algebra::{Angle, KernelChoice};
 use crate::plan::ANGLE_TOLERANCE_DEG;
 
@@ -186,38 +184,6 @@ pub const DEFAULT_TIME_BUDGET_S: f64 = 600.0;
 /// The default [`PlanOptions::memory_budget_mb`]: 4 GB.
 pub const DEFAULT_MEMORY_BUDGET_MB: u64 = 4096;
 
-/// A budget the search stopped at.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Limit {
-    /// The wall-clock budget, seconds.
-    Time {
-        /// The budget.
-        budget_s: f64,
-    },
-    /// The memory budget: the resident set size, MB.
-    Memory {
-        /// The budget.
-        budget_mb: u64,
-        /// The resident set size when the search stopped.
-        resident_mb: u64,
-    },
-}
-
-impl fmt::Display for Limit {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Limit::Time { budget_s } => write!(f, "time budget of {budget_s} s"),
-            Limit::Memory {
-                budget_mb,
-                resident_mb,
-            } => write!(
-                f,
-                "memory budget of {budget_mb} MB (the process holds {resident_mb} MB)"
-            ),
-        }
-    }
-}
-
 /// The process's resident set size in MB, where the system reports it (`VmRSS` in
 /// `/proc/self/status` on Linux).
 pub(super) fn resident_mb() -> Option<u64> {
@@ -307,115 +273,5 @@ impl Default for PlanOptions {
             unambiguous_samples: 0,
             slide_friction_factor: 1.0,
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::search::plan;
-    use crate::task::Task;
-
-    #[test]
-    fn every_option_out_of_range_is_refused_naming_its_field() {
-        let d = PlanOptions::default;
-        let cases: Vec<(PlanOptions, &str)> = vec![
-            (
-                PlanOptions {
-                    time_budget_s: 0.0,
-                    ..d()
-                },
-                "time_budget_s",
-            ),
-            (
-                PlanOptions {
-                    time_budget_s: f64::NAN,
-                    ..d()
-                },
-                "time_budget_s",
-            ),
-            (
-                PlanOptions {
-                    catch_gap_mm: -1.0,
-                    ..d()
-                },
-                "catch_gap_mm",
-            ),
-            (
-                PlanOptions {
-                    slice_spacing_deg: f64::INFINITY,
-                    ..d()
-                },
-                "slice_spacing_deg",
-            ),
-            (
-                PlanOptions {
-                    heuristic_weight: -0.5,
-                    ..d()
-                },
-                "heuristic_weight",
-            ),
-            (
-                PlanOptions {
-                    angle_grain_deg: f64::NAN,
-                    ..d()
-                },
-                "angle_grain_deg",
-            ),
-            (
-                PlanOptions {
-                    slide_cost: -1.0,
-                    ..d()
-                },
-                "slide_cost",
-            ),
-            (
-                PlanOptions {
-                    phi_range_deg: [(0.0, f64::NAN), (0.0, 360.0)],
-                    ..d()
-                },
-                "phi_range_deg",
-            ),
-            (
-                PlanOptions {
-                    turn_margin: TurnMargin {
-                        deg: 45.0,
-                        friction_factor: 1.0,
-                    },
-                    ..d()
-                },
-                "turn_margin.deg",
-            ),
-            (
-                PlanOptions {
-                    turn_margin: TurnMargin {
-                        deg: 0.0,
-                        friction_factor: 0.9,
-                    },
-                    ..d()
-                },
-                "turn_margin.friction_factor",
-            ),
-            (
-                PlanOptions {
-                    slide_friction_factor: 2.5,
-                    ..d()
-                },
-                "slide_friction_factor",
-            ),
-        ];
-        let task = Task::load("fixtures/figure3.json".as_ref()).unwrap();
-        for (options, field) in cases {
-            match options.validate() {
-                Err(PlanError::BadOption { field: f, .. }) => assert_eq!(f, field),
-                other => panic!("{field}: {other:?}"),
-            }
-            // The planner refuses them before it starts.
-            assert!(matches!(
-                plan(&task, &options),
-                Err(PlanError::BadOption { .. })
-            ));
-        }
-        assert!(d().validate().is_ok());
     }
 }

@@ -3,7 +3,7 @@
 
 use num_rational::BigRational;
 
-use super::best_first::Node;
+use super::node::Node;
 use crate::mechanics::StaticLabel;
 use crate::plan::slip_of;
 use crate::plan::Step;

@@ -2,7 +2,7 @@
 //!
 //! Everything at this interface is in millimetres, degrees and seconds, in the world frame of
 //! the crate's conventions; inside, rapier works in metres. The settings that matter are the
-//! ones DESIGN section 7 measured, and the sanity tests in `tests/sim.rs` guard them.
+//! ones measured for docs/MECHANICS.md §7, and the sanity tests in `tests/sim.rs` guard them.
 
 use rapier2d_f64::prelude::*;
 

@@ -1,8 +1,8 @@
-//! Execution in a physics engine (DESIGN section 7): plans run in `rapier2d-f64`, with both
+//! Execution in a physics engine (docs/MECHANICS.md §7): plans run in `rapier2d-f64`, with both
 //! palms as kinematic, position-based bodies driven along the plan's dense trajectory and the
 //! part as a dynamic body that knows nothing of the planner.
 //!
-//! - [`engine`]: the engine setup (settings DESIGN section 7 measured) at a millimetre and
+//! - [`engine`]: the engine setup (the settings of docs/MECHANICS.md §7) at a millimetre and
 //!   degree interface.
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.

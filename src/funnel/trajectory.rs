@@ -1,0 +1,88 @@
+//! A funnel plan's trajectory as it is built: dense samples of the part's and the palms'
+//! poses, the frames where each step starts, and the steps themselves.
+
+//! ([`funnel_plan`]).
+
+
+use crate::plan::{
+    FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+};
+use crate::task::Task;
+
+use super::geometry::{
+    add, turned, V2,
+};
+use super::{
+    FunnelOptions, DT_S,
+};
+
+/// The trajectory being built, with its steps.
+pub(super) struct Builder {
+    pub(super) samples: Vec<SampleJson>,
+    pub(super) steps: Vec<StepJson>,
+}
+
+/// The world pose of a palm given in the part's frame (its surface centre and outward
+/// normal's angle) when the part's centre of mass is at `com` with orientation `theta`.
+pub(super) fn palm_pose(com: V2, theta: f64, centre: V2, normal_deg: f64) -> PoseJson {
+    let c = add(com, turned(centre, theta));
+    PoseJson {
+        x_mm: c[0],
+        y_mm: c[1],
+        phi_deg: theta + normal_deg + 180.0,
+    }
+}
+
+impl Builder {
+    pub(super) fn push(
+        &mut self,
+        palm1: Option<PoseJson>,
+        palm2: Option<PoseJson>,
+        part: PartJson,
+    ) {
+        let t_s = self.samples.len() as f64 * DT_S;
+        self.samples.push(SampleJson {
+            t_s,
+            palm1,
+            palm2,
+            part,
+        });
+    }
+    pub(super) fn end_step(&mut self, kind: &str, description: String, dynamic: bool) {
+        let end = self.samples.len() - 1;
+        self.steps
+            .push(StepJson::bare(kind, description, dynamic, end));
+    }
+    pub(super) fn last(&self) -> &SampleJson {
+        self.samples.last().expect("a funnel starts with a sample")
+    }
+    pub(super) fn file(&self, task: &Task, o: &FunnelOptions) -> PlanFile {
+        PlanFile {
+            format: PLAN_FORMAT.to_string(),
+            task: TaskJson::of(task),
+            catch_gap_mm: 0.0,
+            kernel: Default::default(),
+            steps: self.steps.clone(),
+            // One frame before the first step and one after each, as a planned file has.
+            frames: std::iter::once((None, 0))
+                .chain(
+                    self.steps
+                        .iter()
+                        .enumerate()
+                        .map(|(k, s)| (Some(k), s.trajectory_end)),
+                )
+                .map(|(after_step, i)| FrameJson {
+                    after_step,
+                    sample: self.samples[i].clone(),
+                })
+                .collect(),
+            trajectory: self.samples.clone(),
+            funnel: Some(o.into()),
+        }
+    }
+}
+
+/// How many sub-steps a move of `amount` takes at `per_sample` per sample (at least one).
+pub(super) fn count(amount: f64, per_sample: f64) -> usize {
+    ((amount.abs() / per_sample).ceil() as usize).max(1)
+}
