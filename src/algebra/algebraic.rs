@@ -15,9 +15,9 @@ use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
 use super::bounded::Bounded;
+use super::integer::bigint_to_f64;
 use super::interval::Interval;
 use super::kernel::Scalar;
-use super::poly::bigint_to_f64;
 use super::rational::{ceil_f64, cmp_rational, f64_to_rational, floor_f64, limit_denominator};
 use super::roots::{count_roots_in, isolate_real, RootInterval};
 use super::{Sign, ZPoly};
@@ -519,7 +519,7 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         };
         match vb.sign().or_else(|| v().sign()) {
             Some(s) => {
-                super::kernel::record(super::kernel::Outcome::Filtered);
+                super::outcome::record(super::outcome::Outcome::Filtered);
                 s
             }
             None => p.sign_at(exact),

@@ -28,7 +28,6 @@
 //! assert_eq!(F64Kernel::decide(&p), Sign::Zero);
 //! ```
 
-use std::cell::Cell;
 use std::cmp::Ordering;
 use std::fmt;
 use std::hash::{Hash, Hasher};
@@ -39,8 +38,9 @@ use num_rational::BigRational;
 use num_traits::ToPrimitive;
 
 use super::bounded::Bounded;
+use super::integer::bigint_to_f64;
 use super::interval::Interval;
-use super::poly::bigint_to_f64;
+use super::outcome::{record, Outcome};
 use super::rational::{eq_rational, f64_to_rational, small_quotient};
 use super::Sign;
 
@@ -426,71 +426,9 @@ impl fmt::Display for KernelChoice {
     }
 }
 
-/// How a filtered decision was reached.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Outcome {
-    /// The f64 interval pass decided.
-    Filtered,
-    /// Exact arithmetic was needed.
-    Exact,
-}
-
-thread_local! {
-    static FILTERED: Cell<u64> = const { Cell::new(0) };
-    static EXACT: Cell<u64> = const { Cell::new(0) };
-}
-
-pub(crate) fn record(outcome: Outcome) {
-    let counter = match outcome {
-        Outcome::Filtered => &FILTERED,
-        Outcome::Exact => &EXACT,
-    };
-    counter.with(|c| c.set(c.get() + 1));
-}
-
-/// How often the interval filter decided on this thread, since the last reset.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct FilterStats {
-    /// Decisions made by f64 interval arithmetic alone.
-    pub filtered: u64,
-    /// Decisions that needed exact arithmetic.
-    pub exact: u64,
-}
-
-impl FilterStats {
-    /// The fraction of decisions the filter made, or 1 when there were none.
-    pub fn filter_rate(&self) -> f64 {
-        let total = self.filtered + self.exact;
-        if total == 0 {
-            1.0
-        } else {
-            self.filtered as f64 / total as f64
-        }
-    }
-}
-
-/// The filter counters of this thread.
-pub fn filter_stats() -> FilterStats {
-    FilterStats {
-        filtered: FILTERED.with(Cell::get),
-        exact: EXACT.with(Cell::get),
-    }
-}
-
-/// Resets this thread's filter counters.
-pub fn reset_filter_stats() {
-    FILTERED.with(|c| c.set(0));
-    EXACT.with(|c| c.set(0));
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::algebra::linalg::orient2d;
-
-    fn rat(x: f64) -> Rat {
-        Rat::new(BigRational::from_float(x).unwrap())
-    }
 
     #[test]
     fn small_rationals_wrap_as_the_general_conversion_does() {
@@ -513,75 +451,5 @@ mod tests {
             assert_eq!(r.approx_exact, approx_exact, "{exact}");
             assert_eq!(r.enclosure, Interval::from_rational(&exact), "{exact}");
         }
-    }
-
-    /// The classic near-collinear orientation test (after Kettner et al., "Classroom examples
-    /// of robustness problems in geometric computations"): points near (0.5, 0.5) against
-    /// (12, 12) and (24, 24). The inputs are exact f64 values, so both kernels see the same
-    /// numbers; only the arithmetic differs.
-    #[test]
-    fn f64_kernel_gets_a_near_degenerate_sign_wrong() {
-        let ulp = 0.5f64.next_up() - 0.5;
-        let q = [rat(12.0), rat(12.0)];
-        let r = [rat(24.0), rat(24.0)];
-        let mut wrong = None;
-        'search: for i in 0..64 {
-            for j in 0..64 {
-                let p = [rat(0.5 + i as f64 * ulp), rat(0.5 + j as f64 * ulp)];
-                let exact = {
-                    let [px, py] = p.each_ref().map(|x| x.exact().clone());
-                    let [qx, qy] = q.each_ref().map(|x| x.exact().clone());
-                    let [rx, ry] = r.each_ref().map(|x| x.exact().clone());
-                    Sign::from(&((&qx - &px) * (&ry - &py) - (&qy - &py) * (&rx - &px)))
-                };
-                let pred = orient2d(p.clone(), q.clone(), r.clone());
-                assert_eq!(
-                    ExactKernel::decide(&pred),
-                    exact,
-                    "exact kernel at ({i}, {j})"
-                );
-                if F64Kernel::decide(&pred) != exact {
-                    wrong = Some((i, j, exact, F64Kernel::decide(&pred)));
-                    break 'search;
-                }
-            }
-        }
-        let (i, j, exact, f) = wrong.expect("the f64 kernel should fail somewhere on this grid");
-        println!("p = (0.5 + {i} ulp, 0.5 + {j} ulp): exact {exact:?}, f64 {f:?}");
-        assert_ne!(exact, f);
-    }
-
-    #[test]
-    fn an_underflowing_product_gets_its_exact_sign() {
-        // A product that underflows in f64 is not zero.
-        let tiny = rat(1e-170);
-        let zero = Rat::from_i64(0);
-        let p = orient2d(
-            [zero.clone(), zero.clone()],
-            [tiny.clone(), zero.clone()],
-            [zero.clone(), tiny.clone()],
-        );
-        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
-        // Inexact subnormal inputs are covered in `bounded`'s own tests.
-    }
-
-    #[test]
-    fn counters_count() {
-        reset_filter_stats();
-        let p = orient2d(
-            [Rat::from_i64(0), Rat::from_i64(0)],
-            [Rat::from_i64(1), Rat::from_i64(0)],
-            [Rat::from_i64(0), Rat::from_i64(1)],
-        );
-        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
-        assert_eq!(filter_stats().filtered, 1);
-        let third = Rat::new(BigRational::new(1.into(), 3.into()));
-        let collinear = orient2d(
-            [Rat::from_i64(0), Rat::from_i64(0)],
-            [third.clone(), third],
-            [Rat::from_i64(1), Rat::from_i64(1)],
-        );
-        assert_eq!(ExactKernel::decide(&collinear), Sign::Zero);
-        assert_eq!(filter_stats().exact, 1);
     }
 }

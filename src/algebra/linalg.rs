@@ -120,6 +120,7 @@ pub fn bareiss_det<R: IntegralDomain>(mut m: Vec<Vec<R>>) -> R {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::algebra::{filter_stats, reset_filter_stats, ExactKernel, F64Kernel, Kernel};
     use num_rational::BigRational;
 
     #[test]
@@ -164,5 +165,81 @@ mod tests {
             vec![BigInt::from(1), BigInt::from(0)],
         ];
         assert_eq!(bareiss_det(m), BigInt::from(-1));
+    }
+
+    fn rat(x: f64) -> Rat {
+        Rat::new(BigRational::from_float(x).unwrap())
+    }
+
+    // The kernels deciding orient2d: the predicate every kernel test reads.
+
+    /// The classic near-collinear orientation test (after Kettner et al., "Classroom examples
+    /// of robustness problems in geometric computations"): points near (0.5, 0.5) against
+    /// (12, 12) and (24, 24). The inputs are exact f64 values, so both kernels see the same
+    /// numbers; only the arithmetic differs.
+    #[test]
+    fn f64_kernel_gets_a_near_degenerate_sign_wrong() {
+        let ulp = 0.5f64.next_up() - 0.5;
+        let q = [rat(12.0), rat(12.0)];
+        let r = [rat(24.0), rat(24.0)];
+        let mut wrong = None;
+        'search: for i in 0..64 {
+            for j in 0..64 {
+                let p = [rat(0.5 + i as f64 * ulp), rat(0.5 + j as f64 * ulp)];
+                let exact = {
+                    let [px, py] = p.each_ref().map(|x| x.exact().clone());
+                    let [qx, qy] = q.each_ref().map(|x| x.exact().clone());
+                    let [rx, ry] = r.each_ref().map(|x| x.exact().clone());
+                    Sign::from(&((&qx - &px) * (&ry - &py) - (&qy - &py) * (&rx - &px)))
+                };
+                let pred = orient2d(p.clone(), q.clone(), r.clone());
+                assert_eq!(
+                    ExactKernel::decide(&pred),
+                    exact,
+                    "exact kernel at ({i}, {j})"
+                );
+                if F64Kernel::decide(&pred) != exact {
+                    wrong = Some((i, j, exact, F64Kernel::decide(&pred)));
+                    break 'search;
+                }
+            }
+        }
+        let (i, j, exact, f) = wrong.expect("the f64 kernel should fail somewhere on this grid");
+        println!("p = (0.5 + {i} ulp, 0.5 + {j} ulp): exact {exact:?}, f64 {f:?}");
+        assert_ne!(exact, f);
+    }
+
+    #[test]
+    fn an_underflowing_product_gets_its_exact_sign() {
+        // A product that underflows in f64 is not zero.
+        let tiny = rat(1e-170);
+        let zero = Rat::from_i64(0);
+        let p = orient2d(
+            [zero.clone(), zero.clone()],
+            [tiny.clone(), zero.clone()],
+            [zero.clone(), tiny.clone()],
+        );
+        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
+        // Inexact subnormal inputs are covered in `bounded`'s own tests.
+    }
+
+    #[test]
+    fn counters_count() {
+        reset_filter_stats();
+        let p = orient2d(
+            [Rat::from_i64(0), Rat::from_i64(0)],
+            [Rat::from_i64(1), Rat::from_i64(0)],
+            [Rat::from_i64(0), Rat::from_i64(1)],
+        );
+        assert_eq!(ExactKernel::decide(&p), Sign::Positive);
+        assert_eq!(filter_stats().filtered, 1);
+        let third = Rat::new(BigRational::new(1.into(), 3.into()));
+        let collinear = orient2d(
+            [Rat::from_i64(0), Rat::from_i64(0)],
+            [third.clone(), third],
+            [Rat::from_i64(1), Rat::from_i64(1)],
+        );
+        assert_eq!(ExactKernel::decide(&collinear), Sign::Zero);
+        assert_eq!(filter_stats().exact, 1);
     }
 }

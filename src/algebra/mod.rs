@@ -16,29 +16,31 @@ mod algebraic;
 mod angle;
 mod bivariate;
 mod bounded;
+mod integer;
 mod interval;
 mod kernel;
 pub mod linalg;
 pub mod lp;
 mod modular;
+mod outcome;
 mod poly;
 mod rational;
 mod roots;
 mod sign;
+mod sqrt_sign;
 
 pub use algebraic::Algebraic;
 pub use angle::{shortest_dyadic_between, Angle, ApproxAngle, Rotation, DEFAULT_MAX_DENOMINATOR};
 pub use bivariate::BiPoly;
 pub use bounded::Bounded;
 pub use interval::Interval;
-pub use kernel::{
-    filter_stats, reset_filter_stats, ExactKernel, F64Kernel, FilterStats, Kernel, KernelChoice,
-    Predicate, Rat, Scalar,
-};
+pub use kernel::{ExactKernel, F64Kernel, Kernel, KernelChoice, Predicate, Rat, Scalar};
+pub use outcome::{filter_stats, reset_filter_stats, FilterStats};
 pub use poly::ZPoly;
 pub use rational::{
     ceil_f64, f64_to_rational, floor_f64, limit_denominator, parse_decimal, to_f64,
 };
 pub(crate) use rational::{integer_difference, lcm};
 pub use roots::{count_roots_in, isolate_real_roots, isolate_roots_in, RootInterval};
-pub use sign::{sign_plus_sqrt, Sign};
+pub use sign::Sign;
+pub use sqrt_sign::sign_plus_sqrt;

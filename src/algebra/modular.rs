@@ -3,8 +3,6 @@
 
 use num_bigint::BigInt;
 
-use super::ZPoly;
-
 /// The exponents k of the Mersenne primes 2ᵏ − 1 used: a second one is tried if the first
 /// divides a leading coefficient. Mersenne moduli reduce with shifts instead of division.
 const EXPONENTS: [u32; 2] = [61, 31];
@@ -90,17 +88,19 @@ fn rem(f: Field, mut a: Vec<u64>, b: &[u64]) -> Vec<u64> {
     a
 }
 
-/// True only if `a` and `b` are certainly coprime over ℚ (see [`ZPoly::coprime_modular`]).
-pub(super) fn coprime(a: &ZPoly, b: &ZPoly) -> bool {
-    if a.is_zero() || b.is_zero() {
+/// True only if the polynomials with coefficients `a` and `b` (low degree first, no trailing
+/// zeros, as [`ZPoly::coeffs`](super::ZPoly::coeffs) gives them) are certainly coprime over ℚ
+/// (see [`ZPoly::coprime_modular`](super::ZPoly::coprime_modular)).
+pub(super) fn coprime(a: &[BigInt], b: &[BigInt]) -> bool {
+    let (Some(lead), false) = (a.last(), b.is_empty()) else {
         return false;
-    }
+    };
     for f in EXPONENTS.map(Field::new) {
-        if f.reduce(&a.leading()) == 0 {
+        if f.reduce(lead) == 0 {
             continue;
         }
-        let mut x: Vec<u64> = a.coeffs().iter().map(|c| f.reduce(c)).collect();
-        let mut y: Vec<u64> = b.coeffs().iter().map(|c| f.reduce(c)).collect();
+        let mut x: Vec<u64> = a.iter().map(|c| f.reduce(c)).collect();
+        let mut y: Vec<u64> = b.iter().map(|c| f.reduce(c)).collect();
         trim(&mut x);
         trim(&mut y);
         while !y.is_empty() {
@@ -118,15 +118,6 @@ mod tests {
     use super::*;
     use num_integer::Integer;
     use num_traits::ToPrimitive;
-
-    #[test]
-    fn detects_coprime_and_not() {
-        let a = ZPoly::from_i64s(&[-2, 0, 1]);
-        let b = ZPoly::from_i64s(&[-3, 0, 1]);
-        assert!(coprime(&a, &b));
-        let ab = &a * &b;
-        assert!(!coprime(&ab, &a));
-    }
 
     #[test]
     fn reduction_matches_big_integers() {

@@ -12,32 +12,10 @@ use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
+use super::integer::{bigint_to_f64, gcd};
 use super::interval::Interval;
-use super::kernel::{self, Outcome};
+use super::outcome::{record, Outcome};
 use super::Sign;
-
-/// The greatest common divisor of two integers, nonnegative, as `Integer::gcd` gives it.
-/// num-bigint's gcd is binary (a big shift and subtraction per bit) and slow on word-sized
-/// values, which most coefficients are; here Euclid's remainders bring a big operand down to
-/// the size of the other at once (a content's running gcd is soon small), and machine words
-/// finish.
-pub(crate) fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
-    use num_traits::ToPrimitive;
-    let (mut a, mut b) = (a.abs(), b.abs());
-    loop {
-        if b.is_zero() {
-            return a;
-        }
-        if let (Some(x), Some(y)) = (a.to_u64(), b.to_u64()) {
-            return BigInt::from(x.gcd(&y));
-        }
-        if let (Some(x), Some(y)) = (a.to_u128(), b.to_u128()) {
-            return BigInt::from(x.gcd(&y));
-        }
-        let r = &a % &b;
-        (a, b) = (b, r);
-    }
-}
 
 /// A polynomial `c₀ + c₁x + … + cₙxⁿ` over ℤ, stored low degree first with no trailing zeros.
 ///
@@ -262,7 +240,7 @@ impl ZPoly {
     /// cheaply modulo a prime: if `P ∤ lc(self)`, the gcd modulo `P` has at least the degree of
     /// the gcd over ℤ, so a constant gcd modulo `P` proves coprimality. `false` means "unknown".
     pub fn coprime_modular(&self, other: &ZPoly) -> bool {
-        super::modular::coprime(self, other)
+        super::modular::coprime(&self.coeffs, &other.coeffs)
     }
 
     /// The square-free part: the primitive product of the distinct irreducible factors.
@@ -316,10 +294,10 @@ impl ZPoly {
     /// interval cannot decide.
     pub fn sign_at(&self, x: &BigRational) -> Sign {
         if let Some(s) = self.eval_interval(Interval::from_rational(x)).sign() {
-            kernel::record(Outcome::Filtered);
+            record(Outcome::Filtered);
             return s;
         }
-        kernel::record(Outcome::Exact);
+        record(Outcome::Exact);
         Sign::from(&self.eval_homogeneous(x))
     }
 
@@ -421,15 +399,6 @@ impl ZPoly {
         }
         Ok(())
     }
-}
-
-/// f64 nearest to an integer (infinite beyond the f64 range).
-pub(crate) fn bigint_to_f64(c: &BigInt) -> f64 {
-    num_traits::ToPrimitive::to_f64(c).unwrap_or(if c.is_negative() {
-        f64::NEG_INFINITY
-    } else {
-        f64::INFINITY
-    })
 }
 
 /// Sign changes in a sequence of signs, zeros skipped.
@@ -649,6 +618,15 @@ mod tests {
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn detects_coprime_and_not() {
+        let a = ZPoly::from_i64s(&[-2, 0, 1]);
+        let b = ZPoly::from_i64s(&[-3, 0, 1]);
+        assert!(a.coprime_modular(&b));
+        let ab = &a * &b;
+        assert!(!ab.coprime_modular(&a));
     }
 
     #[test]

@@ -66,13 +66,13 @@ pub(crate) fn cmp_rational(a: &BigRational, b: &BigRational) -> std::cmp::Orderi
 }
 
 /// The least common multiple of two integers, nonnegative, as `Integer::lcm` gives it, from
-/// [`gcd`](super::poly::gcd): num-bigint's own goes through its binary gcd, a big shift and
+/// [`gcd`](super::integer::gcd): num-bigint's own goes through its binary gcd, a big shift and
 /// subtraction per bit.
 pub(crate) fn lcm(a: &BigInt, b: &BigInt) -> BigInt {
     if a.is_zero() || b.is_zero() {
         return BigInt::zero();
     }
-    (a / super::poly::gcd(a, b) * b).abs()
+    (a / super::integer::gcd(a, b) * b).abs()
 }
 
 /// `(p − q)·l` for `l` the least common multiple of the denominators of the two coordinates
@@ -99,7 +99,7 @@ pub(crate) fn integer_difference(p: &[BigRational; 2], q: &[BigRational; 2]) -> 
     } else {
         (n0 * &d1, n1 * &d0, d0 * d1)
     };
-    let g = super::poly::gcd(&super::poly::gcd(&n0, &n1), &d);
+    let g = super::integer::gcd(&super::integer::gcd(&n0, &n1), &d);
     [n0 / &g, n1 / &g]
 }
 

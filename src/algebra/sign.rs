@@ -3,8 +3,6 @@
 use std::cmp::Ordering;
 use std::ops::{Mul, Neg};
 
-use super::kernel::Scalar;
-
 /// The sign of an exact real value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Sign {
@@ -79,41 +77,4 @@ impl<T: num_traits::Signed> From<&T> for Sign {
             Sign::Zero
         }
     }
-}
-
-/// The sign of `a + b·√n` for `n ≥ 0`, in the scalar `S` (`None` when a sign it reads is
-/// undecided there): what comparing lengths (square roots of rational squared lengths) needs.
-/// It reads only the signs of `a`, `b`, `n` and `a² − b²·n`, so a
-/// [`Predicate`](super::Predicate) can use it and a kernel decide it; in `BigRational` it is
-/// exact.
-///
-/// ```
-/// use num_rational::BigRational;
-/// use twopalm::algebra::{sign_plus_sqrt, Sign};
-/// let q = |n: i64| BigRational::from_integer(n.into());
-/// // 3 − √8 > 0, 3 − √9 = 0, 3 − √10 < 0.
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(8)), Some(Sign::Positive));
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(9)), Some(Sign::Zero));
-/// assert_eq!(sign_plus_sqrt(&q(3), &q(-1), &q(10)), Some(Sign::Negative));
-/// ```
-pub fn sign_plus_sqrt<S: Scalar>(a: &S, b: &S, n: &S) -> Option<Sign> {
-    let sa = a.sign()?;
-    let sb = if n.sign()? == Sign::Zero {
-        Sign::Zero
-    } else {
-        b.sign()?
-    };
-    if sb == Sign::Zero || sa == sb {
-        return Some(if sa == Sign::Zero { sb } else { sa });
-    }
-    if sa == Sign::Zero {
-        return Some(sb);
-    }
-    // Opposite signs: the larger magnitude wins, compared squared.
-    let diff = a.clone() * a.clone() - b.clone() * b.clone() * n.clone();
-    Some(match diff.sign()? {
-        Sign::Positive => sa,
-        Sign::Negative => sb,
-        Sign::Zero => Sign::Zero,
-    })
 }
