@@ -36,7 +36,7 @@ impl ContactKind {
 /// A frame is built for every predicate a slice's cell asks (two a cell), and its few vertices
 /// and surfaces are kept inline: the heap allocations cost more than the f64 filter's
 /// arithmetic.
-pub(crate) struct Frame<S> {
+pub(crate) struct ContactFrame<S> {
     /// `(1 + s²)·R(θ)·vⱼ`.
     pub(crate) p: SmallVec<[[S; 2]; 8]>,
     /// A positive multiple of each surface's contact normal `(cos φ, sin φ)`.
@@ -61,7 +61,7 @@ pub(crate) fn dot<S: Scalar>(a: &[S; 2], b: &[S; 2]) -> S {
     a[0].clone() * b[0].clone() + a[1].clone() * b[1].clone()
 }
 
-impl<S: Scalar> Frame<S> {
+impl<S: Scalar> ContactFrame<S> {
     pub(crate) fn new(inputs: &Inputs) -> Self {
         let [c, s] = direction(&inputs.theta.each_ref().map(S::from_rat));
         let p = inputs
@@ -82,7 +82,7 @@ impl<S: Scalar> Frame<S> {
             .collect();
         let t = n.iter().map(|[x, y]| [-y.clone(), x.clone()]).collect();
         let mu = inputs.mu.iter().map(S::from_rat).collect();
-        Frame { p, n, t, mu }
+        ContactFrame { p, n, t, mu }
     }
 
     /// What surface `i` touches: the vertex minimising `nᵢ·pⱼ`, or the edge when two tie.

@@ -14,9 +14,9 @@ use serde::Serialize;
 
 use crate::algebra::lp::{maximize, Constraint, LpOutcome, Relation};
 
+use super::cone::{ConeEdge, SlipDir};
 use super::contact::ContactKind;
 use super::scene::Scene;
-use super::statics::{ConeEdge, SlipDir};
 
 /// What one contact point does as the motion starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -52,7 +52,7 @@ struct Point {
     e: [[BigRational; 2]; 2],
 }
 
-/// What one contact point does in a [`Motion`].
+/// What one contact point does in a [`MotionStart`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct ContactMode {
     /// The surface (0 or 1).
@@ -63,9 +63,10 @@ pub struct ContactMode {
     pub mode: PointMode,
 }
 
-/// A consistent start of motion.
+/// A consistent start of motion: how the part starts to move when it cannot be held, every
+/// contact point's mode with the accelerations they give.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Motion {
+pub struct MotionStart {
     /// Every contact point's mode.
     pub modes: Vec<ContactMode>,
     /// Acceleration of the centre of mass, in units of g. Exact.
@@ -89,7 +90,7 @@ fn ser_q2<S: serde::Serializer>(x: &[BigRational; 2], s: S) -> Result<S::Ok, S::
     seq.end()
 }
 
-/// How a surface's contact behaves in a [`Motion`], all its points taken together.
+/// How a surface's contact behaves in a [`MotionStart`], all its points taken together.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum SurfaceMode {
     Separates,
@@ -150,7 +151,7 @@ impl MotionCode {
     }
 
     /// The code of one motion.
-    fn of(m: &Motion, surfaces: usize) -> MotionCode {
+    fn of(m: &MotionStart, surfaces: usize) -> MotionCode {
         if m.accel.iter().all(Zero::is_zero) && m.alpha.is_zero() {
             return MotionCode::Tracks;
         }
@@ -186,7 +187,7 @@ impl MotionCode {
     }
 
     /// The code of a set of consistent motions.
-    pub fn of_all(motions: &[Motion], surfaces: usize) -> MotionCode {
+    pub fn of_all(motions: &[MotionStart], surfaces: usize) -> MotionCode {
         let mut codes: Vec<MotionCode> = motions.iter().map(|m| Self::of(m, surfaces)).collect();
         codes.sort();
         codes.dedup();
@@ -233,7 +234,7 @@ impl Scene {
         &self,
         contacts: &[ContactKind],
         initial: &[InitialMotion],
-    ) -> Vec<Motion> {
+    ) -> Vec<MotionStart> {
         self.consistent_motions_up_to(contacts, initial, usize::MAX)
     }
 
@@ -244,7 +245,7 @@ impl Scene {
         contacts: &[ContactKind],
         initial: &[InitialMotion],
         limit: usize,
-    ) -> Vec<Motion> {
+    ) -> Vec<MotionStart> {
         let points = self.points(contacts);
         let inertia = self.part().inertia().clone();
         let options: Vec<Vec<PointMode>> = points
@@ -298,7 +299,7 @@ fn solve_mode(
     modes: &[PointMode],
     sliding_start: &[bool],
     inertia: &BigRational,
-) -> Option<Motion> {
+) -> Option<MotionStart> {
     // One force magnitude per generator the mode allows.
     let mut gens: Vec<(usize, [BigRational; 2])> = Vec::new();
     for (k, (pt, mode)) in points.iter().zip(modes).enumerate() {
@@ -398,7 +399,7 @@ fn solve_mode(
         _ => return None,
     };
     let eval = |a: &Affine| &a.c0 + a.c.iter().zip(&x).map(|(c, v)| c * v).sum::<BigRational>();
-    Some(Motion {
+    Some(MotionStart {
         modes: points
             .iter()
             .zip(modes)

@@ -27,9 +27,9 @@ use crate::task::{
     check_friction, parse_json, read_file, Decimal, Part, PartFile, TaskError, MAX_ANGLE_DEG,
 };
 
+use super::cone::SlipDir;
 use super::dynamics::InitialMotion;
 use super::scene::{Scene, Support, Surface};
-use super::statics::SlipDir;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -9,13 +9,12 @@ use serde::Serialize;
 
 use crate::algebra::{ExactKernel, F64Kernel, Kernel, KernelChoice};
 
-use super::boundary::{Boundary, BoundaryKind};
+use super::boundary_poly::{Boundary, BoundaryKind};
+use super::cone::{ConeEdge, SlipDir};
 use super::contact::ContactKind;
-use super::dynamics::{InitialMotion, Motion, MotionCode};
+use super::dynamics::{InitialMotion, MotionCode, MotionStart};
 use super::scene::Scene;
-use super::statics::{
-    ConeEdge, ContactPredicate, SlidingModes, SlipDir, StaticOutcome, StaticPredicate,
-};
+use super::statics::{ContactPredicate, SlidingModes, StaticOutcome, StaticPredicate};
 
 /// The label of a configuration, printed as the paper's one-letter code: a hexadecimal digit
 /// (the sliding modes) when equilibrium is possible, a letter from [`MotionCode`] otherwise.
@@ -134,7 +133,7 @@ pub struct Classification {
     pub statics: StaticOutcome,
     /// Consistent starts of motion, decided exactly: computed without equilibrium, or when a
     /// contact starts out sliding.
-    pub motions: Vec<Motion>,
+    pub motions: Vec<MotionStart>,
     /// The code of those motions, when they were computed.
     pub motion: Option<MotionCode>,
     /// Where each cone edge line crosses the centre-of-mass vertical.

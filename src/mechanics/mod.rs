@@ -48,6 +48,8 @@
 //! along `+t` feels friction along `−t`, so its contact force lies on `e⁻`.
 
 mod boundary;
+mod boundary_poly;
+mod cone;
 mod contact;
 mod cradle;
 mod dynamics;
@@ -57,16 +59,18 @@ mod rest;
 mod scene;
 mod statics;
 
-pub use boundary::{Boundary, BoundaryKind, ThetaBoundary};
+pub use boundary::ThetaBoundary;
+pub use boundary_poly::{Boundary, BoundaryKind};
+pub use cone::{ConeEdge, SlipDir};
 pub use contact::{flush_angle, vertex_phi_range, ContactKind};
 pub use cradle::{
     frictionless_forces, frictionless_holds, rational_direction, FrictionlessContact,
 };
-pub use dynamics::{ContactMode, InitialMotion, Motion, MotionCode, PointMode};
+pub use dynamics::{ContactMode, InitialMotion, MotionCode, MotionStart, PointMode};
 pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
 pub use rest::{
     edge_rest, edge_rest_by, gravity_release, gravity_release_by, EdgeRest, ReleaseFailure,
 };
 pub use scene::{Scene, SceneError, Support, Surface};
-pub use statics::{ConeEdge, SlidingModes, SlipDir, StaticOutcome};
+pub use statics::{SlidingModes, StaticOutcome};

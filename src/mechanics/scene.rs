@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::algebra::{Angle, Rat};
 use crate::task::{Part, Task};
 
-use super::boundary::Boundary;
+use super::boundary_poly::Boundary;
 
 /// Boundary sets by vertex pair.
 pub(crate) type BoundaryCache = HashMap<(usize, usize), Arc<Vec<Boundary>>>;

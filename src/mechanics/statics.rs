@@ -12,7 +12,8 @@ use smallvec::SmallVec;
 use crate::algebra::linalg::det3;
 use crate::algebra::{Predicate, Scalar, Sign};
 
-use super::contact::{ContactKind, Frame};
+use super::cone::{ConeEdge, SlipDir};
+use super::contact::{ContactFrame, ContactKind};
 use super::scene::Inputs;
 
 /// The wrench `(dₓ, d_y, p × d)` of a force along `d` applied at `p` (relative to the centre of
@@ -25,61 +26,8 @@ pub(crate) fn wrench<S: Scalar>(p: &[S; 2], d: &[S; 2]) -> [S; 3] {
     ]
 }
 
-/// A friction-cone edge at a contact.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-pub enum ConeEdge {
-    /// `e⁻ = n − μ·t`, at angle φ − atan μ: the paper's "right" edge of a palm below the part.
-    Minus,
-    /// `e⁺ = n + μ·t`, at angle φ + atan μ: the "left" edge.
-    Plus,
-}
-
-impl ConeEdge {
-    /// Both edges.
-    pub const BOTH: [ConeEdge; 2] = [ConeEdge::Minus, ConeEdge::Plus];
-
-    /// `"e⁻"` or `"e⁺"`.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            ConeEdge::Minus => "e⁻",
-            ConeEdge::Plus => "e⁺",
-        }
-    }
-}
-
-/// The direction in which the part slips relative to a surface, along its tangent
-/// `t = (−sin φ, cos φ)`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-pub enum SlipDir {
-    /// The part slips along `+t`; friction pushes it along `−t`, so its force lies on `e⁻`.
-    Plus,
-    /// The part slips along `−t`; its force lies on `e⁺`.
-    Minus,
-}
-
-impl SlipDir {
-    /// Both directions, `+t` first.
-    pub const BOTH: [SlipDir; 2] = [SlipDir::Plus, SlipDir::Minus];
-
-    /// The cone edge the contact force lies on while slipping this way.
-    pub fn opposing_edge(self) -> ConeEdge {
-        match self {
-            SlipDir::Plus => ConeEdge::Minus,
-            SlipDir::Minus => ConeEdge::Plus,
-        }
-    }
-
-    /// `"+t"` or `"−t"`.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            SlipDir::Plus => "+t",
-            SlipDir::Minus => "-t",
-        }
-    }
-}
-
 /// The cone edge direction `n ∓ μ·t` of surface `i`.
-pub(crate) fn edge_dir<S: Scalar>(f: &Frame<S>, i: usize, e: ConeEdge) -> [S; 2] {
+pub(crate) fn edge_dir<S: Scalar>(f: &ContactFrame<S>, i: usize, e: ConeEdge) -> [S; 2] {
     let (n, t, mu) = (&f.n[i], &f.t[i], &f.mu[i]);
     let m = |k: usize| mu.clone() * t[k].clone();
     match e {
@@ -225,7 +173,7 @@ pub struct StaticOutcome {
 /// place, where returning and extending would copy each inline list.
 fn push_contact_forces<S: Scalar>(
     out: &mut Generators<S>,
-    f: &Frame<S>,
+    f: &ContactFrame<S>,
     i: usize,
     contact: ContactKind,
     edges: &[ConeEdge],
@@ -253,7 +201,7 @@ pub(crate) type Generators<S> = SmallVec<[(usize, [S; 2]); 8]>;
 /// the centre-of-mass vertical, and their sum must point straight up. This keeps the filters from
 /// meeting the structurally zero determinants of such rank-deficient cones.
 pub(crate) fn forces_hold_weight<S: Scalar>(
-    f: &Frame<S>,
+    f: &ContactFrame<S>,
     gens: &[(usize, [S; 2])],
 ) -> Option<bool> {
     let Some(&(j, _)) = gens.first() else {
@@ -304,7 +252,7 @@ impl Predicate for ContactPredicate<'_> {
     type Output = Vec<ContactKind>;
 
     fn eval<S: Scalar>(&self) -> Option<Vec<ContactKind>> {
-        let f = Frame::<S>::new(self.inputs);
+        let f = ContactFrame::<S>::new(self.inputs);
         (0..f.n.len()).map(|i| f.contact(i)).collect()
     }
 }
@@ -320,7 +268,7 @@ impl Predicate for StaticPredicate<'_> {
     type Output = StaticOutcome;
 
     fn eval<S: Scalar>(&self) -> Option<StaticOutcome> {
-        let f = Frame::<S>::new(self.inputs);
+        let f = ContactFrame::<S>::new(self.inputs);
         let contacts = self.contacts.to_vec();
         let mut all = Generators::new();
         for (i, &contact) in contacts.iter().enumerate() {
