@@ -7,6 +7,7 @@ use crate::search::{PlanFile, PoseJson, Sample, Step};
 
 use super::kinematics::{Elbow, OutOfReach};
 use super::model::{Arm, Device, FourDof, Joint, ZebraCell};
+use super::placement::{placement_box, placement_grid, PLACEMENT_GRID_MM};
 use super::timing::{check_limits, time_scale, Peaks};
 
 /// How far the device may put a palm from the plan's pose, mm; and see [`TRACK_DEG`]. Closed-form
@@ -393,41 +394,6 @@ fn thinned(poses: &[[f64; 3]], stride: usize) -> Vec<[f64; 3]> {
     out
 }
 
-/// Where the plan's origin can go in the cell, mm: the lower left and upper right corners of
-/// a box.
-fn placement_box(cell: &ZebraCell) -> ([f64; 2], [f64; 2]) {
-    // The plan's origin is near both palms, so within the reach of both shoulders.
-    let reach = cell
-        .arms
-        .iter()
-        .map(|a| a.reach_mm()[1])
-        .fold(0.0, f64::max)
-        + cell
-            .arms
-            .iter()
-            .map(|a| a.palm_offset_mm[0].hypot(a.palm_offset_mm[1]))
-            .fold(0.0, f64::max);
-    let xs = cell.arms.each_ref().map(|a| a.base_mm[0]);
-    let ys = cell.arms.each_ref().map(|a| a.base_mm[1]);
-    (
-        [xs[0].min(xs[1]), ys[0].min(ys[1]) - reach],
-        [xs[0].max(xs[1]), ys[0].max(ys[1]) + reach],
-    )
-}
-
-/// The placements of the plan's origin a planner judge tries, mm: a grid `spacing_mm` apart
-/// over the box where the origin can go.
-pub fn placement_grid(cell: &ZebraCell, spacing_mm: f64) -> Vec<[f64; 2]> {
-    let (lo, hi) = placement_box(cell);
-    let count = |k: usize| ((hi[k] - lo[k]) / spacing_mm).floor() as usize;
-    let (nx, ny) = (count(0), count(1));
-    (0..=nx)
-        .flat_map(|a| {
-            (0..=ny).map(move |b| [lo[0] + spacing_mm * a as f64, lo[1] + spacing_mm * b as f64])
-        })
-        .collect()
-}
-
 /// Which of `candidates`, placements of the plan's origin, let the cell reach every palm pose
 /// of `path` ([`zebra_reaches`]): their indices, in order.
 pub fn reaching_placements(
@@ -500,7 +466,7 @@ fn place(cell: &ZebraCell, poses: &[Vec<[f64; 3]>; 2]) -> [f64; 2] {
         // tries the finer grid of `placement_grid`, so a plan it accepted fits at one of its
         // points: start from the best of those whose first poses the arms reach.
         let first: [Vec<[f64; 3]>; 2] = std::array::from_fn(|i| poses[i][..1].to_vec());
-        let fine = placement_grid(cell, super::judge::PLACEMENT_GRID_MM)
+        let fine = placement_grid(cell, PLACEMENT_GRID_MM)
             .into_iter()
             .filter(|&o| score(o, &first) >= 0.0)
             .map(|o| (o, score(o, poses)))

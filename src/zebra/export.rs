@@ -192,7 +192,7 @@ fn palm(name: &str, length_mm: f64) -> String {
 }
 
 /// A URDF joint's moving part: its limits, whether it is prismatic, and its axis.
-type Motion<'a> = Option<(&'a super::model::Joint, bool, &'a str)>;
+type JointMotion<'a> = Option<(&'a super::model::Joint, bool, &'a str)>;
 
 /// A URDF joint from `parent` to `child` at `origin` (xyz in m, rpy in rad).
 fn joint(
@@ -201,7 +201,7 @@ fn joint(
     parent: &str,
     child: &str,
     origin: ([f64; 3], [f64; 3]),
-    motion: Motion<'_>,
+    motion: JointMotion<'_>,
 ) -> String {
     let (xyz, rpy) = origin;
     let mut s = format!(

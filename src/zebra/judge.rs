@@ -6,8 +6,9 @@ use std::sync::Mutex;
 
 use crate::search::{Lineage, Sample, Step, StepJudge};
 
-use super::compile::{compile, placement_grid, reaching_placements, PalmPath};
+use super::compile::{compile, reaching_placements, PalmPath};
 use super::model::{Device, FourDof, ZebraCell};
+use super::placement::{placement_grid, PLACEMENT_GRID_MM};
 
 /// Whether an optional second judge accepts the steps (when it wants them at all).
 fn also(then: Option<&dyn StepJudge>, steps: &[Step], samples: &[Sample], ends: &[usize]) -> bool {
@@ -82,12 +83,6 @@ pub struct ZebraJudge<'a> {
     reaching: Mutex<HashMap<usize, Vec<u32>>>,
     then: Option<&'a dyn StepJudge>,
 }
-
-/// How far apart, mm, the placements [`ZebraJudge`] tries are. A plan that fits only a
-/// region narrower than this may fall between them. A grid half as fine costs the judge
-/// about four times the work; for the paper's Figure 4 task on the default cell, 5 mm found
-/// the same plan as 10 mm in 1.8 times the planning time (docs/ZEBRA.md).
-pub const PLACEMENT_GRID_MM: f64 = 10.0;
 
 impl std::fmt::Debug for ZebraJudge<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

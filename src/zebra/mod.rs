@@ -34,14 +34,16 @@ mod export;
 mod judge;
 mod kinematics;
 mod model;
+mod placement;
 mod timing;
 
 pub use compile::{
-    compile, placement, placement_grid, reaching_placements, steps_needing_freedom, zebra_reaches,
-    CompileError, Compiled, FreedomStep, PalmPath, PalmSample, Unreachable, TRACK_DEG, TRACK_MM,
+    compile, placement, reaching_placements, steps_needing_freedom, zebra_reaches, CompileError,
+    Compiled, FreedomStep, PalmPath, PalmSample, Unreachable, TRACK_DEG, TRACK_MM,
 };
 pub use export::{Header, JointTrajectory, JointTrajectoryPoint, RosTime, ROOT_LINK};
-pub use judge::{FourDofJudge, ZebraJudge, PLACEMENT_GRID_MM};
+pub use judge::{FourDofJudge, ZebraJudge};
 pub use kinematics::{Elbow, OutOfReach};
 pub use model::{Arm, Device, Facing, FourDof, Joint, ZebraCell};
+pub use placement::{placement_grid, PLACEMENT_GRID_MM};
 pub use timing::{check_limits, time_scale, LimitBreak, Peaks};
