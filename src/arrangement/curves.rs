@@ -19,7 +19,7 @@ use num_traits::{Signed, ToPrimitive, Zero};
 use crate::algebra::{Algebraic, Angle, BiPoly, Bounded, Interval, Scalar, Sign, ZPoly};
 use crate::mechanics::{Boundary, BoundaryKind, Scene};
 
-use super::DecompositionError;
+use super::error::DecompositionError;
 
 /// A boundary curve that depends on φ₂: over each φ₁ it is at most one point of the
 /// rectangle's φ₂ range.
@@ -44,7 +44,7 @@ pub struct Vertical {
 
 /// One side of the rectangle in φ₂, as a polynomial in `t₂` (formal degree 2).
 #[derive(Clone, Debug)]
-pub(crate) struct Side {
+pub(crate) struct RectSide {
     pub(crate) poly: ZPoly,
 }
 
@@ -115,7 +115,7 @@ impl RectCurves {
         let n = scene.part().len();
         let mut curves = Vec::new();
         let mut verticals = Vec::new();
-        let mut sides: [Option<Side>; 2] = [None, None];
+        let mut sides: [Option<RectSide>; 2] = [None, None];
         // The critical curve of palm 1's edge σ and palm 2's edge τ is −(a_σ(t₁)·e_τy(t₂) +
         // b_σ(t₁)·e_τx(t₂)) (see `Scene::boundary_set`), and for either τ its coefficients in t₂
         // span the same rational combinations of a_σ and b_σ: their content, a primitive gcd
@@ -175,7 +175,7 @@ impl RectCurves {
                     surface: 1,
                     neighbour,
                 } => {
-                    let s = Side {
+                    let s = RectSide {
                         poly: y_only(&poly),
                     };
                     if neighbour == (b + n - 1) % n {

@@ -25,6 +25,8 @@
 //! decomposition.
 
 mod curves;
+mod error;
+mod exact_text;
 mod query;
 mod text;
 
@@ -40,32 +42,14 @@ use crate::mechanics::{BoundaryKind, ContactKind, Label, Scene, StaticLabel};
 use crate::task::Task;
 
 pub use curves::{Bound, Curve, Direction, Vertical};
+pub use error::DecompositionError;
+pub use exact_text::{angle_text, direction_text};
 pub use query::{Axis, Location};
-pub use text::{angle_text, direction_text};
 
 pub(crate) use curves::sort_along;
 use curves::{
     angle_between, cmp_along, cross, pair_of, strictly_inside, FibrePoint, RectCurves, Source,
 };
-
-/// Why a slice cannot be decomposed.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum DecompositionError {
-    /// The part orientation must have a rational tan-half angle.
-    #[error("θ must have a rational tan-half-angle")]
-    IrrationalTheta,
-    /// An exact computation met a case it does not handle.
-    #[error("exact algebra: {0}")]
-    Algebra(&'static str),
-    /// The cell structure on the two sides of an event does not match.
-    #[error("inconsistent cells across an event in rectangle ({a}, {b})")]
-    Inconsistent {
-        /// Palm 1's vertex.
-        a: usize,
-        /// Palm 2's vertex.
-        b: usize,
-    },
-}
 
 /// One strip of a rectangle: an open arc of φ₁ between two events.
 #[derive(Clone, Debug)]
@@ -143,7 +127,7 @@ fn ser_angles<S: serde::Serializer>(a: &(Angle, Angle), s: S) -> Result<S::Ok, S
     use serde::ser::SerializeSeq;
     let mut seq = s.serialize_seq(Some(2))?;
     for x in [&a.0, &a.1] {
-        seq.serialize_element(&text::angle_text(x))?;
+        seq.serialize_element(&exact_text::angle_text(x))?;
     }
     seq.end()
 }
