@@ -58,7 +58,7 @@ struct Root {
 }
 
 /// What a refinement step found.
-enum Step {
+enum Refinement {
     /// The interval shrank.
     Narrower,
     /// The root turned out to be exactly this rational.
@@ -107,34 +107,34 @@ impl Root {
     }
 
     /// Halves the interval.
-    fn bisect(&mut self) -> Step {
+    fn bisect(&mut self) -> Refinement {
         let m = (&self.lo + &self.hi) / BigRational::from_integer(2.into());
         self.split_at(m)
     }
 
-    fn split_at(&mut self, m: BigRational) -> Step {
+    fn split_at(&mut self, m: BigRational) -> Refinement {
         match self.poly.sign_at(&m) {
-            Sign::Zero => Step::Exact(m),
+            Sign::Zero => Refinement::Exact(m),
             s if s == self.sign_lo => {
                 let hi = self.hi.clone();
                 self.set(m, hi);
-                Step::Narrower
+                Refinement::Narrower
             }
             _ => {
                 let lo = self.lo.clone();
                 self.set(lo, m);
-                Step::Narrower
+                Refinement::Narrower
             }
         }
     }
 
     /// Jumps to f64 precision: locate the root in f64, then check exactly that a bracket a few
     /// ulps wide around the guess still changes sign.
-    fn tighten(&mut self) -> Step {
+    fn tighten(&mut self) -> Refinement {
         let (mut a, mut b) = (self.enc.lo(), self.enc.hi());
         // Within 4 ulps even the last-resort bracket cannot narrow it: bisection's turn.
         if !(a.is_finite() && b.is_finite()) || b <= a.next_up().next_up().next_up().next_up() {
-            return Step::Stuck;
+            return Refinement::Stuck;
         }
         // Newton's method kept inside a shrinking bracket, in plain f64.
         let c: Vec<f64> = self.poly.coeffs().iter().map(bigint_to_f64).collect();
@@ -146,7 +146,7 @@ impl Root {
                 .rev()
                 .fold((0.0, 0.0), |(v, dv), &ci| (v * x + ci, dv * x + v));
             if !v.is_finite() {
-                return Step::Stuck;
+                return Refinement::Stuck;
             }
             if v == 0.0 {
                 break;
@@ -176,24 +176,24 @@ impl Root {
                 f64_to_rational(guess - spread * ulp),
                 f64_to_rational(guess + spread * ulp),
             ) else {
-                return Step::Stuck;
+                return Refinement::Stuck;
             };
             if cmp_rational(&lo, &self.lo).is_le() || cmp_rational(&hi, &self.hi).is_ge() {
                 continue;
             }
             let (s_lo, s_hi) = (self.poly.sign_at(&lo), self.poly.sign_at(&hi));
             if s_lo.is_zero() {
-                return Step::Exact(lo);
+                return Refinement::Exact(lo);
             }
             if s_hi.is_zero() {
-                return Step::Exact(hi);
+                return Refinement::Exact(hi);
             }
             if s_lo == self.sign_lo && s_hi == -self.sign_lo {
                 self.set(lo, hi);
-                return Step::Narrower;
+                return Refinement::Narrower;
             }
         }
-        Step::Stuck
+        Refinement::Stuck
     }
 
     /// An f64 interval containing the root.
@@ -278,8 +278,8 @@ impl Algebraic {
             RootInterval::Open(lo, hi) => {
                 let mut root = Root::new(Arc::clone(sf), lo, hi);
                 match root.tighten() {
-                    Step::Exact(x) => Self::from_rational(x),
-                    Step::Narrower | Step::Stuck => Algebraic {
+                    Refinement::Exact(x) => Self::from_rational(x),
+                    Refinement::Narrower | Refinement::Stuck => Algebraic {
                         repr: Repr::Root(root),
                     },
                 }
@@ -342,7 +342,7 @@ impl Algebraic {
         };
         while &root.width() >= width {
             let step = refine_step(root);
-            if let Step::Exact(x) = step {
+            if let Refinement::Exact(x) = step {
                 self.repr = Repr::Rational(x);
                 return;
             }
@@ -390,13 +390,13 @@ impl Algebraic {
                     if root.poly.sign_at(&mq).is_zero() {
                         return m;
                     }
-                    if let Step::Exact(x) = root.split_at(mq) {
+                    if let Refinement::Exact(x) = root.split_at(mq) {
                         me.repr = Repr::Rational(x);
                     }
                     continue;
                 }
             }
-            if let Step::Exact(x) = refine_step(root) {
+            if let Refinement::Exact(x) = refine_step(root) {
                 me.repr = Repr::Rational(x);
             }
         }
@@ -421,7 +421,7 @@ impl Algebraic {
             return Sign::Zero;
         }
         let mut root = root.clone();
-        if let Step::Exact(x) = root.tighten() {
+        if let Refinement::Exact(x) = root.tighten() {
             return q.sign_at(&x);
         }
         let mut i = 0u32;
@@ -440,7 +440,7 @@ impl Algebraic {
                     return s_lo;
                 }
             }
-            if let Step::Exact(x) = root.bisect() {
+            if let Refinement::Exact(x) = root.bisect() {
                 return q.sign_at(&x);
             }
         }
@@ -519,7 +519,7 @@ fn quadratic_roots(p: &ZPoly) -> Option<Vec<Algebraic>> {
         };
         match vb.sign().or_else(|| v().sign()) {
             Some(s) => {
-                super::outcome::record(super::outcome::Outcome::Filtered);
+                super::outcome::record(super::outcome::FilterOutcome::Filtered);
                 s
             }
             None => p.sign_at(exact),
@@ -594,12 +594,12 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
     loop {
         // A step that lands exactly on a root turns that side into a rational.
         match refine_step(&mut a) {
-            Step::Exact(x) => return b.cmp_rational(&x).reverse(),
-            Step::Narrower | Step::Stuck => {}
+            Refinement::Exact(x) => return b.cmp_rational(&x).reverse(),
+            Refinement::Narrower | Refinement::Stuck => {}
         }
         match refine_step(&mut b) {
-            Step::Exact(y) => return a.cmp_rational(&y),
-            Step::Narrower | Step::Stuck => {}
+            Refinement::Exact(y) => return a.cmp_rational(&y),
+            Refinement::Narrower | Refinement::Stuck => {}
         }
         if cmp_rational(&a.hi, &b.lo).is_le() {
             return Ordering::Less;
@@ -612,9 +612,9 @@ fn cmp_roots(a: &Root, b: &Root) -> Ordering {
 
 /// One refinement step: a certified Newton jump while one still narrows the interval (brackets
 /// of 64 down to 2 ulps), bisection once f64 can do no more.
-fn refine_step(r: &mut Root) -> Step {
+fn refine_step(r: &mut Root) -> Refinement {
     match r.tighten() {
-        Step::Stuck => r.bisect(),
+        Refinement::Stuck => r.bisect(),
         s => s,
     }
 }

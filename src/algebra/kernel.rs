@@ -40,7 +40,7 @@ use num_traits::ToPrimitive;
 use super::bounded::Bounded;
 use super::integer::bigint_to_f64;
 use super::interval::Interval;
-use super::outcome::{record, Outcome};
+use super::outcome::{record, FilterOutcome};
 use super::rational::{eq_rational, f64_to_rational, small_quotient};
 use super::Sign;
 
@@ -361,10 +361,10 @@ impl Kernel for ExactKernel {
     const NAME: &'static str = "exact";
     fn decide<P: Predicate>(p: &P) -> P::Output {
         if let Some(out) = p.eval::<Bounded>().or_else(|| p.eval::<Interval>()) {
-            record(Outcome::Filtered);
+            record(FilterOutcome::Filtered);
             return out;
         }
-        record(Outcome::Exact);
+        record(FilterOutcome::Exact);
         p.eval::<Fraction>()
             .expect("exact rational signs are always decided")
     }

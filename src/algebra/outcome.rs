@@ -7,7 +7,7 @@ use std::cell::Cell;
 
 /// How a filtered decision was reached.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Outcome {
+pub(crate) enum FilterOutcome {
     /// The f64 interval pass decided.
     Filtered,
     /// Exact arithmetic was needed.
@@ -20,10 +20,10 @@ thread_local! {
 }
 
 /// Counts one decision on this thread.
-pub(crate) fn record(outcome: Outcome) {
+pub(crate) fn record(outcome: FilterOutcome) {
     let counter = match outcome {
-        Outcome::Filtered => &FILTERED,
-        Outcome::Exact => &EXACT,
+        FilterOutcome::Filtered => &FILTERED,
+        FilterOutcome::Exact => &EXACT,
     };
     counter.with(|c| c.set(c.get() + 1));
 }

@@ -14,7 +14,7 @@ use num_traits::{One, Signed, Zero};
 
 use super::integer::{bigint_to_f64, gcd};
 use super::interval::Interval;
-use super::outcome::{record, Outcome};
+use super::outcome::{record, FilterOutcome};
 use super::Sign;
 
 /// A polynomial `c₀ + c₁x + … + cₙxⁿ` over ℤ, stored low degree first with no trailing zeros.
@@ -294,10 +294,10 @@ impl ZPoly {
     /// interval cannot decide.
     pub fn sign_at(&self, x: &BigRational) -> Sign {
         if let Some(s) = self.eval_interval(Interval::from_rational(x)).sign() {
-            record(Outcome::Filtered);
+            record(FilterOutcome::Filtered);
             return s;
         }
-        record(Outcome::Exact);
+        record(FilterOutcome::Exact);
         Sign::from(&self.eval_homogeneous(x))
     }
 

@@ -15,7 +15,7 @@ use smallvec::SmallVec;
 use super::bounded::Bounded;
 use super::interval::Interval;
 use super::kernel::Scalar;
-use super::outcome::{record, Outcome};
+use super::outcome::{record, FilterOutcome};
 use super::poly::sign_variations;
 use super::rational::dyadic;
 use super::{Sign, ZPoly};
@@ -73,10 +73,10 @@ pub(crate) fn isolate_real(p: &ZPoly) -> (ZPoly, Vec<RootInterval>) {
     // Descartes' bisection cannot finish on a multiple real root (its count never drops to 1),
     // so the filtered pass runs on p directly and fails over to the square-free part.
     if let Some(roots) = isolate_real_with(&p, Pass::Filtered) {
-        record(Outcome::Filtered);
+        record(FilterOutcome::Filtered);
         return (p, roots);
     }
-    record(Outcome::Exact);
+    record(FilterOutcome::Exact);
     let sf = p.square_free_part();
     let roots = isolate_real_with(&sf, Pass::Exact).expect("exact signs always decide");
     (sf, roots)
@@ -127,10 +127,10 @@ pub fn isolate_roots_in(p: &ZPoly, lo: &BigRational, hi: &BigRational) -> Vec<Ro
         out
     };
     if let Some(found) = isolate_unit(&p.compose_affine(lo, &w), Pass::Filtered) {
-        record(Outcome::Filtered);
+        record(FilterOutcome::Filtered);
         return map(found);
     }
-    record(Outcome::Exact);
+    record(FilterOutcome::Exact);
     let sf = p.square_free_part();
     map(isolate_unit(&sf.compose_affine(lo, &w), Pass::Exact).expect("exact signs always decide"))
 }
@@ -163,7 +163,7 @@ pub(crate) fn certainly_no_root_in(p: &ZPoly, lo: f64, hi: f64) -> bool {
         carried_signs::<Bounded>(p, n, lo, hi).or_else(|| carried_signs::<Interval>(p, n, lo, hi));
     let excluded = signs.is_some_and(|s| sign_variations(s.into_iter()) == 0);
     if excluded {
-        record(Outcome::Filtered);
+        record(FilterOutcome::Filtered);
     }
     excluded
 }

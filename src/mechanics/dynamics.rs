@@ -43,7 +43,7 @@ pub enum InitialMotion {
 
 /// One contact point of the dynamic analysis, in exact normalised geometry.
 #[derive(Clone, Debug)]
-struct Point {
+struct ContactPoint {
     surface: usize,
     vertex: usize,
     p: [BigRational; 2],
@@ -208,13 +208,13 @@ struct Affine {
 
 impl Scene {
     /// The contact points of this scene, in exact normalised geometry.
-    fn points(&self, contacts: &[ContactKind]) -> Vec<Point> {
+    fn points(&self, contacts: &[ContactKind]) -> Vec<ContactPoint> {
         let m = self.part().len();
         let mut out = Vec::new();
         for (i, (c, s)) in contacts.iter().zip(self.surfaces()).enumerate() {
             let d = s.directions();
             for j in c.vertices(m) {
-                out.push(Point {
+                out.push(ContactPoint {
                     surface: i,
                     vertex: j,
                     p: self.world_offset(j),
@@ -295,7 +295,7 @@ impl Scene {
 
 /// Solves one contact mode; `Some` when it is consistent.
 fn solve_mode(
-    points: &[Point],
+    points: &[ContactPoint],
     modes: &[PointMode],
     sliding_start: &[bool],
     inertia: &BigRational,
