@@ -48,7 +48,7 @@ pub(crate) enum Failure {
 }
 
 /// Every failure of `batch` exits 1: a task without a plan is a result line, not a failure.
-impl super::CommandError for Failure {}
+impl super::common::CommandError for Failure {}
 
 impl BatchArgs {
     /// Plans the shard's tasks not yet in the output, appending their results, and prints a

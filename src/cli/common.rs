@@ -143,3 +143,19 @@ pub(crate) fn progress(len: Option<u64>, template: &str) -> ProgressBar {
     }
     bar
 }
+
+/// A command's error, and the exit code it ends the process with.
+pub(crate) trait CommandError: std::fmt::Display {
+    /// 1 by default: the input is bad or the work failed. An error that is an answer of "no"
+    /// says 3, since the work was done and the input was good; `plan` says 4 for a plan of the
+    /// f64 kernel that the exact checker refuses.
+    fn exit_code(&self) -> u8 {
+        1
+    }
+}
+
+/// A bad task, scene or plan file: exit 1.
+impl CommandError for twopalm::task::TaskError {}
+
+/// Any failure of the commands that report errors of many kinds: all exit 1.
+impl CommandError for Box<dyn std::error::Error> {}

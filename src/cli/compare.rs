@@ -67,7 +67,7 @@ pub(crate) enum Failure {
 }
 
 /// Every failure of `compare` exits 1.
-impl super::CommandError for Failure {}
+impl super::common::CommandError for Failure {}
 
 /// The tasks of one argument: a task file, or JSON Lines (`.jsonl`, one task per line, as
 /// `twopalm generate` writes them).

@@ -45,7 +45,7 @@ pub(crate) enum DecomposeError {
 }
 
 /// Every failure of `decompose` exits 1.
-impl super::CommandError for DecomposeError {}
+impl super::common::CommandError for DecomposeError {}
 
 impl DecomposeArgs {
     /// Decomposes the slice, prints its counts and regions, and writes the files asked for.

@@ -16,7 +16,7 @@ pub(crate) struct FiguresArgs {
 }
 
 /// A figure that could not be made or written: exit 1.
-impl super::CommandError for FigureError {}
+impl super::common::CommandError for FigureError {}
 
 impl FiguresArgs {
     /// Makes every figure and writes it into `--out`.

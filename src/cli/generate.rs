@@ -21,7 +21,7 @@ pub(crate) struct GenerateArgs {
 }
 
 /// An unwritable output exits 1.
-impl super::CommandError for WriteError {}
+impl super::common::CommandError for WriteError {}
 
 impl GenerateArgs {
     /// Writes `--count` tasks from `--seed`, to `--out` or stdout.

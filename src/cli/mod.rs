@@ -21,7 +21,6 @@ mod zebra;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use twopalm::task::TaskError;
 
 /// Certified nonprehensile two-palm manipulation.
 ///
@@ -168,25 +167,9 @@ enum Command {
     Events(events::EventsArgs),
 }
 
-/// A command's error, and the exit code it ends the process with.
-pub(crate) trait CommandError: std::fmt::Display {
-    /// 1 by default: the input is bad or the work failed. An error that is an answer of "no"
-    /// says 3, since the work was done and the input was good; `plan` says 4 for a plan of the
-    /// f64 kernel that the exact checker refuses.
-    fn exit_code(&self) -> u8 {
-        1
-    }
-}
-
-/// A bad task, scene or plan file: exit 1.
-impl CommandError for TaskError {}
-
-/// Any failure of the commands that report errors of many kinds: all exit 1.
-impl CommandError for Box<dyn std::error::Error> {}
-
 /// Runs the command line and returns the process exit code: 0 on success, 1 when the input is
 /// bad or the work fails, 2 on a usage error (clap's), 3 when the answer is no, 4 for a plan
-/// the exact checker refuses ([`CommandError::exit_code`]).
+/// the exact checker refuses ([`CommandError::exit_code`](common::CommandError::exit_code)).
 pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
     common::start_logging(cli.verbose);
@@ -208,7 +191,7 @@ pub(crate) fn main() -> ExitCode {
 }
 
 /// The exit code of a command's result, with the error's message on stderr.
-fn finish(result: Result<(), impl CommandError>) -> ExitCode {
+fn finish(result: Result<(), impl common::CommandError>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

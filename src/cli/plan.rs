@@ -197,7 +197,7 @@ pub(crate) enum Failure {
 
 /// No plan is an answer of "no" (exit 3), and a plan of the f64 kernel that the exact checker
 /// refuses exits 4; any other failure exits 1.
-impl super::CommandError for Failure {
+impl super::common::CommandError for Failure {
     fn exit_code(&self) -> u8 {
         match self {
             Failure::NoPlan(_) => 3,

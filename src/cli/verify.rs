@@ -83,7 +83,7 @@ pub(crate) enum Failure {
 }
 
 /// A plan that falls is an answer of "no" (exit 3); any other failure exits 1.
-impl super::CommandError for Failure {
+impl super::common::CommandError for Failure {
     fn exit_code(&self) -> u8 {
         match self {
             Failure::Falls(_) => 3,

@@ -63,7 +63,7 @@ pub(crate) enum Failure {
 }
 
 /// A plan the device cannot execute is an answer of "no" (exit 3); any other failure exits 1.
-impl super::CommandError for Failure {
+impl super::common::CommandError for Failure {
     fn exit_code(&self) -> u8 {
         match self {
             Failure::Compile(_) => 3,

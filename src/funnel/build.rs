@@ -4,9 +4,7 @@
 
 use num_traits::ToPrimitive;
 
-use crate::plan::{
-    PartJson, PoseJson,
-};
+use crate::plan::{PartJson, PoseJson};
 use crate::sim::{execute, ExecuteOptions, Failure, Perturbation};
 use crate::task::Task;
 

@@ -3,18 +3,13 @@
 
 //! ([`funnel_plan`]).
 
-
 use crate::plan::{
     FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
 };
 use crate::task::Task;
 
-use super::geometry::{
-    add, turned, V2,
-};
-use super::{
-    FunnelOptions, DT_S,
-};
+use super::geometry::{add, turned, V2};
+use super::{FunnelOptions, DT_S};
 
 /// The trajectory being built, with its steps.
 pub(super) struct Builder {
