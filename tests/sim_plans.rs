@@ -6,7 +6,8 @@ mod common;
 use twopalm::plan::{Kinematics, PlanFile, Step, StepJudge};
 use twopalm::search::{plan, PlanOptions};
 use twopalm::sim::{
-    execute, monte_carlo, ExecuteOptions, Failure, Perturbation, PerturbationModel, SimJudge,
+    execute, monte_carlo, ExecuteOptions, ExecutionFailure, Perturbation, PerturbationModel,
+    SimJudge,
 };
 use twopalm::task::Task;
 
@@ -51,7 +52,7 @@ fn a_block_tilted_past_its_friction_angle_slides_off_and_the_executor_says_where
     assert!(
         matches!(
             e.failure,
-            Some(Failure::PalmOneTilted { .. } | Failure::Lost { .. })
+            Some(ExecutionFailure::PalmOneTilted { .. } | ExecutionFailure::Lost { .. })
         ),
         "{:?}",
         e.failure

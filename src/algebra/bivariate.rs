@@ -1,5 +1,5 @@
 //! Bivariate integer polynomials: the critical curves of a slice live in (t₁, t₂) as such
-//! polynomials, biquadratic at most (DESIGN section 3).
+//! polynomials, biquadratic at most (docs/MECHANICS.md §5).
 
 use std::fmt;
 

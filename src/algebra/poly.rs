@@ -1,6 +1,6 @@
 //! Univariate polynomials with integer coefficients.
 //!
-//! Every event of a slice (DESIGN section 3) is a root of such a polynomial, of degree at most four
+//! Every event of a slice (docs/MECHANICS.md §5) is a root of such a polynomial, of degree at most four
 //! in a tan-half-angle. Coefficients are [`BigInt`]s; rationals appear only at the boundary, where
 //! [`ZPoly::from_rational_coeffs`] clears denominators.
 

@@ -1,5 +1,5 @@
 //! The certified slice decomposition of (φ₁, φ₂) space at a fixed part orientation θ
-//! (DESIGN section 5, the paper's section 6.1 and Figure 20).
+//! (docs/MECHANICS.md §5, the paper's section 6.1 and Figure 20).
 //!
 //! The torus of palm orientations is cut into vertex-pair rectangles: palm 1 touches vertex `a`
 //! for φ₁ in an open arc, palm 2 touches vertex `b` for φ₂ in another. Rectangles with `a = b`

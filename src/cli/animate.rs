@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use twopalm::plan::{PartJson, PlanFile};
 use twopalm::render::viewer_html;
-use twopalm::sim::{execute, ExecuteError, ExecuteOptions, Perturbation};
+use twopalm::sim::{execute, ExecuteOptions, ExecutionError, Perturbation};
 
 use super::common::{beside, emit, write_output, PlanInput};
 
@@ -25,7 +25,7 @@ pub(crate) struct AnimateArgs {
 
 /// The part's poses in the plan's nominal execution, one per trajectory sample, and a line
 /// saying how the execution ended.
-fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), ExecuteError> {
+fn simulated(plan: &PlanFile) -> Result<(Vec<PartJson>, String), ExecutionError> {
     let run = execute(plan, &Perturbation::default(), &ExecuteOptions::default())?;
     let poses = run
         .samples

@@ -30,7 +30,7 @@ pub(crate) struct BatchArgs {
 
 /// Why `batch` failed.
 #[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
+pub(crate) enum BatchError {
     /// The input could not be read.
     #[error("{0}")]
     Input(#[from] twopalm::task::TaskError),
@@ -48,19 +48,19 @@ pub(crate) enum Failure {
 }
 
 /// Every failure of `batch` exits 1: a task without a plan is a result line, not a failure.
-impl super::common::CommandError for Failure {}
+impl super::common::CommandError for BatchError {}
 
 impl BatchArgs {
     /// Plans the shard's tasks not yet in the output, appending their results, and prints a
     /// summary on stderr.
-    pub(crate) fn run(&self) -> Result<(), Failure> {
+    pub(crate) fn run(&self) -> Result<(), BatchError> {
         let options = PlanOptions {
             max_expansions: self.max_expansions,
             ..PlanOptions::default()
         };
         let input = read_file(&self.tasks)?;
         let out = self.shard.output_path(&self.out);
-        let io = |source| Failure::Output {
+        let io = |source| BatchError::Output {
             path: out.clone(),
             source,
         };
@@ -73,7 +73,7 @@ impl BatchArgs {
         }
         let pool = pool
             .build()
-            .map_err(|e| Failure::Threads(self.threads.unwrap_or(0), e))?;
+            .map_err(|e| BatchError::Threads(self.threads.unwrap_or(0), e))?;
         let total = input
             .lines()
             .enumerate()

@@ -49,7 +49,7 @@ pub(crate) struct CompareArgs {
 
 /// Why `compare` failed.
 #[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
+pub(crate) enum CompareError {
     /// A task could not be read, or is not one compare runs.
     #[error("{}: {source}", .path)]
     Input {
@@ -67,12 +67,12 @@ pub(crate) enum Failure {
 }
 
 /// Every failure of `compare` exits 1.
-impl super::common::CommandError for Failure {}
+impl super::common::CommandError for CompareError {}
 
 /// The tasks of one argument: a task file, or JSON Lines (`.jsonl`, one task per line, as
 /// `twopalm generate` writes them).
-fn load(path: &Path) -> Result<Vec<Task>, Failure> {
-    let fail = |at: String| move |source| Failure::Input { path: at, source };
+fn load(path: &Path) -> Result<Vec<Task>, CompareError> {
+    let fail = |at: String| move |source| CompareError::Input { path: at, source };
     let shown = path.display().to_string();
     let tasks = if path.extension().is_some_and(|e| e == "jsonl") {
         let text = read_file(path).map_err(fail(shown.clone()))?;
@@ -111,7 +111,7 @@ impl CompareArgs {
     }
 
     /// Compares the methods on every task and prints the report.
-    pub(crate) fn run(&self) -> Result<(), Failure> {
+    pub(crate) fn run(&self) -> Result<(), CompareError> {
         let options = self.options();
         let mut tasks = Vec::new();
         for p in &self.tasks {
@@ -124,7 +124,7 @@ impl CompareArgs {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(self.threads)
             .build()
-            .map_err(|e| Failure::Threads(self.threads, e))?;
+            .map_err(|e| CompareError::Threads(self.threads, e))?;
         let reports: Vec<TaskReport> = pool.install(|| {
             tasks
                 .par_iter()

@@ -166,7 +166,7 @@ enum Simulate {
 
 /// Why `plan` failed.
 #[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
+pub(crate) enum PlanCommandError {
     /// The task is bad.
     #[error("{0}")]
     Task(#[from] TaskError),
@@ -197,11 +197,11 @@ pub(crate) enum Failure {
 
 /// No plan is an answer of "no" (exit 3), and a plan of the f64 kernel that the exact checker
 /// refuses exits 4; any other failure exits 1.
-impl super::common::CommandError for Failure {
+impl super::common::CommandError for PlanCommandError {
     fn exit_code(&self) -> u8 {
         match self {
-            Failure::NoPlan(_) => 3,
-            Failure::Uncertified { .. } => 4,
+            PlanCommandError::NoPlan(_) => 3,
+            PlanCommandError::Uncertified { .. } => 4,
             _ => 1,
         }
     }
@@ -264,7 +264,7 @@ impl PlanArgs {
     }
 
     /// Plans the task, checks the plan, writes its files and prints the steps.
-    pub(crate) fn run(&self) -> Result<(), Failure> {
+    pub(crate) fn run(&self) -> Result<(), PlanCommandError> {
         let mut task = match &self.task {
             Some(path) => Task::load(path)?,
             None => Task::from_json(FIGURE3, "figure3")?,
@@ -318,14 +318,15 @@ impl PlanArgs {
         let found = found?;
         let planned = started.elapsed();
         check_plan(&task, &found).map_err(|e| match found.kernel {
-            KernelChoice::Exact => Failure::Check(e.to_string()),
-            kernel => Failure::Uncertified {
+            KernelChoice::Exact => PlanCommandError::Check(e.to_string()),
+            kernel => PlanCommandError::Uncertified {
                 kernel,
                 steps: found.steps.len(),
                 reason: e.to_string(),
             },
         })?;
-        let file = PlanFile::new(&task, &found).map_err(|e| Failure::Check(e.to_string()))?;
+        let file =
+            PlanFile::new(&task, &found).map_err(|e| PlanCommandError::Check(e.to_string()))?;
         let out = self
             .out
             .clone()
@@ -337,7 +338,7 @@ impl PlanArgs {
         write_output(&out, &file.to_json())?;
         write_output(&svg, &filmstrip_svg(&task, &file))?;
         let html = self.html.clone().unwrap_or_else(|| beside(&out, "html"));
-        let viewer = viewer_html(&file, &[]).map_err(|e| Failure::Check(e.to_string()))?;
+        let viewer = viewer_html(&file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
         write_output(&html, &viewer)?;
         let s = &found.stats;
         let mut text = format!(

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 use twopalm::sim::{
-    execute, monte_carlo, Compliance, Deviation, EngineSettings, ExecuteError, ExecuteOptions,
+    execute, monte_carlo, Compliance, Deviation, EngineSettings, ExecuteOptions, ExecutionError,
     Perturbation, PerturbationModel, Study,
 };
 use twopalm::task::TaskError;
@@ -63,13 +63,13 @@ pub(crate) struct VerifyArgs {
 
 /// Why `verify` failed.
 #[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
+pub(crate) enum VerifyError {
     /// The plan file is bad.
     #[error("{0}")]
     Plan(#[from] TaskError),
     /// The plan file cannot be executed.
     #[error("{0}")]
-    Execute(#[from] ExecuteError),
+    Execute(#[from] ExecutionError),
     /// A parameter is out of range.
     #[error("{0}")]
     Parameter(String),
@@ -83,10 +83,10 @@ pub(crate) enum Failure {
 }
 
 /// A plan that falls is an answer of "no" (exit 3); any other failure exits 1.
-impl super::common::CommandError for Failure {
+impl super::common::CommandError for VerifyError {
     fn exit_code(&self) -> u8 {
         match self {
-            Failure::Falls(_) => 3,
+            VerifyError::Falls(_) => 3,
             _ => 1,
         }
     }
@@ -153,19 +153,19 @@ impl VerifyArgs {
 
     /// Executes the plan, nominally and in the trials, prints the results and writes the
     /// report.
-    pub(crate) fn run(&self) -> Result<(), Failure> {
+    pub(crate) fn run(&self) -> Result<(), VerifyError> {
         let model = self.model();
         let palm2_compliance = self.palm2_compliance();
-        model.validate().map_err(Failure::Parameter)?;
+        model.validate().map_err(VerifyError::Parameter)?;
         if !(self.squeeze_mm.is_finite() && (0.0..=2.0).contains(&self.squeeze_mm)) {
-            return Err(Failure::Parameter(format!(
+            return Err(VerifyError::Parameter(format!(
                 "--squeeze-mm: {} is not between 0 and 2 mm",
                 self.squeeze_mm
             )));
         }
         if let Some(c) = &palm2_compliance {
             c.validate().map_err(|e| {
-                Failure::Parameter(
+                VerifyError::Parameter(
                     e.replace(
                         "palm2_compliance.mm_per_weight",
                         "--palm2-compliance-mm-per-weight",
@@ -311,13 +311,13 @@ impl VerifyArgs {
             let left = nominal.first_deviation.as_ref().map_or(String::new(), |d| {
                 format!(" (it first left the plan in step {} {})", d.step, d.kind)
             });
-            return Err(Failure::Falls(format!(
+            return Err(VerifyError::Falls(format!(
                 "the plan fails in the nominal world: {f}{left}"
             )));
         }
         if let Some(min) = self.min_success {
             if study.rate() < min {
-                return Err(Failure::Falls(format!(
+                return Err(VerifyError::Falls(format!(
                     "the success rate {} is below --min-success {}",
                     percent(study.rate()),
                     percent(min)

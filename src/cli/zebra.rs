@@ -50,7 +50,7 @@ pub(crate) struct ZebraArgs {
 
 /// Why `zebra` failed.
 #[derive(Debug, thiserror::Error)]
-pub(crate) enum Failure {
+pub(crate) enum ZebraCommandError {
     /// The plan file or the model file is bad.
     #[error("{0}")]
     Input(#[from] TaskError),
@@ -63,10 +63,10 @@ pub(crate) enum Failure {
 }
 
 /// A plan the device cannot execute is an answer of "no" (exit 3); any other failure exits 1.
-impl super::common::CommandError for Failure {
+impl super::common::CommandError for ZebraCommandError {
     fn exit_code(&self) -> u8 {
         match self {
-            Failure::Compile(_) => 3,
+            ZebraCommandError::Compile(_) => 3,
             _ => 1,
         }
     }
@@ -74,7 +74,7 @@ impl super::common::CommandError for Failure {
 
 impl ZebraArgs {
     /// Compiles the plan to the device and writes the trajectory and the files asked for.
-    pub(crate) fn run(&self) -> Result<(), Failure> {
+    pub(crate) fn run(&self) -> Result<(), ZebraCommandError> {
         let plan = self.input.load()?;
         let device = match (self.device, &self.model) {
             (DeviceChoice::Zebra, None) => Device::Zebra(Box::new(ZebraCell::default_cell())),

@@ -5,7 +5,7 @@
 use num_traits::ToPrimitive;
 
 use crate::plan::{PartJson, PoseJson};
-use crate::sim::{execute, ExecuteOptions, Failure, Perturbation};
+use crate::sim::{execute, ExecuteOptions, ExecutionFailure, Perturbation};
 use crate::task::Task;
 
 use super::cradle::cradle;
@@ -149,7 +149,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
     let rest = nominal.final_pose;
     let edge = match &nominal.failure {
         None => task.goal_edge,
-        Some(Failure::WrongEdge { edge }) => *edge,
+        Some(ExecutionFailure::WrongEdge { edge }) => *edge,
         Some(f) => return Err(FunnelError::Tumble(f.to_string())),
     };
     let cradle = if edge == task.goal_edge {

@@ -40,7 +40,7 @@ pub use cradle::cradle_margin;
 pub use search::{search_funnel, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG};
 
 use crate::plan::{FunnelJson, PlanFile};
-use crate::sim::ExecuteError;
+use crate::sim::ExecutionError;
 use crate::task::TaskError;
 
 /// Samples are this far apart, s.
@@ -233,7 +233,7 @@ pub enum FunnelError {
     },
     /// The engine could not run the tumble.
     #[error(transparent)]
-    Execute(#[from] ExecuteError),
+    Execute(#[from] ExecutionError),
     /// The nominal tumble does not leave the part resting on palm 1.
     #[error("the nominal tumble does not leave the part resting on palm 1: {0}")]
     Tumble(String),

@@ -1,6 +1,6 @@
 //! The boundary set: for a vertex pair at a fixed part orientation, the polynomials in
 //! `(t₁, t₂) = (tan(φ₁/2), tan(φ₂/2))` whose zero sets are the only places the static label can
-//! change (DESIGN section 3).
+//! change (docs/MECHANICS.md §5).
 //!
 //! With palm 1 on vertex a and palm 2 on vertex b, the static label is a Boolean function of the
 //! signs of the 3×3 determinants among the weight wrench `g` and the four edge wrenches

@@ -1,5 +1,5 @@
 //! Exact contact mechanics: contacts, friction cones, equilibrium, sliding and falling labels
-//! (the paper's sections 5 and 6.1, DESIGN sections 2 and 3).
+//! (the paper's sections 5 and 6.1, docs/MECHANICS.md §1–§3).
 //!
 //! A [`Scene`] is the part at an orientation θ touched by one or two flat surfaces: the palms, or
 //! a table and a palm. Each surface touches the vertex (or edge) that is extreme against its

@@ -163,7 +163,7 @@ pub struct Execution {
     /// The part's pose after settling.
     pub final_pose: Pose2,
     /// `None` on success; otherwise why the part did not end on its goal edge.
-    pub failure: Option<Failure>,
+    pub failure: Option<ExecutionFailure>,
 }
 
 impl Execution {
@@ -176,7 +176,7 @@ impl Execution {
 /// Why a plan file cannot be executed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{field}: {reason}")]
-pub struct ExecuteError {
+pub struct ExecutionError {
     /// The plan-file field at fault.
     pub field: String,
     /// What is wrong.
@@ -189,8 +189,8 @@ const LOST_MM: f64 = 100.0;
 /// How long the squeeze takes to build up or let go, s.
 const SQUEEZE_RAMP_S: f64 = 0.25;
 
-fn number(field: &str, text: &str) -> Result<f64, ExecuteError> {
-    let x = BigRational::from_str(text).map_err(|e| ExecuteError {
+fn number(field: &str, text: &str) -> Result<f64, ExecutionError> {
+    let x = BigRational::from_str(text).map_err(|e| ExecutionError {
         field: field.to_string(),
         reason: format!("{text:?} is not an exact number ({e})"),
     })?;
@@ -208,7 +208,7 @@ struct World {
 }
 
 impl World {
-    fn new(plan: &PlanFile) -> Result<World, ExecuteError> {
+    fn new(plan: &PlanFile) -> Result<World, ExecutionError> {
         let t = &plan.task;
         let com = [
             number("task.center_of_mass_mm[0]", &t.center_of_mass_mm[0])?,
@@ -224,14 +224,14 @@ impl World {
                     number(&format!("task.vertices_mm[{k}][1]"), &v[1])? - com[1],
                 ])
             })
-            .collect::<Result<Vec<_>, ExecuteError>>()?;
+            .collect::<Result<Vec<_>, ExecutionError>>()?;
         if t.goal_edge >= vertices_mm.len() {
-            return Err(ExecuteError {
+            return Err(ExecutionError {
                 field: "task.goal_edge".into(),
                 reason: format!("the part has only {} edges", vertices_mm.len()),
             });
         }
-        let per_palm = |name: &str, v: &[String; 2]| -> Result<[f64; 2], ExecuteError> {
+        let per_palm = |name: &str, v: &[String; 2]| -> Result<[f64; 2], ExecutionError> {
             Ok([
                 number(&format!("task.{name}[0]"), &v[0])?,
                 number(&format!("task.{name}[1]"), &v[1])?,
@@ -315,11 +315,11 @@ pub fn execute(
     plan: &PlanFile,
     w: &Perturbation,
     options: &ExecuteOptions,
-) -> Result<Execution, ExecuteError> {
+) -> Result<Execution, ExecutionError> {
     if let Some(c) = &options.palm2_compliance {
         c.validate().map_err(|e| {
             let (field, reason) = e.split_once(": ").unwrap_or(("palm2_compliance", &e));
-            ExecuteError {
+            ExecutionError {
                 field: field.into(),
                 reason: reason.into(),
             }
@@ -327,7 +327,7 @@ pub fn execute(
     }
     let world = World::new(plan)?;
     if plan.trajectory.is_empty() {
-        return Err(ExecuteError {
+        return Err(ExecutionError {
             field: "trajectory".into(),
             reason: "is empty".into(),
         });
@@ -358,7 +358,7 @@ pub fn execute(
         options,
         Some(plan.task.goal_edge),
     )
-    .ok_or_else(|| ExecuteError {
+    .ok_or_else(|| ExecutionError {
         field: "task.vertices_mm".into(),
         reason: "is not a convex polygon".into(),
     })
@@ -536,7 +536,7 @@ fn run(
                 samples,
                 max_error,
                 first_deviation,
-                failure: Some(Failure::Lost { step, t_s: b.t_s }),
+                failure: Some(ExecutionFailure::Lost { step, t_s: b.t_s }),
             });
         }
     }
@@ -669,7 +669,7 @@ fn why(sim: &SimSample, palms: [Option<Pose2>; 2]) -> String {
 
 /// Why the part did not end resting on palm 1 on its goal edge.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum Failure {
+pub enum ExecutionFailure {
     /// The part fell away from the palms during the trajectory.
     #[error("the part fell away from the palms in step {step} (t = {t_s:.2} s)")]
     Lost {
@@ -720,18 +720,18 @@ pub enum Failure {
     },
 }
 
-impl Failure {
+impl ExecutionFailure {
     /// A short name of the kind of failure, for counting failure modes.
     pub fn kind(&self) -> &'static str {
         match self {
-            Failure::Lost { .. } => "fell away",
-            Failure::PalmOneAway => "palm 1 away",
-            Failure::PalmOneTilted { .. } => "palm 1 not horizontal",
-            Failure::PalmTwoStays => "palm 2 stays",
-            Failure::StillMoving { .. } => "still moving",
-            Failure::FellOff { .. } => "fell off palm 1",
-            Failure::WrongEdge { .. } => "wrong edge",
-            Failure::GoalTilted { .. } => "goal edge not flat",
+            ExecutionFailure::Lost { .. } => "fell away",
+            ExecutionFailure::PalmOneAway => "palm 1 away",
+            ExecutionFailure::PalmOneTilted { .. } => "palm 1 not horizontal",
+            ExecutionFailure::PalmTwoStays => "palm 2 stays",
+            ExecutionFailure::StillMoving { .. } => "still moving",
+            ExecutionFailure::FellOff { .. } => "fell off palm 1",
+            ExecutionFailure::WrongEdge { .. } => "wrong edge",
+            ExecutionFailure::GoalTilted { .. } => "goal edge not flat",
         }
     }
 }
@@ -746,28 +746,28 @@ fn judge(
     goal_edge: usize,
     last: &Point,
     options: &ExecuteOptions,
-) -> Option<Failure> {
+) -> Option<ExecutionFailure> {
     let Some(p1) = &last.palms[0] else {
-        return Some(Failure::PalmOneAway);
+        return Some(ExecutionFailure::PalmOneAway);
     };
     if angle_diff(p1.angle_deg, 90.0).abs() > 0.5 {
-        return Some(Failure::PalmOneTilted {
+        return Some(ExecutionFailure::PalmOneTilted {
             phi_deg: p1.angle_deg,
         });
     }
     if last.palms[1].is_some() {
-        return Some(Failure::PalmTwoStays);
+        return Some(ExecutionFailure::PalmTwoStays);
     }
     let p = engine.pose(part);
     let v = engine.velocity(part);
     if v.x_mm.hypot(v.y_mm) > 1.0 || v.angle_deg.abs() > 1.0 {
-        return Some(Failure::StillMoving {
+        return Some(ExecutionFailure::StillMoving {
             speed_mm_s: v.x_mm.hypot(v.y_mm),
             turn_deg_s: v.angle_deg,
         });
     }
     if !engine.touching(part, palm1) {
-        return Some(Failure::FellOff {
+        return Some(ExecutionFailure::FellOff {
             x_mm: p.x_mm,
             y_mm: p.y_mm,
         });
@@ -788,8 +788,8 @@ fn judge(
         .min_by(|&a, &b| down(a).total_cmp(&down(b)))
         .unwrap_or(0);
     if rests_on != goal_edge {
-        return Some(Failure::WrongEdge { edge: rests_on });
+        return Some(ExecutionFailure::WrongEdge { edge: rests_on });
     }
     let tilt = down(goal_edge);
-    (tilt > options.goal_deg).then_some(Failure::GoalTilted { deg: tilt })
+    (tilt > options.goal_deg).then_some(ExecutionFailure::GoalTilted { deg: tilt })
 }

@@ -17,8 +17,8 @@ pub mod section5;
 
 pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
 pub use execute::{
-    execute, Compliance, Deviation, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation,
-    SimJudge, SimSample,
+    execute, Compliance, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure,
+    Perturbation, SimJudge, SimSample,
 };
 pub use flip::{
     run_flip, FlipError, FlipOptions, FlipOutcome, FlipRun, FlipSample, FlipTrajectory, Phase,

@@ -14,7 +14,9 @@ use serde::Serialize;
 
 use crate::plan::PlanFile;
 
-use super::execute::{execute, ExecuteError, ExecuteOptions, Execution, Failure, Perturbation};
+use super::execute::{
+    execute, ExecuteOptions, Execution, ExecutionError, ExecutionFailure, Perturbation,
+};
 
 /// How far the world may differ from the plan's, trial to trial.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -188,7 +190,7 @@ impl From<&Perturbation> for PerturbationJson {
 pub fn failure_mode(plan: &PlanFile, e: &Execution) -> Option<String> {
     let f = e.failure.as_ref()?;
     Some(match f {
-        Failure::Lost { step, .. } => {
+        ExecutionFailure::Lost { step, .. } => {
             let kind = plan.steps.get(*step).map_or("?", |s| s.kind.as_str());
             format!("fell away in step {step} {kind}")
         }
@@ -225,7 +227,7 @@ pub struct Study {
     pub trials: usize,
     /// The 95% Wilson score interval of the success rate.
     pub ci95: (f64, f64),
-    /// Failure modes and how often each happened, most frequent first.
+    /// ExecutionFailure modes and how often each happened, most frequent first.
     pub modes: Vec<(String, usize)>,
     /// Where trials first left the plan (failed or not), most frequent first.
     pub departures: Vec<(String, usize)>,
@@ -271,7 +273,7 @@ pub fn monte_carlo(
     seed: u64,
     options: &ExecuteOptions,
     progress: &(dyn Fn() + Sync),
-) -> Result<Study, ExecuteError> {
+) -> Result<Study, ExecutionError> {
     let results = (0..trials as u64)
         .into_par_iter()
         .map(|index| {
@@ -294,7 +296,7 @@ pub fn monte_carlo(
                 perturbation: (&w).into(),
             })
         })
-        .collect::<Result<Vec<Trial>, ExecuteError>>()?;
+        .collect::<Result<Vec<Trial>, ExecutionError>>()?;
     let successes = results.iter().filter(|t| t.success).count();
     let modes = tally(results.iter().filter_map(|t| t.mode.as_deref()));
     let departures = tally(results.iter().filter_map(|t| t.departure.as_deref()));

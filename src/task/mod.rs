@@ -1,5 +1,5 @@
 //! The task: a part, the friction at each palm, the palms' usable lengths, and the start and
-//! goal resting edges (DESIGN section 9), read exactly from JSON and validated.
+//! goal resting edges (docs/MECHANICS.md §9), read exactly from JSON and validated.
 //!
 //! ```
 //! use twopalm::task::Task;

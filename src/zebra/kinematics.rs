@@ -1,4 +1,4 @@
-//! Closed-form kinematics of one planar three-joint arm, in f64 (DESIGN section 8: nalgebra-style
+//! Closed-form kinematics of one planar three-joint arm, in f64 (docs/MECHANICS.md §8; nalgebra-style
 //! f64 geometry, never a predicate).
 //!
 //! Poses here are in the cell: `(x_mm, y_mm, φ)` with φ the palm's contact-normal angle in

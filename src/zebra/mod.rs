@@ -1,5 +1,5 @@
 //! The Zebra ZERO executive: compiling a plan's palm trajectory to joint motions of two planar
-//! three-joint arms, or of the paper's four-degree-of-freedom device (DESIGN section 8).
+//! three-joint arms, or of the paper's four-degree-of-freedom device (docs/MECHANICS.md §8).
 //!
 //! - [`ZebraCell`]: two arms (shoulder, elbow, wrist pitch) in the vertical plane, bases facing
 //!   each other, a flat palm on each wrist. The default, `fixtures/zebra.json`, holds the
