@@ -1,4 +1,4 @@
-//! The paper's frictionless high-level planner (its section 1: "This planner assumes zero
+//! The paper's frictionless high-level planner (its section 7.1: "This planner assumes zero
 //! friction. With zero friction one can very quickly compute a plan to reorient a part. The plan
 //! is not practically executable, but the contacts that appear in this plan focus the
 //! frictional planner.").
