@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use num_rational::BigRational;
 use twopalm::algebra::Angle;
-use twopalm::mechanics::gravity_release;
+use twopalm::mechanics::{gravity_release, EdgeRest};
 use twopalm::plan::{check_plan, MotionKind, Plan, PlanFile, ReleaseMode, Step};
 use twopalm::render::filmstrip_svg;
 use twopalm::search::{plan, PlanError, PlanOptions};
@@ -161,6 +161,30 @@ fn very_low_friction_gives_no_plan_with_a_reason() {
         other => panic!("unexpected answer: {other}"),
     }
     assert!(text.contains("friction"), "{text}");
+}
+
+/// A tall, narrow block standing on its short edge tips over long before palm 1 reaches its
+/// friction angle (tipping at atan(5/30) ≈ 9.5°, sliding at atan(0.8) + 3° ≈ 41.7°): the answer
+/// says so in words, not as a Rust enum.
+#[test]
+fn a_tilt_that_tips_the_part_says_so() {
+    let t = task(
+        "tall",
+        &[(0, 0), (10, 0), (10, 60), (0, 60)],
+        (80, 80),
+        0,
+        1,
+    );
+    let err = plan(&t, &PlanOptions::default()).unwrap_err();
+    assert!(
+        matches!(err, PlanError::TiltDoesNotSlide(EdgeRest::Tips)),
+        "{err:?}"
+    );
+    assert_eq!(
+        err.to_string(),
+        "no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: \
+         it tips over"
+    );
 }
 
 /// A task from vertices (mm), friction and edges.

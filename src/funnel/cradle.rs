@@ -23,7 +23,7 @@ use super::{
 /// determine the forces (parallel normals, or lines through one point).
 ///
 /// ```
-/// use twopalm::sim::funnel::cradle_margin;
+/// use twopalm::funnel::cradle_margin;
 /// // A square of side 2 about its centre, held in a V: palm A flush under its bottom edge
 /// // (two contacts), palm B against its right side at the bottom corner.
 /// let v = [(-1.0, -1.0), (1.0, -1.0)];

@@ -36,6 +36,18 @@ pub enum EdgeRest {
     Slides,
 }
 
+/// What the part does, as a message's verb phrase: "the part tips over".
+impl std::fmt::Display for EdgeRest {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            EdgeRest::Rests => "rests",
+            EdgeRest::NotUnder => "is not pressed onto the palm by its weight",
+            EdgeRest::Tips => "tips over",
+            EdgeRest::Slides => "slides",
+        })
+    }
+}
+
 fn cross<S: Scalar>(a: &[S; 2], b: &[S; 2]) -> S {
     a[0].clone() * b[1].clone() - a[1].clone() * b[0].clone()
 }

@@ -54,12 +54,23 @@ pub(super) fn placed(
     match kin.replay_end(&node.state, &step) {
         Ok(end) => Some((vec![step], end)),
         Err(Violation::OffPalm { palm, .. }) => {
-            let slide = slide_to(task, memo, kin, node, palm, 0.0, false)?;
+            let Some(slide) = slide_to(task, memo, kin, node, palm, 0.0, false) else {
+                tracing::trace!(%step, "candidate refused: a contact leaves palm {} and no SLIDE brings it back", palm + 1);
+                return None;
+            };
             let steps = vec![slide, step];
-            let end = replay_all(kin, &node.state, &steps).ok()?;
-            Some((steps, end))
+            match replay_all(kin, &node.state, &steps) {
+                Ok(end) => Some((steps, end)),
+                Err(e) => {
+                    tracing::trace!(step = %steps[1], "candidate refused after a SLIDE back onto palm {}: {e}", palm + 1);
+                    None
+                }
+            }
         }
-        Err(_) => None,
+        Err(e) => {
+            tracing::trace!(%step, "candidate refused: {e}");
+            None
+        }
     }
 }
 
@@ -348,7 +359,14 @@ pub fn plan_judged(
         }
         for (end, steps, state) in next {
             let key = node_key(&stack, &memo, &kin, options, &end, &state)?;
-            if seen.contains(&key) || !keeps_margin(task, &end, margin, options.kernel)? {
+            if seen.contains(&key) {
+                continue;
+            }
+            if !keeps_margin(task, &end, margin, options.kernel)? {
+                tracing::trace!(
+                    theta_deg = end.theta.to_degrees(),
+                    "candidate refused: its end is within {margin}° of a label boundary"
+                );
                 continue;
             }
             seen.insert(key.clone());

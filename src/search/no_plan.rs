@@ -11,10 +11,10 @@ use crate::plan::SearchStats;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlanError {
     /// The start edge does not hold the part on a horizontal palm.
-    #[error("no plan: the part does not rest on the start edge: {0:?}")]
+    #[error("no plan: the part does not rest on the start edge: on a horizontal palm 1 it {0}")]
     StartUnstable(EdgeRest),
     /// Tilting palm 1 past its friction angle tips the part instead of sliding it.
-    #[error("no plan: tilted past its friction angle, palm 1 lets the part {0:?}, not slide")]
+    #[error("no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: it {0}")]
     TiltDoesNotSlide(EdgeRest),
     /// No palm 2 angle catches the sliding part in a two-palm equilibrium.
     #[error(
@@ -35,9 +35,10 @@ pub enum PlanError {
          configuration its motions reach, and none of the sequences that pass the step judge \
          (simulation or device) and the ambiguity filter leads to a release" }
         else { "; the search explored every configuration its motions reach, and none leads to a \
-         release: friction may be too low to hold the part while it turns. (The search tries a \
-         few motions from one configuration per region, contacts and palm placement, so this is \
-         not a proof that no plan exists)" }
+         release: no sequence of the motions it tries keeps the part held by friction from the \
+         catch to the goal. The search tries a few motions from one configuration per region, contacts and \
+         palm placement, so this is not a proof that no plan exists: TURNs (--turns) and other \
+         catches (--catch-gap-mm) reach configurations it did not try" }
     )]
     NotFound {
         /// What was explored.

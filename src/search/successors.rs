@@ -83,6 +83,7 @@ pub(super) fn successors(
         }
         if let MotionKind::Regrip { palm } = m.kind {
             if !space.allows_turn(palm, &c.phi[palm], &m.to, m.ccw) {
+                tracing::trace!(motion = %m, "candidate refused: palm {} would leave its angle window", palm + 1);
                 return Ok(());
             }
         }
@@ -92,7 +93,10 @@ pub(super) fn successors(
                 out.push((m, cert));
                 Ok(())
             }
-            Err(e) if e.is_refusal() => Ok(()),
+            Err(e) if e.is_refusal() => {
+                tracing::trace!(motion = %m, "candidate refused: {e}");
+                Ok(())
+            }
             Err(e) => Err(e.into()),
         }
     };
@@ -129,10 +133,16 @@ pub(super) fn successors(
     for palm in 0..2 {
         for ccw in [true, false] {
             let walked = match certifier.walk(MotionKind::Regrip { palm }, ccw) {
-                Err(Rejection::StillPalmFlush { .. }) => continue,
+                Err(e @ Rejection::StillPalmFlush { .. }) => {
+                    tracing::trace!(palm = palm + 1, ccw, "REGRIP refused: {e}");
+                    continue;
+                }
                 other => other?,
             };
             let Some((_, cert)) = walked.farthest else {
+                if let Some(why) = &walked.why {
+                    tracing::trace!(palm = palm + 1, ccw, "REGRIP refused at once: {why}");
+                }
                 continue;
             };
             let mut regions = Vec::new();
