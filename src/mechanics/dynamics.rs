@@ -41,15 +41,22 @@ pub enum InitialMotion {
     Sliding(SlipDir),
 }
 
-/// One contact point of the dynamic analysis, in exact normalised geometry.
+/// One contact point of the contact-mode analyses (this one and the caused-motion certificate),
+/// in exact normalised geometry: `|n| = |t| = 1`, so `n · e = 1` for both cone edges.
 #[derive(Clone, Debug)]
-struct ContactPoint {
-    surface: usize,
-    vertex: usize,
-    p: [BigRational; 2],
-    n: [BigRational; 2],
-    t: [BigRational; 2],
-    e: [[BigRational; 2]; 2],
+pub(crate) struct ContactPoint {
+    /// The surface (0 or 1).
+    pub(crate) surface: usize,
+    /// The part vertex.
+    pub(crate) vertex: usize,
+    /// The vertex's offset from the centre of mass in the world.
+    pub(crate) p: [BigRational; 2],
+    /// The surface's unit contact normal.
+    pub(crate) n: [BigRational; 2],
+    /// The surface's unit tangent.
+    pub(crate) t: [BigRational; 2],
+    /// The cone edges `[e⁻, e⁺]`.
+    pub(crate) e: [[BigRational; 2]; 2],
 }
 
 /// What one contact point does in a [`MotionStart`].
@@ -208,7 +215,7 @@ struct Affine {
 
 impl Scene {
     /// The contact points of this scene, in exact normalised geometry.
-    fn points(&self, contacts: &[ContactKind]) -> Vec<ContactPoint> {
+    pub(crate) fn points(&self, contacts: &[ContactKind]) -> Vec<ContactPoint> {
         let m = self.part().len();
         let mut out = Vec::new();
         for (i, (c, s)) in contacts.iter().zip(self.surfaces()).enumerate() {

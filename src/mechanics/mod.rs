@@ -12,6 +12,9 @@
 //! - [`Scene::label`] and [`Scene::classify`] combine them into a [`Label`];
 //! - [`edge_rest`] and [`gravity_release`] judge the part alone on palm 1: resting on an
 //!   edge of a tilted palm, and falling onto its goal edge;
+//! - [`certify_hold`] decides, for palm 2 pressing with any squeeze of a [`PalmController`]'s
+//!   range, that the part held by both palms stays put and nothing else can happen (the
+//!   caused-motion certificate, docs/MECHANICS.md §10);
 //! - [`frictionless_holds`] decides whether three contacts balance the weight by normal forces
 //!   alone (a frictionless cradle, which holds whatever the friction);
 //! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
@@ -49,8 +52,10 @@
 
 mod boundary;
 mod boundary_poly;
+mod caused;
 mod cone;
 mod contact;
+mod controller;
 mod cradle;
 mod dynamics;
 mod file;
@@ -61,8 +66,13 @@ mod statics;
 
 pub use boundary::ThetaBoundary;
 pub use boundary_poly::{Boundary, BoundaryKind};
+pub use caused::{
+    certify_hold, competing_modes, squeeze_interval, CompetingMode, HoldCertificate, HoldFailure,
+    SqueezeInterval,
+};
 pub use cone::{ConeEdge, SlipDir};
 pub use contact::{flush_angle, vertex_phi_range, ContactKind};
+pub use controller::{ControllerError, PalmController};
 pub use cradle::{
     frictionless_forces, frictionless_holds, rational_direction, FrictionlessContact,
 };
