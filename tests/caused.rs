@@ -166,7 +166,7 @@ fn a_squeeze_range_across_the_slip_threshold_may_stick_or_slide() {
     assert_eq!(
         certify_hold(&s, &controller(q(1, 4), q(3, 4))),
         Err(HoldFailure::PlannedFails {
-            interval: Some(interval)
+            interval: Some(Box::new(interval))
         })
     );
 }

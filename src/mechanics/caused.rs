@@ -132,8 +132,8 @@ pub enum HoldFailure {
         None => "no interval".to_string(),
     })]
     PlannedFails {
-        /// The squeezes at which it does hold, `None` when none.
-        interval: Option<SqueezeInterval>,
+        /// The squeezes at which it does hold, `None` when none (boxed: two exact numbers).
+        interval: Option<Box<SqueezeInterval>>,
     },
 }
 
@@ -181,7 +181,9 @@ pub fn certify_hold(
                 modes_refuted: refuted,
             })
         }
-        interval => Err(HoldFailure::PlannedFails { interval }),
+        interval => Err(HoldFailure::PlannedFails {
+            interval: interval.map(Box::new),
+        }),
     }
 }
 

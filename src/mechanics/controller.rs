@@ -17,14 +17,14 @@ pub enum ControllerError {
     /// The squeeze range is empty or reaches below zero: a palm can only push.
     #[error("palm 2's squeeze range must satisfy 0 ≤ low ≤ high, got [{lo}, {hi}]")]
     BadRange {
-        /// The low end given.
-        lo: BigRational,
-        /// The high end given.
-        hi: BigRational,
+        /// The low end given, exact.
+        lo: String,
+        /// The high end given, exact.
+        hi: String,
     },
     /// The stiffness must be positive.
     #[error("palm 2's normal stiffness must be positive, got {0}")]
-    BadStiffness(BigRational),
+    BadStiffness(String),
 }
 
 /// Palm 1 position-controlled; palm 2 holding its pose along its surface and its angle, and
@@ -54,10 +54,13 @@ impl PalmController {
         stiffness: BigRational,
     ) -> Result<PalmController, ControllerError> {
         if lo.is_negative() || lo > hi {
-            return Err(ControllerError::BadRange { lo, hi });
+            return Err(ControllerError::BadRange {
+                lo: lo.to_string(),
+                hi: hi.to_string(),
+            });
         }
         if !stiffness.is_positive() {
-            return Err(ControllerError::BadStiffness(stiffness));
+            return Err(ControllerError::BadStiffness(stiffness.to_string()));
         }
         Ok(PalmController {
             squeeze_lo: lo,
