@@ -362,3 +362,86 @@ proptest! {
         }
     }
 }
+
+/// Every two-palm configuration the robust Figure 3 plan holds the part in (a step's start or
+/// end, and each REGRIP piece's sample), with the squeeze interval of its grip: a diagnostic of
+/// how much squeeze error the plan's holds tolerate. A squeeze interval exists exactly where
+/// the statics find equilibrium possible, since both ask for forces in the cones balancing the
+/// weight.
+#[test]
+fn the_robust_plan_s_holds_report_their_squeeze_intervals() {
+    let file = PlanFile::load(Path::new(ROBUST)).expect("the plan file parses");
+    let (_, plan) = file.check().expect("the plan file holds for its task");
+    let mut configs: Vec<(usize, &str, Config)> = Vec::new();
+    for (k, s) in plan.steps.iter().enumerate() {
+        match s {
+            Step::Tilt { catch } => configs.push((k, "catch", catch.clone())),
+            Step::Turn { from, .. } => configs.push((k, "start", from.clone())),
+            Step::Slide { at, .. } => configs.push((k, "at", at.clone())),
+            Step::Move {
+                motion,
+                certificate,
+            } => {
+                configs.push((k, "start", motion.start.clone()));
+                for piece in &certificate.pieces {
+                    configs.push((k, "piece", motion.at(&piece.sample)));
+                }
+                configs.push((k, "end", motion.at(&motion.to)));
+            }
+            _ => {}
+        }
+    }
+    let task = Task::load(Path::new("fixtures/figure3.json")).unwrap();
+    let (mut narrow, mut held) = (0, 0);
+    // The greatest least squeeze and the least greatest one over every hold.
+    let (mut floor, mut ceiling): (BigRational, Option<BigRational>) = (q(0, 1), None);
+    for (k, what, c) in &configs {
+        // A palm flush on an edge of irrational direction is no exact scene input.
+        let Ok(s) = Scene::two_palms(&task, c.theta.clone(), c.phi[0].clone(), c.phi[1].clone())
+        else {
+            continue;
+        };
+        let statics = s.static_outcome::<ExactKernel>();
+        let interval = squeeze_interval(&s).unwrap();
+        assert_eq!(interval.is_some(), statics.equilibrium, "step {k} {what}");
+        let Some(i) = interval else { continue };
+        held += 1;
+        floor = floor.max(i.min.clone());
+        if let Some(m) = &i.max {
+            ceiling = Some(ceiling.map_or(m.clone(), |c| c.min(m.clone())));
+        }
+        let width = i.width().map_or(f64::INFINITY, |w| f(&w));
+        narrow += usize::from(width < 0.1);
+        // Pressing at the interval's middle (or 1 weight above its least squeeze).
+        let mid = match &i.max {
+            Some(m) => (&i.min + m) / q(2, 1),
+            None => &i.min + q(1, 1),
+        };
+        let verdict = match certify_hold(&s, &controller(mid.clone(), mid.clone())) {
+            Ok(_) => "caused".to_string(),
+            Err(e) => e.to_string(),
+        };
+        let max = i
+            .max
+            .as_ref()
+            .map_or("∞".to_string(), |m| format!("{:.4}", f(m)));
+        eprintln!(
+            "step {k:>2} {what:<5} {:?}: squeeze [{:.4}, {max}], width {width:.4}; at {:.4}: {verdict}",
+            statics.contacts,
+            f(&i.min),
+            f(&mid),
+        );
+    }
+    eprintln!("{narrow} of {held} held configurations narrower than 0.1 weight");
+    assert!(held >= 10, "{held} held configurations");
+    // No one squeeze holds the whole plan: the first REGRIP's first piece holds only up to
+    // ≈ 0.70 weight and its second piece only from ≈ 1.07, so palm 2's commanded squeeze
+    // has to change along the plan.
+    let ceiling = ceiling.expect("some interval is bounded");
+    eprintln!(
+        "greatest least squeeze {:.4}, least greatest squeeze {:.4} weights",
+        f(&floor),
+        f(&ceiling)
+    );
+    assert!(floor > ceiling);
+}
