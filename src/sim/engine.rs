@@ -352,3 +352,71 @@ impl Engine {
             .is_some_and(|p| p.has_any_active_contact())
     }
 }
+
+/// The executor's interface, each method the inherent one of the same name.
+impl super::physics::PhysicsEngine for Engine {
+    type Body = BodyId;
+
+    fn dt_s(&self) -> f64 {
+        self.settings.dt_s
+    }
+
+    fn gravity_m_s2(&self) -> f64 {
+        self.settings.gravity_m_s2
+    }
+
+    fn add_part(&mut self, part: &PartShape, pose: Pose2) -> Option<BodyId> {
+        Engine::add_part(self, part, pose)
+    }
+
+    fn add_palm(&mut self, length_mm: f64, mu: f64, pose: Pose2) -> BodyId {
+        Engine::add_palm(self, length_mm, mu, pose)
+    }
+
+    fn add_compliant_palm(
+        &mut self,
+        length_mm: f64,
+        mu: f64,
+        pose: Pose2,
+        mass_kg: f64,
+        stiffness_n_per_mm: f64,
+    ) -> BodyId {
+        Engine::add_compliant_palm(self, length_mm, mu, pose, mass_kg, stiffness_n_per_mm)
+    }
+
+    fn set_preload(&mut self, palm: BodyId, preload_mm: f64) {
+        Engine::set_preload(self, palm, preload_mm);
+    }
+
+    fn add_fixed(&mut self, length_mm: f64, mu: f64, pose: Pose2) -> BodyId {
+        Engine::add_fixed(self, length_mm, mu, pose)
+    }
+
+    fn drive_palm(&mut self, palm: BodyId, pose: Pose2) {
+        Engine::drive_palm(self, palm, pose);
+    }
+
+    fn place_palm(&mut self, palm: BodyId, pose: Pose2) {
+        Engine::place_palm(self, palm, pose);
+    }
+
+    fn set_present(&mut self, palm: BodyId, present: bool) {
+        Engine::set_present(self, palm, present);
+    }
+
+    fn step(&mut self) {
+        Engine::step(self);
+    }
+
+    fn pose(&mut self, id: BodyId) -> Pose2 {
+        Engine::pose(self, id)
+    }
+
+    fn velocity(&mut self, id: BodyId) -> Pose2 {
+        Engine::velocity(self, id)
+    }
+
+    fn touching(&mut self, a: BodyId, b: BodyId) -> bool {
+        Engine::touching(self, a, b)
+    }
+}

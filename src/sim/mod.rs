@@ -1,20 +1,25 @@
-//! Execution in a physics engine (docs/MECHANICS.md §7): plans run in `rapier2d-f64`, with both
-//! palms as kinematic, position-based bodies driven along the plan's dense trajectory and the
-//! part as a dynamic body that knows nothing of the planner.
+//! Execution in a physics engine (docs/MECHANICS.md §7): plans run in `rapier2d-f64` or in
+//! Box2D v3, with both palms as kinematic bodies driven along the plan's dense trajectory and
+//! the part as a dynamic body that knows nothing of the planner.
 //!
-//! - [`engine`]: the engine setup (the settings of docs/MECHANICS.md §7) at a millimetre and
+//! - [`physics`]: the engine interface the executor uses, and the choice of engine.
+//! - [`engine`]: the rapier setup (the settings of docs/MECHANICS.md §7) at a millimetre and
 //!   degree interface.
+//! - [`mod@box2d`]: the Box2D setup, its units and settings, at the same interface.
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
 //! - [`flip`]: the paper's Figure 6, one accelerating palm flipping a block upright.
 //! - [`section5`]: the paper's section 5 book-placing figures (table and palm) run and judged.
 
+pub mod box2d;
 pub mod engine;
 pub mod execute;
 pub mod flip;
 pub mod monte_carlo;
+pub mod physics;
 pub mod section5;
 
+pub use box2d::{Box2dBody, Box2dEngine, Box2dSettings};
 pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
 pub use execute::{
     execute, Compliance, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure,
@@ -26,3 +31,4 @@ pub use flip::{
 pub use monte_carlo::{
     failure_mode, monte_carlo, wilson95, PerturbationJson, PerturbationModel, Study, Trial,
 };
+pub use physics::{EngineKind, PhysicsEngine};

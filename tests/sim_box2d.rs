@@ -1,0 +1,121 @@
+//! Box2D sanity tests: they guard the Box2D engine's settings (docs/MECHANICS.md §7) against
+//! the analytic incline and tilting-palm results, as `tests/sim.rs` does for rapier.
+
+use twopalm::sim::{Box2dEngine, Box2dSettings, PartShape, PhysicsEngine, Pose2};
+
+const G: f64 = 9.81;
+
+/// A 40 × 10 mm block, centre of mass at its centre.
+fn block() -> PartShape {
+    PartShape {
+        vertices_mm: vec![[-20.0, -5.0], [20.0, -5.0], [20.0, 5.0], [-20.0, 5.0]],
+        center_of_mass_mm: [0.0, 0.0],
+    }
+}
+
+/// The block resting on a flat through the origin whose surface is tilted clockwise by
+/// `alpha_deg` (normal angle 90° − α): its centre, 5 mm along the normal.
+fn block_on(alpha_deg: f64) -> Pose2 {
+    let phi = (90.0 - alpha_deg).to_radians();
+    Pose2::new(5.0 * phi.cos(), 5.0 * phi.sin(), -alpha_deg)
+}
+
+fn engine() -> (Box2dEngine, Box2dSettings) {
+    let settings = Box2dSettings::default();
+    (Box2dEngine::new(&settings).unwrap(), settings)
+}
+
+/// Distance the block travels down a fixed incline of `alpha_deg` in `t_s`, mm, measured along
+/// the incline.
+fn incline_slide_mm(mu: f64, alpha_deg: f64, t_s: f64) -> f64 {
+    let (mut e, settings) = engine();
+    e.add_fixed(400.0, mu, Pose2::new(0.0, 0.0, 90.0 - alpha_deg));
+    let start = block_on(alpha_deg);
+    let part = e.add_part(&block(), start).unwrap();
+    let steps = (t_s / settings.dt_s).round() as usize;
+    for _ in 0..steps {
+        e.step();
+    }
+    let end = e.pose(part);
+    let a = alpha_deg.to_radians();
+    (end.x_mm - start.x_mm) * a.cos() - (end.y_mm - start.y_mm) * a.sin()
+}
+
+#[test]
+fn incline_sticks_below_and_slides_above_the_friction_angle() {
+    for mu in [0.287, 0.5, 0.81] {
+        let friction_deg = f64::atan(mu).to_degrees();
+        let stuck = incline_slide_mm(mu, friction_deg - 0.5, 1.0);
+        let alpha = (friction_deg + 0.5).to_radians();
+        let t = 1.0;
+        let analytic = 0.5 * G * (alpha.sin() - mu * alpha.cos()) * t * t * 1000.0;
+        let slid = incline_slide_mm(mu, friction_deg + 0.5, t);
+        eprintln!("μ = {mu}: stuck {stuck:.4} mm; slid {slid:.3} mm, analytic {analytic:.3} mm");
+        assert!(
+            stuck.abs() < 0.05,
+            "μ = {mu}: moved {stuck} mm 0.5° below the friction angle"
+        );
+        assert!(
+            (slid - analytic).abs() < 0.02 * analytic,
+            "μ = {mu}: slid {slid} mm, analytic {analytic} mm"
+        );
+    }
+}
+
+/// The palm angle (degrees of tilt) at which a block on a palm tilting from flat at 2°/s
+/// starts slipping: the block's position along the palm has moved 0.01 mm.
+fn slip_onset_deg(mu: f64) -> f64 {
+    let (mut e, settings) = engine();
+    let palm = e.add_palm(200.0, mu, Pose2::new(0.0, 0.0, 90.0));
+    let part = e.add_part(&block(), block_on(0.0)).unwrap();
+    let rate = 2.0; // °/s
+    let mut t = 0.0;
+    loop {
+        t += settings.dt_s;
+        let alpha = rate * t;
+        e.drive_palm(palm, Pose2::new(0.0, 0.0, 90.0 - alpha));
+        e.step();
+        let p = e.pose(part);
+        let a = alpha.to_radians();
+        let along = p.x_mm * a.cos() - p.y_mm * a.sin();
+        if along.abs() > 0.01 {
+            return alpha;
+        }
+        assert!(alpha < 60.0, "the block never slipped");
+    }
+}
+
+#[test]
+fn tilting_palm_starts_the_part_slipping_at_the_friction_angle() {
+    for mu in [0.287, 0.5, 0.81] {
+        let friction_deg = f64::atan(mu).to_degrees();
+        let onset = slip_onset_deg(mu);
+        eprintln!("μ = {mu}: slips at {onset:.3}°, friction angle {friction_deg:.3}°");
+        assert!(
+            (onset - friction_deg).abs() < 0.3,
+            "μ = {mu}: slipped at {onset}°, friction angle {friction_deg}°"
+        );
+    }
+}
+
+/// A block carried on a palm turning at the planner's 10°/s stays flush on it.
+#[test]
+fn a_part_carried_on_a_turning_palm_stays_flush() {
+    let (mut e, settings) = engine();
+    let palm = e.add_palm(200.0, 0.81, Pose2::new(0.0, 0.0, 90.0));
+    let part = e.add_part(&block(), block_on(0.0)).unwrap();
+    let (mut worst_sink, mut worst_lag) = (0.0f64, 0.0f64);
+    for k in 1..=1000 {
+        let alpha = 10.0 * k as f64 * settings.dt_s;
+        e.drive_palm(palm, Pose2::new(0.0, 0.0, 90.0 - alpha));
+        e.step();
+        let p = e.pose(part);
+        let a = alpha.to_radians();
+        let height = p.x_mm * a.sin() + p.y_mm * a.cos();
+        worst_sink = worst_sink.max(5.0 - height);
+        worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
+    }
+    eprintln!("sank {worst_sink:.5} mm, lagged {worst_lag:.5}°");
+    assert!(worst_sink < 0.01, "the block sank {worst_sink} mm into the palm");
+    assert!(worst_lag < 0.01, "the block lagged {worst_lag}° behind the palm");
+}
