@@ -7,9 +7,10 @@ use std::time::Instant;
 
 use serde::Serialize;
 use twopalm::sim::{
-    execute, monte_carlo, Compliance, Deviation, EngineSettings, ExecuteOptions, ExecutionError,
-    Perturbation, PerturbationModel, Study,
+    execute, monte_carlo, Box2dSettings, Compliance, Deviation, EngineKind, EngineSettings,
+    ExecuteOptions, Execution, ExecutionError, Perturbation, PerturbationModel, Study,
 };
+use twopalm::plan::PlanFile;
 use twopalm::task::TaskError;
 
 use super::common::{beside, emit, progress, write_output, PlanInput, WriteError};
@@ -17,6 +18,28 @@ use super::parse;
 
 /// The format name and version of a verification report.
 const REPORT_FORMAT: &str = "twopalm-verify/1";
+
+/// Which engines `verify` runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum EngineArg {
+    /// rapier2d-f64 only.
+    Rapier,
+    /// Box2D v3 only.
+    Box2d,
+    /// Both, each with the nominal run and the same seeded trials.
+    Both,
+}
+
+impl EngineArg {
+    /// The engines, rapier first.
+    fn kinds(self) -> &'static [EngineKind] {
+        match self {
+            EngineArg::Rapier => &[EngineKind::Rapier],
+            EngineArg::Box2d => &[EngineKind::Box2d],
+            EngineArg::Both => &EngineKind::ALL,
+        }
+    }
+}
 
 /// The flags of `twopalm verify`.
 #[derive(Debug, clap::Args)]
@@ -56,9 +79,12 @@ pub(crate) struct VerifyArgs {
     /// both palms grip, in part weights (0 to 10).
     #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = parse::non_negative)]
     palm2_preload_weights: f64,
-    /// Exit 3 when the success rate is below this fraction (0 to 1).
+    /// Exit 3 when the success rate is below this fraction (0 to 1) in any engine that ran.
     #[arg(long, allow_hyphen_values = true, value_parser = parse::non_negative)]
     min_success: Option<f64>,
+    /// The physics engines that execute the plan.
+    #[arg(long, value_enum, default_value_t = EngineArg::Both)]
+    engine: EngineArg,
 }
 
 /// Why `verify` failed.
@@ -102,21 +128,73 @@ struct Nominal {
     first_deviation: Option<Deviation>,
 }
 
+impl Nominal {
+    fn new(e: &Execution) -> Nominal {
+        Nominal {
+            success: e.succeeded(),
+            failure: e.failure.as_ref().map(ToString::to_string),
+            max_error_mm: e.max_error.0,
+            max_error_deg: e.max_error.1,
+            first_deviation: e.first_deviation.clone(),
+        }
+    }
+}
+
+/// The Box2D engine's part of a report: its settings, nominal run and trials.
+#[derive(Serialize)]
+struct Box2dSection<'a> {
+    engine: &'a Box2dSettings,
+    nominal: Nominal,
+    monte_carlo: &'a Study,
+}
+
+/// One engine's outcome where the engines disagree on the nominal run.
+#[derive(Serialize)]
+struct Outcome {
+    engine: EngineKind,
+    /// `null` on success.
+    failure: Option<String>,
+    /// Where it first left the plan, if it did.
+    first_deviation: Option<Deviation>,
+}
+
 /// The report file.
+///
+/// The top-level `engine`, `nominal` and `monte_carlo` are rapier's, as they were before there
+/// were two engines, and are absent when rapier did not run (`--engine box2d`); `box2d` holds
+/// Box2D's settings, nominal run and trials (the same seeded perturbations), absent when it
+/// did not run. `engines` lists the engines that ran; `disagreement` is present when both ran
+/// and one succeeded in the nominal world where the other failed, with each one's outcome and
+/// where it first left the plan.
 #[derive(Serialize)]
 struct Report<'a> {
     format: &'static str,
     plan: String,
     task: &'a str,
-    engine: &'a EngineSettings,
+    engines: Vec<EngineKind>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    engine: Option<&'a EngineSettings>,
     settle_s: f64,
     track_mm: f64,
     track_deg: f64,
     goal_deg: f64,
     /// `null` for a rigid palm 2.
     palm2_compliance: Option<Compliance>,
-    nominal: Nominal,
-    monte_carlo: &'a Study,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    nominal: Option<Nominal>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    monte_carlo: Option<&'a Study>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    box2d: Option<Box2dSection<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    disagreement: Option<[Outcome; 2]>,
+}
+
+/// One engine's nominal run and trials.
+struct EngineRun {
+    kind: EngineKind,
+    nominal: Execution,
+    study: Study,
 }
 
 /// A fraction as a percentage.
@@ -184,15 +262,15 @@ impl VerifyArgs {
             ..ExecuteOptions::default()
         };
         let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
-        let e = &options.engine;
+        let kinds = self.engine.kinds();
+        let names: Vec<&str> = kinds.iter().map(|k| k.library()).collect();
         let mut text = format!(
-            "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in rapier2d-f64: dt {} ms, \
-             {} solver iterations, squeeze {} mm, palm 2 {}\n",
+            "verifying {} ({}: {} steps, {duration:.1} s of trajectory) in {}: squeeze {} mm, \
+             palm 2 {}\n",
             self.input.plan.display(),
             plan.task.name,
             plan.steps.len(),
-            e.dt_s * 1e3,
-            e.solver_iterations,
+            names.join(" and "),
             options.squeeze_mm,
             match &options.palm2_compliance {
                 None => "rigid".to_string(),
@@ -211,18 +289,144 @@ impl VerifyArgs {
             "  re-checked: every step holds for its task, certified again from the file's exact data\n"
         });
         let started = Instant::now();
-        let nominal = execute(&plan, &Perturbation::default(), &options)?;
+        let mut runs = Vec::with_capacity(kinds.len());
+        for &kind in kinds {
+            let options = ExecuteOptions {
+                engine_kind: kind,
+                ..options.clone()
+            };
+            text.push_str(&self.run_engine(&plan, &model, &options, &mut runs)?);
+        }
+        let disagreement = match runs.as_slice() {
+            [a, b] if a.nominal.succeeded() != b.nominal.succeeded() => {
+                text.push_str("the engines disagree on the nominal outcome:\n");
+                for r in [a, b] {
+                    let outcome = r
+                        .nominal
+                        .failure
+                        .as_ref()
+                        .map_or("the part ends on its goal edge".to_string(), |f| {
+                            format!("FAILS: {f}")
+                        });
+                    let left = r.nominal.first_deviation.as_ref().map_or(
+                        "never left the plan".to_string(),
+                        |d| format!("first left the plan in step {} {}", d.step, d.kind),
+                    );
+                    text.push_str(&format!("  {}: {outcome}; {left}\n", r.kind.name()));
+                }
+                Some([a, b].map(|r| Outcome {
+                    engine: r.kind,
+                    failure: r.nominal.failure.as_ref().map(ToString::to_string),
+                    first_deviation: r.nominal.first_deviation.clone(),
+                }))
+            }
+            _ => None,
+        };
+        let of = |kind: EngineKind| runs.iter().find(|r| r.kind == kind);
+        let rapier = of(EngineKind::Rapier);
+        let path = self.report_path();
+        let report = Report {
+            format: REPORT_FORMAT,
+            plan: self.input.plan.display().to_string(),
+            task: &plan.task.name,
+            engines: kinds.to_vec(),
+            engine: rapier.map(|_| &options.engine),
+            settle_s: options.settle_s,
+            track_mm: options.track_mm,
+            track_deg: options.track_deg,
+            goal_deg: options.goal_deg,
+            palm2_compliance: options.palm2_compliance,
+            nominal: rapier.map(|r| Nominal::new(&r.nominal)),
+            monte_carlo: rapier.map(|r| &r.study),
+            box2d: of(EngineKind::Box2d).map(|r| Box2dSection {
+                engine: &options.box2d,
+                nominal: Nominal::new(&r.nominal),
+                monte_carlo: &r.study,
+            }),
+            disagreement,
+        };
+        let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
+        json.push('\n');
+        write_output(&path, &json)?;
+        text.push_str(&format!(
+            "wrote {} ({} executions in {:.1} s on {} threads)\n",
+            path.display(),
+            runs.iter().map(|r| r.study.trials + 1).sum::<usize>(),
+            started.elapsed().as_secs_f64(),
+            rayon::current_num_threads()
+        ));
+        emit(&text);
+        let mut falls = Vec::new();
+        for r in &runs {
+            if let Some(f) = &r.nominal.failure {
+                let left = r.nominal.first_deviation.as_ref().map_or(String::new(), |d| {
+                    format!(" (it first left the plan in step {} {})", d.step, d.kind)
+                });
+                falls.push(format!(
+                    "the plan fails in the nominal world in {}: {f}{left}",
+                    r.kind.library()
+                ));
+            }
+            if let Some(min) = self.min_success {
+                if r.study.rate() < min {
+                    falls.push(format!(
+                        "the success rate {} in {} is below --min-success {}",
+                        percent(r.study.rate()),
+                        r.kind.library(),
+                        percent(min)
+                    ));
+                }
+            }
+        }
+        if falls.is_empty() {
+            Ok(())
+        } else {
+            Err(VerifyError::Falls(falls.join("; ")))
+        }
+    }
+
+    /// Runs the plan in one engine, nominally and in the trials; returns its part of the
+    /// human report and keeps the run.
+    fn run_engine(
+        &self,
+        plan: &PlanFile,
+        model: &PerturbationModel,
+        options: &ExecuteOptions,
+        runs: &mut Vec<EngineRun>,
+    ) -> Result<String, VerifyError> {
+        let mut text = match options.engine_kind {
+            EngineKind::Rapier => {
+                let e = &options.engine;
+                format!(
+                    "{}: dt {} ms, {} solver iterations\n",
+                    options.engine_kind.library(),
+                    e.dt_s * 1e3,
+                    e.solver_iterations
+                )
+            }
+            EngineKind::Box2d => {
+                let e = &options.box2d;
+                format!(
+                    "{}: dt {} ms, {} substeps, contacts {} Hz\n",
+                    options.engine_kind.library(),
+                    e.dt_s * 1e3,
+                    e.substeps,
+                    e.contact_hertz
+                )
+            }
+        };
+        let nominal = execute(plan, &Perturbation::default(), options)?;
         match &nominal.failure {
-            None => text.push_str("nominal world: the part ends on its goal edge\n"),
-            Some(f) => text.push_str(&format!("nominal world: FAILS: {f}\n")),
+            None => text.push_str("  nominal world: the part ends on its goal edge\n"),
+            Some(f) => text.push_str(&format!("  nominal world: FAILS: {f}\n")),
         }
         text.push_str(&format!(
-            "  largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
+            "    largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
             nominal.max_error.0, nominal.max_error.1
         ));
         if let Some(d) = &nominal.first_deviation {
             text.push_str(&format!(
-                "  first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
+                "    first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \
                  {:.2} mm, {:.2}°; {}\n",
                 options.track_mm,
                 options.track_deg,
@@ -239,15 +443,15 @@ impl VerifyArgs {
             "{bar:40} {pos}/{len} trials, {elapsed} (eta {eta})",
         );
         let done = AtomicUsize::new(0);
-        let study = monte_carlo(&plan, &model, self.trials, self.seed, &options, &|| {
+        let study = monte_carlo(plan, model, self.trials, self.seed, options, &|| {
             done.fetch_add(1, Ordering::Relaxed);
             bar.inc(1);
         })?;
         bar.finish_and_clear();
-        let m = &model;
+        let m = model;
         text.push_str(&format!(
-            "{} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre of \
-             mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
+            "  {} trials (seed {}; palm position σ {} mm, palm angle σ {}°, friction ±{}, centre \
+             of mass σ {} mm): {} succeeded, {} (95% CI {}–{})\n",
             study.trials,
             study.seed,
             m.palm_position_sigma_mm,
@@ -270,60 +474,17 @@ impl VerifyArgs {
             ),
         ] {
             if !counts.is_empty() {
-                text.push_str(&format!("{title}:\n"));
+                text.push_str(&format!("  {title}:\n"));
                 for (what, count) in counts {
-                    text.push_str(&format!("  {count:>5}  {what}\n"));
+                    text.push_str(&format!("    {count:>5}  {what}\n"));
                 }
             }
         }
-        let path = self.report_path();
-        let report = Report {
-            format: REPORT_FORMAT,
-            plan: self.input.plan.display().to_string(),
-            task: &plan.task.name,
-            engine: &options.engine,
-            settle_s: options.settle_s,
-            track_mm: options.track_mm,
-            track_deg: options.track_deg,
-            goal_deg: options.goal_deg,
-            palm2_compliance: options.palm2_compliance,
-            nominal: Nominal {
-                success: nominal.succeeded(),
-                failure: nominal.failure.as_ref().map(ToString::to_string),
-                max_error_mm: nominal.max_error.0,
-                max_error_deg: nominal.max_error.1,
-                first_deviation: nominal.first_deviation.clone(),
-            },
-            monte_carlo: &study,
-        };
-        let mut json = serde_json::to_string_pretty(&report).expect("a report always serialises");
-        json.push('\n');
-        write_output(&path, &json)?;
-        text.push_str(&format!(
-            "wrote {} ({} executions in {:.1} s on {} threads)\n",
-            path.display(),
-            study.trials + 1,
-            started.elapsed().as_secs_f64(),
-            rayon::current_num_threads()
-        ));
-        emit(&text);
-        if let Some(f) = &nominal.failure {
-            let left = nominal.first_deviation.as_ref().map_or(String::new(), |d| {
-                format!(" (it first left the plan in step {} {})", d.step, d.kind)
-            });
-            return Err(VerifyError::Falls(format!(
-                "the plan fails in the nominal world: {f}{left}"
-            )));
-        }
-        if let Some(min) = self.min_success {
-            if study.rate() < min {
-                return Err(VerifyError::Falls(format!(
-                    "the success rate {} is below --min-success {}",
-                    percent(study.rate()),
-                    percent(min)
-                )));
-            }
-        }
-        Ok(())
+        runs.push(EngineRun {
+            kind: options.engine_kind,
+            nominal,
+            study,
+        });
+        Ok(text)
     }
 }

@@ -13,7 +13,9 @@ use crate::algebra::to_f64;
 use crate::plan::{table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM};
 use crate::task::Task;
 
-use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+use super::box2d::{Box2dEngine, Box2dSettings};
+use super::engine::{Engine, EngineSettings, PartShape, Pose2};
+use super::physics::{EngineKind, PhysicsEngine};
 
 /// What differs in one trial from the world the plan assumed. Every error is constant over the
 /// trial, as a calibration error would be.
@@ -48,8 +50,12 @@ impl Default for Perturbation {
 /// How a plan is executed and judged.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ExecuteOptions {
-    /// The engine.
+    /// Which engine runs the plan: rapier unless asked.
+    pub engine_kind: EngineKind,
+    /// The rapier engine's settings.
     pub engine: EngineSettings,
+    /// The Box2D engine's settings.
+    pub box2d: Box2dSettings,
     /// How long the palms hold still after the trajectory before the outcome is judged, s.
     pub settle_s: f64,
     /// During quasi-static steps, the part's pose must stay this close to the plan's, mm.
@@ -111,7 +117,9 @@ impl Compliance {
 impl Default for ExecuteOptions {
     fn default() -> Self {
         ExecuteOptions {
+            engine_kind: EngineKind::Rapier,
             engine: EngineSettings::default(),
+            box2d: Box2dSettings::default(),
             settle_s: 1.0,
             track_mm: 1.0,
             track_deg: 1.0,
@@ -358,15 +366,47 @@ pub fn execute(
         options,
         Some(plan.task.goal_edge),
     )
-    .ok_or_else(|| ExecutionError {
+}
+
+/// Runs a trajectory in the engine `options` name (see [`run_in`]); `Err` if the engine cannot
+/// be set up or the part is not a convex polygon it accepts.
+fn run(
+    world: &World,
+    points: &[Point],
+    spans: &[Span],
+    w: &Perturbation,
+    options: &ExecuteOptions,
+    goal: Option<usize>,
+) -> Result<Execution, ExecutionError> {
+    let execution = match options.engine_kind {
+        EngineKind::Rapier => run_in(
+            Engine::new(&options.engine),
+            world,
+            points,
+            spans,
+            w,
+            options,
+            goal,
+        ),
+        EngineKind::Box2d => {
+            let engine = Box2dEngine::new(&options.box2d).map_err(|reason| ExecutionError {
+                field: "engine".into(),
+                reason: format!("Box2D cannot start: {reason}"),
+            })?;
+            run_in(engine, world, points, spans, w, options, goal)
+        }
+    };
+    execution.ok_or_else(|| ExecutionError {
         field: "task.vertices_mm".into(),
         reason: "is not a convex polygon".into(),
     })
 }
 
-/// Runs a trajectory from rest at its first sample; judges the goal after settling when
-/// `goal` names the goal edge. `None` if the part is not a convex polygon.
-fn run(
+/// Runs a trajectory in `engine` from rest at its first sample; judges the goal after settling
+/// when `goal` names the goal edge. `None` if the trajectory is empty or the part is not a
+/// convex polygon.
+fn run_in<E: PhysicsEngine>(
+    mut engine: E,
     world: &World,
     points: &[Point],
     spans: &[Span],
@@ -377,7 +417,6 @@ fn run(
     let first = points.first()?;
     let _span =
         tracing::debug_span!("execute", samples = points.len(), steps = spans.len()).entered();
-    let mut engine = Engine::new(&options.engine);
     let mut part_shape = world.part.clone();
     part_shape.center_of_mass_mm = w.com_offset_mm;
     let part = engine.add_part(&part_shape, first.part)?;
@@ -390,14 +429,14 @@ fn run(
             Pose2::new(edge + TABLE_LENGTH_MM / 2.0, top, 90.0),
         );
     }
-    let palms: [BodyId; 2] = std::array::from_fn(|i| {
+    let palms: [E::Body; 2] = std::array::from_fn(|i| {
         let at = first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0));
         let mu = world.friction[i] * w.friction_scale[i];
         let pose = perturbed(at, i, w, 0.0);
         let id = match options.palm2_compliance {
             Some(c) if i == 1 => {
                 let mass = part_shape.mass_kg();
-                let weight_n = mass * options.engine.gravity_m_s2;
+                let weight_n = mass * engine.gravity_m_s2();
                 let stiffness = weight_n / c.mm_per_weight;
                 engine.add_compliant_palm(world.palm_length_mm[i], mu, pose, mass / 5.0, stiffness)
             }
@@ -437,19 +476,19 @@ fn run(
             .min((grip_end - t) / SQUEEZE_RAMP_S)
             .clamp(0.0, 1.0)
     };
-    let dt = options.engine.dt_s;
+    let dt = engine.dt_s();
     let mut present = first.palms.map(|p| p.is_some());
     let mut samples = Vec::with_capacity(points.len());
     let mut max_error = (0.0f64, 0.0f64);
     let mut first_deviation = None;
     let mut t = 0.0;
     let mut step_count: u64 = 0;
-    let record = |engine: &Engine, t_s: f64| SimSample {
+    let record = |engine: &mut E, t_s: f64| SimSample {
         t_s,
         part: engine.pose(part),
         touching: palms.map(|p| engine.touching(part, p)),
     };
-    samples.push(record(&engine, first.t_s));
+    samples.push(record(&mut engine, first.t_s));
     for i in 1..points.len() {
         let (a, b) = (&points[i - 1], &points[i]);
         let span = b.t_s - a.t_s;
@@ -493,7 +532,7 @@ fn run(
             }
             engine.step();
         }
-        let sim = record(&engine, b.t_s);
+        let sim = record(&mut engine, b.t_s);
         let step = step_of[i];
         let s = &spans[step];
         if step != step_of[i - 1] {
@@ -547,7 +586,7 @@ fn run(
                 engine.step();
             }
             let last = points.last().unwrap_or(first);
-            judge(&engine, part, palms[0], world, goal_edge, last, options)
+            judge(&mut engine, part, palms[0], world, goal_edge, last, options)
         }
         None => None,
     };
@@ -650,7 +689,7 @@ impl StepJudge for SimJudge {
             &self.options,
             None,
         )
-        .is_some_and(|e| e.first_deviation.is_none() && e.failure.is_none())
+        .is_ok_and(|e| e.first_deviation.is_none() && e.failure.is_none())
     }
 }
 
@@ -738,10 +777,10 @@ impl ExecutionFailure {
 
 /// `None` if the part rests on palm 1 on the goal edge with palm 1 horizontal; otherwise why
 /// not.
-fn judge(
-    engine: &Engine,
-    part: BodyId,
-    palm1: BodyId,
+fn judge<E: PhysicsEngine>(
+    engine: &mut E,
+    part: E::Body,
+    palm1: E::Body,
     world: &World,
     goal_edge: usize,
     last: &Point,
