@@ -1,4 +1,4 @@
-//! Engine sanity tests: they guard the engine settings (DESIGN section 7) against the
+//! Engine sanity tests: they guard the rapier engine settings (docs/MECHANICS.md §7) against the
 //! analytic incline and tilting-palm results.
 
 use twopalm::sim::{Engine, EngineSettings, PartShape, Pose2};

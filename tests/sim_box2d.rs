@@ -116,6 +116,12 @@ fn a_part_carried_on_a_turning_palm_stays_flush() {
         worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
     }
     eprintln!("sank {worst_sink:.5} mm, lagged {worst_lag:.5}°");
-    assert!(worst_sink < 0.01, "the block sank {worst_sink} mm into the palm");
-    assert!(worst_lag < 0.01, "the block lagged {worst_lag}° behind the palm");
+    assert!(
+        worst_sink < 0.01,
+        "the block sank {worst_sink} mm into the palm"
+    );
+    assert!(
+        worst_lag < 0.01,
+        "the block lagged {worst_lag}° behind the palm"
+    );
 }

@@ -6,11 +6,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use serde::Serialize;
+use twopalm::plan::PlanFile;
 use twopalm::sim::{
     execute, monte_carlo, Box2dSettings, Compliance, Deviation, EngineKind, EngineSettings,
     ExecuteOptions, Execution, ExecutionError, Perturbation, PerturbationModel, Study,
 };
-use twopalm::plan::PlanFile;
 use twopalm::task::TaskError;
 
 use super::common::{beside, emit, progress, write_output, PlanInput, WriteError};
@@ -308,10 +308,13 @@ impl VerifyArgs {
                         .map_or("the part ends on its goal edge".to_string(), |f| {
                             format!("FAILS: {f}")
                         });
-                    let left = r.nominal.first_deviation.as_ref().map_or(
-                        "never left the plan".to_string(),
-                        |d| format!("first left the plan in step {} {}", d.step, d.kind),
-                    );
+                    let left = r
+                        .nominal
+                        .first_deviation
+                        .as_ref()
+                        .map_or("never left the plan".to_string(), |d| {
+                            format!("first left the plan in step {} {}", d.step, d.kind)
+                        });
                     text.push_str(&format!("  {}: {outcome}; {left}\n", r.kind.name()));
                 }
                 Some([a, b].map(|r| Outcome {
@@ -359,9 +362,13 @@ impl VerifyArgs {
         let mut falls = Vec::new();
         for r in &runs {
             if let Some(f) = &r.nominal.failure {
-                let left = r.nominal.first_deviation.as_ref().map_or(String::new(), |d| {
-                    format!(" (it first left the plan in step {} {})", d.step, d.kind)
-                });
+                let left = r
+                    .nominal
+                    .first_deviation
+                    .as_ref()
+                    .map_or(String::new(), |d| {
+                        format!(" (it first left the plan in step {} {})", d.step, d.kind)
+                    });
                 falls.push(format!(
                     "the plan fails in the nominal world in {}: {f}{left}",
                     r.kind.library()

@@ -75,6 +75,10 @@ pub struct Box2dBody {
 pub struct Box2dEngine {
     world: World,
     settings: Box2dSettings,
+    /// The kinematic bodies driven for the coming step. Box2D moves a kinematic body at its
+    /// velocity until told otherwise; rapier's palms stop where their last target was, and
+    /// so do these: each step ends with their velocities zeroed.
+    driven: Vec<BodyId>,
 }
 
 impl std::fmt::Debug for Box2dEngine {
@@ -96,7 +100,10 @@ impl Box2dEngine {
         let units_per_m = 1e3 / settings.mm_per_unit;
         let def = foundation
             .world_builder()
-            .gravity(Vec2::new(0.0, -(settings.gravity_m_s2 * units_per_m) as f32))
+            .gravity(Vec2::new(
+                0.0,
+                -(settings.gravity_m_s2 * units_per_m) as f32,
+            ))
             .contact_hertz(settings.contact_hertz as f32)
             .contact_damping_ratio(settings.contact_damping_ratio as f32)
             .contact_speed((settings.contact_push_mm_s / settings.mm_per_unit) as f32)
@@ -108,6 +115,7 @@ impl Box2dEngine {
         Ok(Box2dEngine {
             world,
             settings: settings.clone(),
+            driven: Vec::new(),
         })
     }
 
@@ -220,7 +228,9 @@ impl PhysicsEngine for Box2dEngine {
             self.units(part.center_of_mass_mm[1]),
         );
         let mut b = self.world.body(body).ok()?;
-        let shape = b.create_polygon(&Self::surface(1.0, density), &polygon).ok()?;
+        let shape = b
+            .create_polygon(&Self::surface(1.0, density), &polygon)
+            .ok()?;
         // The true centre of mass, with the inertia about the polygon's centroid moved there
         // unchanged, as rapier's part has it.
         let props = polygon.mass_data(density as f32).ok()?;
@@ -251,7 +261,10 @@ impl PhysicsEngine for Box2dEngine {
             .create_body(self.body_def(BodyType::Kinematic, at))
             .expect(LIVE);
         let mut def = self.body_def(BodyType::Dynamic, at);
-        def = BodyBuilder::from(def).gravity_scale(0.0).build().expect(LIVE);
+        def = BodyBuilder::from(def)
+            .gravity_scale(0.0)
+            .build()
+            .expect(LIVE);
         let flat = self.world.create_body(def).expect(LIVE);
         let shape = self.flat_shape(flat, length_mm, mu, 0.0);
         let length = f64::from(self.units(length_mm));
@@ -259,7 +272,11 @@ impl PhysicsEngine for Box2dEngine {
         self.world
             .body(flat)
             .and_then(|mut b| {
-                b.set_mass_data(MassData::new(mass_kg as f32, Vec2::new(0.0, 0.0), inertia as f32)?)
+                b.set_mass_data(MassData::new(
+                    mass_kg as f32,
+                    Vec2::new(0.0, 0.0),
+                    inertia as f32,
+                )?)
             })
             .expect(LIVE);
         // A spring's frequency is unit-free: N/m and kg give rad/s in any length unit.
@@ -305,6 +322,7 @@ impl PhysicsEngine for Box2dEngine {
             .body(palm.body)
             .and_then(|mut b| b.set_target_transform(target?, dt, true))
             .expect(LIVE);
+        self.driven.push(palm.body);
     }
 
     fn place_palm(&mut self, palm: Box2dBody, pose: Pose2) {
@@ -349,6 +367,15 @@ impl PhysicsEngine for Box2dEngine {
                 .step(self.settings.dt_s as f32, self.settings.substeps)
                 .expect(LIVE),
         );
+        for body in std::mem::take(&mut self.driven) {
+            self.world
+                .body(body)
+                .and_then(|mut b| {
+                    b.set_linear_velocity(Vec2::new(0.0, 0.0))?;
+                    b.set_angular_velocity(0.0)
+                })
+                .expect(LIVE);
+        }
     }
 
     fn pose(&mut self, id: Box2dBody) -> Pose2 {
@@ -384,7 +411,11 @@ impl PhysicsEngine for Box2dEngine {
 
     fn touching(&mut self, a: Box2dBody, b: Box2dBody) -> bool {
         let body = a.flat.map_or(a.body, |(flat, _)| flat);
-        let enabled = self.world.body(body).and_then(|x| x.is_enabled()).expect(LIVE);
+        let enabled = self
+            .world
+            .body(body)
+            .and_then(|x| x.is_enabled())
+            .expect(LIVE);
         if !enabled {
             return false;
         }
