@@ -431,7 +431,7 @@ impl Algebraic {
                 return s;
             }
             // Past f64 resolution only exact root counting can tell.
-            if i % 4 == 0 {
+            if i.is_multiple_of(4) {
                 let s_lo = q.sign_at(&root.lo);
                 if !s_lo.is_zero()
                     && q.sign_at(&root.hi) == s_lo

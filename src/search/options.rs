@@ -209,7 +209,7 @@ pub(super) fn over_budget(
             budget_s: options.time_budget_s,
         });
     }
-    if expanded % MEMORY_CHECK_EVERY != 0 {
+    if !expanded.is_multiple_of(MEMORY_CHECK_EVERY) {
         return None;
     }
     resident_mb()
