@@ -31,7 +31,7 @@ pub struct Box2dSettings {
     pub gravity_m_s2: f64,
     /// The natural frequency of Box2D's soft contacts between dynamic bodies, Hz; against a
     /// kinematic palm or a fixed flat Box2D doubles it. Box2D's default (30 Hz, damping ratio
-    /// 10) lets a carried part sink into its palm and lag behind it as rapier's default does.
+    /// 10) is as soft as rapier's default, which lets a carried part sink and lag (tests/sim.rs).
     pub contact_hertz: f64,
     /// The damping ratio of the soft contacts (1: critically damped).
     pub contact_damping_ratio: f64,
