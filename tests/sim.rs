@@ -1,5 +1,12 @@
-//! Engine sanity tests: they guard the engine settings (DESIGN section 7) against the
+//! Engine sanity tests: they guard the engine settings (docs/MECHANICS.md §7) against the
 //! analytic incline and tilting-palm results.
+//!
+//! Each bound is the figure docs/RESULTS.md §10 states, and the two must agree. rapier is
+//! deterministic on one machine, so what these tests measure does not change from run to run;
+//! the headroom between the measurement (printed by each test, and noted beside its bound) and
+//! the bound is only the rounding of the documented figure. A change that moves a measurement
+//! past its documented figure fails here: then either the change is wrong or the figure in the
+//! docs must be corrected to the new measurement.
 
 use twopalm::sim::{Engine, EngineSettings, PartShape, Pose2};
 
@@ -46,14 +53,20 @@ fn incline_sticks_below_and_slides_above_the_friction_angle() {
         let t = 1.0;
         let analytic = 0.5 * G * (alpha.sin() - mu * alpha.cos()) * t * t * 1000.0;
         let slid = incline_slide_mm(mu, friction_deg + 0.5, t);
-        eprintln!("μ = {mu}: stuck {stuck:.4} mm; slid {slid:.3} mm, analytic {analytic:.3} mm");
+        let error = (slid - analytic).abs() / analytic;
+        eprintln!(
+            "μ = {mu}: stuck {stuck:.6} mm; slid {slid:.3} mm, analytic {analytic:.3} mm, off by {:.4}%",
+            100.0 * error
+        );
         assert!(
             stuck.abs() < 0.05,
             "μ = {mu}: moved {stuck} mm 0.5° below the friction angle"
         );
+        // docs/RESULTS.md §10: within 0.2% (measured: 0.070%, 0.108% and 0.133%).
         assert!(
-            (slid - analytic).abs() < 0.02 * analytic,
-            "μ = {mu}: slid {slid} mm, analytic {analytic} mm"
+            error < 0.002,
+            "μ = {mu}: slid {slid} mm, analytic {analytic} mm: off by {}%, more than 0.2%",
+            100.0 * error
         );
     }
 }
@@ -88,10 +101,14 @@ fn tilting_palm_starts_the_part_slipping_at_the_friction_angle() {
     for mu in [0.287, 0.5, 0.81] {
         let friction_deg = f64::atan(mu).to_degrees();
         let onset = slip_onset_deg(mu);
-        eprintln!("μ = {mu}: slips at {onset:.3}°, friction angle {friction_deg:.3}°");
+        eprintln!(
+            "μ = {mu}: slips at {onset:.4}°, friction angle {friction_deg:.4}°, {:.4}° apart",
+            onset - friction_deg
+        );
+        // docs/RESULTS.md §10: within 0.12° (measured: 0.113°, 0.109° and 0.105° late).
         assert!(
-            (onset - friction_deg).abs() < 0.3,
-            "μ = {mu}: slipped at {onset}°, friction angle {friction_deg}°"
+            (onset - friction_deg).abs() < 0.12,
+            "μ = {mu}: slipped at {onset}°, friction angle {friction_deg}°: more than 0.12° apart"
         );
     }
 }
@@ -118,13 +135,18 @@ fn a_part_carried_on_a_turning_palm_stays_flush() {
         worst_sink = worst_sink.max(5.0 - height);
         worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
     }
-    eprintln!("sank {worst_sink:.5} mm, lagged {worst_lag:.5}°");
+    eprintln!(
+        "sank {:.4} µm, lagged {worst_lag:.6}°",
+        1000.0 * worst_sink
+    );
+    // docs/RESULTS.md §10: flush within 0.25 µm and 0.001° (measured: 0.237 µm and 0.00068°).
     assert!(
-        worst_sink < 0.01,
-        "the block sank {worst_sink} mm into the palm"
+        worst_sink < 0.25e-3,
+        "the block sank {} µm into the palm, more than 0.25 µm",
+        1000.0 * worst_sink
     );
     assert!(
-        worst_lag < 0.01,
-        "the block lagged {worst_lag}° behind the palm"
+        worst_lag < 0.001,
+        "the block lagged {worst_lag}° behind the palm, more than 0.001°"
     );
 }
