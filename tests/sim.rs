@@ -135,10 +135,7 @@ fn a_part_carried_on_a_turning_palm_stays_flush() {
         worst_sink = worst_sink.max(5.0 - height);
         worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
     }
-    eprintln!(
-        "sank {:.4} µm, lagged {worst_lag:.6}°",
-        1000.0 * worst_sink
-    );
+    eprintln!("sank {:.4} µm, lagged {worst_lag:.6}°", 1000.0 * worst_sink);
     // docs/RESULTS.md §10: flush within 0.25 µm and 0.001° (measured: 0.237 µm and 0.00068°).
     assert!(
         worst_sink < 0.25e-3,
