@@ -89,6 +89,34 @@ fn filmstrips_are_snapshots() {
     }
 }
 
+/// The fastest any palm moves and turns between two trajectory samples where it is present,
+/// mm/s and °/s. The file rounds times to 1 ms, positions to 1 µm and angles to 10⁻⁴°: each
+/// difference is taken at its most favourable rounding (time up to 1 ms longer, distances and
+/// turns up to two rounding units shorter), so that a trajectory at exactly the limits passes.
+fn palm_speeds(traj: &[serde_json::Value]) -> (f64, f64) {
+    let (mut travel, mut turn) = (0.0f64, 0.0f64);
+    for w in traj.windows(2) {
+        let dt = w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap();
+        assert!(dt >= 0.0, "time runs backwards: {} then {}", w[0], w[1]);
+        for palm in ["palm1", "palm2"] {
+            let (a, b) = (&w[0][palm], &w[1][palm]);
+            if a.is_null() || b.is_null() {
+                continue;
+            }
+            let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+            let moved = f(a, "x_mm") - f(b, "x_mm");
+            let moved = moved.hypot(f(a, "y_mm") - f(b, "y_mm"));
+            let turned = (f(b, "phi_deg") - f(a, "phi_deg") + 180.0).rem_euclid(360.0) - 180.0;
+            let moved = (moved - 2e-3).max(0.0);
+            let turned = (turned.abs() - 2e-4).max(0.0);
+            let dt = dt + 1e-3;
+            travel = travel.max(moved / dt);
+            turn = turn.max(turned / dt);
+        }
+    }
+    (travel, turn)
+}
+
 #[test]
 fn the_plan_file_follows_its_schema_and_is_reproducible() {
     let schema: serde_json::Value =
@@ -102,13 +130,26 @@ fn the_plan_file_follows_its_schema_and_is_reproducible() {
         .map(|e| e.to_string())
         .collect();
     assert!(errors.is_empty(), "{errors:?}");
-    // Quasi-static speeds between samples: palms move at most 20 mm/s and turn 10°/s.
+    // Quasi-static speeds between samples (docs/MECHANICS.md, "Plan files"): palms move at
+    // most 20 mm/s and turn at most 10°/s, and the trajectory runs at those limits.
     let traj = value["trajectory"].as_array().unwrap();
     assert!(traj.len() > 100);
-    for w in traj.windows(2) {
-        let dt = w[1]["t_s"].as_f64().unwrap() - w[0]["t_s"].as_f64().unwrap();
-        assert!(dt >= 0.0);
-    }
+    // Measured: 19.858 mm/s and 9.984°/s, at the limits within the file's rounding.
+    let (travel, turn) = palm_speeds(traj);
+    eprintln!("fastest palm: {travel:.3} mm/s, {turn:.4}°/s");
+    assert!(
+        travel <= 20.0,
+        "a palm moves at {travel} mm/s, more than 20 mm/s"
+    );
+    assert!(turn <= 10.0, "a palm turns at {turn}°/s, more than 10°/s");
+    assert!(
+        travel > 19.5,
+        "no palm ever moves at 20 mm/s (at most {travel} mm/s)"
+    );
+    assert!(
+        turn > 9.9,
+        "no palm ever turns at 10°/s (at most {turn}°/s)"
+    );
     // A second plan of the same task writes the same bytes.
     let again = plan(task, &PlanOptions::default()).unwrap();
     assert_eq!(PlanFile::new(task, &again).unwrap().to_json(), text);
@@ -269,8 +310,14 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
         "{tasks} tasks, {} start/goal pairs: {plans} plans, {none} without a plan, {unsupported} with an irrational start edge (unsupported)",
         runs.len()
     );
+    // Every start/goal pair between stable edges is tried; the planner is deterministic, so
+    // the counts are exact (a change to the planner that moves them must update them here).
     assert_eq!(tasks, 20);
-    assert!(plans + none + unsupported > tasks);
+    assert_eq!(
+        (runs.len(), plans, none, unsupported),
+        (268, 6, 148, 114),
+        "start/goal pairs, plans, without a plan, unsupported"
+    );
 }
 
 #[test]
@@ -293,29 +340,57 @@ fn a_boundary_margin_is_kept_and_checked() {
             .unwrap());
         }
     }
-    // Checked against a margin it was not planned for, the default plan may fail; if it does,
-    // the reason names the margin.
+    // Checked against a margin it was not planned for, the default plan fails, at the first
+    // motion that ends nearer a boundary (its REGRIP, step 1), and the reason names the margin.
     strict.margins.boundary_deg = BigRational::from_integer(5.into());
-    if let Err(e) = check_plan(&strict, p) {
-        assert!(e.reason.contains("closer than 5°"), "{e}");
-    }
+    let e = check_plan(&strict, p).unwrap_err();
+    assert_eq!((e.step, e.name), (1, "REGRIP"), "{e}");
+    assert!(e.reason.contains("closer than 5°"), "{e}");
 }
 
 #[test]
 fn a_friction_factor_certifies_with_less_friction_and_tilts_past_more() {
-    let mut task = load("figure3");
-    task.margins.friction_factor = BigRational::new(11.into(), 10.into());
-    match plan(&task, &PlanOptions::default()) {
-        Ok(p) => {
-            check_plan(&task, &p).unwrap();
-            assert!(p.steps.iter().all(|s| s.name() != "SLIDE"));
-            // The TILT slides the part even with μ₁·1.1.
-            let Step::Tilt { catch } = &p.steps[0] else {
-                panic!("a plan starts with its TILT")
-            };
-            let tilt = 90.0 - catch.phi[0].to_degrees();
-            assert!(tilt > (0.287f64 * 1.1).atan().to_degrees() + 3.0 - 1e-9);
-        }
-        Err(e) => assert!(matches!(e, PlanError::NotFound { .. }), "{e}"),
+    // A 40 mm square with μ = 0.5 on both palms, from edge 0 to edge 3, plans with a friction
+    // factor of 1.1 (within the twenty tasks' budget of 30 expansions).
+    let square = [(0, 0), (40, 0), (40, 40), (0, 40)];
+    let mut t = task("square", &square, (50, 50), 0, 3);
+    t.margins.friction_factor = BigRational::new(11.into(), 10.into());
+    let options = PlanOptions {
+        max_expansions: 30,
+        ..PlanOptions::default()
+    };
+    let p = plan(&t, &options).unwrap();
+    check_plan(&t, &p).unwrap();
+    // No SLIDE: a slide needs the friction the factor takes away.
+    assert!(
+        p.steps.iter().all(|s| s.name() != "SLIDE"),
+        "{}",
+        step_list(&p)
+    );
+    // The TILT slides the part even with μ₁·1.1: palm 1 tilts to the friction angle of μ₁·1.1
+    // plus the 3° margin (docs/MECHANICS.md §6, "TILT"), at an angle the planner rounds to
+    // within 0.01° (`ANGLE_TOLERANCE_DEG`), or up to 0.5° further (`TILT_SLACK_DEG`). Measured:
+    // 31.8058°, 0.0050° short of atan(0.55) + 3°; atan(0.5) + 3° would be 29.57°.
+    let Step::Tilt { catch } = &p.steps[0] else {
+        panic!("a plan starts with its TILT")
+    };
+    let tilt = 90.0 - catch.phi[0].to_degrees();
+    let target = (0.5f64 * 1.1).atan().to_degrees() + 3.0;
+    assert!(
+        tilt >= target - 0.01 && tilt <= target + 0.5,
+        "tilted {tilt}°, not at atan(0.55) + 3° = {target}°"
+    );
+
+    // docs/ROBUSTNESS.md ("Results"): Figure 3 with `--friction-factor 1.05` has no plan, after
+    // 225 configurations expanded.
+    let mut figure3 = load("figure3");
+    figure3.margins.friction_factor = BigRational::new(21.into(), 20.into());
+    match plan(&figure3, &PlanOptions::default()) {
+        Err(PlanError::NotFound { stats, .. }) => assert_eq!(stats.expanded, 225),
+        Ok(p) => panic!(
+            "Figure 3 plans with a friction factor of 1.05:\n{}",
+            step_list(&p)
+        ),
+        Err(e) => panic!("Figure 3 with a friction factor of 1.05: {e}"),
     }
 }
