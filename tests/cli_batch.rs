@@ -1,13 +1,12 @@
-//! `twopalm generate` and `twopalm batch`: reproducible tasks; a batch killed halfway resumes
-//! and ends with every task exactly once; shards split the work and agree with the whole;
+//! `twopalm generate` and `twopalm batch`: reproducible tasks; a batch cut short resumes and
+//! ends with every task exactly once, as if run straight through; shards split the work and agree with the whole;
 //! bad shards and bad lines get clear answers.
 
 mod common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
 
 use common::{twopalm, twopalm_fails};
 use twopalm::batch::{BatchResult, Outcome};
@@ -70,7 +69,7 @@ fn generated_tasks_are_reproducible_valid_and_start_on_a_horizontal_edge() {
 }
 
 #[test]
-fn a_killed_batch_resumes_and_ends_with_every_task_once() {
+fn a_batch_cut_short_resumes_and_ends_with_every_task_once() {
     let dir = scratch("resume");
     let tasks = dir.join("tasks.jsonl");
     let out = dir.join("results.jsonl");
@@ -84,23 +83,29 @@ fn a_killed_batch_resumes_and_ends_with_every_task_once() {
         &path(&tasks),
     ]);
 
-    // One thread, killed once a few results are written.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(["batch", &path(&tasks), "-o", &path(&out), "--threads", "1"])
-        .args(["--max-expansions", BUDGET])
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let start = Instant::now();
-    let written = || std::fs::read_to_string(&out).map_or(0, |t| t.lines().count());
-    while written() < 4 && start.elapsed() < Duration::from_secs(300) {
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
-    let before = written();
-    assert!(before >= 4, "only {before} results before the kill");
-    assert!(before < 16, "the batch finished before it was killed");
+    // A batch cut short: the output holds the results of the first 5 tasks (a complete run on
+    // a file of those lines alone, so the same line numbers), as a batch stopped after them
+    // leaves it, with no timing involved.
+    let before = 5;
+    let first: String = std::fs::read_to_string(&tasks)
+        .unwrap()
+        .lines()
+        .take(before)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let subset = dir.join("first.jsonl");
+    std::fs::write(&subset, first).unwrap();
+    batch(&[
+        &path(&subset),
+        "-o",
+        &path(&out),
+        "--max-expansions",
+        BUDGET,
+    ]);
+    assert_eq!(
+        results(&out).keys().copied().collect::<Vec<_>>(),
+        (1..=before).collect::<Vec<_>>()
+    );
     // A kill can cut the last line short; so does this, and resuming must mend it.
     std::fs::write(
         &out,
@@ -109,7 +114,7 @@ fn a_killed_batch_resumes_and_ends_with_every_task_once() {
     .unwrap();
 
     let err = batch(&[&path(&tasks), "-o", &path(&out), "--max-expansions", BUDGET]);
-    assert!(err.contains(&format!("{before} already done")), "{err}");
+    assert!(err.contains(&format!(", {before} already done;")), "{err}");
     assert!(err.contains("tasks/s"), "{err}");
     let all = results(&out);
     assert_eq!(
@@ -123,6 +128,23 @@ fn a_killed_batch_resumes_and_ends_with_every_task_once() {
         } else {
             assert!(r.reason.is_some(), "{r:?}");
         }
+    }
+    // The resumed batch answers as one run straight through.
+    let whole = dir.join("whole.jsonl");
+    batch(&[
+        &path(&tasks),
+        "-o",
+        &path(&whole),
+        "--max-expansions",
+        BUDGET,
+    ]);
+    for (line, r) in results(&whole) {
+        let s = &all[&line];
+        assert_eq!(
+            (s.outcome, &s.steps, &s.reason),
+            (r.outcome, &r.steps, &r.reason),
+            "line {line}"
+        );
     }
     // A finished batch run again does nothing.
     let err = batch(&[&path(&tasks), "-o", &path(&out), "--max-expansions", BUDGET]);

@@ -189,7 +189,14 @@ fn ambiguous_grasps_are_told_apart_exactly() {
         cradle.stays_unambiguously(),
         rotated.stays_unambiguously()
     );
-    assert_ne!(cradle.stays_unambiguously(), rotated.stays_unambiguously());
+    // The cradle can only stay; at the ROTATE's end the part could also start another motion
+    // from rest, and that ROTATE (step 2) is where the engine drops the part in the nominal
+    // world (docs/ROBUSTNESS.md, "Results": "fails: falls away in step 2 ROTATE").
+    assert!(cradle.stays_unambiguously(), "the cradle is ambiguous");
+    assert!(
+        !rotated.stays_unambiguously(),
+        "the end of the ROTATE is unambiguous"
+    );
     // The section 5 scenes: Figure 10 stays, and only stays; Figure 8 cannot stay.
     let scene = |n: &str| {
         load_scene(format!("fixtures/{n}.json").as_ref())
