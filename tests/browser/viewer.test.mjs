@@ -1,7 +1,7 @@
 // Plays twopalm's HTML plan viewer in headless chromium (Debian's) through playwright-core:
 // the page loads offline with no errors, the slider moves the drawn part, the step label is
-// the plan's step at the slider's time, Play advances and Pause stops, and a screenshot is
-// taken. Usage: node viewer.test.mjs VIEWER.html PLAN.json SCREENSHOT.png
+// the plan's step at the slider's time, Play advances and Pause stops, played to the end it
+// stops and marks the end (its "twopalm-ended" event), and a screenshot is taken. Usage: node viewer.test.mjs VIEWER.html PLAN.json SCREENSHOT.png
 import { readFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
@@ -122,16 +122,78 @@ try {
     await slider.fill("0");
   }
 
-  // Play runs the clock; Pause stops it.
+  // Play runs the clock, Pause stops it, and played to the end the viewer marks the end. Each
+  // check waits for something the page does (the slider moving, animation frames passing, the
+  // viewer's "twopalm-ended" event), never for a fixed time: a deadline only turns a page that
+  // never gets there into a failure instead of a hang.
+  const DEADLINE_MS = 120000;
+  async function within(promise, what) {
+    let timer;
+    const late = new Promise((_, fail) => {
+      timer = setTimeout(() => fail(new Error(`no ${what} within ${DEADLINE_MS / 1000} s`)), DEADLINE_MS);
+    });
+    try {
+      return await Promise.race([promise, late]);
+    } catch (e) {
+      check(false, e.message);
+      return undefined;
+    } finally {
+      clearTimeout(timer);
+    }
+  }
+  // Resolves after n animation frames of the page: the frames in which a playing viewer moves.
+  const frames = (n) =>
+    page.evaluate(
+      (n) =>
+        new Promise((done) => {
+          let k = 0;
+          const tick = () => (++k >= n ? done(k) : requestAnimationFrame(tick));
+          requestAnimationFrame(tick);
+        }),
+      n,
+    );
+  const playText = () => page.locator("#play").textContent();
+
   await page.locator("#play").click();
-  await page.waitForTimeout(600);
+  await within(
+    page.waitForFunction(() => Number(document.getElementById("slider").value) > 0, null, { timeout: 0 }),
+    "slider movement after Play",
+  );
   const playing = Number(await slider.inputValue());
-  check(playing > 0 && (await page.locator("#play").textContent()) === "Pause", `Play advances the slider (to ${playing} ms after 0.6 s at 10×)`);
+  check(playing > 0 && (await playText()) === "Pause", `Play advances the slider (to ${playing} ms) and offers Pause`);
   await page.locator("#play").click();
   const paused = Number(await slider.inputValue());
-  await page.waitForTimeout(300);
-  check(Number(await slider.inputValue()) === paused, `Pause stops it (at ${paused} ms)`);
+  const waited = await within(frames(30), "30 animation frames after Pause");
+  check(
+    waited === 30 && Number(await slider.inputValue()) === paused && (await playText()) === "Play",
+    `Pause stops it (at ${paused} ms, still there 30 animation frames later)`,
+  );
   await labelMatches(paused);
+
+  // Played on at 30×, the viewer reaches the plan's end, stops by itself and says so.
+  check((await page.locator("body").getAttribute("data-ended")) === null, "not marked ended before the end");
+  const endedEvent = page.evaluate(
+    () => new Promise((done) => document.addEventListener("twopalm-ended", (e) => done(e.detail.t), { once: true })),
+  );
+  await page.locator("#speed").selectOption("30");
+  await page.locator("#play").click();
+  const endedAt = await within(endedEvent, `"twopalm-ended" event (the plan's ${times.at(-1)} s at 30×)`);
+  const last = plan.steps.length - 1;
+  check(
+    endedAt === times.at(-1) &&
+      (await page.locator("body").getAttribute("data-ended")) === "true" &&
+      Number(await slider.inputValue()) === max &&
+      (await playText()) === "Play",
+    `played to the end: "twopalm-ended" at ${endedAt} s, body[data-ended], slider at ${max} ms, Play offered again`,
+  );
+  check(
+    Number(await label.getAttribute("data-step")) === last,
+    `at the end the label is the last step, ${last}`,
+  );
+  // Play again starts over from 0 and clears the mark.
+  await page.locator("#play").click();
+  check((await page.locator("body").getAttribute("data-ended")) === null, "Play after the end clears the mark");
+  await page.locator("#play").click();
 
   // The screenshot: in the middle of the plan, both palms holding the part if they ever do.
   const held = plan.trajectory.findIndex((s, i) => s.palm1 && s.palm2 && i >= times.length / 3);
