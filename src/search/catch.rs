@@ -82,6 +82,9 @@ pub(super) fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), P
             return Ok((after(&phi1), phi1));
         }
     }
+    // Without such a pair, the shortest dyadic palm angle within ANGLE_TOLERANCE_DEG of the
+    // target, which may fall that little short of it: the TILT's slide is still decided
+    // exactly, at μ₁ times the friction factor.
     let phi1 = horizontal().checked_add(&Angle::dyadic_near_degrees(target, ANGLE_TOLERANCE_DEG));
     let phi1 = phi1.expect("rational angles add");
     Ok((after(&phi1), phi1))
