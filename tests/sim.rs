@@ -1,16 +1,60 @@
-//! Engine sanity tests: they guard the rapier engine settings (docs/MECHANICS.md §7) against the
-//! analytic incline and tilting-palm results.
+//! Engine sanity tests: they guard both engines' settings, rapier's and Box2D's
+//! (docs/MECHANICS.md §7), against the analytic incline and tilting-palm results.
 //!
-//! Each bound is the figure docs/RESULTS.md §10 states, and the two must agree. rapier is
+//! Each bound is the figure docs/RESULTS.md §10 states, and the two must agree. Both engines are
 //! deterministic on one machine, so what these tests measure does not change from run to run;
 //! the headroom between the measurement (printed by each test, and noted beside its bound) and
 //! the bound is only the rounding of the documented figure. A change that moves a measurement
 //! past its documented figure fails here: then either the change is wrong or the figure in the
 //! docs must be corrected to the new measurement.
 
-use twopalm::sim::{Engine, EngineSettings, PartShape, Pose2};
+use twopalm::sim::{
+    Box2dEngine, Box2dSettings, Engine, EngineSettings, PartShape, PhysicsEngine, Pose2,
+};
 
 const G: f64 = 9.81;
+
+/// What docs/RESULTS.md §10 states for one engine, and these tests assert.
+struct Bounds {
+    /// The engine, for messages.
+    name: &'static str,
+    /// The incline slide's relative error against the analytic value.
+    slide: f64,
+    /// How far the tilting palm's slip onset lies from the friction angle, degrees.
+    onset_deg: f64,
+    /// How far a block carried on a turning palm sinks into it, mm.
+    sink_mm: f64,
+    /// How far it lags behind the palm, degrees.
+    lag_deg: f64,
+}
+
+/// rapier, as the executor sets it up. Measured: slides off by 0.070%, 0.108% and 0.133%;
+/// slips 0.113°, 0.109° and 0.105° late; sinks 0.237 µm and lags 0.00068°.
+const RAPIER: Bounds = Bounds {
+    name: "rapier",
+    slide: 0.002,
+    onset_deg: 0.12,
+    sink_mm: 0.25e-3,
+    lag_deg: 0.001,
+};
+
+/// Box2D v3, as the executor sets it up (f32 inside). Measured: slides off by 0.159%, 0.152%
+/// and 0.177%; slips 0.111°, 0.107° and 0.103° late; sinks 1.90 µm and lags 0.00059°.
+const BOX2D: Bounds = Bounds {
+    name: "box2d",
+    slide: 0.002,
+    onset_deg: 0.12,
+    sink_mm: 2e-3,
+    lag_deg: 0.001,
+};
+
+fn rapier() -> Engine {
+    Engine::new(&EngineSettings::default())
+}
+
+fn box2d() -> Box2dEngine {
+    Box2dEngine::new(&Box2dSettings::default()).unwrap()
+}
 
 /// A 40 × 10 mm block, centre of mass at its centre.
 fn block() -> PartShape {
@@ -29,13 +73,11 @@ fn block_on(alpha_deg: f64) -> Pose2 {
 
 /// Distance the block travels down a fixed incline of `alpha_deg` in `t_s`, mm, measured along
 /// the incline (the contact's settling into the surface is normal to it).
-fn incline_slide_mm(mu: f64, alpha_deg: f64, t_s: f64) -> f64 {
-    let settings = EngineSettings::default();
-    let mut e = Engine::new(&settings);
+fn incline_slide_mm<E: PhysicsEngine>(mut e: E, mu: f64, alpha_deg: f64, t_s: f64) -> f64 {
     e.add_fixed(400.0, mu, Pose2::new(0.0, 0.0, 90.0 - alpha_deg));
     let start = block_on(alpha_deg);
     let part = e.add_part(&block(), start).unwrap();
-    let steps = (t_s / settings.dt_s).round() as usize;
+    let steps = (t_s / e.dt_s()).round() as usize;
     for _ in 0..steps {
         e.step();
     }
@@ -44,44 +86,50 @@ fn incline_slide_mm(mu: f64, alpha_deg: f64, t_s: f64) -> f64 {
     (end.x_mm - start.x_mm) * a.cos() - (end.y_mm - start.y_mm) * a.sin()
 }
 
-#[test]
-fn incline_sticks_below_and_slides_above_the_friction_angle() {
+fn incline<E: PhysicsEngine>(make: fn() -> E, b: &Bounds) {
     for mu in [0.287, 0.5, 0.81] {
         let friction_deg = f64::atan(mu).to_degrees();
-        let stuck = incline_slide_mm(mu, friction_deg - 0.5, 1.0);
+        let stuck = incline_slide_mm(make(), mu, friction_deg - 0.5, 1.0);
         let alpha = (friction_deg + 0.5).to_radians();
         let t = 1.0;
         let analytic = 0.5 * G * (alpha.sin() - mu * alpha.cos()) * t * t * 1000.0;
-        let slid = incline_slide_mm(mu, friction_deg + 0.5, t);
+        let slid = incline_slide_mm(make(), mu, friction_deg + 0.5, t);
         let error = (slid - analytic).abs() / analytic;
         eprintln!(
-            "μ = {mu}: stuck {stuck:.6} mm; slid {slid:.3} mm, analytic {analytic:.3} mm, off by {:.4}%",
+            "{}, μ = {mu}: stuck {stuck:.6} mm; slid {slid:.3} mm, analytic {analytic:.3} mm, off by {:.4}%",
+            b.name,
             100.0 * error
         );
         assert!(
             stuck.abs() < 0.05,
-            "μ = {mu}: moved {stuck} mm 0.5° below the friction angle"
+            "{}, μ = {mu}: moved {stuck} mm 0.5° below the friction angle",
+            b.name
         );
-        // docs/RESULTS.md §10: within 0.2% (measured: 0.070%, 0.108% and 0.133%).
         assert!(
-            error < 0.002,
-            "μ = {mu}: slid {slid} mm, analytic {analytic} mm: off by {}%, more than 0.2%",
-            100.0 * error
+            error < b.slide,
+            "{}, μ = {mu}: slid {slid} mm, analytic {analytic} mm: off by {}%, more than {}%",
+            b.name,
+            100.0 * error,
+            100.0 * b.slide
         );
     }
 }
 
+#[test]
+fn incline_sticks_below_and_slides_above_the_friction_angle() {
+    incline(rapier, &RAPIER);
+    incline(box2d, &BOX2D);
+}
+
 /// The palm angle (degrees of tilt) at which a block on a palm tilting from flat at 2°/s
 /// starts slipping: the block's position along the palm has moved 0.01 mm.
-fn slip_onset_deg(mu: f64) -> f64 {
-    let settings = EngineSettings::default();
-    let mut e = Engine::new(&settings);
+fn slip_onset_deg<E: PhysicsEngine>(mut e: E, mu: f64) -> f64 {
     let palm = e.add_palm(200.0, mu, Pose2::new(0.0, 0.0, 90.0));
     let part = e.add_part(&block(), block_on(0.0)).unwrap();
     let rate = 2.0; // °/s
     let mut t = 0.0;
     loop {
-        t += settings.dt_s;
+        t += e.dt_s();
         let alpha = rate * t;
         e.drive_palm(palm, Pose2::new(0.0, 0.0, 90.0 - alpha));
         e.step();
@@ -96,36 +144,40 @@ fn slip_onset_deg(mu: f64) -> f64 {
     }
 }
 
-#[test]
-fn tilting_palm_starts_the_part_slipping_at_the_friction_angle() {
+fn slip_onset<E: PhysicsEngine>(make: fn() -> E, b: &Bounds) {
     for mu in [0.287, 0.5, 0.81] {
         let friction_deg = f64::atan(mu).to_degrees();
-        let onset = slip_onset_deg(mu);
+        let onset = slip_onset_deg(make(), mu);
         eprintln!(
-            "μ = {mu}: slips at {onset:.4}°, friction angle {friction_deg:.4}°, {:.4}° apart",
+            "{}, μ = {mu}: slips at {onset:.4}°, friction angle {friction_deg:.4}°, {:.4}° apart",
+            b.name,
             onset - friction_deg
         );
-        // docs/RESULTS.md §10: within 0.12° (measured: 0.113°, 0.109° and 0.105° late).
         assert!(
-            (onset - friction_deg).abs() < 0.12,
-            "μ = {mu}: slipped at {onset}°, friction angle {friction_deg}°: more than 0.12° apart"
+            (onset - friction_deg).abs() < b.onset_deg,
+            "{}, μ = {mu}: slipped at {onset}°, friction angle {friction_deg}°: more than {}° apart",
+            b.name,
+            b.onset_deg
         );
     }
+}
+
+#[test]
+fn tilting_palm_starts_the_part_slipping_at_the_friction_angle() {
+    slip_onset(rapier, &RAPIER);
+    slip_onset(box2d, &BOX2D);
 }
 
 /// A block carried on a palm turning at the planner's 10°/s must stay flush on it: with
 /// rapier's default soft contacts it sinks about 0.5 mm into the palm and lags 0.3° behind it,
 /// more than the tracking tolerances allow.
-#[test]
-fn a_part_carried_on_a_turning_palm_stays_flush() {
-    let settings = EngineSettings::default();
-    let mut e = Engine::new(&settings);
+fn carried<E: PhysicsEngine>(mut e: E, b: &Bounds) {
     let mu = 0.81; // far above the 10° reached, so the block sticks
     let palm = e.add_palm(200.0, mu, Pose2::new(0.0, 0.0, 90.0));
     let part = e.add_part(&block(), block_on(0.0)).unwrap();
     let (mut worst_sink, mut worst_lag) = (0.0f64, 0.0f64);
     for k in 1..=1000 {
-        let alpha = 10.0 * k as f64 * settings.dt_s;
+        let alpha = 10.0 * k as f64 * e.dt_s();
         e.drive_palm(palm, Pose2::new(0.0, 0.0, 90.0 - alpha));
         e.step();
         let p = e.pose(part);
@@ -135,15 +187,28 @@ fn a_part_carried_on_a_turning_palm_stays_flush() {
         worst_sink = worst_sink.max(5.0 - height);
         worst_lag = worst_lag.max((p.angle_deg + alpha).abs());
     }
-    eprintln!("sank {:.4} µm, lagged {worst_lag:.6}°", 1000.0 * worst_sink);
-    // docs/RESULTS.md §10: flush within 0.25 µm and 0.001° (measured: 0.237 µm and 0.00068°).
-    assert!(
-        worst_sink < 0.25e-3,
-        "the block sank {} µm into the palm, more than 0.25 µm",
+    eprintln!(
+        "{}: sank {:.4} µm, lagged {worst_lag:.6}°",
+        b.name,
         1000.0 * worst_sink
     );
     assert!(
-        worst_lag < 0.001,
-        "the block lagged {worst_lag}° behind the palm, more than 0.001°"
+        worst_sink < b.sink_mm,
+        "{}: the block sank {} µm into the palm, more than {} µm",
+        b.name,
+        1000.0 * worst_sink,
+        1000.0 * b.sink_mm
     );
+    assert!(
+        worst_lag < b.lag_deg,
+        "{}: the block lagged {worst_lag}° behind the palm, more than {}°",
+        b.name,
+        b.lag_deg
+    );
+}
+
+#[test]
+fn a_part_carried_on_a_turning_palm_stays_flush() {
+    carried(rapier(), &RAPIER);
+    carried(box2d(), &BOX2D);
 }

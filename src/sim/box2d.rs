@@ -8,7 +8,7 @@
 //! centimetre world would, would make the slop 5 mm, five times the tracking tolerance, and
 //! let a part sink that far into its palms. Gravity is 981 units/s², so the mechanics are
 //! those of the real part; only Box2D's tolerances are finer than a game would set them. The
-//! settings that matter are guarded by `tests/sim_box2d.rs` against the analytic incline and
+//! settings that matter are guarded by `tests/sim.rs` against the analytic incline and
 //! tilting-palm results (docs/MECHANICS.md §7).
 
 use boxdd::prelude::*;
