@@ -34,31 +34,10 @@ twopalm=target/release/twopalm
     echo
 } > "$out"
 
-# run CMD...: runs CMD, appends it, its exit code, its wall-clock time and its output to the
-# markdown; exit 3 (no plan, a failing plan) is a result and does not stop the script.
-run() {
-    echo "+ $*" >&2
-    local start end rc=0
-    start=$(date +%s.%N)
-    "$@" > "$work/stdout" 2>&1 || rc=$?
-    end=$(date +%s.%N)
-    if [[ $rc -ne 0 && $rc -ne 3 ]]; then
-        cat "$work/stdout" >&2
-        exit "$rc"
-    fi
-    {
-        echo '```sh'
-        echo "$*" | sed "s|$twopalm|twopalm|; s|$work/|./|g"
-        echo '```'
-        echo
-        echo "exit $rc, $(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f", b - a}') s wall clock"
-        echo
-        echo '```'
-        tail -n 200 "$work/stdout"
-        echo '```'
-        echo
-    } >> "$out"
-}
+shown="s|$twopalm|twopalm|; s|$work/|./|g"
+keep=200
+# shellcheck source=scripts/figures-lib.sh
+source scripts/figures-lib.sh
 
 section() { printf '## %s\n\n' "$1" >> "$out"; }
 

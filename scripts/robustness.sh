@@ -35,34 +35,13 @@ robustness=target/release/examples/robustness
     echo
 } > "$out"
 
-# run CMD...: runs CMD, appends it and its output (stdout and stderr) to the markdown, and
-# keeps going when it exits 3 (a plan that fails is a result, not an error).
-run() {
-    echo "+ $*" >&2
-    local start end rc=0
-    start=$(date +%s.%N)
-    "$@" > "$work/stdout" 2>&1 || rc=$?
-    end=$(date +%s.%N)
-    if [[ $rc -ne 0 && $rc -ne 3 ]]; then
-        cat "$work/stdout" >&2
-        exit "$rc"
-    fi
-    {
-        echo '```sh'
-        echo "$*" | sed "s|$twopalm|twopalm|; s|$robustness|cargo run --release --example robustness --|"
-        echo '```'
-        echo
-        echo "exit $rc, $(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f", b - a}') s wall clock"
-        echo
-        echo '```'
-        cat "$work/stdout"
-        echo '```'
-        echo
-    } >> "$out"
-}
+shown="s|$twopalm|twopalm|; s|$robustness|cargo run --release --example robustness --|"
+keep=0
+# shellcheck source=scripts/figures-lib.sh
+source scripts/figures-lib.sh
 
 # verify ARGS...: `twopalm verify`, its JSON report kept out of the tree.
-verify() { verify "$@" --report "$work/verify.json"; }
+verify() { run "$twopalm" verify "$@" --report "$work/verify.json"; }
 
 section() { printf '## %s\n\n' "$1" >> "$out"; }
 
