@@ -13,8 +13,7 @@
 
 use boxdd::prelude::*;
 
-use super::engine::{PartShape, Pose2};
-use super::physics::PhysicsEngine;
+use super::physics::{PartShape, PhysicsEngine, Pose2};
 
 /// Box2D settings: fixed for every plan, and reported with every result.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]

@@ -6,6 +6,8 @@
 
 use rapier2d_f64::prelude::*;
 
+use super::physics::{PartShape, Pose2, AREAL_DENSITY_KG_M2, MM};
+
 /// Engine settings: fixed for every plan, and reported with every result.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct EngineSettings {
@@ -42,58 +44,6 @@ impl Default for EngineSettings {
             contact_damping_ratio: 1.0,
             palm_thickness_mm: 4.0,
         }
-    }
-}
-
-/// A pose at the interface: position in mm and an angle in degrees.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Pose2 {
-    /// mm.
-    pub x_mm: f64,
-    /// mm.
-    pub y_mm: f64,
-    /// Degrees. For a palm: φ, the angle of its contact normal. For the part: θ.
-    pub angle_deg: f64,
-}
-
-impl Pose2 {
-    /// A pose from its parts.
-    pub fn new(x_mm: f64, y_mm: f64, angle_deg: f64) -> Pose2 {
-        Pose2 {
-            x_mm,
-            y_mm,
-            angle_deg,
-        }
-    }
-}
-
-/// The part as the engine sees it: a convex polygon and its mass distribution.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PartShape {
-    /// Vertices, mm, counter-clockwise, relative to the body's frame origin (the nominal centre
-    /// of mass).
-    pub vertices_mm: Vec<[f64; 2]>,
-    /// The true centre of mass in the same frame, mm: `[0, 0]` unless it is perturbed.
-    pub center_of_mass_mm: [f64; 2],
-}
-
-const MM: f64 = 1e-3;
-
-/// The part's areal density, kg/m² (a 1 m thick plate of water). Only ratios matter, since
-/// the palms are kinematic (or, compliant, scaled to the part).
-const AREAL_DENSITY_KG_M2: f64 = 1000.0;
-
-impl PartShape {
-    /// The part's mass in the engine, kg.
-    pub fn mass_kg(&self) -> f64 {
-        let v = &self.vertices_mm;
-        let twice_area_mm2: f64 = (0..v.len())
-            .map(|k| {
-                let (a, b) = (v[k], v[(k + 1) % v.len()]);
-                a[0] * b[1] - a[1] * b[0]
-            })
-            .sum();
-        AREAL_DENSITY_KG_M2 * twice_area_mm2.abs() / 2.0 * MM * MM
     }
 }
 

@@ -14,8 +14,9 @@ use crate::plan::{table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE
 use crate::task::Task;
 
 use super::box2d::{Box2dEngine, Box2dSettings};
-use super::engine::{Engine, EngineSettings, PartShape, Pose2};
+use super::engine::{Engine, EngineSettings};
 use super::physics::{EngineKind, PhysicsEngine};
+use super::physics::{PartShape, Pose2};
 
 /// What differs in one trial from the world the plan assumed. Every error is constant over the
 /// trial, as a calibration error would be.

@@ -14,7 +14,8 @@
 //! the planner's quasi-static world: nothing here is certified, the engine's outcome is a
 //! measurement.
 
-use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+use super::engine::{BodyId, Engine, EngineSettings};
+use super::physics::{PartShape, Pose2};
 
 /// One phase of the palm's motion: constant acceleration of its contact-surface centre and
 /// a constant turning rate.

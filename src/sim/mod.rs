@@ -20,7 +20,7 @@ pub mod physics;
 pub mod section5;
 
 pub use box2d::{Box2dBody, Box2dEngine, Box2dSettings};
-pub use engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+pub use engine::{BodyId, Engine, EngineSettings};
 pub use execute::{
     execute, Compliance, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure,
     Perturbation, SimJudge, SimSample,
@@ -31,4 +31,4 @@ pub use flip::{
 pub use monte_carlo::{
     failure_mode, monte_carlo, wilson95, PerturbationJson, PerturbationModel, Study, Trial,
 };
-pub use physics::{EngineKind, PhysicsEngine};
+pub use physics::{EngineKind, PartShape, PhysicsEngine, Pose2};

@@ -26,7 +26,8 @@ use crate::algebra::{to_f64, ExactKernel};
 use crate::mechanics::{load_scene, InitialMotion, LoadedScene, SlipDir, Support};
 use crate::task::TaskError;
 
-use super::engine::{BodyId, Engine, EngineSettings, PartShape, Pose2};
+use super::engine::{BodyId, Engine, EngineSettings};
+use super::physics::{PartShape, Pose2};
 
 /// How a section 5 scene is built, run and judged.
 #[derive(Clone, Debug, PartialEq)]
