@@ -30,6 +30,7 @@
 pub mod algebra;
 pub mod arrangement;
 pub mod batch;
+pub mod check;
 pub mod compare;
 pub mod figures;
 pub mod funnel;

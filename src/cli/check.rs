@@ -1,4 +1,5 @@
-//! `twopalm check`: validate a task and describe its part.
+//! `twopalm check`: validate a task and describe its part, or check a plan file with the
+//! independent checker ([`twopalm::check`]).
 
 use std::path::PathBuf;
 
@@ -6,6 +7,7 @@ use num_rational::BigRational;
 use serde_json::json;
 
 use twopalm::algebra::to_f64 as f;
+use twopalm::plan::{PlanFile, PLAN_FORMAT};
 use twopalm::task::{Task, TaskError};
 
 use super::common::emit;
@@ -13,7 +15,8 @@ use super::common::emit;
 /// The flags of `twopalm check`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct CheckArgs {
-    /// The task file (JSON), e.g. fixtures/figure4.json.
+    /// The task file (JSON), e.g. fixtures/figure4.json, or a plan file (its `"format"` is
+    /// `"twopalm-plan/1"`), which the independent checker decides step by step.
     task: PathBuf,
     /// Print the report as JSON instead of text.
     #[arg(long)]
@@ -28,6 +31,10 @@ fn friction_angle_deg(mu: &BigRational) -> f64 {
 impl CheckArgs {
     /// Validates the task and prints its report.
     pub(crate) fn run(&self) -> Result<(), TaskError> {
+        let text = twopalm::task::read_file(&self.task)?;
+        if is_plan(&text) {
+            return check_plan_file(&text);
+        }
         let task = Task::load(&self.task)?;
         if self.json {
             emit(&(serde_json::to_string_pretty(&report_json(&task)).unwrap_or_default() + "\n"));
@@ -35,6 +42,42 @@ impl CheckArgs {
             emit(&report_text(&task));
         }
         Ok(())
+    }
+}
+
+/// Whether a file's text is a plan file: a JSON object whose `format` is the plan format.
+fn is_plan(text: &str) -> bool {
+    serde_json::from_str::<serde_json::Value>(text)
+        .ok()
+        .and_then(|v| v.get("format").and_then(|f| f.as_str()).map(str::to_owned))
+        .is_some_and(|f| f == PLAN_FORMAT)
+}
+
+/// Runs the independent checker on a plan file: one line per step, and the first failing step
+/// as the error.
+fn check_plan_file(text: &str) -> Result<(), TaskError> {
+    let file = PlanFile::from_json(text)?;
+    match twopalm::check::check_file(&file) {
+        Ok(report) => {
+            use std::fmt::Write;
+            let mut s = String::new();
+            for step in &report.steps {
+                let _ = writeln!(s, "{step}");
+            }
+            let _ = writeln!(
+                s,
+                "plan {}: {} steps checked, trajectory: {} samples checked",
+                file.task.name,
+                report.steps.len(),
+                report.samples
+            );
+            emit(&s);
+            Ok(())
+        }
+        Err(e) => Err(TaskError::Invalid {
+            field: format!("steps[{}]", e.step),
+            reason: format!("the independent checker refuses {e}"),
+        }),
     }
 }
 
