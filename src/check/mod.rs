@@ -56,10 +56,10 @@ pub fn check_file(file: &PlanFile) -> Result<CheckReport, CheckError> {
         kind: "FILE".into(),
         reason: format!("the task: {e}"),
     })?;
-    let mechanics = steps::check_steps(file, &task);
+    let statics = steps::check_steps(file, &task);
     let geometry = kinematics::check_trajectory(file, &task);
     // The first failing step, the mechanics first when both fail at one step.
-    let failure = match (&mechanics, &geometry) {
+    let failure = match (&statics, &geometry) {
         (Err((a, e)), Err((b, g))) => Some(if a <= b { (*a, e) } else { (*b, g) }),
         (Err((a, e)), Ok(_)) | (Ok(_), Err((a, e))) => Some((*a, e)),
         (Ok(_), Ok(_)) => None,
@@ -71,7 +71,7 @@ pub fn check_file(file: &PlanFile) -> Result<CheckReport, CheckError> {
             reason: reason.clone(),
         });
     }
-    let (Ok(said), Ok(samples)) = (mechanics, geometry) else {
+    let (Ok(said), Ok(samples)) = (statics, geometry) else {
         unreachable!("a failure returned above");
     };
     Ok(CheckReport {
