@@ -305,7 +305,7 @@ pub(crate) fn check_motion(
                 v.contacts, p.contacts
             ));
         }
-        if p.label.chars().next() != Some(v.letter()) && !(v.bits.is_none() && !is_held(&p.label)) {
+        if !agrees(&p.label, v) {
             return Err(format!(
                 "{what}: the forces give label {}, but piece {piece} says {}",
                 v.letter(),
@@ -319,7 +319,7 @@ pub(crate) fn check_motion(
         let (a, b) = (marks[i], marks[i + 1]);
         // A motion may end at its last piece's sample (a walk cut short there).
         let last = i + 1 == cert.pieces.len();
-        if !passes(a, &s, b) && !(last && &s == to) {
+        if !(passes(a, &s, b) || last && &s == to) {
             return Err(format!("piece {i}'s sample is not inside its piece"));
         }
         let u = difference(from, &s).ok_or("a piece's sample is irrational")?;
@@ -330,9 +330,7 @@ pub(crate) fn check_motion(
         .enumerate()
     {
         let v = line.verdict(u);
-        let agrees =
-            written.chars().next() == Some(v.letter()) || (v.bits.is_none() && !is_held(written));
-        if !agrees {
+        if !agrees(written, &v) {
             return Err(format!(
                 "at the motion's {}: the forces give label {}, the certificate {written}",
                 ["start", "end"][k],
@@ -386,8 +384,18 @@ pub(crate) fn check_motion(
 }
 
 /// Whether a label as the file writes it says the part is held: a hexadecimal digit.
-pub(crate) fn is_held(label: &str) -> bool {
+fn is_held(label: &str) -> bool {
     label.len() == 1 && label.chars().all(|c| c.is_ascii_hexdigit())
+}
+
+/// Whether the file's label agrees with the verdict: the same hexadecimal digit when the part
+/// is held, and any letter of no equilibrium when it is not (those letters name the planner's
+/// contact-mode analysis, which this checker does not redo).
+fn agrees(label: &str, v: &Verdict) -> bool {
+    match v.bits {
+        Some(_) => label.len() == 1 && label.starts_with(v.letter()),
+        None => !is_held(label),
+    }
 }
 
 #[cfg(test)]
