@@ -237,11 +237,13 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: corruptions(), ..ProptestConfig::default() })]
 
     /// A random corruption that always breaks the plan: a holding palm moved off its contact's
-    /// reach along itself, or into or away from the part, at one sample; or a certificate
-    /// piece's label changed. Each is refused at the step it corrupts.
+    /// reach along itself, or into or away from the part, at one sample; a certificate piece's
+    /// label changed; one palm's angle at a TURN's end moved. Each is refused at the step it
+    /// corrupts. A motion's end moved to a random angle is refused at that motion or, when the
+    /// certificate still covers the new end, at the next step, which starts elsewhere.
     #[test]
     fn random_corruptions_are_refused_at_the_corrupted_step(
-        kind in 0usize..4,
+        kind in 0usize..6,
         pick in any::<prop::sample::Index>(),
         palm in 0usize..2,
         size in 0.1f64..3.0,
@@ -259,6 +261,32 @@ proptest! {
                     _ => (0.0, -size),
                 };
                 shift_palm(&mut plan, i, palm, along, into);
+                k
+            }
+            4 | 5 => {
+                // A motion's end (4), or one palm's angle at a TURN's end (5), moved to a
+                // random angle: tan-half `digit/4 - 2` plus a small odd offset.
+                let wanted: &[&str] = if kind == 4 { &["REGRIP", "ROTATE"] } else { &["TURN"] };
+                let steps: Vec<usize> = plan["steps"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, s)| wanted.contains(&s["kind"].as_str().unwrap()))
+                    .map(|(k, _)| k)
+                    .collect();
+                let k = steps[pick.index(steps.len())];
+                let step = &plan["steps"][k];
+                let angle = match (kind, step["palm"].as_u64()) {
+                    (4, Some(p)) => ["phi1", "phi2"][p as usize - 1],
+                    (4, None) => "theta",
+                    _ => ["phi1", "phi2"][palm],
+                };
+                let tan_half = format!("{}/{}", 2 * digit as i64 - 31, 8 + (size * 1000.0) as i64 * 2 + 1);
+                if step["end"][angle]["tan_half"].as_str() == Some(&tan_half) {
+                    return Ok(());
+                }
+                set_angle(&mut plan, k, "end", angle, &tan_half);
                 k
             }
             _ => {
@@ -279,6 +307,12 @@ proptest! {
             }
         };
         let (step, why) = refused_at(&plan);
-        prop_assert_eq!(step, expected, "{}", why);
+        if kind == 4 {
+            // A motion's new end may still be certified by its certificate: the next step, which
+            // starts at the old end, is refused then.
+            prop_assert!(step == expected || step == expected + 1, "{}", why);
+        } else {
+            prop_assert_eq!(step, expected, "{}", why);
+        }
     }
 }
