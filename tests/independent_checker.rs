@@ -316,3 +316,13 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn the_json_report_has_one_object_per_step() {
+    let report: Value =
+        serde_json::from_str(&common::twopalm(&["check", TURNS, "--json"])).unwrap();
+    let steps = report["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), read(TURNS)["steps"].as_array().unwrap().len());
+    assert_eq!(steps[3]["kind"], "REGRIP");
+    assert!(report["samples"].as_u64().unwrap() > 1000);
+}

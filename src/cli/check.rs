@@ -18,7 +18,7 @@ pub(crate) struct CheckArgs {
     /// The task file (JSON), e.g. fixtures/figure4.json, or a plan file (its `"format"` is
     /// `"twopalm-plan/1"`), which the independent checker decides step by step.
     task: PathBuf,
-    /// Print the report as JSON instead of text.
+    /// Print the report as JSON instead of text (for a plan file: one object per step).
     #[arg(long)]
     json: bool,
 }
@@ -33,7 +33,7 @@ impl CheckArgs {
     pub(crate) fn run(&self) -> Result<(), TaskError> {
         let text = twopalm::task::read_file(&self.task)?;
         if is_plan(&text) {
-            return check_plan_file(&text);
+            return check_plan_file(&text, self.json);
         }
         let task = Task::load(&self.task)?;
         if self.json {
@@ -53,11 +53,21 @@ fn is_plan(text: &str) -> bool {
         .is_some_and(|f| f == PLAN_FORMAT)
 }
 
-/// Runs the independent checker on a plan file: one line per step, and the first failing step
-/// as the error.
-fn check_plan_file(text: &str) -> Result<(), TaskError> {
+/// Runs the independent checker on a plan file: one line per step (or, with `json`, one object
+/// per step), and the first failing step as the error.
+fn check_plan_file(text: &str, json: bool) -> Result<(), TaskError> {
     let file = PlanFile::from_json(text)?;
     match twopalm::check::check_file(&file) {
+        Ok(report) if json => {
+            let steps: Vec<_> = report
+                .steps
+                .iter()
+                .map(|s| json!({ "step": s.step, "kind": s.kind, "checked": s.checked }))
+                .collect();
+            let out = json!({ "plan": file.task.name, "steps": steps, "samples": report.samples });
+            emit(&(serde_json::to_string_pretty(&out).unwrap_or_default() + "\n"));
+            Ok(())
+        }
         Ok(report) => {
             use std::fmt::Write;
             let mut s = String::new();
