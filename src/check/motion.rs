@@ -118,8 +118,10 @@ impl Line {
     }
 
     /// Every 3×3 determinant among the weight's wrench and the cone-edge wrenches of the
-    /// contacts `contacts` (vertex indices per palm).
-    fn force_changes(&self, contacts: &[Vec<usize>; 2]) -> Vec<P> {
+    /// contacts `contacts` (vertex indices per palm), or `None` when every determinant among
+    /// the edge wrenches alone vanishes identically: then the wrenches span a plane all along,
+    /// and these signs no longer decide which cones hold the weight.
+    fn force_changes(&self, contacts: &[Vec<usize>; 2]) -> Option<Vec<P>> {
         let mut w: Vec<[P; 3]> = Vec::new();
         for (i, cs) in contacts.iter().enumerate() {
             // The edges n ∓ μt, t = (−n_y, n_x), as polynomials: linear in n.
@@ -138,6 +140,7 @@ impl Line {
         }
         let det2 = |a: &[P; 3], b: &[P; 3]| padd(&pmul(&a[0], &b[2]), &pneg(&pmul(&a[2], &b[0])));
         let mut out = Vec::new();
+        let mut spanning = false;
         for a in 0..w.len() {
             for b in a + 1..w.len() {
                 // det((0, 1, 0), w_a, w_b), up to sign.
@@ -153,11 +156,12 @@ impl Line {
                         ),
                         &pmul(&w[a][2], &minor(&w[b], &w[c], 0, 1)),
                     );
+                    spanning |= d.iter().any(|c| !c.is_zero());
                     out.push(d);
                 }
             }
         }
-        out
+        spanning.then_some(out)
     }
 }
 
@@ -353,10 +357,13 @@ pub(crate) fn check_motion(
     for w in stops.windows(2) {
         let s = between(&w[0], &w[1]);
         let contacts = line.verdict(&s).contacts;
-        // Force changes within this contact interval, on a rational sub-interval hull: the
-        // interval's ends are bracketed by rationals no other root lies between.
+        // Force changes within this contact interval: the roots in a rational hull of it, then
+        // those strictly inside it.
+        let changes = line
+            .force_changes(&contacts)
+            .ok_or("the cone-edge wrenches span only a plane along the motion (not decided)")?;
         let (a, b) = (w[0].bounds().0, w[1].bounds().1);
-        let inner: Vec<Algebraic> = roots_between(&line.force_changes(&contacts), &a, &b)
+        let inner: Vec<Algebraic> = roots_between(&changes, &a, &b)
             .into_iter()
             .filter(|r| r > &w[0] && r < &w[1])
             .collect();
