@@ -220,3 +220,29 @@ pub(crate) fn check_trajectory(file: &PlanFile, task: &Task) -> Result<usize, (u
     }
     Ok(file.trajectory.len())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn palm(x: f64, y: f64, phi_deg: f64) -> PoseJson {
+        PoseJson {
+            x_mm: x,
+            y_mm: y,
+            phi_deg,
+        }
+    }
+
+    #[test]
+    fn depth_and_palm_distance_are_measured_as_drawn() {
+        let square = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+        assert!((depth(&square, [5.0, 2.0]) - 2.0).abs() < 1e-12);
+        assert!(depth(&square, [5.0, -1.0]) < 0.0);
+        // Two horizontal palms 100 mm long, 3 mm apart, and a crossing pair.
+        let (a, b) = (palm(0.0, 0.0, 90.0), palm(0.0, 3.0, -90.0));
+        let d = apart(&Surface::of(&a, 100.0), &Surface::of(&b, 100.0));
+        assert!((d - 3.0).abs() < 1e-9);
+        let c = palm(0.0, 0.0, 0.0);
+        assert_eq!(apart(&Surface::of(&a, 100.0), &Surface::of(&c, 100.0)), 0.0);
+    }
+}
