@@ -133,7 +133,7 @@ fn bad_task_and_bad_options_fail_cleanly() {
 #[test]
 fn margins_from_the_command_line_are_validated() {
     let err = common::twopalm_fails(&["plan", "--friction-factor", "3"], 1);
-    assert!(err.contains("margins.friction_factor"), "{err}");
+    assert!(err.contains("--friction-factor"), "{err}");
     let err = common::twopalm_fails(&["plan", "--margin-deg", "abc"], 1);
     assert!(err.contains("--margin-deg"), "{err}");
     for (flag, value, reason) in [

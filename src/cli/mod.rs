@@ -15,6 +15,7 @@ mod funnel;
 mod generate;
 mod parse;
 mod plan;
+mod planner;
 mod verify;
 mod zebra;
 
