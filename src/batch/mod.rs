@@ -31,9 +31,9 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::plan::check_plan;
-use crate::search::{plan, PlanError, PlanOptions};
-use crate::task::{Part, Task};
+use crate::plan::{check_plan, Plan};
+use crate::search::{plan, Limit, PlanError, PlanOptions};
+use crate::task::{Part, Task, TaskError};
 
 /// One shard of a batch: lines `K, K + N, K + 2N, …` (counting lines from 1), `K` in `1..=N`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,7 +117,64 @@ pub enum Outcome {
     Invalid,
 }
 
+/// Why a task has no plan, in classes a coverage table counts: the variants of
+/// [`PlanError`] with the search's end split by what stopped it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NoPlanClass {
+    /// The search explored every configuration its motions reach and none leads to a release.
+    SearchExhausted,
+    /// The search used up its expansion budget (`--max-expansions`).
+    ExpansionBudget,
+    /// The search stopped at its wall-clock budget (`--time-budget-s`).
+    TimeBudget,
+    /// The search stopped at its memory budget (`--memory-budget-mb`).
+    MemoryBudget,
+    /// No palm 2 angle catches the part after the TILT.
+    NoCatch,
+    /// Tilting palm 1 tips the part instead of sliding it.
+    TiltDoesNotSlide,
+    /// The part does not rest on its start edge.
+    StartUnstable,
+    /// No PUSH gets the part off the table.
+    NoPush,
+    /// The task is outside what the planner handles yet.
+    Unsupported,
+    /// A planner option is out of range.
+    BadOption,
+    /// A motion could not be examined at all.
+    Motion,
+}
+
+impl NoPlanClass {
+    /// The class of a planner's answer of no plan.
+    pub fn of(error: &PlanError) -> NoPlanClass {
+        match error {
+            PlanError::NotFound {
+                exhausted: true, ..
+            } => NoPlanClass::SearchExhausted,
+            PlanError::NotFound { .. } => NoPlanClass::ExpansionBudget,
+            PlanError::OverBudget {
+                limit: Limit::Time { .. },
+                ..
+            } => NoPlanClass::TimeBudget,
+            PlanError::OverBudget { .. } => NoPlanClass::MemoryBudget,
+            PlanError::NoCatch => NoPlanClass::NoCatch,
+            PlanError::TiltDoesNotSlide(_) => NoPlanClass::TiltDoesNotSlide,
+            PlanError::StartUnstable(_) => NoPlanClass::StartUnstable,
+            PlanError::NoPush(_) => NoPlanClass::NoPush,
+            PlanError::Unsupported(_) => NoPlanClass::Unsupported,
+            PlanError::BadOption { .. } => NoPlanClass::BadOption,
+            PlanError::Motion(_) => NoPlanClass::Motion,
+        }
+    }
+}
+
 /// One output line: a task's result.
+///
+/// The fields a batch run adds beside the plan (`no_plan_class`, `trials`, `successes`,
+/// `execution_error`) are absent from the JSON when empty, and read as empty from older
+/// outputs, so a batch resumes on a file written before they existed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BatchResult {
     /// The input line, counting from 1: the key a resumed batch skips by.
@@ -132,12 +189,61 @@ pub struct BatchResult {
     pub checked: Option<bool>,
     /// Why there is no plan, why the line is invalid, or why the check failed.
     pub reason: Option<String>,
-    /// Wall time to read, plan and check the task, ms.
+    /// For `no_plan` and `unsupported`: the class of the reason.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub no_plan_class: Option<NoPlanClass>,
+    /// For a checked plan the batch executed ([`TaskPlanner::execute`]): how many perturbed
+    /// trials ran.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trials: Option<usize>,
+    /// Of `trials`, how many ended with the part on its goal edge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub successes: Option<usize>,
+    /// Why a plan the batch meant to execute could not be executed at all.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub execution_error: Option<String>,
+    /// Wall time to read, plan, check and execute the task, ms.
     pub millis: f64,
 }
 
+/// A perturbed execution study of one plan: how many trials ran and how many succeeded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Executed {
+    /// Trials run.
+    pub trials: usize,
+    /// Trials that ended with the part on its goal edge.
+    pub successes: usize,
+}
+
+/// How a batch plans each task and what it does with the plans: the caller chooses the
+/// planner's options, its step judge and any executor, so that this module needs neither a
+/// simulator nor a device.
+pub trait TaskPlanner: Sync {
+    /// The task as it is to be planned (for example with the command line's margins), or
+    /// why it cannot be: the line is then `invalid`.
+    fn prepare(&self, task: Task) -> Result<Task, TaskError> {
+        Ok(task)
+    }
+
+    /// Plans the task.
+    fn plan(&self, task: &Task) -> Result<Plan, PlanError>;
+
+    /// Executes a plan the certificate checker accepted: `None` when this batch does not
+    /// execute plans, else the study or why the plan could not run.
+    fn execute(&self, _task: &Task, _plan: &Plan) -> Option<Result<Executed, String>> {
+        None
+    }
+}
+
+/// The planner alone, with these options, no step judge and no execution.
+impl TaskPlanner for PlanOptions {
+    fn plan(&self, task: &Task) -> Result<Plan, PlanError> {
+        plan(task, self)
+    }
+}
+
 /// Plans one input line.
-pub fn plan_line(line: usize, text: &str, options: &PlanOptions) -> BatchResult {
+pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchResult {
     let start = Instant::now();
     let mut result = BatchResult {
         line,
@@ -146,29 +252,45 @@ pub fn plan_line(line: usize, text: &str, options: &PlanOptions) -> BatchResult 
         steps: None,
         checked: None,
         reason: None,
+        no_plan_class: None,
+        trials: None,
+        successes: None,
+        execution_error: None,
         millis: 0.0,
     };
-    match Task::from_json(text, &format!("line {line}")) {
+    match Task::from_json(text, &format!("line {line}")).and_then(|t| {
+        result.name = Some(t.name.clone());
+        planner.prepare(t)
+    }) {
         Err(e) => result.reason = Some(e.to_string()),
-        Ok(task) => {
-            result.name = Some(task.name.clone());
-            match plan(&task, options) {
-                Ok(p) => {
-                    result.outcome = Outcome::Plan;
-                    result.steps = Some(p.steps.iter().map(|s| s.name().to_string()).collect());
-                    let check = check_plan(&task, &p);
-                    result.checked = Some(check.is_ok());
-                    result.reason = check.err().map(|e| e.to_string());
-                }
-                Err(e) => {
-                    result.outcome = match e {
-                        PlanError::Unsupported(_) => Outcome::Unsupported,
-                        _ => Outcome::NoPlan,
-                    };
-                    result.reason = Some(e.to_string());
+        Ok(task) => match planner.plan(&task) {
+            Ok(p) => {
+                result.outcome = Outcome::Plan;
+                result.steps = Some(p.steps.iter().map(|s| s.name().to_string()).collect());
+                let check = check_plan(&task, &p);
+                result.checked = Some(check.is_ok());
+                match check {
+                    Err(e) => result.reason = Some(e.to_string()),
+                    // Only a certified plan is worth executing.
+                    Ok(()) => match planner.execute(&task, &p) {
+                        None => {}
+                        Some(Ok(study)) => {
+                            result.trials = Some(study.trials);
+                            result.successes = Some(study.successes);
+                        }
+                        Some(Err(e)) => result.execution_error = Some(e),
+                    },
                 }
             }
-        }
+            Err(e) => {
+                result.outcome = match e {
+                    PlanError::Unsupported(_) => Outcome::Unsupported,
+                    _ => Outcome::NoPlan,
+                };
+                result.no_plan_class = Some(NoPlanClass::of(&e));
+                result.reason = Some(e.to_string());
+            }
+        },
     }
     result.millis = start.elapsed().as_secs_f64() * 1e3;
     result
@@ -221,6 +343,12 @@ pub struct BatchSummary {
     pub invalid: usize,
     /// Plans that failed the certificate checker (a bug if ever non-zero).
     pub unchecked: usize,
+    /// Plans executed in perturbed trials ([`TaskPlanner::execute`]).
+    pub executed: usize,
+    /// Their trials, in all.
+    pub trials: usize,
+    /// Of those, the trials that succeeded.
+    pub successes: usize,
     /// Wall time of this run, s.
     pub seconds: f64,
 }
@@ -234,14 +362,14 @@ impl BatchSummary {
 }
 
 /// Plans every task of `shard` in `input` (JSON Lines; blank lines are skipped) that `output`
-/// does not hold yet, in parallel on the current rayon pool, appending each result to
+/// does not hold yet with `planner`, in parallel on the current rayon pool, appending each result to
 /// `output` as it is done. `on_done` is called after each (for progress). Returns what it
 /// did; errors only when the output cannot be read or written.
 pub fn run_batch(
     input: &str,
     output: &Path,
     shard: Shard,
-    options: &PlanOptions,
+    planner: &dyn TaskPlanner,
     on_done: &(dyn Fn(&BatchResult) + Sync),
 ) -> io::Result<BatchSummary> {
     let start = Instant::now();
@@ -260,7 +388,7 @@ pub fn run_batch(
     let file = OpenOptions::new().create(true).append(true).open(output)?;
     let sink = Mutex::new((file, BatchSummary::default()));
     pending.par_iter().try_for_each(|&(n, text)| {
-        let result = plan_line(n, text, options);
+        let result = plan_line(n, text, planner);
         let mut json = serde_json::to_string(&result).expect("a result serialises");
         json.push('\n');
         let mut guard = sink.lock().unwrap_or_else(|e| e.into_inner());
@@ -272,6 +400,11 @@ pub fn run_batch(
             Outcome::Plan => {
                 summary.plans += 1;
                 summary.unchecked += usize::from(result.checked != Some(true));
+                if let (Some(trials), Some(successes)) = (result.trials, result.successes) {
+                    summary.executed += 1;
+                    summary.trials += trials;
+                    summary.successes += successes;
+                }
             }
             Outcome::NoPlan => summary.no_plans += 1,
             Outcome::Unsupported => summary.unsupported += 1,

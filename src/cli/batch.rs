@@ -2,12 +2,19 @@
 
 use std::path::PathBuf;
 
-use twopalm::batch::{run_batch, Shard};
-use twopalm::search::PlanOptions;
-use twopalm::task::read_file;
+use twopalm::batch::{run_batch, Executed, Shard, TaskPlanner};
+use twopalm::plan::{Plan, PlanFile};
+use twopalm::search::{plan_judged, PlanError};
+use twopalm::sim::{monte_carlo, ExecuteOptions, PerturbationModel};
+use twopalm::task::{read_file, Margins, Task, TaskError};
 
 use super::common::progress;
 use super::parse;
+use super::planner::PlannerArgs;
+
+/// The seed of `--verify`'s trials, as `twopalm verify`'s default: the same plan gets the
+/// same trials in a batch as there.
+const VERIFY_SEED: u64 = 1;
 
 /// The flags of `twopalm batch`.
 #[derive(Debug, clap::Args)]
@@ -23,9 +30,55 @@ pub(crate) struct BatchArgs {
     /// Worker threads [default: one per core].
     #[arg(long, value_parser = parse::threads())]
     threads: Option<usize>,
-    /// The planner's budget per task, in configurations expanded.
-    #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
-    max_expansions: usize,
+    #[command(flatten)]
+    planner: PlannerArgs,
+    /// Execute each certified plan in N perturbed worlds in the physics engine (rapier2d-f64),
+    /// as `twopalm verify --engine rapier --seed 1 --trials N` does with its default
+    /// perturbations, and write the success count in its result line (0: do not execute).
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    verify: usize,
+}
+
+/// The command line's planner: the flags' options, margins and judges, and `--verify`.
+struct CliPlanner<'a> {
+    args: &'a BatchArgs,
+}
+
+impl TaskPlanner for CliPlanner<'_> {
+    fn prepare(&self, mut task: Task) -> Result<Task, TaskError> {
+        self.args.planner.apply_margins(&mut task)?;
+        Ok(task)
+    }
+
+    fn plan(&self, task: &Task) -> Result<Plan, PlanError> {
+        let options = self.args.planner.options();
+        self.args
+            .planner
+            .with_judge(task, |judge| plan_judged(task, &options, judge))
+    }
+
+    fn execute(&self, task: &Task, plan: &Plan) -> Option<Result<Executed, String>> {
+        if self.args.verify == 0 {
+            return None;
+        }
+        let study = PlanFile::new(task, plan)
+            .map_err(|e| e.to_string())
+            .and_then(|file| {
+                monte_carlo(
+                    &file,
+                    &PerturbationModel::default(),
+                    self.args.verify,
+                    VERIFY_SEED,
+                    &ExecuteOptions::default(),
+                    &|| {},
+                )
+                .map_err(|e| e.to_string())
+            });
+        Some(study.map(|s| Executed {
+            trials: s.trials,
+            successes: s.successes,
+        }))
+    }
 }
 
 /// Why `batch` failed.
@@ -42,6 +95,9 @@ pub(crate) enum BatchError {
         /// Why.
         source: std::io::Error,
     },
+    /// A planner option is out of range.
+    #[error("{0}")]
+    Option(String),
     /// The thread pool could not start.
     #[error("cannot start {0} threads: {1}")]
     Threads(usize, rayon::ThreadPoolBuildError),
@@ -54,10 +110,13 @@ impl BatchArgs {
     /// Plans the shard's tasks not yet in the output, appending their results, and prints a
     /// summary on stderr.
     pub(crate) fn run(&self) -> Result<(), BatchError> {
-        let options = PlanOptions {
-            max_expansions: self.max_expansions,
-            ..PlanOptions::default()
-        };
+        // A flag out of range is refused before any task runs, naming the flag, rather
+        // than making every line invalid.
+        self.planner.margins(&Margins::default())?;
+        self.planner
+            .options()
+            .validate()
+            .map_err(|e| BatchError::Option(e.to_string()))?;
         let input = read_file(&self.tasks)?;
         let out = self.shard.output_path(&self.out);
         let io = |source| BatchError::Output {
@@ -84,13 +143,21 @@ impl BatchArgs {
             "{bar:40} {pos}/{len} tasks, {per_sec}, eta {eta}",
         );
         let summary = pool
-            .install(|| run_batch(&input, &out, self.shard, &options, &|_| bar.inc(1)))
+            .install(|| {
+                run_batch(
+                    &input,
+                    &out,
+                    self.shard,
+                    &CliPlanner { args: self },
+                    &|_| bar.inc(1),
+                )
+            })
             .map_err(io)?;
         bar.finish_and_clear();
         eprintln!(
             "{}: {} tasks in shard {}/{}, {} already done; this run: {} plans ({} failed the \
              checker), {} without a plan, {} unsupported, {} invalid lines, in {:.1} s \
-             ({:.1} tasks/s on {} threads)",
+             ({:.1} tasks/s on {} threads){}",
             out.display(),
             summary.in_shard,
             self.shard.index,
@@ -104,6 +171,14 @@ impl BatchArgs {
             summary.seconds,
             summary.tasks_per_second(),
             pool.current_num_threads(),
+            if self.verify > 0 {
+                format!(
+                    "; {} plans executed, {} of {} trials succeeded",
+                    summary.executed, summary.successes, summary.trials
+                )
+            } else {
+                String::new()
+            }
         );
         Ok(())
     }

@@ -179,9 +179,16 @@ impl PlannerArgs {
         options
     }
 
-    /// Overrides the task's margins with `--margin-deg` and `--friction-factor`, read
-    /// exactly and validated like the task file's; an error names the flag.
+    /// Overrides the task's margins with `--margin-deg` and `--friction-factor`.
     pub(crate) fn apply_margins(&self, task: &mut Task) -> Result<(), TaskError> {
+        task.margins = self.margins(&task.margins)?;
+        Ok(())
+    }
+
+    /// `now` with `--margin-deg` and `--friction-factor` in place of its boundary margin and
+    /// friction factor, read exactly and validated like the task file's; an error names the
+    /// flag.
+    pub(crate) fn margins(&self, now: &Margins) -> Result<Margins, TaskError> {
         let exact = |text: &Option<String>, field: &str, now: &BigRational| match text {
             None => Ok(now.clone()),
             Some(t) => {
@@ -191,14 +198,17 @@ impl PlannerArgs {
                 })
             }
         };
-        let m = &task.margins;
-        let margins = Margins::new(
-            m.tilt_deg.clone(),
-            exact(&self.margin_deg, "margin-deg", &m.boundary_deg)?,
-            exact(&self.friction_factor, "friction-factor", &m.friction_factor)?,
+        Margins::new(
+            now.tilt_deg.clone(),
+            exact(&self.margin_deg, "margin-deg", &now.boundary_deg)?,
+            exact(
+                &self.friction_factor,
+                "friction-factor",
+                &now.friction_factor,
+            )?,
         )
         .map_err(|e| match e {
-            // The task's own margins were valid, so an out-of-range one is the flag's.
+            // `now` was valid, so an out-of-range margin is the flag's.
             TaskError::Invalid { field, reason } => TaskError::Invalid {
                 field: match field.as_str() {
                     "margins.boundary_deg" => "--margin-deg".to_string(),
@@ -208,9 +218,7 @@ impl PlannerArgs {
                 reason,
             },
             e => e,
-        })?;
-        task.margins = margins;
-        Ok(())
+        })
     }
 
     /// Calls `f` with the judge of `--simulate` and `--device` for `task`: the judges borrow
