@@ -1,6 +1,7 @@
 //! `twopalm generate` and `twopalm batch`: reproducible tasks; a batch cut short resumes and
 //! ends with every task exactly once, as if run straight through; shards split the work and agree with the whole;
-//! bad shards and bad lines get clear answers.
+//! bad shards and bad lines get clear answers; the planner's flags are taken and bad values
+//! refused naming the flag; `--verify` writes each plan's success count.
 
 mod common;
 
@@ -238,4 +239,111 @@ fn bad_lines_are_results_and_bad_shards_are_usage_errors() {
     }
     let err = twopalm_fails(&["batch", "no/such/tasks.jsonl", "-o", &path(&out)], 1);
     assert!(err.contains("no/such/tasks.jsonl"), "{err}");
+}
+
+#[test]
+fn the_planners_flags_are_accepted_and_bad_values_are_refused_naming_the_flag() {
+    let dir = scratch("flags");
+    let tasks = dir.join("tasks.jsonl");
+    twopalm(&[
+        "generate",
+        "--count",
+        "2",
+        "--seed",
+        "7",
+        "-o",
+        &path(&tasks),
+    ]);
+    let out = dir.join("r.jsonl");
+    batch(&[
+        &path(&tasks),
+        "-o",
+        &path(&out),
+        "--max-expansions",
+        BUDGET,
+        "--time-budget-s",
+        "60",
+        "--turns",
+        "--margin-deg",
+        "0.5",
+        "--friction-factor",
+        "1.05",
+        "--turn-margin-deg",
+        "1",
+        "--turn-friction-factor",
+        "1.05",
+        "--slide-friction-factor",
+        "1.05",
+        "--kernel",
+        "f64",
+        "--simulate",
+        "none",
+        "--unambiguous",
+    ]);
+    let all = results(&out);
+    assert_eq!(all.len(), 2);
+    for r in all.values() {
+        assert_ne!(r.outcome, Outcome::Invalid, "{r:?}");
+        if r.outcome == Outcome::NoPlan {
+            assert!(r.no_plan_class.is_some(), "{r:?}");
+        }
+        assert_eq!(r.trials, None, "no --verify, no trials: {r:?}");
+    }
+
+    // Flags whose values clap reads refuse them as usage errors (exit 2); the margins, read
+    // exactly as the task file's, as bad input (exit 1); either way before any task runs.
+    for (flag, value, code) in [
+        ("--margin-deg", "10", 1),
+        ("--margin-deg", "abc", 1),
+        ("--friction-factor", "3", 1),
+        ("--turn-margin-deg", "45", 2),
+        ("--turn-friction-factor", "0.9", 2),
+        ("--slide-friction-factor", "2.5", 2),
+        ("--time-budget-s", "0", 2),
+        ("--max-expansions", "many", 2),
+        ("--kernel", "quad", 2),
+        ("--verify", "some", 2),
+    ] {
+        let fresh = dir.join("refused.jsonl");
+        let err = twopalm_fails(
+            &["batch", &path(&tasks), "-o", &path(&fresh), flag, value],
+            code,
+        );
+        assert!(err.contains(flag), "{flag} {value}: {err}");
+        assert!(
+            !fresh.exists(),
+            "{flag} {value}: a refused batch writes nothing"
+        );
+    }
+}
+
+#[test]
+fn verify_executes_each_plan_and_writes_its_success_count() {
+    let dir = scratch("verify");
+    let tasks = dir.join("tasks.jsonl");
+    // Of these two, the second has a plan at the default budget and the first has none.
+    twopalm(&[
+        "generate",
+        "--count",
+        "2",
+        "--seed",
+        "7",
+        "-o",
+        &path(&tasks),
+    ]);
+    let out = dir.join("r.jsonl");
+    let err = batch(&[&path(&tasks), "-o", &path(&out), "--verify", "2"]);
+    assert!(err.contains("1 plans executed"), "{err}");
+    let all = results(&out);
+    let plan = &all[&2];
+    assert_eq!(plan.outcome, Outcome::Plan, "{plan:?}");
+    assert_eq!(plan.checked, Some(true), "{plan:?}");
+    assert_eq!(plan.trials, Some(2), "{plan:?}");
+    assert!(plan.successes.is_some_and(|s| s <= 2), "{plan:?}");
+    assert_eq!(plan.execution_error, None, "{plan:?}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("\"trials\":2,\"successes\":"), "{text}");
+    let none = &all[&1];
+    assert_eq!(none.outcome, Outcome::NoPlan, "{none:?}");
+    assert_eq!((none.trials, none.successes), (None, None), "{none:?}");
 }

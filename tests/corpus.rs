@@ -22,7 +22,8 @@ fn every_corpus_line_is_a_valid_named_and_described_task() {
         );
         assert_ne!(task.start_edge, task.goal_edge, "{}", task.name);
         assert!(
-            task.name.ends_with(&format!("-e{}-e{}", task.start_edge, task.goal_edge))
+            task.name
+                .ends_with(&format!("-e{}-e{}", task.start_edge, task.goal_edge))
                 || task.name.starts_with("random-"),
             "{}: the name does not end with its edges",
             task.name

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Plans the benchmark corpus (fixtures/corpus/tasks.jsonl, written by scripts/corpus.py) with
+# `twopalm batch` in a release build, executes each plan in perturbed worlds, and writes the
+# coverage table, with the command, the commit, the date and the machine, to
+# docs/COVERAGE.md.
+#
+# Usage: scripts/coverage.sh
+#   VERIFY=N     trials per plan (`batch --verify N`; default 20; 0 executes nothing)
+#   SHARD=K/N    plan only every N-th task from the K-th (`batch --shard K/N`): a documented
+#                subset when the whole corpus takes too long (default 1/1, every task)
+#   BATCH_ARGS   further planner flags for `twopalm batch`, e.g. "--turns" (default none)
+#   OUT=FILE     where the table goes (default docs/COVERAGE.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+verify=${VERIFY:-20}
+shard=${SHARD:-1/1}
+extra=${BATCH_ARGS:-}
+out=${OUT:-docs/COVERAGE.md}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "building (release, a few minutes) …" >&2
+cargo build --release --quiet --bin twopalm
+twopalm=${CARGO_TARGET_DIR:-target}/release/twopalm
+
+command="twopalm batch fixtures/corpus/tasks.jsonl -o results.jsonl --verify $verify --shard $shard${extra:+ $extra}"
+echo "$command" >&2
+start=$(date +%s)
+# shellcheck disable=SC2086 # BATCH_ARGS is a list of flags
+"$twopalm" batch fixtures/corpus/tasks.jsonl -o "$work/results.jsonl" --verify "$verify" \
+    --shard "$shard" $extra 2> "$work/summary.txt"
+seconds=$(( $(date +%s) - start ))
+cat "$work/summary.txt" >&2
+results=$work/results.jsonl
+[[ "$shard" == 1/1 ]] || results=$(ls "$work"/results.*-of-*.jsonl)
+
+cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ //' || true)
+{
+    echo "# Coverage of the benchmark corpus"
+    echo
+    echo "What the planner does with the tasks of \`fixtures/corpus/tasks.jsonl\` (written by"
+    echo "\`scripts/corpus.py\`), measured by \`scripts/coverage.sh\`; run it again to measure"
+    echo "again. A family is a task name's parts before its first number. \"No plan\" is split"
+    echo "by the result line's \`no_plan_class\`: the search explored everything its motions"
+    echo "reach (search exhausted), a budget stopped it (budget hit), no palm 2 angle catches"
+    echo "the part after the TILT (no catch), or the planner does not take the task yet"
+    echo "(unsupported: a start edge of irrational length). With \`--verify N\` each certified"
+    echo "plan ran in N perturbed worlds (rapier2d-f64, \`twopalm verify\`'s default"
+    echo "perturbations, seed 1); a plan executes well with at least 95% of them succeeding."
+    echo
+    echo "- command: \`$command\` (default planner options otherwise)"
+    if [[ "$shard" != 1/1 ]]; then
+        echo "- **a subset**: shard $shard of the corpus, every ${shard#*/}-th task; the whole"
+        echo "  corpus: \`VERIFY=$verify scripts/coverage.sh\`"
+    fi
+    echo "- commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src Cargo.toml Cargo.lock fixtures/corpus || echo ' (with uncommitted changes)')"
+    echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+    echo "- machine: $(uname -sm), $(nproc) cores${cpu:+, $cpu}"
+    echo "- wall time: $seconds s; the batch's summary: $(sed 's/^[^:]*: //' "$work/summary.txt" | tail -1)"
+    echo
+    # shellcheck disable=SC2086 # one file, or a shard's files
+    python3 scripts/coverage.py $results
+} > "$out"
+echo "wrote $out" >&2
