@@ -14,6 +14,11 @@
 //! twopalm batch tasks.jsonl -o results.jsonl --shard "$SLURM_ARRAY_TASK_ID/100"
 //! ```
 //!
+//! What planning a task means is the caller's [`TaskPlanner`]: [`PlanOptions`] alone plans
+//! with no step judge, and the command line brings its simulation and device judges and,
+//! with `--verify`, a perturbed execution of each certified plan, whose success count the
+//! result line records. [`NoPlanClass`] sorts the answers of no plan for coverage tables.
+//!
 //! [`generate_tasks`] makes reproducible random tasks to feed it.
 
 use std::collections::BTreeSet;

@@ -105,7 +105,9 @@ enum Command {
     /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
     /// file's JSON), appending one result line per task to the output as it finishes: its
     /// outcome (plan, no_plan, unsupported or invalid), the plan's primitives, whether the
-    /// plan passed the certificate checker, the reason, and the time.
+    /// plan passed the certificate checker, the reason and its class (no_plan_class), with
+    /// --verify N the trials and successes of the plan's perturbed execution, and the time.
+    /// The planner's flags are `twopalm plan`'s.
     ///
     /// Resumable: tasks already in the output are skipped, so a killed batch continues where
     /// it stopped. Sharded: --shard K/N takes lines K, K+N, K+2N, … and writes
