@@ -21,8 +21,8 @@ COLUMNS = OrderedDict(
         ("search exhausted", {"search_exhausted"}),
         ("budget hit", {"expansion_budget", "time_budget", "memory_budget"}),
         ("no catch", {"no_catch"}),
-        ("other no plan", {"tilt_does_not_slide", "start_unstable", "no_push", "bad_option",
-                           "motion"}),
+        ("tilt tips", {"tilt_does_not_slide"}),
+        ("other no plan", {"start_unstable", "no_push", "bad_option", "motion"}),
         ("unsupported", {"unsupported"}),
     ]
 )
