@@ -248,6 +248,19 @@ impl TaskPlanner for PlanOptions {
 }
 
 /// Plans one input line.
+///
+/// ```
+/// use twopalm::batch::{plan_line, NoPlanClass, Outcome};
+/// use twopalm::search::PlanOptions;
+/// // Resting on its hypotenuse, of irrational length, the triangle lies at an irrational
+/// // orientation, which the planner does not take yet.
+/// let line = r#"{"name": "wedge", "part": {"vertices_mm": [[0, 0], [50, 0], [0, 20]]},
+///     "friction": {"palm1": 0.5, "palm2": 0.5}, "start_edge": 1, "goal_edge": 0}"#;
+/// let r = plan_line(1, line, &PlanOptions::default());
+/// assert_eq!(r.name.as_deref(), Some("wedge"));
+/// assert_eq!((r.outcome, r.no_plan_class), (Outcome::Unsupported, Some(NoPlanClass::Unsupported)));
+/// assert_eq!(r.trials, None);
+/// ```
 pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchResult {
     let start = Instant::now();
     let mut result = BatchResult {
