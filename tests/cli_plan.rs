@@ -28,6 +28,65 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // By default a funnel comes first, and Figure 3's left corner of 90° tumbles the block
+    // straight onto its goal edge in both engines, nominally and in all 20 judging runs.
+    assert!(
+        stdout.starts_with("figure3: a funnel plan of 4 steps"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains(
+            "the left corner of 90°, turned 120° tumbles the part from edge 0 onto edge 3 \
+             (20 of 20 perturbed runs"
+        ),
+        "{stdout}"
+    );
+    assert!(stdout.contains("1. TUMBLE"), "{stdout}");
+    assert!(
+        stdout.contains("ends on the goal edge in both engines' nominal worlds"),
+        "{stdout}"
+    );
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("figure3.plan.json")).unwrap())
+            .unwrap();
+    assert_eq!(plan["format"], "twopalm-plan/1");
+    assert_eq!(plan["task"]["friction"][0], "287/1000");
+    assert_eq!(plan["funnel"]["side"], "left");
+    let svg = std::fs::read_to_string(dir.join("figure3.filmstrip.svg")).unwrap();
+    assert!(svg.starts_with("<svg"));
+    // The viewer beside the plan file, and it says so.
+    let html = std::fs::read_to_string(dir.join("figure3.html")).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(stdout.contains("and the viewer figure3.html"), "{stdout}");
+    // Piped, stderr has the one line that says what is planned, and no progress display.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("planning figure3"), "{stderr}");
+    // `twopalm check` builds the funnel plan again and says what it cannot decide.
+    let check = run(&["check", "figure3.plan.json"], &dir);
+    let said = String::from_utf8_lossy(&check.stdout);
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    assert!(
+        said.contains("a funnel plan of 4 steps, built again from its task and corner"),
+        "{said}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_certified_search_is_one_flag_away() {
+    let dir = scratch("search");
+    let out = run(&["plan", "--strategy", "search"], &dir);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(stdout.starts_with("figure3: a plan of"), "{stdout}");
     assert!(stdout.contains("0. TILT"), "{stdout}");
     // By default the dynamic steps run in the engine: here the six catches tried.
@@ -43,19 +102,40 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
     let plan: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("figure3.plan.json")).unwrap())
             .unwrap();
-    assert_eq!(plan["format"], "twopalm-plan/1");
-    assert_eq!(plan["task"]["friction"][0], "287/1000");
-    let svg = std::fs::read_to_string(dir.join("figure3.filmstrip.svg")).unwrap();
-    assert!(svg.starts_with("<svg"));
-    // The viewer beside the plan file, and it says so.
-    let html = std::fs::read_to_string(dir.join("figure3.html")).unwrap();
-    assert!(html.starts_with("<!DOCTYPE html>"));
-    assert!(stdout.contains("and the viewer figure3.html"), "{stdout}");
-    // Piped, stderr has the one line that says what is planned, and no progress display.
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("planning figure3"), "{stderr}");
+    assert!(plan.get("funnel").is_none_or(serde_json::Value::is_null));
+    // A search flag asks for the search too: no funnel is tried.
+    let out = run(
+        &["plan", "--catch-gap-mm", "5", "--heuristic-weight", "4"],
+        &dir,
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.starts_with("figure3: a plan of"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_funnel_that_does_not_execute_is_not_kept() {
+    // The Figure 3 block at μ 0.05 on both palms: with `--strategy funnel` the answer is
+    // no plan (exit 3), saying why.
+    let err = common::twopalm_fails(
+        &[
+            "plan",
+            "tests/no_plan/block_mu005.json",
+            "--strategy",
+            "funnel",
+            "-o",
+            "/dev/null",
+            "--svg",
+            "/dev/null",
+        ],
+        3,
+    );
+    let line = common::error_line(&err).unwrap_or_default();
+    assert!(line.starts_with("error: no plan: "), "{err}");
+    assert!(
+        line.contains("perturbed runs") || line.contains("nominal worlds"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -190,17 +190,19 @@ fn trying_corners_finds_both_paper_funnels() {
         ("figure3", Side::Left, 90.0),
     ] {
         let mut tried = 0;
-        let (funnel, k) = search_funnel(&task(name), &FunnelOptions::default(), 10, &mut |_, _| {
+        let judged = search_funnel(&task(name), &FunnelOptions::default(), 10, &mut |_, _| {
             tried += 1
         })
         .expect("a funnel");
+        let (funnel, k) = (judged.funnel, judged.successes);
+        assert_eq!(judged.runs, 20, "ten runs in each of the two engines");
         let o: FunnelOptions = funnel.plan.funnel.as_ref().unwrap().try_into().unwrap();
         assert_eq!(
             (o.side, o.corner_deg, o.turn_deg),
             (side, corner_deg, 120.0),
             "{name}"
         );
-        assert_eq!(k, 10, "{name}: {k} of 10 after {tried} corners");
+        assert_eq!(k, 20, "{name}: {k} of 20 after {tried} corners");
     }
 }
 

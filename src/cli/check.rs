@@ -57,6 +57,9 @@ fn is_plan(text: &str) -> bool {
 /// per step), and the first failing step as the error.
 fn check_plan_file(text: &str, json: bool) -> Result<(), TaskError> {
     let file = PlanFile::from_json(text)?;
+    if file.funnel.is_some() {
+        return check_funnel_file(&file, json);
+    }
     match twopalm::check::check_file(&file) {
         Ok(report) if json => {
             let steps: Vec<_> = report
@@ -89,6 +92,36 @@ fn check_plan_file(text: &str, json: bool) -> Result<(), TaskError> {
             reason: format!("the independent checker refuses {e}"),
         }),
     }
+}
+
+/// Checks a funnel plan the only way one can be: built again from its task and corner, the
+/// tumble run again in the nominal world and the cradle confirmed exactly, and compared with
+/// the file. The independent checker decides certified steps, and a tumble is not one.
+fn check_funnel_file(file: &PlanFile, json: bool) -> Result<(), TaskError> {
+    let funnel = twopalm::funnel::check_file(file)?;
+    if json {
+        let out = json!({
+            "plan": file.task.name,
+            "funnel": true,
+            "steps": file.steps.len(),
+            "cradle": funnel.cradle.is_some(),
+        });
+        emit(&(serde_json::to_string_pretty(&out).unwrap_or_default() + "\n"));
+    } else {
+        emit(&format!(
+            "plan {}: a funnel plan of {} steps, built again from its task and corner and equal \
+             to the file: the tumble run again in the nominal world{}. Its tumble is dynamic, \
+             which no certificate decides: `twopalm verify` runs it in both engines\n",
+            file.task.name,
+            file.steps.len(),
+            if funnel.cradle.is_some() {
+                ", the cradle's statics confirmed exactly"
+            } else {
+                ""
+            }
+        ));
+    }
+    Ok(())
 }
 
 /// The role of edge `k` in the task, as the text report marks it.

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use twopalm::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side};
+use twopalm::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side, SEARCH_SEED};
 use twopalm::task::Task;
 
 use super::common::{emit, write_output};
@@ -34,7 +34,8 @@ pub(crate) struct FunnelArgs {
     /// How far up the wall from the crease palm 2's end lies, mm.
     #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().wall_gap_mm)]
     wall_gap_mm: f64,
-    /// When searching: the perturbed runs that judge each corner.
+    /// When searching: the perturbed runs in each engine (rapier2d-f64 and Box2D v3) that
+    /// judge each corner.
     #[arg(long, default_value_t = 10)]
     trials_per_corner: usize,
     /// Where to write the plan [default: NAME.funnel.plan.json].
@@ -122,46 +123,25 @@ impl FunnelArgs {
             }
             How::Search { base, trials } => {
                 eprintln!(
-                    "trying corners for {}, each judged by {trials} perturbed runs …",
+                    "trying corners for {}, each judged by {trials} perturbed runs in each engine …",
                     task.name
                 );
                 let mut report = |o: &FunnelOptions, k: Option<usize>| match k {
-                    None => eprintln!("  {}: no plan that works in the nominal world", describe(o)),
-                    Some(k) => {
-                        eprintln!("  {}: {k} of {trials} perturbed runs succeed", describe(o))
-                    }
+                    None => eprintln!(
+                        "  {}: no plan that works in both engines' nominal worlds",
+                        describe(o)
+                    ),
+                    Some(k) => eprintln!(
+                        "  {}: {k} of {} perturbed runs succeed",
+                        describe(o),
+                        2 * trials
+                    ),
                 };
-                let (f, k) = search_funnel(&task, base, *trials, &mut report)?;
-                (f, Some((k, *trials)))
+                let judged = search_funnel(&task, base, *trials, &mut report)?;
+                (judged.funnel, Some((judged.successes, judged.runs)))
             }
         };
-        let o: FunnelOptions = funnel
-            .plan
-            .funnel
-            .as_ref()
-            .ok_or("a funnel plan records its corner")?
-            .try_into()?;
-        let mut text = format!(
-            "{} tumbles the part from edge {} onto edge {}",
-            describe(&o),
-            task.start_edge,
-            funnel.tumbled_onto
-        );
-        if let Some((k, n)) = judged {
-            text += &format!(" ({k} of {n} perturbed runs, seed 1001, end on the goal edge)");
-        }
-        text += "\n";
-        if let Some(c) = &funnel.cradle {
-            text += &format!(
-                "cradle: palm 2 flush on edge {}; palm 1 turns about vertex {} onto edge {} with \
-                 gravity at {}° in the part (smallest normal force {:.3} part weights, frictionless, \
-                 confirmed exactly); palm 2 leaves with palm 1 {}° from horizontal\n",
-                c.palm2_edge, c.pivot, task.goal_edge, c.gravity_deg, c.margin, c.release_tilt_deg
-            );
-        }
-        for (k, s) in funnel.plan.steps.iter().enumerate() {
-            text += &format!("{:3}. {}\n", k + 1, s.description);
-        }
+        let mut text = report(&task, &funnel, judged)?;
         let path = out.map_or_else(
             || PathBuf::from(format!("{}.funnel.plan.json", task.name)),
             Path::to_path_buf,
@@ -178,4 +158,43 @@ impl FunnelArgs {
         emit(&text);
         Ok(())
     }
+}
+
+/// What a funnel plan does, in words: its corner and what the tumble does, the perturbed runs
+/// that chose it (`judged`: successes of runs), the cradle, and the steps, numbered from 1.
+pub(crate) fn report(
+    task: &Task,
+    funnel: &Funnel,
+    judged: Option<(usize, usize)>,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let o: FunnelOptions = funnel
+        .plan
+        .funnel
+        .as_ref()
+        .ok_or("a funnel plan records its corner")?
+        .try_into()?;
+    let mut text = format!(
+        "{} tumbles the part from edge {} onto edge {}",
+        describe(&o),
+        task.start_edge,
+        funnel.tumbled_onto
+    );
+    if let Some((k, n)) = judged {
+        text += &format!(
+            " ({k} of {n} perturbed runs, seed {SEARCH_SEED}, half in each engine, end on the goal edge)"
+        );
+    }
+    text += "\n";
+    if let Some(c) = &funnel.cradle {
+        text += &format!(
+            "cradle: palm 2 flush on edge {}; palm 1 turns about vertex {} onto edge {} with \
+             gravity at {}° in the part (smallest normal force {:.3} part weights, frictionless, \
+             confirmed exactly); palm 2 leaves with palm 1 {}° from horizontal\n",
+            c.palm2_edge, c.pivot, task.goal_edge, c.gravity_deg, c.margin, c.release_tilt_deg
+        );
+    }
+    for (k, s) in funnel.plan.steps.iter().enumerate() {
+        text += &format!("{:3}. {}\n", k + 1, s.description);
+    }
+    Ok(text)
 }

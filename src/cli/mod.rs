@@ -61,12 +61,18 @@ enum Command {
     /// the counts and the regions; optionally writes a Figure 20 style SVG, the JSON form and
     /// the canonical text dump.
     Decompose(decompose::DecomposeArgs),
-    /// Plan a task: TILT, then certified REGRIP, ROTATE and SLIDE steps, then RELEASE, from the
-    /// start edge to the goal edge. A task whose part starts lying on a table (its `table`
-    /// field) starts with a PUSH: palm 2 pushes the part off the table onto palm 1, which
-    /// lifts it for the TILT. The plan is checked step by step from its exact data before
-    /// it is written, as a plan file (JSON, see schemas/plan.schema.json), a filmstrip (SVG)
-    /// and the animated viewer (HTML, see `twopalm animate`).
+    /// Plan a task, and write the plan file (JSON, see schemas/plan.schema.json), a filmstrip
+    /// (SVG) and the animated viewer (HTML, see `twopalm animate`).
+    ///
+    /// By default (--strategy auto) it first tries a funnel plan, as `twopalm funnel` builds:
+    /// a corner of the palms tumbles the part, and a frictionless cradle pivots it onto the
+    /// goal edge. A funnel is kept only when its nominal run ends on the goal edge in both
+    /// physics engines (rapier2d-f64 and Box2D v3) and so do all of its perturbed runs in
+    /// each. Otherwise it plans with the certified search: TILT, then REGRIP, ROTATE, SLIDE
+    /// (and with --turns TURN) steps, each certified in exact arithmetic, then RELEASE; the
+    /// plan is checked step by step from its exact data before it is written. A task whose
+    /// part starts lying on a table (its `table` field) starts with a PUSH: palm 2 pushes the
+    /// part off the table onto palm 1, which lifts it for the TILT.
     ///
     /// Without TASK it plans the paper's Figure 3 task. Exit codes: 0 a plan was written, 1 bad
     /// input, 2 usage error, 3 no plan: none within the search bounds (--max-expansions,
@@ -85,12 +91,13 @@ enum Command {
     ///
     /// Without --side, --corner-deg and --turn-deg it tries corners (both sides; 60, 90, 45,
     /// 75, 105 and 120°; turns of 120, 90 and 150°) and keeps the first whose plan ends on
-    /// the goal edge in the nominal world and in all --trials-per-corner perturbed runs (seed
-    /// 1001, not verify's), or else the best.
+    /// the goal edge in both engines' nominal worlds and in all --trials-per-corner perturbed
+    /// runs in each engine (seed 1001, not verify's), or else the best.
     Funnel(funnel::FunnelArgs),
-    /// Execute a plan file in the rapier2d-f64 physics engine: once in the nominal world, then
-    /// TRIALS times with the palms' positions and angles, the friction and the centre of mass
-    /// perturbed from a seeded generator. Prints whether the nominal run ends on the goal
+    /// Execute a plan file in the physics engines (rapier2d-f64 and Box2D v3 unless --engine
+    /// names one): in each, once in the nominal world, then TRIALS times with the palms'
+    /// positions and angles, the friction and the centre of mass perturbed from a seeded
+    /// generator. Prints whether the nominal run ends on the goal
     /// edge, where it first left the plan, the Monte Carlo success rate with its 95% confidence
     /// interval and the failure modes, and writes a JSON report.
     ///

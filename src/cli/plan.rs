@@ -1,10 +1,11 @@
-//! `twopalm plan`: plan a task, check the plan from its exact data, and write the plan file and
-//! its filmstrip.
+//! `twopalm plan`: plan a task (a funnel that executes, or the certified search), check the
+//! plan, and write the plan file, its filmstrip and its viewer.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use twopalm::algebra::KernelChoice;
+use twopalm::funnel::{search_funnel, FunnelError, FunnelOptions, JudgedFunnel};
 use twopalm::plan::{check_plan, Lineage, PlanFile, Sample, Step, StepJudge};
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{plan_judged, PlanError};
@@ -31,9 +32,31 @@ pub(crate) struct PlanArgs {
     /// [default: NAME.html beside the plan file].
     #[arg(long)]
     html: Option<PathBuf>,
+    /// How to plan. auto: a funnel plan first, kept only when it executes in both engines
+    /// in the nominal world and in every perturbed run that judges it, then the certified
+    /// search; it tries the funnel only when none of the search's flags below is given, the
+    /// part does not start on a table, and --simulate is not none. search: the certified
+    /// search alone. funnel: a funnel plan alone (as `twopalm funnel` finds).
+    #[arg(long, value_enum, default_value = "auto")]
+    strategy: Strategy,
     #[command(flatten)]
     planner: PlannerArgs,
 }
+
+/// How `plan` plans.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Strategy {
+    /// A funnel that executes, else the certified search.
+    Auto,
+    /// The certified search alone.
+    Search,
+    /// A funnel plan alone.
+    Funnel,
+}
+
+/// The perturbed runs, in each engine, that judge each funnel corner `plan` tries: as
+/// `twopalm funnel` does by default.
+const FUNNEL_TRIALS: usize = 10;
 
 /// Why `plan` failed.
 #[derive(Debug, thiserror::Error)]
@@ -44,6 +67,9 @@ pub(crate) enum PlanCommandError {
     /// There is no plan.
     #[error("{0}")]
     NoPlan(#[from] PlanError),
+    /// There is no funnel plan that executes (with `--strategy funnel`).
+    #[error("no plan: {0}")]
+    NoFunnel(String),
     /// A plan was found but failed its own check: a bug, never an uncertified plan.
     #[error("the plan failed its check, so it is not written: {0}")]
     Check(String),
@@ -71,7 +97,7 @@ pub(crate) enum PlanCommandError {
 impl super::common::CommandError for PlanCommandError {
     fn exit_code(&self) -> u8 {
         match self {
-            PlanCommandError::NoPlan(_) => 3,
+            PlanCommandError::NoPlan(_) | PlanCommandError::NoFunnel(_) => 3,
             PlanCommandError::Uncertified { .. } => 4,
             _ => 1,
         }
@@ -113,29 +139,102 @@ impl PlanArgs {
             "planning {}: edge {} to edge {}, μ₁ = {}, μ₂ = {} …",
             task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]
         );
-        let started = Instant::now();
-        let found = self.planner.with_judge(&task, |judge| {
-            let bar = progress(
-                None,
-                "{spinner} planning: {pos} configurations taken up, {elapsed}",
-            );
-            let watched = Watched { judge, bar: &bar };
-            let found = plan_judged(&task, &self.planner.options(), &watched);
-            bar.finish_and_clear();
-            found
-        });
-        let found = found?;
-        let planned = started.elapsed();
-        check_plan(&task, &found).map_err(|e| match found.kernel {
-            KernelChoice::Exact => PlanCommandError::Check(e.to_string()),
-            kernel => PlanCommandError::Uncertified {
-                kernel,
-                steps: found.steps.len(),
-                reason: e.to_string(),
-            },
-        })?;
-        let file =
-            PlanFile::new(&task, &found).map_err(|e| PlanCommandError::Check(e.to_string()))?;
+        let funnel_first = match self.strategy {
+            Strategy::Auto => {
+                !self.planner.asks_for_search()
+                    && task.table.is_none()
+                    && self.planner.simulate != Simulate::None
+            }
+            Strategy::Search => false,
+            Strategy::Funnel => true,
+        };
+        if funnel_first {
+            let started = Instant::now();
+            match self.funnel(&task) {
+                Ok(judged) => return self.write_funnel(&task, &judged, started.elapsed()),
+                Err(why) if self.strategy == Strategy::Funnel => {
+                    return Err(PlanCommandError::NoFunnel(why))
+                }
+                Err(why) => {
+                    eprintln!("no funnel plan: {why}; planning with the certified search …")
+                }
+            }
+        }
+        self.search(&task)
+    }
+
+    /// A funnel plan that ends on the goal edge in both engines, nominally and in every one
+    /// of [`FUNNEL_TRIALS`] perturbed runs in each; `Err` says why there is none.
+    fn funnel(&self, task: &Task) -> Result<JudgedFunnel, String> {
+        let bar = progress(
+            Some(
+                2 * (twopalm::funnel::SEARCH_CORNERS_DEG.len()
+                    * twopalm::funnel::SEARCH_TURNS_DEG.len()) as u64,
+            ),
+            "{spinner} trying funnel corners: {pos} of {len}, {elapsed}",
+        );
+        let found = search_funnel(
+            task,
+            &FunnelOptions::default(),
+            FUNNEL_TRIALS,
+            &mut |_, _| bar.inc(1),
+        );
+        bar.finish_and_clear();
+        match found {
+            Ok(judged) if judged.always_succeeded() => Ok(judged),
+            Ok(judged) => Err(format!(
+                "the best corner's plan ends on the goal edge in {} of {} perturbed runs, \
+                 and a funnel is kept only when all do",
+                judged.successes, judged.runs
+            )),
+            Err(FunnelError::NoCorner) => Err(
+                "no corner's tumble ends on the goal edge in both engines' nominal worlds".into(),
+            ),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+
+    /// Writes the funnel plan's files and prints what it does.
+    fn write_funnel(
+        &self,
+        task: &Task,
+        judged: &JudgedFunnel,
+        planned: std::time::Duration,
+    ) -> Result<(), PlanCommandError> {
+        let file = &judged.funnel.plan;
+        let (out, svg, html) = self.outputs(task);
+        write_output(&out, &(file.to_json()))?;
+        write_output(&svg, &filmstrip_svg(task, file))?;
+        let viewer = viewer_html(file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
+        write_output(&html, &viewer)?;
+        let mut text = format!(
+            "{}: a funnel plan of {} steps, found in {:.2} s\n",
+            task.name,
+            file.steps.len(),
+            planned.as_secs_f64()
+        );
+        text += &super::funnel::report(task, &judged.funnel, Some((judged.successes, judged.runs)))
+            .map_err(|e| PlanCommandError::Check(e.to_string()))?;
+        let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
+        if judged.funnel.cradle.is_some() {
+            text += "checked: the cradle's statics, confirmed exactly at every end of its steps\n";
+        }
+        text.push_str(&format!(
+            "executed: the tumble is dynamic, its poses are the nominal run's, and the plan ends \
+             on the goal edge in both engines' nominal worlds\nwrote {} ({} trajectory samples, \
+             {:.1} s), {} and the viewer {}\n",
+            out.display(),
+            file.trajectory.len(),
+            duration,
+            svg.display(),
+            html.display()
+        ));
+        emit(&text);
+        Ok(())
+    }
+
+    /// Where the plan file, the filmstrip and the viewer go.
+    fn outputs(&self, task: &Task) -> (PathBuf, PathBuf, PathBuf) {
         let out = self
             .out
             .clone()
@@ -144,9 +243,39 @@ impl PlanArgs {
             .svg
             .clone()
             .unwrap_or_else(|| PathBuf::from(format!("{}.filmstrip.svg", task.name)));
-        write_output(&out, &file.to_json())?;
-        write_output(&svg, &filmstrip_svg(&task, &file))?;
         let html = self.html.clone().unwrap_or_else(|| beside(&out, "html"));
+        (out, svg, html)
+    }
+
+    /// Plans the task with the certified search, checks the plan, writes its files and
+    /// prints the steps.
+    fn search(&self, task: &Task) -> Result<(), PlanCommandError> {
+        let started = Instant::now();
+        let found = self.planner.with_judge(task, |judge| {
+            let bar = progress(
+                None,
+                "{spinner} planning: {pos} configurations taken up, {elapsed}",
+            );
+            let watched = Watched { judge, bar: &bar };
+            let found = plan_judged(task, &self.planner.options(), &watched);
+            bar.finish_and_clear();
+            found
+        });
+        let found = found?;
+        let planned = started.elapsed();
+        check_plan(task, &found).map_err(|e| match found.kernel {
+            KernelChoice::Exact => PlanCommandError::Check(e.to_string()),
+            kernel => PlanCommandError::Uncertified {
+                kernel,
+                steps: found.steps.len(),
+                reason: e.to_string(),
+            },
+        })?;
+        let file =
+            PlanFile::new(task, &found).map_err(|e| PlanCommandError::Check(e.to_string()))?;
+        let (out, svg, html) = self.outputs(task);
+        write_output(&out, &file.to_json())?;
+        write_output(&svg, &filmstrip_svg(task, &file))?;
         let viewer = viewer_html(&file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
         write_output(&html, &viewer)?;
         let s = &found.stats;

@@ -14,7 +14,7 @@ use super::parse;
 
 /// The planner's flags: its options and budgets, the task's margins overridden, and the
 /// judges its steps must pass.
-#[derive(Debug, clap::Args)]
+#[derive(Debug, PartialEq, clap::Args)]
 pub(crate) struct PlannerArgs {
     /// The most configurations the search expands before it answers "no plan".
     #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
@@ -147,6 +147,19 @@ pub(crate) enum Simulate {
 }
 
 impl PlannerArgs {
+    /// Whether any of these flags is given a value other than its default: each shapes the
+    /// certified search, so giving one asks for it.
+    pub(crate) fn asks_for_search(&self) -> bool {
+        use clap::{Args, FromArgMatches};
+        let command = PlannerArgs::augment_args(clap::Command::new("plan"));
+        // The flags' own defaults always parse: clap's debug assertions test this command.
+        let defaults = command
+            .try_get_matches_from(["plan"])
+            .ok()
+            .and_then(|m| PlannerArgs::from_arg_matches(&m).ok());
+        defaults.is_none_or(|d| d != *self)
+    }
+
     /// The planner's options, from the flags.
     pub(crate) fn options(&self) -> PlanOptions {
         let mut options = PlanOptions {

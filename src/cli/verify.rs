@@ -126,6 +126,9 @@ struct Nominal {
     max_error_mm: f64,
     max_error_deg: f64,
     first_deviation: Option<Deviation>,
+    /// Per step, how far the part was from the plan's pose at its end: `[mm, degrees]`, or
+    /// `null` after the part was lost.
+    step_end_errors: Vec<Option<[f64; 2]>>,
 }
 
 impl Nominal {
@@ -136,6 +139,11 @@ impl Nominal {
             max_error_mm: e.max_error.0,
             max_error_deg: e.max_error.1,
             first_deviation: e.first_deviation.clone(),
+            step_end_errors: e
+                .step_end_errors
+                .iter()
+                .map(|e| e.map(|(a, b)| [a, b]))
+                .collect(),
         }
     }
 }
@@ -431,6 +439,15 @@ impl VerifyArgs {
             "    largest tracking error in quasi-static steps: {:.2} mm, {:.2}°\n",
             nominal.max_error.0, nominal.max_error.1
         ));
+        if let Some(((mm, kmm), (deg, kdeg))) = nominal.worst_step_end() {
+            let kind = |k: usize| plan.steps.get(k).map_or("", |s| s.kind.as_str());
+            text.push_str(&format!(
+                "    largest error at a step's end: {mm:.2} mm (step {kmm} {}), {deg:.2}° (step \
+                 {kdeg} {})\n",
+                kind(kmm),
+                kind(kdeg)
+            ));
+        }
         if let Some(d) = &nominal.first_deviation {
             text.push_str(&format!(
                 "    first left the plan (beyond {} mm or {}°) in step {} {} at t = {:.2} s: \

@@ -37,7 +37,7 @@ mod trajectory;
 pub use build::funnel_plan;
 pub use check::check_file;
 pub use cradle::cradle_margin;
-pub use search::{search_funnel, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG};
+pub use search::{search_funnel, JudgedFunnel, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG};
 
 use crate::plan::{FunnelJson, PlanFile};
 use crate::sim::ExecutionError;
@@ -270,7 +270,7 @@ pub enum FunnelError {
     )]
     StartsOnTable,
     /// No corner tried gives a plan that works in the nominal world.
-    #[error("no corner tried gives a funnel plan that works in the nominal world")]
+    #[error("no corner tried gives a funnel plan that works in both engines' nominal worlds")]
     NoCorner,
     /// Palm 1 is too short for the pivot.
     #[error(

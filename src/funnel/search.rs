@@ -1,8 +1,11 @@
 //! Trying corners: both sides, several corner angles and turns, each judged in the nominal
-//! world and by perturbed runs, the first that always ends on the goal edge kept
-//! ([`search_funnel`]).
+//! world and by perturbed runs in both engines, the first that always ends on the goal edge
+//! kept ([`search_funnel`]).
 
-use crate::sim::{execute, ExecuteOptions, Perturbation};
+use rayon::prelude::*;
+
+use crate::sim::{execute, monte_carlo, EngineKind, ExecuteOptions, Perturbation};
+use crate::sim::{PerturbationModel, Study};
 use crate::task::Task;
 
 use super::build::funnel_plan;
@@ -16,56 +19,123 @@ pub const SEARCH_TURNS_DEG: [f64; 3] = [120.0, 90.0, 150.0];
 /// trials that choose a funnel are not the ones that measure it.
 pub const SEARCH_SEED: u64 = 1001;
 
-/// A funnel plan found by trying corners: each side, corner angle and turn of
-/// [`SEARCH_CORNERS_DEG`] and [`SEARCH_TURNS_DEG`] (the distances of `base`), each built with [`funnel_plan`], kept when its nominal run
-/// ends on the goal edge and judged by `trials` perturbed runs at `verify`'s default
-/// perturbations ([`SEARCH_SEED`]). It returns the first that succeeds in all of them, or
-/// else the best, with how many succeeded; `progress` hears of every candidate.
+/// A funnel that [`search_funnel`] chose, and how its perturbed runs went.
+#[derive(Clone, Debug)]
+pub struct JudgedFunnel {
+    /// The plan.
+    pub funnel: Funnel,
+    /// How many of the perturbed runs ended on the goal edge.
+    pub successes: usize,
+    /// How many perturbed runs judged it: the trials in each engine.
+    pub runs: usize,
+}
+
+impl JudgedFunnel {
+    /// Whether every perturbed run ended on the goal edge.
+    pub fn always_succeeded(&self) -> bool {
+        self.successes == self.runs
+    }
+}
+
+/// The candidates in the order they are tried: each side, then each corner angle of
+/// [`SEARCH_CORNERS_DEG`], then each turn of [`SEARCH_TURNS_DEG`], with `base`'s distances.
+fn candidates(base: &FunnelOptions) -> Vec<FunnelOptions> {
+    let mut all = Vec::new();
+    for side in [Side::Right, Side::Left] {
+        for corner_deg in SEARCH_CORNERS_DEG {
+            for turn_deg in SEARCH_TURNS_DEG {
+                all.push(FunnelOptions {
+                    side,
+                    corner_deg,
+                    turn_deg,
+                    ..base.clone()
+                });
+            }
+        }
+    }
+    all
+}
+
+/// The options that run a plan in `engine`, otherwise the executor's defaults.
+fn in_engine(engine: EngineKind) -> ExecuteOptions {
+    ExecuteOptions {
+        engine_kind: engine,
+        ..ExecuteOptions::default()
+    }
+}
+
+/// The candidate's plan, if it builds and its nominal run ends on the goal edge in every
+/// engine: the tumble is dynamic, and a tumble that only one contact model carries through
+/// is no funnel.
+fn nominal(task: &Task, o: &FunnelOptions) -> Option<Funnel> {
+    let f = funnel_plan(task, o).ok()?;
+    EngineKind::ALL
+        .iter()
+        .all(|&engine| {
+            execute(&f.plan, &Perturbation::default(), &in_engine(engine))
+                .is_ok_and(|e| e.succeeded())
+        })
+        .then_some(f)
+}
+
+/// How many of `trials` perturbed runs in each engine end on the goal edge.
+fn successes(f: &Funnel, trials: usize) -> usize {
+    EngineKind::ALL
+        .iter()
+        .map(|&engine| {
+            let model = PerturbationModel::default();
+            monte_carlo(
+                &f.plan,
+                &model,
+                trials,
+                SEARCH_SEED,
+                &in_engine(engine),
+                &|| {},
+            )
+            .map_or(0, |s: Study| s.successes)
+        })
+        .sum()
+}
+
+/// A funnel plan found by trying corners ([`candidates`]), each built with [`funnel_plan`]
+/// and kept when its nominal run ends on the goal edge in both engines; those are judged by
+/// `trials` perturbed runs in each engine at `verify`'s default perturbations
+/// ([`SEARCH_SEED`]). It returns the first, in the order tried, that succeeds in all of
+/// them, or else the best; `progress` hears of every candidate judged, with its successes
+/// (`None`: it fails nominally). Candidates are built and run nominally a few at a time, as
+/// many as rayon has threads, so the search stops soon after the first that works.
 /// [`FunnelError::NoCorner`] when no corner gives a plan that works in the nominal world.
 pub fn search_funnel(
     task: &Task,
     base: &FunnelOptions,
     trials: usize,
     progress: &mut dyn FnMut(&FunnelOptions, Option<usize>),
-) -> Result<(Funnel, usize), FunnelError> {
+) -> Result<JudgedFunnel, FunnelError> {
     base.validate()?;
     if task.table.is_some() {
         return Err(FunnelError::StartsOnTable);
     }
-    let mut best: Option<(Funnel, usize)> = None;
-    for side in [Side::Right, Side::Left] {
-        for corner_deg in SEARCH_CORNERS_DEG {
-            for turn_deg in SEARCH_TURNS_DEG {
-                let o = FunnelOptions {
-                    side,
-                    corner_deg,
-                    turn_deg,
-                    ..base.clone()
-                };
-                let works = funnel_plan(task, &o).ok().filter(|f| {
-                    execute(
-                        &f.plan,
-                        &Perturbation::default(),
-                        &ExecuteOptions::default(),
-                    )
-                    .is_ok_and(|e| e.succeeded())
-                });
-                let Some(f) = works else {
-                    progress(&o, None);
-                    continue;
-                };
-                let model = crate::sim::PerturbationModel::default();
-                let options = ExecuteOptions::default();
-                let k =
-                    crate::sim::monte_carlo(&f.plan, &model, trials, SEARCH_SEED, &options, &|| {})
-                        .map_or(0, |s| s.successes);
-                progress(&o, Some(k));
-                if k == trials {
-                    return Ok((f, k));
-                }
-                if best.as_ref().is_none_or(|(_, b)| k > *b) {
-                    best = Some((f, k));
-                }
+    let runs = trials * EngineKind::ALL.len();
+    let mut best: Option<JudgedFunnel> = None;
+    let all = candidates(base);
+    for chunk in all.chunks(rayon::current_num_threads().max(1)) {
+        let built: Vec<Option<Funnel>> = chunk.par_iter().map(|o| nominal(task, o)).collect();
+        for (o, f) in chunk.iter().zip(built) {
+            let Some(funnel) = f else {
+                progress(o, None);
+                continue;
+            };
+            let judged = JudgedFunnel {
+                successes: successes(&funnel, trials),
+                funnel,
+                runs,
+            };
+            progress(o, Some(judged.successes));
+            if judged.always_succeeded() {
+                return Ok(judged);
+            }
+            if best.as_ref().is_none_or(|b| judged.successes > b.successes) {
+                best = Some(judged);
             }
         }
     }

@@ -169,6 +169,9 @@ pub struct Execution {
     /// The first quasi-static sample where the part was farther from the plan than the
     /// tolerances, if any.
     pub first_deviation: Option<Deviation>,
+    /// How far the part was from the plan's pose at each step's end, mm and degrees: `None`
+    /// for the steps after the part was lost.
+    pub step_end_errors: Vec<Option<(f64, f64)>>,
     /// The part's pose after settling.
     pub final_pose: Pose2,
     /// `None` on success; otherwise why the part did not end on its goal edge.
@@ -179,6 +182,23 @@ impl Execution {
     /// Whether the part ended resting on palm 1 on the goal edge, palm 1 horizontal.
     pub fn succeeded(&self) -> bool {
         self.failure.is_none()
+    }
+
+    /// The largest distance and the largest angle of the part from the plan at a step's end,
+    /// each with its step; `None` if no step ended.
+    pub fn worst_step_end(&self) -> Option<((f64, usize), (f64, usize))> {
+        let ends = self
+            .step_end_errors
+            .iter()
+            .enumerate()
+            .filter_map(|(k, e)| e.map(|e| (k, e)));
+        ends.fold(None, |worst, (k, (mm, deg))| {
+            let ((wmm, kmm), (wdeg, kdeg)) = worst.unwrap_or(((mm, k), (deg, k)));
+            Some((
+                if mm > wmm { (mm, k) } else { (wmm, kmm) },
+                if deg > wdeg { (deg, k) } else { (wdeg, kdeg) },
+            ))
+        })
     }
 }
 
@@ -482,6 +502,7 @@ fn run_in<E: PhysicsEngine>(
     let mut samples = Vec::with_capacity(points.len());
     let mut max_error = (0.0f64, 0.0f64);
     let mut first_deviation = None;
+    let mut step_end_errors = vec![None; spans.len()];
     let mut t = 0.0;
     let mut step_count: u64 = 0;
     let record = |engine: &mut E, t_s: f64| SimSample {
@@ -540,6 +561,12 @@ fn run_in<E: PhysicsEngine>(
             tracing::trace!(step, kind = %s.kind, t_s = a.t_s, "step begins");
         }
         let error_mm = (sim.part.x_mm - b.part.x_mm).hypot(sim.part.y_mm - b.part.y_mm);
+        if i == s.end {
+            step_end_errors[step] = Some((
+                error_mm,
+                angle_diff(sim.part.angle_deg, b.part.angle_deg).abs(),
+            ));
+        }
         // A dynamic step is compared with the plan only once it has settled, at its end.
         if !s.dynamic || i == s.end {
             let error_deg = angle_diff(sim.part.angle_deg, b.part.angle_deg).abs();
@@ -576,6 +603,7 @@ fn run_in<E: PhysicsEngine>(
                 samples,
                 max_error,
                 first_deviation,
+                step_end_errors,
                 failure: Some(ExecutionFailure::Lost { step, t_s: b.t_s }),
             });
         }
@@ -602,6 +630,7 @@ fn run_in<E: PhysicsEngine>(
         samples,
         max_error,
         first_deviation,
+        step_end_errors,
         failure,
     })
 }
