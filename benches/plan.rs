@@ -13,6 +13,12 @@
 //! (f64 does not see palm 1 lying flush), so its time is the time to that answer, not to a
 //! plan; the bench says which answer it timed.
 //!
+//! `plan/NAME/default` times what `twopalm plan` does by default for the paper tasks: it tries
+//! funnel corners, each built and run nominally in both engines and judged by 10 perturbed
+//! runs in each, and keeps the first that always ends on the goal edge ([`search_funnel`]);
+//! both paper tasks get one, so the certified search is not run. Targets (issue "Plans that
+//! execute"): Figure 3 under 1 s, Figure 4 under 2 s. This bench uses both cores (rayon).
+//!
 //! Run with `cargo bench --bench plan`.
 
 use std::time::Instant;
@@ -21,6 +27,7 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use twopalm::algebra::KernelChoice;
+use twopalm::funnel::{search_funnel, FunnelOptions, DEFAULT_TRIALS};
 use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;
 
@@ -61,6 +68,18 @@ fn planning(c: &mut Criterion) {
                 ),
             }
         }
+        c.bench_function(&format!("plan/{}/default", task.name), |b| {
+            b.iter(|| {
+                let judged = search_funnel(
+                    &task,
+                    &FunnelOptions::default(),
+                    DEFAULT_TRIALS,
+                    &mut |_, _| {},
+                )
+                .unwrap();
+                assert!(judged.always_succeeded(), "the default plan is a funnel");
+            })
+        });
         c.bench_function(&format!("plan/{}", task.name), |b| {
             b.iter(|| plan(&task, &weighted).unwrap())
         });

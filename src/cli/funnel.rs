@@ -3,7 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use twopalm::funnel::{funnel_plan, search_funnel, Funnel, FunnelOptions, Side, SEARCH_SEED};
+use twopalm::funnel::{
+    funnel_plan, search_funnel, Funnel, FunnelOptions, Side, DEFAULT_TRIALS, SEARCH_SEED,
+};
 use twopalm::task::Task;
 
 use super::common::{emit, write_output};
@@ -36,7 +38,7 @@ pub(crate) struct FunnelArgs {
     wall_gap_mm: f64,
     /// When searching: the perturbed runs in each engine (rapier2d-f64 and Box2D v3) that
     /// judge each corner.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = DEFAULT_TRIALS)]
     trials_per_corner: usize,
     /// Where to write the plan [default: NAME.funnel.plan.json].
     #[arg(short, long)]

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use twopalm::algebra::KernelChoice;
-use twopalm::funnel::{search_funnel, FunnelError, FunnelOptions, JudgedFunnel};
+use twopalm::funnel::{search_funnel, FunnelError, FunnelOptions, JudgedFunnel, DEFAULT_TRIALS};
 use twopalm::plan::{check_plan, Lineage, PlanFile, Sample, Step, StepJudge};
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{plan_judged, PlanError};
@@ -53,10 +53,6 @@ enum Strategy {
     /// A funnel plan alone.
     Funnel,
 }
-
-/// The perturbed runs, in each engine, that judge each funnel corner `plan` tries: as
-/// `twopalm funnel` does by default.
-const FUNNEL_TRIALS: usize = 10;
 
 /// Why `plan` failed.
 #[derive(Debug, thiserror::Error)]
@@ -164,7 +160,7 @@ impl PlanArgs {
     }
 
     /// A funnel plan that ends on the goal edge in both engines, nominally and in every one
-    /// of [`FUNNEL_TRIALS`] perturbed runs in each; `Err` says why there is none.
+    /// of [`DEFAULT_TRIALS`] perturbed runs in each; `Err` says why there is none.
     fn funnel(&self, task: &Task) -> Result<JudgedFunnel, String> {
         let bar = progress(
             Some(
@@ -176,7 +172,7 @@ impl PlanArgs {
         let found = search_funnel(
             task,
             &FunnelOptions::default(),
-            FUNNEL_TRIALS,
+            DEFAULT_TRIALS,
             &mut |_, _| bar.inc(1),
         );
         bar.finish_and_clear();

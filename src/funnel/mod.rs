@@ -37,7 +37,9 @@ mod trajectory;
 pub use build::funnel_plan;
 pub use check::check_file;
 pub use cradle::cradle_margin;
-pub use search::{search_funnel, JudgedFunnel, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG};
+pub use search::{
+    search_funnel, JudgedFunnel, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG,
+};
 
 use crate::plan::{FunnelJson, PlanFile};
 use crate::sim::ExecutionError;

@@ -19,6 +19,10 @@ pub const SEARCH_TURNS_DEG: [f64; 3] = [120.0, 90.0, 150.0];
 /// trials that choose a funnel are not the ones that measure it.
 pub const SEARCH_SEED: u64 = 1001;
 
+/// The perturbed runs, in each engine, that judge each corner when `twopalm plan` and
+/// `twopalm funnel` search by default.
+pub const DEFAULT_TRIALS: usize = 10;
+
 /// A funnel that [`search_funnel`] chose, and how its perturbed runs went.
 #[derive(Clone, Debug)]
 pub struct JudgedFunnel {

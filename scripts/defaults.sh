@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Measures `twopalm plan`'s default plan for both paper tasks, as a user types it, against the
+# certified search's plan (`--strategy search`, the default before the funnel came first), in
+# both engines: `twopalm verify --trials 100 --seed 1` at the default perturbations. Writes the
+# table, with the commit, between the "defaults.sh" markers of docs/ROBUSTNESS.md.
+#
+# Usage: scripts/defaults.sh   (about 10 minutes on 2 cores once built)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+doc=docs/ROBUSTNESS.md
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "building (release) …" >&2
+cargo build --release --quiet --bin twopalm
+twopalm=${CARGO_TARGET_DIR:-target}/release/twopalm
+commit=$(git rev-parse --short HEAD)
+dirty=$(git status --porcelain --untracked-files=no | grep -q . && echo ", with uncommitted changes" || true)
+
+rows=()
+for task in figure3 figure4; do
+    for strategy in auto search; do
+        plan="$work/$task-$strategy.plan.json"
+        echo "+ twopalm plan fixtures/$task.json --strategy $strategy" >&2
+        start=$(date +%s.%N)
+        "$twopalm" plan "fixtures/$task.json" --strategy "$strategy" -o "$plan" \
+            --svg "$work/x.svg" --html "$work/x.html" > "$work/plan.txt" 2>&1
+        end=$(date +%s.%N)
+        echo "+ twopalm verify $plan --trials 100 --seed 1" >&2
+        "$twopalm" verify "$plan" --trials 100 --seed 1 --report "$work/report.json" \
+            > "$work/verify.txt" 2>&1 || true
+        rows+=("$(python3 scripts/defaults_row.py "$work/report.json" "$plan" "$task" "$strategy" \
+            "$(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f", b - a}')")")
+    done
+done
+
+table=$(
+    echo "<!-- defaults.sh begin -->"
+    echo "Written by \`scripts/defaults.sh\` on $(date -u +%Y-%m-%dT%H:%MZ), commit $commit$dirty,"
+    echo "on $(uname -sm), $(nproc) cores, release build. Each plan is \`twopalm plan fixtures/TASK.json"
+    echo "--strategy S\` (\`auto\` is the default), each figure \`twopalm verify PLAN --trials 100 --seed 1\`"
+    echo "at the default perturbations (palm position σ 0.5 mm, palm angle σ 0.5°, friction ± 5%,"
+    echo "centre of mass σ 0.3 mm), rigid palms. The interval is Wilson's 95% interval. The step-end"
+    echo "error is the nominal run's largest distance and angle from the plan's pose at a step's end."
+    echo
+    echo "| task | strategy | plan | planning | engine | nominal | largest step-end error | trials succeeded | 95% interval |"
+    echo "|---|---|---|---:|---|---|---|---:|---|"
+    printf '%s\n' "${rows[@]}"
+    echo "<!-- defaults.sh end -->"
+)
+python3 - "$doc" "$table" <<'EOF'
+import re, sys
+path, table = sys.argv[1], sys.argv[2]
+text = open(path).read()
+pattern = re.compile(r"<!-- defaults.sh begin -->.*?<!-- defaults.sh end -->", re.S)
+if not pattern.search(text):
+    sys.exit(f"{path} has no defaults.sh markers")
+open(path, "w").write(pattern.sub(lambda _: table, text))
+EOF
+echo "wrote the table in $doc" >&2
