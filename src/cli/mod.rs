@@ -114,7 +114,9 @@ enum Command {
     /// outcome (plan, no_plan, unsupported or invalid), the plan's primitives, whether the
     /// plan passed the certificate checker, the reason and its class (no_plan_class), with
     /// --verify N the trials and successes of the plan's perturbed execution, and the time.
-    /// The planner's flags are `twopalm plan`'s.
+    /// The planner's flags are `twopalm plan`'s. It plans with the certified search alone, as
+    /// `twopalm plan --strategy search` does: it measures that planner, and a funnel's
+    /// judging runs would cost seconds per task.
     ///
     /// Resumable: tasks already in the output are skipped, so a killed batch continues where
     /// it stopped. Sharded: --shard K/N takes lines K, K+N, K+2N, … and writes
