@@ -150,7 +150,7 @@ enum Command {
     /// four-degree-of-freedom device) and export them.
     ///
     /// The arms are planar three-joint arms (shoulder, elbow, wrist pitch) facing each other,
-    /// from a model file (default: the design's approximate Zebra ZERO figures,
+    /// from a model file (default: approximate Zebra ZERO figures,
     /// fixtures/zebra.json; the four-DOF device's is fixtures/four_dof.json). The command
     /// places the plan in the cell where the joints keep farthest from their limits, solves
     /// closed-form inverse kinematics at every trajectory sample with one elbow branch per arm

@@ -198,11 +198,7 @@ impl PlanArgs {
         planned: std::time::Duration,
     ) -> Result<(), PlanCommandError> {
         let file = &judged.funnel.plan;
-        let (out, svg, html) = self.outputs(task);
-        write_output(&out, &(file.to_json()))?;
-        write_output(&svg, &filmstrip_svg(task, file))?;
-        let viewer = viewer_html(file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
-        write_output(&html, &viewer)?;
+        let wrote = self.write_files(task, file, "")?;
         let mut text = format!(
             "{}: a funnel plan of {} steps, found in {:.2} s\n",
             task.name,
@@ -211,22 +207,37 @@ impl PlanArgs {
         );
         text += &super::funnel::report(task, &judged.funnel, Some((judged.successes, judged.runs)))
             .map_err(|e| PlanCommandError::Check(e.to_string()))?;
-        let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
         if judged.funnel.cradle.is_some() {
             text += "checked: the cradle's statics, confirmed exactly at every end of its steps\n";
         }
-        text.push_str(&format!(
-            "executed: the tumble is dynamic, its poses are the nominal run's, and the plan ends \
-             on the goal edge in both engines' nominal worlds\nwrote {} ({} trajectory samples, \
-             {:.1} s), {} and the viewer {}\n",
-            out.display(),
-            file.trajectory.len(),
-            duration,
-            svg.display(),
-            html.display()
-        ));
+        text += "executed: the tumble is dynamic, its poses are the nominal run's, and the plan \
+                 ends on the goal edge in both engines' nominal worlds\n";
+        text += &wrote;
         emit(&text);
         Ok(())
+    }
+
+    /// Writes the plan file, its filmstrip and its viewer; the line that says so, with
+    /// `speeds` after the trajectory's duration.
+    fn write_files(
+        &self,
+        task: &Task,
+        file: &PlanFile,
+        speeds: &str,
+    ) -> Result<String, PlanCommandError> {
+        let (out, svg, html) = self.outputs(task);
+        write_output(&out, &file.to_json())?;
+        write_output(&svg, &filmstrip_svg(task, file))?;
+        let viewer = viewer_html(file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
+        write_output(&html, &viewer)?;
+        let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
+        Ok(format!(
+            "wrote {} ({} trajectory samples, {duration:.1} s{speeds}), {} and the viewer {}\n",
+            out.display(),
+            file.trajectory.len(),
+            svg.display(),
+            html.display()
+        ))
     }
 
     /// Where the plan file, the filmstrip and the viewer go.
@@ -269,11 +280,7 @@ impl PlanArgs {
         })?;
         let file =
             PlanFile::new(task, &found).map_err(|e| PlanCommandError::Check(e.to_string()))?;
-        let (out, svg, html) = self.outputs(task);
-        write_output(&out, &file.to_json())?;
-        write_output(&svg, &filmstrip_svg(task, &file))?;
-        let viewer = viewer_html(&file, &[]).map_err(|e| PlanCommandError::Check(e.to_string()))?;
-        write_output(&html, &viewer)?;
+        let wrote = self.write_files(task, &file, " at ≤ 20 mm/s and ≤ 10°/s")?;
         let s = &found.stats;
         let mut text = format!(
             "{}: a plan of {} steps, found with the {} kernel in {:.2} s ({} configurations expanded, {} reached, {} motions certified, {} slices{})\n",
@@ -301,15 +308,8 @@ impl PlanArgs {
             };
             text.push_str(&format!("  {k:2}. {step}{dynamic}\n"));
         }
-        let duration = file.trajectory.last().map_or(0.0, |s| s.t_s);
-        text.push_str(&format!(
-            "checked: every step holds, replayed from its exact data by the exact checker\nwrote {} ({} trajectory samples, {:.1} s at ≤ 20 mm/s and ≤ 10°/s), {} and the viewer {}\n",
-            out.display(),
-            file.trajectory.len(),
-            duration,
-            svg.display(),
-            html.display()
-        ));
+        text += "checked: every step holds, replayed from its exact data by the exact checker\n";
+        text += &wrote;
         emit(&text);
         Ok(())
     }

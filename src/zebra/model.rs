@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::task::{parse_json, read_file, TaskError};
 
-/// The default two-arm cell: the design's approximate Zebra ZERO figures.
+/// The default two-arm cell: approximate Zebra ZERO figures.
 const ZEBRA: &str = include_str!("../../fixtures/zebra.json");
 /// The default four-degree-of-freedom device.
 const FOUR_DOF: &str = include_str!("../../fixtures/four_dof.json");
@@ -189,7 +189,7 @@ pub struct ZebraCell {
 }
 
 impl ZebraCell {
-    /// The default cell: the design's approximate Zebra ZERO figures (`fixtures/zebra.json`).
+    /// The default cell: approximate Zebra ZERO figures (`fixtures/zebra.json`).
     pub fn default_cell() -> ZebraCell {
         ZebraCell::from_json(ZEBRA).expect("the built-in Zebra model is valid")
     }
