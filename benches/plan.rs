@@ -74,6 +74,7 @@ fn planning(c: &mut Criterion) {
                     &task,
                     &FunnelOptions::default(),
                     DEFAULT_TRIALS,
+                    &|_| true,
                     &mut |_, _| {},
                 )
                 .unwrap();

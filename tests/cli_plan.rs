@@ -41,7 +41,7 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
         ),
         "{stdout}"
     );
-    assert!(stdout.contains("1. TUMBLE"), "{stdout}");
+    assert!(stdout.contains(" 0. TUMBLE"), "{stdout}");
     assert!(
         stdout.contains("ends on the goal edge in both engines' nominal worlds"),
         "{stdout}"

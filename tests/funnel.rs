@@ -190,9 +190,13 @@ fn trying_corners_finds_both_paper_funnels() {
         ("figure3", Side::Left, 90.0),
     ] {
         let mut tried = 0;
-        let judged = search_funnel(&task(name), &FunnelOptions::default(), 10, &mut |_, _| {
-            tried += 1
-        })
+        let judged = search_funnel(
+            &task(name),
+            &FunnelOptions::default(),
+            10,
+            &|_| true,
+            &mut |_, _| tried += 1,
+        )
         .expect("a funnel");
         let (funnel, k) = (judged.funnel, judged.successes);
         assert_eq!(judged.runs, 20, "ten runs in each of the two engines");
@@ -214,7 +218,7 @@ fn a_part_on_a_table_is_refused() {
         Err(FunnelError::StartsOnTable)
     ));
     assert!(matches!(
-        search_funnel(&t, &FunnelOptions::default(), 1, &mut |_, _| {}),
+        search_funnel(&t, &FunnelOptions::default(), 1, &|_| true, &mut |_, _| {}),
         Err(FunnelError::StartsOnTable)
     ));
 }

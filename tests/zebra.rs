@@ -304,8 +304,9 @@ fn the_figure4_plan_for_the_zebra_cell_compiles_for_the_default_cell_and_the_exp
 }
 
 #[test]
-fn the_default_paper_plans_are_out_of_reach_of_the_default_zebra_cell_and_the_error_says_where() {
-    // The plans `plan` finds for any palms turn palm 1 a whole turn, while its centre moves
+fn the_search_plans_of_the_paper_tasks_are_out_of_reach_of_the_default_zebra_cell_and_the_error_says_where(
+) {
+    // The plans the certified search finds for any palms turn palm 1 a whole turn, while its centre moves
     // little. The wrist, 85 mm from the palm centre, would sweep a circle 170 mm across, but
     // the elbow's −1.6 to 0.4 rad keeps the wrist in a ring 350 to 490 mm from the shoulder,
     // 140 mm wide.
@@ -555,6 +556,36 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{err}");
     assert!(err.contains("no plan"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn plan_for_the_zebra_cell_gives_the_figure3_funnel_and_zebra_compiles_it() {
+    // By default a funnel comes first, kept only if the cell executes it: Figure 3's left
+    // corner tumbles the block straight onto its goal edge within the arms' reach.
+    let dir = std::env::temp_dir().join(format!("twopalm-zebra-funnel-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = |name: &str| dir.join(name).display().to_string();
+    let out = common::twopalm(&[
+        "plan",
+        "fixtures/figure3.json",
+        "--device",
+        "zebra",
+        "-o",
+        &p("z.plan.json"),
+        "--svg",
+        &p("z.svg"),
+    ]);
+    assert!(
+        out.starts_with("figure3: a funnel plan of 4 steps"),
+        "{out}"
+    );
+    let file = PlanFile::load(dir.join("z.plan.json").as_ref()).unwrap();
+    let device = Device::Zebra(Box::new(ZebraCell::default_cell()));
+    let compiled = compile(&PalmPath::from_plan_file(&file), &device).expect("the cell reaches it");
+    assert_eq!(compiled.times_s.len(), file.trajectory.len());
+    let said = common::twopalm(&["zebra", &p("z.plan.json"), "-o", &p("z.ros.json")]);
+    assert!(said.contains("wrote"), "{said}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -139,7 +139,7 @@ impl FunnelArgs {
                         2 * trials
                     ),
                 };
-                let judged = search_funnel(&task, base, *trials, &mut report)?;
+                let judged = search_funnel(&task, base, *trials, &|_| true, &mut report)?;
                 (judged.funnel, Some((judged.successes, judged.runs)))
             }
         };
@@ -163,7 +163,8 @@ impl FunnelArgs {
 }
 
 /// What a funnel plan does, in words: its corner and what the tumble does, the perturbed runs
-/// that chose it (`judged`: successes of runs), the cradle, and the steps, numbered from 1.
+/// that chose it (`judged`: successes of runs), the cradle, and the steps, numbered from 0
+/// as `verify` and the viewer number them.
 pub(crate) fn report(
     task: &Task,
     funnel: &Funnel,
@@ -196,7 +197,7 @@ pub(crate) fn report(
         );
     }
     for (k, s) in funnel.plan.steps.iter().enumerate() {
-        text += &format!("{:3}. {}\n", k + 1, s.description);
+        text += &format!("  {k:2}. {}\n", s.description);
     }
     Ok(text)
 }

@@ -34,8 +34,9 @@ pub(crate) struct PlanArgs {
     html: Option<PathBuf>,
     /// How to plan. auto: a funnel plan first, kept only when it executes in both engines
     /// in the nominal world and in every perturbed run that judges it, then the certified
-    /// search; it tries the funnel only when none of the search's flags below is given, the
-    /// part does not start on a table, and --simulate is not none. search: the certified
+    /// search; it tries the funnel only when none of the search's flags below but --device is
+    /// given, the part does not start on a table, and --simulate is not none. With --device a
+    /// funnel is kept only if the device can execute it. search: the certified
     /// search alone. funnel: a funnel plan alone (as `twopalm funnel` finds).
     #[arg(long, value_enum, default_value = "auto")]
     strategy: Strategy,
@@ -173,6 +174,7 @@ impl PlanArgs {
             task,
             &FunnelOptions::default(),
             DEFAULT_TRIALS,
+            &|plan| self.planner.device_executes(plan),
             &mut |_, _| bar.inc(1),
         );
         bar.finish_and_clear();
@@ -183,9 +185,14 @@ impl PlanArgs {
                  and a funnel is kept only when all do",
                 judged.successes, judged.runs
             )),
-            Err(FunnelError::NoCorner) => Err(
-                "no corner's tumble ends on the goal edge in both engines' nominal worlds".into(),
-            ),
+            Err(FunnelError::NoCorner) => Err(format!(
+                "no corner's tumble ends on the goal edge in both engines' nominal worlds{}",
+                if self.planner.device_executes_all() {
+                    ""
+                } else {
+                    ", among the plans the device (--device) can execute"
+                }
+            )),
             Err(e) => Err(e.to_string()),
         }
     }

@@ -3,18 +3,18 @@
 
 use num_rational::BigRational;
 use twopalm::algebra::parse_decimal;
-use twopalm::plan::{AcceptAll, StepJudge};
+use twopalm::plan::{AcceptAll, PlanFile, StepJudge};
 use twopalm::search::{PlanOptions, TurnMargin};
 use twopalm::sim::{ExecuteOptions, SimJudge};
 use twopalm::task::{Margins, Task, TaskError, MAX_DECIMAL_EXPONENT};
-use twopalm::zebra::{FourDof, FourDofJudge, ZebraCell, ZebraJudge};
+use twopalm::zebra::{compile, Device, FourDof, FourDofJudge, PalmPath, ZebraCell, ZebraJudge};
 
 use super::common::KernelArg;
 use super::parse;
 
 /// The planner's flags: its options and budgets, the task's margins overridden, and the
 /// judges its steps must pass.
-#[derive(Debug, PartialEq, clap::Args)]
+#[derive(Clone, Debug, PartialEq, clap::Args)]
 pub(crate) struct PlannerArgs {
     /// The most configurations the search expands before it answers "no plan".
     #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
@@ -147,8 +147,9 @@ pub(crate) enum Simulate {
 }
 
 impl PlannerArgs {
-    /// Whether any of these flags is given a value other than its default: each shapes the
-    /// certified search, so giving one asks for it.
+    /// Whether any of these flags but `--device` is given a value other than its default:
+    /// each shapes the certified search, so giving one asks for it. (`--device` asks for
+    /// plans the device can execute, which a funnel may be: see [`Self::device_executes`].)
     pub(crate) fn asks_for_search(&self) -> bool {
         use clap::{Args, FromArgMatches};
         let command = PlannerArgs::augment_args(clap::Command::new("plan"));
@@ -157,7 +158,28 @@ impl PlannerArgs {
             .try_get_matches_from(["plan"])
             .ok()
             .and_then(|m| PlannerArgs::from_arg_matches(&m).ok());
-        defaults.is_none_or(|d| d != *self)
+        defaults.is_none_or(|d| {
+            d != PlannerArgs {
+                device: d.device,
+                ..self.clone()
+            }
+        })
+    }
+
+    /// Whether `--device` is `any`: palms that take any pose execute every plan.
+    pub(crate) fn device_executes_all(&self) -> bool {
+        self.device == PlanDevice::Any
+    }
+
+    /// Whether `--device` can execute a whole plan file: any plan for palms that take any
+    /// pose; otherwise the device's compiler must accept its palm trajectory.
+    pub(crate) fn device_executes(&self, plan: &PlanFile) -> bool {
+        let device = match self.device {
+            PlanDevice::Any => return true,
+            PlanDevice::Zebra => Device::Zebra(Box::new(ZebraCell::default_cell())),
+            PlanDevice::FourDof => Device::FourDof(Box::new(FourDof::default_device())),
+        };
+        compile(&PalmPath::from_plan_file(plan), &device).is_ok()
     }
 
     /// The planner's options, from the flags.

@@ -38,7 +38,8 @@ pub use build::funnel_plan;
 pub use check::check_file;
 pub use cradle::cradle_margin;
 pub use search::{
-    search_funnel, JudgedFunnel, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED, SEARCH_TURNS_DEG,
+    search_funnel, Accepts, JudgedFunnel, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED,
+    SEARCH_TURNS_DEG,
 };
 
 use crate::plan::{FunnelJson, PlanFile};

@@ -4,6 +4,7 @@
 
 use rayon::prelude::*;
 
+use crate::plan::PlanFile;
 use crate::sim::{execute, monte_carlo, EngineKind, ExecuteOptions, Perturbation};
 use crate::sim::{PerturbationModel, Study};
 use crate::task::Task;
@@ -68,11 +69,11 @@ fn in_engine(engine: EngineKind) -> ExecuteOptions {
     }
 }
 
-/// The candidate's plan, if it builds and its nominal run ends on the goal edge in every
-/// engine: the tumble is dynamic, and a tumble that only one contact model carries through
-/// is no funnel.
-fn nominal(task: &Task, o: &FunnelOptions) -> Option<Funnel> {
-    let f = funnel_plan(task, o).ok()?;
+/// The candidate's plan, if it builds, `accepts` it, and its nominal run ends on the goal edge
+/// in every engine: the tumble is dynamic, and a tumble that only one contact model carries
+/// through is no funnel.
+fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funnel> {
+    let f = funnel_plan(task, o).ok().filter(|f| accepts(&f.plan))?;
     EngineKind::ALL
         .iter()
         .all(|&engine| {
@@ -101,18 +102,23 @@ fn successes(f: &Funnel, trials: usize) -> usize {
         .sum()
 }
 
+/// What a caller asks of a candidate plan beyond executing, before it is run: that a device
+/// can execute it, say.
+pub type Accepts<'a> = dyn Fn(&PlanFile) -> bool + Sync + 'a;
+
 /// A funnel plan found by trying corners ([`candidates`]), each built with [`funnel_plan`]
-/// and kept when its nominal run ends on the goal edge in both engines; those are judged by
+/// and kept when `accepts` takes it and its nominal run ends on the goal edge in both engines; those are judged by
 /// `trials` perturbed runs in each engine at `verify`'s default perturbations
 /// ([`SEARCH_SEED`]). It returns the first, in the order tried, that succeeds in all of
 /// them, or else the best; `progress` hears of every candidate judged, with its successes
-/// (`None`: it fails nominally). Candidates are built and run nominally a few at a time, as
+/// (`None`: it is not accepted or fails nominally). Candidates are built and run nominally a few at a time, as
 /// many as rayon has threads, so the search stops soon after the first that works.
 /// [`FunnelError::NoCorner`] when no corner gives a plan that works in the nominal world.
 pub fn search_funnel(
     task: &Task,
     base: &FunnelOptions,
     trials: usize,
+    accepts: &Accepts<'_>,
     progress: &mut dyn FnMut(&FunnelOptions, Option<usize>),
 ) -> Result<JudgedFunnel, FunnelError> {
     base.validate()?;
@@ -123,7 +129,10 @@ pub fn search_funnel(
     let mut best: Option<JudgedFunnel> = None;
     let all = candidates(base);
     for chunk in all.chunks(rayon::current_num_threads().max(1)) {
-        let built: Vec<Option<Funnel>> = chunk.par_iter().map(|o| nominal(task, o)).collect();
+        let built: Vec<Option<Funnel>> = chunk
+            .par_iter()
+            .map(|o| nominal(task, o, accepts))
+            .collect();
         for (o, f) in chunk.iter().zip(built) {
             let Some(funnel) = f else {
                 progress(o, None);
