@@ -8,7 +8,7 @@ use std::collections::{BinaryHeap, HashSet};
 use super::catch::{catch_angles, caught, planner_stack, steps_to, tilt_start};
 use super::events::SliceStack;
 use super::margin::{
-    friction_scaled, inside_samples, slide_corner_tasks, slide_keeps_margin, TurnCheck,
+    friction_scaled, inside_samples, slide_corner_tasks, slide_keeps_margin, Scale, TurnCheck,
 };
 use super::no_plan::PlanError;
 use super::node::Node;
@@ -122,8 +122,7 @@ pub fn plan_judged(
     // The search's configurations, and the lines its motions run along, recur: every exact
     // answer about them is found once.
     let memo = MotionCache::with_kernel(task, options.kernel);
-    let lowered = 1.0 / options.turn_margin.friction_factor;
-    let turn_task = friction_scaled(task, [lowered; 2]);
+    let turn_task = friction_scaled(task, options.turn_margin.friction_factor, [Scale::Over; 2]);
     let corner_tasks = slide_corner_tasks(task, options.slide_friction_factor);
     let corners = corner_tasks
         .each_ref()

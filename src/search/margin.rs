@@ -3,6 +3,7 @@
 //! friction arc a TURN must hold on.
 
 use num_rational::BigRational;
+use num_traits::Signed;
 
 use crate::algebra::Angle;
 use crate::mechanics::StaticLabel;
@@ -43,14 +44,29 @@ pub(super) fn inside_samples(step: &Step, count: usize) -> Vec<Config> {
     }
 }
 
-/// The task with palm `i`'s friction coefficient multiplied by `factors[i]` (each exact: the
-/// binary value of the f64).
-pub(super) fn friction_scaled(task: &Task, factors: [f64; 2]) -> Task {
+/// How a friction margin scales one palm's friction coefficient.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Scale {
+    /// Multiplied by the factor.
+    Times,
+    /// Divided by the factor.
+    Over,
+}
+
+/// The task with palm `i`'s friction coefficient multiplied or divided, as `scales[i]` says, by
+/// `factor`: the exact value of the f64 option, and the product or quotient exact, so that no
+/// reciprocal is rounded. A factor that is not finite or not positive leaves the task as it is
+/// (the options' validation refuses it before any search).
+pub(super) fn friction_scaled(task: &Task, factor: f64, scales: [Scale; 2]) -> Task {
     let mut t = task.clone();
-    for (mu, f) in t.friction.iter_mut().zip(factors) {
-        if let Some(f) = BigRational::from_float(f) {
-            *mu = &*mu * f;
-        }
+    let Some(f) = BigRational::from_float(factor).filter(|f| f.is_positive()) else {
+        return t;
+    };
+    for (mu, scale) in t.friction.iter_mut().zip(scales) {
+        *mu = match scale {
+            Scale::Times => &*mu * &f,
+            Scale::Over => &*mu / &f,
+        };
     }
     t
 }
@@ -59,10 +75,11 @@ pub(super) fn friction_scaled(task: &Task, factors: [f64; 2]) -> Task {
 /// one on palm 1: the slipping palm's friction times `f` and divided by it, the other's
 /// divided by it (the second corner is the same for both palms).
 pub(super) fn slide_corner_tasks(task: &Task, f: f64) -> [Task; 3] {
+    use Scale::{Over, Times};
     [
-        friction_scaled(task, [f, 1.0 / f]),
-        friction_scaled(task, [1.0 / f, 1.0 / f]),
-        friction_scaled(task, [1.0 / f, f]),
+        friction_scaled(task, f, [Times, Over]),
+        friction_scaled(task, f, [Over, Over]),
+        friction_scaled(task, f, [Over, Times]),
     ]
 }
 
@@ -142,9 +159,23 @@ mod tests {
         PlanFile::load(&path).unwrap().check().unwrap()
     }
 
+    #[test]
+    fn friction_margins_scale_exactly() {
+        // μ·F then μ/F is μ again, exactly: the factor is never rounded through 1/F in f64.
+        let (task, _) = committed("figure3_robust.plan.json");
+        for f in [1.1, 1.2, 1.5, 2.0] {
+            let up = friction_scaled(&task, f, [Scale::Times, Scale::Over]);
+            let back = friction_scaled(&up, f, [Scale::Over, Scale::Times]);
+            assert_eq!(back.friction, task.friction, "F = {f}");
+            let exact = BigRational::from_float(f).unwrap();
+            assert_eq!(up.friction[0], &task.friction[0] * &exact);
+            assert_eq!(up.friction[1], &task.friction[1] / &exact);
+        }
+    }
+
     /// Whether each TURN of `plan` keeps the margin of `deg` degrees at friction / `factor`.
     fn turns_keep(task: &Task, plan: &Plan, deg: f64, factor: f64) -> Vec<bool> {
-        let lowered = friction_scaled(task, [1.0 / factor; 2]);
+        let lowered = friction_scaled(task, factor, [Scale::Over; 2]);
         let memo = MotionCache::new(&lowered);
         let check = TurnCheck {
             widen: (deg > 0.0).then(|| Angle::dyadic_near_degrees(deg, ANGLE_TOLERANCE_DEG)),
