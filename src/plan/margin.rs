@@ -2,7 +2,7 @@
 //! divided by the task's friction factor ([`pessimistic`]), and a configuration that keeps its
 //! label and contacts for a margin either way along θ, φ₁ and φ₂ ([`keeps_margin`]).
 
-use super::config::ANGLE_TOLERANCE_DEG;
+use super::config::{negated, ANGLE_TOLERANCE_DEG};
 use super::motion::{Config, Motion, MotionCache, MotionKind, Rejection};
 use crate::algebra::{Angle, KernelChoice};
 use crate::mechanics::ContactKind;
@@ -40,16 +40,27 @@ pub fn keeps_margin(
         MotionKind::Regrip { palm: 0 },
         MotionKind::Regrip { palm: 1 },
     ];
+    // The margin as one exact angle (the shortest dyadic tan-half near it), added to each
+    // rational start exactly: the end is not rounded through degrees.
+    let ahead = Angle::dyadic_near_degrees(margin_deg, ANGLE_TOLERANCE_DEG);
+    let back = negated(&ahead).expect("a dyadic angle negates");
     for kind in kinds {
-        for sign in [1.0, -1.0] {
+        for (ccw, by) in [(true, &ahead), (false, &back)] {
             let mut m = Motion {
                 kind,
                 start: c.clone(),
                 to: Angle::zero(),
-                ccw: sign > 0.0,
+                ccw,
             };
-            let from = m.from().to_degrees();
-            m.to = Angle::dyadic_near_degrees(from + sign * margin_deg, ANGLE_TOLERANCE_DEG);
+            // From an algebraic start (a flush angle), whose sum with the margin is no rational
+            // angle, the end is the shortest dyadic angle within the tolerance of the sum.
+            m.to = m.from().checked_add(by).unwrap_or_else(|| {
+                let sign = if ccw { 1.0 } else { -1.0 };
+                Angle::dyadic_near_degrees(
+                    m.from().to_degrees() + sign * margin_deg,
+                    ANGLE_TOLERANCE_DEG,
+                )
+            });
             let cert = match super::motion::certify_by(task, &m, kernel) {
                 Ok(cert) => cert,
                 Err(e) if e.is_refusal() => return Ok(false),
