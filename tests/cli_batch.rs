@@ -49,6 +49,22 @@ fn batch(args: &[&str]) -> String {
     err
 }
 
+/// Writes `twopalm generate --count COUNT --seed SEED` to `dir/file`, and returns its path.
+fn generated(dir: &Path, file: &str, count: u32, seed: u32) -> PathBuf {
+    let tasks = dir.join(file);
+    let (count, seed) = (count.to_string(), seed.to_string());
+    twopalm(&[
+        "generate",
+        "--count",
+        &count,
+        "--seed",
+        &seed,
+        "-o",
+        &path(&tasks),
+    ]);
+    tasks
+}
+
 #[test]
 fn generated_tasks_are_reproducible_valid_and_start_on_a_horizontal_edge() {
     let a = twopalm(&["generate", "--count", "30", "--seed", "5"]);
@@ -72,17 +88,8 @@ fn generated_tasks_are_reproducible_valid_and_start_on_a_horizontal_edge() {
 #[test]
 fn a_batch_cut_short_resumes_and_ends_with_every_task_once() {
     let dir = scratch("resume");
-    let tasks = dir.join("tasks.jsonl");
+    let tasks = generated(&dir, "tasks.jsonl", 16, 3);
     let out = dir.join("results.jsonl");
-    twopalm(&[
-        "generate",
-        "--count",
-        "16",
-        "--seed",
-        "3",
-        "-o",
-        &path(&tasks),
-    ]);
 
     // A batch cut short: the output holds the results of the first 5 tasks (a complete run on
     // a file of those lines alone, so the same line numbers), as a batch stopped after them
@@ -156,16 +163,7 @@ fn a_batch_cut_short_resumes_and_ends_with_every_task_once() {
 #[test]
 fn shards_split_the_lines_and_agree_with_the_whole_batch() {
     let dir = scratch("shards");
-    let tasks = dir.join("tasks.jsonl");
-    twopalm(&[
-        "generate",
-        "--count",
-        "6",
-        "--seed",
-        "11",
-        "-o",
-        &path(&tasks),
-    ]);
+    let tasks = generated(&dir, "tasks.jsonl", 6, 11);
     let whole = dir.join("whole.jsonl");
     batch(&[
         &path(&tasks),
@@ -244,16 +242,7 @@ fn bad_lines_are_results_and_bad_shards_are_usage_errors() {
 #[test]
 fn the_planners_flags_are_accepted_and_bad_values_are_refused_naming_the_flag() {
     let dir = scratch("flags");
-    let tasks = dir.join("tasks.jsonl");
-    twopalm(&[
-        "generate",
-        "--count",
-        "2",
-        "--seed",
-        "7",
-        "-o",
-        &path(&tasks),
-    ]);
+    let tasks = generated(&dir, "tasks.jsonl", 2, 7);
     let out = dir.join("r.jsonl");
     batch(&[
         &path(&tasks),
@@ -320,17 +309,8 @@ fn the_planners_flags_are_accepted_and_bad_values_are_refused_naming_the_flag() 
 #[test]
 fn verify_executes_each_plan_and_writes_its_success_count() {
     let dir = scratch("verify");
-    let tasks = dir.join("tasks.jsonl");
     // Of these two, the second has a plan at the default budget and the first has none.
-    twopalm(&[
-        "generate",
-        "--count",
-        "2",
-        "--seed",
-        "7",
-        "-o",
-        &path(&tasks),
-    ]);
+    let tasks = generated(&dir, "tasks.jsonl", 2, 7);
     let out = dir.join("r.jsonl");
     let err = batch(&[&path(&tasks), "-o", &path(&out), "--verify", "2"]);
     assert!(err.contains("1 plans executed"), "{err}");
