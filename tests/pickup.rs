@@ -19,7 +19,7 @@ use twopalm::plan::{
 };
 use twopalm::search::{plan, PlanOptions};
 use twopalm::sim::PerturbationModel;
-use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Perturbation};
+use twopalm::sim::{execute, monte_carlo, Compliance, ExecuteOptions, Palm2Drive, Perturbation};
 use twopalm::task::Task;
 
 const PLAN: &str = "tests/plans/figure3_table.plan.json";
@@ -125,7 +125,7 @@ fn a_task_on_a_table_is_planned_from_a_push_with_the_default_options() {
 /// the robust Figure 3 plan is measured at (docs/ROBUSTNESS.md).
 fn compliant() -> ExecuteOptions {
     ExecuteOptions {
-        palm2_compliance: Some(Compliance {
+        palm2: Palm2Drive::Compliant(Compliance {
             mm_per_weight: 2.5,
             preload_weights: 1.0,
         }),

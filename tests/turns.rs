@@ -10,7 +10,7 @@ use twopalm::algebra::{Angle, ExactKernel};
 use twopalm::mechanics::Scene;
 use twopalm::plan::{check_plan, Config, Plan, PlanFile, Step};
 use twopalm::sim::{
-    execute, monte_carlo, Compliance, ExecuteOptions, Perturbation, PerturbationModel,
+    execute, monte_carlo, Compliance, ExecuteOptions, Palm2Drive, Perturbation, PerturbationModel,
 };
 use twopalm::task::Task;
 
@@ -152,7 +152,7 @@ fn the_checker_refuses_a_turn_past_where_the_grasp_holds() {
 fn a_compliant_palm_2_carries_the_turns_plan_to_its_goal() {
     let (file, _, _) = checked();
     let options = ExecuteOptions {
-        palm2_compliance: Some(Compliance {
+        palm2: Palm2Drive::Compliant(Compliance {
             mm_per_weight: 2.0,
             preload_weights: 1.0,
         }),
@@ -180,7 +180,7 @@ fn compliance_out_of_range_is_refused_naming_the_field() {
     assert!(bad(2.0, 11.0).contains("preload_weights"));
     let (file, _, _) = checked();
     let options = ExecuteOptions {
-        palm2_compliance: Some(Compliance {
+        palm2: Palm2Drive::Compliant(Compliance {
             mm_per_weight: -1.0,
             preload_weights: 1.0,
         }),
@@ -201,7 +201,7 @@ fn compliance_out_of_range_is_refused_naming_the_field() {
 fn successes_of_20(path: &str) -> usize {
     let file = PlanFile::load(Path::new(path)).unwrap();
     let options = ExecuteOptions {
-        palm2_compliance: Some(Compliance {
+        palm2: Palm2Drive::Compliant(Compliance {
             mm_per_weight: 2.5,
             preload_weights: 1.0,
         }),

@@ -17,18 +17,18 @@ pub(crate) const TOLERANCE_MM: f64 = 0.01;
 /// How deep behind its surface a palm's body reaches, mm (the engines' palms are 4 mm thick).
 const PALM_DEPTH_MM: f64 = 4.0;
 
-type P2 = [f64; 2];
+pub(super) type P2 = [f64; 2];
 
-fn dot(a: P2, b: P2) -> f64 {
+pub(super) fn dot(a: P2, b: P2) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 
-fn sub(a: P2, b: P2) -> P2 {
+pub(super) fn sub(a: P2, b: P2) -> P2 {
     [a[0] - b[0], a[1] - b[1]]
 }
 
 /// The part's vertices in the world at a sample.
-fn part_at(part: &[P2], s: &SampleJson) -> Vec<P2> {
+pub(super) fn part_at(part: &[P2], s: &SampleJson) -> Vec<P2> {
     let (c, sn) = {
         let r = s.part.theta_deg.to_radians();
         (r.cos(), r.sin())
@@ -44,15 +44,15 @@ fn part_at(part: &[P2], s: &SampleJson) -> Vec<P2> {
 }
 
 /// A palm's surface: its centre, normal and tangent.
-struct Surface {
-    centre: P2,
-    normal: P2,
-    tangent: P2,
-    half: f64,
+pub(super) struct Surface {
+    pub(super) centre: P2,
+    pub(super) normal: P2,
+    pub(super) tangent: P2,
+    pub(super) half: f64,
 }
 
 impl Surface {
-    fn of(p: &PoseJson, length: f64) -> Surface {
+    pub(super) fn of(p: &PoseJson, length: f64) -> Surface {
         let r = p.phi_deg.to_radians();
         Surface {
             centre: [p.x_mm, p.y_mm],
@@ -62,7 +62,7 @@ impl Surface {
         }
     }
 
-    fn end(&self, s: f64) -> P2 {
+    pub(super) fn end(&self, s: f64) -> P2 {
         [
             self.centre[0] + s * self.tangent[0],
             self.centre[1] + s * self.tangent[1],
@@ -71,7 +71,7 @@ impl Surface {
 }
 
 /// How deep `p` lies inside the convex counter-clockwise polygon `poly` (negative outside).
-fn depth(poly: &[P2], p: P2) -> f64 {
+pub(super) fn depth(poly: &[P2], p: P2) -> f64 {
     (0..poly.len())
         .map(|k| {
             let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
@@ -82,7 +82,7 @@ fn depth(poly: &[P2], p: P2) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-fn point_segment(p: P2, a: P2, b: P2) -> f64 {
+pub(super) fn point_segment(p: P2, a: P2, b: P2) -> f64 {
     let e = sub(b, a);
     let t = (dot(sub(p, a), e) / dot(e, e)).clamp(0.0, 1.0);
     let q = [a[0] + t * e[0], a[1] + t * e[1]];
@@ -91,7 +91,7 @@ fn point_segment(p: P2, a: P2, b: P2) -> f64 {
 
 /// The distance between two palm surfaces (segments that do not cross: crossing palms cut
 /// into one another, and the distance is then 0).
-fn apart(a: &Surface, b: &Surface) -> f64 {
+pub(super) fn apart(a: &Surface, b: &Surface) -> f64 {
     let (a0, a1, b0, b1) = (a.end(-a.half), a.end(a.half), b.end(-b.half), b.end(b.half));
     let cross = |o: P2, p: P2, q: P2| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
     let crossing =

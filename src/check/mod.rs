@@ -14,15 +14,17 @@
 //!   exactly, and the verdict at a rational sample between every two consecutive roots compared
 //!   with the certificate's piece there.
 //! - **The kinematics** of every trajectory sample, in f64 with a stated tolerance
-//!   (`kinematics`).
+//!   (`kinematics`), and the clearance its steps' controllers promise ([`check_clearance`]).
 //!
 //! Imports, and nothing else of the crate: `crate::algebra` (rationals, `Angle`, `Algebraic`,
 //! `ZPoly`, root isolation, `lp`), `crate::task` (`Task`) and `crate::plan`'s data types and
 //! file parsing (`PlanFile`, `StepJson`, `ConfigJson`, `AngleJson`, `CertificateJson`,
-//! `PoseJson`, `SampleJson`, the constant `CLEARANCE_MM`). No `mechanics`, `arrangement` or
+//! `PoseJson`, `SampleJson`, `ControllerJson`, the constants `CLEARANCE_MM` and
+//! `PLAN_CLEARANCE_MM`). No `mechanics`, `arrangement` or
 //! `search`, and none of `plan`'s decision code (`check`, `certify`, `check_plan`,
 //! `keeps_margin`, `turn_end`, `MotionCache`): `tests/independent_checker.rs` greps for them.
 
+mod clearance;
 mod exact;
 mod forces;
 mod geometry;
@@ -32,6 +34,7 @@ mod motion;
 mod report;
 mod steps;
 
+pub use clearance::{check_clearance, ClearanceError};
 pub use report::{CheckError, CheckReport, StepCheck};
 
 use crate::plan::PlanFile;
@@ -57,7 +60,11 @@ pub fn check_file(file: &PlanFile) -> Result<CheckReport, CheckError> {
         reason: format!("the task: {e}"),
     })?;
     let statics = steps::check_steps(file, &task);
-    let geometry = kinematics::check_trajectory(file, &task);
+    let geometry = kinematics::check_trajectory(file, &task).and_then(|n| {
+        check_clearance(file, &task)
+            .map(|_| n)
+            .map_err(|e| (e.step, format!("trajectory[{}]: {}", e.sample, e.reason)))
+    });
     // The first failing step, the mechanics first when both fail at one step.
     let failure = match (&statics, &geometry) {
         (Err((a, e)), Err((b, g))) => Some(if a <= b { (*a, e) } else { (*b, g) }),

@@ -9,7 +9,7 @@ use serde::Serialize;
 use twopalm::plan::PlanFile;
 use twopalm::sim::{
     execute, monte_carlo, Box2dSettings, Compliance, Deviation, EngineKind, EngineSettings,
-    ExecuteOptions, Execution, ExecutionError, Perturbation, PerturbationModel, Study,
+    ExecuteOptions, Execution, ExecutionError, Palm2Drive, Perturbation, PerturbationModel, Study,
 };
 use twopalm::task::TaskError;
 
@@ -70,11 +70,15 @@ pub(crate) struct VerifyArgs {
     /// While both palms grip, palm 2 presses this far into the part, mm (0 to 2).
     #[arg(long, allow_hyphen_values = true, default_value_t = ExecuteOptions::default().squeeze_mm, value_parser = parse::non_negative)]
     squeeze_mm: f64,
-    /// Make palm 2 compliant along its normal: it gives this far under the part's weight,
-    /// mm (above 0, at most 10). Without it palm 2 is rigid and follows its trajectory
-    /// exactly.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse::non_negative)]
+    /// Instead of the plan's controller, make palm 2 compliant along its normal in every
+    /// step: it gives this far under the part's weight, mm (above 0, at most 10). By default
+    /// palm 2 is driven as each step's controller in the plan file says (rigid where a file
+    /// records none).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse::non_negative, conflicts_with = "palm2_rigid")]
     palm2_compliance_mm_per_weight: Option<f64>,
+    /// Instead of the plan's controller, drive palm 2 rigidly by position in every step.
+    #[arg(long)]
+    palm2_rigid: bool,
     /// With --palm2-compliance-mm-per-weight: how hard the compliant palm 2 presses while
     /// both palms grip, in part weights (0 to 10).
     #[arg(long, allow_hyphen_values = true, default_value_t = 1.0, value_parser = parse::non_negative)]
@@ -85,6 +89,42 @@ pub(crate) struct VerifyArgs {
     /// The physics engines that execute the plan.
     #[arg(long, value_enum, default_value_t = EngineArg::Both)]
     engine: EngineArg,
+}
+
+/// How palm 2 is driven, in words.
+fn palm2_words(drive: &Palm2Drive, plan: &PlanFile) -> String {
+    match drive {
+        Palm2Drive::Rigid => "rigid (--palm2-rigid)".into(),
+        Palm2Drive::Compliant(c) => format!(
+            "compliant ({} mm per weight, preload {} weights; --palm2-compliance-mm-per-weight)",
+            c.mm_per_weight, c.preload_weights
+        ),
+        Palm2Drive::Plan => {
+            let forces: Vec<(f64, f64)> = plan
+                .steps
+                .iter()
+                .filter_map(|s| s.controller.as_ref()?.palm2_force())
+                .collect();
+            if plan.steps.iter().all(|s| s.controller.is_none()) {
+                "rigid (the plan records no controller)".into()
+            } else if forces.is_empty() {
+                "rigid (the plan's controller)".into()
+            } else {
+                let (lo, hi) = forces
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(lo, hi), &(_, f)| {
+                        (lo.min(f), hi.max(f))
+                    });
+                format!(
+                    "as the plan's controller says: force-controlled in {} of {} steps ({} part \
+                     weights per mm, commanded {lo} to {hi} weights), rigid in the others",
+                    forces.len(),
+                    plan.steps.len(),
+                    forces[0].0
+                )
+            }
+        }
+    }
 }
 
 /// Why `verify` failed.
@@ -186,8 +226,9 @@ struct Report<'a> {
     track_mm: f64,
     track_deg: f64,
     goal_deg: f64,
-    /// `null` for a rigid palm 2.
-    palm2_compliance: Option<Compliance>,
+    /// How palm 2 was driven: `"plan"` (as the plan's controllers say), `"rigid"`, or
+    /// `{"compliant": …}`.
+    palm2: Palm2Drive,
     #[serde(skip_serializing_if = "Option::is_none")]
     nominal: Option<Nominal>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -228,20 +269,23 @@ impl VerifyArgs {
         }
     }
 
-    /// Palm 2's compliance, or `None` for a rigid palm 2.
-    fn palm2_compliance(&self) -> Option<Compliance> {
-        self.palm2_compliance_mm_per_weight
-            .map(|mm_per_weight| Compliance {
+    /// How palm 2 is driven: as the plan says unless a flag overrides it.
+    fn palm2(&self) -> Palm2Drive {
+        match self.palm2_compliance_mm_per_weight {
+            Some(mm_per_weight) => Palm2Drive::Compliant(Compliance {
                 mm_per_weight,
                 preload_weights: self.palm2_preload_weights,
-            })
+            }),
+            None if self.palm2_rigid => Palm2Drive::Rigid,
+            None => Palm2Drive::Plan,
+        }
     }
 
     /// Executes the plan, nominally and in the trials, prints the results and writes the
     /// report.
     pub(crate) fn run(&self) -> Result<(), VerifyError> {
         let model = self.model();
-        let palm2_compliance = self.palm2_compliance();
+        let palm2 = self.palm2();
         model.validate().map_err(VerifyError::Parameter)?;
         if !(self.squeeze_mm.is_finite() && (0.0..=2.0).contains(&self.squeeze_mm)) {
             return Err(VerifyError::Parameter(format!(
@@ -249,7 +293,7 @@ impl VerifyArgs {
                 self.squeeze_mm
             )));
         }
-        if let Some(c) = &palm2_compliance {
+        if let Palm2Drive::Compliant(c) = &palm2 {
             c.validate().map_err(|e| {
                 VerifyError::Parameter(
                     e.replace(
@@ -266,7 +310,7 @@ impl VerifyArgs {
         let plan = self.input.load()?;
         let options = ExecuteOptions {
             squeeze_mm: self.squeeze_mm,
-            palm2_compliance,
+            palm2,
             ..ExecuteOptions::default()
         };
         let duration = plan.trajectory.last().map_or(0.0, |s| s.t_s);
@@ -280,13 +324,7 @@ impl VerifyArgs {
             plan.steps.len(),
             names.join(" and "),
             options.squeeze_mm,
-            match &options.palm2_compliance {
-                None => "rigid".to_string(),
-                Some(c) => format!(
-                    "compliant ({} mm per weight, preload {} weights)",
-                    c.mm_per_weight, c.preload_weights
-                ),
-            },
+            palm2_words(&options.palm2, &plan),
         );
         text.push_str(if self.input.unchecked {
             "  not re-checked against its task (--unchecked)\n"
@@ -346,7 +384,7 @@ impl VerifyArgs {
             track_mm: options.track_mm,
             track_deg: options.track_deg,
             goal_deg: options.goal_deg,
-            palm2_compliance: options.palm2_compliance,
+            palm2: options.palm2,
             nominal: rapier.map(|r| Nominal::new(&r.nominal)),
             monte_carlo: rapier.map(|r| &r.study),
             box2d: of(EngineKind::Box2d).map(|r| Box2dSection {

@@ -4,7 +4,8 @@
 //! ([`funnel_plan`]).
 
 use crate::plan::{
-    FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson, PLAN_FORMAT,
+    ControllerJson, FrameJson, PartJson, PlanFile, PoseJson, SampleJson, StepJson, TaskJson,
+    PLAN_FORMAT,
 };
 use crate::task::Task;
 
@@ -45,8 +46,10 @@ impl Builder {
     }
     pub(super) fn end_step(&mut self, kind: &str, description: String, dynamic: bool) {
         let end = self.samples.len() - 1;
-        self.steps
-            .push(StepJson::bare(kind, description, dynamic, end));
+        self.steps.push(StepJson {
+            controller: Some(controller(kind)),
+            ..StepJson::bare(kind, description, dynamic, end)
+        });
     }
     pub(super) fn last(&self) -> &SampleJson {
         self.samples.last().expect("a funnel starts with a sample")
@@ -74,6 +77,19 @@ impl Builder {
             trajectory: self.samples.clone(),
             funnel: Some(o.into()),
         }
+    }
+}
+
+/// The controller of a funnel step of kind `kind`. Palm 2 comes in flush on the cradle's
+/// third edge under force control with no commanded force, a guarded move: it stops where it
+/// touches, wherever its position error puts the part. Then it holds its pose while the part
+/// turns and palm 1 pivots: the frictionless cradle's forces are gravity's, so no squeeze is
+/// commanded. Everywhere else (the corner's tumble, the moves away and round the part) both
+/// palms are driven by position.
+fn controller(kind: &str) -> ControllerJson {
+    match kind {
+        "APPROACH" => ControllerJson::force(0.0),
+        _ => ControllerJson::position(),
     }
 }
 

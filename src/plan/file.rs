@@ -16,6 +16,7 @@ use crate::task::{Decimal, Margins, PartFile, PerPalm, Task, TaskError, TaskFile
 use num_rational::BigRational;
 use num_traits::Signed;
 
+use super::controller::ControllerJson;
 use super::motion::{Certificate, Config, MotionKind};
 use super::step::{Plan, ReleaseMode, Step};
 use super::world::{Frame, Kinematics, Sample, Violation};
@@ -166,6 +167,10 @@ pub struct StepJson {
     pub certificate: Option<CertificateJson>,
     /// The index in `trajectory` of the step's last sample.
     pub trajectory_end: usize,
+    /// How the palms are driven through the step; absent in files written before plans
+    /// recorded it, which executors run with both palms rigid.
+    #[serde(default, deserialize_with = "crate::task::optional_object")]
+    pub controller: Option<ControllerJson>,
 }
 
 impl StepJson {
@@ -190,6 +195,7 @@ impl StepJson {
             pivot: None,
             certificate: None,
             trajectory_end,
+            controller: None,
         }
     }
 }
@@ -445,6 +451,7 @@ impl PlanFile {
             .map(|(step, &end_index)| {
                 let mut s = StepJson {
                     start: at.as_ref().map(ConfigJson::from),
+                    controller: Some(ControllerJson::for_kind(step.name())),
                     ..StepJson::bare(
                         step.name(),
                         step.to_string(),

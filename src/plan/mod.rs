@@ -16,10 +16,13 @@
 //!   palm through the other.
 //! - [`PlanFile`]: the plan file, its schema (`schemas/plan.schema.json`) and its exact
 //!   numbers; [`PlanFile::check`] is the check entry point for a file.
+//! - [`ControllerJson`]: the palm controller each step of a plan file states, which executors
+//!   follow.
 //! - [`StepJudge`]: how an executor is asked about candidate steps while a planner searches.
 
 mod check;
 mod config;
+mod controller;
 mod file;
 mod judge;
 mod margin;
@@ -31,6 +34,10 @@ mod world;
 
 pub use check::{check_plan, PlanRejection};
 pub use config::{resting_orientation, ANGLE_TOLERANCE_DEG};
+pub use controller::{
+    ControllerJson, Palm2Control, GRIP_SQUEEZE_WEIGHTS, PALM2_STIFFNESS_WEIGHTS_PER_MM,
+    PLAN_CLEARANCE_MM,
+};
 pub use file::{
     trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, FunnelJson, MarginsJson,
     PartJson, PieceJson, PlanFile, PoseJson, SampleJson, StepJson, TableJson, TaskJson,

@@ -10,11 +10,14 @@ use std::str::FromStr;
 use num_rational::BigRational;
 
 use crate::algebra::to_f64;
-use crate::plan::{table_edge, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM};
+use crate::plan::{
+    table_edge, ControllerJson, PlanFile, PoseJson, Sample, Step, StepJudge, TABLE_LENGTH_MM,
+};
 use crate::task::Task;
 
 use super::box2d::{Box2dEngine, Box2dSettings};
 use super::engine::{Engine, EngineSettings};
+use super::palm2::{grips, Palm2Drive, Palm2Plan, SQUEEZE_RAMP_S};
 use super::physics::{EngineKind, PhysicsEngine};
 use super::physics::{PartShape, Pose2};
 
@@ -72,47 +75,8 @@ pub struct ExecuteOptions {
     /// micrometres already press with many times the part's weight, and no squeeze we tried
     /// (1 µm to 0.3 mm) made the paper plans execute further.
     pub squeeze_mm: f64,
-    /// A compliant palm 2, or `None` (the default) for a rigid one that follows its
-    /// trajectory exactly.
-    pub palm2_compliance: Option<Compliance>,
-}
-
-/// A compliant palm 2, like the paper's hard-foam palm for Figure 3 or an arm's force-limited
-/// wrist: the palm keeps to its trajectory along itself and in angle, but along its normal it
-/// sits on a critically damped spring behind the commanded surface. While both palms grip the
-/// part, the spring's rest position moves into the part, ramped in and out as the squeeze
-/// is, so that palm 2 presses with a preload and a drift of the palms' positions changes the
-/// grip force instead of opening a gap or cutting into the part. The flat weighs a fifth of
-/// the part.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Compliance {
-    /// How far the spring gives under the part's weight, mm.
-    pub mm_per_weight: f64,
-    /// The preload while both palms grip, in part weights.
-    pub preload_weights: f64,
-}
-
-impl Compliance {
-    /// `Err` naming the field when a value is out of range: the give must be positive and at
-    /// most 10 mm per weight, the preload between 0 and 10 weights.
-    pub fn validate(&self) -> Result<(), String> {
-        if !(self.mm_per_weight.is_finite()
-            && self.mm_per_weight > 0.0
-            && self.mm_per_weight <= 10.0)
-        {
-            return Err(format!(
-                "palm2_compliance.mm_per_weight: {} is not above 0 and at most 10 mm per weight",
-                self.mm_per_weight
-            ));
-        }
-        if !(self.preload_weights.is_finite() && (0.0..=10.0).contains(&self.preload_weights)) {
-            return Err(format!(
-                "palm2_compliance.preload_weights: {} is not between 0 and 10 weights",
-                self.preload_weights
-            ));
-        }
-        Ok(())
-    }
+    /// How palm 2 is driven along its normal: by default as the plan file's controllers say.
+    pub palm2: Palm2Drive,
 }
 
 impl Default for ExecuteOptions {
@@ -126,7 +90,7 @@ impl Default for ExecuteOptions {
             track_deg: 1.0,
             goal_deg: 2.0,
             squeeze_mm: 0.0,
-            palm2_compliance: None,
+            palm2: Palm2Drive::Plan,
         }
     }
 }
@@ -214,9 +178,6 @@ pub struct ExecutionError {
 
 /// A part this far from its planned position, mm, has fallen away from the palms.
 const LOST_MM: f64 = 100.0;
-
-/// How long the squeeze takes to build up or let go, s.
-const SQUEEZE_RAMP_S: f64 = 0.25;
 
 fn number(field: &str, text: &str) -> Result<f64, ExecutionError> {
     let x = BigRational::from_str(text).map_err(|e| ExecutionError {
@@ -334,9 +295,24 @@ struct Span {
     end: usize,
 }
 
-/// Whether a step of this kind holds the part between both palms.
-fn grips(kind: &str) -> bool {
-    matches!(kind, "REGRIP" | "ROTATE" | "TURN" | "SLIDE")
+/// One palm's flat in the engine: palm 1's, or one of palm 2's two (rigid and compliant).
+struct Flat<B> {
+    /// 0 for palm 1, 1 for palm 2.
+    palm: usize,
+    body: B,
+    /// For palm 2's flats: whether this is the compliant one.
+    soft: Option<bool>,
+    /// Whether it follows the trajectory (else it is placed when its palm comes back).
+    driven: bool,
+    /// Whether it can touch the part.
+    enabled: bool,
+}
+
+impl<B> Flat<B> {
+    /// Whether this flat touches the part in a step whose palm 2 is compliant or not.
+    fn serves(&self, compliant: bool) -> bool {
+        self.soft.is_none_or(|soft| soft == compliant)
+    }
 }
 
 /// Executes a plan file once in the world `w`.
@@ -345,7 +321,7 @@ pub fn execute(
     w: &Perturbation,
     options: &ExecuteOptions,
 ) -> Result<Execution, ExecutionError> {
-    if let Some(c) = &options.palm2_compliance {
+    if let Palm2Drive::Compliant(c) = &options.palm2 {
         c.validate().map_err(|e| {
             let (field, reason) = e.split_once(": ").unwrap_or(("palm2_compliance", &e));
             ExecutionError {
@@ -361,6 +337,12 @@ pub fn execute(
             reason: "is empty".into(),
         });
     }
+    let palm2 = Palm2Plan::new(
+        &options.palm2,
+        plan.steps
+            .iter()
+            .map(|s| (s.kind.as_str(), s.controller.as_ref())),
+    )?;
     let points: Vec<Point> = plan
         .trajectory
         .iter()
@@ -383,6 +365,7 @@ pub fn execute(
         &world,
         &points,
         &spans,
+        &palm2,
         w,
         options,
         Some(plan.task.goal_edge),
@@ -395,6 +378,7 @@ fn run(
     world: &World,
     points: &[Point],
     spans: &[Span],
+    palm2: &Palm2Plan,
     w: &Perturbation,
     options: &ExecuteOptions,
     goal: Option<usize>,
@@ -405,6 +389,7 @@ fn run(
             world,
             points,
             spans,
+            palm2,
             w,
             options,
             goal,
@@ -414,7 +399,7 @@ fn run(
                 field: "engine".into(),
                 reason: format!("Box2D cannot start: {reason}"),
             })?;
-            run_in(engine, world, points, spans, w, options, goal)
+            run_in(engine, world, points, spans, palm2, w, options, goal)
         }
     };
     execution.ok_or_else(|| ExecutionError {
@@ -426,11 +411,13 @@ fn run(
 /// Runs a trajectory in `engine` from rest at its first sample; judges the goal after settling
 /// when `goal` names the goal edge. `None` if the trajectory is empty or the part is not a
 /// convex polygon.
+#[allow(clippy::too_many_arguments)]
 fn run_in<E: PhysicsEngine>(
     mut engine: E,
     world: &World,
     points: &[Point],
     spans: &[Span],
+    palm2: &Palm2Plan,
     w: &Perturbation,
     options: &ExecuteOptions,
     goal: Option<usize>,
@@ -450,22 +437,59 @@ fn run_in<E: PhysicsEngine>(
             Pose2::new(edge + TABLE_LENGTH_MM / 2.0, top, 90.0),
         );
     }
-    let palms: [E::Body; 2] = std::array::from_fn(|i| {
-        let at = first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0));
-        let mu = world.friction[i] * w.friction_scale[i];
-        let pose = perturbed(at, i, w, 0.0);
-        let id = match options.palm2_compliance {
-            Some(c) if i == 1 => {
-                let mass = part_shape.mass_kg();
-                let weight_n = mass * engine.gravity_m_s2();
-                let stiffness = weight_n / c.mm_per_weight;
-                engine.add_compliant_palm(world.palm_length_mm[i], mu, pose, mass / 5.0, stiffness)
-            }
-            _ => engine.add_palm(world.palm_length_mm[i], mu, pose),
-        };
-        engine.set_present(id, first.palms[i].is_some());
-        id
-    });
+    // Palm 1's flat; palm 2's rigid flat for the steps that drive it by position, and its
+    // compliant one for the steps that drive it by force.
+    let place = |i: usize| {
+        perturbed(
+            first.palms[i].unwrap_or(Pose2::new(0.0, -1e4, 90.0)),
+            i,
+            w,
+            0.0,
+        )
+    };
+    let mu = |i: usize| world.friction[i] * w.friction_scale[i];
+    let compliant: Vec<bool> = (0..spans.len()).map(|k| palm2.compliant(k)).collect();
+    let mut flats = vec![Flat {
+        palm: 0,
+        body: engine.add_palm(world.palm_length_mm[0], mu(0), place(0)),
+        soft: None,
+        driven: false,
+        enabled: false,
+    }];
+    if compliant.is_empty() || compliant.iter().any(|&c| !c) {
+        let body = engine.add_palm(world.palm_length_mm[1], mu(1), place(1));
+        flats.push(Flat {
+            palm: 1,
+            body,
+            soft: Some(false),
+            driven: false,
+            enabled: false,
+        });
+    }
+    let give_mm_per_weight = palm2.give_mm_per_weight.unwrap_or(1.0);
+    if compliant.iter().any(|&c| c) {
+        let mass = part_shape.mass_kg();
+        let stiffness = mass * engine.gravity_m_s2() / give_mm_per_weight;
+        let body = engine.add_compliant_palm(
+            world.palm_length_mm[1],
+            mu(1),
+            place(1),
+            mass / 5.0,
+            stiffness,
+        );
+        flats.push(Flat {
+            palm: 1,
+            body,
+            soft: Some(true),
+            driven: false,
+            enabled: false,
+        });
+    }
+    for f in &mut flats {
+        f.driven = first.palms[f.palm].is_some();
+        f.enabled = f.driven && f.serves(compliant.first().copied().unwrap_or(false));
+        engine.set_present(f.body, f.enabled);
+    }
     // The step each sample belongs to, and when each step starts and ends.
     let mut step_of = vec![0; points.len()];
     let mut k = 0;
@@ -498,19 +522,22 @@ fn run_in<E: PhysicsEngine>(
             .clamp(0.0, 1.0)
     };
     let dt = engine.dt_s();
-    let mut present = first.palms.map(|p| p.is_some());
     let mut samples = Vec::with_capacity(points.len());
     let mut max_error = (0.0f64, 0.0f64);
     let mut first_deviation = None;
     let mut step_end_errors = vec![None; spans.len()];
     let mut t = 0.0;
     let mut step_count: u64 = 0;
-    let record = |engine: &mut E, t_s: f64| SimSample {
+    let record = |engine: &mut E, flats: &[Flat<E::Body>], t_s: f64| SimSample {
         t_s,
         part: engine.pose(part),
-        touching: palms.map(|p| engine.touching(part, p)),
+        touching: [0, 1].map(|j| {
+            flats
+                .iter()
+                .any(|f| f.palm == j && f.enabled && engine.touching(part, f.body))
+        }),
     };
-    samples.push(record(&mut engine, first.t_s));
+    samples.push(record(&mut engine, &flats, first.t_s));
     for i in 1..points.len() {
         let (a, b) = (&points[i - 1], &points[i]);
         let span = b.t_s - a.t_s;
@@ -523,7 +550,9 @@ fn run_in<E: PhysicsEngine>(
             } else {
                 1.0
             };
-            for j in 0..2 {
+            let k = step_of[i];
+            for f in &mut flats {
+                let j = f.palm;
                 match (a.palms[j], b.palms[j]) {
                     (Some(pa), Some(pb)) => {
                         let press = if j == 1 {
@@ -531,30 +560,37 @@ fn run_in<E: PhysicsEngine>(
                         } else {
                             0.0
                         };
-                        if let (1, Some(c)) = (j, options.palm2_compliance) {
-                            let preload_mm = c.preload_weights * c.mm_per_weight * grip(now);
-                            engine.set_preload(palms[1], preload_mm);
+                        if f.soft == Some(true) {
+                            let force = palm2.force_at(k, now, start_of(k), end_of(k));
+                            engine.set_preload(f.body, force * give_mm_per_weight);
                         }
                         let target = perturbed(lerp(pa, pb, s), j, w, press);
-                        if present[j] {
-                            engine.drive_palm(palms[j], target);
+                        let on = f.serves(compliant.get(k).copied().unwrap_or(false));
+                        // A flat that comes into play is placed where the palm is (an engine
+                        // may not have moved it while it was out), then driven.
+                        if f.driven && (f.enabled || !on) {
+                            engine.drive_palm(f.body, target);
                         } else {
-                            engine.place_palm(palms[j], target);
-                            engine.set_present(palms[j], true);
-                            present[j] = true;
+                            engine.place_palm(f.body, target);
+                            f.driven = true;
+                        }
+                        if on != f.enabled {
+                            engine.set_present(f.body, on);
+                            f.enabled = on;
                         }
                     }
                     _ => {
-                        if present[j] {
-                            engine.set_present(palms[j], false);
-                            present[j] = false;
+                        if f.driven || f.enabled {
+                            engine.set_present(f.body, false);
+                            f.driven = false;
+                            f.enabled = false;
                         }
                     }
                 }
             }
             engine.step();
         }
-        let sim = record(&mut engine, b.t_s);
+        let sim = record(&mut engine, &flats, b.t_s);
         let step = step_of[i];
         let s = &spans[step];
         if step != step_of[i - 1] {
@@ -615,7 +651,15 @@ fn run_in<E: PhysicsEngine>(
                 engine.step();
             }
             let last = points.last().unwrap_or(first);
-            judge(&mut engine, part, palms[0], world, goal_edge, last, options)
+            judge(
+                &mut engine,
+                part,
+                flats[0].body,
+                world,
+                goal_edge,
+                last,
+                options,
+            )
         }
         None => None,
     };
@@ -711,10 +755,25 @@ impl StepJudge for SimJudge {
                 end,
             })
             .collect();
+        // The controllers the plan file will record for these steps.
+        let controllers: Vec<ControllerJson> = steps
+            .iter()
+            .map(|s| ControllerJson::for_kind(s.name()))
+            .collect();
+        let Ok(palm2) = Palm2Plan::new(
+            &self.options.palm2,
+            spans
+                .iter()
+                .zip(&controllers)
+                .map(|(s, c)| (s.kind.as_str(), Some(c))),
+        ) else {
+            return false;
+        };
         run(
             &self.world,
             &points,
             &spans,
+            &palm2,
             &Perturbation::default(),
             &self.options,
             None,

@@ -7,6 +7,7 @@
 //!   degree interface.
 //! - [`mod@box2d`]: the Box2D setup, its units and settings, at the same interface.
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
+//! - [`palm2`]: how palm 2 is driven along its normal, as the plan's controllers say.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
 //! - [`flip`]: the paper's Figure 6, one accelerating palm flipping a block upright.
 //! - [`section5`]: the paper's section 5 book-placing figures (table and palm) run and judged.
@@ -16,14 +17,15 @@ pub mod engine;
 pub mod execute;
 pub mod flip;
 pub mod monte_carlo;
+pub mod palm2;
 pub mod physics;
 pub mod section5;
 
 pub use box2d::{Box2dBody, Box2dEngine, Box2dSettings};
 pub use engine::{BodyId, Engine, EngineSettings};
 pub use execute::{
-    execute, Compliance, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure,
-    Perturbation, SimJudge, SimSample,
+    execute, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure, Perturbation,
+    SimJudge, SimSample,
 };
 pub use flip::{
     run_flip, FlipError, FlipOptions, FlipOutcome, FlipRun, FlipSample, FlipTrajectory, Phase,
@@ -31,4 +33,5 @@ pub use flip::{
 pub use monte_carlo::{
     failure_mode, monte_carlo, wilson95, PerturbationJson, PerturbationModel, Study, Trial,
 };
+pub use palm2::{Compliance, Palm2Drive};
 pub use physics::{EngineKind, PartShape, PhysicsEngine, Pose2};
