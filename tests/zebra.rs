@@ -12,12 +12,12 @@ use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
-use twopalm::plan::{trajectory, Lineage, PlanFile, StepJudge};
+use twopalm::plan::{trajectory, Lineage, Palm2Control, PlanFile, StepJudge};
 use twopalm::search::{plan, plan_judged, PlanError, PlanOptions};
 use twopalm::task::Task;
 use twopalm::zebra::{
-    compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, PalmPath,
-    ZebraCell, ZebraJudge,
+    compile, CompileError, Compiled, Device, FourDof, FourDofJudge, JointTrajectory, Palm2Segment,
+    PalmPath, ZebraCell, ZebraJudge,
 };
 
 /// The memo of paper task `name` ("figure3" or "figure4") among its two.
@@ -584,8 +584,32 @@ fn plan_for_the_zebra_cell_gives_the_figure3_funnel_and_zebra_compiles_it() {
     let device = Device::Zebra(Box::new(ZebraCell::default_cell()));
     let compiled = compile(&PalmPath::from_plan_file(&file), &device).expect("the cell reaches it");
     assert_eq!(compiled.times_s.len(), file.trajectory.len());
-    let said = common::twopalm(&["zebra", &p("z.plan.json"), "-o", &p("z.ros.json")]);
+    let said = common::twopalm(&[
+        "zebra",
+        &p("z.plan.json"),
+        "-o",
+        &p("z.ros.json"),
+        "--csv",
+        &p("z.csv"),
+    ]);
     assert!(said.contains("wrote"), "{said}");
+    // The plan's controller goes with the joints: one segment per step beside the ROS
+    // trajectory, and per point in the CSV. The corner's tumble drives both palms by position.
+    let segments: Vec<Palm2Segment> =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("z.ros.palm2.json")).unwrap())
+            .unwrap();
+    assert_eq!(segments.len(), file.steps.len());
+    for (s, step) in segments.iter().zip(&file.steps) {
+        let c = step.controller.as_ref().expect("the plan records its controller");
+        assert_eq!((s.palm2, s.clearance_mm), (c.palm2, Some(c.clearance_mm)));
+        assert_eq!(s.palm2, Palm2Control::Position);
+    }
+    let csv = std::fs::read_to_string(dir.join("z.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().ends_with(
+        "palm2_control,palm2_stiffness_weights_per_mm,palm2_force_weights,palm2_normal_x,palm2_normal_y"
+    ));
+    assert!(lines.all(|l| l.contains(",position,,,")));
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -27,13 +27,15 @@ pub(crate) struct ZebraArgs {
     #[command(flatten)]
     input: PlanInput,
     /// Where to write the joint trajectory (JSON) [default: NAME.joints.json beside the plan].
+    /// Palm 2's controller per step (position, or force along its normal with its stiffness
+    /// and force) goes beside it, with `.palm2.json` for its extension.
     #[arg(short, long)]
     out: Option<PathBuf>,
     /// Also write the trajectory as YAML here.
     #[arg(long)]
     yaml: Option<PathBuf>,
-    /// Also write the trajectory as CSV here: time_s, step, kind, the positions, then the
-    /// velocities.
+    /// Also write the trajectory as CSV here: time_s, step, kind, the positions, the
+    /// velocities, then palm 2's controller (control, stiffness, force, and its normal).
     #[arg(long)]
     csv: Option<PathBuf>,
     /// Also write the device's URDF here.
@@ -96,7 +98,10 @@ impl ZebraArgs {
             .clone()
             .unwrap_or_else(|| beside(&self.input.plan, "joints.json"));
         write_output(&out, &trajectory.to_json())?;
-        let mut wrote = vec![out.display().to_string()];
+        // Palm 2's controller, which a ROS JointTrajectory has no field for, beside it.
+        let controller = out.with_extension("palm2.json");
+        write_output(&controller, &compiled.palm2_json())?;
+        let mut wrote = vec![out.display().to_string(), controller.display().to_string()];
         if let Some(p) = &self.yaml {
             write_output(p, &trajectory.to_yaml())?;
             wrote.push(p.display().to_string());

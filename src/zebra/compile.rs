@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use crate::plan::{PlanFile, PoseJson, Sample, Step};
+use crate::plan::{ControllerJson, PlanFile, PoseJson, Sample, Step};
 
 use super::kinematics::{Elbow, OutOfReach};
 use super::model::{Arm, Device, FourDof, Joint, ZebraCell};
@@ -37,6 +37,9 @@ pub struct PalmPath {
     pub kinds: Vec<String>,
     /// The index of each step's last sample.
     pub ends: Vec<usize>,
+    /// Each step's palm controller, as the plan file states it (`None` in files written
+    /// before plans recorded one).
+    pub controllers: Vec<Option<ControllerJson>>,
 }
 
 fn pose(p: &PoseJson) -> [f64; 3] {
@@ -62,6 +65,7 @@ impl PalmPath {
                 .collect(),
             kinds: plan.steps.iter().map(|s| s.kind.clone()).collect(),
             ends: plan.steps.iter().map(|s| s.trajectory_end).collect(),
+            controllers: plan.steps.iter().map(|s| s.controller.clone()).collect(),
         }
     }
 
@@ -81,6 +85,10 @@ impl PalmPath {
                 .collect(),
             kinds: steps.iter().map(|s| s.name().to_string()).collect(),
             ends: ends.to_vec(),
+            controllers: steps
+                .iter()
+                .map(|s| Some(ControllerJson::for_kind(s.name())))
+                .collect(),
         }
     }
 
@@ -210,6 +218,11 @@ pub struct Compiled {
     pub step_of: Vec<usize>,
     /// Each step's kind.
     pub kinds: Vec<String>,
+    /// Each step's palm controller, as the plan states it.
+    pub controllers: Vec<Option<ControllerJson>>,
+    /// Palm 2's angle (its outward normal's, degrees, in the plan's world and the cell's) at
+    /// each point, `None` while it is away.
+    pub palm2_phi_deg: Vec<Option<f64>>,
     /// The smallest distance of any joint from its limits over the trajectory, as a fraction
     /// of its range.
     pub min_margin: f64,
@@ -407,6 +420,7 @@ pub fn reaching_placements(
         samples: path.samples.iter().take(1).copied().collect(),
         kinds: path.kinds.iter().take(1).cloned().collect(),
         ends: vec![0],
+        controllers: path.controllers.iter().take(1).cloned().collect(),
     };
     (0..candidates.len())
         .filter(|&k| {
@@ -520,6 +534,8 @@ pub fn compile(path: &PalmPath, device: &Device) -> Result<Compiled, CompileErro
         velocities,
         step_of: (0..n).map(|i| path.step_of(i)).collect(),
         kinds: path.kinds.clone(),
+        controllers: path.controllers.clone(),
+        palm2_phi_deg: path.samples.iter().map(|s| s.palms[1].map(|p| p[2])).collect(),
         min_margin,
         peaks,
     })

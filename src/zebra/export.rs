@@ -2,12 +2,19 @@
 //! and YAML), CSV, and a URDF of the device so the motion replays in standard tools (RViz,
 //! `robot_state_publisher`, any URDF loader).
 //!
+//! Palm 2's controller goes with the joints: per step, in a JSON list of segments beside the
+//! ROS trajectory ([`Compiled::palm2_segments`]), and per point in the CSV. A force-controlled
+//! palm 2 is a Cartesian compliance at its wrist along the palm's normal n alone, stiffness
+//! k·n·nᵀ, rigid in the other directions and in angle, pressing with force f·n on the part.
+//!
 //! ROS units: radians and metres, so prismatic joints (mm inside twopalm) are exported in
 //! metres. The URDF puts the vertical plane of the plan in its x–z plane (z up, as ROS has
 //! it); the plan's y becomes z, and every joint turns about −y, so a positive angle is
 //! counter-clockwise as seen from the front (from −y).
 
 use serde::{Deserialize, Serialize};
+
+use crate::plan::{ControllerJson, Palm2Control};
 
 use super::compile::Compiled;
 use super::model::{Arm, Device, Facing, FourDof, ZebraCell};
@@ -113,12 +120,39 @@ impl Compiled {
         }
     }
 
+    /// Palm 2's controller, one segment per step, in the trajectory's frame and times.
+    pub fn palm2_segments(&self) -> Vec<Palm2Segment> {
+        (0..self.kinds.len())
+            .filter_map(|step| {
+                let points: Vec<usize> = (0..self.step_of.len())
+                    .filter(|&k| self.step_of[k] == step)
+                    .collect();
+                let (first, last) = (*points.first()?, *points.last()?);
+                let c = self.controllers.get(step).cloned().flatten();
+                let force = c.as_ref().and_then(ControllerJson::palm2_force);
+                Some(Palm2Segment {
+                    step,
+                    kind: self.kinds[step].clone(),
+                    from: RosTime::from_secs(self.times_s[first]),
+                    to: RosTime::from_secs(self.times_s[last]),
+                    frame_id: ROOT_LINK.into(),
+                    palm2: c.as_ref().map_or(Palm2Control::Position, |c| c.palm2),
+                    stiffness_weights_per_mm: force.map(|f| f.0),
+                    force_weights: force.map(|f| f.1),
+                    clearance_mm: c.map(|c| c.clearance_mm),
+                })
+            })
+            .collect()
+    }
+
     /// CSV: `time_s`, `step`, `kind`, each joint's position, then each joint's velocity (ROS
-    /// units).
+    /// units), then palm 2's controller: `palm2_control` (`position` or `force`), its
+    /// stiffness along its normal and commanded force (part weights per mm, part weights;
+    /// empty under position control), and the normal they act along (world x and y).
     pub fn to_csv(&self) -> String {
         let names: Vec<&str> = self.joints.iter().map(|j| j.name.as_str()).collect();
         let mut out = format!(
-            "time_s,step,kind,{},{}\n",
+            "time_s,step,kind,{},{},{PALM2_COLUMNS}\n",
             names.join(","),
             names
                 .iter()
@@ -135,14 +169,69 @@ impl Compiled {
                 .map(|(c, &x)| format!("{:.9}", self.si(c % self.joints.len(), x)))
                 .collect();
             out.push_str(&format!(
-                "{:.9},{step},{},{}\n",
+                "{:.9},{step},{},{},{}\n",
                 self.times_s[k],
                 self.kinds.get(step).map_or("", String::as_str),
-                cols.join(",")
+                cols.join(","),
+                self.palm2_columns(k)
             ));
         }
         out
     }
+
+    /// Palm 2's controller at point `k`, as [`PALM2_COLUMNS`] names the columns.
+    fn palm2_columns(&self, k: usize) -> String {
+        let c = self.controllers.get(self.step_of[k]).cloned().flatten();
+        let normal = self.palm2_phi_deg.get(k).copied().flatten().map_or(
+            ",".to_string(),
+            |phi| {
+                let (s, c) = phi.to_radians().sin_cos();
+                format!("{c:.9},{s:.9}")
+            },
+        );
+        match c.as_ref().and_then(ControllerJson::palm2_force) {
+            Some((stiffness, force)) => format!("force,{stiffness},{force},{normal}"),
+            None => format!("position,,,{normal}"),
+        }
+    }
+
+    /// The segments as pretty JSON with a final newline.
+    pub fn palm2_json(&self) -> String {
+        let mut s = serde_json::to_string_pretty(&self.palm2_segments())
+            .expect("segments always serialise");
+        s.push('\n');
+        s
+    }
+}
+
+/// The CSV's columns for palm 2's controller.
+const PALM2_COLUMNS: &str =
+    "palm2_control,palm2_stiffness_weights_per_mm,palm2_force_weights,palm2_normal_x,palm2_normal_y";
+
+/// One step's controller for palm 2's wrist: from when to when it holds, and, under force
+/// control, the Cartesian compliance along the palm's normal (its stiffness) and the force
+/// it presses with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Palm2Segment {
+    /// The plan's step.
+    pub step: usize,
+    /// Its kind.
+    pub kind: String,
+    /// When the step's first point is reached, as the trajectory's `time_from_start`.
+    pub from: RosTime,
+    /// When its last point is.
+    pub to: RosTime,
+    /// The frame palm 2's normal is given in: the URDF's root link.
+    pub frame_id: String,
+    /// `position` or `force`.
+    pub palm2: Palm2Control,
+    /// Under force control: the stiffness along palm 2's normal, part weights per mm.
+    pub stiffness_weights_per_mm: Option<f64>,
+    /// Under force control: the commanded force along palm 2's normal, part weights.
+    pub force_weights: Option<f64>,
+    /// The step's clearance, mm (`None` in files written before plans recorded one).
+    pub clearance_mm: Option<f64>,
 }
 
 impl JointTrajectory {

@@ -41,7 +41,7 @@ pub use compile::{
     compile, placement, reaching_placements, steps_needing_freedom, zebra_reaches, CompileError,
     Compiled, FreedomStep, PalmPath, PalmSample, Unreachable, TRACK_DEG, TRACK_MM,
 };
-pub use export::{Header, JointTrajectory, JointTrajectoryPoint, RosTime, ROOT_LINK};
+pub use export::{Header, JointTrajectory, JointTrajectoryPoint, Palm2Segment, RosTime, ROOT_LINK};
 pub use judge::{FourDofJudge, ZebraJudge};
 pub use kinematics::{Elbow, OutOfReach};
 pub use model::{Arm, Device, Facing, FourDof, Joint, ZebraCell};
