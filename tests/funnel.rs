@@ -4,7 +4,10 @@
 
 use std::path::Path;
 
-use twopalm::funnel::{funnel_plan, search_funnel, FunnelError, FunnelOptions, Side};
+use num_traits::ToPrimitive;
+use twopalm::funnel::{
+    funnel_plan, search_funnel, FunnelError, FunnelOptions, Side, GRAVITY_TOLERANCE_DEG,
+};
 use twopalm::mechanics::{frictionless_holds, rational_direction};
 use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel};
 use twopalm::task::Task;
@@ -73,6 +76,95 @@ fn figure4_tumbles_onto_edge_1_and_a_cradle_on_edge_0_turns_palm_1_onto_edge_2()
     let ((mm, deg), successes) = judged(&funnel, 20);
     assert!(mm < 1.0 && deg < 1.0, "tracking {mm} mm, {deg}°");
     assert!(successes >= 19, "{successes} of 20");
+}
+
+/// The angle of an exact direction, from its vector alone.
+fn angle_deg(v: &twopalm::task::Point) -> f64 {
+    let f = |x: &num_rational::BigRational| x.to_f64().unwrap();
+    f(&v[1]).atan2(f(&v[0])).to_degrees()
+}
+
+/// `a − b` in degrees, reduced to (−180, 180].
+fn turn_between(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(360.0);
+    if d > 180.0 {
+        d - 360.0
+    } else {
+        d
+    }
+}
+
+#[test]
+fn figure4_turns_to_the_exact_gravity_directions_its_cradle_was_checked_at() {
+    let t = task("figure4");
+    let funnel = funnel_plan(&t, &FunnelOptions::default()).expect("a funnel plan");
+    let c = funnel.cradle.as_ref().expect("edge 1 is not the goal");
+    let v = t.part.vertices();
+    let n = v.len();
+    let inward = |e: usize| {
+        let (a, b) = (&v[e], &v[(e + 1) % n]);
+        [&a[1] - &b[1], &b[0] - &a[0]]
+    };
+    // The orientation the part ends each step at, from the plan's trajectory.
+    let theta_after = |kind: &str, nth: usize| {
+        let step = funnel
+            .plan
+            .steps
+            .iter()
+            .filter(|s| s.kind == kind)
+            .nth(nth)
+            .expect("the step");
+        funnel.plan.trajectory[step.trajectory_end].part.theta_deg
+    };
+    // θ puts gravity along −90° − θ in the part's frame: the TURN into the cradle ends with
+    // gravity along the exact direction, and the TURN out along the exact release direction,
+    // to f64 rounding (the search's own degree is 1.75·10⁻¹⁰° away).
+    for (nth, exact) in [(0, &c.gravity), (1, &c.release_gravity)] {
+        let turned_to = -90.0 - theta_after("TURN", nth);
+        let d = turn_between(turned_to, angle_deg(exact.vector()));
+        assert!(d.abs() < 1e-12, "TURN {nth}: {d}° from the exact direction");
+        assert_eq!(exact.degrees(), angle_deg(exact.vector()));
+    }
+    // The exact directions are within the tolerance of the search's whole degrees.
+    assert!((c.gravity.degrees() + 79.0).abs() <= GRAVITY_TOLERANCE_DEG);
+    assert_eq!(c.release_tilt_deg, 12.0);
+    // And they are the directions that hold: palm 2 on its span of edge 0 and palm 1 on
+    // vertex 2 at either end of the pivot, strictly, at the exact gravity direction.
+    let at = |k: i64| {
+        let t = num_rational::BigRational::new(k.into(), 1000.into());
+        let (a, b) = (&v[0], &v[1]);
+        [&a[0] + &t * (&b[0] - &a[0]), &a[1] + &t * (&b[1] - &a[1])]
+    };
+    let span = c.palm2_span.map(|s| (s * 1000.0).round() as i64);
+    assert_eq!(span, [0, 843]);
+    for e in [1, 2] {
+        let three = [
+            (at(span[0]), inward(0)),
+            (at(span[1]), inward(0)),
+            (v[2].clone(), inward(e)),
+        ];
+        assert!(
+            frictionless_holds(&three, c.gravity.vector(), true),
+            "the pivot on edge {e}"
+        );
+    }
+    // At the release, palm 1 flush on edge 2 and palm 2 on its span: three of the four
+    // contacts hold the part at the exact release direction.
+    let wedge = [
+        (v[2].clone(), inward(2)),
+        (v[3].clone(), inward(2)),
+        (at(span[0]), inward(0)),
+        (at(span[1]), inward(0)),
+    ];
+    let held = (0..4).any(|skip| {
+        let three: Vec<_> = (0..4)
+            .filter(|&i| i != skip)
+            .map(|i| wedge[i].clone())
+            .collect();
+        let three: [_; 3] = three.try_into().unwrap();
+        frictionless_holds(&three, c.release_gravity.vector(), false)
+    });
+    assert!(held, "the release");
 }
 
 #[test]

@@ -193,7 +193,12 @@ pub(crate) fn report(
             "cradle: palm 2 flush on edge {}; palm 1 turns about vertex {} onto edge {} with \
              gravity at {}° in the part (smallest normal force {:.3} part weights, frictionless, \
              confirmed exactly); palm 2 leaves with palm 1 {}° from horizontal\n",
-            c.palm2_edge, c.pivot, task.goal_edge, c.gravity_deg, c.margin, c.release_tilt_deg
+            c.palm2_edge,
+            c.pivot,
+            task.goal_edge,
+            c.gravity.degrees(),
+            c.margin,
+            c.release_tilt_deg
         );
     }
     for (k, s) in funnel.plan.steps.iter().enumerate() {

@@ -1,20 +1,23 @@
 //! The frictionless cradle: palm 2 flush on a third edge and palm 1 at the vertex the resting
 //! and goal edges share balance gravity by normal forces alone; ranked in f64
-//! ([`cradle_margin`]) and confirmed at every end in exact rationals.
+//! ([`cradle_margin`]) and confirmed at every end in exact rationals. The gravity directions
+//! the cradle turns the part to are exact ([`ExactDirection`]): the confirmation decides at
+//! their vectors, and the trajectory turns to the angles derived from those same vectors.
 
 use nalgebra::{Matrix3, Vector3};
 use num_rational::BigRational;
 use num_traits::ToPrimitive;
 
+use crate::mechanics::ExactDirection;
 use crate::plan::{PartJson, PoseJson};
 use crate::task::Task;
 
-use super::geometry::{add, diff, dot, scale, sub, turned, unit, Outline, V2};
+use super::geometry::{add, diff, dot, outward_normal, scale, sub, turned, unit, Outline, V2};
 use super::trajectory::{count, palm_pose, Builder};
 use super::{
-    Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, HOLD_S, MIN_CRADLE_MARGIN,
-    REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR, SHARED_VERTEX_GAP_MM, TILT_BACK_RATE_DEG_S,
-    TURN_RATE_DEG_S,
+    Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, GRAVITY_TOLERANCE_DEG, HOLD_S,
+    MIN_CRADLE_MARGIN, REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR, SHARED_VERTEX_GAP_MM,
+    TILT_BACK_RATE_DEG_S, TURN_RATE_DEG_S,
 };
 
 /// The smallest of the normal forces, in part weights, that balance gravity pointing along
@@ -111,8 +114,14 @@ pub(super) fn cradle(
     let (from_deg, to_deg) = (part.normal_deg(edge), part.normal_deg(goal));
     let swing = diff(to_deg, from_deg);
     // Palm 2's edge and gravity's direction: the cradle that holds the part best at both
-    // ends of the pivot, on a 1° grid.
-    let mut best: Option<Cradle> = None;
+    // ends of the pivot, on a 1° grid, ranked in f64.
+    struct Best {
+        x: usize,
+        span: [f64; 2],
+        g: f64,
+        margin: f64,
+    }
+    let mut best: Option<Best> = None;
     let touches = |k: usize| [edge, goal].iter().any(|&e| e == k || (e + 1) % n == k);
     for x in (0..n).filter(|&x| x != edge && x != goal && x != pivot && (x + 1) % n != pivot) {
         let span = palm2_span(part, x, touches(x), touches((x + 1) % n));
@@ -128,25 +137,16 @@ pub(super) fn cradle(
                 && into.is_some_and(|m| m >= 0.0)
                 && best.as_ref().is_none_or(|c| margin > c.margin)
             {
-                best = Some(Cradle {
-                    palm2_edge: x,
-                    palm2_span: span,
-                    pivot,
-                    gravity_deg: g,
-                    margin,
-                    release_tilt_deg: 0.0,
-                    release_gravity_deg: 0.0,
-                });
+                best = Some(Best { x, span, g, margin });
             }
         }
     }
-    let mut c = best.ok_or(FunnelError::NoCradle { pivot })?;
-    let x = c.palm2_edge;
+    let Best { x, span, g, margin } = best.ok_or(FunnelError::NoCradle { pivot })?;
     let g_rest = part.normal_deg(goal);
     let mu1 = task.friction[0].to_f64().unwrap_or(0.0);
     // The release: gravity a few degrees short of the goal edge's normal, on the side the
     // last TURN comes from, where the part rests best on palm 1 alone.
-    let from_side = diff(c.gravity_deg, g_rest).signum();
+    let from_side = diff(g, g_rest).signum();
     let (ga, gb) = part.ends(goal);
     let len = dot(sub(gb, ga), sub(gb, ga)).sqrt();
     let along = scale(sub(gb, ga), 1.0 / len);
@@ -157,14 +157,26 @@ pub(super) fn cradle(
         t.min(len - t)
     };
     let max_tilt = (mu1 / RELEASE_FRICTION_FACTOR).atan().to_degrees();
-    let [x0, x1] = part.flush_span(x, c.palm2_span);
+    let [x0, x1] = part.flush_span(x, span);
     let wedge_end = [part.flush(goal)[0], part.flush(goal)[1], x0, x1];
-    c.release_tilt_deg = (0..=max_tilt.floor() as i32)
+    let release_tilt_deg = (0..=max_tilt.floor() as i32)
         .map(f64::from)
         .filter(|&t| best_margin(&wedge_end, g_rest + from_side * t).is_some_and(|m| m >= 0.0))
         .max_by(|a, b| rests(*a).total_cmp(&rests(*b)))
         .unwrap_or(0.0);
-    c.release_gravity_deg = g_rest + from_side * c.release_tilt_deg;
+    // The directions the plan uses, exactly: gravity near the grid's degree, and the goal
+    // edge's exact outward normal turned by an exact angle near the release tilt. The check
+    // below decides at these vectors and the trajectory turns to their angles.
+    let c = Cradle {
+        palm2_edge: x,
+        palm2_span: span,
+        pivot,
+        gravity: ExactDirection::near_degrees(g, GRAVITY_TOLERANCE_DEG),
+        margin,
+        release_tilt_deg,
+        release_gravity: outward_normal(task, goal)
+            .turned_near_degrees(from_side * release_tilt_deg, GRAVITY_TOLERANCE_DEG),
+    };
     certify(task, edge, &c)?;
     // Palm 1 in the part's frame, from where the tumble left it; after the pivot it must
     // reach past the goal edge's far vertex.
@@ -256,11 +268,11 @@ pub(super) fn cradle(
     let th2 = turn(
         b,
         theta,
-        Outline::theta_for(c.gravity_deg),
+        Outline::theta_for(c.gravity.degrees()),
         p1_flush,
         format!(
             "TURN the part and both palms until gravity is at {}° in the part",
-            c.gravity_deg
+            describe_deg(c.gravity.degrees())
         ),
     );
     // 3. Palm 1 pivots about w.
@@ -284,11 +296,10 @@ pub(super) fn cradle(
         false,
     );
     // 4. TURN on to the release.
-    let release = c.release_gravity_deg;
     let th3 = turn(
         b,
         th2,
-        Outline::theta_for(release),
+        Outline::theta_for(c.release_gravity.degrees()),
         p1_goal,
         format!(
             "TURN until palm 1 is {}° from horizontal",
@@ -305,6 +316,8 @@ pub(super) fn cradle(
         b.push(pose(th3, p1_goal), None, part_at(th3));
     }
     b.end_step("RELEASE", "palm 2 leaves".into(), false);
+    // The end, where the exact check has gravity along the goal edge's exact outward normal:
+    // `g_rest` is that normal's angle (`Outline::normal_deg`).
     let end = Outline::theta_for(g_rest);
     let d = diff(end, th3);
     let k = count(d, TILT_BACK_RATE_DEG_S * DT_S);
@@ -325,8 +338,10 @@ pub(super) fn cradle(
 /// release, the part resting on palm 1 alone there, and at the end of the TILT BACK. By the
 /// arcs of [`crate::mechanics::frictionless_holds`], and since the resting point and the
 /// friction needed move monotonically as palm 1 tilts back, the ends decide each step.
+/// Gravity is taken along the cradle's exact directions and the edges' exact normals, the
+/// vectors whose angles the trajectory turns to.
 pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), FunnelError> {
-    use crate::mechanics::{frictionless_holds, rational_direction};
+    use crate::mechanics::frictionless_holds;
     use num_traits::{Signed, Zero};
     let v = task.part.vertices();
     let n = v.len();
@@ -355,11 +370,11 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
     };
     let (xa, xb) = (&xa, &xb);
     let w = &v[c.pivot];
-    let g = rational_direction(c.gravity_deg);
+    let g = c.gravity.vector();
     let fail = |what: String| Err(FunnelError::NotCertified(what));
     for (e, at) in [(edge, "start"), (goal, "end")] {
         let three = [contact(xa, x), contact(xb, x), contact(w, e)];
-        if !frictionless_holds(&three, &g, true) {
+        if !frictionless_holds(&three, g, true) {
             return fail(format!("the pivot's {at}"));
         }
     }
@@ -371,7 +386,7 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
     ) {
         return fail(format!("the part resting on edge {edge}"));
     }
-    let release = rational_direction(c.release_gravity_deg);
+    let release = c.release_gravity.vector();
     let (ga, gb) = end(goal);
     let wedge = [
         contact(ga, goal),
@@ -390,7 +405,7 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
             three.next().unwrap(),
             three.next().unwrap(),
         ];
-        frictionless_holds(&three, &release, false)
+        frictionless_holds(&three, release, false)
     });
     if !held {
         return fail("the TURN's end at the release".into());
@@ -417,11 +432,85 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
             && normal.is_positive()
             && &tangent * &tangent * &out2 < mu * mu * &normal * &normal * &len2
     };
-    if !rests(&release) {
+    if !rests(release) {
         return fail("the part resting on palm 1 alone at the release".into());
     }
     if !rests(&outward(goal)) {
         return fail("the part resting on the goal edge at the end".into());
     }
     Ok(())
+}
+
+/// An angle for a step's description: to a millionth of a degree, trailing zeros dropped
+/// (the exact direction is the cradle's; the text is for reading).
+fn describe_deg(deg: f64) -> String {
+    let text = format!("{deg:.6}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+
+    fn figure4() -> Task {
+        Task::load(Path::new("fixtures/figure4.json")).expect("the fixture loads")
+    }
+
+    /// The Figure 4 cradle as the search chooses it (`tests/funnel.rs`), gravity near `g`
+    /// during the pivot.
+    fn figure4_cradle(task: &Task, g: f64) -> Cradle {
+        Cradle {
+            palm2_edge: 0,
+            palm2_span: [0.0, 0.843],
+            pivot: 2,
+            gravity: ExactDirection::near_degrees(g, GRAVITY_TOLERANCE_DEG),
+            margin: 0.2,
+            release_tilt_deg: 12.0,
+            release_gravity: outward_normal(task, 2)
+                .turned_near_degrees(-12.0, GRAVITY_TOLERANCE_DEG),
+        }
+    }
+
+    #[test]
+    fn the_funnel_cradle_is_confirmed_at_its_exact_directions_and_refused_the_other_way() {
+        let task = figure4();
+        assert!(certify(&task, 1, &figure4_cradle(&task, -79.0)).is_ok());
+        // Gravity the other way round during the pivot pulls the part off palm 2.
+        match certify(&task, 1, &figure4_cradle(&task, 101.0)) {
+            Err(FunnelError::NotCertified(what)) => assert_eq!(what, "the pivot's start"),
+            other => panic!("expected NotCertified, got {other:?}"),
+        }
+        // Released on the wrong side of the goal edge's normal, the wedge does not hold.
+        let mut c = figure4_cradle(&task, -79.0);
+        c.release_gravity =
+            outward_normal(&task, 2).turned_near_degrees(40.0, GRAVITY_TOLERANCE_DEG);
+        assert!(matches!(
+            certify(&task, 1, &c),
+            Err(FunnelError::NotCertified(_))
+        ));
+    }
+
+    #[test]
+    fn the_funnel_outline_normals_are_the_angles_of_the_exact_normals() {
+        let task = figure4();
+        let part = Outline::new(&task);
+        for e in 0..part.n() {
+            let [x, y] = outward_normal(&task, e)
+                .vector()
+                .clone()
+                .map(|c| c.to_f64().unwrap());
+            assert_eq!(part.normal_deg(e), y.atan2(x).to_degrees());
+            // And the f64 outline's own edge agrees to rounding.
+            let (a, b) = part.ends(e);
+            let d = sub(b, a);
+            assert!(diff(part.normal_deg(e), d[1].atan2(d[0]).to_degrees() - 90.0).abs() < 1e-12);
+        }
+    }
 }

@@ -1,10 +1,12 @@
 //! Plane geometry in f64 for designing a funnel plan: vectors, angles, the part's outline in
-//! its own frame, and the distance between two palms' bodies.
+//! its own frame, and the distance between two palms' bodies. The outline's edge normals are
+//! the angles of the exact edges' normals, the directions the exact checks decide at.
 
 use num_traits::ToPrimitive;
 
+use crate::mechanics::ExactDirection;
 use crate::plan::PoseJson;
-use crate::task::Task;
+use crate::task::{Point, Task};
 
 pub(super) type V2 = [f64; 2];
 
@@ -41,22 +43,35 @@ pub(super) fn diff(a: f64, b: f64) -> f64 {
     }
 }
 
+/// The outward normal of the task's edge `e`, exactly: the direction of gravity when the part
+/// rests on that edge.
+pub(super) fn outward_normal(task: &Task, e: usize) -> ExactDirection {
+    let v = task.part.vertices();
+    let (a, b) = (&v[e], &v[(e + 1) % v.len()]);
+    let n: Point = [&b[1] - &a[1], &a[0] - &b[0]];
+    ExactDirection::of_vector(n).expect("a polygon's edge has length")
+}
+
 /// The part's geometry in f64, relative to its centre of mass.
 pub(super) struct Outline {
     pub(super) v: Vec<V2>,
+    /// Each edge's outward normal's angle, from its exact normal.
+    normal: Vec<f64>,
 }
 
 impl Outline {
     pub(super) fn new(task: &Task) -> Outline {
         let f = |x: &num_rational::BigRational| x.to_f64().unwrap_or(0.0);
-        Outline {
-            v: task
-                .part
-                .vertices()
-                .iter()
-                .map(|p| [f(&p[0]), f(&p[1])])
-                .collect(),
-        }
+        let v: Vec<V2> = task
+            .part
+            .vertices()
+            .iter()
+            .map(|p| [f(&p[0]), f(&p[1])])
+            .collect();
+        let normal = (0..v.len())
+            .map(|e| outward_normal(task, e).degrees())
+            .collect();
+        Outline { v, normal }
     }
     pub(super) fn n(&self) -> usize {
         self.v.len()
@@ -64,11 +79,9 @@ impl Outline {
     pub(super) fn ends(&self, e: usize) -> (V2, V2) {
         (self.v[e], self.v[(e + 1) % self.n()])
     }
-    /// The outward normal's angle of edge `e`.
+    /// The outward normal's angle of edge `e`, from its exact normal.
     pub(super) fn normal_deg(&self, e: usize) -> f64 {
-        let (a, b) = self.ends(e);
-        let d = sub(b, a);
-        angle([d[1], -d[0]])
+        self.normal[e]
     }
     /// The two contacts of a palm flush on edge `e`.
     pub(super) fn flush(&self, e: usize) -> [(V2, f64); 2] {

@@ -10,7 +10,13 @@
 //! every motion of the part raises its centre of mass and the part can only stay, whatever
 //! the friction. The search ranks cradles in f64 ([`cradle_margin`]); every end of the
 //! cradle's steps is then confirmed in exact rationals
-//! ([`crate::mechanics::frictionless_holds`]) before the plan is built. The exact checker of
+//! ([`crate::mechanics::frictionless_holds`]) before the plan is built. The gravity
+//! directions confirmed are exact objects ([`ExactDirection`]): during the pivot, the
+//! direction of the shortest dyadic tan-half-angle within [`GRAVITY_TOLERANCE_DEG`] of the
+//! search's degree; at the release, the goal edge's exact outward normal turned by such an
+//! angle; at rest, the edges' exact normals. The trajectory turns to the angles computed from
+//! those same vectors ([`ExactDirection::degrees`]), so the direction checked is the one the
+//! plan executes, to the f64 rounding of an angle. The exact checker of
 //! planned files ([`PlanFile::check`]) refuses a funnel plan: its steps carry no
 //! certificates of that kind.
 //!
@@ -42,6 +48,7 @@ pub use search::{
     SEARCH_TURNS_DEG,
 };
 
+use crate::mechanics::ExactDirection;
 use crate::plan::{FunnelJson, PlanFile};
 use crate::sim::ExecutionError;
 use crate::task::TaskError;
@@ -72,6 +79,11 @@ const WALL_CLEARANCE_MM: f64 = 1.0;
 const MIN_CRADLE_MARGIN: f64 = 0.05;
 /// The release tilt keeps friction this many times what holds the part on tilted palm 1.
 const RELEASE_FRICTION_FACTOR: f64 = 2.0;
+/// How far, in degrees, the exact gravity directions a cradle uses lie from what its f64
+/// search chose: the pivot's gravity has the shortest dyadic tan-half-angle within this of
+/// the chosen degree, and the release's is the goal edge's exact normal turned by such an
+/// angle near the chosen tilt.
+pub const GRAVITY_TOLERANCE_DEG: f64 = 1e-9;
 
 /// Which end of palm 1 the corner's wall (palm 2) stands at.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -202,14 +214,20 @@ pub struct Cradle {
     pub palm2_span: [f64; 2],
     /// The vertex palm 1 turns about.
     pub pivot: usize,
-    /// The direction of gravity in the part's frame during the pivot, degrees.
-    pub gravity_deg: f64,
-    /// The smallest normal force at either end of the pivot, in part weights.
+    /// The direction of gravity in the part's frame during the pivot, exactly: the search's
+    /// degree moved by at most [`GRAVITY_TOLERANCE_DEG`] to an exact direction. The exact
+    /// check decides at its vector; the TURN into the cradle turns to its angle.
+    pub gravity: ExactDirection,
+    /// The smallest normal force at either end of the pivot, in part weights: the search's
+    /// f64 ranking, at its whole degree.
     pub margin: f64,
-    /// Palm 1's angle from horizontal when palm 2 leaves, degrees.
+    /// Palm 1's angle from horizontal when palm 2 leaves, degrees: the search's whole
+    /// degree, which `release_gravity` turns by to within [`GRAVITY_TOLERANCE_DEG`].
     pub release_tilt_deg: f64,
-    /// The direction of gravity in the part's frame then, degrees.
-    pub release_gravity_deg: f64,
+    /// The direction of gravity in the part's frame then, exactly: the goal edge's outward
+    /// normal turned by an exact angle within [`GRAVITY_TOLERANCE_DEG`] of the tilt. The exact
+    /// check decides at its vector; the TURN out to the release turns to its angle.
+    pub release_gravity: ExactDirection,
 }
 
 /// A funnel plan and what its design found.

@@ -11,8 +11,9 @@
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
+use num_traits::{Signed, ToPrimitive, Zero};
 
+use crate::algebra::Angle;
 use crate::task::Point;
 
 /// One frictionless contact: a point relative to the centre of mass and its inward normal
@@ -92,7 +93,74 @@ pub fn frictionless_holds(
     })
 }
 
+/// A direction in the plane held exactly, with the angle derived from it: the rational
+/// vector (any positive length) the exact statics decides at, and its angle in degrees, in
+/// (−180, 180], computed from that vector alone. A plan that turns gravity to
+/// [`degrees`](Self::degrees) and a check at [`vector`](Self::vector) use the one direction,
+/// to the f64 rounding of the angle (about 10⁻¹⁴°); nothing is rounded between them.
+///
+/// ```
+/// use twopalm::mechanics::ExactDirection;
+/// let g = ExactDirection::near_degrees(-79.0, 1e-9);
+/// assert!((g.degrees() + 79.0).abs() <= 1e-9);
+/// // The angle is the vector's, whichever way it is asked.
+/// let [x, y] = g.vector().clone().map(|c| twopalm::algebra::to_f64(&c));
+/// assert_eq!(g.degrees(), y.atan2(x).to_degrees());
+/// // Turned by an exact angle near 12°: the angle moves by 12° to within the tolerance.
+/// let turned = g.turned_near_degrees(12.0, 1e-9);
+/// assert!((turned.degrees() + 67.0).abs() <= 2e-9);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExactDirection {
+    vector: Point,
+    deg: f64,
+}
+
+impl ExactDirection {
+    /// The direction of the rational vector `v`; `None` for the zero vector.
+    pub fn of_vector(v: Point) -> Option<ExactDirection> {
+        if v[0].is_zero() && v[1].is_zero() {
+            return None;
+        }
+        let f = |x: &BigRational| x.to_f64().unwrap_or(f64::NAN);
+        let deg = f(&v[1]).atan2(f(&v[0])).to_degrees();
+        Some(ExactDirection { vector: v, deg })
+    }
+
+    /// The direction `(1 − t², 2t)` of the shortest dyadic tan-half-angle `t` within
+    /// `tol_deg` of `deg` ([`Angle::dyadic_near_degrees`]); `(−1, 0)` when that range
+    /// holds 180°.
+    pub fn near_degrees(deg: f64, tol_deg: f64) -> ExactDirection {
+        let (x, y) = Angle::dyadic_near_degrees(deg, tol_deg)
+            .direction()
+            .expect("a dyadic tan-half, or 180°, is rational");
+        ExactDirection::of_vector([x, y]).expect("(1 − t², 2t) is never zero")
+    }
+
+    /// This direction turned by the exact angle [`near_degrees`](Self::near_degrees)`(deg,
+    /// tol_deg)` gives: a rational rotation of the rational vector.
+    pub fn turned_near_degrees(&self, deg: f64, tol_deg: f64) -> ExactDirection {
+        let r = Angle::dyadic_near_degrees(deg, tol_deg)
+            .rotation()
+            .expect("a dyadic tan-half, or 180°, is rational");
+        let (x, y) = r.apply(&self.vector[0], &self.vector[1]);
+        ExactDirection::of_vector([x, y]).expect("a rotation keeps a vector nonzero")
+    }
+
+    /// The exact vector, any positive length.
+    pub fn vector(&self) -> &Point {
+        &self.vector
+    }
+
+    /// Its angle in degrees, in (−180, 180], rounded to f64 from the vector.
+    pub fn degrees(&self) -> f64 {
+        self.deg
+    }
+}
+
 /// A direction in the plane as an exact rational vector: `deg` rounded to about 10⁻⁹ rad.
+/// The vector's own angle is not `deg`; where an angle and an exact check must agree, use
+/// [`ExactDirection`], whose angle comes from its vector.
 pub fn rational_direction(deg: f64) -> Point {
     let (s, c) = deg.to_radians().sin_cos();
     let k = |x: f64| {

@@ -74,7 +74,8 @@ pub use cone::{ConeEdge, SlipDir};
 pub use contact::{flush_angle, vertex_phi_range, ContactKind};
 pub use controller::{ControllerError, PalmController};
 pub use cradle::{
-    frictionless_forces, frictionless_holds, rational_direction, FrictionlessContact,
+    frictionless_forces, frictionless_holds, rational_direction, ExactDirection,
+    FrictionlessContact,
 };
 pub use dynamics::{ContactMode, InitialMotion, MotionCode, MotionStart, PointMode};
 pub use file::{load_scene, scene_from_json, LoadedScene};
