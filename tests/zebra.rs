@@ -600,7 +600,10 @@ fn plan_for_the_zebra_cell_gives_the_figure3_funnel_and_zebra_compiles_it() {
             .unwrap();
     assert_eq!(segments.len(), file.steps.len());
     for (s, step) in segments.iter().zip(&file.steps) {
-        let c = step.controller.as_ref().expect("the plan records its controller");
+        let c = step
+            .controller
+            .as_ref()
+            .expect("the plan records its controller");
         assert_eq!((s.palm2, s.clearance_mm), (c.palm2, Some(c.clearance_mm)));
         assert_eq!(s.palm2, Palm2Control::Position);
     }

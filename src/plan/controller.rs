@@ -23,10 +23,6 @@ pub const PLAN_CLEARANCE_MM: f64 = 0.5;
 /// 2.5 mm under the part's weight, as the paper's hard-foam palm does for Figure 3.
 pub const PALM2_STIFFNESS_WEIGHTS_PER_MM: f64 = 0.4;
 
-/// The squeeze palm 2 is commanded with while both palms grip the part in a planned
-/// REGRIP, ROTATE, TURN or SLIDE, part weights.
-pub const GRIP_SQUEEZE_WEIGHTS: f64 = 1.0;
-
 /// How palm 2 is driven along its normal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -76,15 +72,6 @@ impl ControllerJson {
             palm2_stiffness_weights_per_mm: Some(PALM2_STIFFNESS_WEIGHTS_PER_MM),
             palm2_force_weights: Some(force_weights),
             clearance_mm: PLAN_CLEARANCE_MM,
-        }
-    }
-
-    /// The controller the certified planner's step of kind `kind` runs with: palm 2 pressing
-    /// with [`GRIP_SQUEEZE_WEIGHTS`] while both palms grip, position-controlled otherwise.
-    pub fn for_kind(kind: &str) -> ControllerJson {
-        match kind {
-            "REGRIP" | "ROTATE" | "TURN" | "SLIDE" => ControllerJson::force(GRIP_SQUEEZE_WEIGHTS),
-            _ => ControllerJson::position(),
         }
     }
 

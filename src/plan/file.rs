@@ -451,7 +451,9 @@ impl PlanFile {
             .map(|(step, &end_index)| {
                 let mut s = StepJson {
                     start: at.as_ref().map(ConfigJson::from),
-                    controller: Some(ControllerJson::for_kind(step.name())),
+                    // The certified search's steps drive both palms by position: their
+                    // certificates are of equilibrium, not of a squeeze.
+                    controller: Some(ControllerJson::position()),
                     ..StepJson::bare(
                         step.name(),
                         step.to_string(),

@@ -35,8 +35,7 @@ mod world;
 pub use check::{check_plan, PlanRejection};
 pub use config::{resting_orientation, ANGLE_TOLERANCE_DEG};
 pub use controller::{
-    ControllerJson, Palm2Control, GRIP_SQUEEZE_WEIGHTS, PALM2_STIFFNESS_WEIGHTS_PER_MM,
-    PLAN_CLEARANCE_MM,
+    ControllerJson, Palm2Control, PALM2_STIFFNESS_WEIGHTS_PER_MM, PLAN_CLEARANCE_MM,
 };
 pub use file::{
     trajectory, AngleJson, CertificateJson, ConfigJson, FrameJson, FunnelJson, MarginsJson,

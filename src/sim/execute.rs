@@ -755,11 +755,8 @@ impl StepJudge for SimJudge {
                 end,
             })
             .collect();
-        // The controllers the plan file will record for these steps.
-        let controllers: Vec<ControllerJson> = steps
-            .iter()
-            .map(|s| ControllerJson::for_kind(s.name()))
-            .collect();
+        // The controller the plan file will record for the certified search's steps.
+        let controllers = vec![ControllerJson::position(); steps.len()];
         let Ok(palm2) = Palm2Plan::new(
             &self.options.palm2,
             spans

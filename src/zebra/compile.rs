@@ -85,10 +85,7 @@ impl PalmPath {
                 .collect(),
             kinds: steps.iter().map(|s| s.name().to_string()).collect(),
             ends: ends.to_vec(),
-            controllers: steps
-                .iter()
-                .map(|s| Some(ControllerJson::for_kind(s.name())))
-                .collect(),
+            controllers: vec![Some(ControllerJson::position()); steps.len()],
         }
     }
 
@@ -535,7 +532,11 @@ pub fn compile(path: &PalmPath, device: &Device) -> Result<Compiled, CompileErro
         step_of: (0..n).map(|i| path.step_of(i)).collect(),
         kinds: path.kinds.clone(),
         controllers: path.controllers.clone(),
-        palm2_phi_deg: path.samples.iter().map(|s| s.palms[1].map(|p| p[2])).collect(),
+        palm2_phi_deg: path
+            .samples
+            .iter()
+            .map(|s| s.palms[1].map(|p| p[2]))
+            .collect(),
         min_margin,
         peaks,
     })

@@ -182,13 +182,15 @@ impl Compiled {
     /// Palm 2's controller at point `k`, as [`PALM2_COLUMNS`] names the columns.
     fn palm2_columns(&self, k: usize) -> String {
         let c = self.controllers.get(self.step_of[k]).cloned().flatten();
-        let normal = self.palm2_phi_deg.get(k).copied().flatten().map_or(
-            ",".to_string(),
-            |phi| {
+        let normal = self
+            .palm2_phi_deg
+            .get(k)
+            .copied()
+            .flatten()
+            .map_or(",".to_string(), |phi| {
                 let (s, c) = phi.to_radians().sin_cos();
                 format!("{c:.9},{s:.9}")
-            },
-        );
+            });
         match c.as_ref().and_then(ControllerJson::palm2_force) {
             Some((stiffness, force)) => format!("force,{stiffness},{force},{normal}"),
             None => format!("position,,,{normal}"),
