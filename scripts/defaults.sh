@@ -41,8 +41,9 @@ table=$(
     echo "on $(uname -sm), $(nproc) cores, release build. Each plan is \`twopalm plan fixtures/TASK.json"
     echo "--strategy S\` (\`auto\` is the default), each figure \`twopalm verify PLAN --trials 100 --seed 1\`"
     echo "at the default perturbations (palm position σ 0.5 mm, palm angle σ 0.5°, friction ± 5%,"
-    echo "centre of mass σ 0.3 mm), rigid palms. The interval is Wilson's 95% interval. The step-end"
-    echo "error is the nominal run's largest distance and angle from the plan's pose at a step's end."
+    echo "centre of mass σ 0.3 mm), palm 2 driven as each step's controller in the plan says. The"
+    echo "interval is Wilson's 95% interval. The step-end error is the nominal run's largest distance"
+    echo "and angle from the plan's pose at a step's end."
     echo
     echo "| task | strategy | plan | planning | engine | nominal | largest step-end error | trials succeeded | 95% interval |"
     echo "|---|---|---|---:|---|---|---|---:|---|"

@@ -1,4 +1,4 @@
-//! Plans never command interference: every sample of the default plans of both paper tasks,
+//! Plans never command interference, and say how their palms are driven: every sample of the default plans of both paper tasks,
 //! and of every plan the generated corpus yields, keeps the clearance its steps' controllers
 //! state (`twopalm::check::check_clearance`), and the check refuses a palm moved into the
 //! part or closing in on it under position control.
@@ -31,8 +31,18 @@ fn default_plan(name: &str) -> PlanFile {
 
 #[test]
 fn the_default_paper_plans_keep_their_clearance_and_palm_2_comes_in_under_force() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../schemas/plan.schema.json")).unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
     for name in ["figure3", "figure4"] {
         let file = default_plan(name);
+        // The funnel plan, its corner and its steps' controllers follow the schema.
+        let value = serde_json::to_value(&file).unwrap();
+        let errors: Vec<String> = validator
+            .iter_errors(&value)
+            .map(|e| e.to_string())
+            .collect();
+        assert!(errors.is_empty(), "{name}: {errors:?}");
         let task = file.task().unwrap();
         let n = check_clearance(&file, &task).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(n, file.trajectory.len());

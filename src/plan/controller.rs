@@ -152,11 +152,8 @@ mod tests {
             serde_json::to_string(&ControllerJson::position()).unwrap(),
             r#"{"palm2":"position","clearance_mm":0.5}"#
         );
-        assert_eq!(
-            ControllerJson::for_kind("REGRIP").palm2_force(),
-            Some((0.4, 1.0))
-        );
-        assert_eq!(ControllerJson::for_kind("TILT").palm2_force(), None);
+        assert_eq!(ControllerJson::force(1.0).palm2_force(), Some((0.4, 1.0)));
+        assert_eq!(ControllerJson::position().palm2_force(), None);
         let bad = |c: ControllerJson| c.validate().unwrap_err().0;
         assert_eq!(bad(ControllerJson::force(-1.0)), "palm2_force_weights");
         let stiff = ControllerJson {
