@@ -5,6 +5,7 @@
 
 mod common;
 
+use rayon::prelude::*;
 use twopalm::batch::generate_tasks;
 use twopalm::check::check_clearance;
 use twopalm::plan::{Palm2Control, PlanFile};
@@ -90,18 +91,25 @@ fn the_check_refuses_a_palm_in_the_part_and_one_that_closes_in_by_position() {
     assert!(e.reason.contains("palm 1 cuts 1.0"), "{e}");
 }
 
+/// The corpus of `twopalm generate --count 200 --seed 7 | twopalm batch`: every plan the
+/// certified search finds for it keeps its clearance (`twopalm batch` checks the same when it
+/// marks a plan `checked`).
 #[test]
 fn every_plan_of_the_generated_corpus_keeps_its_clearance() {
-    let mut planned = 0;
-    for (k, line) in generate_tasks(40, 7).iter().enumerate() {
-        let task = Task::from_json(line, &format!("generated-{k}")).unwrap();
-        let Ok(p) = plan(&task, &PlanOptions::default()) else {
-            continue;
-        };
-        let file = PlanFile::new(&task, &p).unwrap();
-        check_clearance(&file, &task).unwrap_or_else(|e| panic!("task {k}: {e}"));
-        planned += 1;
-    }
-    println!("{planned} of 40 generated tasks planned, all within their clearance");
-    assert!(planned >= 5, "only {planned} plans to check");
+    let planned: Vec<usize> = generate_tasks(200, 7)
+        .par_iter()
+        .enumerate()
+        .filter_map(|(k, line)| {
+            let task = Task::from_json(line, &format!("generated-{k}")).unwrap();
+            let p = plan(&task, &PlanOptions::default()).ok()?;
+            let file = PlanFile::new(&task, &p).unwrap();
+            check_clearance(&file, &task).unwrap_or_else(|e| panic!("task {k}: {e}"));
+            Some(k)
+        })
+        .collect();
+    println!(
+        "{} of 200 generated tasks planned, all within their clearance",
+        planned.len()
+    );
+    assert!(planned.len() >= 20, "only {} plans to check", planned.len());
 }

@@ -189,6 +189,7 @@ fn the_checker_imports_no_decision_code_of_the_planner() {
         "CertificateJson",
         "PoseJson",
         "SampleJson",
+        "ControllerJson",
         "CLEARANCE_MM",
     ];
     let forbidden = [
