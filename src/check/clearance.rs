@@ -18,7 +18,7 @@ use crate::plan::{ControllerJson, PlanFile, SampleJson};
 use crate::task::Task;
 
 use super::kinematics::{
-    apart, depth, dot, part_at, point_segment, sub, Surface, P2, TOLERANCE_MM,
+    apart, depth, dot, outline, part_at, point_segment, sub, surfaces, Surface, P2, TOLERANCE_MM,
 };
 
 /// Why a trajectory breaks its clearance: the step (0-based), the sample and the reason.
@@ -69,22 +69,8 @@ fn gap(surface: &Surface, part: &[P2]) -> f64 {
 /// records none is held to both palms position-controlled and
 /// [`crate::plan::PLAN_CLEARANCE_MM`]). Returns the number of samples checked.
 pub fn check_clearance(file: &PlanFile, task: &Task) -> Result<usize, ClearanceError> {
-    let f = crate::algebra::to_f64;
-    let part: Vec<P2> = task
-        .part
-        .vertices()
-        .iter()
-        .map(|v| [f(&v[0]), f(&v[1])])
-        .collect();
-    let lengths = [f(&task.palm_length_mm[0]), f(&task.palm_length_mm[1])];
-    let palms = |s: &SampleJson| {
-        [&s.palm1, &s.palm2]
-            .map(|p| p.as_ref())
-            .into_iter()
-            .zip(lengths)
-            .map(|(p, l)| p.map(|p| Surface::of(p, l)))
-            .collect::<Vec<_>>()
-    };
+    let (part, lengths) = outline(task);
+    let palms = |s: &SampleJson| surfaces(s, lengths);
     let mut first = 0;
     for (k, step) in file.steps.iter().enumerate() {
         let position = ControllerJson::position();

@@ -70,6 +70,27 @@ impl Surface {
     }
 }
 
+/// The part's vertices about its centre of mass and the palms' lengths, in f64.
+pub(super) fn outline(task: &Task) -> (Vec<P2>, [f64; 2]) {
+    let f = crate::algebra::to_f64;
+    let part = task
+        .part
+        .vertices()
+        .iter()
+        .map(|v| [f(&v[0]), f(&v[1])])
+        .collect();
+    (part, task.palm_length_mm.each_ref().map(f))
+}
+
+/// Each palm's surface at a sample, `None` while it is away.
+pub(super) fn surfaces(s: &SampleJson, lengths: [f64; 2]) -> Vec<Option<Surface>> {
+    [&s.palm1, &s.palm2]
+        .iter()
+        .zip(lengths)
+        .map(|(p, l)| p.as_ref().map(|p| Surface::of(p, l)))
+        .collect()
+}
+
 /// How deep `p` lies inside the convex counter-clockwise polygon `poly` (negative outside).
 pub(super) fn depth(poly: &[P2], p: P2) -> f64 {
     (0..poly.len())
@@ -117,11 +138,7 @@ fn sample(
     holding: [bool; 2],
 ) -> Result<(), String> {
     let world = part_at(part, s);
-    let surfaces: Vec<Option<Surface>> = [&s.palm1, &s.palm2]
-        .iter()
-        .zip(lengths)
-        .map(|(p, l)| p.as_ref().map(|p| Surface::of(p, l)))
-        .collect();
+    let surfaces = surfaces(s, lengths);
     for (i, surface) in surfaces.iter().enumerate() {
         let Some(surface) = surface else {
             if holding[i] {
@@ -196,14 +213,7 @@ fn holding(kind: &str) -> ([bool; 2], [bool; 2]) {
 /// Checks every sample of the trajectory; on a failure, the step it belongs to (0-based) and
 /// why. Returns the number of samples checked.
 pub(crate) fn check_trajectory(file: &PlanFile, task: &Task) -> Result<usize, (usize, String)> {
-    let f = crate::algebra::to_f64;
-    let part: Vec<P2> = task
-        .part
-        .vertices()
-        .iter()
-        .map(|v| [f(&v[0]), f(&v[1])])
-        .collect();
-    let lengths = [f(&task.palm_length_mm[0]), f(&task.palm_length_mm[1])];
+    let (part, lengths) = outline(task);
     let mut first = 0;
     for (k, step) in file.steps.iter().enumerate() {
         let (during, last) = holding(&step.kind);
