@@ -448,7 +448,6 @@ fn run_in<E: PhysicsEngine>(
         )
     };
     let mu = |i: usize| world.friction[i] * w.friction_scale[i];
-    let compliant: Vec<bool> = (0..spans.len()).map(|k| palm2.compliant(k)).collect();
     let mut flats = vec![Flat {
         palm: 0,
         body: engine.add_palm(world.palm_length_mm[0], mu(0), place(0)),
@@ -456,7 +455,7 @@ fn run_in<E: PhysicsEngine>(
         driven: false,
         enabled: false,
     }];
-    if compliant.is_empty() || compliant.iter().any(|&c| !c) {
+    if spans.is_empty() || (0..spans.len()).any(|k| !palm2.compliant(k)) {
         let body = engine.add_palm(world.palm_length_mm[1], mu(1), place(1));
         flats.push(Flat {
             palm: 1,
@@ -467,7 +466,7 @@ fn run_in<E: PhysicsEngine>(
         });
     }
     let give_mm_per_weight = palm2.give_mm_per_weight.unwrap_or(1.0);
-    if compliant.iter().any(|&c| c) {
+    if (0..spans.len()).any(|k| palm2.compliant(k)) {
         let mass = part_shape.mass_kg();
         let stiffness = mass * engine.gravity_m_s2() / give_mm_per_weight;
         let body = engine.add_compliant_palm(
@@ -487,7 +486,7 @@ fn run_in<E: PhysicsEngine>(
     }
     for f in &mut flats {
         f.driven = first.palms[f.palm].is_some();
-        f.enabled = f.driven && f.serves(compliant.first().copied().unwrap_or(false));
+        f.enabled = f.driven && f.serves(palm2.compliant(0));
         engine.set_present(f.body, f.enabled);
     }
     // The step each sample belongs to, and when each step starts and ends.
@@ -565,7 +564,7 @@ fn run_in<E: PhysicsEngine>(
                             engine.set_preload(f.body, force * give_mm_per_weight);
                         }
                         let target = perturbed(lerp(pa, pb, s), j, w, press);
-                        let on = f.serves(compliant.get(k).copied().unwrap_or(false));
+                        let on = f.serves(palm2.compliant(k));
                         // A flat that comes into play is placed where the palm is (an engine
                         // may not have moved it while it was out), then driven.
                         if f.driven && (f.enabled || !on) {
@@ -756,13 +755,10 @@ impl StepJudge for SimJudge {
             })
             .collect();
         // The controller the plan file will record for the certified search's steps.
-        let controllers = vec![ControllerJson::position(); steps.len()];
+        let position = ControllerJson::position();
         let Ok(palm2) = Palm2Plan::new(
             &self.options.palm2,
-            spans
-                .iter()
-                .zip(&controllers)
-                .map(|(s, c)| (s.kind.as_str(), Some(c))),
+            spans.iter().map(|s| (s.kind.as_str(), Some(&position))),
         ) else {
             return false;
         };
