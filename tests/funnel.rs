@@ -277,9 +277,12 @@ fn the_exact_cradle_test_tells_a_cradle_from_a_ledge() {
 
 #[test]
 fn trying_corners_finds_both_paper_funnels() {
-    for (name, side, corner_deg) in [
-        ("figure4", Side::Right, 60.0),
-        ("figure3", Side::Left, 90.0),
+    // The side that tips the part towards the goal the shorter way round is tried first:
+    // Figure 4 goes two edges round to the right, Figure 3 one to the left, whose 60°
+    // corners (three turns) give no plan that works nominally.
+    for (name, side, corner_deg, corners_tried) in [
+        ("figure4", Side::Right, 60.0, 1),
+        ("figure3", Side::Left, 90.0, 4),
     ] {
         let mut tried = 0;
         let judged = search_funnel(
@@ -299,6 +302,7 @@ fn trying_corners_finds_both_paper_funnels() {
             "{name}"
         );
         assert_eq!(k, 20, "{name}: {k} of 20 after {tried} corners");
+        assert_eq!(tried, corners_tried, "{name}: corners tried");
     }
 }
 

@@ -89,8 +89,9 @@ enum Command {
     /// poses are the plan's expected ones. Writes a plan file for `twopalm verify`, which
     /// checks it by building it again.
     ///
-    /// Without --side, --corner-deg and --turn-deg it tries corners (both sides; 60, 90, 45,
-    /// 75, 105 and 120°; turns of 120, 90 and 150°) and keeps the first whose plan ends on
+    /// Without --side, --corner-deg and --turn-deg it tries corners (both sides, first the
+    /// one that tips the part towards the goal edge the shorter way round; 60, 90, 45, 75,
+    /// 105 and 120°; turns of 120, 90 and 150°) and keeps the first whose plan ends on
     /// the goal edge in both engines' nominal worlds and in all --trials-per-corner perturbed
     /// runs in each engine (seed 1001, not verify's), or else the best.
     Funnel(funnel::FunnelArgs),

@@ -15,9 +15,9 @@ use crate::task::Task;
 use super::geometry::{add, diff, dot, outward_normal, scale, sub, turned, unit, Outline, V2};
 use super::trajectory::{count, palm_pose, Builder};
 use super::{
-    Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, GRAVITY_TOLERANCE_DEG, HOLD_S,
-    MIN_CRADLE_MARGIN, REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR, SHARED_VERTEX_GAP_MM,
-    TILT_BACK_RATE_DEG_S, TURN_RATE_DEG_S,
+    Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, FREE_MOVE_MM_S, FREE_TURN_DEG_S,
+    GRAVITY_TOLERANCE_DEG, HOLD_S, MIN_CRADLE_MARGIN, REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR,
+    SHARED_VERTEX_GAP_MM, TILT_BACK_RATE_DEG_S, TURN_RATE_DEG_S,
 };
 
 /// The smallest of the normal forces, in part weights, that balance gravity pointing along
@@ -222,8 +222,11 @@ pub(super) fn cradle(
     ];
     let mut cur = (start.x_mm, start.y_mm, start.phi_deg);
     for wp in waypoints {
-        let k = count((wp.0 - cur.0).abs().max((wp.1 - cur.1).abs()), 20.0 * DT_S)
-            .max(count(wp.2 - cur.2, TURN_RATE_DEG_S * DT_S));
+        let k = count(
+            (wp.0 - cur.0).abs().max((wp.1 - cur.1).abs()),
+            FREE_MOVE_MM_S * DT_S,
+        )
+        .max(count(wp.2 - cur.2, FREE_TURN_DEG_S * DT_S));
         for i in 1..=k {
             let f = i as f64 / k as f64;
             let p2 = PoseJson {

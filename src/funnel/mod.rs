@@ -59,6 +59,12 @@ const DT_S: f64 = 0.04;
 const TURN_RATE_DEG_S: f64 = 10.0;
 /// How fast palm 1 tilts back alone, °/s.
 const TILT_BACK_RATE_DEG_S: f64 = 5.0;
+/// How fast palm 2 moves, mm/s, and turns, °/s, when it moves round the part touching
+/// nothing: its speed there changes nothing the part feels, and the corner's and the
+/// cradle's rates, which do, stay as slow as above.
+const FREE_MOVE_MM_S: f64 = 60.0;
+/// See [`FREE_MOVE_MM_S`].
+const FREE_TURN_DEG_S: f64 = 30.0;
 /// How long each turn waits at its end, s.
 const HOLD_S: f64 = 0.5;
 /// How far palm 2 backs away from the part, mm.

@@ -1,6 +1,6 @@
-//! Trying corners: both sides, several corner angles and turns, each judged in the nominal
-//! world and by perturbed runs in both engines, the first that always ends on the goal edge
-//! kept ([`search_funnel`]).
+//! Trying corners: both sides, the one towards the goal first, several corner angles and
+//! turns, each judged in the nominal world and by perturbed runs in both engines, the first
+//! that always ends on the goal edge kept ([`search_funnel`]).
 
 use rayon::prelude::*;
 
@@ -12,7 +12,9 @@ use crate::task::Task;
 use super::build::funnel_plan;
 use super::{Funnel, FunnelError, FunnelOptions, Side};
 
-/// The corners [`search_funnel`] tries, in order: both sides, then corner angles, then turns.
+/// The corners [`search_funnel`] tries, in order, on each side in turn (first the side that
+/// tips the part towards the goal edge the shorter way round), each with every turn of
+/// [`SEARCH_TURNS_DEG`].
 pub const SEARCH_CORNERS_DEG: [f64; 6] = [60.0, 90.0, 45.0, 75.0, 105.0, 120.0];
 /// The turns [`search_funnel`] tries for each corner.
 pub const SEARCH_TURNS_DEG: [f64; 3] = [120.0, 90.0, 150.0];
@@ -42,11 +44,28 @@ impl JudgedFunnel {
     }
 }
 
-/// The candidates in the order they are tried: each side, then each corner angle of
-/// [`SEARCH_CORNERS_DEG`], then each turn of [`SEARCH_TURNS_DEG`], with `base`'s distances.
-fn candidates(base: &FunnelOptions) -> Vec<FunnelOptions> {
+/// The sides in the order they are tried: first the one that tips the part towards the goal
+/// edge the shorter way round. A corner at palm 1's right end tips the part over the start
+/// edge's right end, the vertex it shares with the next edge counter-clockwise, so the
+/// right corner rolls the part through edges `start + 1, start + 2, …` and the left one
+/// through `start − 1, start − 2, …`. Ties go right first.
+fn sides(task: &Task) -> [Side; 2] {
+    let n = task.part.len();
+    let right = (task.goal_edge + n - task.start_edge) % n;
+    let left = (task.start_edge + n - task.goal_edge) % n;
+    if left < right {
+        [Side::Left, Side::Right]
+    } else {
+        [Side::Right, Side::Left]
+    }
+}
+
+/// The candidates in the order they are tried: each side of [`sides`], then each corner
+/// angle of [`SEARCH_CORNERS_DEG`], then each turn of [`SEARCH_TURNS_DEG`], with `base`'s
+/// distances.
+fn candidates(task: &Task, base: &FunnelOptions) -> Vec<FunnelOptions> {
     let mut all = Vec::new();
-    for side in [Side::Right, Side::Left] {
+    for side in sides(task) {
         for corner_deg in SEARCH_CORNERS_DEG {
             for turn_deg in SEARCH_TURNS_DEG {
                 all.push(FunnelOptions {
@@ -127,7 +146,7 @@ pub fn search_funnel(
     }
     let runs = trials * EngineKind::ALL.len();
     let mut best: Option<JudgedFunnel> = None;
-    let all = candidates(base);
+    let all = candidates(task, base);
     for chunk in all.chunks(rayon::current_num_threads().max(1)) {
         let built: Vec<Option<Funnel>> = chunk
             .par_iter()
