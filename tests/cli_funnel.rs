@@ -43,6 +43,7 @@ fn a_tampered_funnel_plan_is_refused_with_the_field() {
     let text = std::fs::read_to_string(&plan).unwrap();
     let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
     let x = &mut json["trajectory"][1500]["palm1"]["x_mm"];
+    let was = x.clone();
     *x = serde_json::json!(x.as_f64().unwrap() + 0.5);
     let moved = dir.join("moved.plan.json");
     std::fs::write(&moved, json.to_string()).unwrap();
@@ -51,6 +52,23 @@ fn a_tampered_funnel_plan_is_refused_with_the_field() {
         1,
     );
     assert!(err.contains("trajectory[1500]"), "{err}");
+    json["funnel"]["pivot"] = serde_json::json!("elbow");
+    std::fs::write(&moved, json.to_string()).unwrap();
+    let err = twopalm_fails(
+        &["verify", &moved.display().to_string(), "--trials", "1"],
+        1,
+    );
+    assert!(err.contains("funnel.pivot"), "{err}");
+    // A pivot the trajectory does not turn about: the plan built again differs from the
+    // first sample the corner turns.
+    json["trajectory"][1500]["palm1"]["x_mm"] = was;
+    json["funnel"]["pivot"] = serde_json::json!("palm1_centre");
+    std::fs::write(&moved, json.to_string()).unwrap();
+    let err = twopalm_fails(
+        &["verify", &moved.display().to_string(), "--trials", "1"],
+        1,
+    );
+    assert!(err.contains("trajectory[1]"), "{err}");
     json["funnel"]["side"] = serde_json::json!("up");
     std::fs::write(&moved, json.to_string()).unwrap();
     let err = twopalm_fails(

@@ -617,6 +617,52 @@ fn plan_for_the_zebra_cell_gives_the_figure3_funnel_and_zebra_compiles_it() {
 }
 
 #[test]
+fn plan_for_the_four_dof_device_turns_the_figure3_corner_about_palm_1s_centre() {
+    // The four-DOF device's palm 1 only turns about a fixed point, so the corner that
+    // tumbles the block turns about palm 1's centre, not its crease: the same turn, shifted.
+    let dir = std::env::temp_dir().join(format!("twopalm-4dof-funnel-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = |name: &str| dir.join(name).display().to_string();
+    let out = common::twopalm(&[
+        "plan",
+        "fixtures/figure3.json",
+        "--device",
+        "4dof",
+        "-o",
+        &p("f.plan.json"),
+        "--svg",
+        &p("f.svg"),
+    ]);
+    assert!(
+        out.starts_with("figure3: a funnel plan of 4 steps"),
+        "{out}"
+    );
+    assert!(out.contains("about palm 1's centre"), "{out}");
+    let file = PlanFile::load(dir.join("f.plan.json").as_ref()).unwrap();
+    assert_eq!(
+        file.funnel.as_ref().and_then(|f| f.pivot.as_deref()),
+        Some("palm1_centre")
+    );
+    let start = file.trajectory[0].palm1.clone().unwrap();
+    for s in &file.trajectory {
+        let p1 = s.palm1.as_ref().unwrap();
+        assert!(
+            (p1.x_mm - start.x_mm).hypot(p1.y_mm - start.y_mm) < 1e-9,
+            "palm 1's centre moves at t = {} s",
+            s.t_s
+        );
+    }
+    let device = Device::FourDof(Box::new(FourDof::default_device()));
+    compile(&PalmPath::from_plan_file(&file), &device).expect("the device follows it");
+    let said = common::twopalm(&["zebra", &p("f.plan.json"), "--device", "4dof"]);
+    assert!(said.contains("wrote"), "{said}");
+    // `verify` builds it again from the corner the file records, pivot included.
+    let verified = common::twopalm(&["verify", &p("f.plan.json"), "--trials", "0"]);
+    assert!(verified.contains("ends on its goal edge"), "{verified}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn planning_for_a_device_builds_only_on_steps_it_can_execute() {
     let mut report = String::new();
     for name in ["figure3", "figure4"] {

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use twopalm::funnel::{
-    funnel_plan, search_funnel, Funnel, FunnelOptions, Side, DEFAULT_TRIALS, SEARCH_SEED,
+    funnel_plan, search_funnel, Funnel, FunnelOptions, Pivot, Side, DEFAULT_TRIALS, SEARCH_SEED,
 };
 use twopalm::task::Task;
 
@@ -27,6 +27,10 @@ pub(crate) struct FunnelArgs {
     /// or searched].
     #[arg(long, allow_hyphen_values = true)]
     turn_deg: Option<f64>,
+    /// What the corner turns about: its crease, or palm 1's centre (the same turn, shifted so
+    /// that palm 1 only turns in place, as the four-degree-of-freedom device's palm 1 does).
+    #[arg(long, value_enum, default_value = "crease")]
+    pivot: PivotArg,
     /// How far the start edge's end nearer the wall lies from the crease, mm.
     #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().from_crease_mm)]
     from_crease_mm: f64,
@@ -63,6 +67,24 @@ impl From<SideArg> for Side {
     }
 }
 
+/// What the corner turns about, on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum PivotArg {
+    /// The crease, where the wall meets palm 1.
+    Crease,
+    /// Palm 1's centre.
+    Palm1Centre,
+}
+
+impl From<PivotArg> for Pivot {
+    fn from(pivot: PivotArg) -> Pivot {
+        match pivot {
+            PivotArg::Crease => Pivot::Crease,
+            PivotArg::Palm1Centre => Pivot::Palm1Centre,
+        }
+    }
+}
+
 /// Which corner.
 enum How {
     /// This one.
@@ -79,10 +101,14 @@ enum How {
 /// The corner, in words.
 fn describe(o: &FunnelOptions) -> String {
     format!(
-        "the {} corner of {}°, turned {}°",
+        "the {} corner of {}°, turned {}°{}",
         o.side.name(),
         o.corner_deg,
-        o.turn_deg
+        o.turn_deg,
+        match o.pivot {
+            Pivot::Crease => "",
+            Pivot::Palm1Centre => " about palm 1's centre",
+        }
     )
 }
 
@@ -93,6 +119,7 @@ impl FunnelArgs {
         let d = FunnelOptions::default();
         let options = FunnelOptions {
             side: self.side.map_or(Side::Right, Side::from),
+            pivot: self.pivot.into(),
             corner_deg: self.corner_deg.unwrap_or(d.corner_deg),
             turn_deg: self.turn_deg.unwrap_or(d.turn_deg),
             from_crease_mm: self.from_crease_mm,

@@ -10,11 +10,11 @@ use crate::task::Task;
 
 use super::cradle::cradle;
 use super::geometry::{
-    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline,
+    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline, V2,
 };
 use super::trajectory::{count, Builder};
 use super::{
-    Funnel, FunnelError, FunnelOptions, Side, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
+    Funnel, FunnelError, FunnelOptions, Pivot, Side, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
     TURN_RATE_DEG_S, WALL_CLEARANCE_MM,
 };
 
@@ -60,10 +60,15 @@ pub(super) fn tumble(
             });
         }
     }
+    let about = match o.pivot {
+        Pivot::Crease => [0.0, 0.0],
+        Pivot::Palm1Centre => palm1,
+    };
     let at = |alpha: f64, away: f64, present: bool| {
-        let p1 = turned(palm1, alpha);
-        let p2 = sub(turned(palm2, alpha), scale(unit(phi2 + alpha), away));
-        let c = turned(com0, alpha);
+        let turn = |p: V2| add(about, turned(sub(p, about), alpha));
+        let p1 = turn(palm1);
+        let p2 = sub(turn(palm2), scale(unit(phi2 + alpha), away));
+        let c = turn(com0);
         (
             Some(PoseJson {
                 x_mm: p1[0],
@@ -96,8 +101,12 @@ pub(super) fn tumble(
         }
         let what = if k == 0 {
             format!(
-                "TUMBLE: the corner of palms 1 and 2 turns {:.0}° about its crease",
-                o.turn_deg
+                "TUMBLE: the corner of palms 1 and 2 turns {:.0}° about {}",
+                o.turn_deg,
+                match o.pivot {
+                    Pivot::Crease => "its crease",
+                    Pivot::Palm1Centre => "palm 1's centre",
+                }
             )
         } else {
             "TUMBLE: the corner turns back until palm 1 is horizontal".to_string()

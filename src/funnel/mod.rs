@@ -110,11 +110,36 @@ impl Side {
     }
 }
 
+/// The point the corner turns about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pivot {
+    /// The crease, where the wall meets palm 1.
+    Crease,
+    /// Palm 1's centre: the same turn of the corner, shifted, so that palm 1 only turns in
+    /// place, as a device whose palm 1 turns about a fixed point (the paper's
+    /// four-degree-of-freedom device) can follow. The palms and the part move as one body
+    /// either way; the shift adds only the acceleration of a point turning at
+    /// [`TURN_RATE_DEG_S`] about a centre a palm's half-length away, under 1% of gravity.
+    Palm1Centre,
+}
+
+impl Pivot {
+    /// `crease` or `palm1_centre`, as the plan file writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Pivot::Crease => "crease",
+            Pivot::Palm1Centre => "palm1_centre",
+        }
+    }
+}
+
 /// The corner that tumbles the part.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FunnelOptions {
     /// Where the wall stands.
     pub side: Side,
+    /// The point the corner turns about.
+    pub pivot: Pivot,
     /// The corner's inside angle between palm 1 (the floor) and palm 2 (the wall), degrees.
     pub corner_deg: f64,
     /// How far the corner turns about its crease before turning back, degrees.
@@ -133,6 +158,7 @@ impl Default for FunnelOptions {
     fn default() -> FunnelOptions {
         FunnelOptions {
             side: Side::Right,
+            pivot: Pivot::Crease,
             corner_deg: 60.0,
             turn_deg: 120.0,
             from_crease_mm: 20.0,
@@ -177,6 +203,7 @@ impl From<&FunnelOptions> for FunnelJson {
     fn from(o: &FunnelOptions) -> FunnelJson {
         FunnelJson {
             side: o.side.name().into(),
+            pivot: (o.pivot != Pivot::Crease).then(|| o.pivot.name().into()),
             corner_deg: o.corner_deg,
             turn_deg: o.turn_deg,
             from_crease_mm: o.from_crease_mm,
@@ -199,8 +226,19 @@ impl TryFrom<&FunnelJson> for FunnelOptions {
                 })
             }
         };
+        let pivot = match j.pivot.as_deref() {
+            None | Some("crease") => Pivot::Crease,
+            Some("palm1_centre") => Pivot::Palm1Centre,
+            Some(other) => {
+                return Err(TaskError::Invalid {
+                    field: "funnel.pivot".into(),
+                    reason: format!("{other:?} is not \"crease\" or \"palm1_centre\""),
+                })
+            }
+        };
         Ok(FunnelOptions {
             side,
+            pivot,
             corner_deg: j.corner_deg,
             turn_deg: j.turn_deg,
             from_crease_mm: j.from_crease_mm,

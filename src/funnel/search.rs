@@ -10,7 +10,7 @@ use crate::sim::{PerturbationModel, Study};
 use crate::task::Task;
 
 use super::build::funnel_plan;
-use super::{Funnel, FunnelError, FunnelOptions, Side};
+use super::{Funnel, FunnelError, FunnelOptions, Pivot, Side};
 
 /// The corners [`search_funnel`] tries, in order, on each side in turn (first the side that
 /// tips the part towards the goal edge the shorter way round), each with every turn of
@@ -90,9 +90,23 @@ fn in_engine(engine: EngineKind) -> ExecuteOptions {
 
 /// The candidate's plan, if it builds, `accepts` it, and its nominal run ends on the goal edge
 /// in every engine: the tumble is dynamic, and a tumble that only one contact model carries
-/// through is no funnel.
+/// through is no funnel. A corner turning about its crease that `accepts` refuses (a device
+/// that cannot move palm 1's centre, say) is tried again turning about palm 1's centre.
 fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funnel> {
-    let f = funnel_plan(task, o).ok().filter(|f| accepts(&f.plan))?;
+    let built = funnel_plan(task, o).ok()?;
+    let f = if accepts(&built.plan) {
+        built
+    } else if o.pivot == Pivot::Crease {
+        let centred = FunnelOptions {
+            pivot: Pivot::Palm1Centre,
+            ..o.clone()
+        };
+        funnel_plan(task, &centred)
+            .ok()
+            .filter(|f| accepts(&f.plan))?
+    } else {
+        return None;
+    };
     EngineKind::ALL
         .iter()
         .all(|&engine| {

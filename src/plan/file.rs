@@ -341,6 +341,10 @@ pub struct PlanFile {
 pub struct FunnelJson {
     /// `right` or `left`: where palm 2's wall stands.
     pub side: String,
+    /// `palm1_centre` when the corner turns about palm 1's centre; absent when it turns
+    /// about its crease.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pivot: Option<String>,
     /// The corner's inside angle, degrees.
     pub corner_deg: f64,
     /// How far it turns before turning back, degrees.
