@@ -544,18 +544,6 @@ fn the_command_line_compiles_writes_and_refuses_with_exit_codes() {
     );
     assert!(err.contains("format"), "{err}");
     common::twopalm_fails(&["zebra", &p("figure4.plan.json"), "--device", "6dof"], 2);
-    // Planning for the four-DOF device: no plan today (see the four-DOF planning verdict).
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twopalm"))
-        .args(["plan", "fixtures/figure4.json", "--device", "4dof", "-o"])
-        .arg(dir.join("4dof.plan.json"))
-        .arg("--svg")
-        .arg(dir.join("4dof.svg"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(3), "{err}");
-    assert!(err.contains("no plan"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -617,15 +605,22 @@ fn plan_for_the_zebra_cell_gives_the_figure3_funnel_and_zebra_compiles_it() {
 }
 
 #[test]
-fn plan_for_the_four_dof_device_turns_the_figure3_corner_about_palm_1s_centre() {
-    // The four-DOF device's palm 1 only turns about a fixed point, so the corner that
-    // tumbles the block turns about palm 1's centre, not its crease: the same turn, shifted.
-    let dir = std::env::temp_dir().join(format!("twopalm-4dof-funnel-{}", std::process::id()));
+fn plan_for_the_four_dof_device_turns_the_paper_funnels_about_palm_1s_centre() {
+    // The four-DOF device's palm 1 only turns about a fixed point, so the funnel's motions
+    // are shifted to keep palm 1's centre in place: the corner turns about it, and the
+    // cradle's REGRIP carries the part and palm 2 along while palm 1 turns.
+    for (name, steps) in [("figure3", 4), ("figure4", 10)] {
+        four_dof_funnel(name, steps);
+    }
+}
+
+fn four_dof_funnel(name: &str, steps: usize) {
+    let dir = std::env::temp_dir().join(format!("twopalm-4dof-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let p = |name: &str| dir.join(name).display().to_string();
+    let p = |file: &str| dir.join(file).display().to_string();
     let out = common::twopalm(&[
         "plan",
-        "fixtures/figure3.json",
+        &format!("fixtures/{name}.json"),
         "--device",
         "4dof",
         "-o",
@@ -634,7 +629,7 @@ fn plan_for_the_four_dof_device_turns_the_figure3_corner_about_palm_1s_centre() 
         &p("f.svg"),
     ]);
     assert!(
-        out.starts_with("figure3: a funnel plan of 4 steps"),
+        out.starts_with(&format!("{name}: a funnel plan of {steps} steps")),
         "{out}"
     );
     assert!(out.contains("about palm 1's centre"), "{out}");
@@ -658,7 +653,11 @@ fn plan_for_the_four_dof_device_turns_the_figure3_corner_about_palm_1s_centre() 
     assert!(said.contains("wrote"), "{said}");
     // `verify` builds it again from the corner the file records, pivot included.
     let verified = common::twopalm(&["verify", &p("f.plan.json"), "--trials", "0"]);
-    assert!(verified.contains("ends on its goal edge"), "{verified}");
+    assert_eq!(
+        verified.matches("the part ends on its goal edge").count(),
+        2,
+        "in both engines: {verified}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -10,7 +10,7 @@ use crate::task::Task;
 
 use super::cradle::cradle;
 use super::geometry::{
-    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline, V2,
+    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline,
 };
 use super::trajectory::{count, Builder};
 use super::{
@@ -60,15 +60,11 @@ pub(super) fn tumble(
             });
         }
     }
-    let about = match o.pivot {
-        Pivot::Crease => [0.0, 0.0],
-        Pivot::Palm1Centre => palm1,
-    };
+    // About the crease; the builder shifts it to turn about palm 1's centre (`Pivot`).
     let at = |alpha: f64, away: f64, present: bool| {
-        let turn = |p: V2| add(about, turned(sub(p, about), alpha));
-        let p1 = turn(palm1);
-        let p2 = sub(turn(palm2), scale(unit(phi2 + alpha), away));
-        let c = turn(com0);
+        let p1 = turned(palm1, alpha);
+        let p2 = sub(turned(palm2, alpha), scale(unit(phi2 + alpha), away));
+        let c = turned(com0, alpha);
         (
             Some(PoseJson {
                 x_mm: p1[0],
@@ -133,6 +129,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
     let mut b = Builder {
         samples: vec![],
         steps: vec![],
+        pin_palm1: o.pivot == Pivot::Palm1Centre,
     };
     tumble(task, &part, o, &mut b)?;
     // Where the nominal tumble leaves the part: run it with palm 2 gone at the end.

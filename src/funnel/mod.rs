@@ -115,11 +115,14 @@ impl Side {
 pub enum Pivot {
     /// The crease, where the wall meets palm 1.
     Crease,
-    /// Palm 1's centre: the same turn of the corner, shifted, so that palm 1 only turns in
-    /// place, as a device whose palm 1 turns about a fixed point (the paper's
-    /// four-degree-of-freedom device) can follow. The palms and the part move as one body
-    /// either way; the shift adds only the acceleration of a point turning at
-    /// [`TURN_RATE_DEG_S`] about a centre a palm's half-length away, under 1% of gravity.
+    /// Palm 1's centre: every motion of the plan shifted, palms and part together, so that
+    /// palm 1's centre stays where it starts and palm 1 only turns in place, as a device
+    /// whose palm 1 turns about a fixed point (the paper's four-degree-of-freedom device)
+    /// can follow. The corner and the cradle's TURNs turn about palm 1's centre; the
+    /// cradle's REGRIP carries the part and palm 2 along while palm 1 turns; palm 1 tilts
+    /// back about its centre. How the palms and the part lie to each other and to gravity
+    /// is unchanged; the shift adds only the accelerations of points turning at
+    /// [`TURN_RATE_DEG_S`] a palm's length or less from palm 1's centre.
     Palm1Centre,
 }
 

@@ -16,6 +16,11 @@ use super::{FunnelOptions, DT_S};
 pub(super) struct Builder {
     pub(super) samples: Vec<SampleJson>,
     pub(super) steps: Vec<StepJson>,
+    /// Whether every sample is shifted so that palm 1's centre stays where the first sample
+    /// has it ([`super::Pivot::Palm1Centre`]). A shift of the palms and the part together
+    /// keeps how they lie to each other and to gravity: a turn about any point becomes the
+    /// same turn about palm 1's centre.
+    pub(super) pin_palm1: bool,
 }
 
 /// The world pose of a palm given in the part's frame (its surface centre and outward
@@ -36,6 +41,17 @@ impl Builder {
         palm2: Option<PoseJson>,
         part: PartJson,
     ) {
+        let (mut palm1, mut palm2, mut part) = (palm1, palm2, part);
+        let pinned = self.samples.first().and_then(|s| s.palm1.as_ref());
+        if let (true, Some(at), Some(p1)) = (self.pin_palm1, pinned, &palm1) {
+            let shift = [at.x_mm - p1.x_mm, at.y_mm - p1.y_mm];
+            for p in [&mut palm1, &mut palm2].into_iter().flatten() {
+                p.x_mm += shift[0];
+                p.y_mm += shift[1];
+            }
+            part.x_mm += shift[0];
+            part.y_mm += shift[1];
+        }
         let t_s = self.samples.len() as f64 * DT_S;
         self.samples.push(SampleJson {
             t_s,
