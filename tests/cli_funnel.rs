@@ -100,6 +100,8 @@ fn bad_funnel_options_are_refused() {
     assert!(err.contains("wall_gap_mm"), "{err}");
     let err = twopalm_fails(&["funnel", "fixtures/figure4.json", "--side", "up"], 2);
     assert!(err.contains("--side"), "{err}");
+    let err = twopalm_fails(&["funnel", "fixtures/figure4.json", "--pivot", "wrist"], 2);
+    assert!(err.contains("--pivot"), "{err}");
     let err = twopalm_fails(&["funnel", "fixtures/no-such-task.json"], 1);
     assert!(err.contains("no-such-task.json"), "{err}");
 }

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use num_traits::ToPrimitive;
 use twopalm::funnel::{
-    funnel_plan, search_funnel, FunnelError, FunnelOptions, Side, GRAVITY_TOLERANCE_DEG,
+    funnel_plan, search_funnel, FunnelError, FunnelOptions, Pivot, Side, GRAVITY_TOLERANCE_DEG,
 };
 use twopalm::mechanics::{frictionless_holds, rational_direction};
 use twopalm::sim::{execute, monte_carlo, ExecuteOptions, Perturbation, PerturbationModel};
@@ -176,6 +176,52 @@ fn figure3_tumbles_straight_onto_its_goal_edge() {
     let ((mm, deg), successes) = judged(&funnel, 20);
     assert!(mm < 1.0 && deg < 1.0, "tracking {mm} mm, {deg}°");
     assert!(successes >= 19, "{successes} of 20");
+}
+
+#[test]
+fn turning_about_palm_1s_centre_shifts_the_corner_and_keeps_the_palms_as_they_lie() {
+    // The same corner, shifted at every sample so that palm 1's centre stays put: palm 1
+    // turns through the same angles, and palm 2 lies to it exactly as before.
+    let t = task("figure3");
+    let crease = funnel_plan(&t, &figure3_options()).expect("a funnel plan");
+    let centred = funnel_plan(
+        &t,
+        &FunnelOptions {
+            pivot: Pivot::Palm1Centre,
+            ..figure3_options()
+        },
+    )
+    .expect("a funnel plan");
+    assert_eq!(centred.tumbled_onto, 3);
+    let (a, b) = (&crease.plan.trajectory, &centred.plan.trajectory);
+    assert_eq!(a.len(), b.len());
+    let origin = b[0].palm1.clone().unwrap();
+    let mut moved = 0.0_f64;
+    for (sa, sb) in a.iter().zip(b) {
+        let (p1a, p1b) = (sa.palm1.as_ref().unwrap(), sb.palm1.as_ref().unwrap());
+        assert!((p1a.phi_deg - p1b.phi_deg).abs() < 1e-12, "t = {}", sa.t_s);
+        assert!((p1b.x_mm - origin.x_mm).hypot(p1b.y_mm - origin.y_mm) < 1e-9);
+        moved = moved.max((p1a.x_mm - origin.x_mm).hypot(p1a.y_mm - origin.y_mm));
+        match (&sa.palm2, &sb.palm2) {
+            (Some(p2a), Some(p2b)) => {
+                let da = [p2a.x_mm - p1a.x_mm, p2a.y_mm - p1a.y_mm];
+                let db = [p2b.x_mm - p1b.x_mm, p2b.y_mm - p1b.y_mm];
+                assert!(
+                    (da[0] - db[0]).hypot(da[1] - db[1]) < 1e-9,
+                    "t = {}",
+                    sa.t_s
+                );
+                assert!((p2a.phi_deg - p2b.phi_deg).abs() < 1e-12);
+            }
+            (None, None) => {}
+            _ => panic!("palm 2 comes and goes alike, t = {}", sa.t_s),
+        }
+    }
+    // Turning about the crease, palm 1's centre swings far from where it starts.
+    assert!(
+        moved > 50.0,
+        "palm 1's centre moves {moved} mm about the crease"
+    );
 }
 
 #[test]
