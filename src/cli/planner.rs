@@ -100,7 +100,8 @@ pub(crate) struct PlannerArgs {
     /// make. zebra: the two-arm cell of fixtures/zebra.json reaches every palm pose with
     /// the plan's origin at one placement for the whole plan. 4dof: the paper's four-degree-of-freedom
     /// device, palm 1 turning about its starting centre and palm 2 within the limits of
-    /// fixtures/four_dof.json. Compile the plan with `twopalm zebra PLAN --device ...`.
+    /// fixtures/four_dof.json (a funnel's motions are then shifted to keep palm 1's centre
+    /// still). Compile the plan with `twopalm zebra PLAN --device ...`.
     #[arg(long, value_enum, default_value = "any")]
     device: PlanDevice,
     /// What a SLIDE costs the search, in primitives (below 1 the search prefers slides,

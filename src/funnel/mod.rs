@@ -121,8 +121,8 @@ pub enum Pivot {
     /// can follow. The corner and the cradle's TURNs turn about palm 1's centre; the
     /// cradle's REGRIP carries the part and palm 2 along while palm 1 turns; palm 1 tilts
     /// back about its centre. How the palms and the part lie to each other and to gravity
-    /// is unchanged; the shift adds only the accelerations of points turning at
-    /// [`TURN_RATE_DEG_S`] a palm's length or less from palm 1's centre.
+    /// is unchanged; the shift adds only the accelerations of points turning at the
+    /// corner's 10°/s a palm's length or less from palm 1's centre.
     Palm1Centre,
 }
 

@@ -139,14 +139,18 @@ fn successes(f: &Funnel, trials: usize) -> usize {
 /// can execute it, say.
 pub type Accepts<'a> = dyn Fn(&PlanFile) -> bool + Sync + 'a;
 
-/// A funnel plan found by trying corners ([`candidates`]), each built with [`funnel_plan`]
-/// and kept when `accepts` takes it and its nominal run ends on the goal edge in both engines; those are judged by
-/// `trials` perturbed runs in each engine at `verify`'s default perturbations
+/// A funnel plan found by trying corners: both sides, the one that tips the part towards the
+/// goal edge the shorter way round first, each with the corners of [`SEARCH_CORNERS_DEG`]
+/// and the turns of [`SEARCH_TURNS_DEG`]. Each is built with [`funnel_plan`] and kept when
+/// `accepts` takes it (turning about palm 1's centre if `accepts` refuses it turning about
+/// its crease) and its nominal run ends on the goal edge in both engines; those are judged
+/// by `trials` perturbed runs in each engine at `verify`'s default perturbations
 /// ([`SEARCH_SEED`]). It returns the first, in the order tried, that succeeds in all of
 /// them, or else the best; `progress` hears of every candidate judged, with its successes
-/// (`None`: it is not accepted or fails nominally). Candidates are built and run nominally a few at a time, as
-/// many as rayon has threads, so the search stops soon after the first that works.
-/// [`FunnelError::NoCorner`] when no corner gives a plan that works in the nominal world.
+/// (`None`: it is not accepted or fails nominally). Candidates are built and run nominally
+/// a few at a time, as many as rayon has threads, so the search stops soon after the first
+/// that works. [`FunnelError::NoCorner`] when no corner gives a plan that works in the
+/// nominal world.
 pub fn search_funnel(
     task: &Task,
     base: &FunnelOptions,
