@@ -105,9 +105,10 @@ fn describe(o: &FunnelOptions) -> String {
         o.side.name(),
         o.corner_deg,
         o.turn_deg,
-        match o.pivot {
-            Pivot::Crease => "",
-            Pivot::Palm1Centre => " about palm 1's centre",
+        if o.pivot == Pivot::Crease {
+            String::new()
+        } else {
+            format!(" about {}", o.pivot.point())
         }
     )
 }

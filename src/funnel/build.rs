@@ -99,10 +99,7 @@ pub(super) fn tumble(
             format!(
                 "TUMBLE: the corner of palms 1 and 2 turns {:.0}° about {}",
                 o.turn_deg,
-                match o.pivot {
-                    Pivot::Crease => "its crease",
-                    Pivot::Palm1Centre => "palm 1's centre",
-                }
+                o.pivot.point()
             )
         } else {
             "TUMBLE: the corner turns back until palm 1 is horizontal".to_string()

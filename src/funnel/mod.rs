@@ -134,6 +134,14 @@ impl Pivot {
             Pivot::Palm1Centre => "palm1_centre",
         }
     }
+
+    /// The point, in words: `its crease` or `palm 1's centre`.
+    pub fn point(self) -> &'static str {
+        match self {
+            Pivot::Crease => "its crease",
+            Pivot::Palm1Centre => "palm 1's centre",
+        }
+    }
 }
 
 /// The corner that tumbles the part.
@@ -145,7 +153,7 @@ pub struct FunnelOptions {
     pub pivot: Pivot,
     /// The corner's inside angle between palm 1 (the floor) and palm 2 (the wall), degrees.
     pub corner_deg: f64,
-    /// How far the corner turns about its crease before turning back, degrees.
+    /// How far the corner turns about its pivot before turning back, degrees.
     pub turn_deg: f64,
     /// How far the start edge's end nearer the wall lies from the crease at the start, mm.
     pub from_crease_mm: f64,

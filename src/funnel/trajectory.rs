@@ -37,11 +37,10 @@ pub(super) fn palm_pose(com: V2, theta: f64, centre: V2, normal_deg: f64) -> Pos
 impl Builder {
     pub(super) fn push(
         &mut self,
-        palm1: Option<PoseJson>,
-        palm2: Option<PoseJson>,
-        part: PartJson,
+        mut palm1: Option<PoseJson>,
+        mut palm2: Option<PoseJson>,
+        mut part: PartJson,
     ) {
-        let (mut palm1, mut palm2, mut part) = (palm1, palm2, part);
         let pinned = self.samples.first().and_then(|s| s.palm1.as_ref());
         if let (true, Some(at), Some(p1)) = (self.pin_palm1, pinned, &palm1) {
             let shift = [at.x_mm - p1.x_mm, at.y_mm - p1.y_mm];
