@@ -181,9 +181,9 @@ FAMILIES = [
 # Hexagons and octagons: their every pair would be 90 and 168 tasks. The rounded hexagon is
 # symmetric under a half turn and the octagon under a quarter turn, which map edge 0 onto
 # every other edge of rational length (the horizontal and vertical ones) and edge 1 onto
-# every other edge of irrational length, on which the planner answers "unsupported" (the
-# part would rest at an irrational orientation). So they start on edge 0 and edge 1 only,
-# each with every other stable goal: one start of each kind.
+# every other edge of irrational length (on which the part rests at an orientation of
+# irrational tan-half). So they start on edge 0 and edge 1 only, each with every other
+# stable goal: one start of each kind.
 STARTS = {"hexagon-r25": [0, 1], "octagon-r25": [0, 1]}
 
 # Centres of mass off the centroid: family, offset from the centroid (mm, rounded onto the

@@ -23,7 +23,6 @@ COLUMNS = OrderedDict(
         ("no catch", {"no_catch"}),
         ("tilt tips", {"tilt_does_not_slide"}),
         ("other no plan", {"start_unstable", "no_push", "bad_option", "motion"}),
-        ("unsupported", {"unsupported"}),
     ]
 )
 
@@ -65,8 +64,8 @@ def count(row, r):
             row["well"] += int(r["successes"] >= WELL * r["trials"])
     elif outcome == "invalid":
         row["invalid"] += 1
-    elif outcome in ("no_plan", "unsupported"):
-        cls = r.get("no_plan_class") or ("unsupported" if outcome == "unsupported" else "")
+    elif outcome == "no_plan":
+        cls = r.get("no_plan_class") or ""
         for column, classes in COLUMNS.items():
             if cls in classes:
                 row[column] += 1

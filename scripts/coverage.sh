@@ -45,8 +45,7 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ /
     echo "by the result line's \`no_plan_class\`: the search explored everything its motions"
     echo "reach (search exhausted), a budget stopped it (budget hit), no palm 2 angle catches"
     echo "the part after the TILT (no catch), the TILT tips the part over instead of sliding it"
-    echo "onto palm 2 (tilt tips), or the planner does not take the task yet"
-    echo "(unsupported: a start edge of irrational length). With \`--verify N\` each certified"
+    echo "onto palm 2 (tilt tips). With \`--verify N\` each certified"
     echo "plan ran in N perturbed worlds (rapier2d-f64, \`twopalm verify\`'s default"
     echo "perturbations, seed 1); a plan executes well with at least 95% of them succeeding."
     echo

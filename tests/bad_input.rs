@@ -683,9 +683,10 @@ fn plans_with_hostile_exact_numbers_are_refused() {
             "is not an exact number",
         ),
         (
+            // √2 is a tan-half, but of an angle of irrational tangent: no flush angle.
             "algebraic",
             "root 1 of t^2 - 2".into(),
-            "is not an exact number",
+            "names an angle of irrational tangent",
         ),
         ("decimal", "0.5".into(), "is not an exact number"),
         (

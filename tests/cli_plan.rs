@@ -292,17 +292,17 @@ fn the_kernel_option_is_documented_and_checked() {
 
 #[test]
 fn an_f64_plan_the_exact_checker_refuses_exits_4_and_writes_nothing() {
-    // The kite of tests/numeric_twin.rs: the twin plans it, and the exact checker refuses the
-    // certificate of its step 6.
+    // The quadrilateral of tests/numeric_twin.rs: the twin plans it, and the exact checker
+    // refuses the certificate of its step 29.
     f64_plan_is_refused(
         "f64-refused",
         Some((
-            "kite.json",
-            r#"{"name": "kite", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#,
+            "quad.json",
+            r#"{"name": "quad", "part": {"vertices_mm": [[26, 0], [25, 11], [18, 30], [-26, 0]]}, "friction": {"palm1": 0.65, "palm2": 0.43}, "start_edge": 3, "goal_edge": 1}"#,
         )),
         4,
-        "the f64 kernel's plan (11 steps) fails the exact checker, so it is not written: step 6 (ROTATE)",
-        &["p.json", "kite.filmstrip.svg"],
+        "the f64 kernel's plan (31 steps) fails the exact checker, so it is not written: step 29 (REGRIP)",
+        &["p.json", "quad.filmstrip.svg"],
     );
 }
 

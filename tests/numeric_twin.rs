@@ -167,21 +167,21 @@ fn the_plan_file_records_a_non_exact_kernel() {
     assert_eq!(again.kernel, KernelChoice::F64);
 }
 
-/// A kite from `twopalm generate --count 400 --seed 2` (line 244) that the twin plans, but
-/// whose plan the exact checker refuses: at the end of one ROTATE the f64 kernel's label is
+/// A quadrilateral from `twopalm generate --count 400 --seed 2` (line 103) that the twin plans,
+/// but whose plan the exact checker refuses: at the end of one REGRIP the f64 kernel's label is
 /// not the exact one, so that certificate is not the motion's. The exact planner's plan of the
-/// same task passes.
-const KITE: &str = r#"{"name": "gen-2-244", "part": {"vertices_mm": [[-14, 8], [-14, 0], [14, 0], [4, 44]]}, "friction": {"palm1": 0.76, "palm2": 0.48}, "start_edge": 1, "goal_edge": 2}"#;
+/// same task passes. (Of the 400, it is the one whose twin plan the checker refuses.)
+const QUAD: &str = r#"{"name": "gen-2-103", "part": {"vertices_mm": [[26, 0], [25, 11], [18, 30], [-26, 0]]}, "friction": {"palm1": 0.65, "palm2": 0.43}, "start_edge": 3, "goal_edge": 1}"#;
 
 #[test]
 fn the_exact_checker_refuses_an_f64_plan_with_a_wrong_certificate() {
-    let task = Task::from_json(KITE, "gen-2-244").unwrap();
+    let task = Task::from_json(QUAD, "gen-2-103").unwrap();
     let exact = plan(&task, &PlanOptions::default()).unwrap();
     check_plan(&task, &exact).unwrap();
     let twin = plan(&task, &f64_options()).unwrap();
     assert_eq!(twin.kernel, KernelChoice::F64);
     let refusal = check_plan(&task, &twin).unwrap_err();
-    assert_eq!((refusal.step, refusal.name), (6, "ROTATE"), "{refusal}");
+    assert_eq!((refusal.step, refusal.name), (29, "REGRIP"), "{refusal}");
     assert!(
         refusal.reason.contains("the labels at the ends differ"),
         "{refusal}"

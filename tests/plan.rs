@@ -316,14 +316,13 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
         out.splice(0..0, first.join().unwrap());
         out
     });
-    let (mut plans, mut none, mut unsupported) = (0, 0, 0);
+    let (mut plans, mut none) = (0, 0);
     for ((what, outcome), t) in outcomes.into_iter().zip(&runs) {
         match outcome {
             Ok(p) => {
                 check_plan(t, &p).unwrap_or_else(|e| panic!("{what}: {e}"));
                 plans += 1;
             }
-            Err(PlanError::Unsupported(_)) => unsupported += 1,
             Err(e) => {
                 assert!(!matches!(e, PlanError::Motion(_)), "{what}: {e}");
                 none += 1;
@@ -331,16 +330,16 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
         }
     }
     println!(
-        "{tasks} tasks, {} start/goal pairs: {plans} plans, {none} without a plan, {unsupported} with an irrational start edge (unsupported)",
+        "{tasks} tasks, {} start/goal pairs: {plans} plans, {none} without a plan",
         runs.len()
     );
     // Every start/goal pair between stable edges is tried; the planner is deterministic, so
     // the counts are exact (a change to the planner that moves them must update them here).
     assert_eq!(tasks, 20);
     assert_eq!(
-        (runs.len(), plans, none, unsupported),
-        (268, 6, 148, 114),
-        "start/goal pairs, plans, without a plan, unsupported"
+        (runs.len(), plans, none),
+        (268, 40, 228),
+        "start/goal pairs, plans, without a plan"
     );
 }
 

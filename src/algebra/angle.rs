@@ -171,6 +171,31 @@ impl Angle {
         Angle::TanHalf(t)
     }
 
+    /// The angle an exact text names, as plan files and certificates write them: a rational
+    /// tan-half `p/q`, `inf` for 180°, or `root k of P(t) (…°)`, the k-th real root (from 0,
+    /// smallest first) of the integer polynomial `P` in `t = tan(φ/2)`. The degrees in
+    /// brackets are for people and are not read.
+    ///
+    /// ```
+    /// use twopalm::algebra::Angle;
+    /// let a = Angle::from_exact_text("root 1 of 2t^2 + 4t - 2 (45.000000000°)").unwrap();
+    /// assert!((a.to_degrees() - 45.0).abs() < 1e-12);
+    /// assert_eq!(Angle::from_exact_text("1").unwrap(), Angle::from_degrees(90.0).angle);
+    /// assert!(Angle::from_exact_text("root 2 of t^2 - 2").is_err());
+    /// ```
+    pub fn from_exact_text(text: &str) -> Result<Angle, String> {
+        let text = text.trim();
+        if text == "inf" {
+            return Ok(Angle::HalfTurn);
+        }
+        if let Some(rest) = text.strip_prefix("root ") {
+            return root_text(rest).ok_or_else(|| format!("{text:?} is not an algebraic angle"));
+        }
+        text.parse::<BigRational>()
+            .map(Angle::from_tan_half)
+            .map_err(|e| format!("{text:?} is not an exact tan-half ({e})"))
+    }
+
     /// The tan-half-angle, or `None` for 180°.
     pub fn tan_half(&self) -> Option<&Algebraic> {
         match self {
@@ -206,19 +231,51 @@ impl Angle {
         }
     }
 
-    /// The direction `(1 − t², 2t)`: a positive multiple of `(cos φ, sin φ)`, rational whenever
-    /// `t` is. `(−1, 0)` for 180°.
+    /// A rational positive multiple of `(cos φ, sin φ)`, when there is one: for every angle
+    /// whose tangent is rational (or infinite). That is `(1 − t², 2t)` for a rational
+    /// tan-half `t`, `(−1, 0)` for 180°, and `(x, y)` for the tan-half of a direction `(x, y)`
+    /// with irrational length, the root of `y·t² + 2x·t − y` that [`Angle::from_direction`]
+    /// makes: a palm flush on an edge whose length is irrational. `None` for other angles.
+    ///
+    /// These are the angles the exact scenes take: every sign they decide is homogeneous in
+    /// each direction, so a positive multiple does as well as the unit vector.
+    ///
+    /// ```
+    /// use num_rational::BigRational;
+    /// use twopalm::algebra::Angle;
+    /// let q = |n: i64| BigRational::from_integer(n.into());
+    /// // The direction (2, 1) has length √5: its tan-half is irrational, its tangent is not.
+    /// let a = Angle::from_direction(&q(2), &q(1));
+    /// assert!(a.rational_tan_half().is_none());
+    /// assert_eq!(a.direction(), Some((q(2), q(1))));
+    /// ```
     pub fn direction(&self) -> Option<(BigRational, BigRational)> {
-        match self {
-            Angle::HalfTurn => Some((-BigRational::one(), BigRational::zero())),
-            Angle::TanHalf(_) => {
-                let t = self.rational_tan_half()?;
-                Some((
-                    BigRational::one() - t * t,
-                    t * BigRational::from_integer(2.into()),
-                ))
-            }
+        let t = match self {
+            Angle::HalfTurn => return Some((-BigRational::one(), BigRational::zero())),
+            Angle::TanHalf(t) => t,
+        };
+        if let Some(t) = t.as_rational() {
+            return Some((
+                BigRational::one() - t * t,
+                t * BigRational::from_integer(2.into()),
+            ));
         }
+        // t is a root of a·t² + b·t − a (times any nonzero integer): the two roots multiply
+        // to −1, so they are φ and φ + 180°, and tan φ = 2t/(1 − t²) = a/(b/2). The root with
+        // the sign of a is the direction (b/2, a); the other one, (−b/2, −a).
+        let p = t.poly()?;
+        if p.degree() != Some(2) || p.coeff(0) != -p.coeff(2) {
+            return None;
+        }
+        let (a, half_b) = (
+            BigRational::from_integer(p.coeff(2)),
+            BigRational::new(p.coeff(1), 2.into()),
+        );
+        Some(if t.sign() == Sign::from(&a) {
+            (half_b, a)
+        } else {
+            (-half_b, -a)
+        })
     }
 
     /// The exact rotation by this angle, when its tan-half is rational (or it is 180°).
@@ -254,9 +311,11 @@ impl Angle {
         })
     }
 
-    /// The sum of two angles with rational tan-halves (or 180°), exactly; `None` when either
-    /// is irrational. With `tan(a/2) = d₁/c₁` and `tan(b/2) = d₂/c₂`, the sum's tan-half is
-    /// `(d₁c₂ + c₁d₂)/(c₁c₂ − d₁d₂)`, which is rational again.
+    /// The sum of two angles whose tangents are rational (or infinite), exactly; `None` when
+    /// either has no rational [`Angle::direction`]. With rational tan-halves `d₁/c₁` and
+    /// `d₂/c₂`, the sum's tan-half is `(d₁c₂ + c₁d₂)/(c₁c₂ − d₁d₂)`, rational again; otherwise
+    /// the sum's direction is the product of the two as complex numbers, rational again, and
+    /// the sum is the angle of that direction.
     ///
     /// ```
     /// use twopalm::algebra::Angle;
@@ -273,7 +332,13 @@ impl Angle {
                 None => [BigInt::zero(), BigInt::one()],
             })
         };
-        let ([c1, d1], [c2, d2]) = (pair(self)?, pair(other)?);
+        let (Some([c1, d1]), Some([c2, d2])) = (pair(self), pair(other)) else {
+            let ((x1, y1), (x2, y2)) = (self.direction()?, other.direction()?);
+            return Some(Angle::from_direction(
+                &(&x1 * &x2 - &y1 * &y2),
+                &(&x1 * &y2 + &y1 * &x2),
+            ));
+        };
         let c = &c1 * &c2 - &d1 * &d2;
         let d = &d1 * &c2 + &c1 * &d2;
         Some(if c.is_zero() {
@@ -281,6 +346,21 @@ impl Angle {
         } else {
             Angle::from_tan_half(BigRational::new(d, c))
         })
+    }
+
+    /// The angle turned the other way, exactly, when it has a rational
+    /// [`Angle::direction`]: `−φ`, with 180° its own opposite.
+    pub fn checked_neg(&self) -> Option<Angle> {
+        match self {
+            Angle::HalfTurn => Some(Angle::HalfTurn),
+            Angle::TanHalf(t) => match t.as_rational() {
+                Some(t) => Some(Angle::from_tan_half(-t)),
+                None => {
+                    let (x, y) = self.direction()?;
+                    Some(Angle::from_direction(&x, &-y))
+                }
+            },
+        }
     }
 
     /// Whether this angle lies strictly inside the counter-clockwise arc from `from` to `to`.
@@ -470,6 +550,53 @@ fn normalise_degrees(deg: f64) -> f64 {
     }
 }
 
+/// `k of P (…°)`.
+fn root_text(rest: &str) -> Option<Angle> {
+    let (k, rest) = rest.split_once(" of ")?;
+    let k: usize = k.trim().parse().ok()?;
+    let poly = rest.rsplit_once(" (").map_or(rest, |(p, _)| p);
+    let p = polynomial(poly.trim())?;
+    let roots = Algebraic::real_roots(&p.square_free_part());
+    roots.into_iter().nth(k).map(Angle::TanHalf)
+}
+
+/// An integer polynomial in `t` as `ZPoly`'s display writes it: `3t^2 + 8t - 3`.
+fn polynomial(text: &str) -> Option<ZPoly> {
+    let mut coeffs: Vec<BigInt> = Vec::new();
+    let spaced = text.replace(" - ", " + -");
+    for term in spaced.split(" + ") {
+        let term = term.trim();
+        let (negative, term) = match term.strip_prefix('-') {
+            Some(t) => (true, t),
+            None => (false, term),
+        };
+        let (c, power) = match term.split_once('t') {
+            None => (term, 0),
+            Some((c, p)) => {
+                let power = match p.strip_prefix('^') {
+                    Some(e) => e.parse().ok()?,
+                    None if p.is_empty() => 1,
+                    None => return None,
+                };
+                (c, power)
+            }
+        };
+        let mut c: BigInt = if c.is_empty() {
+            1.into()
+        } else {
+            c.parse().ok()?
+        };
+        if negative {
+            c = -c;
+        }
+        if coeffs.len() <= power {
+            coeffs.resize(power + 1, 0.into());
+        }
+        coeffs[power] += c;
+    }
+    Some(ZPoly::new(coeffs))
+}
+
 impl Ord for Angle {
     fn cmp(&self, other: &Self) -> Ordering {
         match (self, other) {
@@ -632,6 +759,54 @@ mod tests {
         assert!((i.tan_half().unwrap().to_f64() + (5f64.sqrt() - 1.0) / 2.0).abs() < 1e-15);
         let a = Angle::from_direction(&q(1), &q(1));
         assert!((a.to_degrees() - 45.0).abs() < 1e-12);
+    }
+
+    /// Angles of rational tangent: every direction comes back as a positive multiple of
+    /// itself, the sum is the angle of the product of the directions, and the negation is the
+    /// conjugate, whichever quadrant and whether or not the length is rational.
+    #[test]
+    fn rational_tangent_angles_keep_their_directions_under_sums() {
+        let q = |n: i64| BigRational::from_integer(n.into());
+        let positive_multiple = |(x, y): (BigRational, BigRational), (a, b): (i64, i64)| {
+            let (a, b) = (q(a), q(b));
+            (&x * &b - &y * &a).is_zero() && (&x * &a + &y * &b).is_positive()
+        };
+        let dirs = [
+            (2, 1),
+            (-2, 1),
+            (-2, -1),
+            (2, -1),
+            (1, 3),
+            (3, 4),
+            (0, 7),
+            (-5, 0),
+            (5, 0),
+        ];
+        for &(x, y) in &dirs {
+            let a = Angle::from_direction(&q(x), &q(y));
+            let d = a.direction().expect("a rational direction");
+            assert!(positive_multiple(d, (x, y)), "({x}, {y})");
+            let neg = a.checked_neg().expect("a rational direction");
+            assert!(
+                positive_multiple(neg.direction().unwrap(), (x, -y)),
+                "−({x}, {y})"
+            );
+            for &(u, v) in &dirs {
+                let b = Angle::from_direction(&q(u), &q(v));
+                let sum = a.checked_add(&b).expect("rational tangents add");
+                let (sx, sy) = (x * u - y * v, x * v + y * u);
+                assert!(positive_multiple(sum.direction().unwrap(), (sx, sy)));
+                let want = (a.to_degrees() + b.to_degrees() + 540.0).rem_euclid(360.0) - 180.0;
+                let got = sum.to_degrees();
+                assert!(
+                    (got - want).abs() < 1e-9 || (got - want).abs() > 360.0 - 1e-9,
+                    "({x}, {y}) + ({u}, {v}): {got} against {want}"
+                );
+            }
+        }
+        // A root of a quartic is no flush angle: it has no rational direction.
+        let quartic = Angle::roots_of(&ZPoly::from_i64s(&[-2, 0, 0, 0, 1]), 4);
+        assert!(quartic.iter().all(|a| a.direction().is_none()));
     }
 
     #[test]

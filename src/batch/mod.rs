@@ -116,8 +116,6 @@ pub enum Outcome {
     Plan,
     /// The planner answered that there is no plan, with a reason.
     NoPlan,
-    /// The task is outside what the planner handles yet.
-    Unsupported,
     /// The line is not a valid task.
     Invalid,
 }
@@ -143,8 +141,6 @@ pub enum NoPlanClass {
     StartUnstable,
     /// No PUSH gets the part off the table.
     NoPush,
-    /// The task is outside what the planner handles yet.
-    Unsupported,
     /// A planner option is out of range.
     BadOption,
     /// A motion could not be examined at all.
@@ -168,7 +164,6 @@ impl NoPlanClass {
             PlanError::TiltDoesNotSlide(_) => NoPlanClass::TiltDoesNotSlide,
             PlanError::StartUnstable(_) => NoPlanClass::StartUnstable,
             PlanError::NoPush(_) => NoPlanClass::NoPush,
-            PlanError::Unsupported(_) => NoPlanClass::Unsupported,
             PlanError::BadOption { .. } => NoPlanClass::BadOption,
             PlanError::Motion(_) => NoPlanClass::Motion,
         }
@@ -194,7 +189,7 @@ pub struct BatchResult {
     pub checked: Option<bool>,
     /// Why there is no plan, why the line is invalid, or why the check failed.
     pub reason: Option<String>,
-    /// For `no_plan` and `unsupported`: the class of the reason.
+    /// For `no_plan`: the class of the reason.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub no_plan_class: Option<NoPlanClass>,
     /// For a checked plan the batch executed ([`TaskPlanner::execute`]): how many perturbed
@@ -252,13 +247,13 @@ impl TaskPlanner for PlanOptions {
 /// ```
 /// use twopalm::batch::{plan_line, NoPlanClass, Outcome};
 /// use twopalm::search::PlanOptions;
-/// // Resting on its hypotenuse, of irrational length, the triangle lies at an irrational
-/// // orientation, which the planner does not take yet.
+/// // Resting on its hypotenuse, of irrational length, the triangle lies at an orientation of
+/// // irrational tan-half; the search explores all it reaches from there.
 /// let line = r#"{"name": "wedge", "part": {"vertices_mm": [[0, 0], [50, 0], [0, 20]]},
 ///     "friction": {"palm1": 0.5, "palm2": 0.5}, "start_edge": 1, "goal_edge": 0}"#;
 /// let r = plan_line(1, line, &PlanOptions::default());
 /// assert_eq!(r.name.as_deref(), Some("wedge"));
-/// assert_eq!((r.outcome, r.no_plan_class), (Outcome::Unsupported, Some(NoPlanClass::Unsupported)));
+/// assert_eq!((r.outcome, r.no_plan_class), (Outcome::NoPlan, Some(NoPlanClass::SearchExhausted)));
 /// assert_eq!(r.trials, None);
 /// ```
 pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchResult {
@@ -301,10 +296,7 @@ pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchRes
                 }
             }
             Err(e) => {
-                result.outcome = match e {
-                    PlanError::Unsupported(_) => Outcome::Unsupported,
-                    _ => Outcome::NoPlan,
-                };
+                result.outcome = Outcome::NoPlan;
                 result.no_plan_class = Some(NoPlanClass::of(&e));
                 result.reason = Some(e.to_string());
             }
@@ -356,8 +348,6 @@ pub struct BatchSummary {
     /// See `plans`.
     pub no_plans: usize,
     /// See `plans`.
-    pub unsupported: usize,
-    /// See `plans`.
     pub invalid: usize,
     /// Plans that failed the certificate checker (a bug if ever non-zero).
     pub unchecked: usize,
@@ -374,7 +364,7 @@ pub struct BatchSummary {
 impl BatchSummary {
     /// Tasks planned per second of wall time in this run.
     pub fn tasks_per_second(&self) -> f64 {
-        let n = self.plans + self.no_plans + self.unsupported + self.invalid;
+        let n = self.plans + self.no_plans + self.invalid;
         n as f64 / self.seconds.max(1e-9)
     }
 }
@@ -425,7 +415,6 @@ pub fn run_batch(
                 }
             }
             Outcome::NoPlan => summary.no_plans += 1,
-            Outcome::Unsupported => summary.unsupported += 1,
             Outcome::Invalid => summary.invalid += 1,
         }
         drop(guard);

@@ -1,5 +1,6 @@
 //! The contact geometry of a configuration, rebuilt from exact numbers alone: the part's
-//! vertices in the world by the tan-half rotation, each palm's normal `(1 − t², 2t)`, the
+//! vertices in the world turned by its orientation's rational direction, each palm's normal
+//! as such a direction (`(1 − t², 2t)` for a rational tan-half `t`), the
 //! vertices each palm touches (those minimising the dot product with its normal: the palm's
 //! line is the part's supporting line along it), and the static verdict there by linear
 //! programming ([`super::forces`]).
@@ -13,26 +14,17 @@ use crate::algebra::Angle;
 /// A point or a direction with exact coordinates.
 pub(crate) type V = [Q; 2];
 
-/// The direction `(1 − t², 2t)` of an angle with tan-half `t`, a positive multiple of
-/// `(cos, sin)`; `(−1, 0)` at 180°. `None` for an irrational tan-half.
+/// A rational positive multiple of `(cos, sin)` of an angle: `(1 − t², 2t)` for a rational
+/// tan-half `t`, `(−1, 0)` at 180°, the direction itself for a flush angle on an edge of
+/// irrational length ([`Angle::direction`]). `None` for an angle of irrational tangent.
 pub(crate) fn direction(a: &Angle) -> Option<V> {
-    match a.projective_rational_tan_half()? {
-        None => Some([-Q::one(), Q::zero()]),
-        Some(t) => Some([Q::one() - t * t, t * Q::from_integer(2.into())]),
-    }
+    a.direction().map(|(x, y)| [x, y])
 }
 
-/// `v` turned by the angle of tan-half `t` and scaled by `1 + t²` (positive): the rotation's
-/// entries `(1 − t²)/(1 + t²)` and `2t/(1 + t²)` without their common denominator. `None`
-/// marks 180°, a plain negation.
-pub(crate) fn turned(v: &V, t: Option<&Q>) -> V {
-    match t {
-        None => [-v[0].clone(), -v[1].clone()],
-        Some(t) => {
-            let (c, s) = (Q::one() - t * t, t * Q::from_integer(2.into()));
-            [&c * &v[0] - &s * &v[1], &s * &v[0] + &c * &v[1]]
-        }
-    }
+/// `v` turned by the angle of direction `d` and scaled by `|d|` (positive): their product as
+/// complex numbers.
+pub(crate) fn turned(v: &V, d: &V) -> V {
+    [&d[0] * &v[0] - &d[1] * &v[1], &d[1] * &v[0] + &d[0] * &v[1]]
 }
 
 /// The dot product.
@@ -134,12 +126,19 @@ pub(crate) fn verdict(points: &[V], normals: &[V; 2], mu: &[Q; 2], target: &Wren
 }
 
 /// The part's vertices relative to its centre of mass in the world at orientation `theta`,
-/// scaled by `1 + tan²(θ/2)` (a positive factor no verdict sees: every contact normal,
-/// the target's torque and the contact order are unchanged by it). `None` for an irrational
-/// tan-half.
+/// scaled by `|d|` for θ's [`direction`] `d` (a positive factor no verdict sees: every contact
+/// normal, the target's torque and the contact order are unchanged by it). `None` for an
+/// orientation of irrational tangent.
 pub(crate) fn placed(part: &[V], theta: &Angle) -> Option<Vec<V>> {
-    let t = theta.projective_rational_tan_half()?;
-    Some(part.iter().map(|v| turned(v, t)).collect())
+    let d = direction(theta)?;
+    Some(part.iter().map(|v| turned(v, &d)).collect())
+}
+
+/// The static verdict at a two-palm configuration `(θ, φ₁, φ₂)`.
+pub(crate) fn verdict_at(part: &[V], mu: &[Q; 2], c: &[Angle; 3]) -> Result<Verdict, String> {
+    let points = placed(part, &c[0]).ok_or("θ has an irrational tangent")?;
+    let n = |a: &Angle| direction(a).ok_or("a palm angle has an irrational tangent");
+    Ok(verdict(&points, &[n(&c[1])?, n(&c[2])?], mu, &up()))
 }
 
 /// Whether the part rests on edge `edge` of `part` (vertices relative to the centre of mass, in
@@ -152,12 +151,8 @@ pub(crate) fn rests_alone(part: &[V], edge: usize, phi: &Angle, mu: &Q) -> Optio
     let e = [&b[0] - &a[0], &b[1] - &a[1]];
     let n = [-e[1].clone(), e[0].clone()];
     let quarter = Angle::from_tan_half(Q::one());
-    let neg = match phi.projective_rational_tan_half()? {
-        Some(t) => Angle::from_tan_half(-t),
-        None => Angle::HalfTurn,
-    };
-    let by = quarter.checked_add(&neg)?;
-    let lift = turned(&n, by.projective_rational_tan_half()?);
+    let by = quarter.checked_add(&phi.checked_neg()?)?;
+    let lift = turned(&n, &direction(&by)?);
     let touch = Touch {
         normal: &n,
         mu,

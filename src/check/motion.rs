@@ -16,10 +16,10 @@
 //! refused, and so is a wrong label or contact set on any piece.
 
 use num_rational::BigRational as Q;
-use num_traits::{Signed, Zero};
+use num_traits::Zero;
 
 use super::exact::{angle, Pose};
-use super::geometry::{direction, placed, up, verdict, Verdict, V};
+use super::geometry::{direction, placed, up, verdict, verdict_at, Verdict, V};
 use super::labels::contacts_match;
 use crate::algebra::{isolate_roots_in, Algebraic, Angle, RootInterval, ZPoly};
 use crate::plan::CertificateJson;
@@ -208,13 +208,25 @@ pub(crate) struct Decided {
     pub(crate) samples: usize,
 }
 
-/// The tan-half of `b − a`, or `None` when that is 180°.
-fn difference(a: &Angle, b: &Angle) -> Option<Q> {
-    let neg = match a.projective_rational_tan_half()? {
-        Some(t) => Angle::from_tan_half(-t),
-        None => Angle::HalfTurn,
-    };
-    b.checked_add(&neg)?.rational_tan_half().cloned()
+/// The tan-half of `b − a`, or `None` when that is 180° (or either angle has an irrational
+/// tangent).
+fn difference(a: &Angle, b: &Angle) -> Option<Algebraic> {
+    b.checked_add(&a.checked_neg()?)?.tan_half().cloned()
+}
+
+/// The angle the motion's parameter counts from: `from` itself when its tan-half is rational,
+/// else a rational-tan-half angle less than a degree behind it (against the motion), so that
+/// the geometry there, the samples and the polynomials in the parameter are rational.
+fn reference(from: &Angle, ccw: bool) -> Option<Angle> {
+    if from.projective_rational_tan_half().is_some() {
+        return Some(from.clone());
+    }
+    let back = from.checked_add(&Angle::from_degrees(if ccw { -1.0 } else { 1.0 }).angle)?;
+    Some(if ccw {
+        back.rational_between(from)
+    } else {
+        from.rational_between(&back)
+    })
 }
 
 /// Checks a motion from `start` to `end` against its certificate as the file writes it.
@@ -236,22 +248,33 @@ pub(crate) fn check_motion(
         }
     }
     let (from, to) = (&start[moving], &end[moving]);
-    let big_u = difference(from, to)
+    let turn = difference(from, to)
         .ok_or("the motion turns a half turn (not checked: tan-half infinite)")?;
-    if big_u.is_zero() || big_u.is_positive() != ccw {
+    if turn.sign().is_zero() || turn.sign().is_positive() != ccw {
         return Err(
             "the motion does not turn less than a half turn the way `ccw` says \
                     (the checker covers only those)"
                 .into(),
         );
     }
+    // u = tan((x − r)/2) along the motion, for the reference r: rational at r's rational
+    // samples, algebraic (of degree 2) at an end of irrational tan-half.
+    let r = reference(from, ccw).ok_or("an angle has an irrational tangent")?;
+    let u_of =
+        |x: &Angle| difference(&r, x).ok_or("the motion passes a half turn from its reference");
+    let (u_from, u_to) = (u_of(from)?, u_of(to)?);
+    if (u_from < u_to) != ccw {
+        return Err("the motion turns too close to a half turn (the checker covers less)".into());
+    }
     let (lo, hi) = if ccw {
-        (Q::zero(), big_u.clone())
+        (u_from, u_to.clone())
     } else {
-        (big_u.clone(), Q::zero())
+        (u_to.clone(), u_from)
     };
-    let base = placed(part, &start[0]).ok_or("θ is irrational")?;
-    let n = |i: usize| direction(&start[i + 1]).ok_or("a palm angle is irrational");
+    let mut at_r = start.clone();
+    at_r[moving] = r.clone();
+    let base = placed(part, &at_r[0]).ok_or("θ has an irrational tangent")?;
+    let n = |i: usize| direction(&at_r[i + 1]).ok_or("a palm angle has an irrational tangent");
     let normals = [n(0)?, n(1)?];
     let line = Line {
         points: base
@@ -298,7 +321,7 @@ pub(crate) fn check_motion(
             return Err(format!("cut {i} is not in order inside the motion"));
         }
     }
-    let at_u = |u: &Q| from.checked_add(&Angle::from_tan_half(u.clone()));
+    let at_u = |u: &Q| r.checked_add(&Angle::from_tan_half(u.clone()));
     // The piece a sample at `x` lies in: the number of cuts the motion passes before it.
     let piece_of = |x: &Angle| cuts.iter().filter(|c| passes(from, c, x)).count();
     let compare = |v: &Verdict, piece: usize, what: &str| -> Result<(), String> {
@@ -326,14 +349,16 @@ pub(crate) fn check_motion(
         if !(passes(a, &s, b) || last && &s == to) {
             return Err(format!("piece {i}'s sample is not inside its piece"));
         }
-        let u = difference(from, &s).ok_or("a piece's sample is irrational")?;
+        let u = difference(&r, &s)
+            .and_then(|u| u.to_rational())
+            .ok_or("a piece's sample has an irrational tan-half")?;
         compare(&line.verdict(&u), i, &format!("at piece {i}'s sample"))?;
     }
-    for (k, (u, written)) in [(&Q::zero(), &cert.ends[0]), (&big_u, &cert.ends[1])]
+    for (k, (pose, written)) in [(start, &cert.ends[0]), (end, &cert.ends[1])]
         .into_iter()
         .enumerate()
     {
-        let v = line.verdict(u);
+        let v = verdict_at(part, mu, pose)?;
         if !agrees(written, &v) {
             return Err(format!(
                 "at the motion's {}: the forces give label {}, the certificate {written}",
@@ -343,13 +368,13 @@ pub(crate) fn check_motion(
         }
     }
     // The strong check: every interval between consecutive critical roots, sampled.
-    let (alo, ahi) = (
-        Algebraic::from_rational(lo.clone()),
-        Algebraic::from_rational(hi.clone()),
+    let mut stops = vec![lo.clone()];
+    stops.extend(
+        roots_between(&line.contact_changes(), &lo.bounds().0, &hi.bounds().1)
+            .into_iter()
+            .filter(|x| x > &lo && x < &hi),
     );
-    let mut stops = vec![alo.clone()];
-    stops.extend(roots_between(&line.contact_changes(), &lo, &hi));
-    stops.push(ahi.clone());
+    stops.push(hi);
     let mut decided = Decided {
         contact_intervals: stops.len() - 1,
         samples: 0,

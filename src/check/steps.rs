@@ -3,10 +3,10 @@
 //! ([`super::geometry`], [`super::motion`]).
 
 use num_rational::BigRational as Q;
-use num_traits::{One, Signed, Zero};
+use num_traits::One;
 
 use super::exact::{pose, Pose};
-use super::geometry::{direction, placed, rests_alone, up, verdict, Verdict, V};
+use super::geometry::{rests_alone, verdict_at, Verdict, V};
 use super::labels::contacts_text;
 use super::motion::check_motion;
 use crate::algebra::Angle;
@@ -39,9 +39,7 @@ impl<'a> Mechanics<'a> {
 
     /// The verdict at a two-palm configuration.
     fn at(&self, c: &Pose) -> Result<Verdict, String> {
-        let points = placed(&self.part, &c[0]).ok_or("θ is irrational")?;
-        let n = |a: &Angle| direction(a).ok_or("a palm angle is irrational");
-        Ok(verdict(&points, &[n(&c[1])?, n(&c[2])?], &self.mu, &up()))
+        verdict_at(&self.part, &self.mu, c)
     }
 
     fn held(&self, c: &Pose, what: &str) -> Result<Verdict, String> {
@@ -173,13 +171,14 @@ pub(crate) fn check_step(
             let (start, end) = (need(&s.start, "start")?, need(&s.end, "end")?);
             starts_here(&start)?;
             let ccw = s.ccw.ok_or("the turn has no direction")?;
-            let neg = match start[0].projective_rational_tan_half() {
-                Some(Some(t)) => Angle::from_tan_half(-t),
-                _ => Angle::HalfTurn,
-            };
-            let by = end[0].checked_add(&neg).ok_or("an angle is irrational")?;
-            let t = by.rational_tan_half().ok_or("the turn is a half turn")?;
-            if t.is_zero() || t.is_positive() != ccw {
+            let neg = start[0]
+                .checked_neg()
+                .ok_or("θ has an irrational tangent")?;
+            let by = end[0]
+                .checked_add(&neg)
+                .ok_or("θ has an irrational tangent")?;
+            let t = by.tan_half().ok_or("the turn is a half turn")?;
+            if t.sign().is_zero() || t.sign().is_positive() != ccw {
                 return Err("the turn is not less than a half turn the way `ccw` says".into());
             }
             for i in 1..3 {

@@ -156,7 +156,7 @@ impl BatchArgs {
         bar.finish_and_clear();
         eprintln!(
             "{}: {} tasks in shard {}/{}, {} already done; this run: {} plans ({} failed the \
-             checker), {} without a plan, {} unsupported, {} invalid lines, in {:.1} s \
+             checker), {} without a plan, {} invalid lines, in {:.1} s \
              ({:.1} tasks/s on {} threads){}",
             out.display(),
             summary.in_shard,
@@ -166,7 +166,6 @@ impl BatchArgs {
             summary.plans,
             summary.unchecked,
             summary.no_plans,
-            summary.unsupported,
             summary.invalid,
             summary.seconds,
             summary.tasks_per_second(),

@@ -134,12 +134,10 @@ fn report_json(l: &LoadedScene, c: &Classification) -> serde_json::Value {
 
 /// Where vertex `j` of the part lies, in the text report.
 fn vertex_text(l: &LoadedScene, j: usize) -> String {
-    let p = l.scene.world_offset(j);
-    let f = |x: &num_rational::BigRational| num_traits::ToPrimitive::to_f64(x).unwrap_or(f64::NAN);
+    let p = l.scene.world_offset_f64(j);
     format!(
         "vertex {j} at ({:.3}, {:.3}) mm from the centre of mass",
-        f(&p[0]),
-        f(&p[1])
+        p[0], p[1]
     )
 }
 

@@ -112,13 +112,13 @@ enum Command {
     Verify(verify::VerifyArgs),
     /// Plan many tasks in parallel, one per line of a JSON Lines file (each line a task
     /// file's JSON), appending one result line per task to the output as it finishes: its
-    /// outcome (plan, no_plan, unsupported or invalid), the plan's primitives, whether the
+    /// outcome (plan, no_plan or invalid), the plan's primitives, whether the
     /// plan passed the certificate checker, the reason and its class (no_plan_class), with
     /// --verify N the trials and successes of the plan's perturbed execution, and the time.
     /// A result line holds line, name, outcome, steps (the primitives), checked (the exact
     /// checker accepted the plan), reason and millis, and when they apply: no_plan_class
     /// (search_exhausted, expansion_budget, time_budget, memory_budget, no_catch,
-    /// tilt_does_not_slide, start_unstable, no_push, unsupported, bad_option, motion),
+    /// tilt_does_not_slide, start_unstable, no_push, bad_option, motion),
     /// trials and successes (with --verify), and execution_error (a plan that could not be
     /// executed at all).
     ///

@@ -18,14 +18,14 @@ use std::sync::Arc;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::One;
 
 use crate::algebra::linalg::det3;
-use crate::algebra::{integer_difference, lcm, BiPoly, ZPoly};
+use crate::algebra::{integer_difference, lcm, Angle, BiPoly, ZPoly};
 
 use super::boundary_poly::{Boundary, BoundaryKind};
 use super::cone::ConeEdge;
-use super::scene::{tan_half_pair, Scene};
+use super::scene::Scene;
 
 /// Integer polynomials in one tan-half `t` for the direction and tangent of a surface:
 /// `n ∝ (1 − t², 2t)` and `t̂ ∝ (−2t, 1 − t²)`.
@@ -48,13 +48,25 @@ fn constant(c: &BigInt) -> BiPoly {
 }
 
 impl Boundary {
-    /// Whether the polynomial vanishes at the scene's palm angles.
+    /// Whether the polynomial vanishes at the scene's palm angles, exactly. When both palm
+    /// angles have irrational tan-halves (both flush on edges of irrational length, which
+    /// makes no vertex pair) it is not decided, and reported as not vanishing.
     pub fn vanishes_at(&self, scene: &Scene) -> bool {
-        let h = |i: usize| tan_half_pair(&scene.surfaces()[i].phi, "φ").ok();
-        match (h(0), h(1)) {
-            (Some(h1), Some(h2)) => self.sign_at(&h1, &h2).is_zero(),
-            _ => false,
+        let (dx, dy) = self.degrees;
+        let [a1, a2] = [0, 1].map(|i| &scene.surfaces()[i].phi);
+        // P with one tan-half substituted (in homogeneous form at 180°), as a polynomial in
+        // the other: its sign there is then one exact univariate sign.
+        let substituted = |p: &BiPoly, a: &Angle, formal: usize| {
+            a.projective_rational_tan_half()
+                .map(|t| t.map_or_else(|| p.at_x_infinity(formal), |t| p.eval_x(t)))
+        };
+        if let Some(q) = substituted(&self.poly, a1, dx) {
+            return a2.sign_of(&q, dy).is_zero();
         }
+        if let Some(q) = substituted(&self.poly.swap(), a2, dy) {
+            return a1.sign_of(&q, dx).is_zero();
+        }
+        false
     }
 }
 
@@ -226,16 +238,15 @@ impl Scene {
         };
         // Fixed directions, as integer vectors: each palm's normal and its friction cone's
         // edges, positive multiples of the exact ones (only the signs of the polynomials below
-        // matter, and each is linear in every direction it uses). With φ's tan-half p/q the
-        // normal is q²·(cos φ, sin φ) = (q² − p², 2pq); at 180°, (−1, 0). In integers, with no
-        // gcd: the rational form reduced every product.
+        // matter, and each is linear in every direction it uses): φ's rational direction
+        // (`Angle::direction`; for a tan-half p/q, a multiple of (q² − p², 2pq)) times the
+        // least common denominator. In integers, with no gcd: the rational form reduced every
+        // product.
         let dirs = |i: usize| -> Option<([BigInt; 2], [[BigInt; 2]; 2])> {
             let s = &self.surfaces()[i];
-            let (c, d) = match s.phi.projective_rational_tan_half()? {
-                Some(t) => (t.denom().clone(), t.numer().clone()),
-                None => (BigInt::zero(), BigInt::one()),
-            };
-            let n = [&c * &c - &d * &d, BigInt::from(2) * &c * &d];
+            let (x, y) = s.phi.direction()?;
+            let den = lcm(x.denom(), y.denom());
+            let n = [&x, &y].map(|v| v.numer() * (&den / v.denom()));
             let t = [-&n[1], n[0].clone()];
             // μ = m/k with k > 0: k·n ± m·t, a positive multiple of n ± μ·t.
             let (m, k) = (s.mu.numer(), s.mu.denom());

@@ -122,6 +122,14 @@ pub enum HoldFailure {
     /// The certificate is for palm 1 then palm 2, the controller's palm.
     #[error("the caused-motion certificate needs palm 1 and palm 2, in that order")]
     NotTwoPalms,
+    /// A palm's angle has an irrational tan-half (it lies flush on an edge of irrational
+    /// length): its unit normal is irrational, and the squeeze, a normal force in part
+    /// weights, is not measured exactly yet.
+    #[error(
+        "the caused-motion certificate needs palm angles with rational tan-halves: a palm \
+         flush on an edge of irrational length has an irrational unit normal"
+    )]
+    IrrationalNormal,
     /// Another mode is consistent somewhere in the range: the controller does not cause the
     /// hold.
     #[error("another contact mode is consistent at squeeze {}: {}", .0.squeeze, .0)]
@@ -209,6 +217,9 @@ fn grip(scene: &Scene) -> Result<(Vec<ContactKind>, Vec<ContactPoint>), HoldFail
     let supports: Vec<Support> = scene.surfaces().iter().map(|s| s.support).collect();
     if supports != [Support::Palm1, Support::Palm2] {
         return Err(HoldFailure::NotTwoPalms);
+    }
+    if scene.surfaces().iter().any(|s| s.phi.rotation().is_none()) {
+        return Err(HoldFailure::IrrationalNormal);
     }
     let contacts = scene.static_outcome::<ExactKernel>().contacts;
     let points = scene.points(&contacts);

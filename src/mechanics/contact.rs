@@ -2,11 +2,10 @@
 //! vertex stays the contact.
 
 use num_rational::BigRational;
-use num_traits::Zero;
 use serde::{Deserialize, Serialize};
 use smallvec::SmallVec;
 
-use crate::algebra::{Angle, Rotation, Scalar, Sign};
+use crate::algebra::{Angle, Scalar, Sign};
 
 use super::scene::Inputs;
 
@@ -37,7 +36,7 @@ impl ContactKind {
 /// and surfaces are kept inline: the heap allocations cost more than the f64 filter's
 /// arithmetic.
 pub(crate) struct ContactFrame<S> {
-    /// `(1 + s²)·R(θ)·vⱼ`.
+    /// `k·R(θ)·vⱼ` for θ's direction `k·(cos θ, sin θ)`.
     pub(crate) p: SmallVec<[[S; 2]; 8]>,
     /// A positive multiple of each surface's contact normal `(cos φ, sin φ)`.
     pub(crate) n: SmallVec<[[S; 2]; 2]>,
@@ -63,7 +62,7 @@ pub(crate) fn dot<S: Scalar>(a: &[S; 2], b: &[S; 2]) -> S {
 
 impl<S: Scalar> ContactFrame<S> {
     pub(crate) fn new(inputs: &Inputs) -> Self {
-        let [c, s] = direction(&inputs.theta.each_ref().map(S::from_rat));
+        let [c, s] = inputs.theta.each_ref().map(S::from_rat);
         let p = inputs
             .vertices
             .iter()
@@ -78,7 +77,7 @@ impl<S: Scalar> ContactFrame<S> {
         let n: SmallVec<[[S; 2]; 2]> = inputs
             .phi
             .iter()
-            .map(|h| direction(&h.each_ref().map(S::from_rat)))
+            .map(|d| d.each_ref().map(S::from_rat))
             .collect();
         let t = n.iter().map(|[x, y]| [-y.clone(), x.clone()]).collect();
         let mu = inputs.mu.iter().map(S::from_rat).collect();
@@ -125,42 +124,27 @@ impl<S: Scalar> ContactFrame<S> {
 /// the part is at orientation θ: counter-clockwise from the inward normal of edge `j − 1` to the
 /// inward normal of edge `j`. At either end the surface lies flush on that edge.
 ///
-/// The ends are exact: tan-halves of degree at most 2 (rational when the edge has a rational
-/// length).
+/// The ends are exact flush angles ([`flush_angle`]). `None` when θ has no rational tangent.
 pub fn vertex_phi_range(
     vertices: &[[BigRational; 2]],
     theta: &Angle,
     j: usize,
 ) -> Option<(Angle, Angle)> {
-    let r = theta.rotation()?;
     let n = vertices.len();
-    Some((inward(vertices, &r, j + n - 1), inward(vertices, &r, j)))
+    Some((
+        flush_angle(vertices, theta, j + n - 1)?,
+        flush_angle(vertices, theta, j)?,
+    ))
 }
 
 /// The angle of edge `k`'s inward normal at orientation θ, exact: the palm angle at which a
-/// surface lies flush on that edge. `None` when θ's rotation is not rational.
+/// surface lies flush on that edge. It is θ plus the normal's angle in the part's frame, and
+/// its tangent is rational whenever θ's is: its tan-half is rational when the edge has a
+/// rational length and θ a rational tan-half, of degree 2 otherwise ([`Angle::direction`]).
+/// `None` when θ has no rational tangent.
 pub fn flush_angle(vertices: &[[BigRational; 2]], theta: &Angle, k: usize) -> Option<Angle> {
-    // With a rational tan-half in the part's frame (an edge of rational length), the angle is
-    // θ plus that one, a sum of two fractions: turning the normal and finding its angle
-    // again takes a square root.
     let (x, y) = inward_normal(vertices, k);
-    if let Some(sum) = rational_direction(&x, &y).and_then(|a| theta.checked_add(&a)) {
-        return Some(sum);
-    }
-    Some(inward(vertices, &theta.rotation()?, k))
-}
-
-/// The angle of the direction `(x, y)` when its tan-half is rational, `(√(x² + y²) − x)/y`:
-/// when `x² + y²` is the square of a rational.
-fn rational_direction(x: &BigRational, y: &BigRational) -> Option<Angle> {
-    if y.is_zero() {
-        return Some(Angle::from_direction(x, y));
-    }
-    let r2 = x * x + y * y;
-    // In lowest terms, a square of a rational has a square numerator and denominator.
-    let root = |n: &num_bigint::BigInt| Some(n.sqrt()).filter(|s| &(s * s) == n);
-    let r = BigRational::new(root(r2.numer())?, root(r2.denom())?);
-    Some(Angle::from_tan_half((r - x) / y))
+    theta.checked_add(&Angle::from_direction(&x, &y))
 }
 
 /// Edge `k`'s inward normal in the part's frame: the edge vector turned a quarter left, which
@@ -169,11 +153,4 @@ fn inward_normal(vertices: &[[BigRational; 2]], k: usize) -> (BigRational, BigRa
     let n = vertices.len();
     let (a, b) = (&vertices[k % n], &vertices[(k + 1) % n]);
     (&a[1] - &b[1], &b[0] - &a[0])
-}
-
-/// Edge `k`'s inward normal turned by `r`, as an angle.
-fn inward(vertices: &[[BigRational; 2]], r: &Rotation, k: usize) -> Angle {
-    let (x, y) = inward_normal(vertices, k);
-    let (x, y) = r.apply(&x, &y);
-    Angle::from_direction(&x, &y)
 }

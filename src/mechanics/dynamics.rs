@@ -79,7 +79,9 @@ pub struct MotionStart {
     /// Acceleration of the centre of mass, in units of g. Exact.
     #[serde(serialize_with = "ser_q2")]
     pub accel: [BigRational; 2],
-    /// Angular acceleration times 1 mm, in units of g (positive counter-clockwise). Exact.
+    /// Angular acceleration times 1 mm, in units of g (positive counter-clockwise). Exact; at
+    /// an orientation whose tan-half is irrational, divided by the scale `s` of
+    /// [`Scene::world_offset`] (whose square is rational).
     #[serde(serialize_with = "ser_q")]
     pub alpha: BigRational,
 }
@@ -254,7 +256,9 @@ impl Scene {
         limit: usize,
     ) -> Vec<MotionStart> {
         let points = self.points(contacts);
-        let inertia = self.part().inertia().clone();
+        // The offsets are s times the true ones (Scene::world_offset): so, in effect, is the
+        // part, whose inertia about its centre of mass is then s² times its own.
+        let inertia = self.part().inertia() * self.offset_scale_sq();
         let options: Vec<Vec<PointMode>> = points
             .iter()
             .map(

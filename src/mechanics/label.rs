@@ -4,7 +4,7 @@
 use std::fmt;
 
 use num_rational::BigRational;
-use num_traits::{Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 use serde::Serialize;
 
 use crate::algebra::{ExactKernel, F64Kernel, Kernel, KernelChoice};
@@ -94,7 +94,8 @@ pub struct VerticalCrossing {
     pub edge: ConeEdge,
     /// Height above the centre of mass, mm; `None` when the edge line is vertical.
     pub y_mm: Option<f64>,
-    /// The exact height, as `p/q`.
+    /// The exact height: `p/q`, or `p/q/√r` for a rational r at an orientation whose tan-half
+    /// is irrational.
     pub y_exact: Option<String>,
 }
 
@@ -296,8 +297,22 @@ impl Scene {
         Some(&p[1] - &p[0] * &d[1] / &d[0])
     }
 
+    /// The scale `s` of [`Scene::world_offset`], in f64 for the heights reported in mm.
+    fn offset_scale(&self) -> f64 {
+        q2f(&self.offset_scale_sq()).sqrt()
+    }
+
     fn crossings(&self, contacts: &[ContactKind]) -> Vec<VerticalCrossing> {
         let m = self.part().len();
+        let (s2, scale) = (self.offset_scale_sq(), self.offset_scale());
+        // Heights from the offsets are s times the true ones.
+        let exact = |y: &BigRational| {
+            if s2.is_one() {
+                y.to_string()
+            } else {
+                format!("{y}/√{s2}")
+            }
+        };
         let mut out = Vec::new();
         for (i, c) in contacts.iter().enumerate() {
             let dirs = self.edge_dirs(i);
@@ -309,8 +324,8 @@ impl Scene {
                         surface: i,
                         vertex: j,
                         edge,
-                        y_mm: y.as_ref().map(q2f),
-                        y_exact: y.map(|y| y.to_string()),
+                        y_mm: y.as_ref().map(|y| q2f(y) / scale),
+                        y_exact: y.map(|y| exact(&y)),
                     });
                 }
             }
@@ -342,7 +357,7 @@ impl Scene {
                 out.push(KeyPoint {
                     surface: i,
                     dir,
-                    y_mm: y.as_ref().map(q2f),
+                    y_mm: y.as_ref().map(|y| q2f(y) / self.offset_scale()),
                     inside_other_cone: inside,
                     possible: statics.sliding.allows(i, dir),
                 });

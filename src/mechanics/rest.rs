@@ -9,6 +9,7 @@
 //! ([`edge_rest_by`], [`gravity_release_by`]).
 
 use num_rational::BigRational;
+use num_traits::{One, Zero};
 use serde::Serialize;
 
 use crate::algebra::{sign_plus_sqrt, Angle, KernelChoice, Predicate, Rat, Scalar, Sign};
@@ -17,7 +18,7 @@ use crate::task::Part;
 use super::contact::{direction, dot};
 use super::dynamics::MotionCode;
 use super::label::Label;
-use super::scene::{tan_half_pair, Scene, SceneError};
+use super::scene::{direction_of, Scene, SceneError};
 use super::ContactKind;
 
 /// How the part fares lying on one edge of a single palm.
@@ -59,7 +60,7 @@ fn rat_point(p: &[BigRational; 2]) -> [Rat; 2] {
 
 /// How the part fares lying flush on edge `edge` of a single palm whose contact normal is at
 /// `phi` (90° is a horizontal palm under the part), with friction `mu`. `None` when `phi` has no
-/// rational tan-half.
+/// rational tangent ([`Angle::direction`]).
 ///
 /// In the part's frame the palm's normal is the edge's inward normal `m` and its tangent `−e`
 /// (for the edge vector `e`), so the weight is `−sin φ·m + cos φ·e` up to a positive factor:
@@ -87,18 +88,19 @@ pub fn edge_rest_by(
     phi: &Angle,
     mu: &BigRational,
 ) -> Option<EdgeRest> {
-    let pair = tan_half_pair(phi, "φ").ok()?;
+    let dir = direction_of(phi, "φ").ok()?;
     let n = part.len();
     Some(kernel.decide(&RestPredicate {
-        pair: pair.map(Rat::new),
+        dir: dir.map(Rat::new),
         ends: [edge, (edge + 1) % n].map(|j| rat_point(part.vertex(j))),
         mu: Rat::new(mu.clone()),
     }))
 }
 
-/// [`edge_rest`]'s signs: the palm's tan-half pair, the edge's ends in the part's frame and μ.
+/// [`edge_rest`]'s signs: the palm's direction (a positive multiple of its contact normal),
+/// the edge's ends in the part's frame and μ.
 struct RestPredicate {
-    pair: [Rat; 2],
+    dir: [Rat; 2],
     ends: [[Rat; 2]; 2],
     mu: Rat,
 }
@@ -106,7 +108,7 @@ struct RestPredicate {
 impl Predicate for RestPredicate {
     type Output = EdgeRest;
     fn eval<S: Scalar>(&self) -> Option<EdgeRest> {
-        let [cos, sin] = direction(&self.pair.each_ref().map(S::from_rat));
+        let [cos, sin] = self.dir.each_ref().map(S::from_rat);
         if sin.sign()? != Sign::Positive {
             return Some(EdgeRest::NotUnder);
         }
@@ -136,9 +138,16 @@ impl Predicate for RestPredicate {
 /// Why a gravity release is refused.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ReleaseFailure {
-    /// The angles are not rational.
+    /// The angles are not exact scene inputs.
     #[error("{0}")]
     Scene(#[from] SceneError),
+    /// Palm 1's angle has an irrational tan-half (it is flush on an edge of irrational
+    /// length): the energy test weighs its cosine against lengths, and is decided only for
+    /// rational tan-halves.
+    #[error(
+        "palm 1's angle has an irrational tan-half: the potential-energy test is not decided there"
+    )]
+    IrrationalPalm,
     /// Palm 1 does not touch an end of the goal edge alone.
     #[error("palm 1 touches {0:?}, not an end of the goal edge")]
     NotOnGoalEdge(ContactKind),
@@ -210,11 +219,19 @@ pub fn gravity_release_by(
     };
     let [w_part, v_part] = [w, v].map(|j| part.vertex(j));
     let l2 = (&w_part[0] - &v_part[0]).pow(2) + (&w_part[1] - &v_part[1]).pow(2);
+    // The energy test weighs palm 1's cosine against lengths, so it needs the palm's
+    // tan-half pair itself, and lengths at the world offsets' scale.
+    let pair = match phi1.projective_rational_tan_half() {
+        Some(Some(t)) => [BigRational::one(), t.clone()],
+        Some(None) => [BigRational::zero(), BigRational::one()],
+        None => return Err(ReleaseFailure::IrrationalPalm),
+    };
+    let s2 = scene.offset_scale_sq();
     let fall = kernel.decide(&FallPredicate {
         offsets: [v, w].map(|j| rat_point(&scene.world_offset(j))),
-        pair: tan_half_pair(phi1, "φ of palm 1")?.map(Rat::new),
-        l2: Rat::new(l2),
-        d2: Rat::new(dot(w_part, w_part)),
+        pair: pair.map(Rat::new),
+        l2: Rat::new(l2 * &s2),
+        d2: Rat::new(dot(w_part, w_part) * &s2),
     });
     if !fall.past_balance {
         return Err(ReleaseFailure::NotPastBalance { pivot: v });
@@ -241,8 +258,8 @@ pub fn gravity_release_by(
 }
 
 /// The gravity release's geometry: the pivot `v` and the goal edge's other end `w` as world
-/// offsets from the centre of mass, palm 1's tan-half pair, `L² = |w − v|²` and `D² = |w|²`
-/// in the part's frame.
+/// offsets from the centre of mass ([`Scene::world_offset`], at its scale `s`), palm 1's tan-half
+/// pair, and `L² = |w − v|²` and `D² = |w|²` in the part's frame, times `s²`.
 struct FallPredicate {
     offsets: [[Rat; 2]; 2],
     pair: [Rat; 2],

@@ -2,12 +2,12 @@
 
 use crate::HashMap;
 use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Signed};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::Serialize;
 
-use crate::algebra::{Angle, Rat};
+use crate::algebra::{Angle, Rat, Rotation};
 use crate::task::{Part, Task};
 
 use super::boundary_poly::Boundary;
@@ -52,9 +52,10 @@ pub struct Surface {
 /// Why a scene cannot be built.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum SceneError {
-    /// An angle whose tan-half is irrational cannot be an exact scene input.
+    /// An angle without a rational tangent cannot be an exact scene input.
     #[error(
-        "{what}: the angle must have a rational tan-half-angle (make it with Angle::from_degrees)"
+        "{what}: the angle must have a rational tangent (make it with Angle::from_degrees, or \
+         Angle::from_direction for a palm flush on an edge)"
     )]
     IrrationalAngle {
         /// Which angle.
@@ -78,26 +79,24 @@ pub enum SceneError {
 pub(crate) struct Inputs {
     /// Part vertices relative to the centre of mass (shared by scenes of one part).
     pub(crate) vertices: Arc<Vec<[Rat; 2]>>,
-    /// θ as a homogeneous tan-half pair `(c, d)` with `tan(θ/2) = d/c`.
+    /// A rational positive multiple of `(cos θ, sin θ)` ([`Angle::direction`]).
     pub(crate) theta: [Rat; 2],
-    /// Each surface's φ as a homogeneous tan-half pair.
+    /// A rational positive multiple of each surface's `(cos φ, sin φ)`.
     pub(crate) phi: Vec<[Rat; 2]>,
     /// Each surface's μ.
     pub(crate) mu: Vec<Rat>,
 }
 
-/// The homogeneous tan-half pair `(c, d)` of an angle: `(1, t)` for `t = tan(φ/2)`, `(0, 1)` for
-/// 180°. `(c² − d², 2cd)` is then a positive multiple of `(cos φ, sin φ)`.
-pub(crate) fn tan_half_pair(a: &Angle, what: &str) -> Result<[BigRational; 2], SceneError> {
-    match a {
-        Angle::HalfTurn => Ok([BigRational::zero(), BigRational::one()]),
-        Angle::TanHalf(_) => a
-            .rational_tan_half()
-            .map(|t| [BigRational::one(), t.clone()])
-            .ok_or_else(|| SceneError::IrrationalAngle {
-                what: what.to_string(),
-            }),
-    }
+/// A rational positive multiple of `(cos φ, sin φ)`: `(1 − t², 2t)` for a rational
+/// `t = tan(φ/2)`, `(−1, 0)` for 180°, and the direction itself for an angle made by
+/// [`Angle::from_direction`] (a palm flush on an edge of irrational length). Angles without a
+/// rational tangent are refused.
+pub(crate) fn direction_of(a: &Angle, what: &str) -> Result<[BigRational; 2], SceneError> {
+    a.direction()
+        .map(|(x, y)| [x, y])
+        .ok_or_else(|| SceneError::IrrationalAngle {
+            what: what.to_string(),
+        })
 }
 
 /// A part at orientation θ touched by one or two surfaces. Each surface touches the part's vertex
@@ -132,17 +131,18 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A scene from its parts. Angles must have rational tan-halves (or be 180°).
+    /// A scene from its parts. Angles must have rational tangents ([`Angle::direction`]):
+    /// a rational tan-half, 180°, or a flush angle made by [`Angle::from_direction`].
     pub fn new(part: Part, theta: Angle, surfaces: Vec<Surface>) -> Result<Scene, SceneError> {
         if surfaces.is_empty() || surfaces.len() > 2 {
             return Err(SceneError::SurfaceCount(surfaces.len()));
         }
-        let theta_pair = tan_half_pair(&theta, "θ")?;
+        let theta_dir = direction_of(&theta, "θ")?;
         let mut phi = Vec::new();
         let mut mu = Vec::new();
         for s in &surfaces {
             let what = format!("φ of {}", s.support.name());
-            phi.push(tan_half_pair(&s.phi, &what)?.map(Rat::new));
+            phi.push(direction_of(&s.phi, &what)?.map(Rat::new));
             if !s.mu.is_positive() {
                 return Err(SceneError::BadFriction {
                     what: s.support.name().to_string(),
@@ -158,7 +158,7 @@ impl Scene {
                     .map(|v| [Rat::new(v[0].clone()), Rat::new(v[1].clone())])
                     .collect(),
             ),
-            theta: theta_pair.map(Rat::new),
+            theta: theta_dir.map(Rat::new),
             phi,
             mu,
         };
@@ -185,10 +185,10 @@ impl Scene {
     /// Turns surface `i` (which must exist) to the angle `phi`, in place: labelling many
     /// configurations of one scene this way copies nothing.
     pub fn set_phi(&mut self, i: usize, phi: &Angle) -> Result<(), SceneError> {
-        let pair = tan_half_pair(phi, "").map_err(|_| SceneError::IrrationalAngle {
+        let dir = direction_of(phi, "").map_err(|_| SceneError::IrrationalAngle {
             what: format!("φ of {}", self.surfaces[i].support.name()),
         })?;
-        self.inputs.phi[i] = pair.map(Rat::new);
+        self.inputs.phi[i] = dir.map(Rat::new);
         self.surfaces[i].phi = phi.clone();
         Ok(())
     }
@@ -278,36 +278,73 @@ impl Scene {
         &self.surfaces
     }
 
-    /// The exact rotation `R(θ)` applied to part vertex `j`: its offset from the centre of mass
-    /// in the world, mm.
+    /// Part vertex `j`'s offset from the centre of mass in the world, exactly, times the
+    /// scene's [offset scale](Scene::offset_scale_sq) `s`: `s·R(θ)·vⱼ`, mm. `s = 1` when θ has
+    /// a rational tan-half; otherwise `s = |d|` for θ's rational direction `d`, and the offsets
+    /// are rational where `R(θ)·vⱼ` is not. One `s` scales every vertex alike, and no cone or
+    /// sign test can see it.
     pub fn world_offset(&self, j: usize) -> [BigRational; 2] {
         let offsets = self.offsets.get_or_init(|| {
-            let r = self
-                .theta
-                .rotation()
-                .expect("scene angles are rational by construction");
+            let (c, s) = match self.theta.rotation() {
+                Some(r) => (r.cos, r.sin),
+                None => self
+                    .theta
+                    .direction()
+                    .expect("scene angles have rational directions by construction"),
+            };
             self.part
                 .vertices()
                 .iter()
                 .map(|v| {
-                    let (x, y) = r.apply(&v[0], &v[1]);
-                    [x, y]
+                    Rotation {
+                        cos: c.clone(),
+                        sin: s.clone(),
+                    }
+                    .apply(&v[0], &v[1])
                 })
+                .map(|(x, y)| [x, y])
                 .collect()
         });
         offsets[j % offsets.len()].clone()
     }
+
+    /// Part vertex `j`'s true offset from the centre of mass in the world, mm, rounded to f64
+    /// (the exact [`Scene::world_offset`] divided by its scale): for drawing and reports.
+    pub fn world_offset_f64(&self, j: usize) -> [f64; 2] {
+        let s = crate::algebra::to_f64(&self.offset_scale_sq()).sqrt();
+        self.world_offset(j).map(|c| crate::algebra::to_f64(&c) / s)
+    }
+
+    /// `s²` for the scale `s` of [`Scene::world_offset`]: 1 when θ has a rational tan-half,
+    /// `|d|²` (rational) for θ's direction `d` otherwise. Lengths and inertias read from the
+    /// offsets are `s` and `s²` times their true values.
+    pub fn offset_scale_sq(&self) -> BigRational {
+        match self.theta.rotation() {
+            Some(_) => BigRational::one(),
+            None => {
+                let (x, y) = self
+                    .theta
+                    .direction()
+                    .expect("scene angles have rational directions by construction");
+                &x * &x + &y * &y
+            }
+        }
+    }
 }
 
-/// Exact `(cos φ, sin φ)` of a rational-tan-half angle, normalised.
+/// A rational positive multiple of `(cos φ, sin φ)`: the unit vector when φ's tan-half is
+/// rational (or φ = 180°), the angle's [`Angle::direction`] otherwise.
 pub(crate) fn unit(a: &Angle) -> [BigRational; 2] {
-    let r = a
-        .rotation()
-        .expect("scene angles are rational by construction");
-    [r.cos, r.sin]
+    match a.rotation() {
+        Some(r) => [r.cos, r.sin],
+        None => {
+            direction_of(a, "φ").expect("scene angles have rational directions by construction")
+        }
+    }
 }
 
-/// Exact normal, tangent and cone edges `[e⁻, e⁺]` of a surface, normalised so that `|n| = 1`.
+/// Exact normal, tangent and cone edges `[e⁻, e⁺]` of a surface: `|n| = |t| = 1` when φ has a
+/// rational tan-half, all three scaled by `|n|` alike otherwise ([`unit`]).
 pub(crate) struct ExactDirections {
     pub(crate) n: [BigRational; 2],
     pub(crate) t: [BigRational; 2],
@@ -323,13 +360,15 @@ impl Surface {
         ExactDirections { n, t, e }
     }
 
-    /// The exact contact normal `n = (cos φ, sin φ)`, pointing into the part.
+    /// The exact contact normal `n = (cos φ, sin φ)`, pointing into the part; a rational
+    /// positive multiple of it when φ's tan-half is irrational (a flush angle).
     pub fn normal(&self) -> [BigRational; 2] {
         self.directions().n
     }
 
     /// The exact friction-cone edge directions `[e⁻, e⁺] = [n − μt, n + μt]`: the two lines of
-    /// action of a slipping contact's force, drawn as the paper's two-sided cones.
+    /// action of a slipping contact's force, drawn as the paper's two-sided cones (scaled as
+    /// [`Surface::normal`] is).
     pub fn cone_edges(&self) -> [[BigRational; 2]; 2] {
         self.directions().e
     }

@@ -1,10 +1,9 @@
 //! Exact configurations turned rigidly: the orientation a part rests at on an edge, palm 1
 //! horizontal, a configuration turned as one body (a TURN's end) or tilted back until palm 1
-//! is horizontal (a TILT BACK with palm 2 riding along). Every angle stays a rational
-//! tan-half, so each result is an exact scene input.
+//! is horizontal (a TILT BACK with palm 2 riding along). Every angle keeps a rational
+//! tangent ([`Angle::direction`]), so each result is an exact scene input.
 
 use num_rational::BigRational;
-use num_traits::{Signed, Zero};
 
 use super::motion::Config;
 use crate::algebra::Angle;
@@ -16,45 +15,23 @@ pub const ANGLE_TOLERANCE_DEG: f64 = 0.01;
 
 /// A configuration turned rigidly until palm 1 is horizontal: the part and both palms turn
 /// together by 90° − φ₁ (about palm 1's centre in the world), as in a TILT BACK with palm 2
-/// riding along. `None` when that turn has no rational tan-half.
+/// riding along. `None` when an angle has an irrational tangent.
 pub(crate) fn tilted_back(c: &Config) -> Option<Config> {
-    let by = match &c.phi[0] {
-        // φ₁ = 180°: turn by −90°.
-        Angle::HalfTurn => Angle::from_tan_half(BigRational::from_integer((-1).into())),
-        Angle::TanHalf(t) => {
-            // tan((90° − φ₁)/2) = (1 − t)/(1 + t).
-            let t = t.as_rational()?;
-            let one = BigRational::from_integer(1.into());
-            let below = &one + t;
-            if below == BigRational::from_integer(0.into()) {
-                Angle::HalfTurn
-            } else {
-                Angle::from_tan_half((&one - t) / below)
-            }
-        }
-    };
+    let by = horizontal().checked_add(&c.phi[0].checked_neg()?)?;
     Some(Config {
         theta: c.theta.checked_add(&by)?,
         phi: [horizontal(), c.phi[1].checked_add(&by)?],
     })
 }
 
-/// The angle `-a`, when `a` has a rational tan-half (or is 180°).
-pub(crate) fn negated(a: &Angle) -> Option<Angle> {
-    Some(match a.projective_rational_tan_half()? {
-        Some(t) => Angle::from_tan_half(-t),
-        None => Angle::HalfTurn,
-    })
-}
-
 /// Where a TURN from `from` to the part orientation `to` ends (every angle of `from` turned by
-/// the same amount), when it turns less than a half turn in direction `ccw` and every angle is
-/// rational; `None` otherwise.
+/// the same amount), when it turns less than a half turn in direction `ccw` and every angle has
+/// a rational tangent; `None` otherwise.
 pub(crate) fn turned(from: &Config, to: &Angle, ccw: bool) -> Option<Config> {
-    let by = to.checked_add(&negated(&from.theta)?)?;
+    let by = to.checked_add(&from.theta.checked_neg()?)?;
     // Less than a half turn the stated way: the turn's tan-half has the direction's sign.
-    match by.projective_rational_tan_half()? {
-        Some(t) if !t.is_zero() && t.is_positive() == ccw => {}
+    match by.tan_half().map(|t| t.sign()) {
+        Some(s) if !s.is_zero() && s.is_positive() == ccw => {}
         _ => return None,
     }
     Some(Config {

@@ -28,7 +28,8 @@ pub const PLAN_FORMAT: &str = "twopalm-plan/1";
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AngleJson {
-    /// The exact tan-half: `p/q`, `inf` (180°), or `root k of P(t) (…°)` for an algebraic one.
+    /// The exact tan-half: `p/q`, `inf` (180°), or `root k of P(t) (…°)` for an algebraic one
+    /// (a configuration's is then a flush angle, a root of `a·t² + b·t − a`).
     pub tan_half: String,
     /// Degrees, rounded to 6 decimals, for reading.
     pub deg: f64,
@@ -1007,13 +1008,33 @@ fn exact_number(field: &str, text: &str) -> Result<BigRational, TaskError> {
     Ok(x)
 }
 
-/// A plan file's exact angle: a rational tan-half, or `inf` for 180°. Configurations in plans
-/// are always rational.
+/// A plan file's exact angle: a rational tan-half, `inf` for 180°, or the root text of a flush
+/// angle on an edge of irrational length ([`Angle::from_exact_text`]). Configurations in plans
+/// always have rational tangents.
 fn exact_angle(field: &str, a: &AngleJson) -> Result<Angle, TaskError> {
+    let field = format!("{field}.tan_half");
     if a.tan_half == "inf" {
         return Ok(Angle::HalfTurn);
     }
-    exact_number(&format!("{field}.tan_half"), &a.tan_half).map(Angle::from_tan_half)
+    if !a.tan_half.trim_start().starts_with("root ") {
+        return exact_number(&field, &a.tan_half).map(Angle::from_tan_half);
+    }
+    if a.tan_half.len() as u64 > MAX_EXACT_BITS {
+        return Err(invalid(
+            field,
+            format!("is longer than {MAX_EXACT_BITS} characters"),
+        ));
+    }
+    let angle = Angle::from_exact_text(&a.tan_half).map_err(|e| invalid(field.clone(), e))?;
+    if angle.direction().is_none() {
+        return Err(invalid(
+            field,
+            "names an angle of irrational tangent: a configuration's angles are rational \
+             tan-halves or flush angles (roots of a·t² + b·t − a)"
+                .to_string(),
+        ));
+    }
+    Ok(angle)
 }
 
 fn exact_config(field: &str, c: &ConfigJson) -> Result<Config, TaskError> {

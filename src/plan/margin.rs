@@ -2,7 +2,7 @@
 //! divided by the task's friction factor ([`pessimistic`]), and a configuration that keeps its
 //! label and contacts for a margin either way along θ, φ₁ and φ₂ ([`keeps_margin`]).
 
-use super::config::{negated, ANGLE_TOLERANCE_DEG};
+use super::config::ANGLE_TOLERANCE_DEG;
 use super::motion::{Config, Motion, MotionCache, MotionKind, Rejection};
 use crate::algebra::{Angle, KernelChoice};
 use crate::mechanics::ContactKind;
@@ -43,7 +43,7 @@ pub fn keeps_margin(
     // The margin as one exact angle (the shortest dyadic tan-half near it), added to each
     // rational start exactly: the end is not rounded through degrees.
     let ahead = Angle::dyadic_near_degrees(margin_deg, ANGLE_TOLERANCE_DEG);
-    let back = negated(&ahead).expect("a dyadic angle negates");
+    let back = ahead.checked_neg().expect("a dyadic angle negates");
     for kind in kinds {
         for (ccw, by) in [(true, &ahead), (false, &back)] {
             let mut m = Motion {

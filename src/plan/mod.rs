@@ -57,7 +57,7 @@ pub use world::{
 };
 
 pub(crate) use check::slip_of;
-pub(crate) use config::{horizontal, negated, tilted_back, turned};
+pub(crate) use config::{horizontal, tilted_back, turned};
 pub(crate) use margin::pessimistic;
 pub(crate) use motion::{angle_key, ccw_arc, config_key, AngleKey, ConfigKey};
 pub(crate) use turn::{held_alike, turn_end};

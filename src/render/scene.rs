@@ -99,7 +99,7 @@ struct Geometry {
 impl Geometry {
     fn of(scene: &Scene, contacts: &[ContactKind]) -> Geometry {
         let n = scene.part().len();
-        let part: Vec<P> = (0..n).map(|j| f2(&scene.world_offset(j))).collect();
+        let part: Vec<P> = (0..n).map(|j| scene.world_offset_f64(j)).collect();
         let size = part
             .iter()
             .flat_map(|a| part.iter().map(move |b| (a[0] - b[0]).hypot(a[1] - b[1])))

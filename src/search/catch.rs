@@ -39,16 +39,6 @@ pub(super) fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), P
     let friction_deg = f(mu1).atan().to_degrees();
     let margin = f(&task.margins.tilt_deg);
     let start = resting_orientation(&task.part, task.start_edge);
-    // An edge of irrational length rests at an irrational orientation, and then the part lies
-    // flush on the tilted palm at an irrational configuration, which the exact scenes do not
-    // take.
-    if start.projective_rational_tan_half().is_none() {
-        return Err(PlanError::Unsupported(format!(
-            "start edge {} has an irrational length, so the part rests on it at an irrational \
-             orientation; the TILT's catch must be a rational configuration",
-            task.start_edge
-        )));
-    }
     let target = -(friction_deg + margin);
     let minus_90 = Angle::from_tan_half(BigRational::from_integer((-1).into()));
     let after = |phi1: &Angle| {
@@ -66,7 +56,10 @@ pub(super) fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), P
     };
     let lo = target - TILT_SLACK_DEG;
     let tan_half = |deg: f64| ((90.0 + deg).to_radians() / 2.0).tan();
-    for k in 2..=16u32 {
+    // An edge of irrational length rests at an orientation whose tan-half is irrational (its
+    // tangent is rational), and so is θ after any rational TILT: no pair is dyadic.
+    let rational_start = start.projective_rational_tan_half().is_some();
+    for k in (2..=16u32).filter(|_| rational_start) {
         let scale = f64::from(1u32 << k);
         let (a, b) = (tan_half(lo) * scale, tan_half(target) * scale);
         let mut best: Option<(f64, Angle)> = None;

@@ -108,7 +108,7 @@ pub fn theta_events(part: &Part) -> Vec<ThetaEvent> {
 }
 
 /// The slices the planner works with: one at a rational orientation strictly inside each gap
-/// between consecutive events, and the start and goal orientations when they are rational.
+/// between consecutive events, and the start and goal orientations.
 /// Each slice is decomposed on first use and kept, its labels decided by the stack's kernel:
 /// one stack never holds slices of two kernels.
 pub struct SliceStack {
@@ -137,7 +137,7 @@ impl SliceStack {
     }
 
     /// The stack for a task with slices at `extra` orientations too (those with rational
-    /// tan-halves), such as the orientation a TILT leaves the part in, their labels decided by
+    /// tangents), such as the orientation a TILT leaves the part in, their labels decided by
     /// `kernel`.
     pub fn with_orientations(task: &Task, extra: &[Angle], kernel: KernelChoice) -> SliceStack {
         let events = theta_events(&task.part);
@@ -148,7 +148,9 @@ impl SliceStack {
         }
         let resting = [task.start_edge, task.goal_edge].map(|e| resting_orientation(&task.part, e));
         for t in resting.iter().chain(extra) {
-            if t.projective_rational_tan_half().is_some() && !thetas.contains(t) {
+            // Exact scenes take every orientation of rational tangent (Angle::direction): a
+            // rest on an edge of irrational length, and a TILT from it.
+            if t.direction().is_some() && !thetas.contains(t) {
                 thetas.push(t.clone());
             }
         }

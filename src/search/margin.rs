@@ -10,7 +10,7 @@ use crate::mechanics::StaticLabel;
 use crate::plan::held_alike;
 use crate::plan::slip_of;
 use crate::plan::Step;
-use crate::plan::{negated, turned, ANGLE_TOLERANCE_DEG};
+use crate::plan::{turned, ANGLE_TOLERANCE_DEG};
 use crate::plan::{Config, MotionCache, Rejection};
 use crate::task::Task;
 
@@ -122,7 +122,7 @@ impl TurnCheck<'_> {
         let (back, ahead) = match &self.widen {
             None => (Some(from.clone()), Some(end.clone())),
             Some(m) => {
-                let minus = negated(m).expect("a rational angle negates");
+                let minus = m.checked_neg().expect("a rational angle negates");
                 let (b, a) = if ccw { (&minus, m) } else { (m, &minus) };
                 let back = from
                     .theta

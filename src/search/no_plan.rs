@@ -72,9 +72,6 @@ pub enum PlanError {
         /// Why.
         reason: String,
     },
-    /// The task is outside what the planner handles yet.
-    #[error("unsupported task: {0}")]
-    Unsupported(String),
     /// A motion could not be examined at all.
     #[error("motion: {0}")]
     Motion(#[from] Rejection),

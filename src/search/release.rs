@@ -56,7 +56,7 @@ pub(super) fn past_balance(task: &Task, v: usize) -> Vec<Angle> {
 /// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta`.
 pub(super) fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
     crate::mechanics::flush_angle(task.part.vertices(), theta, edge)
-        .filter(|a| a.projective_rational_tan_half().is_some())
+        .filter(|a| a.direction().is_some())
 }
 
 /// The motions the planner tries from `c` towards a release, not yet certified: onto the goal

@@ -115,7 +115,7 @@ pub(super) fn successors(
         let inside = stack.passed(&c.theta, walked.stop.as_ref(), ccw);
         let mut targets = nearest_and_farthest(&inside);
         if let (Some(stop), Some(Rejection::ContactChanges { .. })) = (&walked.stop, &walked.why) {
-            if stop.projective_rational_tan_half().is_some() {
+            if stop.direction().is_some() {
                 targets.push(stop.clone());
             }
         }

@@ -345,10 +345,7 @@ pub fn build_world(
             .and_then(|c| c.vertices(n).first().copied())
             .ok_or(Section5Error::NoContact(what))
     };
-    let offset = |j: usize| {
-        let o = scene.world_offset(j);
-        [to_f64(&o[0]), to_f64(&o[1])]
-    };
+    let offset = |j: usize| scene.world_offset_f64(j);
     let (table_vertex, palm_vertex) = (vertex(ti, "table")?, vertex(pi, "palm")?);
     let table_offset = offset(table_vertex);
     let palm_offset = offset(palm_vertex);
