@@ -83,6 +83,8 @@ fn covers(flush: &StaticOutcome, side: &StaticOutcome) -> bool {
 fn flush_labels_on_irrational_edges_agree_with_their_rational_neighbours() {
     let mut rng = common::Rng(0x5EED_F1A5);
     let (mut cases, mut compared, mut held) = (0, 0, 0);
+    // The signs of the flush configurations' own labels: by the filters, and exact.
+    let (mut filtered, mut exact) = (0, 0);
     while cases < 400 {
         let Some(part) = random_part(&mut rng) else {
             continue;
@@ -94,7 +96,7 @@ fn flush_labels_on_irrational_edges_agree_with_their_rational_neighbours() {
         // A random rational orientation, or one at which the part rests on another edge j
         // (an irrational tan-half, a rational tangent).
         let j = (k + 1 + (rng.next() % (n as u64 - 1)) as usize) % n;
-        let theta = if rng.next() % 2 == 0 {
+        let theta = if rng.next().is_multiple_of(2) {
             Angle::from_degrees(rng.uniform(-180.0, 180.0)).angle
         } else {
             let e = part.edge_vector(j);
@@ -107,7 +109,10 @@ fn flush_labels_on_irrational_edges_agree_with_their_rational_neighbours() {
         }
         let phi2 = Angle::from_degrees(rng.uniform(-180.0, 180.0)).angle;
         cases += 1;
+        twopalm::algebra::reset_filter_stats();
         let flush = outcome(&part, &theta, &phi1, &phi2, &mu);
+        let stats = twopalm::algebra::filter_stats();
+        (filtered, exact) = (filtered + stats.filtered, exact + stats.exact);
         assert_eq!(flush.contacts[0], ContactKind::Edge(k), "case {cases}");
         let side = |sign: f64| {
             let [a, b] =
@@ -138,10 +143,94 @@ fn flush_labels_on_irrational_edges_agree_with_their_rational_neighbours() {
     println!(
         "{cases} flush configurations, {compared} compared with their neighbours, {held} held"
     );
+    println!("their labels: {filtered} signs by the filters, {exact} exact");
+    // Each flush contact is a tie, an exact zero no filter decides: one exact decision a case
+    // at least. The statics after it go to the filters first.
+    assert!(
+        exact >= cases && filtered > 0,
+        "{filtered} filtered, {exact} exact"
+    );
     // The comparison must see both outcomes, or it means little.
     assert!(compared > 300, "only {compared} cases compared");
     assert!(
         held > 20 && held < compared - 20,
         "{held} of {compared} held"
+    );
+}
+
+/// How often the f64 filters decide the signs at orientations of irrational tan-half: Figure
+/// 4's pentagon decomposed resting on its goal edge (edge 2, of length √657 mm), against the
+/// rational orientations a degree either side; docs/PERFORMANCE.md quotes the printed shares.
+#[test]
+fn the_filters_decide_at_orientations_of_irrational_tan_half() {
+    use twopalm::algebra::{filter_stats, reset_filter_stats};
+    use twopalm::arrangement::Slice;
+    use twopalm::plan::resting_orientation;
+    use twopalm::task::Task;
+    let task = Task::load("fixtures/figure4.json".as_ref()).unwrap();
+    let goal = resting_orientation(&task.part, 2);
+    assert!(goal.rational_tan_half().is_none() && goal.direction().is_some());
+    let share = |theta: Angle| {
+        reset_filter_stats();
+        let slice = Slice::new(&task, theta).expect("the slice decomposes");
+        let s = filter_stats();
+        (slice.cells.len(), s.filtered, s.exact)
+    };
+    let near = |d: f64| Angle::from_degrees(goal.to_degrees() + d).angle;
+    for (what, theta) in [
+        ("the goal orientation", goal.clone()),
+        ("1° before", near(-1.0)),
+        ("1° after", near(1.0)),
+    ] {
+        let (cells, filtered, exact) = share(theta);
+        println!("{what}: {cells} cells, {filtered} signs by the filters, {exact} exact");
+        // Almost every sign is far from zero, at an irrational orientation as at a rational one.
+        assert!(
+            filtered >= 20 * exact,
+            "{what}: {filtered} filtered, {exact} exact"
+        );
+    }
+}
+
+/// The same flush configurations on a rectangle, whose edges all have rational lengths: the
+/// filters decide about as often there (docs/PERFORMANCE.md quotes both printed shares), so
+/// an irrational flush angle costs the filters nothing a rational one does not.
+#[test]
+fn flush_configurations_on_rational_edges_cost_the_filters_alike() {
+    let q = |n: i64| Q::from_integer(n.into());
+    let rectangle = vec![[q(0), q(0)], [q(40), q(0)], [q(40), q(30)], [q(0), q(30)]];
+    let rectangle = Part::from_vertices(rectangle, None, None).unwrap();
+    let mut rng = common::Rng(0x5EED_F1A5);
+    let share = |part: &Part, rng: &mut common::Rng| {
+        let (mut filtered, mut exact) = (0, 0);
+        for _ in 0..400 {
+            let k = (rng.next() % part.len() as u64) as usize;
+            let theta = Angle::from_degrees(rng.uniform(-180.0, 180.0)).angle;
+            let phi1 = flush_angle(part.vertices(), &theta, k).unwrap();
+            let phi2 = Angle::from_degrees(rng.uniform(-180.0, 180.0)).angle;
+            let mu = [rng.rational(1, 97), rng.rational(1, 97)]
+                .map(|m| m.abs() + Q::new(1.into(), 10.into()));
+            twopalm::algebra::reset_filter_stats();
+            outcome(part, &theta, &phi1, &phi2, &mu);
+            let s = twopalm::algebra::filter_stats();
+            (filtered, exact) = (filtered + s.filtered, exact + s.exact);
+        }
+        filtered as f64 / (filtered + exact) as f64
+    };
+    let rational = share(&rectangle, &mut rng);
+    let irrational = loop {
+        if let Some(part) = random_part(&mut rng) {
+            break share(&part, &mut rng);
+        }
+    };
+    println!(
+        "share decided by the filters at flush configurations: {:.1}% on rational edges, {:.1}% \
+         on irrational ones",
+        100.0 * rational,
+        100.0 * irrational
+    );
+    assert!(
+        (rational - irrational).abs() < 0.1,
+        "{rational} against {irrational}"
     );
 }
