@@ -80,3 +80,42 @@ fn the_right_triangle_gets_a_mechanical_no_plan_not_unsupported() {
     assert!(line.contains("motions certified"), "{line}");
     assert!(!line.contains(" 0 motions certified"), "{line}");
 }
+
+/// A generated part (`twopalm generate --count 1000 --seed 7`, line 543) whose certified plan
+/// turns the part with palm 1 flush on an edge of irrational length (a ROTATE between palms,
+/// one at an angle of irrational tan-half), then regrips from there: the search certifies
+/// motions whose fixed coordinates are irrational, and the independent checker passes them.
+#[test]
+fn motions_from_a_palm_flush_on_an_irrational_edge_are_certified_and_checked() {
+    let task = r#"{"name": "gen-7-543", "part": {"vertices_mm": [[0, 31], [-5, 30], [-17, 0], [17, 0], [17, 4], [16, 10], [15, 15]]}, "friction": {"palm1": 0.65, "palm2": 0.57}, "start_edge": 2, "goal_edge": 0}"#;
+    let dir = scratch("flush_tasks", "gen-7-543");
+    let task_path = common::plan_file(&dir, "task.json", task);
+    let path = dir.join("p.plan.json");
+    let path = path.to_str().unwrap();
+    twopalm(&[
+        "plan",
+        &task_path,
+        "--strategy",
+        "search",
+        "--simulate",
+        "none",
+        "-o",
+        path,
+    ]);
+    let out = twopalm(&["check", path]);
+    assert!(out.contains("steps checked"), "{out}");
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let moves_from_a_flush = plan["steps"].as_array().unwrap().iter().any(|s| {
+        matches!(s["kind"].as_str(), Some("ROTATE" | "REGRIP"))
+            && ["phi1", "phi2"].iter().any(|a| {
+                s["start"][a]["tan_half"]
+                    .as_str()
+                    .is_some_and(|t| t.starts_with("root "))
+            })
+    });
+    assert!(
+        moves_from_a_flush,
+        "no certified motion starts at an irrational palm angle"
+    );
+}

@@ -267,6 +267,38 @@ impl BiPoly {
         }
     }
 
+    /// [`BiPoly::on_line`] on a line where the fixed coordinate is the algebraic number
+    /// `fixed`, a root of its defining polynomial `q` of degree k: the resultant in the fixed
+    /// variable of `P` and `q`, an integer polynomial in the free one of formal degree k times
+    /// the free degree. It vanishes wherever `P` does on the line, and where it does on the
+    /// lines of `fixed`'s conjugates too: extra roots, never a missing one. (For a rational
+    /// `fixed`, [`BiPoly::on_line`] gives `P`'s own restriction.)
+    ///
+    /// ```
+    /// use twopalm::algebra::{Algebraic, BiPoly, ZPoly};
+    /// // P = x − y on y = √2: the resultant is x² − 2, whose roots are ±√2.
+    /// let p = BiPoly::new(vec![ZPoly::from_i64s(&[0, 1]), ZPoly::from_i64s(&[-1])]);
+    /// let sqrt2 = Algebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1]))[1].clone();
+    /// let (r, formal) = p.on_algebraic_line((1, 1), 0, &sqrt2).unwrap();
+    /// assert_eq!((r.degree(), formal), (Some(2), 2));
+    /// assert!(sqrt2.sign_of(&r).is_zero());
+    /// ```
+    pub fn on_algebraic_line(
+        &self,
+        (dx, dy): (usize, usize),
+        free: usize,
+        fixed: &Algebraic,
+    ) -> Option<(ZPoly, usize)> {
+        let q = fixed.poly()?;
+        let k = q.degree()?;
+        let q = BiPoly::from_y(q);
+        Some(if free == 0 {
+            (self.resultant_y(&q), dx * k)
+        } else {
+            (self.swap().resultant_y(&q), dy * k)
+        })
+    }
+
     /// The polynomial in `y` at `x = ∞` for formal degree `dx` in `x`: the coefficient of
     /// `x^dx` in each coefficient in `y`.
     pub fn at_x_infinity(&self, dx: usize) -> ZPoly {

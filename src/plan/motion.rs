@@ -489,9 +489,7 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
             }
         }
         MotionKind::Regrip { palm } => {
-            let other = m.start.phi[1 - palm]
-                .projective_rational_tan_half()
-                .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?;
+            let fixed = &m.start.phi[1 - palm];
             let free_degree = |bd: &Boundary| [bd.degrees.0, bd.degrees.1][palm];
             // A polynomial of formal degree 0 in the turning palm's tan-half is a constant on
             // the line: it vanishes nowhere or everywhere, and gives no cut either way.
@@ -500,7 +498,15 @@ fn pair_roots(ctx: &Ctx, m: &Motion, (a, b): (usize, usize)) -> Result<Vec<Angle
                 .iter()
                 .filter(|bd| free_degree(bd) > 0)
             {
-                let (p, formal) = bd.poly.on_line(bd.degrees, palm, other);
+                // The other palm at a flush angle of irrational tan-half: the resultant's
+                // extra roots (on its conjugate's line) only cut the motion finer.
+                let (p, formal) = match fixed.projective_rational_tan_half() {
+                    Some(other) => bd.poly.on_line(bd.degrees, palm, other),
+                    None => fixed
+                        .tan_half()
+                        .and_then(|t| bd.poly.on_algebraic_line(bd.degrees, palm, t))
+                        .ok_or_else(|| Rejection::Malformed("an angle is irrational".into()))?,
+                };
                 if !p.is_zero() {
                     out.extend(ctx.roots_of(bd.kind, p, formal));
                 }
