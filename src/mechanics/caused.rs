@@ -218,7 +218,11 @@ fn grip(scene: &Scene) -> Result<(Vec<ContactKind>, Vec<ContactPoint>), HoldFail
     if supports != [Support::Palm1, Support::Palm2] {
         return Err(HoldFailure::NotTwoPalms);
     }
-    if scene.surfaces().iter().any(|s| s.phi.rotation().is_none()) {
+    if scene
+        .surfaces()
+        .iter()
+        .any(|s| s.phi.projective_rational_tan_half().is_none())
+    {
         return Err(HoldFailure::IrrationalNormal);
     }
     let contacts = scene.static_outcome::<ExactKernel>().contacts;

@@ -339,6 +339,7 @@ impl Scene {
             _ => return Vec::new(),
         };
         let pts = [self.world_offset(a), self.world_offset(b)];
+        let scale = self.offset_scale();
         let mut out = Vec::new();
         for i in 0..2 {
             let other = 1 - i;
@@ -357,7 +358,7 @@ impl Scene {
                 out.push(KeyPoint {
                     surface: i,
                     dir,
-                    y_mm: y.as_ref().map(|y| q2f(y) / self.offset_scale()),
+                    y_mm: y.as_ref().map(|y| q2f(y) / scale),
                     inside_other_cone: inside,
                     possible: statics.sliding.allows(i, dir),
                 });

@@ -285,24 +285,21 @@ impl Scene {
     /// sign test can see it.
     pub fn world_offset(&self, j: usize) -> [BigRational; 2] {
         let offsets = self.offsets.get_or_init(|| {
-            let (c, s) = match self.theta.rotation() {
-                Some(r) => (r.cos, r.sin),
-                None => self
+            // s·R(θ): the rotation itself, or θ's direction as its unnormalised entries.
+            let r = self.theta.rotation().unwrap_or_else(|| {
+                let (cos, sin) = self
                     .theta
                     .direction()
-                    .expect("scene angles have rational directions by construction"),
-            };
+                    .expect("scene angles have rational directions by construction");
+                Rotation { cos, sin }
+            });
             self.part
                 .vertices()
                 .iter()
                 .map(|v| {
-                    Rotation {
-                        cos: c.clone(),
-                        sin: s.clone(),
-                    }
-                    .apply(&v[0], &v[1])
+                    let (x, y) = r.apply(&v[0], &v[1]);
+                    [x, y]
                 })
-                .map(|(x, y)| [x, y])
                 .collect()
         });
         offsets[j % offsets.len()].clone()
@@ -319,16 +316,14 @@ impl Scene {
     /// `|d|²` (rational) for θ's direction `d` otherwise. Lengths and inertias read from the
     /// offsets are `s` and `s²` times their true values.
     pub fn offset_scale_sq(&self) -> BigRational {
-        match self.theta.rotation() {
-            Some(_) => BigRational::one(),
-            None => {
-                let (x, y) = self
-                    .theta
-                    .direction()
-                    .expect("scene angles have rational directions by construction");
-                &x * &x + &y * &y
-            }
+        if self.theta.projective_rational_tan_half().is_some() {
+            return BigRational::one();
         }
+        let (x, y) = self
+            .theta
+            .direction()
+            .expect("scene angles have rational directions by construction");
+        &x * &x + &y * &y
     }
 }
 

@@ -59,20 +59,22 @@ pub(super) fn tilted(task: &Task, mu1: &BigRational) -> Result<(Angle, Angle), P
     // An edge of irrational length rests at an orientation whose tan-half is irrational (its
     // tangent is rational), and so is θ after any rational TILT: no pair is dyadic.
     let rational_start = start.projective_rational_tan_half().is_some();
-    for k in (2..=16u32).filter(|_| rational_start) {
-        let scale = f64::from(1u32 << k);
-        let (a, b) = (tan_half(lo) * scale, tan_half(target) * scale);
-        let mut best: Option<(f64, Angle)> = None;
-        for n in (a.ceil() as i64)..=(b.floor() as i64) {
-            let phi1 = Angle::from_tan_half(BigRational::new(n.into(), (1i64 << k).into()));
-            let theta = after(&phi1);
-            let miss = (phi1.to_degrees() - 90.0 - target).abs();
-            if dyadic(&theta) && best.as_ref().is_none_or(|(m, _)| miss < *m) {
-                best = Some((miss, phi1));
+    if rational_start {
+        for k in 2..=16u32 {
+            let scale = f64::from(1u32 << k);
+            let (a, b) = (tan_half(lo) * scale, tan_half(target) * scale);
+            let mut best: Option<(f64, Angle)> = None;
+            for n in (a.ceil() as i64)..=(b.floor() as i64) {
+                let phi1 = Angle::from_tan_half(BigRational::new(n.into(), (1i64 << k).into()));
+                let theta = after(&phi1);
+                let miss = (phi1.to_degrees() - 90.0 - target).abs();
+                if dyadic(&theta) && best.as_ref().is_none_or(|(m, _)| miss < *m) {
+                    best = Some((miss, phi1));
+                }
             }
-        }
-        if let Some((_, phi1)) = best {
-            return Ok((after(&phi1), phi1));
+            if let Some((_, phi1)) = best {
+                return Ok((after(&phi1), phi1));
+            }
         }
     }
     // Without such a pair, the shortest dyadic palm angle within ANGLE_TOLERANCE_DEG of the

@@ -53,10 +53,10 @@ pub(super) fn past_balance(task: &Task, v: usize) -> Vec<Angle> {
         .to_vec()
 }
 
-/// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta`.
+/// The palm-1 angle that lays edge `edge` flush on palm 1 at orientation `theta` (an exact
+/// scene input whenever θ is one).
 pub(super) fn flush_phi(task: &Task, theta: &Angle, edge: usize) -> Option<Angle> {
     crate::mechanics::flush_angle(task.part.vertices(), theta, edge)
-        .filter(|a| a.direction().is_some())
 }
 
 /// The motions the planner tries from `c` towards a release, not yet certified: onto the goal

@@ -108,8 +108,8 @@ pub(super) fn successors(
         return Ok(out);
     }
     // ROTATE: as far as the part can turn each way, to the nearest and the farthest slice
-    // before that, and to the stop itself when a contact changes there at a rational angle
-    // (a palm comes to lie flush on an edge).
+    // before that, and to the stop itself when a contact changes there at an angle of
+    // rational tangent (a palm comes to lie flush on an edge).
     for ccw in [true, false] {
         let walked = certifier.walk(MotionKind::Rotate, ccw)?;
         let inside = stack.passed(&c.theta, walked.stop.as_ref(), ccw);
