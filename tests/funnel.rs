@@ -137,6 +137,16 @@ fn figure4_turns_to_the_exact_gravity_directions_its_cradle_was_checked_at() {
     };
     let span = c.palm2_span.map(|s| (s * 1000.0).round() as i64);
     assert_eq!(span, [0, 843]);
+    // Edges 1 and 2, which palm 1 lies flush on, have irrational lengths (√360 and √657 mm):
+    // their flushes have no rational tan-half, and the checks below take their exact normals
+    // in the part's frame instead.
+    for (e, length_sq) in [(1, 360), (2, 657)] {
+        let [x, y] = inward(e);
+        assert_eq!(
+            &x * &x + &y * &y,
+            num_rational::BigRational::from_integer(length_sq.into())
+        );
+    }
     for e in [1, 2] {
         let three = [
             (at(span[0]), inward(0)),

@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use num_rational::BigRational;
 use twopalm::algebra::Angle;
-use twopalm::mechanics::{gravity_release, EdgeRest};
+use twopalm::mechanics::{gravity_release, ContactKind, EdgeRest};
 use twopalm::plan::{check_plan, MotionKind, Plan, PlanFile, ReleaseMode, Step};
 use twopalm::render::filmstrip_svg;
 use twopalm::search::{plan, PlanError, PlanOptions};
@@ -72,6 +72,62 @@ fn figure4_plan_passes_the_checker_and_falls_onto_the_barely_stable_edge() {
     let got = gravity_release(&task.part, &at.theta, &at.phi[0], &task.friction[0], 2).unwrap();
     assert_eq!(got, *pivot);
     insta::assert_snapshot!("figure4_steps", step_list(p));
+}
+
+/// Whether edge `e` of `task`'s part has an irrational length: its direction's tan-half, and
+/// so every flush on it at a rational orientation, is irrational.
+fn has_irrational_length(task: &Task, e: usize) -> bool {
+    let v = task.part.vertices();
+    let (a, b) = (&v[e], &v[(e + 1) % v.len()]);
+    let d2 = (&b[0] - &a[0]) * (&b[0] - &a[0]) + (&b[1] - &a[1]) * (&b[1] - &a[1]);
+    let square = |n: &num_bigint::BigInt| &(n.sqrt() * n.sqrt()) == n;
+    !(square(d2.numer()) && square(d2.denom()))
+}
+
+#[test]
+fn figure4_regrips_pass_palm_flushes_on_its_edges_of_irrational_length() {
+    let (task, p) = planned("figure4");
+    let n = task.part.len();
+    // Edge 0 is the only edge of rational length (51 mm).
+    let irrational: Vec<usize> = (0..n).filter(|&e| has_irrational_length(task, e)).collect();
+    assert_eq!(irrational, [1, 2, 3, 4]);
+    // Where a REGRIP's palm passes a flush, its contact moves from one end of the edge to the
+    // other between two pieces, at a cut: on an irrational edge the cut's tan-half is
+    // irrational, and the certificate (checked above, and by `check_plan` here) decides both
+    // pieces exactly.
+    check_plan(task, p).unwrap();
+    let mut passed = Vec::new();
+    for s in &p.steps {
+        let Step::Move {
+            motion,
+            certificate,
+        } = s
+        else {
+            continue;
+        };
+        let MotionKind::Regrip { palm } = motion.kind else {
+            continue;
+        };
+        for (k, w) in certificate.pieces.windows(2).enumerate() {
+            let (ContactKind::Vertex(a), ContactKind::Vertex(b)) =
+                (w[0].contacts[palm], w[1].contacts[palm])
+            else {
+                continue;
+            };
+            if a == b {
+                continue;
+            }
+            let edge = if (a + 1) % n == b { a } else { b };
+            assert_eq!((edge + 1) % n, if edge == a { b } else { a }, "{s}");
+            let rational = certificate.cuts[k].projective_rational_tan_half().is_some();
+            assert_eq!(rational, !irrational.contains(&edge), "{s}: edge {edge}");
+            passed.push(edge);
+        }
+    }
+    assert!(
+        passed.iter().filter(|e| irrational.contains(e)).count() >= 2,
+        "flushes passed: {passed:?}"
+    );
 }
 
 #[test]
