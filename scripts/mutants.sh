@@ -12,11 +12,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The positive-span test, the sliding modes and the friction cone's edges: every label and
-# certificate goes through them.
+# The default set fits in 30 minutes on 2 cores (about 30 s a mutant after a 7-minute first
+# build): the boundary polynomials' exact signs, which every cut of a certificate and every
+# slice's curves are decided by; the slice queries that locate a configuration in its cell and
+# bound a REGRIP's turn before the label changes; and the friction cone's edges.
 files=("$@")
 if [[ ${#files[@]} -eq 0 ]]; then
-    files=(src/mechanics/statics.rs src/mechanics/cone.rs)
+    files=(src/mechanics/boundary_poly.rs src/arrangement/query.rs src/mechanics/cone.rs)
 fi
 jobs=${JOBS:-2}
 out=${OUT:-docs/MUTANTS.md}
