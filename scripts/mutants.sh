@@ -32,6 +32,10 @@ command -v cargo-mutants > /dev/null || {
 }
 args=()
 for f in "${files[@]}"; do args+=(-f "$f"); done
+# The library's unit tests are the algebra's (.cargo/mutants.toml leaves them out otherwise).
+if printf '%s\n' "${files[@]}" | grep -q '^src/algebra/'; then
+    args+=(--cargo-arg=--lib)
+fi
 commit=$(git rev-parse --short HEAD)
 dirty=$(git status --porcelain --untracked-files=no | grep -q . && echo ", with uncommitted changes" || true)
 start=$(date +%s)

@@ -7,7 +7,7 @@ mod common;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::One;
-use twopalm::algebra::{limit_denominator, Angle, ExactKernel};
+use twopalm::algebra::{limit_denominator, Angle, BiPoly, ExactKernel, Sign};
 use twopalm::mechanics::{Boundary, BoundaryKind, ContactKind, Scene};
 use twopalm::task::Task;
 
@@ -152,5 +152,52 @@ fn theta_form_agrees_with_slice_form() {
                 }
             }
         }
+    }
+}
+
+// --- Boundary::sign_at, the homogeneous evaluation the cuts are decided by ---
+
+fn q(n: i64, d: i64) -> Q {
+    Q::new(n.into(), d.into())
+}
+
+/// `t₁·t₂ + 2·t₂ − 3`, formal degrees (1, 1).
+fn boundary() -> Boundary {
+    Boundary {
+        kind: BoundaryKind::ContactOnComVertical { surface: 0 },
+        poly: BiPoly::from_terms(&[(1, 1, 1), (0, 1, 2), (0, 0, -3)]),
+        degrees: (1, 1),
+    }
+}
+
+#[test]
+fn the_sign_at_180_degrees_is_the_leading_form_in_that_palm() {
+    let b = boundary();
+    let infinity = [q(0, 1), q(1, 1)];
+    // φ₂ = 180°: only the t₂¹ terms are left, t₁ + 2.
+    assert_eq!(b.sign_at(&[q(1, 1), q(-3, 1)], &infinity), Sign::Negative);
+    assert_eq!(b.sign_at(&[q(1, 1), q(0, 1)], &infinity), Sign::Positive);
+    assert_eq!(b.sign_at(&[q(1, 1), q(-2, 1)], &infinity), Sign::Zero);
+    // φ₁ = 180°: only the t₁¹ terms, t₂.
+    assert_eq!(b.sign_at(&infinity, &[q(1, 1), q(-1, 5)]), Sign::Negative);
+    assert_eq!(b.sign_at(&infinity, &[q(1, 1), q(1, 5)]), Sign::Positive);
+    // Both: the t₁·t₂ coefficient.
+    assert_eq!(b.sign_at(&infinity, &infinity), Sign::Positive);
+}
+
+#[test]
+fn the_sign_is_the_polynomials_at_finite_angles_and_ignores_a_positive_scale() {
+    let b = boundary();
+    for (t1, t2) in [(0, 1), (1, 1), (-1, 3), (5, -2), (-7, -1), (3, 1)] {
+        let (t1, t2) = (q(t1, 2), q(t2, 3));
+        let direct = Sign::from(&(&t1 * &t2 + q(2, 1) * &t2 - q(3, 1)));
+        assert_eq!(
+            b.sign_at(&[q(1, 1), t1.clone()], &[q(1, 1), t2.clone()]),
+            direct
+        );
+        // (c, c·t) is the same angle for c > 0.
+        let (c1, c2) = (q(3, 1), q(2, 7));
+        let scaled = b.sign_at(&[c1.clone(), &c1 * &t1], &[c2.clone(), &c2 * &t2]);
+        assert_eq!(scaled, direct, "at t = ({t1}, {t2})");
     }
 }
