@@ -12,13 +12,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The default set fits in 30 minutes on 2 cores (about 30 s a mutant after a 7-minute first
-# build): the boundary polynomials' exact signs, which every cut of a certificate and every
-# slice's curves are decided by; the slice queries that locate a configuration in its cell and
-# bound a REGRIP's turn before the label changes; and the friction cone's edges.
+# The default set fits in 30 minutes on 2 cores: each mutant rebuilds the library, the command
+# line and the six test crates (about 65 s a mutant, two at a time, after a 6-minute first
+# build), so about 20 mutants do. It is the exact sign of a boundary polynomial at a
+# configuration, which decides every cut of a motion's certificate and every slice's curves,
+# and the friction cone's edges. Name other files to run them instead; at that rate
+# src/arrangement/query.rs (26 mutants) or src/mechanics/label.rs (70) alone takes longer.
 files=("$@")
 if [[ ${#files[@]} -eq 0 ]]; then
-    files=(src/mechanics/boundary_poly.rs src/arrangement/query.rs src/mechanics/cone.rs)
+    files=(src/mechanics/boundary_poly.rs src/mechanics/cone.rs)
 fi
 jobs=${JOBS:-2}
 out=${OUT:-docs/MUTANTS.md}
