@@ -34,7 +34,9 @@ trap 'rm -rf "$work"' EXIT
 echo "building (release: one codegen unit and LTO, a few minutes) …" >&2
 cargo build --release --quiet --bin twopalm --example scaling
 cargo bench --quiet --no-run --bench arrangement --bench region_graph --bench plan 2>/dev/null
-twopalm=target/release/twopalm
+# Where cargo builds: CARGO_TARGET_DIR when it is set, as cargo itself reads it.
+target_dir=${CARGO_TARGET_DIR:-target}
+twopalm=$target_dir/release/twopalm
 
 # The median of criterion's median estimate for bench directory $1 over the rounds so far,
 # in ms, from the numbers collected in $work/$1.
@@ -46,7 +48,7 @@ rounds_ms() {
 }
 # criterion's median estimate of bench directory $1 after its last run, appended to $work/$1.
 collect() {
-    local f="target/criterion/$1/new/estimates.json"
+    local f="$target_dir/criterion/$1/new/estimates.json"
     grep -oE '"median":\{"confidence_interval":\{[^}]*\},"point_estimate":[0-9.eE+-]+' "$f" |
         sed -E 's/.*"point_estimate"://' >> "$work/$1"
 }
@@ -76,7 +78,7 @@ load_benches=$(cut -d' ' -f1 /proc/loadavg)
 
 echo "scaling …" >&2
 scaling_started=$(date +%s)
-scaling=$(target/release/examples/scaling "$graph_n")
+scaling=$($target_dir/release/examples/scaling "$graph_n")
 scaling_s=$(( $(date +%s) - scaling_started ))
 
 echo "compare on the paper tasks and $compare_count generated ones …" >&2

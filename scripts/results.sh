@@ -23,7 +23,9 @@ trap 'rm -rf "$work"' EXIT
 
 echo "building (release) …" >&2
 cargo build --release --quiet --bin twopalm --example grasps --example figure6
-twopalm=target/release/twopalm
+# Where cargo builds: CARGO_TARGET_DIR when it is set, as cargo itself reads it.
+target_dir=${CARGO_TARGET_DIR:-target}
+twopalm=$target_dir/release/twopalm
 
 {
     echo "# Results figures"
@@ -34,7 +36,7 @@ twopalm=target/release/twopalm
     echo
 } > "$out"
 
-shown="s|$twopalm|twopalm|; s|$work/|./|g"
+shown="s|$twopalm|twopalm|; s|$target_dir/|target/|g; s|$work/|./|g"
 keep=200
 # shellcheck source=scripts/figures-lib.sh
 source scripts/figures-lib.sh
@@ -45,7 +47,7 @@ section "2. The paper's figures"
 run "$twopalm" figures --out "$work/figures"
 
 section "4. Which grasps hold"
-run target/release/examples/grasps fixtures/figure3.json
+run $target_dir/release/examples/grasps fixtures/figure3.json
 
 section "5–7. Planning times"
 turn_margins=(--turn-margin-deg 5 --turn-friction-factor 1.1 --slide-friction-factor 1.2)
@@ -89,7 +91,7 @@ section "10. The engine against the analytic results"
 run cargo test --release --quiet --test sim --test sim_section5 --test pickup -- --nocapture
 
 section "11. Figure 6"
-run target/release/examples/figure6
+run $target_dir/release/examples/figure6
 
 section "12. Execution speed"
 run cargo bench --quiet --bench sim

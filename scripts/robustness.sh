@@ -23,8 +23,10 @@ trap 'rm -rf "$work"' EXIT
 
 echo "building (release) …" >&2
 cargo build --release --quiet --bin twopalm --example robustness
-twopalm=target/release/twopalm
-robustness=target/release/examples/robustness
+# Where cargo builds: CARGO_TARGET_DIR when it is set, as cargo itself reads it.
+target_dir=${CARGO_TARGET_DIR:-target}
+twopalm=$target_dir/release/twopalm
+robustness=$target_dir/release/examples/robustness
 
 {
     echo "# Robustness figures"
