@@ -1,7 +1,8 @@
 //! `twopalm generate` and `twopalm batch`: reproducible tasks; a batch cut short resumes and
-//! ends with every task exactly once, as if run straight through; shards split the work and agree with the whole;
-//! bad shards and bad lines get clear answers; the planner's flags are taken and bad values
-//! refused naming the flag; `--verify` writes each plan's success count.
+//! ends with every task exactly once, as if run straight through; shards split the work and
+//! agree with the whole; a pipe from `generate` has its results on standard output; bad shards
+//! and bad lines get clear answers; the planner's flags are taken and bad values refused
+//! naming the flag; `--verify` writes each plan's success count.
 
 mod common;
 
@@ -194,6 +195,55 @@ fn shards_split_the_lines_and_agree_with_the_whole_batch() {
             (s.outcome, &s.steps, &s.reason),
             (r.outcome, &r.steps, &r.reason)
         );
+    }
+}
+
+/// `twopalm generate | twopalm batch`: the tasks come on standard input and the result lines
+/// go to standard output, the same results a batch with files writes.
+#[test]
+fn a_pipe_from_generate_is_planned_with_its_results_on_standard_output() {
+    use std::io::Write;
+    use std::process::Stdio;
+
+    let dir = scratch("pipe");
+    let tasks = generated(&dir, "tasks.jsonl", 4, 3);
+    let file = dir.join("r.jsonl");
+    batch(&[
+        &path(&tasks),
+        "-o",
+        &path(&file),
+        "--max-expansions",
+        BUDGET,
+    ]);
+    for args in [
+        &["--max-expansions", BUDGET][..],
+        &["-", "--max-expansions", BUDGET],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_twopalm"))
+            .arg("batch")
+            .args(args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let input = std::fs::read(&tasks).unwrap();
+        child.stdin.take().unwrap().write_all(&input).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{args:?}: {err}");
+        assert!(err.contains("standard output: 4 tasks"), "{args:?}: {err}");
+        let piped = dir.join("piped.jsonl");
+        std::fs::write(&piped, &out.stdout).unwrap();
+        let (piped, written) = (results(&piped), results(&file));
+        assert_eq!(piped.keys().copied().collect::<Vec<_>>(), [1, 2, 3, 4]);
+        for (line, r) in written {
+            let p = &piped[&line];
+            assert_eq!(
+                (p.outcome, &p.steps, &p.reason),
+                (r.outcome, &r.steps, &r.reason)
+            );
+        }
     }
 }
 

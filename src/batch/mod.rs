@@ -306,9 +306,18 @@ pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchRes
     result
 }
 
-/// The input lines a previous run already wrote to `output`. A last line cut short (the run
-/// was killed while writing it) is removed from the file, so that task runs again.
-pub fn done_lines(output: &Path) -> io::Result<BTreeSet<usize>> {
+/// Opens `output` to resume a batch: the input lines a previous run already wrote there, and
+/// the file, open for appending. A last line cut short (the run was killed while writing it)
+/// is removed from the file, so that task runs again.
+pub fn resume(output: &Path) -> io::Result<(BTreeSet<usize>, File)> {
+    let done = done_lines(output)?;
+    let file = OpenOptions::new().create(true).append(true).open(output)?;
+    Ok((done, file))
+}
+
+/// The input lines a previous run already wrote to `output`, the last line cut short removed
+/// ([`resume`]).
+fn done_lines(output: &Path) -> io::Result<BTreeSet<usize>> {
     let mut done = BTreeSet::new();
     let file = match File::open(output) {
         Ok(f) => f,
@@ -369,19 +378,20 @@ impl BatchSummary {
     }
 }
 
-/// Plans every task of `shard` in `input` (JSON Lines; blank lines are skipped) that `output`
-/// does not hold yet with `planner`, in parallel on the current rayon pool, appending each result to
-/// `output` as it is done. `on_done` is called after each (for progress). Returns what it
-/// did; errors only when the output cannot be read or written.
+/// Plans every task of `shard` in `input` (JSON Lines; blank lines are skipped) whose line is
+/// not in `done` with `planner`, in parallel on the current rayon pool, writing each result
+/// to `sink` as one line, flushed, as soon as it is done: to resume, `done` and `sink` come
+/// from [`resume`]. `on_done` is called after each (for progress). Returns what it did;
+/// errors only when the sink cannot be written.
 pub fn run_batch(
     input: &str,
-    output: &Path,
+    done: &BTreeSet<usize>,
+    sink: &mut (dyn Write + Send),
     shard: Shard,
     planner: &dyn TaskPlanner,
     on_done: &(dyn Fn(&BatchResult) + Sync),
 ) -> io::Result<BatchSummary> {
     let start = Instant::now();
-    let done = done_lines(output)?;
     let mine: Vec<(usize, &str)> = input
         .lines()
         .enumerate()
@@ -393,17 +403,16 @@ pub fn run_batch(
         .copied()
         .filter(|(n, _)| !done.contains(n))
         .collect();
-    let file = OpenOptions::new().create(true).append(true).open(output)?;
-    let sink = Mutex::new((file, BatchSummary::default()));
+    let sink = Mutex::new((sink, BatchSummary::default()));
     pending.par_iter().try_for_each(|&(n, text)| {
         let result = plan_line(n, text, planner);
         let mut json = serde_json::to_string(&result).expect("a result serialises");
         json.push('\n');
         let mut guard = sink.lock().unwrap_or_else(|e| e.into_inner());
-        let (file, summary) = &mut *guard;
+        let (out, summary) = &mut *guard;
         // One write per line, flushed: a kill leaves whole lines, or one cut short.
-        file.write_all(json.as_bytes())?;
-        file.flush()?;
+        out.write_all(json.as_bytes())?;
+        out.flush()?;
         match result.outcome {
             Outcome::Plan => {
                 summary.plans += 1;

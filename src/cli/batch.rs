@@ -1,8 +1,10 @@
 //! `twopalm batch`: many tasks planned in parallel, resumably and sharded.
 
-use std::path::PathBuf;
+use std::collections::BTreeSet;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
-use twopalm::batch::{run_batch, Executed, Shard, TaskPlanner};
+use twopalm::batch::{resume, run_batch, Executed, Shard, TaskPlanner};
 use twopalm::plan::{Plan, PlanFile};
 use twopalm::search::{plan_judged, PlanError};
 use twopalm::sim::{monte_carlo, ExecuteOptions, PerturbationModel};
@@ -19,11 +21,14 @@ const VERIFY_SEED: u64 = 1;
 /// The flags of `twopalm batch`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct BatchArgs {
-    /// The tasks, one JSON task per line (see `twopalm generate`).
-    tasks: PathBuf,
-    /// The results file (JSON Lines); appended to, and read to resume.
+    /// The tasks, one JSON task per line (see `twopalm generate`); `-` or none: standard
+    /// input, so `twopalm generate | twopalm batch` plans what it generates.
+    tasks: Option<PathBuf>,
+    /// The results file (JSON Lines); appended to, and read to resume (with --shard K/N,
+    /// `.K-of-N` goes before its extension). Without it the result lines go to standard
+    /// output, and a batch cut short starts again from its first task.
     #[arg(short, long)]
-    out: PathBuf,
+    out: Option<PathBuf>,
     /// Which shard to run, K/N with 1 ≤ K ≤ N.
     #[arg(long, default_value = "1/1")]
     shard: Shard,
@@ -117,15 +122,28 @@ impl BatchArgs {
             .options()
             .validate()
             .map_err(|e| BatchError::Option(e.to_string()))?;
-        let input = read_file(&self.tasks)?;
-        let out = self.shard.output_path(&self.out);
+        let input = match self.tasks.as_deref() {
+            Some(path) if path != Path::new("-") => read_file(path)?,
+            _ => std::io::read_to_string(std::io::stdin()).map_err(|source| TaskError::Io {
+                path: "standard input".into(),
+                source,
+            })?,
+        };
+        let out = self.out.as_deref().map(|base| self.shard.output_path(base));
         let io = |source| BatchError::Output {
-            path: out.clone(),
+            path: out.clone().unwrap_or_else(|| "standard output".into()),
             source,
         };
-        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(io)?;
-        }
+        let (done, mut sink): (_, Box<dyn Write + Send>) = match &out {
+            Some(out) => {
+                if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+                    std::fs::create_dir_all(dir).map_err(io)?;
+                }
+                let (done, file) = resume(out).map_err(io)?;
+                (done, Box::new(file))
+            }
+            None => (BTreeSet::new(), Box::new(std::io::stdout())),
+        };
         let mut pool = rayon::ThreadPoolBuilder::new();
         if let Some(n) = self.threads {
             pool = pool.num_threads(n);
@@ -146,7 +164,8 @@ impl BatchArgs {
             .install(|| {
                 run_batch(
                     &input,
-                    &out,
+                    &done,
+                    &mut *sink,
                     self.shard,
                     &CliPlanner { args: self },
                     &|_| bar.inc(1),
@@ -158,7 +177,8 @@ impl BatchArgs {
             "{}: {} tasks in shard {}/{}, {} already done; this run: {} plans ({} failed the \
              checker), {} without a plan, {} invalid lines, in {:.1} s \
              ({:.1} tasks/s on {} threads){}",
-            out.display(),
+            out.as_deref()
+                .map_or("standard output".into(), |p| p.display().to_string()),
             summary.in_shard,
             self.shard.index,
             self.shard.count,
