@@ -126,10 +126,12 @@ enum Command {
     /// `twopalm plan --strategy search` does: it measures that planner, and a funnel's
     /// judging runs would cost seconds per task.
     ///
-    /// Resumable: tasks already in the output are skipped, so a killed batch continues where
-    /// it stopped. Sharded: --shard K/N takes lines K, K+N, K+2N, … and writes
-    /// OUT with `.K-of-N` before its extension, so one command runs as a cluster array job
-    /// (e.g. `--shard $SLURM_ARRAY_TASK_ID/100`).
+    /// Piped: `twopalm generate | twopalm batch > results.jsonl` reads the tasks from standard
+    /// input and writes the result lines to standard output. Resumable with --out: tasks
+    /// already in that file are skipped, so a killed batch continues where it stopped.
+    /// Sharded: --shard K/N takes lines K, K+N, K+2N, … and writes OUT with `.K-of-N` before
+    /// its extension, so one command runs as a cluster array job (e.g. `--shard
+    /// $SLURM_ARRAY_TASK_ID/100`).
     Batch(batch::BatchArgs),
     /// Write reproducible random tasks as JSON Lines, for `twopalm batch`: convex polygons of
     /// 3 to 8 integer vertices, friction 0.20 to 0.95 at each palm, and a random pair of
