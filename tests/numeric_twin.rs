@@ -42,7 +42,7 @@ fn the_f64_twin_finds_no_catch_on_either_paper_task() {
             assert!(matches!(f[0], ContactKind::Vertex(_)), "{name}: f64 {f:?}");
         }
         match plan(&task, &f64_options()) {
-            Err(PlanError::NoCatch) => {}
+            Err(PlanError::NoCatch(_)) => {}
             other => panic!("{name}: {other:?}"),
         }
     }

@@ -254,10 +254,37 @@ fn very_low_friction_gives_no_plan_with_a_reason() {
     let text = err.to_string();
     match err {
         PlanError::NotFound { stats, .. } => assert!(stats.expanded > 0, "{text}"),
-        PlanError::NoCatch => {}
+        PlanError::NoCatch(_) => {}
         other => panic!("unexpected answer: {other}"),
     }
     assert!(text.contains("friction"), "{text}");
+}
+
+/// What stops the catch of a slab 100 mm long is palm 1's length, not friction: on the default
+/// 100 mm palms, the angles at which palm 2 would hold it in equilibrium are refused because
+/// the caught slab reaches past palm 1's usable length; on 150 mm palms those angles catch it.
+#[test]
+fn a_slab_longer_than_palm_1_can_hold_is_caught_on_longer_palms() {
+    let mut task = Task::load("tests/no_plan/slab_100x8.json".as_ref()).unwrap();
+    let options = PlanOptions::default();
+    match plan(&task, &options) {
+        Err(PlanError::NoCatch(m)) => {
+            assert!(m.unplaceable > 0, "{m}");
+            assert_eq!(m.tried, m.no_equilibrium + m.unplaceable, "{m}");
+            assert!(
+                matches!(
+                    m.first_violation,
+                    Some(twopalm::plan::Violation::OffPalm { palm: 0, offset_mm, half_mm })
+                        if offset_mm.abs() > half_mm
+                ),
+                "{m}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    task.palm_length_mm = [150, 150].map(|l| BigRational::from_integer(l.into()));
+    let (catches, _) = twopalm::search::planner_start(&task, &options).unwrap();
+    assert!(!catches.is_empty(), "no catch on 150 mm palms");
 }
 
 /// A tall, narrow block standing on its short edge tips over long before palm 1 reaches its

@@ -86,3 +86,23 @@ fn budgets_must_be_positive() {
         assert!(err.contains(args[0]), "{args:?}: {err}");
     }
 }
+
+/// A thin slab as long as the palms (100 × 8 mm on 100 mm palms): palm 2 would hold it at
+/// most catch angles, but the caught slab does not fit on palm 1. The answer says so, with the
+/// lengths, rather than blaming friction for every angle.
+#[test]
+fn a_slab_as_long_as_the_palms_has_no_catch_and_the_answer_names_the_palm_length() {
+    let err = no_plan("tests/no_plan/slab_100x8.json", &["--strategy", "search"]);
+    assert!(
+        err.starts_with("error: no plan: no palm 2 angle catches the part after the tilt: at "),
+        "{err}"
+    );
+    assert!(
+        err.contains(
+            "they would hold it, but the catch does not fit on the palms, of usable lengths \
+             100.0 and 100.0 mm (palm_length_mm), with a start edge of 100.0 mm: palm 1's \
+             contact would be"
+        ),
+        "{err}"
+    );
+}

@@ -160,7 +160,7 @@ impl NoPlanClass {
                 ..
             } => NoPlanClass::TimeBudget,
             PlanError::OverBudget { .. } => NoPlanClass::MemoryBudget,
-            PlanError::NoCatch => NoPlanClass::NoCatch,
+            PlanError::NoCatch(_) => NoPlanClass::NoCatch,
             PlanError::TiltDoesNotSlide(_) => NoPlanClass::TiltDoesNotSlide,
             PlanError::StartUnstable(_) => NoPlanClass::StartUnstable,
             PlanError::NoPush(_) => NoPlanClass::NoPush,

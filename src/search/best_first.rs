@@ -10,7 +10,7 @@ use super::events::SliceStack;
 use super::margin::{
     friction_scaled, inside_samples, slide_corner_tasks, slide_keeps_margin, Scale, TurnCheck,
 };
-use super::no_plan::PlanError;
+use super::no_plan::{CatchMisses, PlanError};
 use super::node::Node;
 use super::options::{over_budget, PlanOptions, Workspace};
 use super::pickup::pushes;
@@ -174,18 +174,26 @@ pub fn plan_judged(
 
     let space = Workspace::new(options);
     let mut motions_from = MotionsFrom::default();
+    let mut misses = CatchMisses::new(task);
     for phi2 in catch_angles(&phi1_t) {
+        misses.tried += 1;
         if !space.contains(0, &phi1_t) || !space.contains(1, &phi2) {
+            misses.outside_window += 1;
             continue;
         }
         let catch = Config {
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
-            continue;
+        let state = match caught(task, &memo, &kin, &catch, options.catch_gap_mm)? {
+            Ok(state) => state,
+            Err(miss) => {
+                misses.note(miss);
+                continue;
+            }
         };
         let Some(steps) = steps_to(&kin, pushes.as_deref(), &catch, options.catch_gap_mm) else {
+            misses.no_pickup += 1;
             continue;
         };
         stats.catches += 1;
@@ -209,7 +217,7 @@ pub fn plan_judged(
         "the TILT's catches are the search's roots"
     );
     if nodes.is_empty() {
-        return Err(PlanError::NoCatch);
+        return Err(PlanError::NoCatch(misses));
     }
 
     // Asks the judge about steps from a state (or the start), lazily: only for what the search

@@ -5,7 +5,7 @@
 use num_rational::BigRational;
 
 use super::events::SliceStack;
-use super::no_plan::PlanError;
+use super::no_plan::{CatchMiss, PlanError};
 use super::options::PlanOptions;
 use super::pickup::pushes;
 use crate::algebra::to_f64 as f;
@@ -140,14 +140,14 @@ pub(super) fn planner_stack(task: &Task, theta_c: &Angle, options: &PlanOptions)
 /// The state after the TILT when palm 2, waiting at `catch`, catches the part: palm 1 flush
 /// on the start edge and palm 2 on a vertex off it (at one of the edge's ends the palms would
 /// meet in the corner), in a two-palm equilibrium decided exactly, the replayed TILT keeping
-/// to the palms. `None` when it does not catch it so.
+/// to the palms. Otherwise why not.
 pub(super) fn caught(
     task: &Task,
     memo: &MotionCache,
     kin: &Kinematics,
     catch: &Config,
     gap_mm: f64,
-) -> Result<Option<State>, PlanError> {
+) -> Result<Result<State, CatchMiss>, PlanError> {
     let (label, cs) = memo.outcome(catch)?;
     let off_edge = match cs.as_slice() {
         [ContactKind::Edge(e), ContactKind::Vertex(v)] => {
@@ -156,9 +156,12 @@ pub(super) fn caught(
         _ => false,
     };
     if !off_edge || !matches!(label, StaticLabel::Equilibrium(_)) {
-        return Ok(None);
+        return Ok(Err(CatchMiss::NoEquilibrium));
     }
-    Ok(kin.tilt(catch, gap_mm).ok().map(|(_, state)| state))
+    Ok(kin
+        .tilt(catch, gap_mm)
+        .map(|(_, state)| state)
+        .map_err(CatchMiss::Unplaceable))
 }
 
 /// A start of the search, as [`planner_start`] gives it: the TILT's catch, the steps that
@@ -213,7 +216,7 @@ pub fn planner_start(
             theta: theta_c.clone(),
             phi: [phi1_t.clone(), phi2],
         };
-        let Some(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
+        let Ok(state) = caught(task, &memo, &kin, &catch, options.catch_gap_mm)? else {
             continue;
         };
         if let Some(steps) = steps_to(&kin, pushes.as_deref(), &catch, options.catch_gap_mm) {

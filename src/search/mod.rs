@@ -59,7 +59,7 @@ pub use best_first::{plan, plan_judged};
 pub use catch::{planner_start, Start};
 pub use events::{theta_events, EventKind, SliceStack, ThetaEvent};
 pub use graph::{GraphError, RegionEdge, RegionGraph, RegionNode};
-pub use no_plan::{Limit, PlanError};
+pub use no_plan::{CatchMiss, CatchMisses, Limit, PlanError};
 pub use options::{
     PlanOptions, TurnMargin, DEFAULT_MEMORY_BUDGET_MB, DEFAULT_TIME_BUDGET_S, MEMORY_CHECK_EVERY,
 };

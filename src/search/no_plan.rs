@@ -3,9 +3,12 @@
 
 use std::fmt;
 
+use crate::algebra::to_f64;
 use crate::mechanics::EdgeRest;
 use crate::plan::Rejection;
 use crate::plan::SearchStats;
+use crate::plan::Violation;
+use crate::task::Task;
 
 /// Why there is no plan.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -16,12 +19,10 @@ pub enum PlanError {
     /// Tilting palm 1 past its friction angle tips the part instead of sliding it.
     #[error("no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: it {0}")]
     TiltDoesNotSlide(EdgeRest),
-    /// No palm 2 angle catches the sliding part in a two-palm equilibrium.
-    #[error(
-        "no plan: no palm 2 angle catches the part in a two-palm equilibrium after the tilt \
-         (friction too low to hold it between the palms)"
-    )]
-    NoCatch,
+    /// No palm 2 angle catches the sliding part in a two-palm equilibrium that fits the
+    /// palms: what each angle tried did instead.
+    #[error("no plan: no palm 2 angle catches the part after the tilt: {0}")]
+    NoCatch(CatchMisses),
     /// The search ran out of configurations or of budget without reaching a release.
     #[error(
         "no plan: the search expanded {} configurations ({} reached, {} motions certified, \
@@ -106,5 +107,115 @@ impl fmt::Display for Limit {
                 "memory budget of {budget_mb} MB (the process holds {resident_mb} MB)"
             ),
         }
+    }
+}
+
+/// Why one palm 2 angle does not catch the part after the TILT.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CatchMiss {
+    /// The palms do not hold the part in a two-palm equilibrium, palm 1 flush on the start
+    /// edge and palm 2 on a vertex off it.
+    NoEquilibrium,
+    /// They would, but the TILT cannot be placed on the palms: the part's contacts would
+    /// leave their usable lengths, or the palms would come too close.
+    Unplaceable(Violation),
+}
+
+/// What the palm 2 angles tried for the catch did instead of catching the part, counted, so
+/// that "no catch" names the cause: too little friction, palms too short for the part, the
+/// palm angle window, or a PUSH that reaches none of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CatchMisses {
+    /// The palm 2 angles tried.
+    pub tried: usize,
+    /// Of those, the angles outside the palms' angle window (`--phi-range-deg`, a device).
+    pub outside_window: usize,
+    /// The angles with no two-palm equilibrium.
+    pub no_equilibrium: usize,
+    /// The angles with an equilibrium that the palms cannot place.
+    pub unplaceable: usize,
+    /// The first of those angles' reasons.
+    pub first_violation: Option<Violation>,
+    /// The angles caught, but reached by no PUSH off the table.
+    pub no_pickup: usize,
+    /// The usable length of each palm, mm.
+    pub palm_mm: [f64; 2],
+    /// The length of the start edge, mm.
+    pub start_edge_mm: f64,
+}
+
+impl CatchMisses {
+    /// No angle tried yet, for `task`.
+    pub fn new(task: &Task) -> CatchMisses {
+        let [dx, dy] = task.part.edge_vector(task.start_edge).map(|c| to_f64(&c));
+        CatchMisses {
+            tried: 0,
+            outside_window: 0,
+            no_equilibrium: 0,
+            unplaceable: 0,
+            first_violation: None,
+            no_pickup: 0,
+            palm_mm: task.palm_length_mm.each_ref().map(to_f64),
+            start_edge_mm: dx.hypot(dy),
+        }
+    }
+
+    /// Counts one angle's miss.
+    pub fn note(&mut self, miss: CatchMiss) {
+        match miss {
+            CatchMiss::NoEquilibrium => self.no_equilibrium += 1,
+            CatchMiss::Unplaceable(v) => {
+                self.unplaceable += 1;
+                self.first_violation.get_or_insert(v);
+            }
+        }
+    }
+}
+
+impl fmt::Display for CatchMisses {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut parts = Vec::new();
+        if self.no_equilibrium > 0 {
+            parts.push((
+                self.no_equilibrium,
+                "the palms hold it in no two-palm equilibrium with palm 1 flush on the start edge \
+                 and palm 2 on a vertex off it (friction too low to hold it between the palms)"
+                    .to_string(),
+            ));
+        }
+        if self.unplaceable > 0 {
+            let why = self
+                .first_violation
+                .as_ref()
+                .map_or(String::new(), |v| format!(": {v}"));
+            parts.push((
+                self.unplaceable,
+                format!(
+                    "they would hold it, but the catch does not fit on the palms, of usable \
+                     lengths {:.1} and {:.1} mm (palm_length_mm), with a start edge of {:.1} mm{why}",
+                    self.palm_mm[0], self.palm_mm[1], self.start_edge_mm
+                ),
+            ));
+        }
+        if self.outside_window > 0 {
+            parts.push((
+                self.outside_window,
+                "palm 2 is outside the palms' angle window".to_string(),
+            ));
+        }
+        if self.no_pickup > 0 {
+            parts.push((
+                self.no_pickup,
+                "no PUSH off the table reaches the catch".to_string(),
+            ));
+        }
+        for (k, (n, what)) in parts.iter().enumerate() {
+            match k {
+                0 if *n == self.tried => write!(f, "at all {} angles tried, {what}", self.tried)?,
+                0 => write!(f, "at {n} of the {} angles tried, {what}", self.tried)?,
+                _ => write!(f, "; at {n}, {what}")?,
+            }
+        }
+        Ok(())
     }
 }
