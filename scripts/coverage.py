@@ -20,6 +20,7 @@ COLUMNS = OrderedDict(
     [
         ("search exhausted", {"search_exhausted"}),
         ("budget hit", {"expansion_budget", "time_budget", "memory_budget"}),
+        ("edge over palm", {"start_edge_too_long"}),
         ("no catch", {"no_catch"}),
         ("tilt tips", {"tilt_does_not_slide"}),
         ("other no plan", {"start_unstable", "no_push", "bad_option", "motion"}),

@@ -43,9 +43,10 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ /
     echo "\`scripts/corpus.py\`), measured by \`scripts/coverage.sh\`; run it again to measure"
     echo "again. A family is a task name's parts before its first number. \"No plan\" is split"
     echo "by the result line's \`no_plan_class\`: the search explored everything its motions"
-    echo "reach (search exhausted), a budget stopped it (budget hit), no palm 2 angle catches"
-    echo "the part after the TILT (no catch), the TILT tips the part over instead of sliding it"
-    echo "onto palm 2 (tilt tips). With \`--verify N\` each certified"
+    echo "reach (search exhausted), a budget stopped it (budget hit), the start edge is longer"
+    echo "than palm 1 holds flush (edge over palm), no palm 2 angle catches the part after the"
+    echo "TILT (no catch), the TILT tips the part over instead of sliding it onto palm 2 (tilt"
+    echo "tips). With \`--verify N\` each certified"
     echo "plan ran in N perturbed worlds (rapier2d-f64, \`twopalm verify\`'s default"
     echo "perturbations, seed 1); a plan executes well with at least 95% of them succeeding."
     echo

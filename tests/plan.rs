@@ -260,28 +260,56 @@ fn very_low_friction_gives_no_plan_with_a_reason() {
     assert!(text.contains("friction"), "{text}");
 }
 
-/// What stops the catch of a slab 100 mm long is palm 1's length, not friction: on the default
-/// 100 mm palms, the angles at which palm 2 would hold it in equilibrium are refused because
-/// the caught slab reaches past palm 1's usable length; on 150 mm palms those angles catch it.
+/// What stops thin slabs on the default 100 mm palms is palm 1's length, not friction. A
+/// 100 mm start edge is longer than the 96 mm a flush edge may cover, and 96 mm is just
+/// enough. A 90 mm slab fits, but at the angles where palm 2 would hold it in equilibrium the
+/// TILT's layout takes its upper end past palm 1's usable length. On 150 mm palms the same
+/// angles catch it.
 #[test]
-fn a_slab_longer_than_palm_1_can_hold_is_caught_on_longer_palms() {
-    let mut task = Task::load("tests/no_plan/slab_100x8.json".as_ref()).unwrap();
+fn slabs_longer_than_palm_1_can_hold_are_refused_and_caught_on_longer_palms() {
+    let slab = |length: i64| {
+        let mut task = Task::load("tests/no_plan/slab_90x8.json".as_ref()).unwrap();
+        let q = |v: i64| BigRational::from_integer(v.into());
+        task.part = Part::from_vertices(
+            vec![
+                [q(0), q(0)],
+                [q(length), q(0)],
+                [q(length), q(8)],
+                [q(0), q(8)],
+            ],
+            None,
+            None,
+        )
+        .unwrap();
+        task
+    };
     let options = PlanOptions::default();
-    match plan(&task, &options) {
-        Err(PlanError::NoCatch(m)) => {
-            assert!(m.unplaceable > 0, "{m}");
-            assert_eq!(m.tried, m.no_equilibrium + m.unplaceable, "{m}");
-            assert!(
-                matches!(
-                    m.first_violation,
-                    Some(twopalm::plan::Violation::OffPalm { palm: 0, offset_mm, half_mm })
-                        if offset_mm.abs() > half_mm
-                ),
-                "{m}"
-            );
-        }
+    match plan(&slab(100), &options) {
+        Err(PlanError::StartEdgeTooLong {
+            edge_mm,
+            palm_mm,
+            usable_mm,
+        }) => assert_eq!((edge_mm, palm_mm, usable_mm), (100.0, 100.0, 96.0)),
         other => panic!("{other:?}"),
     }
+    for length in [96, 90] {
+        match plan(&slab(length), &options) {
+            Err(PlanError::NoCatch(m)) => {
+                assert!(m.unplaceable > 0, "{length}: {m}");
+                assert_eq!(m.tried, m.no_equilibrium + m.unplaceable, "{length}: {m}");
+                assert!(
+                    matches!(
+                        m.first_violation,
+                        Some(twopalm::plan::Violation::OffPalm { palm: 0, offset_mm, half_mm })
+                            if offset_mm.abs() > half_mm - twopalm::plan::CLEARANCE_MM
+                    ),
+                    "{length}: {m}"
+                );
+            }
+            other => panic!("{length}: {other:?}"),
+        }
+    }
+    let mut task = slab(90);
     task.palm_length_mm = [150, 150].map(|l| BigRational::from_integer(l.into()));
     let (catches, _) = twopalm::search::planner_start(&task, &options).unwrap();
     assert!(!catches.is_empty(), "no catch on 150 mm palms");

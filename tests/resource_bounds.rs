@@ -87,21 +87,28 @@ fn budgets_must_be_positive() {
     }
 }
 
-/// A thin slab as long as the palms (100 × 8 mm on 100 mm palms): palm 2 would hold it at
-/// most catch angles, but the caught slab does not fit on palm 1. The answer says so, with the
-/// lengths, rather than blaming friction for every angle.
+/// Thin slabs on the default 100 mm palms. The 100 mm one is longer than the 96 mm of palm 1
+/// that a flush edge may cover: no TILT lays it on palm 1. The 90 mm one fits, and palm 2 would
+/// hold it at most catch angles, but the TILT's layout takes it past palm 1's usable length.
+/// Each answer names the lengths, rather than blaming friction.
 #[test]
-fn a_slab_as_long_as_the_palms_has_no_catch_and_the_answer_names_the_palm_length() {
+fn slabs_too_long_for_the_palms_are_refused_naming_the_lengths() {
     let err = no_plan("tests/no_plan/slab_100x8.json", &["--strategy", "search"]);
+    assert_eq!(
+        err,
+        "error: no plan: the start edge is 100.0 mm long, and palm 1 holds at most 96.0 mm of \
+         an edge flush (its length of 100.0 mm, palm_length_mm.palm1, less 2 mm at each end): \
+         no TILT can lay the part on it"
+    );
+    let err = no_plan("tests/no_plan/slab_90x8.json", &["--strategy", "search"]);
     assert!(
         err.starts_with("error: no plan: no palm 2 angle catches the part after the tilt: at "),
         "{err}"
     );
     assert!(
         err.contains(
-            "they would hold it, but the catch does not fit on the palms, of usable lengths \
-             100.0 and 100.0 mm (palm_length_mm), with a start edge of 100.0 mm: palm 1's \
-             contact would be"
+            "they would hold it, but the catch does not fit on the palms, of lengths 100.0 and \
+             100.0 mm (palm_length_mm), with a start edge of 90.0 mm: palm 1's contact would be"
         ),
         "{err}"
     );

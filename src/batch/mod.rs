@@ -137,6 +137,8 @@ pub enum NoPlanClass {
     NoCatch,
     /// Tilting palm 1 tips the part instead of sliding it.
     TiltDoesNotSlide,
+    /// The start edge is longer than palm 1 can hold flush.
+    StartEdgeTooLong,
     /// The part does not rest on its start edge.
     StartUnstable,
     /// No PUSH gets the part off the table.
@@ -162,6 +164,7 @@ impl NoPlanClass {
             PlanError::OverBudget { .. } => NoPlanClass::MemoryBudget,
             PlanError::NoCatch(_) => NoPlanClass::NoCatch,
             PlanError::TiltDoesNotSlide(_) => NoPlanClass::TiltDoesNotSlide,
+            PlanError::StartEdgeTooLong { .. } => NoPlanClass::StartEdgeTooLong,
             PlanError::StartUnstable(_) => NoPlanClass::StartUnstable,
             PlanError::NoPush(_) => NoPlanClass::NoPush,
             PlanError::BadOption { .. } => NoPlanClass::BadOption,

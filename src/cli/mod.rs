@@ -118,7 +118,7 @@ enum Command {
     /// A result line holds line, name, outcome, steps (the primitives), checked (the exact
     /// checker accepted the plan), reason and millis, and when they apply: no_plan_class
     /// (search_exhausted, expansion_budget, time_budget, memory_budget, no_catch,
-    /// tilt_does_not_slide, start_unstable, no_push, bad_option, motion),
+    /// tilt_does_not_slide, start_edge_too_long, start_unstable, no_push, bad_option, motion),
     /// trials and successes (with --verify), and execution_error (a plan that could not be
     /// executed at all).
     ///

@@ -3,6 +3,7 @@
 //! search then works in ([`planner_start`]).
 
 use num_rational::BigRational;
+use num_traits::Signed;
 
 use super::events::SliceStack;
 use super::no_plan::{CatchMiss, PlanError};
@@ -15,7 +16,7 @@ use crate::plan::pessimistic;
 use crate::plan::Step;
 use crate::plan::{horizontal, resting_orientation, ANGLE_TOLERANCE_DEG};
 use crate::plan::{Config, MotionCache};
-use crate::plan::{Kinematics, State};
+use crate::plan::{Kinematics, State, CLEARANCE_MM};
 use crate::task::Task;
 
 /// The palm 2 angles tried for the catch, in order: the wall square to palm 1 first, then a
@@ -109,6 +110,7 @@ pub(super) fn tilt_start(task: &Task, kernel: KernelChoice) -> Result<(Angle, An
             ))
         }
     }
+    fits_palm_1(task)?;
     let (theta_c, phi1_t) = tilted(task, &mu1_high)?;
     match edge_rest_by(kernel, part, task.start_edge, &phi1_t, &mu1_high) {
         Some(EdgeRest::Slides) => {}
@@ -119,6 +121,25 @@ pub(super) fn tilt_start(task: &Task, kernel: KernelChoice) -> Result<(Angle, An
         }
     }
     Ok((theta_c, phi1_t))
+}
+
+/// Refuses a start edge longer than palm 1 can hold flush: every contact keeps
+/// [`CLEARANCE_MM`] from the palm's ends, so a flush edge covers at most the palm's length less
+/// twice that. Decided exactly, on the squared lengths.
+fn fits_palm_1(task: &Task) -> Result<(), PlanError> {
+    // The clearance is a whole number of millimetres: the rational is exactly it.
+    let clearance = BigRational::from_float(CLEARANCE_MM).expect("a finite clearance");
+    let usable = &task.palm_length_mm[0] - clearance * BigRational::from_integer(2.into());
+    let [dx, dy] = task.part.edge_vector(task.start_edge);
+    let edge2 = &dx * &dx + &dy * &dy;
+    if usable.is_positive() && edge2 <= &usable * &usable {
+        return Ok(());
+    }
+    Err(PlanError::StartEdgeTooLong {
+        edge_mm: f(&edge2).sqrt(),
+        palm_mm: f(&task.palm_length_mm[0]),
+        usable_mm: f(&usable),
+    })
 }
 
 /// The planner's slices: the critical-event slices, the start and goal orientations, the

@@ -7,7 +7,7 @@ use crate::algebra::to_f64;
 use crate::mechanics::EdgeRest;
 use crate::plan::Rejection;
 use crate::plan::SearchStats;
-use crate::plan::Violation;
+use crate::plan::{Violation, CLEARANCE_MM};
 use crate::task::Task;
 
 /// Why there is no plan.
@@ -16,6 +16,20 @@ pub enum PlanError {
     /// The start edge does not hold the part on a horizontal palm.
     #[error("no plan: the part does not rest on the start edge: on a horizontal palm 1 it {0}")]
     StartUnstable(EdgeRest),
+    /// The start edge is longer than palm 1 can hold flush, so no TILT can lay the part on it.
+    #[error(
+        "no plan: the start edge is {edge_mm:.1} mm long, and palm 1 holds at most {usable_mm:.1} \
+         mm of an edge flush (its length of {palm_mm:.1} mm, palm_length_mm.palm1, less \
+         {CLEARANCE_MM} mm at each end): no TILT can lay the part on it"
+    )]
+    StartEdgeTooLong {
+        /// The start edge's length, mm.
+        edge_mm: f64,
+        /// Palm 1's length, mm.
+        palm_mm: f64,
+        /// What of it a flush edge may cover, mm.
+        usable_mm: f64,
+    },
     /// Tilting palm 1 past its friction angle tips the part instead of sliding it.
     #[error("no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: it {0}")]
     TiltDoesNotSlide(EdgeRest),
@@ -191,8 +205,8 @@ impl fmt::Display for CatchMisses {
             parts.push((
                 self.unplaceable,
                 format!(
-                    "they would hold it, but the catch does not fit on the palms, of usable \
-                     lengths {:.1} and {:.1} mm (palm_length_mm), with a start edge of {:.1} mm{why}",
+                    "they would hold it, but the catch does not fit on the palms, of lengths \
+                     {:.1} and {:.1} mm (palm_length_mm), with a start edge of {:.1} mm{why}",
                     self.palm_mm[0], self.palm_mm[1], self.start_edge_mm
                 ),
             ));
