@@ -328,14 +328,35 @@ fn a_tilt_that_tips_the_part_says_so() {
         1,
     );
     let err = plan(&t, &PlanOptions::default()).unwrap_err();
+    match err {
+        PlanError::TiltDoesNotSlide {
+            rest: EdgeRest::Tips,
+            tips_deg: Some(tips),
+            tilt_deg,
+            friction_deg,
+        } => {
+            // The centre of mass is 5 mm in from the lower end and 30 mm up.
+            assert!(
+                (tips - (5.0f64 / 30.0).atan().to_degrees()).abs() <= 0.01,
+                "{tips}"
+            );
+            assert!((friction_deg - 0.8f64.atan().to_degrees()).abs() < 1e-9);
+            // The 3° margin, up to the TILT's slack above it or the angle tolerance below.
+            let short = twopalm::plan::ANGLE_TOLERANCE_DEG;
+            assert!(
+                (3.0 - short..=3.5).contains(&(tilt_deg - friction_deg)),
+                "{tilt_deg}"
+            );
+        }
+        ref other => panic!("{other:?}"),
+    }
     assert!(
-        matches!(err, PlanError::TiltDoesNotSlide(EdgeRest::Tips)),
-        "{err:?}"
-    );
-    assert_eq!(
-        err.to_string(),
-        "no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: \
-         it tips over"
+        err.to_string().starts_with(
+            "no plan: tilted past its friction angle, palm 1 does not slide the part onto palm \
+             2: it tips over at 9.5° from horizontal, before the 41.7° at which it would slide \
+             (the friction angle, 38.7°, plus the task's tilt margin)"
+        ),
+        "{err}"
     );
 }
 

@@ -163,7 +163,7 @@ impl NoPlanClass {
             } => NoPlanClass::TimeBudget,
             PlanError::OverBudget { .. } => NoPlanClass::MemoryBudget,
             PlanError::NoCatch(_) => NoPlanClass::NoCatch,
-            PlanError::TiltDoesNotSlide(_) => NoPlanClass::TiltDoesNotSlide,
+            PlanError::TiltDoesNotSlide { .. } => NoPlanClass::TiltDoesNotSlide,
             PlanError::StartEdgeTooLong { .. } => NoPlanClass::StartEdgeTooLong,
             PlanError::StartUnstable(_) => NoPlanClass::StartUnstable,
             PlanError::NoPush(_) => NoPlanClass::NoPush,

@@ -115,12 +115,38 @@ pub(super) fn tilt_start(task: &Task, kernel: KernelChoice) -> Result<(Angle, An
     match edge_rest_by(kernel, part, task.start_edge, &phi1_t, &mu1_high) {
         Some(EdgeRest::Slides) => {}
         other => {
-            return Err(PlanError::TiltDoesNotSlide(
-                other.unwrap_or(EdgeRest::NotUnder),
-            ))
+            let rest = other.unwrap_or(EdgeRest::NotUnder);
+            let tilt_deg = 90.0 - phi1_t.to_degrees();
+            return Err(PlanError::TiltDoesNotSlide {
+                rest,
+                tips_deg: (rest == EdgeRest::Tips)
+                    .then(|| tipping_deg(task, kernel, tilt_deg, &mu1_high)),
+                tilt_deg,
+                friction_deg: f(&mu1_high).atan().to_degrees(),
+            });
         }
     }
     Ok((theta_c, phi1_t))
+}
+
+/// The tilt from horizontal, degrees, at which the part starts to tip off its start edge as
+/// palm 1 turns towards `tilt_deg`, where it tips: the exact rest test bisected to 0.01°. For
+/// the answer of no plan only; the TILT itself is decided at its own angle.
+fn tipping_deg(task: &Task, kernel: KernelChoice, tilt_deg: f64, mu1: &BigRational) -> f64 {
+    let tips = |deg: f64| {
+        let phi = Angle::dyadic_near_degrees(90.0 - deg, ANGLE_TOLERANCE_DEG);
+        edge_rest_by(kernel, &task.part, task.start_edge, &phi, mu1) == Some(EdgeRest::Tips)
+    };
+    let (mut holds, mut tipped) = (0.0, tilt_deg);
+    while (tipped - holds).abs() > 0.01 {
+        let mid = (holds + tipped) / 2.0;
+        if tips(mid) {
+            tipped = mid;
+        } else {
+            holds = mid;
+        }
+    }
+    tipped
 }
 
 /// Refuses a start edge longer than palm 1 can hold flush: every contact keeps

@@ -31,8 +31,25 @@ pub enum PlanError {
         usable_mm: f64,
     },
     /// Tilting palm 1 past its friction angle tips the part instead of sliding it.
-    #[error("no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: it {0}")]
-    TiltDoesNotSlide(EdgeRest),
+    #[error(
+        "no plan: tilted past its friction angle, palm 1 does not slide the part onto palm 2: it \
+         {rest}{}",
+        .tips_deg.map_or(String::new(), |tips| format!(
+            " at {tips:.1}° from horizontal, before the {tilt_deg:.1}° at which it would slide \
+             (the friction angle, {friction_deg:.1}°, plus the task's tilt margin)"
+        ))
+    )]
+    TiltDoesNotSlide {
+        /// What the part does on palm 1 at the TILT's angle.
+        rest: EdgeRest,
+        /// When it tips: the tilt from horizontal at which its centre of mass passes over the
+        /// start edge's lower end, degrees (found to 0.01°).
+        tips_deg: Option<f64>,
+        /// The TILT's angle from horizontal, degrees.
+        tilt_deg: f64,
+        /// Palm 1's friction angle, at the friction factor's higher μ₁, degrees.
+        friction_deg: f64,
+    },
     /// No palm 2 angle catches the sliding part in a two-palm equilibrium that fits the
     /// palms: what each angle tried did instead.
     #[error("no plan: no palm 2 angle catches the part after the tilt: {0}")]
