@@ -2,7 +2,8 @@
 # Plans the benchmark corpus (fixtures/corpus/tasks.jsonl, written by scripts/corpus.py) with
 # `twopalm batch` in a release build, executes each plan in perturbed worlds, and writes the
 # coverage table, with the command, the commit, the date and the machine, to
-# docs/COVERAGE.md.
+# docs/COVERAGE.md, and why the tasks whose search certified no motion got none
+# (scripts/refusals.py).
 #
 # Usage: scripts/coverage.sh
 #   VERIFY=N     trials per plan (`batch --verify N`; default 20; 0 executes nothing)
@@ -62,5 +63,8 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ /
     echo
     # shellcheck disable=SC2086 # one file, or a shard's files
     python3 scripts/coverage.py $results
+    echo
+    # shellcheck disable=SC2086 # one file, or a shard's files
+    python3 scripts/refusals.py "$twopalm" fixtures/corpus/tasks.jsonl $results
 } > "$out"
 echo "wrote $out" >&2
