@@ -112,4 +112,18 @@ fn slabs_too_long_for_the_palms_are_refused_naming_the_lengths() {
         ),
         "{err}"
     );
+    assert!(
+        err.ends_with(
+            "(the TILT starts the part 5 mm up palm 1 from where palm 2 catches it: a smaller \
+             --catch-gap-mm, or longer palms, may leave it room)"
+        ),
+        "{err}"
+    );
+    // It does: with no gap, palm 2 catches it.
+    let err = no_plan(
+        "tests/no_plan/slab_90x8.json",
+        &["--strategy", "search", "--catch-gap-mm", "0"],
+    );
+    assert!(err.contains("catches"), "{err}");
+    assert!(!err.contains("no palm 2 angle catches"), "{err}");
 }

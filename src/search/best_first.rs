@@ -174,7 +174,7 @@ pub fn plan_judged(
 
     let space = Workspace::new(options);
     let mut motions_from = MotionsFrom::default();
-    let mut misses = CatchMisses::new(task);
+    let mut misses = CatchMisses::new(task, options.catch_gap_mm);
     for phi2 in catch_angles(&phi1_t) {
         misses.tried += 1;
         if !space.contains(0, &phi1_t) || !space.contains(1, &phi2) {

@@ -173,11 +173,15 @@ pub struct CatchMisses {
     pub palm_mm: [f64; 2],
     /// The length of the start edge, mm.
     pub start_edge_mm: f64,
+    /// How far up palm 1 from where it is caught the part starts the TILT, mm
+    /// ([`PlanOptions::catch_gap_mm`](super::PlanOptions::catch_gap_mm)).
+    pub gap_mm: f64,
 }
 
 impl CatchMisses {
-    /// No angle tried yet, for `task`.
-    pub fn new(task: &Task) -> CatchMisses {
+    /// No angle tried yet, for `task` and a TILT that slides the part `gap_mm` before the
+    /// catch.
+    pub fn new(task: &Task, gap_mm: f64) -> CatchMisses {
         let [dx, dy] = task.part.edge_vector(task.start_edge).map(|c| to_f64(&c));
         CatchMisses {
             tried: 0,
@@ -188,6 +192,7 @@ impl CatchMisses {
             no_pickup: 0,
             palm_mm: task.palm_length_mm.each_ref().map(to_f64),
             start_edge_mm: dx.hypot(dy),
+            gap_mm,
         }
     }
 
@@ -215,10 +220,22 @@ impl fmt::Display for CatchMisses {
             ));
         }
         if self.unplaceable > 0 {
-            let why = self
+            let mut why = self
                 .first_violation
                 .as_ref()
                 .map_or(String::new(), |v| format!(": {v}"));
+            if self.gap_mm > 0.0
+                && matches!(
+                    self.first_violation,
+                    Some(Violation::OffPalm { palm: 0, .. })
+                )
+            {
+                why += &format!(
+                    " (the TILT starts the part {} mm up palm 1 from where palm 2 catches it: a \
+                     smaller --catch-gap-mm, or longer palms, may leave it room)",
+                    self.gap_mm
+                );
+            }
             parts.push((
                 self.unplaceable,
                 format!(
