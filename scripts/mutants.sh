@@ -13,11 +13,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # The default set fits in 30 minutes on 2 cores: each mutant rebuilds the library, the command
-# line and the six test crates (about 65 s a mutant, two at a time, after a 6-minute first
-# build), so about 20 mutants do. It is the exact sign of a boundary polynomial at a
-# configuration, which decides every cut of a motion's certificate and every slice's curves,
-# and the friction cone's edges. Name other files to run them instead; at that rate
-# src/arrangement/query.rs (26 mutants) or src/mechanics/label.rs (70) alone takes longer.
+# line and the six test crates. Measured (docs/MUTANTS.md): 16 mutants in 843 s, a 4-minute
+# first build and then about 40 s a mutant, two at a time; an earlier run took 65 s a mutant.
+# It is the exact sign of a boundary polynomial at a configuration, which decides every cut
+# of a motion's certificate and every slice's curves, and the friction cone's edges. Name
+# other files to run them instead; src/mechanics/label.rs (70 mutants) alone takes longer.
 files=("$@")
 if [[ ${#files[@]} -eq 0 ]]; then
     files=(src/mechanics/boundary_poly.rs src/mechanics/cone.rs)

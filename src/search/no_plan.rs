@@ -169,7 +169,7 @@ pub struct CatchMisses {
     pub first_violation: Option<Violation>,
     /// The angles caught, but reached by no PUSH off the table.
     pub no_pickup: usize,
-    /// The usable length of each palm, mm.
+    /// The length of each palm, mm (`palm_length_mm`).
     pub palm_mm: [f64; 2],
     /// The length of the start edge, mm.
     pub start_edge_mm: f64,
