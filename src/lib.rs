@@ -22,13 +22,15 @@
 //! See `ARCHITECTURE.md`: [`algebra`] → [`task`] → [`mechanics`] → [`arrangement`] →
 //! [`search`] → execution in a physics engine ([`sim`]), the [`zebra`] executive and
 //! [`render`]; [`figures`] regenerates the paper's figures from all of them, [`batch`]
-//! plans many tasks at once, and [`compare`] measures the exact planner against numeric ones.
+//! plans many tasks at once, and [`compare`] measures the exact planner against numeric ones
+//! ([`baseline`]).
 
 #![forbid(unsafe_code)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod algebra;
 pub mod arrangement;
+pub mod baseline;
 pub mod batch;
 pub mod check;
 pub mod compare;

@@ -6,7 +6,7 @@
 mod common;
 
 use common::{plan_file, scratch, twopalm, twopalm_fails};
-use twopalm::compare::{judge, GridPlan, GridStats};
+use twopalm::baseline::{judge, GridPlan, GridStats};
 use twopalm::plan::{Certificate, MotionKind, Step};
 use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;

@@ -4,9 +4,9 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
+use twopalm::baseline::{compare_task, CompareOptions};
 use twopalm::compare::{
-    check_margins, compare_task, summarize, Agreement, CompareOptions, MethodReport, MethodSummary,
-    TaskReport, Verdict,
+    check_margins, summarize, Agreement, MethodReport, MethodSummary, TaskReport, Verdict,
 };
 use twopalm::search::PlanOptions;
 use twopalm::task::{read_file, Task, TaskError};

@@ -1,20 +1,17 @@
-//! The exact planner against numeric ones (`twopalm compare`, issue 10): on the same task,
+//! The exact planner against numeric ones (`twopalm compare`, issue 10): the harness that runs
+//! planning methods on a task and measures each the same way.
 //!
-//! - **exact**: the certified planner ([`plan`]) and the exact kernel's labels;
-//! - **f64**: the numeric twin: the same planner with every predicate decided by the plain f64
-//!   kernel ([`F64Kernel`], [`PlanOptions::kernel`]), its plan judged by [`check_plan`], and
-//!   that kernel's labels;
-//! - **grid N**: the grid-sampling baseline ([`grid_plan`]), which labels N×N palm angles per
-//!   slice in f64 and plans on the grid graph.
+//! A method ([`Method`]) plans a task and says what it believes the static label is at a point
+//! of a slice. The methods themselves live with the planners (`crate::baseline`: the certified
+//! planner, its f64 twin and the grid-sampling baseline), so this harness knows plans and
+//! labels, and no planner.
 //!
 //! For each method it measures the time, whether a plan was found, whether the plan passes the
-//! exact certificate checker ([`check_plan`]; for a grid plan, every motion certified exactly
-//! first, see [`judge`]), and how many labels disagree with the exact decomposition at its
+//! exact certificate checker ([`check_plan`]; a method that plans on beliefs certifies its
+//! motions exactly first), and how many labels disagree with the exact decomposition at its
 //! cells' sample points, at points a tiny angle off its boundaries, and exactly on the sides
-//! where a palm lies flush on an edge. A grid's label at a point is the label of the grid
-//! point nearest it: what the grid planner believes there.
+//! where a palm lies flush on an edge.
 
-mod grid;
 mod labels;
 
 use std::time::Instant;
@@ -23,45 +20,15 @@ use num_rational::BigRational;
 use num_traits::{One, Zero};
 use serde::Serialize;
 
-use crate::algebra::{ExactKernel, F64Kernel, KernelChoice};
+use crate::algebra::Angle;
 use crate::arrangement::Slice;
 use crate::mechanics::StaticLabel;
+#[cfg(doc)]
 use crate::plan::check_plan;
-use crate::search::{plan, planner_start, PlanOptions, SliceStack};
+use crate::plan::PlanRejection;
 use crate::task::{Task, TaskError};
 
-pub use grid::{grid_plan, judge, GridError, GridFailure, GridOptions, GridPlan, GridStats};
-
-use grid::Grid;
 use labels::{probes, Probe, ProbeKind};
-
-/// What a comparison runs.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CompareOptions {
-    /// The grid sizes N of the baseline (N×N points per slice).
-    pub grids: Vec<usize>,
-    /// How many of the planner's slices the label comparison decomposes, spread evenly over
-    /// the stack (0: none).
-    pub label_slices: usize,
-    /// The offsets of the near-boundary points from the exact boundaries, radians.
-    pub offsets_rad: Vec<f64>,
-    /// The exact planner's options (the grid shares its slices and TILT).
-    pub plan: PlanOptions,
-    /// The grid search's expansion budget.
-    pub grid_max_expansions: usize,
-}
-
-impl Default for CompareOptions {
-    fn default() -> Self {
-        CompareOptions {
-            grids: vec![16, 32, 64, 128],
-            label_slices: 6,
-            offsets_rad: vec![1e-9, 1e-12],
-            plan: PlanOptions::default(),
-            grid_max_expansions: GridOptions::new(16).max_expansions,
-        }
-    }
-}
 
 /// The task's margins, when they are not the ones the grid baseline plans with: it has no
 /// boundary margin and no friction factor, so a comparison with them would not be like for
@@ -104,7 +71,8 @@ impl Agreement {
 pub struct LabelReport {
     /// At the cells' sample points.
     pub samples: Agreement,
-    /// At the near-boundary points, one entry per offset of [`CompareOptions::offsets_rad`].
+    /// At the near-boundary points, one entry per offset the probes were made with
+    /// ([`Probes::new`]).
     pub near: Vec<Agreement>,
     /// Exactly on the rectangles' sides, where a palm lies flush on an edge (the truth there
     /// is the exact kernel's, so the exact method agrees by construction).
@@ -134,7 +102,36 @@ pub enum Verdict {
     /// Every step holds, replayed from its exact data.
     Passes,
     /// The first step that does not, and why.
-    Fails(GridFailure),
+    Fails(CheckFailure),
+}
+
+/// Why the exact checker refuses a plan: a motion a method certified only by belief, or any
+/// plan's step.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CheckFailure {
+    /// The failing step (0-based, in the plan as the method emitted it).
+    pub step: usize,
+    /// The step, as the plan prints it.
+    pub motion: String,
+    /// The class of failure: `leaves_equilibrium` (the motion crosses into a label without
+    /// equilibrium), `same_vertex`, `contact_changes` (a ROTATE's pivot changes),
+    /// `still_palm_flush`, `malformed`, `slide` (the label forbids a SLIDE's slip), or `plan`
+    /// (the rest of the plan-level check: TILT, release, geometry).
+    pub class: &'static str,
+    /// The checker's reason, with where along the motion and which label.
+    pub reason: String,
+}
+
+impl From<PlanRejection> for CheckFailure {
+    /// A plan-level failure of [`check_plan`].
+    fn from(e: PlanRejection) -> CheckFailure {
+        CheckFailure {
+            step: e.step,
+            motion: e.name.to_string(),
+            class: if e.name == "SLIDE" { "slide" } else { "plan" },
+            reason: e.reason,
+        }
+    }
 }
 
 /// One method's results on one task.
@@ -165,174 +162,113 @@ pub struct TaskReport {
     pub label_slices: usize,
     /// How many of the slices it picked could not be decomposed (their points are left out).
     pub failed_slices: usize,
-    /// One entry per method: exact, f64, then the grids in order.
+    /// One entry per method, in the order they ran.
     pub methods: Vec<MethodReport>,
 }
 
-/// The slices of the label comparison, decomposed, with their index in the stack, and the
-/// number that could not be decomposed.
-fn label_slices(stack: &SliceStack, count: usize) -> (Vec<(usize, &Slice)>, usize) {
-    let len = stack.len();
-    let mut picked: Vec<usize> = (0..count.min(len))
-        .map(|s| s * len / count.min(len))
-        .collect();
-    picked.dedup();
-    let mut failed = 0;
-    let mut out = Vec::new();
-    for k in picked {
-        match stack.slice(k) {
-            Ok(slice) => out.push((k, slice)),
-            Err(_) => failed += 1,
-        }
-    }
-    (out, failed)
+/// A planning method as the harness runs it: it plans, its plan is judged exactly, and it
+/// says which static label it believes at a point.
+pub trait Method {
+    /// What the method plans.
+    type Plan;
+    /// Why it has no plan.
+    type NoPlan: std::fmt::Display;
+
+    /// The method's name in the reports: `exact`, `f64`, `grid N`.
+    fn name(&self) -> String;
+
+    /// Plans the task (the harness times this call alone).
+    fn plan(&self, task: &Task) -> Result<Self::Plan, Self::NoPlan>;
+
+    /// The plan's number of steps, and the exact checker's verdict on it.
+    fn judge(&self, task: &Task, plan: &Self::Plan) -> (usize, Verdict);
+
+    /// The static label the method believes at palm angles `phi` of slice `k` of the
+    /// comparison's stack, or `None` when it has none there.
+    fn label(&self, k: usize, phi: &[Angle; 2]) -> Option<StaticLabel>;
 }
 
-/// Counts a method's wrong labels over the probes; `label` gives the method's label at
-/// probe `p` of slice `k`.
-fn count(
-    probes: &[(usize, Probe)],
+/// The points of the label comparison: every probe of the decomposed slices, with the
+/// slice's index in the stack.
+#[derive(Clone, Debug, Default)]
+pub struct Probes {
+    points: Vec<(usize, Probe)>,
     offsets: usize,
-    mut label: impl FnMut(usize, &Probe) -> Option<StaticLabel>,
-) -> LabelReport {
-    let started = Instant::now();
-    let mut r = LabelReport {
-        near: vec![Agreement::default(); offsets],
-        ..LabelReport::default()
-    };
-    for (k, p) in probes {
-        let bucket = match p.kind {
-            ProbeKind::Sample => &mut r.samples,
-            ProbeKind::Near(i) => &mut r.near[i],
-            ProbeKind::Flush => &mut r.flush,
-        };
-        bucket.points += 1;
-        if label(*k, p) != Some(p.truth) {
-            bucket.wrong += 1;
-        }
-    }
-    r.millis = started.elapsed().as_secs_f64() * 1e3;
-    r
 }
 
-/// A planning method's report: its plan's length and the checker's verdict, or why there is
-/// no plan.
-fn planner_report(
-    method: String,
-    plan_millis: f64,
-    judged: Result<(usize, Verdict), impl std::fmt::Display>,
-    labels: LabelReport,
+impl Probes {
+    /// The probes of `slices` (each with its index in the stack), at the near-boundary
+    /// offsets `offsets_rad`.
+    pub fn new<'s>(
+        slices: impl IntoIterator<Item = (usize, &'s Slice)>,
+        offsets_rad: &[f64],
+    ) -> Probes {
+        let mut points = Vec::new();
+        for (k, s) in slices {
+            points.extend(probes(s, offsets_rad).into_iter().map(|p| (k, p)));
+        }
+        Probes {
+            points,
+            offsets: offsets_rad.len(),
+        }
+    }
+
+    /// Counts a method's wrong labels over the probes; `label` gives the method's label at
+    /// palm angles `phi` of slice `k`.
+    fn count(
+        &self,
+        mut label: impl FnMut(usize, &[Angle; 2]) -> Option<StaticLabel>,
+    ) -> LabelReport {
+        let started = Instant::now();
+        let mut r = LabelReport {
+            near: vec![Agreement::default(); self.offsets],
+            ..LabelReport::default()
+        };
+        for (k, p) in &self.points {
+            let bucket = match p.kind {
+                ProbeKind::Sample => &mut r.samples,
+                ProbeKind::Near(i) => &mut r.near[i],
+                ProbeKind::Flush => &mut r.flush,
+            };
+            bucket.points += 1;
+            if label(*k, &p.phi) != Some(p.truth) {
+                bucket.wrong += 1;
+            }
+        }
+        r.millis = started.elapsed().as_secs_f64() * 1e3;
+        r
+    }
+}
+
+/// Runs one method on a task: times its planning, counts its wrong labels over `probes`, and
+/// judges its plan exactly. `progress` is told the method's name as it starts.
+pub fn measure<M: Method>(
+    method: &M,
+    task: &Task,
+    probes: &Probes,
+    progress: &dyn Fn(&str),
 ) -> MethodReport {
-    let (steps, checker, no_plan) = match judged {
-        Ok((steps, verdict)) => (Some(steps), Some(verdict), None),
+    let name = method.name();
+    progress(&name);
+    let started = Instant::now();
+    let planned = method.plan(task);
+    let plan_millis = started.elapsed().as_secs_f64() * 1e3;
+    let labels = probes.count(|k, phi| method.label(k, phi));
+    let (steps, checker, no_plan) = match planned {
+        Ok(p) => {
+            let (steps, verdict) = method.judge(task, &p);
+            (Some(steps), Some(verdict), None)
+        }
         Err(e) => (None, None, Some(e.to_string())),
     };
     MethodReport {
-        method,
+        method: name,
         plan_millis: Some(plan_millis),
         found: Some(steps.is_some()),
         steps,
         no_plan,
         checker,
         labels,
-    }
-}
-
-/// Runs every method on one task. `progress` is told each method as it starts.
-pub fn compare_task(task: &Task, options: &CompareOptions, progress: &dyn Fn(&str)) -> TaskReport {
-    // Without a start (the part does not rest, or the TILT does not slide it) no method plans
-    // and there are no slices to compare labels on.
-    let stack = planner_start(task, &options.plan)
-        .ok()
-        .map(|(_, stack)| stack);
-    let (mut decomposed, mut failed) = (0, 0);
-    let mut all: Vec<(usize, Probe)> = Vec::new();
-    if let Some(stack) = &stack {
-        progress("decomposing the label slices");
-        let (slices, not) = label_slices(stack, options.label_slices);
-        (decomposed, failed) = (slices.len(), not);
-        for (k, s) in slices {
-            all.extend(probes(s, &options.offsets_rad).into_iter().map(|p| (k, p)));
-        }
-    }
-    let offsets = options.offsets_rad.len();
-    let label_with = |k: usize, p: &Probe, exact: bool| {
-        let slice = stack.as_ref()?.slice(k).ok()?;
-        let scene = slice.scene().with_phis(&p.phi).ok()?;
-        Some(if exact {
-            scene.static_outcome::<ExactKernel>().label()
-        } else {
-            scene.static_outcome::<F64Kernel>().label()
-        })
-    };
-    let mut methods = Vec::new();
-
-    // The exact planner, then its numeric twin: the same planner and options, every
-    // predicate in f64. Both plans are judged by the exact checker.
-    for kernel in [KernelChoice::Exact, KernelChoice::F64] {
-        progress(kernel.name());
-        let twin = PlanOptions {
-            kernel,
-            ..options.plan.clone()
-        };
-        let started = Instant::now();
-        let planned = plan(task, &twin);
-        let plan_millis = started.elapsed().as_secs_f64() * 1e3;
-        let labels = count(&all, offsets, |k, p| label_with(k, p, kernel.is_exact()));
-        let judged = planned.map(|p| {
-            let verdict = match check_plan(task, &p) {
-                Ok(()) => Verdict::Passes,
-                Err(e) => Verdict::Fails(GridFailure::from(e)),
-            };
-            (p.steps.len(), verdict)
-        });
-        methods.push(planner_report(
-            kernel.name().into(),
-            plan_millis,
-            judged,
-            labels,
-        ));
-    }
-
-    for &n in &options.grids {
-        progress(&format!("grid {n}"));
-        let grid_options = GridOptions {
-            max_expansions: options.grid_max_expansions,
-            plan: options.plan.clone(),
-            ..GridOptions::new(n)
-        };
-        let started = Instant::now();
-        let planned = grid_plan(task, &grid_options);
-        let plan_millis = started.elapsed().as_secs_f64() * 1e3;
-        let labels = match &stack {
-            Some(stack) => {
-                let grid = Grid::new(task, stack, n);
-                count(&all, offsets, |k, p| {
-                    let at = (k, grid.nearest(&p.phi[0]), grid.nearest(&p.phi[1]));
-                    grid.outcome(at).map(|o| o.label)
-                })
-            }
-            None => count(&[], offsets, |_, _| None),
-        };
-        let judged = planned.map(|g| {
-            let verdict = match judge(task, &g) {
-                Ok(_) => Verdict::Passes,
-                Err(f) => Verdict::Fails(f),
-            };
-            (g.steps.len(), verdict)
-        });
-        methods.push(planner_report(
-            format!("grid {n}"),
-            plan_millis,
-            judged,
-            labels,
-        ));
-    }
-    TaskReport {
-        task: task.name.clone(),
-        label_slices: decomposed,
-        failed_slices: failed,
-        methods,
     }
 }
 
@@ -347,7 +283,7 @@ pub struct MethodSummary {
     pub found: usize,
     /// Plans that pass the exact checker.
     pub passed: usize,
-    /// Plans the exact checker refuses, by [`GridFailure::class`].
+    /// Plans the exact checker refuses, by [`CheckFailure::class`].
     pub failed: std::collections::BTreeMap<String, usize>,
     /// The labels against the decomposition's, summed over the tasks.
     pub labels: LabelReport,

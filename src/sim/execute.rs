@@ -17,6 +17,7 @@ use crate::task::Task;
 
 use super::box2d::{Box2dEngine, Box2dSettings};
 use super::engine::{Engine, EngineSettings};
+use super::error::ExecutionError;
 use super::palm2::{grips, Palm2Drive, Palm2Plan, SQUEEZE_RAMP_S};
 use super::physics::{EngineKind, PhysicsEngine};
 use super::physics::{PartShape, Pose2};
@@ -164,16 +165,6 @@ impl Execution {
             ))
         })
     }
-}
-
-/// Why a plan file cannot be executed.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{field}: {reason}")]
-pub struct ExecutionError {
-    /// The plan-file field at fault.
-    pub field: String,
-    /// What is wrong.
-    pub reason: String,
 }
 
 /// A part this far from its planned position, mm, has fallen away from the palms.

@@ -7,6 +7,7 @@
 //!   degree interface.
 //! - [`mod@box2d`]: the Box2D setup, its units and settings, at the same interface.
 //! - [`mod@execute`]: a plan file's trajectory run once, in a possibly perturbed world, and judged.
+//! - `error`: why a plan file cannot be executed ([`ExecutionError`]).
 //! - [`palm2`]: how palm 2 is driven along its normal, as the plan's controllers say.
 //! - [`mod@monte_carlo`]: many perturbed executions, the success rate and the failure modes.
 //! - [`flip`]: the paper's Figure 6, one accelerating palm flipping a block upright.
@@ -14,6 +15,7 @@
 
 pub mod box2d;
 pub mod engine;
+mod error;
 pub mod execute;
 pub mod flip;
 pub mod monte_carlo;
@@ -23,9 +25,10 @@ pub mod section5;
 
 pub use box2d::{Box2dBody, Box2dEngine, Box2dSettings};
 pub use engine::{BodyId, Engine, EngineSettings};
+pub use error::ExecutionError;
 pub use execute::{
-    execute, Deviation, ExecuteOptions, Execution, ExecutionError, ExecutionFailure, Perturbation,
-    SimJudge, SimSample,
+    execute, Deviation, ExecuteOptions, Execution, ExecutionFailure, Perturbation, SimJudge,
+    SimSample,
 };
 pub use flip::{
     run_flip, FlipError, FlipOptions, FlipOutcome, FlipRun, FlipSample, FlipTrajectory, Phase,

@@ -14,9 +14,8 @@ use serde::Serialize;
 
 use crate::plan::PlanFile;
 
-use super::execute::{
-    execute, ExecuteOptions, Execution, ExecutionError, ExecutionFailure, Perturbation,
-};
+use super::error::ExecutionError;
+use super::execute::{execute, ExecuteOptions, Execution, ExecutionFailure, Perturbation};
 
 /// How far the world may differ from the plan's, trial to trial.
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -10,7 +10,7 @@
 
 use crate::plan::ControllerJson;
 
-use super::ExecutionError;
+use super::error::ExecutionError;
 
 /// A compliant palm 2, like the paper's hard-foam palm for Figure 3 or an arm's force-limited
 /// wrist: the palm keeps to its trajectory along itself and in angle, but along its normal it

@@ -31,10 +31,11 @@ use std::collections::{BinaryHeap, HashMap, HashSet};
 use serde::Serialize;
 
 use crate::algebra::{Angle, F64Kernel, KernelChoice};
+use crate::compare::CheckFailure;
 use crate::mechanics::{ContactKind, Scene, StaticLabel};
 use crate::plan::{
     certify, check_plan, resting_orientation, Certificate, Config, Kinematics, Motion, MotionKind,
-    Piece, Plan, PlanRejection, Rejection, SearchStats, State, Step,
+    Piece, Plan, Rejection, SearchStats, State, Step,
 };
 use crate::search::{
     closing_steps, landing_angles, planner_start, release_moves, slides, PlanError, PlanOptions,
@@ -564,26 +565,10 @@ fn merge_runs(steps: Vec<Step>, n: usize, slices: usize) -> Vec<Step> {
     out
 }
 
-/// Why the exact checker refuses a plan (a grid plan's motions, or any plan's steps).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct GridFailure {
-    /// The failing step (0-based, in the merged plan).
-    pub step: usize,
-    /// The step, as the plan prints it.
-    pub motion: String,
-    /// The class of failure: `leaves_equilibrium` (the motion crosses into a label without
-    /// equilibrium), `same_vertex`, `contact_changes` (a ROTATE's pivot changes),
-    /// `still_palm_flush`, `malformed`, `slide` (the label forbids a SLIDE's slip), or `plan`
-    /// (the rest of the plan-level check: TILT, release, geometry).
-    pub class: &'static str,
-    /// The checker's reason, with where along the motion and which label.
-    pub reason: String,
-}
-
 /// Hands a grid plan to the exact checker: every motion certified exactly (replacing the
 /// grid's belief with the certificate), then the whole plan checked by [`check_plan`]. Returns
 /// the certified plan, or the first motion or step that fails and why.
-pub fn judge(task: &Task, grid: &GridPlan) -> Result<Plan, GridFailure> {
+pub fn judge(task: &Task, grid: &GridPlan) -> Result<Plan, CheckFailure> {
     let mut steps = Vec::with_capacity(grid.steps.len());
     for (k, step) in grid.steps.iter().enumerate() {
         let Step::Move { motion, .. } = step else {
@@ -596,7 +581,7 @@ pub fn judge(task: &Task, grid: &GridPlan) -> Result<Plan, GridFailure> {
                 certificate: Box::new(cert),
             }),
             Err(why) => {
-                return Err(GridFailure {
+                return Err(CheckFailure {
                     step: k,
                     motion: motion.to_string(),
                     class: match why {
@@ -618,20 +603,8 @@ pub fn judge(task: &Task, grid: &GridPlan) -> Result<Plan, GridFailure> {
         kernel: KernelChoice::F64,
         stats: SearchStats::default(),
     };
-    check_plan(task, &plan).map_err(GridFailure::from)?;
+    check_plan(task, &plan).map_err(CheckFailure::from)?;
     Ok(plan)
-}
-
-impl From<PlanRejection> for GridFailure {
-    /// A plan-level failure of [`check_plan`].
-    fn from(e: PlanRejection) -> GridFailure {
-        GridFailure {
-            step: e.step,
-            motion: e.name.to_string(),
-            class: if e.name == "SLIDE" { "slide" } else { "plan" },
-            reason: e.reason,
-        }
-    }
 }
 
 #[cfg(test)]
