@@ -37,6 +37,22 @@ results=$work/results.jsonl
 [[ "$shard" == 1/1 ]] || results=$(ls "$work"/results.*-of-*.jsonl)
 
 cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ //' || true)
+# The history: every earlier run's overall row, kept from the table being replaced.
+history=$work/history.md
+python3 - "$out" > "$history" <<'PY'
+import re, sys
+try:
+    text = open(sys.argv[1]).read()
+except FileNotFoundError:
+    sys.exit()
+rows = re.findall(r"^\| [0-9a-f]{7,} .*\|$", text.split("## History", 1)[-1], re.M) if "## History" in text else []
+commit = re.search(r"^- commit: (\S+)", text, re.M)
+date = re.search(r"^- date: (.+)$", text, re.M)
+total = re.search(r"^\| \*\*all\*\* \|(.*)$", text, re.M)
+if commit and date and total and not any(r.startswith(f"| {commit[1]} ") for r in rows):
+    rows.append(f"| {commit[1]} | {date[1]} |{total[1]}")
+print("\n".join(rows))
+PY
 {
     echo "# Coverage of the benchmark corpus"
     echo
@@ -66,5 +82,14 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ /
     echo
     # shellcheck disable=SC2086 # one file, or a shard's files
     python3 scripts/refusals.py "$twopalm" fixtures/corpus/tasks.jsonl $results
+    echo
+    echo "## History"
+    echo
+    echo "The overall row of every earlier run of this script, oldest first, as each wrote it"
+    echo "(the table above is the latest). Kept by \`scripts/coverage.sh\` from the file it replaces."
+    echo
+    echo "| commit | date | tasks | plans | search exhausted | budget hit | edge over palm | no catch | tilt tips | other no plan | invalid | plans executed | ≥ 95% success | trials succeeded |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    cat "$history"
 } > "$out"
 echo "wrote $out" >&2

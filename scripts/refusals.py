@@ -27,6 +27,7 @@ KINDS = OrderedDict(
         ("a contact leaves its palm", re.compile(r"contact would be|a contact leaves palm")),
         ("the palms come too close", re.compile(r"the palms would come")),
         ("a rotation changes a contact", re.compile(r"the rotation changes a contact")),
+        ("both palms on one vertex", re.compile(r"both palms would touch vertex")),
     ]
 )
 
@@ -104,12 +105,12 @@ def main(argv):
           "2 touches a vertex off it. *Leaves equilibrium at once*: a REGRIP of palm 1 or a "
           "ROTATE takes palm 1 off the edge onto one of its vertices, and the two vertex "
           "contacts left cannot hold the part there. *REGRIP of a palm while the other lies "
-          "flush*: the one motion that keeps the edge contact, palm 2 turning about its "
-          "vertex, is refused by construction, because a motion's certificate follows the "
-          "pair of vertices in contact and has no pair while an edge lies on a palm "
-          "(`Rejection::StillPalmFlush`). Certifying that REGRIP, with the edge and vertex "
-          "contacts' own boundary polynomials along the line of palm 2's angle, is what "
-          "these tasks need first.")
+          "flush*: palm 2 turning about its vertex while palm 1 keeps the edge, certified "
+          "along the edge and vertex contacts' own boundary polynomials (docs/MECHANICS.md "
+          "§6) and refused under this name only where a set of contact forces the label "
+          "tests spans only a plane all along the turn (`Rejection::StillPalmFlush`); where "
+          "its label leaves equilibrium it counts under the first reason. *Both palms on one "
+          "vertex*: palm 2 turns onto an end of the edge palm 1 lies on.")
 
 
 if __name__ == "__main__":

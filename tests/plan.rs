@@ -470,7 +470,7 @@ fn twenty_other_tasks_plan_or_say_no_plan() {
     assert_eq!(tasks, 20);
     assert_eq!(
         (runs.len(), plans, none),
-        (268, 40, 228),
+        (268, 49, 219),
         "start/goal pairs, plans, without a plan"
     );
 }
@@ -537,11 +537,12 @@ fn a_friction_factor_certifies_with_less_friction_and_tilts_past_more() {
     );
 
     // docs/ROBUSTNESS.md ("Results"): Figure 3 with `--friction-factor 1.05` has no plan, after
-    // 225 configurations expanded.
+    // 833 configurations expanded by the second search (the one that also turns a palm beside
+    // a flush one; the stats are that search's).
     let mut figure3 = load("figure3");
     figure3.margins.friction_factor = BigRational::new(21.into(), 20.into());
     match plan(&figure3, &PlanOptions::default()) {
-        Err(PlanError::NotFound { stats, .. }) => assert_eq!(stats.expanded, 225),
+        Err(PlanError::NotFound { stats, .. }) => assert_eq!(stats.expanded, 833),
         Ok(p) => panic!(
             "Figure 3 plans with a friction factor of 1.05:\n{}",
             step_list(&p)

@@ -29,7 +29,7 @@ use super::scene::Scene;
 
 /// Integer polynomials in one tan-half `t` for the direction and tangent of a surface:
 /// `n ∝ (1 − t², 2t)` and `t̂ ∝ (−2t, 1 − t²)`.
-fn normal_tangent() -> ([ZPoly; 2], [ZPoly; 2]) {
+pub(super) fn normal_tangent() -> ([ZPoly; 2], [ZPoly; 2]) {
     let n = [ZPoly::from_i64s(&[1, 0, -1]), ZPoly::from_i64s(&[0, 2])];
     let t = [ZPoly::from_i64s(&[0, -2]), ZPoly::from_i64s(&[1, 0, -1])];
     (n, t)

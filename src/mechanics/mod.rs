@@ -18,7 +18,8 @@
 //! - [`frictionless_holds`] decides whether three contacts balance the weight by normal forces
 //!   alone (a frictionless cradle, which holds whatever the friction);
 //! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
-//!   label can change inside a vertex-pair rectangle.
+//!   label can change inside a vertex-pair rectangle, and [`Scene::flush_boundary_set`] those
+//!   along one palm's turn while the other lies flush on an edge.
 //!
 //! # Label codes
 //!
@@ -51,6 +52,7 @@
 //! along `+t` feels friction along `−t`, so its contact force lies on `e⁻`.
 
 mod boundary;
+mod boundary_flush;
 mod boundary_poly;
 mod caused;
 mod cone;

@@ -118,9 +118,15 @@ pub enum Rejection {
         /// The contacts found there.
         contacts: Vec<ContactKind>,
     },
-    /// The palm that stays still lies flush on an edge: the certificate follows vertex pairs,
-    /// so the turning palm needs the other on a single vertex.
-    #[error("palm {} lies flush on edge {edge} while palm {} turns", .palm + 1, 2 - .palm)]
+    /// The palm that stays still lies flush on an edge while the other turns, and some set of
+    /// contact forces the label tests spans only a plane all along the turn, where the signs
+    /// the certificate follows do not decide the label.
+    #[error(
+        "palm {} lies flush on edge {edge} while palm {} turns, and the contact forces span \
+         only a plane along the turn (not decided)",
+        .palm + 1,
+        2 - .palm
+    )]
     StillPalmFlush {
         /// The palm that stays still (0 or 1).
         palm: usize,
@@ -423,13 +429,19 @@ fn pair_cuts(
     to: &Angle,
 ) -> Result<Vec<Angle>, Rejection> {
     let all = pair_roots_cached(ctx, m, (a, b))?;
-    Ok(if m.ccw {
-        ccw_arc(&all, from, to)
+    Ok(in_motion_order(m, &all, from, to))
+}
+
+/// The angles of `sorted` (sorted around the circle from 0°, without repeats) strictly inside
+/// the motion's arc from `from` to `to`, in the motion's order.
+fn in_motion_order(m: &Motion, sorted: &[Angle], from: &Angle, to: &Angle) -> Vec<Angle> {
+    if m.ccw {
+        ccw_arc(sorted, from, to)
     } else {
-        let mut out = ccw_arc(&all, to, from);
+        let mut out = ccw_arc(sorted, to, from);
         out.reverse();
         out
-    })
+    }
 }
 
 /// The angles of `sorted` (sorted around the circle from 0°, without repeats) strictly inside
@@ -634,14 +646,6 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
     if let Some((vertex, _)) = start_pair.filter(|(a, b)| a == b) {
         return Err(Rejection::SameVertex { piece: -1, vertex });
     }
-    if let MotionKind::Regrip { palm } = m.kind {
-        if let Some(ContactKind::Edge(edge)) = start_contacts.get(1 - palm) {
-            return Err(Rejection::StillPalmFlush {
-                palm: 1 - palm,
-                edge: *edge,
-            });
-        }
-    }
     let mut out = Followed {
         cuts: Vec::new(),
         pieces: Vec::new(),
@@ -661,6 +665,11 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
             },
         ));
         return Ok(out);
+    }
+    if let MotionKind::Regrip { palm } = m.kind {
+        if let Some(&ContactKind::Edge(edge)) = start_contacts.get(1 - palm) {
+            return follow_flush(ctx, m, (palm, edge), out);
+        }
     }
     let mut pos = from.clone();
     let (mut pair, mut ahead) = match start_pair {
@@ -733,6 +742,101 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         toward.clear();
         i += 1;
     }
+}
+
+/// The angles of `all` strictly inside the motion's arc from `from` to `to`, in the motion's
+/// order.
+fn on_arc(m: &Motion, mut all: Vec<Angle>, from: &Angle, to: &Angle) -> Vec<Angle> {
+    all.sort_by(|x, y| x.cmp_from_zero(y));
+    all.dedup();
+    in_motion_order(m, &all, from, to)
+}
+
+/// Follows a REGRIP of palm `palm` while the other palm lies flush on edge `edge`, from the
+/// followed start `out` (in equilibrium). The part and the flush palm stay put, so the turning
+/// palm touches one vertex between consecutive places where it could pass flush over an edge
+/// of the part ([`Scene::turning_contact_changes`]); on each such arc the label changes only
+/// at the roots of the flush boundary set of the vertex it touches
+/// ([`Scene::flush_boundary_set`]). Those places and roots are the cuts, and every piece
+/// between them is sampled once, as [`follow`] samples a vertex pair's.
+fn follow_flush(
+    ctx: &Ctx,
+    m: &Motion,
+    (palm, edge): (usize, usize),
+    mut out: Followed,
+) -> Result<Followed, Rejection> {
+    let n = ctx.base.part().len();
+    let ends = [edge, (edge + 1) % n];
+    let roots = |polys: Vec<(ZPoly, usize)>| -> Vec<Angle> {
+        polys
+            .iter()
+            .flat_map(|(p, formal)| Angle::roots_of(p, *formal))
+            .collect()
+    };
+    let mut pos = m.from().clone();
+    let changes = on_arc(m, roots(ctx.base.turning_contact_changes()), &pos, &m.to);
+    let arcs = changes.len() + 1;
+    for (k, arc_end) in changes.into_iter().chain([m.to.clone()]).enumerate() {
+        // The vertex the turning palm touches all along this arc.
+        let probe = m.rational_between(&pos, &arc_end);
+        let (_, held) = ctx.outcome_at(&m.at(&probe))?;
+        let b = match (held.get(1 - palm), held.get(palm)) {
+            (Some(&ContactKind::Edge(e)), Some(&ContactKind::Vertex(b))) if e == edge => b,
+            _ => {
+                return Err(Rejection::Mismatch(format!(
+                    "{m}: contacts {held:?} at {probe}, between the turning palm's contact changes"
+                )))
+            }
+        };
+        let piece = out.pieces.len() as isize;
+        if ends.contains(&b) {
+            out.failure = Some((pos, Rejection::SameVertex { piece, vertex: b }));
+            out.fails = Fails::Past(vec![arc_end]);
+            return Ok(out);
+        }
+        let set = ctx
+            .base
+            .flush_boundary_set(palm, edge, b)
+            .ok_or(Rejection::StillPalmFlush {
+                palm: 1 - palm,
+                edge,
+            })?;
+        let cuts = on_arc(m, roots(set), &pos, &arc_end);
+        let last = cuts.len();
+        for (i, next) in cuts.into_iter().chain([arc_end.clone()]).enumerate() {
+            let sample = m.rational_between(&pos, &next);
+            let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
+            let piece = out.pieces.len() as isize;
+            if contacts != held {
+                return Err(Rejection::Mismatch(format!(
+                    "{m}: piece {piece} at {sample} has contacts {contacts:?}, not {held:?}"
+                )));
+            }
+            if !matches!(label, StaticLabel::Equilibrium(_)) {
+                out.failure = Some((
+                    pos,
+                    Rejection::LeavesEquilibrium {
+                        piece,
+                        at_deg: sample.to_degrees(),
+                        label,
+                    },
+                ));
+                out.fails = Fails::Past(vec![next]);
+                return Ok(out);
+            }
+            out.pieces.push(Piece {
+                sample,
+                contacts,
+                label,
+            });
+            if k + 1 == arcs && i == last {
+                return Ok(out);
+            }
+            out.cuts.push(next.clone());
+            pos = next;
+        }
+    }
+    unreachable!("the last arc ends at the motion's end")
 }
 
 /// Builds the certificate of a motion, or says where it fails.
@@ -861,10 +965,7 @@ fn along(ctx: &Ctx, m: &Motion, walked: &Followed) -> Result<Option<Certificate>
     let last_cut = if j == 0 { from } else { &walked.cuts[j - 1] };
     let sample = m.rational_between(last_cut, &m.to);
     let (label, contacts) = ctx.outcome_at(&m.at(&sample))?;
-    if vertex_pair(&contacts).is_none()
-        || contacts != held.contacts
-        || !matches!(label, StaticLabel::Equilibrium(_))
-    {
+    if contacts != held.contacts || !matches!(label, StaticLabel::Equilibrium(_)) {
         return Ok(None);
     }
     let (end_label, _) = ctx.outcome_at(&m.end())?;

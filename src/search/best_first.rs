@@ -98,6 +98,14 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
 /// the highest friction too). With a boundary margin X > 0, every configuration the search
 /// reaches on vertex contacts keeps its label and contacts for X degrees either way along each
 /// of θ, φ₁ and φ₂ ([`keeps_margin`]).
+///
+/// It searches twice at most. The first search turns a palm only while the other touches one
+/// vertex; when it explores everything its motions reach without a plan, a second search also
+/// turns palm 2 (or palm 1) while the other lies flush on an edge. Such a turn holds the part
+/// at three points, a grip whose forces the commanded motion leaves more indeterminate than a
+/// two-point one, and in the physics engine the plans built on it execute worse (the Figure 3
+/// task's plan of the first search runs nominally; one with these turns is lost at its third
+/// step). So they are used only where nothing else plans. Both searches share the budgets.
 pub fn plan_judged(
     task: &Task,
     options: &PlanOptions,
@@ -105,6 +113,26 @@ pub fn plan_judged(
 ) -> Result<Plan, PlanError> {
     let _span = tracing::info_span!("plan", task = %task.name).entered();
     let started = std::time::Instant::now();
+    match search(task, options, judge, started, false) {
+        Err(PlanError::NotFound {
+            exhausted: true, ..
+        }) => {
+            tracing::info!("no plan with two-point grips alone: searching again with REGRIPs beside a flush palm");
+            search(task, options, judge, started, true)
+        }
+        other => other,
+    }
+}
+
+/// One best-first search of [`plan_judged`], its budgets counted from `started`;
+/// `beside_flush` lets a palm turn while the other lies flush on an edge.
+fn search(
+    task: &Task,
+    options: &PlanOptions,
+    judge: &dyn StepJudge,
+    started: std::time::Instant,
+    beside_flush: bool,
+) -> Result<Plan, PlanError> {
     options.validate()?;
     let (theta_c, phi1_t) = tilt_start(task, options.kernel)?;
     let pushes = pushes(task, options.kernel)?;
@@ -334,6 +362,7 @@ pub fn plan_judged(
             space: &space,
             memo: &memo,
             landing: &landing,
+            beside_flush,
         };
         for (motion, certificate) in motions_from.get(task, &here, &config, &mut stats)? {
             let end = motion.end();

@@ -8,7 +8,7 @@ use super::no_plan::PlanError;
 use super::options::Workspace;
 use super::release::release_moves;
 use crate::algebra::Angle;
-use crate::mechanics::Scene;
+use crate::mechanics::{ContactKind, Scene};
 use crate::plan::tilted_back;
 use crate::plan::turn_end;
 use crate::plan::{
@@ -26,6 +26,8 @@ pub(super) struct Here<'a> {
     pub(super) memo: &'a MotionCache<'a>,
     /// [`landing_angles`] of the task.
     pub(super) landing: &'a [Angle],
+    /// Whether a palm may turn while the other lies flush on an edge.
+    pub(super) beside_flush: bool,
 }
 
 /// [`successors`] found once per configuration: the search comes back to many configurations
@@ -131,6 +133,13 @@ pub(super) fn successors(
         }
     }
     for palm in 0..2 {
+        if !here.beside_flush && matches!(contacts.get(1 - palm), Some(ContactKind::Edge(_))) {
+            tracing::trace!(
+                palm = palm + 1,
+                "REGRIP beside a flush palm left to a second search"
+            );
+            continue;
+        }
         for ccw in [true, false] {
             let walked = match certifier.walk(MotionKind::Regrip { palm }, ccw) {
                 Err(e @ Rejection::StillPalmFlush { .. }) => {
@@ -155,6 +164,21 @@ pub(super) fn successors(
                 let region = match slice_index.filter(|_| slice.is_some()) {
                     Some(i) => match stack.region_at(i, &at) {
                         Some(region) => format!("{region}"),
+                        // A palm flush on an edge lies on a rectangle's side, in no region:
+                        // the pieces of a turn along it stand for themselves by contacts and
+                        // label. Past the first, a piece's sample lies between two cuts of the
+                        // line, the same from any start on it; the first piece is the start's
+                        // own, and a turn inside it would only lead to a nearer start.
+                        None if piece
+                            .contacts
+                            .iter()
+                            .any(|c| matches!(c, ContactKind::Edge(_))) =>
+                        {
+                            if k == 0 {
+                                continue;
+                            }
+                            format!("{:?} {:?}", piece.contacts, piece.label)
+                        }
                         None => continue,
                     },
                     None => format!("{:?} {:?}", piece.contacts, piece.label),
