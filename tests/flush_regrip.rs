@@ -8,28 +8,12 @@
 //! that is not a cut, the contacts and the label are the ones its certificate gives the piece
 //! the point lies in. A cut set that misses a place where the label changes fails here.
 
+mod common;
+
 use twopalm::algebra::{Angle, KernelChoice};
 use twopalm::mechanics::{flush_angle, ContactKind, Scene, StaticLabel};
 use twopalm::plan::{check, walk, Certificate, Config, Motion, MotionKind};
 use twopalm::task::Task;
-
-/// `count` exact points strictly inside the motion's arc, by repeated subdivision.
-fn points_along(m: &Motion, count: usize) -> Vec<Angle> {
-    let mut pts = vec![m.from().clone(), m.to.clone()];
-    while pts.len() < count + 2 {
-        let mut next = vec![pts[0].clone()];
-        for w in pts.windows(2) {
-            next.push(if m.ccw {
-                w[0].rational_between(&w[1])
-            } else {
-                w[1].rational_between(&w[0])
-            });
-            next.push(w[1].clone());
-        }
-        pts = next;
-    }
-    pts[1..pts.len() - 1].to_vec()
-}
 
 /// Whether the motion, going from `a`, passes `x` strictly before `b`.
 fn passes(m: &Motion, a: &Angle, x: &Angle, b: &Angle) -> bool {
@@ -44,7 +28,7 @@ fn passes(m: &Motion, a: &Angle, x: &Angle, b: &Angle) -> bool {
 /// many points it compared.
 fn compare_along(task: &Task, m: &Motion, cert: &Certificate) -> usize {
     let mut compared = 0;
-    for p in points_along(m, 400) {
+    for p in common::points_along(m, 400).into_iter().skip(1) {
         if cert.cuts.contains(&p) {
             continue;
         }

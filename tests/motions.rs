@@ -169,21 +169,7 @@ fn dense_sampling_along_certified_motions() {
     for m in &ms {
         certify(&task, m).unwrap();
         // 1000 exact points along the arc, by repeated subdivision.
-        let mut pts = vec![m.from().clone(), m.to.clone()];
-        while pts.len() < 1001 {
-            let mut next = vec![pts[0].clone()];
-            for w in pts.windows(2) {
-                let mid = if m.ccw {
-                    w[0].rational_between(&w[1])
-                } else {
-                    w[1].rational_between(&w[0])
-                };
-                next.push(mid);
-                next.push(w[1].clone());
-            }
-            pts = next;
-        }
-        for p in pts.iter().take(1000) {
+        for p in common::points_along(m, 1000).iter().take(1000) {
             let label = label_at(&task, &m.at(p));
             assert!(
                 matches!(label, StaticLabel::Equilibrium(_)),

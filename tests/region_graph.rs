@@ -127,20 +127,7 @@ fn dense_sampling_along_edges() {
             .unwrap();
         let m = &e.motion;
         rotations += usize::from(m.kind == MotionKind::Rotate);
-        let mut pts = vec![m.from().clone(), m.to.clone()];
-        while pts.len() < 1001 {
-            let mut next = vec![pts[0].clone()];
-            for w in pts.windows(2) {
-                next.push(if m.ccw {
-                    w[0].rational_between(&w[1])
-                } else {
-                    w[1].rational_between(&w[0])
-                });
-                next.push(w[1].clone());
-            }
-            pts = next;
-        }
-        for p in pts.iter().take(1000) {
+        for p in common::points_along(m, 1000).iter().take(1000) {
             let c = m.at(p);
             let label = Scene::two_palms(task, c.theta, c.phi[0].clone(), c.phi[1].clone())
                 .unwrap()

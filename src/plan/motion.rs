@@ -624,6 +624,16 @@ struct Followed {
     fails: Fails,
 }
 
+impl Followed {
+    /// The followed motion, stopped at `pos`: the piece after it fails for `why`, and `fails`
+    /// says which other motions along the line fail just as it does.
+    fn stopped(mut self, pos: Angle, why: Rejection, fails: Fails) -> Followed {
+        self.failure = Some((pos, why));
+        self.fails = fails;
+        self
+    }
+}
+
 /// Which motions along a followed motion's line, from its start, fail just as it does.
 enum Fails {
     /// Every one: it fails at the start.
@@ -654,17 +664,12 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         fails: Fails::Unknown,
     };
     if !matches!(start_label, StaticLabel::Equilibrium(_)) {
-        out.fails = Fails::Always;
-        let at_deg = from.to_degrees();
-        out.failure = Some((
-            from,
-            Rejection::LeavesEquilibrium {
-                piece: -1,
-                at_deg,
-                label: start_label,
-            },
-        ));
-        return Ok(out);
+        let why = Rejection::LeavesEquilibrium {
+            piece: -1,
+            at_deg: from.to_degrees(),
+            label: start_label,
+        };
+        return Ok(out.stopped(from, why, Fails::Always));
     }
     if let MotionKind::Regrip { palm } = m.kind {
         if let Some(&ContactKind::Edge(edge)) = start_contacts.get(1 - palm) {
@@ -679,8 +684,8 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         None => match pair_after(ctx, m, &pos, m.rational_between(&pos, &m.to), None)? {
             After::Pair(p, cuts) => (p, cuts),
             After::SameVertex(vertex) => {
-                out.failure = Some((pos, Rejection::SameVertex { piece: 0, vertex }));
-                return Ok(out);
+                let why = Rejection::SameVertex { piece: 0, vertex };
+                return Ok(out.stopped(pos, why, Fails::Unknown));
             }
         },
     };
@@ -696,9 +701,8 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
         let here = vertex_pair(&contacts);
         if here != Some(pair) {
             if m.kind == MotionKind::Rotate {
-                out.failure = Some((pos, Rejection::ContactChanges { piece, contacts }));
-                out.fails = Fails::Past(toward);
-                return Ok(out);
+                let why = Rejection::ContactChanges { piece, contacts };
+                return Ok(out.stopped(pos, why, Fails::Past(toward)));
             }
             if i == 0 && !out.pieces.is_empty() {
                 return Err(Rejection::Mismatch(format!(
@@ -709,25 +713,26 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
             match pair_after(ctx, m, &pos, sample, Some(pair))? {
                 After::Pair(p, cuts) => (pair, ahead) = (p, cuts),
                 After::SameVertex(vertex) => {
-                    out.failure = Some((pos, Rejection::SameVertex { piece, vertex }));
-                    out.fails = Fails::Past(toward);
-                    return Ok(out);
+                    return Ok(out.stopped(
+                        pos,
+                        Rejection::SameVertex { piece, vertex },
+                        Fails::Past(toward),
+                    ));
                 }
             }
             i = 0;
             continue;
         }
         if !matches!(label, StaticLabel::Equilibrium(_)) {
-            out.failure = Some((
+            return Ok(out.stopped(
                 pos,
                 Rejection::LeavesEquilibrium {
                     piece,
                     at_deg: sample.to_degrees(),
                     label,
                 },
+                Fails::Past(toward),
             ));
-            out.fails = Fails::Past(toward);
-            return Ok(out);
         }
         out.pieces.push(Piece {
             sample,
@@ -790,9 +795,11 @@ fn follow_flush(
         };
         let piece = out.pieces.len() as isize;
         if ends.contains(&b) {
-            out.failure = Some((pos, Rejection::SameVertex { piece, vertex: b }));
-            out.fails = Fails::Past(vec![arc_end]);
-            return Ok(out);
+            return Ok(out.stopped(
+                pos,
+                Rejection::SameVertex { piece, vertex: b },
+                Fails::Past(vec![arc_end]),
+            ));
         }
         let set = ctx
             .base
@@ -813,16 +820,15 @@ fn follow_flush(
                 )));
             }
             if !matches!(label, StaticLabel::Equilibrium(_)) {
-                out.failure = Some((
+                return Ok(out.stopped(
                     pos,
                     Rejection::LeavesEquilibrium {
                         piece,
                         at_deg: sample.to_degrees(),
                         label,
                     },
+                    Fails::Past(vec![next]),
                 ));
-                out.fails = Fails::Past(vec![next]);
-                return Ok(out);
             }
             out.pieces.push(Piece {
                 sample,

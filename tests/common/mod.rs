@@ -148,3 +148,26 @@ pub(crate) fn block_plan(tilt_deg: f64) -> serde_json::Value {
         "trajectory": trajectory
     })
 }
+
+/// `count + 1` exact points along a motion's arc, its start first and its end left out, by
+/// repeated subdivision (at least `count` of them strictly inside).
+pub(crate) fn points_along(
+    m: &twopalm::plan::Motion,
+    count: usize,
+) -> Vec<twopalm::algebra::Angle> {
+    let mut pts = vec![m.from().clone(), m.to.clone()];
+    while pts.len() < count + 1 {
+        let mut next = vec![pts[0].clone()];
+        for w in pts.windows(2) {
+            next.push(if m.ccw {
+                w[0].rational_between(&w[1])
+            } else {
+                w[1].rational_between(&w[0])
+            });
+            next.push(w[1].clone());
+        }
+        pts = next;
+    }
+    pts.truncate(pts.len() - 1);
+    pts
+}
