@@ -94,13 +94,14 @@ def main(argv):
           "and the candidate motions out of its catch refused were sorted by reason. A task "
           "counts under the set of reasons its refusals had.")
     print()
-    print("| reasons of the refusals out of the catch | tasks |")
-    print("|---|---:|")
-    for kinds, n in by_kinds.most_common():
-        print(f"| {'; '.join(kinds) or 'none logged'} | {n} |")
-    print()
-    print("By family: " + ", ".join(f"{f} {n}" for f, n in families.most_common()) + ".")
-    print()
+    if by_kinds:
+        print("| reasons of the refusals out of the catch | tasks |")
+        print("|---|---:|")
+        for kinds, n in by_kinds.most_common():
+            print(f"| {'; '.join(kinds) or 'none logged'} | {n} |")
+        print()
+        print("By family: " + ", ".join(f"{f} {n}" for f, n in families.most_common()) + ".")
+        print()
     print("What the reasons mean. After the TILT, palm 1 lies flush on the start edge and palm "
           "2 touches a vertex off it. *Leaves equilibrium at once*: a REGRIP of palm 1 or a "
           "ROTATE takes palm 1 off the edge onto one of its vertices, and the two vertex "
