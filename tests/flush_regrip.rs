@@ -7,12 +7,16 @@
 //! piece is checked against the exact labels at 400 points along its motion: at every point
 //! that is not a cut, the contacts and the label are the ones its certificate gives the piece
 //! the point lies in. A cut set that misses a place where the label changes fails here.
+//!
+//! And a task of the corpus whose search certified no motion out of its catches, before these
+//! turns were certified, now plans with one.
 
 mod common;
 
 use twopalm::algebra::{Angle, KernelChoice};
 use twopalm::mechanics::{flush_angle, ContactKind, Scene, StaticLabel};
-use twopalm::plan::{check, walk, Certificate, Config, Motion, MotionKind};
+use twopalm::plan::{check, check_plan, walk, Certificate, Config, Motion, MotionKind, Step};
+use twopalm::search::{plan, PlanOptions};
 use twopalm::task::Task;
 
 /// Whether the motion, going from `a`, passes `x` strictly before `b`.
@@ -123,4 +127,33 @@ fn regrips_beside_a_flush_palm_are_certified_with_every_cut() {
         vertex_changes >= 10,
         "only {vertex_changes} walks change vertex"
     );
+}
+
+/// `random-7-8`, line 476 of `fixtures/corpus/tasks.jsonl`. At 365f77b, before REGRIPs beside a
+/// flush palm were certified, `twopalm plan TASK --strategy search --simulate none` answered
+/// "no plan" with 0 motions certified: out of every catch, a REGRIP of palm 1 or a ROTATE takes
+/// palm 1 off the start edge and loses equilibrium at once. Now the plan's first motion is palm
+/// 2 turning while palm 1 lies flush on that edge.
+#[test]
+fn a_task_whose_catches_certified_no_motion_plans_by_turning_palm_2_beside_the_flush_palm_1() {
+    let tasks = std::fs::read_to_string("fixtures/corpus/tasks.jsonl").unwrap();
+    let task = Task::from_json(tasks.lines().nth(475).unwrap(), "line 476").unwrap();
+    assert_eq!(task.name, "random-7-8");
+    let p = plan(&task, &PlanOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    check_plan(&task, &p).unwrap();
+    let Step::Move {
+        motion,
+        certificate,
+    } = &p.steps[1]
+    else {
+        panic!("step 1 is {}", p.steps[1].name())
+    };
+    assert_eq!(motion.kind, MotionKind::Regrip { palm: 1 }, "{motion}");
+    for piece in &certificate.pieces {
+        assert_eq!(
+            piece.contacts[0],
+            ContactKind::Edge(task.start_edge),
+            "{motion}"
+        );
+    }
 }

@@ -537,12 +537,12 @@ fn a_friction_factor_certifies_with_less_friction_and_tilts_past_more() {
     );
 
     // docs/ROBUSTNESS.md ("Results"): Figure 3 with `--friction-factor 1.05` has no plan, after
-    // 833 configurations expanded by the second search (the one that also turns a palm beside
-    // a flush one; the stats are that search's).
+    // 1058 configurations expanded: 225 by the first search and 833 by the second, which also
+    // turns a palm beside a flush one (the answer counts both).
     let mut figure3 = load("figure3");
     figure3.margins.friction_factor = BigRational::new(21.into(), 20.into());
     match plan(&figure3, &PlanOptions::default()) {
-        Err(PlanError::NotFound { stats, .. }) => assert_eq!(stats.expanded, 833),
+        Err(PlanError::NotFound { stats, .. }) => assert_eq!(stats.expanded, 1058),
         Ok(p) => panic!(
             "Figure 3 plans with a friction factor of 1.05:\n{}",
             step_list(&p)

@@ -216,3 +216,22 @@ pub struct SearchStats {
     /// How far, degrees, the expanded configuration nearest the goal orientation was from it.
     pub closest_deg: f64,
 }
+
+impl SearchStats {
+    /// What two searches of one task explored, `self` then `later`: the counts summed and the
+    /// nearer approach to the goal; the catches and the slices are the later search's (both
+    /// start from the same ones).
+    pub fn then(&self, later: &SearchStats) -> SearchStats {
+        SearchStats {
+            catches: later.catches,
+            expanded: self.expanded + later.expanded,
+            reached: self.reached + later.reached,
+            certified: self.certified + later.certified,
+            slices: later.slices,
+            judged: self.judged + later.judged,
+            rejected: self.rejected + later.rejected,
+            ambiguous: self.ambiguous + later.ambiguous,
+            closest_deg: self.closest_deg.min(later.closest_deg),
+        }
+    }
+}

@@ -105,7 +105,8 @@ pub fn plan(task: &Task, options: &PlanOptions) -> Result<Plan, PlanError> {
 /// at three points, a grip whose forces the commanded motion leaves more indeterminate than a
 /// two-point one, and in the physics engine the plans built on it execute worse (the Figure 3
 /// task's plan of the first search runs nominally; one with these turns is lost at its third
-/// step). So they are used only where nothing else plans. Both searches share the budgets.
+/// step). So they are used only where nothing else plans. Both searches share the budgets, and
+/// the answer's statistics count both.
 pub fn plan_judged(
     task: &Task,
     options: &PlanOptions,
@@ -113,14 +114,31 @@ pub fn plan_judged(
 ) -> Result<Plan, PlanError> {
     let _span = tracing::info_span!("plan", task = %task.name).entered();
     let started = std::time::Instant::now();
-    match search(task, options, judge, started, false) {
+    let first = match search(task, options, judge, started, false) {
         Err(PlanError::NotFound {
-            exhausted: true, ..
-        }) => {
-            tracing::info!("no plan with two-point grips alone: searching again with REGRIPs beside a flush palm");
-            search(task, options, judge, started, true)
+            stats,
+            exhausted: true,
+        }) => stats,
+        other => return other,
+    };
+    tracing::info!(
+        "no plan with two-point grips alone: searching again with REGRIPs beside a flush palm"
+    );
+    // What the answer reports is both searches' work.
+    match search(task, options, judge, started, true) {
+        Ok(mut plan) => {
+            plan.stats = first.then(&plan.stats);
+            Ok(plan)
         }
-        other => other,
+        Err(PlanError::NotFound { stats, exhausted }) => Err(PlanError::NotFound {
+            stats: first.then(&stats),
+            exhausted,
+        }),
+        Err(PlanError::OverBudget { stats, limit }) => Err(PlanError::OverBudget {
+            stats: first.then(&stats),
+            limit,
+        }),
+        Err(other) => Err(other),
     }
 }
 
