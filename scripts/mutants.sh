@@ -13,8 +13,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # The default set fits in 30 minutes on 2 cores: each mutant rebuilds the library, the command
-# line and the six test crates. Measured (docs/MUTANTS.md): 16 mutants in 843 s, a 4-minute
-# first build and then about 40 s a mutant, two at a time; an earlier run took 65 s a mutant.
+# line and the test crates of .cargo/mutants.toml. Measured with six of them (docs/MUTANTS.md,
+# before tests/flush_regrip.rs joined): 16 mutants in 843 s, a 4-minute first build and then
+# about 40 s a mutant, two at a time; an earlier run took 65 s a mutant.
 # It is the exact sign of a boundary polynomial at a configuration, which decides every cut
 # of a motion's certificate and every slice's curves, and the friction cone's edges. Name
 # other files to run them instead; src/mechanics/label.rs (70 mutants) alone takes longer.
