@@ -157,3 +157,52 @@ fn a_task_whose_catches_certified_no_motion_plans_by_turning_palm_2_beside_the_f
         );
     }
 }
+
+/// Each polynomial of a flush boundary set comes with a formal degree that bounds its degree:
+/// 2 for each wrench of the turning palm in its determinant (so 2 or 4). A smaller one would
+/// hide a root at φ = 180°, where the homogeneous form's leading coefficient vanishes.
+#[test]
+fn flush_boundary_polynomials_are_bounded_by_their_formal_degrees() {
+    let (mut polys, mut quartic) = (0, 0);
+    for path in [
+        "fixtures/figure3.json",
+        "fixtures/figure4.json",
+        "fixtures/flush/octagon.json",
+    ] {
+        let task = Task::load(path.as_ref()).unwrap();
+        let n = task.part.len();
+        for theta_deg in [-100.0, 10.0, 120.0] {
+            let theta = Angle::from_degrees(theta_deg).angle;
+            for edge in 0..n {
+                let flush = flush_angle(task.part.vertices(), &theta, edge).unwrap();
+                for still in 0..2 {
+                    let mut phi = [flush.clone(), flush.clone()];
+                    phi[1 - still] = Angle::from_degrees(33.0).angle;
+                    let scene =
+                        Scene::two_palms(&task, theta.clone(), phi[0].clone(), phi[1].clone())
+                            .unwrap();
+                    for b in (0..n).filter(|&b| b != edge && b != (edge + 1) % n) {
+                        let set = scene.flush_boundary_set(1 - still, edge, b).unwrap();
+                        for (p, formal) in &set {
+                            let degree = p.degree().unwrap();
+                            assert!(
+                                degree > 0 && degree <= *formal,
+                                "{path}: degree {degree} over {formal}"
+                            );
+                            assert!(
+                                *formal == 2 || *formal == 4,
+                                "{path}: formal degree {formal}"
+                            );
+                            polys += 1;
+                            quartic += usize::from(degree > 2);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        polys > 1000 && quartic > 0,
+        "{polys} polynomials, {quartic} of degree above 2"
+    );
+}

@@ -120,9 +120,10 @@ impl Scene {
                         continue;
                     }
                     nonzero.push([i, j, k]);
-                    let turns = turning_in(&[i, j, k]);
-                    if turns > 0 && !det.is_constant() {
-                        out.push((det, 2 * turns));
+                    // Only a determinant with a wrench of the turning palm varies along the
+                    // turn; each such wrench is of formal degree 2 in its tan-half.
+                    if !det.is_constant() {
+                        out.push((det, 2 * turning_in(&[i, j, k])));
                     }
                 }
             }
