@@ -634,6 +634,15 @@ impl Followed {
     }
 }
 
+/// The refusal of piece `piece`, sampled at `sample`, whose label holds no equilibrium.
+fn leaves(piece: isize, sample: &Angle, label: StaticLabel) -> Rejection {
+    Rejection::LeavesEquilibrium {
+        piece,
+        at_deg: sample.to_degrees(),
+        label,
+    }
+}
+
 /// Which motions along a followed motion's line, from its start, fail just as it does.
 enum Fails {
     /// Every one: it fails at the start.
@@ -724,15 +733,7 @@ fn follow(ctx: &Ctx, m: &Motion) -> Result<Followed, Rejection> {
             continue;
         }
         if !matches!(label, StaticLabel::Equilibrium(_)) {
-            return Ok(out.stopped(
-                pos,
-                Rejection::LeavesEquilibrium {
-                    piece,
-                    at_deg: sample.to_degrees(),
-                    label,
-                },
-                Fails::Past(toward),
-            ));
+            return Ok(out.stopped(pos, leaves(piece, &sample, label), Fails::Past(toward)));
         }
         out.pieces.push(Piece {
             sample,
@@ -822,11 +823,7 @@ fn follow_flush(
             if !matches!(label, StaticLabel::Equilibrium(_)) {
                 return Ok(out.stopped(
                     pos,
-                    Rejection::LeavesEquilibrium {
-                        piece,
-                        at_deg: sample.to_degrees(),
-                        label,
-                    },
+                    leaves(piece, &sample, label),
                     Fails::Past(vec![next]),
                 ));
             }
