@@ -6,9 +6,12 @@ results (JSON Lines).
 
 A task's family is its name's parts before the first one that is a number
 (`trapezoid-0.3-0.8-e0-e2` is `trapezoid`, `random-frac-7-3` is `random-frac`; see
-scripts/corpus.py). "No plan" is split by the result line's `no_plan_class`. The last two
-columns count plans executed with `--verify N` and those of them with at least 95% of their
-trials successful; they read "–" when no plan was executed. Standard library only.
+scripts/corpus.py). "Funnel plans" counts the plans the funnel planner made (the result
+line's `planner`); the others are the certified search's. "No plan" is split by the result
+line's `no_plan_class`. The last three columns count plans executed with `--verify N`,
+those of them with at least 95% of their trials successful in every engine that ran (the
+line's `successes` is the engine where fewest succeeded), and the trials that succeeded,
+summed over the engines; they read "–" when no plan was executed. Standard library only.
 """
 
 import json
@@ -23,7 +26,7 @@ COLUMNS = OrderedDict(
         ("edge over palm", {"start_edge_too_long"}),
         ("no catch", {"no_catch"}),
         ("tilt tips", {"tilt_does_not_slide"}),
-        ("other no plan", {"start_unstable", "no_push", "bad_option", "motion"}),
+        ("other no plan", {"start_unstable", "no_push", "bad_option", "motion", "no_funnel"}),
     ]
 )
 
@@ -49,7 +52,7 @@ def family(name):
 
 
 def empty():
-    return {"tasks": 0, "plans": 0, "invalid": 0, "executed": 0, "well": 0, "trials": 0,
+    return {"tasks": 0, "plans": 0, "funnel": 0, "invalid": 0, "executed": 0, "well": 0, "trials": 0,
             "successes": 0, **{c: 0 for c in COLUMNS}}
 
 
@@ -58,10 +61,13 @@ def count(row, r):
     outcome = r["outcome"]
     if outcome == "plan" and r.get("checked"):
         row["plans"] += 1
+        row["funnel"] += int(r.get("planner") == "funnel")
         if r.get("trials"):
+            # Lines from before there were two engines name none: rapier alone ran.
+            by_engine = r.get("engine_successes") or {"rapier": r["successes"]}
             row["executed"] += 1
-            row["trials"] += r["trials"]
-            row["successes"] += r["successes"]
+            row["trials"] += r["trials"] * len(by_engine)
+            row["successes"] += sum(by_engine.values())
             row["well"] += int(r["successes"] >= WELL * r["trials"])
     elif outcome == "invalid":
         row["invalid"] += 1
@@ -87,13 +93,13 @@ def table(results):
         count(rows.setdefault(f, empty()), r)
         count(total, r)
     executed_any = total["executed"] > 0
-    head = (["family", "tasks", "plans"] + list(COLUMNS) + ["invalid"]
+    head = (["family", "tasks", "plans", "funnel plans"] + list(COLUMNS) + ["invalid"]
             + ["plans executed", f"≥ {WELL:.0%} success", "trials succeeded"])
     lines = ["| " + " | ".join(head) + " |",
              "|" + "|".join(["---"] + ["---:"] * (len(head) - 1)) + "|"]
 
     def cells(name, row):
-        out = [name, str(row["tasks"]), str(row["plans"])]
+        out = [name, str(row["tasks"]), str(row["plans"]), str(row["funnel"])]
         out += [str(row[c]) for c in COLUMNS]
         out.append(str(row["invalid"]))
         if executed_any:

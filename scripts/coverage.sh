@@ -51,21 +51,31 @@ date = re.search(r"^- date: (.+)$", text, re.M)
 total = re.search(r"^\| \*\*all\*\* \|(.*)$", text, re.M)
 if commit and date and total and not any(r.startswith(f"| {commit[1]} ") for r in rows):
     rows.append(f"| {commit[1]} | {date[1]} |{total[1]}")
-print("\n".join(rows))
+# Rows from before the funnel plans had a column (14 cells) get "–" in it.
+def widened(row):
+    cells = row.strip("|").split("|")
+    if len(cells) == 14:
+        cells.insert(4, " – ")
+    return "|" + "|".join(cells) + "|"
+print("\n".join(widened(r) for r in rows))
 PY
 {
     echo "# Coverage of the benchmark corpus"
     echo
     echo "What the planner does with the tasks of \`fixtures/corpus/tasks.jsonl\` (written by"
     echo "\`scripts/corpus.py\`), measured by \`scripts/coverage.sh\`; run it again to measure"
-    echo "again. A family is a task name's parts before its first number. \"No plan\" is split"
+    echo "again. The batch plans each task as \`twopalm plan\` does with the same flags: by"
+    echo "default a funnel plan first, kept only when it ends on the goal edge in both engines"
+    echo "nominally and in all of its 20 judging runs, else the certified search; \"funnel"
+    echo "plans\" counts the funnel's. A family is a task name's parts before its first number. \"No plan\" is split"
     echo "by the result line's \`no_plan_class\`: the search explored everything its motions"
     echo "reach (search exhausted), a budget stopped it (budget hit), the start edge is longer"
     echo "than palm 1 holds flush (edge over palm), no palm 2 angle catches the part after the"
     echo "TILT (no catch), the TILT tips the part over instead of sliding it onto palm 2 (tilt"
-    echo "tips). With \`--verify N\` each certified"
-    echo "plan ran in N perturbed worlds (rapier2d-f64, \`twopalm verify\`'s default"
-    echo "perturbations, seed 1); a plan executes well with at least 95% of them succeeding."
+    echo "tips). With \`--verify N\` each checked plan ran in N perturbed worlds in each"
+    echo "engine (rapier2d-f64 and Box2D v3, \`twopalm verify\`'s default perturbations, seed"
+    echo "1); a plan executes well with at least 95% of them succeeding in each engine, and"
+    echo "\"trials succeeded\" sums both engines' trials."
     echo
     echo "- command: \`$command\` (default planner options otherwise)"
     if [[ "$shard" != 1/1 ]]; then
@@ -87,9 +97,11 @@ PY
     echo
     echo "The overall row of every earlier run of this script, oldest first, as each wrote it"
     echo "(the table above is the latest). Kept by \`scripts/coverage.sh\` from the file it replaces."
+    echo "Rows before the funnel plans had a column ran the certified search alone and executed"
+    echo "each plan in rapier2d-f64 alone."
     echo
-    echo "| commit | date | tasks | plans | search exhausted | budget hit | edge over palm | no catch | tilt tips | other no plan | invalid | plans executed | ≥ 95% success | trials succeeded |"
-    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    echo "| commit | date | tasks | plans | funnel plans | search exhausted | budget hit | edge over palm | no catch | tilt tips | other no plan | invalid | plans executed | ≥ 95% success | trials succeeded |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     cat "$history"
 } > "$out"
 echo "wrote $out" >&2

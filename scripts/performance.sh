@@ -89,7 +89,7 @@ compare_s=$(( $(date +%s) - compare_started ))
 
 echo "batch over $batch_count generated tasks …" >&2
 "$twopalm" generate --count "$batch_count" --seed 1 -o "$work/batch.jsonl"
-batch=$("$twopalm" batch "$work/batch.jsonl" -o "$work/results.jsonl" 2>&1 | tail -n 1)
+batch=$("$twopalm" batch "$work/batch.jsonl" -o "$work/results.jsonl" --strategy search 2>&1 | tail -n 1)
 load_end=$(cut -d' ' -f1 /proc/loadavg)
 
 {
@@ -132,7 +132,8 @@ load_end=$(cut -d' ' -f1 /proc/loadavg)
     echo "## Batch planning"
     echo
     echo "\`twopalm generate --count $batch_count --seed 1 -o tasks.jsonl\`, then"
-    echo "\`twopalm batch tasks.jsonl -o results.jsonl\` (one thread per core):"
+    echo "\`twopalm batch tasks.jsonl -o results.jsonl --strategy search\` (the certified search's"
+    echo "throughput; one thread per core):"
     echo
     echo "    ${batch#"$work/"}"
 } > "$out"

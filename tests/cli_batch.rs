@@ -2,7 +2,8 @@
 //! ends with every task exactly once, as if run straight through; shards split the work and
 //! agree with the whole; a pipe from `generate` has its results on standard output; bad shards
 //! and bad lines get clear answers; the planner's flags are taken and bad values refused
-//! naming the flag; `--verify` writes each plan's success count.
+//! naming the flag; `--verify` writes each plan's success count in each engine; the batch
+//! plans as `plan` does, a funnel first unless a flag asks for the search.
 
 mod common;
 
@@ -11,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::{twopalm, twopalm_fails};
-use twopalm::batch::{BatchResult, Outcome};
+use twopalm::batch::{BatchResult, NoPlanClass, Outcome, PlanKind};
 use twopalm::task::Task;
 
 /// The planner's budget in these tests: small, so each task takes a fraction of a second.
@@ -369,11 +370,101 @@ fn verify_executes_each_plan_and_writes_its_success_count() {
     assert_eq!(plan.outcome, Outcome::Plan, "{plan:?}");
     assert_eq!(plan.checked, Some(true), "{plan:?}");
     assert_eq!(plan.trials, Some(2), "{plan:?}");
-    assert!(plan.successes.is_some_and(|s| s <= 2), "{plan:?}");
+    // Both engines ran by default, and `successes` is the engine where fewest succeeded.
+    let by_engine = plan
+        .engine_successes
+        .clone()
+        .expect("each engine's successes");
+    assert_eq!(
+        by_engine.keys().map(String::as_str).collect::<Vec<_>>(),
+        ["box2d", "rapier"],
+        "{plan:?}"
+    );
+    assert!(by_engine.values().all(|&s| s <= 2), "{plan:?}");
+    assert_eq!(
+        plan.successes,
+        by_engine.values().copied().min(),
+        "{plan:?}"
+    );
     assert_eq!(plan.execution_error, None, "{plan:?}");
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.contains("\"trials\":2,\"successes\":"), "{text}");
+    assert!(
+        err.contains(" of 4 trials succeeded"),
+        "two trials in each engine: {err}"
+    );
     let none = &all[&1];
     assert_eq!(none.outcome, Outcome::NoPlan, "{none:?}");
     assert_eq!((none.trials, none.successes), (None, None), "{none:?}");
+
+    // --engine rapier runs one engine only.
+    let rapier = dir.join("rapier.jsonl");
+    batch(&[
+        &path(&tasks),
+        "-o",
+        &path(&rapier),
+        "--verify",
+        "1",
+        "--engine",
+        "rapier",
+    ]);
+    let plan = &results(&rapier)[&2];
+    let by_engine = plan.engine_successes.clone().expect("rapier's successes");
+    assert_eq!(by_engine.keys().collect::<Vec<_>>(), ["rapier"], "{plan:?}");
+}
+
+#[test]
+fn the_batch_plans_as_plan_does_a_funnel_first_unless_the_search_is_asked_for() {
+    let dir = scratch("strategy");
+    // The paper's Figure 3 task, on one line: `twopalm plan` finds it a funnel plan.
+    let figure3: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fixtures/figure3.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let tasks = dir.join("tasks.jsonl");
+    std::fs::write(&tasks, format!("{figure3}\n")).unwrap();
+    for (strategy, planner, first) in [
+        (None, PlanKind::Funnel, "TUMBLE"),
+        (Some("search"), PlanKind::Search, "TILT"),
+    ] {
+        let out = dir.join(format!("{planner:?}.jsonl"));
+        let mut args = vec![path(&tasks), "-o".into(), path(&out)];
+        if let Some(s) = strategy {
+            args.extend(["--strategy".into(), s.into()]);
+        }
+        batch(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        let r = &results(&out)[&1];
+        assert_eq!(r.outcome, Outcome::Plan, "{strategy:?}: {r:?}");
+        assert_eq!(r.planner, Some(planner), "{strategy:?}: {r:?}");
+        assert_eq!(r.checked, Some(true), "{strategy:?}: {r:?}");
+        let steps = r.steps.as_ref().expect("the steps");
+        assert_eq!(steps[0], first, "{strategy:?}: {r:?}");
+        assert_eq!(steps.last().map(String::as_str), Some("RELEASE"), "{r:?}");
+    }
+    // A funnel alone, for a part that starts on a table, is a "no funnel" answer.
+    let table: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/fixtures/figure3_table.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let slab = dir.join("table.jsonl");
+    std::fs::write(&slab, format!("{table}\n")).unwrap();
+    let out = dir.join("slab-out.jsonl");
+    batch(&[&path(&slab), "-o", &path(&out), "--strategy", "funnel"]);
+    let r = &results(&out)[&1];
+    assert_eq!(r.outcome, Outcome::NoPlan, "{r:?}");
+    assert_eq!(r.no_plan_class, Some(NoPlanClass::NoFunnel), "{r:?}");
+    assert!(
+        r.reason
+            .as_deref()
+            .is_some_and(|w| w.starts_with("no funnel plan: ")),
+        "{r:?}"
+    );
 }

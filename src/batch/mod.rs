@@ -15,13 +15,15 @@
 //! ```
 //!
 //! What planning a task means is the caller's [`TaskPlanner`]: [`PlanOptions`] alone plans
-//! with no step judge, and the command line brings its simulation and device judges and,
-//! with `--verify`, a perturbed execution of each certified plan, whose success count the
-//! result line records. [`NoPlanClass`] sorts the answers of no plan for coverage tables.
+//! with the certified search and no step judge, and the command line brings the funnel
+//! planner, its simulation and device judges and, with `--verify`, a perturbed execution of
+//! each checked plan in each engine, whose success counts the result line records. A search
+//! plan is checked by the certificate checker, a funnel plan by building it again from its
+//! file ([`crate::funnel::check_file`]). [`NoPlanClass`] sorts the answers of no plan for coverage tables.
 //!
 //! [`generate_tasks`] makes reproducible random tasks to feed it.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fs::{File, OpenOptions};
 use std::io::{self, BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
@@ -36,7 +38,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::plan::{check_plan, Plan};
+use crate::plan::{check_plan, Plan, PlanFile};
 use crate::search::{plan, Limit, PlanError, PlanOptions};
 use crate::task::{Part, Task, TaskError};
 
@@ -120,8 +122,19 @@ pub enum Outcome {
     Invalid,
 }
 
+/// Why a [`TaskPlanner`] found no plan.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum NoPlan {
+    /// The certified search's answer.
+    #[error(transparent)]
+    Search(#[from] PlanError),
+    /// Asked for a funnel plan alone, there is none; why.
+    #[error("no funnel plan: {0}")]
+    NoFunnel(String),
+}
+
 /// Why a task has no plan, in classes a coverage table counts: the variants of
-/// [`PlanError`] with the search's end split by what stopped it.
+/// [`PlanError`] with the search's end split by what stopped it, and no funnel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum NoPlanClass {
@@ -147,11 +160,17 @@ pub enum NoPlanClass {
     BadOption,
     /// A motion could not be examined at all.
     Motion,
+    /// Asked for a funnel plan alone, none executes.
+    NoFunnel,
 }
 
 impl NoPlanClass {
     /// The class of a planner's answer of no plan.
-    pub fn of(error: &PlanError) -> NoPlanClass {
+    pub fn of(error: &NoPlan) -> NoPlanClass {
+        let error = match error {
+            NoPlan::Search(e) => e,
+            NoPlan::NoFunnel(_) => return NoPlanClass::NoFunnel,
+        };
         match error {
             PlanError::NotFound {
                 exhausted: true, ..
@@ -173,11 +192,65 @@ impl NoPlanClass {
     }
 }
 
+/// Which planner made a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanKind {
+    /// The certified search: every step carries its certificate.
+    Search,
+    /// The funnel planner: a tumble judged in the engines, then an exactly confirmed cradle.
+    Funnel,
+}
+
+/// A plan a [`TaskPlanner`] found.
+#[derive(Clone, Debug)]
+pub enum Planned {
+    /// The certified search's plan.
+    Search(Plan),
+    /// A funnel plan, whose steps carry no certificates (boxed: a plan file is large).
+    Funnel(Box<PlanFile>),
+}
+
+impl Planned {
+    /// Which planner made it.
+    pub fn kind(&self) -> PlanKind {
+        match self {
+            Planned::Search(_) => PlanKind::Search,
+            Planned::Funnel(_) => PlanKind::Funnel,
+        }
+    }
+
+    /// The primitives in order (`TILT REGRIP … RELEASE`, or `TUMBLE … RELEASE`).
+    pub fn step_names(&self) -> Vec<String> {
+        match self {
+            Planned::Search(p) => p.steps.iter().map(|s| s.name().to_string()).collect(),
+            Planned::Funnel(f) => f.steps.iter().map(|s| s.kind.clone()).collect(),
+        }
+    }
+
+    /// Checks the plan as `twopalm check` would: a search plan's every step by the
+    /// certificate checker, a funnel plan by building it again from its file's task and
+    /// corner. On success, the plan file to execute.
+    pub fn check(self, task: &Task) -> Result<PlanFile, String> {
+        match self {
+            Planned::Search(p) => {
+                check_plan(task, &p).map_err(|e| e.to_string())?;
+                PlanFile::new(task, &p).map_err(|e| e.to_string())
+            }
+            Planned::Funnel(f) => {
+                crate::funnel::check_file(&f).map_err(|e| e.to_string())?;
+                Ok(*f)
+            }
+        }
+    }
+}
+
 /// One output line: a task's result.
 ///
-/// The fields a batch run adds beside the plan (`no_plan_class`, `trials`, `successes`,
-/// `execution_error`) are absent from the JSON when empty, and read as empty from older
-/// outputs, so a batch resumes on a file written before they existed.
+/// The fields a batch run adds beside the plan (`planner`, `no_plan_class`, `trials`,
+/// `successes`, `engine_successes`, `execution_error`) are absent from the JSON when empty,
+/// and read as empty from older outputs, so a batch resumes on a file written before they
+/// existed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BatchResult {
     /// The input line, counting from 1: the key a resumed batch skips by.
@@ -186,9 +259,12 @@ pub struct BatchResult {
     pub name: Option<String>,
     /// What became of it.
     pub outcome: Outcome,
+    /// Which planner made the plan, for a plan.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<PlanKind>,
     /// The plan's primitives in order (`TILT REGRIP … RELEASE`), for a plan.
     pub steps: Option<Vec<String>>,
-    /// Whether the plan passed the independent certificate checker.
+    /// Whether the plan passed its check ([`Planned::check`]).
     pub checked: Option<bool>,
     /// Why there is no plan, why the line is invalid, or why the check failed.
     pub reason: Option<String>,
@@ -196,12 +272,16 @@ pub struct BatchResult {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub no_plan_class: Option<NoPlanClass>,
     /// For a checked plan the batch executed ([`TaskPlanner::execute`]): how many perturbed
-    /// trials ran.
+    /// trials ran in each engine.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trials: Option<usize>,
-    /// Of `trials`, how many ended with the part on its goal edge.
+    /// Of `trials`, how many ended with the part on its goal edge in the engine where
+    /// fewest did: a plan executes well only if it does in every engine.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub successes: Option<usize>,
+    /// The successes in each engine, by the engine's name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub engine_successes: Option<BTreeMap<String, usize>>,
     /// Why a plan the batch meant to execute could not be executed at all.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub execution_error: Option<String>,
@@ -209,13 +289,21 @@ pub struct BatchResult {
     pub millis: f64,
 }
 
-/// A perturbed execution study of one plan: how many trials ran and how many succeeded.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A perturbed execution study of one plan in one or more engines: how many trials ran in
+/// each and how many succeeded.
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Executed {
-    /// Trials run.
+    /// Trials run in each engine.
     pub trials: usize,
-    /// Trials that ended with the part on its goal edge.
-    pub successes: usize,
+    /// Trials that ended with the part on its goal edge, by engine name.
+    pub successes: BTreeMap<String, usize>,
+}
+
+impl Executed {
+    /// The successes in the engine where fewest trials succeeded (0 with no engine).
+    pub fn fewest(&self) -> usize {
+        self.successes.values().copied().min().unwrap_or(0)
+    }
 }
 
 /// How a batch plans each task and what it does with the plans: the caller chooses the
@@ -229,19 +317,19 @@ pub trait TaskPlanner: Sync {
     }
 
     /// Plans the task.
-    fn plan(&self, task: &Task) -> Result<Plan, PlanError>;
+    fn plan(&self, task: &Task) -> Result<Planned, NoPlan>;
 
-    /// Executes a plan the certificate checker accepted: `None` when this batch does not
-    /// execute plans, else the study or why the plan could not run.
-    fn execute(&self, _task: &Task, _plan: &Plan) -> Option<Result<Executed, String>> {
+    /// Executes a plan that passed its check: `None` when this batch does not execute plans,
+    /// else the study or why the plan could not run.
+    fn execute(&self, _task: &Task, _plan: &PlanFile) -> Option<Result<Executed, String>> {
         None
     }
 }
 
-/// The planner alone, with these options, no step judge and no execution.
+/// The certified search alone, with these options, no step judge and no execution.
 impl TaskPlanner for PlanOptions {
-    fn plan(&self, task: &Task) -> Result<Plan, PlanError> {
-        plan(task, self)
+    fn plan(&self, task: &Task) -> Result<Planned, NoPlan> {
+        Ok(Planned::Search(plan(task, self)?))
     }
 }
 
@@ -265,12 +353,14 @@ pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchRes
         line,
         name: None,
         outcome: Outcome::Invalid,
+        planner: None,
         steps: None,
         checked: None,
         reason: None,
         no_plan_class: None,
         trials: None,
         successes: None,
+        engine_successes: None,
         execution_error: None,
         millis: 0.0,
     };
@@ -282,17 +372,19 @@ pub fn plan_line(line: usize, text: &str, planner: &dyn TaskPlanner) -> BatchRes
         Ok(task) => match planner.plan(&task) {
             Ok(p) => {
                 result.outcome = Outcome::Plan;
-                result.steps = Some(p.steps.iter().map(|s| s.name().to_string()).collect());
-                let check = check_plan(&task, &p);
+                result.planner = Some(p.kind());
+                result.steps = Some(p.step_names());
+                let check = p.check(&task);
                 result.checked = Some(check.is_ok());
                 match check {
-                    Err(e) => result.reason = Some(e.to_string()),
-                    // Only a certified plan is worth executing.
-                    Ok(()) => match planner.execute(&task, &p) {
+                    Err(e) => result.reason = Some(e),
+                    // Only a checked plan is worth executing.
+                    Ok(file) => match planner.execute(&task, &file) {
                         None => {}
                         Some(Ok(study)) => {
                             result.trials = Some(study.trials);
-                            result.successes = Some(study.successes);
+                            result.successes = Some(study.fewest());
+                            result.engine_successes = Some(study.successes);
                         }
                         Some(Err(e)) => result.execution_error = Some(e),
                     },
@@ -365,7 +457,7 @@ pub struct BatchSummary {
     pub unchecked: usize,
     /// Plans executed in perturbed trials ([`TaskPlanner::execute`]).
     pub executed: usize,
-    /// Their trials, in all.
+    /// Their trials, in all engines.
     pub trials: usize,
     /// Of those, the trials that succeeded.
     pub successes: usize,
@@ -420,10 +512,10 @@ pub fn run_batch(
             Outcome::Plan => {
                 summary.plans += 1;
                 summary.unchecked += usize::from(result.checked != Some(true));
-                if let (Some(trials), Some(successes)) = (result.trials, result.successes) {
+                if let (Some(trials), Some(by_engine)) = (result.trials, &result.engine_successes) {
                     summary.executed += 1;
-                    summary.trials += trials;
-                    summary.successes += successes;
+                    summary.trials += trials * by_engine.len();
+                    summary.successes += by_engine.values().sum::<usize>();
                 }
             }
             Outcome::NoPlan => summary.no_plans += 1,

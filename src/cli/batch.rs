@@ -4,15 +4,17 @@ use std::collections::BTreeSet;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use twopalm::batch::{resume, run_batch, Executed, Shard, TaskPlanner};
-use twopalm::plan::{Plan, PlanFile};
-use twopalm::search::{plan_judged, PlanError};
+use twopalm::batch::{resume, run_batch, Executed, NoPlan, Planned, Shard, TaskPlanner};
+use twopalm::plan::PlanFile;
+use twopalm::search::plan_judged;
 use twopalm::sim::{monte_carlo, ExecuteOptions, PerturbationModel};
 use twopalm::task::{read_file, Margins, Task, TaskError};
 
 use super::common::progress;
 use super::parse;
 use super::planner::PlannerArgs;
+use super::strategy::{find_funnel, StrategyArgs};
+use super::verify::EngineArg;
 
 /// The seed of `--verify`'s trials, as `twopalm verify`'s default: the same plan gets the
 /// same trials in a batch as there.
@@ -36,12 +38,18 @@ pub(crate) struct BatchArgs {
     #[arg(long, value_parser = parse::threads())]
     threads: Option<usize>,
     #[command(flatten)]
+    strategy: StrategyArgs,
+    #[command(flatten)]
     planner: PlannerArgs,
-    /// Execute each certified plan in N perturbed worlds in the physics engine (rapier2d-f64),
-    /// as `twopalm verify --engine rapier --seed 1 --trials N` does with its default
-    /// perturbations, and write the success count in its result line (0: do not execute).
+    /// Execute each checked plan in N perturbed worlds in each engine of --engine, as
+    /// `twopalm verify --seed 1 --trials N` does with its default perturbations, and write
+    /// the success counts in its result line: `successes` is the engine where fewest
+    /// succeeded, `engine_successes` each engine's (0: do not execute).
     #[arg(long, default_value_t = 0, value_name = "N")]
     verify: usize,
+    /// The physics engines that --verify runs.
+    #[arg(long, value_enum, default_value = "both")]
+    engine: EngineArg,
 }
 
 /// The command line's planner: the flags' options, margins and judges, and `--verify`.
@@ -55,33 +63,48 @@ impl TaskPlanner for CliPlanner<'_> {
         Ok(task)
     }
 
-    fn plan(&self, task: &Task) -> Result<Plan, PlanError> {
-        let options = self.args.planner.options();
-        self.args
-            .planner
-            .with_judge(task, |judge| plan_judged(task, &options, judge))
+    /// As `twopalm plan` plans with the same flags: a funnel that executes first where
+    /// `--strategy` tries one, else the certified search.
+    fn plan(&self, task: &Task) -> Result<Planned, NoPlan> {
+        let (strategy, planner) = (&self.args.strategy, &self.args.planner);
+        if strategy.funnel_first(planner, task) {
+            match find_funnel(task, planner, &mut || {}) {
+                Ok(judged) => return Ok(Planned::Funnel(Box::new(judged.funnel.plan))),
+                Err(why) if strategy.funnel_only() => return Err(NoPlan::NoFunnel(why)),
+                Err(_) => {}
+            }
+        }
+        let options = planner.options();
+        let found = planner.with_judge(task, |judge| plan_judged(task, &options, judge))?;
+        Ok(Planned::Search(found))
     }
 
-    fn execute(&self, task: &Task, plan: &Plan) -> Option<Result<Executed, String>> {
+    fn execute(&self, _task: &Task, file: &PlanFile) -> Option<Result<Executed, String>> {
         if self.args.verify == 0 {
             return None;
         }
-        let study = PlanFile::new(task, plan)
-            .map_err(|e| e.to_string())
-            .and_then(|file| {
-                monte_carlo(
-                    &file,
-                    &PerturbationModel::default(),
-                    self.args.verify,
-                    VERIFY_SEED,
-                    &ExecuteOptions::default(),
-                    &|| {},
-                )
-                .map_err(|e| e.to_string())
-            });
-        Some(study.map(|s| Executed {
-            trials: s.trials,
-            successes: s.successes,
+        let mut successes = std::collections::BTreeMap::new();
+        for &engine_kind in self.args.engine.kinds() {
+            let options = ExecuteOptions {
+                engine_kind,
+                ..ExecuteOptions::default()
+            };
+            let study = monte_carlo(
+                file,
+                &PerturbationModel::default(),
+                self.args.verify,
+                VERIFY_SEED,
+                &options,
+                &|| {},
+            );
+            match study {
+                Ok(s) => successes.insert(engine_kind.name().to_string(), s.successes),
+                Err(e) => return Some(Err(e.to_string())),
+            };
+        }
+        Some(Ok(Executed {
+            trials: self.args.verify,
+            successes,
         }))
     }
 }

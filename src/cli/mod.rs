@@ -16,6 +16,7 @@ mod generate;
 mod parse;
 mod plan;
 mod planner;
+mod strategy;
 mod verify;
 mod zebra;
 

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use twopalm::algebra::KernelChoice;
-use twopalm::funnel::{search_funnel, FunnelError, FunnelOptions, JudgedFunnel, DEFAULT_TRIALS};
+use twopalm::funnel::JudgedFunnel;
 use twopalm::plan::{check_plan, Lineage, PlanFile, Sample, Step, StepJudge};
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{plan_judged, PlanError};
@@ -13,6 +13,7 @@ use twopalm::task::{Task, TaskError};
 
 use super::common::{beside, emit, progress, write_output, WriteError};
 use super::planner::{PlannerArgs, Simulate};
+use super::strategy::{corner_count, find_funnel, StrategyArgs};
 
 /// The paper's Figure 3 task, planned when no task file is given.
 const FIGURE3: &str = include_str!("../../fixtures/figure3.json");
@@ -32,27 +33,10 @@ pub(crate) struct PlanArgs {
     /// [default: NAME.html beside the plan file].
     #[arg(long)]
     html: Option<PathBuf>,
-    /// How to plan. auto: a funnel plan first, kept only when it executes in both engines
-    /// in the nominal world and in every perturbed run that judges it, then the certified
-    /// search; it tries the funnel only when none of the search's flags below but --device is
-    /// given, the part does not start on a table, and --simulate is not none. With --device a
-    /// funnel is kept only if the device can execute it. search: the certified
-    /// search alone. funnel: a funnel plan alone (as `twopalm funnel` finds).
-    #[arg(long, value_enum, default_value = "auto")]
-    strategy: Strategy,
+    #[command(flatten)]
+    strategy: StrategyArgs,
     #[command(flatten)]
     planner: PlannerArgs,
-}
-
-/// How `plan` plans.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum Strategy {
-    /// A funnel that executes, else the certified search.
-    Auto,
-    /// The certified search alone.
-    Search,
-    /// A funnel plan alone.
-    Funnel,
 }
 
 /// Why `plan` failed.
@@ -136,20 +120,11 @@ impl PlanArgs {
             "planning {}: edge {} to edge {}, μ₁ = {}, μ₂ = {} …",
             task.name, task.start_edge, task.goal_edge, task.friction[0], task.friction[1]
         );
-        let funnel_first = match self.strategy {
-            Strategy::Auto => {
-                !self.planner.asks_for_search()
-                    && task.table.is_none()
-                    && self.planner.simulate != Simulate::None
-            }
-            Strategy::Search => false,
-            Strategy::Funnel => true,
-        };
-        if funnel_first {
+        if self.strategy.funnel_first(&self.planner, &task) {
             let started = Instant::now();
             match self.funnel(&task) {
                 Ok(judged) => return self.write_funnel(&task, &judged, started.elapsed()),
-                Err(why) if self.strategy == Strategy::Funnel => {
+                Err(why) if self.strategy.funnel_only() => {
                     return Err(PlanCommandError::NoFunnel(why))
                 }
                 Err(why) => {
@@ -160,41 +135,15 @@ impl PlanArgs {
         self.search(&task)
     }
 
-    /// A funnel plan that ends on the goal edge in both engines, nominally and in every one
-    /// of [`DEFAULT_TRIALS`] perturbed runs in each; `Err` says why there is none.
+    /// A funnel plan that executes ([`find_funnel`]), with a progress bar.
     fn funnel(&self, task: &Task) -> Result<JudgedFunnel, String> {
         let bar = progress(
-            Some(
-                2 * (twopalm::funnel::SEARCH_CORNERS_DEG.len()
-                    * twopalm::funnel::SEARCH_TURNS_DEG.len()) as u64,
-            ),
+            Some(corner_count() as u64),
             "{spinner} trying funnel corners: {pos} of {len}, {elapsed}",
         );
-        let found = search_funnel(
-            task,
-            &FunnelOptions::default(),
-            DEFAULT_TRIALS,
-            &|plan| self.planner.device_executes(plan),
-            &mut |_, _| bar.inc(1),
-        );
+        let found = find_funnel(task, &self.planner, &mut || bar.inc(1));
         bar.finish_and_clear();
-        match found {
-            Ok(judged) if judged.always_succeeded() => Ok(judged),
-            Ok(judged) => Err(format!(
-                "the best corner's plan ends on the goal edge in {} of {} perturbed runs, \
-                 and a funnel is kept only when all do",
-                judged.successes, judged.runs
-            )),
-            Err(FunnelError::NoCorner) => Err(format!(
-                "no corner's tumble ends on the goal edge in both engines' nominal worlds{}",
-                if self.planner.device_executes_all() {
-                    ""
-                } else {
-                    ", among the plans the device (--device) can execute"
-                }
-            )),
-            Err(e) => Err(e.to_string()),
-        }
+        found
     }
 
     /// Writes the funnel plan's files and prints what it does.

@@ -32,7 +32,7 @@ pub(crate) enum EngineArg {
 
 impl EngineArg {
     /// The engines, rapier first.
-    fn kinds(self) -> &'static [EngineKind] {
+    pub(crate) fn kinds(self) -> &'static [EngineKind] {
         match self {
             EngineArg::Rapier => &[EngineKind::Rapier],
             EngineArg::Box2d => &[EngineKind::Box2d],
