@@ -374,3 +374,50 @@ fn a_part_on_a_table_is_refused() {
         Err(FunnelError::StartsOnTable)
     ));
 }
+
+#[test]
+fn a_corner_that_leans_over_the_part_starts_it_farther_from_the_crease() {
+    // A corpus task, the Figure 4 part resting on edge 3 to be stood on edge 2, at μ 0.5 at
+    // both palms: its funnel's wall leans over the part, and at the default 20 mm from the
+    // crease the part would start inside it.
+    let line = std::fs::read_to_string("fixtures/corpus/tasks.jsonl")
+        .unwrap()
+        .lines()
+        .find(|l| l.contains(r#""name": "figure4-0.5-0.5-e3-e1""#))
+        .expect("the corpus task")
+        .to_string();
+    let task = Task::from_json(&line, "corpus").unwrap();
+    let judged = search_funnel(&task, &FunnelOptions::default(), 10, &|_| true, &mut |_, _| {})
+        .expect("a funnel");
+    assert!(judged.always_succeeded(), "{} of 20", judged.successes);
+    let o: FunnelOptions = judged.funnel.plan.funnel.as_ref().unwrap().try_into().unwrap();
+    assert!(o.corner_deg < 90.0, "a corner that leans over the part: {o:?}");
+    assert!(
+        o.from_crease_mm > FunnelOptions::default().from_crease_mm,
+        "the part starts farther from the crease: {o:?}"
+    );
+    let closer = FunnelOptions {
+        from_crease_mm: FunnelOptions::default().from_crease_mm,
+        ..o.clone()
+    };
+    match funnel_plan(&task, &closer) {
+        Err(FunnelError::BadOption { field, reason }) => {
+            assert_eq!(field, "from_crease_mm", "{reason}");
+            assert!(reason.contains("from palm 2's wall"), "{reason}");
+        }
+        other => panic!("expected the part inside the wall at 20 mm, got {other:?}"),
+    }
+    // A millimetre more than the least whole number of millimetres that clears the wall:
+    // one less still clears it, two less do not.
+    for (less, clears) in [(1.0, true), (2.0, false)] {
+        let nearer = FunnelOptions {
+            from_crease_mm: o.from_crease_mm - less,
+            ..o.clone()
+        };
+        let refused = matches!(
+            funnel_plan(&task, &nearer),
+            Err(FunnelError::BadOption { field: "from_crease_mm", .. })
+        );
+        assert_eq!(refused, !clears, "at {} mm", nearer.from_crease_mm);
+    }
+}

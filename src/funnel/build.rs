@@ -10,13 +10,77 @@ use crate::task::Task;
 
 use super::cradle::cradle;
 use super::geometry::{
-    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline,
+    add, angle, dot, palm_body, quad_distance, scale, sub, turned, unit, Outline, V2,
 };
 use super::trajectory::{count, Builder};
 use super::{
-    Funnel, FunnelError, FunnelOptions, Pivot, Side, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
+    Funnel, FunnelError, FunnelOptions, Pivot, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
     TURN_RATE_DEG_S, WALL_CLEARANCE_MM,
 };
+
+/// Where the corner forms, from the crease: palm 1's centre and the part's centre of mass,
+/// with the part's orientation, before the corner turns.
+struct Placement {
+    palm1: V2,
+    com: V2,
+    theta: f64,
+}
+
+/// The part on its start edge on horizontal palm 1, the start edge's end nearer the wall
+/// `from_crease_mm` from the crease, and palm 1 running on `palm1_past_crease_mm` past it.
+fn placement(task: &Task, part: &Outline, o: &FunnelOptions) -> Placement {
+    let s = o.side.sign();
+    let (a, e) = part.ends(task.start_edge);
+    let theta = -angle(sub(e, a));
+    // The start edge's end nearer the wall, from the crease.
+    let near = turned(if s > 0.0 { e } else { a }, theta);
+    Placement {
+        palm1: [s * (o.palm1_past_crease_mm - half(task, 0)), 0.0],
+        com: [-s * o.from_crease_mm - near[0], -near[1]],
+        theta,
+    }
+}
+
+/// Palm 2 as the corner's wall, from the crease: its centre and its normal's angle. The wall
+/// rises from the crease at the corner angle from the floor.
+fn wall(task: &Task, o: &FunnelOptions) -> (V2, f64) {
+    let s = o.side.sign();
+    let wall_deg = if s > 0.0 {
+        180.0 - o.corner_deg
+    } else {
+        o.corner_deg
+    };
+    (
+        scale(unit(wall_deg), o.wall_gap_mm + half(task, 1)),
+        wall_deg + s * 90.0,
+    )
+}
+
+/// Half palm `i`'s length, mm.
+fn half(task: &Task, i: usize) -> f64 {
+    task.palm_length_mm[i].to_f64().unwrap_or(0.0) / 2.0
+}
+
+/// The least `from_crease_mm` at which the corner of `o` starts every vertex of the part at
+/// least [`WALL_CLEARANCE_MM`] inside its wall: each vertex's depth inside the wall grows
+/// with the part's distance from the crease, at the sine of the corner angle.
+pub(super) fn least_from_crease(task: &Task, o: &FunnelOptions) -> f64 {
+    let part = Outline::new(task);
+    let at = placement(
+        task,
+        &part,
+        &FunnelOptions {
+            from_crease_mm: 0.0,
+            ..o.clone()
+        },
+    );
+    let n2 = unit(wall(task, o).1);
+    let per_mm = -o.side.sign() * n2[0];
+    part.v
+        .iter()
+        .map(|&v| (WALL_CLEARANCE_MM - dot(add(at.com, turned(v, at.theta)), n2)) / per_mm)
+        .fold(0.0, f64::max)
+}
 
 /// The corner's tumble: the part on its start edge on horizontal palm 1, the wall at one
 /// end; the corner turns by `turn_deg` about its crease and back; palm 2 backs away.
@@ -26,25 +90,12 @@ pub(super) fn tumble(
     o: &FunnelOptions,
     b: &mut Builder,
 ) -> Result<(), FunnelError> {
-    let s = match o.side {
-        Side::Right => 1.0,
-        Side::Left => -1.0,
-    };
-    let (a, e) = part.ends(task.start_edge);
-    let theta0 = -angle(sub(e, a));
-    // The start edge's end nearer the wall, from the crease.
-    let near = turned(if s > 0.0 { e } else { a }, theta0);
-    let com0 = [-s * o.from_crease_mm - near[0], -near[1]];
-    let half = |i: usize| task.palm_length_mm[i].to_f64().unwrap_or(0.0) / 2.0;
-    let palm1 = [s * (o.palm1_past_crease_mm - half(0)), 0.0];
-    // The wall rises from the crease at the corner angle from the floor.
-    let wall_deg = if s > 0.0 {
-        180.0 - o.corner_deg
-    } else {
-        o.corner_deg
-    };
-    let palm2 = scale(unit(wall_deg), o.wall_gap_mm + half(1));
-    let phi2 = wall_deg + s * 90.0;
+    let Placement {
+        palm1,
+        com: com0,
+        theta: theta0,
+    } = placement(task, part, o);
+    let (palm2, phi2) = wall(task, o);
     // The wall must start clear of the part: every vertex on its inner side.
     let n2 = unit(phi2);
     for (k, &v) in part.v.iter().enumerate() {
@@ -83,7 +134,7 @@ pub(super) fn tumble(
             },
         )
     };
-    let turn = -s * o.turn_deg;
+    let turn = -o.side.sign() * o.turn_deg;
     let n = count(turn, TURN_RATE_DEG_S * DT_S);
     let hold = (HOLD_S / DT_S) as usize;
     for (k, (from, to)) in [(0.0, turn), (turn, 0.0)].into_iter().enumerate() {

@@ -101,6 +101,14 @@ pub enum Side {
 }
 
 impl Side {
+    /// +1 at palm 1's right end, −1 at its left: the sign of the crease's x from the part.
+    pub(crate) fn sign(self) -> f64 {
+        match self {
+            Side::Right => 1.0,
+            Side::Left => -1.0,
+        }
+    }
+
     /// `right` or `left`, as the plan file and the command line write it.
     pub fn name(self) -> &'static str {
         match self {

@@ -9,7 +9,7 @@ use crate::sim::{execute, monte_carlo, EngineKind, ExecuteOptions, Perturbation}
 use crate::sim::{PerturbationModel, Study};
 use crate::task::Task;
 
-use super::build::funnel_plan;
+use super::build::{funnel_plan, least_from_crease};
 use super::{Funnel, FunnelError, FunnelOptions, Pivot, Side};
 
 /// The corners [`search_funnel`] tries, in order, on each side in turn (first the side that
@@ -62,17 +62,23 @@ fn sides(task: &Task) -> [Side; 2] {
 
 /// The candidates in the order they are tried: each side of [`sides`], then each corner
 /// angle of [`SEARCH_CORNERS_DEG`], then each turn of [`SEARCH_TURNS_DEG`], with `base`'s
-/// distances.
+/// distances, except that the part starts farther from the crease where a corner leaning
+/// over it needs that to start clear of its wall: a whole millimetre more than the least.
 fn candidates(task: &Task, base: &FunnelOptions) -> Vec<FunnelOptions> {
     let mut all = Vec::new();
     for side in sides(task) {
         for corner_deg in SEARCH_CORNERS_DEG {
             for turn_deg in SEARCH_TURNS_DEG {
-                all.push(FunnelOptions {
+                let o = FunnelOptions {
                     side,
                     corner_deg,
                     turn_deg,
                     ..base.clone()
+                };
+                let least = least_from_crease(task, &o);
+                all.push(FunnelOptions {
+                    from_crease_mm: o.from_crease_mm.max(least.ceil() + 1.0),
+                    ..o
                 });
             }
         }
@@ -93,7 +99,16 @@ fn in_engine(engine: EngineKind) -> ExecuteOptions {
 /// through is no funnel. A corner turning about its crease that `accepts` refuses (a device
 /// that cannot move palm 1's centre, say) is tried again turning about palm 1's centre.
 fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funnel> {
-    let built = funnel_plan(task, o).ok()?;
+    let corner = format!(
+        "the {} corner of {}°, turned {}°, {} mm from the crease",
+        o.side.name(),
+        o.corner_deg,
+        o.turn_deg,
+        o.from_crease_mm
+    );
+    let built = funnel_plan(task, o)
+        .inspect_err(|e| tracing::debug!("funnel refused: {corner}: {e}"))
+        .ok()?;
     let f = if accepts(&built.plan) {
         built
     } else if o.pivot == Pivot::Crease {
@@ -101,19 +116,38 @@ fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funn
             pivot: Pivot::Palm1Centre,
             ..o.clone()
         };
-        funnel_plan(task, &centred)
+        let f = funnel_plan(task, &centred)
             .ok()
-            .filter(|f| accepts(&f.plan))?
+            .filter(|f| accepts(&f.plan));
+        if f.is_none() {
+            tracing::debug!("funnel refused: {corner}: the device cannot execute it");
+        }
+        f?
     } else {
+        tracing::debug!("funnel refused: {corner}: the device cannot execute it");
         return None;
     };
-    EngineKind::ALL
-        .iter()
-        .all(|&engine| {
-            execute(&f.plan, &Perturbation::default(), &in_engine(engine))
-                .is_ok_and(|e| e.succeeded())
-        })
-        .then_some(f)
+    for engine in EngineKind::ALL {
+        match execute(&f.plan, &Perturbation::default(), &in_engine(engine)) {
+            Ok(e) if e.succeeded() => {}
+            Ok(e) => {
+                let why = e.failure.map_or_else(String::new, |f| f.to_string());
+                tracing::debug!(
+                    "funnel refused: {corner}: fails in {}: {why}",
+                    engine.name()
+                );
+                return None;
+            }
+            Err(e) => {
+                tracing::debug!(
+                    "funnel refused: {corner}: {} cannot run it: {e}",
+                    engine.name()
+                );
+                return None;
+            }
+        }
+    }
+    Some(f)
 }
 
 /// How many of `trials` perturbed runs in each engine end on the goal edge.
