@@ -413,20 +413,21 @@ fn verify_executes_each_plan_and_writes_its_success_count() {
     assert_eq!(by_engine.keys().collect::<Vec<_>>(), ["rapier"], "{plan:?}");
 }
 
+/// A batch input in `dir` of one line: the task file `fixtures/NAME.json`.
+fn one_line_batch(dir: &Path, name: &str) -> PathBuf {
+    let file = format!("{}/fixtures/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let task: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+    let tasks = dir.join(format!("{name}.jsonl"));
+    std::fs::write(&tasks, format!("{task}\n")).unwrap();
+    tasks
+}
+
 #[test]
 fn the_batch_plans_as_plan_does_a_funnel_first_unless_the_search_is_asked_for() {
     let dir = scratch("strategy");
-    // The paper's Figure 3 task, on one line: `twopalm plan` finds it a funnel plan.
-    let figure3: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/fixtures/figure3.json"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
-    let tasks = dir.join("tasks.jsonl");
-    std::fs::write(&tasks, format!("{figure3}\n")).unwrap();
+    // The paper's Figure 3 task: `twopalm plan` finds it a funnel plan.
+    let tasks = one_line_batch(&dir, "figure3");
     for (strategy, planner, first) in [
         (None, PlanKind::Funnel, "TUMBLE"),
         (Some("search"), PlanKind::Search, "TILT"),
@@ -446,16 +447,7 @@ fn the_batch_plans_as_plan_does_a_funnel_first_unless_the_search_is_asked_for() 
         assert_eq!(steps.last().map(String::as_str), Some("RELEASE"), "{r:?}");
     }
     // A funnel alone, for a part that starts on a table, is a "no funnel" answer.
-    let table: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/fixtures/figure3_table.json"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
-    let slab = dir.join("table.jsonl");
-    std::fs::write(&slab, format!("{table}\n")).unwrap();
+    let slab = one_line_batch(&dir, "figure3_table");
     let out = dir.join("slab-out.jsonl");
     batch(&[&path(&slab), "-o", &path(&out), "--strategy", "funnel"]);
     let r = &results(&out)[&1];
