@@ -387,11 +387,27 @@ fn a_corner_that_leans_over_the_part_starts_it_farther_from_the_crease() {
         .expect("the corpus task")
         .to_string();
     let task = Task::from_json(&line, "corpus").unwrap();
-    let judged = search_funnel(&task, &FunnelOptions::default(), 10, &|_| true, &mut |_, _| {})
-        .expect("a funnel");
+    let judged = search_funnel(
+        &task,
+        &FunnelOptions::default(),
+        10,
+        &|_| true,
+        &mut |_, _| {},
+    )
+    .expect("a funnel");
     assert!(judged.always_succeeded(), "{} of 20", judged.successes);
-    let o: FunnelOptions = judged.funnel.plan.funnel.as_ref().unwrap().try_into().unwrap();
-    assert!(o.corner_deg < 90.0, "a corner that leans over the part: {o:?}");
+    let o: FunnelOptions = judged
+        .funnel
+        .plan
+        .funnel
+        .as_ref()
+        .unwrap()
+        .try_into()
+        .unwrap();
+    assert!(
+        o.corner_deg < 90.0,
+        "a corner that leans over the part: {o:?}"
+    );
     assert!(
         o.from_crease_mm > FunnelOptions::default().from_crease_mm,
         "the part starts farther from the crease: {o:?}"
@@ -416,7 +432,10 @@ fn a_corner_that_leans_over_the_part_starts_it_farther_from_the_crease() {
         };
         let refused = matches!(
             funnel_plan(&task, &nearer),
-            Err(FunnelError::BadOption { field: "from_crease_mm", .. })
+            Err(FunnelError::BadOption {
+                field: "from_crease_mm",
+                ..
+            })
         );
         assert_eq!(refused, !clears, "at {} mm", nearer.from_crease_mm);
     }
