@@ -16,6 +16,18 @@ fn task(name: &str) -> Task {
     Task::load(Path::new(&format!("fixtures/{name}.json"))).expect("the fixture loads")
 }
 
+/// The task of the benchmark corpus named `name`.
+fn corpus_task(name: &str) -> Task {
+    let quoted = format!(r#""name": "{name}""#);
+    let line = std::fs::read_to_string("fixtures/corpus/tasks.jsonl")
+        .unwrap()
+        .lines()
+        .find(|l| l.contains(&quoted))
+        .expect("the corpus task")
+        .to_string();
+    Task::from_json(&line, "corpus").unwrap()
+}
+
 /// The Figure 3 corner: the wall at palm 1's left end, square to it.
 fn figure3_options() -> FunnelOptions {
     FunnelOptions {
@@ -380,13 +392,7 @@ fn a_corner_that_leans_over_the_part_starts_it_farther_from_the_crease() {
     // A corpus task, the Figure 4 part resting on edge 3 to be stood on edge 2, at μ 0.5 at
     // both palms: its funnel's wall leans over the part, and at the default 20 mm from the
     // crease the part would start inside it.
-    let line = std::fs::read_to_string("fixtures/corpus/tasks.jsonl")
-        .unwrap()
-        .lines()
-        .find(|l| l.contains(r#""name": "figure4-0.5-0.5-e3-e1""#))
-        .expect("the corpus task")
-        .to_string();
-    let task = Task::from_json(&line, "corpus").unwrap();
+    let task = corpus_task("figure4-0.5-0.5-e3-e1");
     let judged = search_funnel(
         &task,
         &FunnelOptions::default(),
@@ -439,4 +445,45 @@ fn a_corner_that_leans_over_the_part_starts_it_farther_from_the_crease() {
         );
         assert_eq!(refused, !clears, "at {} mm", nearer.from_crease_mm);
     }
+}
+
+#[test]
+fn a_corner_whose_tumble_cuts_into_the_part_is_refused() {
+    // A corpus slab, 100 by 8 mm, stood up from its short edge 3 onto its long edge 0 at
+    // μ 0.8/0.3. With the wall at palm 1's left end at 60°, 60 mm out, the engine's own
+    // nominal tumble (whose poses are the plan's) brings palm 2 0.011 mm into the part at
+    // sample 178: a plan that commands interference is not emitted.
+    let task = corpus_task("slab-100x8-0.8-0.3-e3-e0");
+    let o = FunnelOptions {
+        side: Side::Left,
+        corner_deg: 60.0,
+        from_crease_mm: 60.0,
+        ..FunnelOptions::default()
+    };
+    match funnel_plan(&task, &o) {
+        Err(FunnelError::Clearance(why)) => {
+            assert!(why.contains("step 0, trajectory[178]"), "{why}");
+            assert!(why.contains("palm 2 cuts"), "{why}");
+        }
+        other => panic!("expected the clearance refused, got {other:?}"),
+    }
+    // The search goes on to a corner that keeps its clearance.
+    let judged = search_funnel(
+        &task,
+        &FunnelOptions::default(),
+        10,
+        &|_| true,
+        &mut |_, _| {},
+    )
+    .expect("a funnel");
+    twopalm::check::check_clearance(&judged.funnel.plan, &task).expect("its clearance kept");
+    let found: FunnelOptions = judged
+        .funnel
+        .plan
+        .funnel
+        .as_ref()
+        .unwrap()
+        .try_into()
+        .unwrap();
+    assert_ne!(found, o, "not the corner refused");
 }

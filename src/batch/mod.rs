@@ -230,8 +230,8 @@ impl Planned {
 
     /// Checks the plan as `twopalm check` would: a search plan's every step by the
     /// certificate checker, a funnel plan by building it again from its file's task and
-    /// corner and by the clearance its steps' controllers promise at every sample
-    /// ([`crate::check::check_clearance`]). On success, the plan file to execute.
+    /// corner (which checks the clearance its steps' controllers promise at every sample).
+    /// On success, the plan file to execute.
     pub fn check(self, task: &Task) -> Result<PlanFile, String> {
         match self {
             Planned::Search(p) => {
@@ -240,7 +240,6 @@ impl Planned {
             }
             Planned::Funnel(f) => {
                 crate::funnel::check_file(&f).map_err(|e| e.to_string())?;
-                crate::check::check_clearance(&f, task).map_err(|e| e.to_string())?;
                 Ok(*f)
             }
         }

@@ -98,21 +98,6 @@ enum How {
     },
 }
 
-/// The corner, in words.
-fn describe(o: &FunnelOptions) -> String {
-    format!(
-        "the {} corner of {}°, turned {}°{}",
-        o.side.name(),
-        o.corner_deg,
-        o.turn_deg,
-        if o.pivot == Pivot::Crease {
-            String::new()
-        } else {
-            format!(" about {}", o.pivot.point())
-        }
-    )
-}
-
 impl FunnelArgs {
     /// The corner the flags give, or corners to try when they give none of side, corner and
     /// turn.
@@ -147,7 +132,7 @@ impl FunnelArgs {
                 eprintln!(
                 "building a funnel plan for {} with {}: the nominal tumble runs in the engine …",
                 task.name,
-                describe(o)
+                o.describe()
             );
                 (funnel_plan(&task, o)?, None)
             }
@@ -159,11 +144,11 @@ impl FunnelArgs {
                 let mut report = |o: &FunnelOptions, k: Option<usize>| match k {
                     None => eprintln!(
                         "  {}: no plan that works in both engines' nominal worlds",
-                        describe(o)
+                        o.describe()
                     ),
                     Some(k) => eprintln!(
                         "  {}: {k} of {} perturbed runs succeed",
-                        describe(o),
+                        o.describe(),
                         2 * trials
                     ),
                 };
@@ -206,7 +191,7 @@ pub(crate) fn report(
         .try_into()?;
     let mut text = format!(
         "{} tumbles the part from edge {} onto edge {}",
-        describe(&o),
+        o.describe(),
         task.start_edge,
         funnel.tumbled_onto
     );

@@ -4,6 +4,7 @@
 
 use num_traits::ToPrimitive;
 
+use crate::check::check_clearance;
 use crate::plan::{PartJson, PoseJson};
 use crate::sim::{execute, ExecuteOptions, ExecutionFailure, Perturbation};
 use crate::task::Task;
@@ -222,8 +223,12 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
         Some(cradle(task, &part, edge, com, theta, &mut b)?)
     };
     palms_apart(task, &b)?;
+    let plan = b.file(task, o);
+    // A plan never commands interference: not even the engine's own contact depth, in the
+    // tumble whose expected poses are its nominal run's.
+    check_clearance(&plan, task).map_err(|e| FunnelError::Clearance(e.to_string()))?;
     Ok(Funnel {
-        plan: b.file(task, o),
+        plan,
         tumbled_onto: edge,
         cradle,
     })

@@ -188,6 +188,21 @@ impl Default for FunnelOptions {
 }
 
 impl FunnelOptions {
+    /// The corner, in words: `the left corner of 90°, turned 120°`, and the pivot when it is
+    /// not the crease.
+    pub fn describe(&self) -> String {
+        let about = match self.pivot {
+            Pivot::Crease => String::new(),
+            p => format!(" about {}", p.point()),
+        };
+        format!(
+            "the {} corner of {}°, turned {}°{about}",
+            self.side.name(),
+            self.corner_deg,
+            self.turn_deg
+        )
+    }
+
     /// Checks every option's range; the error names the option.
     pub fn validate(&self) -> Result<(), FunnelError> {
         let o = self;
@@ -356,6 +371,10 @@ pub enum FunnelError {
     /// No corner tried gives a plan that works in the nominal world.
     #[error("no corner tried gives a funnel plan that works in both engines' nominal worlds")]
     NoCorner,
+    /// A palm would come nearer the part than its step's controller allows, or cut into it
+    /// ([`crate::check::check_clearance`]).
+    #[error("the plan breaks its clearance: {0}")]
+    Clearance(String),
     /// Palm 1 is too short for the pivot.
     #[error(
         "after the pivot palm 1 would not reach past vertex {vertex}: lengthen \

@@ -99,13 +99,7 @@ fn in_engine(engine: EngineKind) -> ExecuteOptions {
 /// through is no funnel. A corner turning about its crease that `accepts` refuses (a device
 /// that cannot move palm 1's centre, say) is tried again turning about palm 1's centre.
 fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funnel> {
-    let corner = format!(
-        "the {} corner of {}°, turned {}°, {} mm from the crease",
-        o.side.name(),
-        o.corner_deg,
-        o.turn_deg,
-        o.from_crease_mm
-    );
+    let corner = format!("{}, {} mm from the crease", o.describe(), o.from_crease_mm);
     let built = funnel_plan(task, o)
         .inspect_err(|e| tracing::debug!("funnel refused: {corner}: {e}"))
         .ok()?;
