@@ -4,13 +4,14 @@
 # docs/performance-figures.md (the analysis stays in docs/PERFORMANCE.md):
 #
 #   - the criterion benches against their targets (the Figure 20 slice, the region graphs
-#     and the plans of both paper tasks, each kernel), medians over ROUNDS runs;
+#     and the plans of both paper tasks, each kernel, and `twopalm plan`'s default plan of
+#     each, a funnel judged in both engines), medians over ROUNDS runs;
 #   - scaling with the number of vertices (`examples/scaling.rs`);
 #   - the exact planner against its f64 twin and the grid baseline (`twopalm compare` on the
 #     paper tasks and 50 generated ones);
 #   - batch throughput (`twopalm batch` over 1000 generated tasks, every core).
 #
-# Usage: scripts/performance.sh [ROUNDS]   (default 3; 7 minutes on 2 cores once built)
+# Usage: scripts/performance.sh [ROUNDS]   (default 3; 15 minutes on 2 cores once built)
 #        QUICK=1 scripts/performance.sh    (one round, 10 and 100 generated tasks, the
 #                                           scaling example's graphs up to n = 6: a check
 #                                           that the script runs, not figures to quote)
@@ -60,6 +61,8 @@ benches=(
     "region_graph|^region graph/figure4\$|region graph_figure4|250"
     "plan|^plan/figure3\$|plan_figure3|200"
     "plan|^plan/figure4\$|plan_figure4|500"
+    "plan|^plan/figure3/default\$|plan_figure3_default|1000"
+    "plan|^plan/figure4/default\$|plan_figure4_default|2000"
     "region_graph|^region graph/figure3/f64\$|region graph_figure3_f64|–"
     "region_graph|^region graph/figure4/f64\$|region graph_figure4_f64|–"
     "plan|^plan/figure3/f64\$|plan_figure3_f64|–"
@@ -105,7 +108,8 @@ load_end=$(cut -d' ' -f1 /proc/loadavg)
     echo "## The benches against their targets"
     echo
     echo "\`cargo bench --bench FILE -- FILTER\`, single thread, the exact kernel unless the id"
-    echo "ends \`/f64\`; criterion's median, then the median over $rounds round(s), run in turn."
+    echo "ends \`/f64\`, except \`…_default\`, which runs the physics engines on every core;"
+    echo "criterion's median, then the median over $rounds round(s), run in turn."
     echo
     echo "| bench | median, ms | target, ms | rounds, ms |"
     echo "|---|---|---|---|"

@@ -98,6 +98,11 @@ fn bad_funnel_options_are_refused() {
         1,
     );
     assert!(err.contains("wall_gap_mm"), "{err}");
+    let err = twopalm_fails(
+        &["funnel", "fixtures/figure4.json", "--turn-rate-deg-s", "-5"],
+        1,
+    );
+    assert!(err.contains("turn_rate_deg_s"), "{err}");
     let err = twopalm_fails(&["funnel", "fixtures/figure4.json", "--side", "up"], 2);
     assert!(err.contains("--side"), "{err}");
     let err = twopalm_fails(&["funnel", "fixtures/figure4.json", "--pivot", "wrist"], 2);

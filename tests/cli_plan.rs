@@ -28,16 +28,17 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // By default a funnel comes first, and Figure 3's left corner of 90° tumbles the block
-    // straight onto its goal edge in both engines, nominally and in all 20 judging runs.
+    // By default a funnel comes first, and Figure 3's left corner of 90°, turning at the
+    // search's first rate, tumbles the block straight onto its goal edge in both engines,
+    // nominally and in all 20 judging runs.
     assert!(
         stdout.starts_with("figure3: a funnel plan of 4 steps"),
         "{stdout}"
     );
     assert!(
         stdout.contains(
-            "the left corner of 90°, turned 120° tumbles the part from edge 0 onto edge 3 \
-             (20 of 20 perturbed runs"
+            "the left corner of 90°, turned 120° at 30°/s tumbles the part from edge 0 onto \
+             edge 3 (20 of 20 perturbed runs"
         ),
         "{stdout}"
     );

@@ -263,7 +263,7 @@ fn a_tumble_onto_an_edge_away_from_the_goal_is_an_error() {
 #[test]
 fn bad_options_name_the_field() {
     let t = task("figure4");
-    let cases: [(&str, FunnelOptions); 6] = [
+    let cases: [(&str, FunnelOptions); 8] = [
         (
             "corner_deg",
             FunnelOptions {
@@ -308,6 +308,20 @@ fn bad_options_name_the_field() {
                 ..Default::default()
             },
         ),
+        (
+            "turn_rate_deg_s",
+            FunnelOptions {
+                turn_rate_deg_s: 0.0,
+                ..Default::default()
+            },
+        ),
+        (
+            "turn_rate_deg_s",
+            FunnelOptions {
+                turn_rate_deg_s: 91.0,
+                ..Default::default()
+            },
+        ),
     ];
     for (field, o) in cases {
         match funnel_plan(&t, &o) {
@@ -347,10 +361,12 @@ fn the_exact_cradle_test_tells_a_cradle_from_a_ledge() {
 fn trying_corners_finds_both_paper_funnels() {
     // The side that tips the part towards the goal the shorter way round is tried first:
     // Figure 4 goes two edges round to the right, Figure 3 one to the left, whose 60°
-    // corners (three turns) give no plan that works nominally.
-    for (name, side, corner_deg, corners_tried) in [
-        ("figure4", Side::Right, 60.0, 1),
-        ("figure3", Side::Left, 90.0, 4),
+    // corners (three turns) give no plan that works nominally. Each corner turns fast first:
+    // Figure 3's 90° corner keeps that, while Figure 4's block, tumbled at 30°/s, lands
+    // nominally but not in every perturbed world, so its corner is tried again at 10°/s.
+    for (name, side, corner_deg, rate, corners_tried) in [
+        ("figure4", Side::Right, 60.0, 10.0, 2),
+        ("figure3", Side::Left, 90.0, 30.0, 4),
     ] {
         let mut tried = 0;
         let judged = search_funnel(
@@ -365,8 +381,8 @@ fn trying_corners_finds_both_paper_funnels() {
         assert_eq!(judged.runs, 20, "ten runs in each of the two engines");
         let o: FunnelOptions = funnel.plan.funnel.as_ref().unwrap().try_into().unwrap();
         assert_eq!(
-            (o.side, o.corner_deg, o.turn_deg),
-            (side, corner_deg, 120.0),
+            (o.side, o.corner_deg, o.turn_deg, o.turn_rate_deg_s),
+            (side, corner_deg, 120.0, rate),
             "{name}"
         );
         assert_eq!(k, 20, "{name}: {k} of 20 after {tried} corners");

@@ -40,6 +40,10 @@ pub(crate) struct FunnelArgs {
     /// How far up the wall from the crease palm 2's end lies, mm.
     #[arg(long, allow_hyphen_values = true, default_value_t = FunnelOptions::default().wall_gap_mm)]
     wall_gap_mm: f64,
+    /// How fast the corner and the cradle turn, °/s, above 0 and at most 90; palm 1 tilts
+    /// back at half of it [default: 10, or searched: 30, then 10, for each corner and turn].
+    #[arg(long, allow_hyphen_values = true)]
+    turn_rate_deg_s: Option<f64>,
     /// When searching: the perturbed runs in each engine (rapier2d-f64 and Box2D v3) that
     /// judge each corner.
     #[arg(long, default_value_t = DEFAULT_TRIALS)]
@@ -91,7 +95,7 @@ enum How {
     Corner(FunnelOptions),
     /// Try corners with these distances, each judged by this many perturbed runs.
     Search {
-        /// The distances (the side, corner and turn are tried).
+        /// The distances (the side, corner, turn and rate are tried).
         base: FunnelOptions,
         /// Perturbed runs per corner.
         trials: usize,
@@ -99,8 +103,8 @@ enum How {
 }
 
 impl FunnelArgs {
-    /// The corner the flags give, or corners to try when they give none of side, corner and
-    /// turn.
+    /// The corner the flags give, or corners to try when they give none of side, corner,
+    /// turn and turn rate.
     fn how(&self) -> How {
         let d = FunnelOptions::default();
         let options = FunnelOptions {
@@ -111,8 +115,13 @@ impl FunnelArgs {
             from_crease_mm: self.from_crease_mm,
             palm1_past_crease_mm: self.past_crease_mm,
             wall_gap_mm: self.wall_gap_mm,
+            turn_rate_deg_s: self.turn_rate_deg_s.unwrap_or(d.turn_rate_deg_s),
         };
-        if self.side.is_none() && self.corner_deg.is_none() && self.turn_deg.is_none() {
+        if self.side.is_none()
+            && self.corner_deg.is_none()
+            && self.turn_deg.is_none()
+            && self.turn_rate_deg_s.is_none()
+        {
             How::Search {
                 base: options,
                 trials: self.trials_per_corner,
@@ -141,16 +150,19 @@ impl FunnelArgs {
                     "trying corners for {}, each judged by {trials} perturbed runs in each engine …",
                     task.name
                 );
-                let mut report = |o: &FunnelOptions, k: Option<usize>| match k {
+                let mut report = |o: &FunnelOptions, k: Option<(usize, usize)>| match k {
                     None => eprintln!(
                         "  {}: no plan that works in both engines' nominal worlds",
                         o.describe()
                     ),
-                    Some(k) => eprintln!(
-                        "  {}: {k} of {} perturbed runs succeed",
-                        o.describe(),
-                        2 * trials
+                    Some((k, runs)) if runs < 2 * trials => eprintln!(
+                        "  {}: {k} of the first {runs} perturbed runs succeed; it is tried \
+                         slower",
+                        o.describe()
                     ),
+                    Some((k, runs)) => {
+                        eprintln!("  {}: {k} of {runs} perturbed runs succeed", o.describe())
+                    }
                 };
                 let judged = search_funnel(&task, base, *trials, &|_| true, &mut report)?;
                 (judged.funnel, Some((judged.successes, judged.runs)))

@@ -139,7 +139,7 @@ impl PlanArgs {
     fn funnel(&self, task: &Task) -> Result<JudgedFunnel, String> {
         let bar = progress(
             Some(corner_count() as u64),
-            "{spinner} trying funnel corners: {pos} of {len}, {elapsed}",
+            "{spinner} trying funnel corners: {pos} of up to {len}, {elapsed}",
         );
         let found = find_funnel(task, &self.planner, &mut || bar.inc(1));
         bar.finish_and_clear();

@@ -2,7 +2,7 @@
 //! certified search, and the funnel search both commands run.
 
 use twopalm::funnel::{search_funnel, FunnelError, FunnelOptions, JudgedFunnel, DEFAULT_TRIALS};
-use twopalm::funnel::{SEARCH_CORNERS_DEG, SEARCH_TURNS_DEG};
+use twopalm::funnel::{SEARCH_CORNERS_DEG, SEARCH_TURNS_DEG, SEARCH_TURN_RATES_DEG_S};
 use twopalm::task::Task;
 
 use super::planner::{PlannerArgs, Simulate};
@@ -53,9 +53,10 @@ impl StrategyArgs {
     }
 }
 
-/// How many corners [`find_funnel`] may try: both sides, each corner and turn.
+/// How many corners [`find_funnel`] may try: both sides, each corner, turn and rate (a
+/// slower rate only where the faster one lands but not always).
 pub(crate) fn corner_count() -> usize {
-    2 * SEARCH_CORNERS_DEG.len() * SEARCH_TURNS_DEG.len()
+    2 * SEARCH_CORNERS_DEG.len() * SEARCH_TURNS_DEG.len() * SEARCH_TURN_RATES_DEG_S.len()
 }
 
 /// A funnel plan that ends on the goal edge in both engines, nominally and in every one of

@@ -16,7 +16,7 @@ use super::geometry::{
 use super::trajectory::{count, Builder};
 use super::{
     Funnel, FunnelError, FunnelOptions, Pivot, BACK_AWAY_MM, DT_S, HOLD_S, PALM_CLEARANCE_MM,
-    TURN_RATE_DEG_S, WALL_CLEARANCE_MM,
+    WALL_CLEARANCE_MM,
 };
 
 /// Where the corner forms, from the crease: palm 1's centre and the part's centre of mass,
@@ -136,7 +136,7 @@ pub(super) fn tumble(
         )
     };
     let turn = -o.side.sign() * o.turn_deg;
-    let n = count(turn, TURN_RATE_DEG_S * DT_S);
+    let n = count(turn, o.turn_rate_deg_s * DT_S);
     let hold = (HOLD_S / DT_S) as usize;
     for (k, (from, to)) in [(0.0, turn), (turn, 0.0)].into_iter().enumerate() {
         for i in usize::from(k > 0)..=n {
@@ -179,6 +179,7 @@ pub fn funnel_plan(task: &Task, o: &FunnelOptions) -> Result<Funnel, FunnelError
         samples: vec![],
         steps: vec![],
         pin_palm1: o.pivot == Pivot::Palm1Centre,
+        turn_rate_deg_s: o.turn_rate_deg_s,
     };
     tumble(task, &part, o, &mut b)?;
     // Where the nominal tumble leaves the part: run it with palm 2 gone at the end.

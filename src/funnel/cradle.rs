@@ -17,7 +17,7 @@ use super::trajectory::{count, palm_pose, Builder};
 use super::{
     Cradle, FunnelError, APPROACH_FROM_MM, BACK_AWAY_MM, DT_S, FREE_MOVE_MM_S, FREE_TURN_DEG_S,
     GRAVITY_TOLERANCE_DEG, HOLD_S, MIN_CRADLE_MARGIN, REACH_MARGIN_MM, RELEASE_FRICTION_FACTOR,
-    SHARED_VERTEX_GAP_MM, TILT_BACK_RATE_DEG_S, TURN_RATE_DEG_S,
+    SHARED_VERTEX_GAP_MM, TILT_BACK_FRACTION,
 };
 
 /// The smallest of the normal forces, in part weights, that balance gravity pointing along
@@ -256,7 +256,7 @@ pub(super) fn cradle(
     // 2. TURN into the cradle.
     let turn = |b: &mut Builder, from: f64, to: f64, p1: (V2, f64), what: String| {
         let d = diff(to, from);
-        let k = count(d, TURN_RATE_DEG_S * DT_S);
+        let k = count(d, b.turn_rate_deg_s * DT_S);
         for i in 1..=k {
             let th = from + d * i as f64 / k as f64;
             b.push(pose(th, p1), pose(th, p2_at(0.0)), part_at(th));
@@ -279,7 +279,7 @@ pub(super) fn cradle(
         ),
     );
     // 3. Palm 1 pivots about w.
-    let k = count(swing, TURN_RATE_DEG_S * DT_S);
+    let k = count(swing, b.turn_rate_deg_s * DT_S);
     for i in 1..=k {
         let a = swing * i as f64 / k as f64;
         let centre = add(w, turned(sub(p1_centre, w), a));
@@ -323,7 +323,7 @@ pub(super) fn cradle(
     // `g_rest` is that normal's angle (`Outline::normal_deg`).
     let end = Outline::theta_for(g_rest);
     let d = diff(end, th3);
-    let k = count(d, TILT_BACK_RATE_DEG_S * DT_S);
+    let k = count(d, TILT_BACK_FRACTION * b.turn_rate_deg_s * DT_S);
     for i in 1..=k {
         let th = th3 + d * i as f64 / k as f64;
         b.push(pose(th, p1_goal), None, part_at(th));

@@ -44,8 +44,8 @@ pub use build::funnel_plan;
 pub use check::check_file;
 pub use cradle::cradle_margin;
 pub use search::{
-    search_funnel, Accepts, JudgedFunnel, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED,
-    SEARCH_TURNS_DEG,
+    search_funnel, Accepts, JudgedFunnel, Tried, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED,
+    SEARCH_TURNS_DEG, SEARCH_TURN_RATES_DEG_S,
 };
 
 use crate::mechanics::ExactDirection;
@@ -55,10 +55,15 @@ use crate::task::TaskError;
 
 /// Samples are this far apart, s.
 const DT_S: f64 = 0.04;
-/// How fast the corner and the cradle turn, °/s.
-const TURN_RATE_DEG_S: f64 = 10.0;
-/// How fast palm 1 tilts back alone, °/s.
-const TILT_BACK_RATE_DEG_S: f64 = 5.0;
+/// How fast the corner and the cradle turn unless asked ([`FunnelOptions::turn_rate_deg_s`]),
+/// °/s: what every funnel plan file without the option was built at.
+pub const DEFAULT_TURN_RATE_DEG_S: f64 = 10.0;
+/// The fastest turn rate accepted, °/s: beyond it a turn is no longer slow beside the part's
+/// fall, and a tumble's outcome would be the impact's.
+pub const MAX_TURN_RATE_DEG_S: f64 = 90.0;
+/// Palm 1 tilts back alone at this fraction of the turn rate: there friction alone holds the
+/// part on one palm.
+const TILT_BACK_FRACTION: f64 = 0.5;
 /// How fast palm 2 moves, mm/s, and turns, °/s, when it moves round the part touching
 /// nothing: its speed there changes nothing the part feels, and the corner's and the
 /// cradle's rates, which do, stay as slow as above.
@@ -130,7 +135,7 @@ pub enum Pivot {
     /// cradle's REGRIP carries the part and palm 2 along while palm 1 turns; palm 1 tilts
     /// back about its centre. How the palms and the part lie to each other and to gravity
     /// is unchanged; the shift adds only the accelerations of points turning at the
-    /// corner's 10°/s a palm's length or less from palm 1's centre.
+    /// corner's turn rate a palm's length or less from palm 1's centre.
     Palm1Centre,
 }
 
@@ -170,6 +175,10 @@ pub struct FunnelOptions {
     /// How far up the wall from the crease palm 2's end lies, mm: palm 2 clears palm 1 by
     /// this much times the sine of the corner angle.
     pub wall_gap_mm: f64,
+    /// How fast the corner turns, and the cradle's TURNs and REGRIP, °/s; palm 1 tilts back
+    /// at half of it. A slower corner lets the tumbling part land and settle while the corner
+    /// has turned less; a faster one makes a shorter plan, quicker to judge and to execute.
+    pub turn_rate_deg_s: f64,
 }
 
 impl Default for FunnelOptions {
@@ -183,20 +192,26 @@ impl Default for FunnelOptions {
             from_crease_mm: 20.0,
             palm1_past_crease_mm: 15.0,
             wall_gap_mm: 6.0,
+            turn_rate_deg_s: DEFAULT_TURN_RATE_DEG_S,
         }
     }
 }
 
 impl FunnelOptions {
-    /// The corner, in words: `the left corner of 90°, turned 120°`, and the pivot when it is
-    /// not the crease.
+    /// The corner, in words: `the left corner of 90°, turned 120°`, and the pivot and the
+    /// turn rate when they are not the defaults.
     pub fn describe(&self) -> String {
         let about = match self.pivot {
             Pivot::Crease => String::new(),
             p => format!(" about {}", p.point()),
         };
+        let rate = if self.turn_rate_deg_s == DEFAULT_TURN_RATE_DEG_S {
+            String::new()
+        } else {
+            format!(" at {}°/s", self.turn_rate_deg_s)
+        };
         format!(
-            "the {} corner of {}°, turned {}°{about}",
+            "the {} corner of {}°, turned {}°{about}{rate}",
             self.side.name(),
             self.corner_deg,
             self.turn_deg
@@ -229,6 +244,15 @@ impl FunnelOptions {
                 return bad(field, format!("{x} is not a distance from 0 to 100 mm"));
             }
         }
+        if !(o.turn_rate_deg_s > 0.0 && o.turn_rate_deg_s <= MAX_TURN_RATE_DEG_S) {
+            return bad(
+                "turn_rate_deg_s",
+                format!(
+                    "{} is not a rate above 0 and at most {MAX_TURN_RATE_DEG_S} °/s",
+                    o.turn_rate_deg_s
+                ),
+            );
+        }
         Ok(())
     }
 }
@@ -243,6 +267,8 @@ impl From<&FunnelOptions> for FunnelJson {
             from_crease_mm: o.from_crease_mm,
             palm1_past_crease_mm: o.palm1_past_crease_mm,
             wall_gap_mm: o.wall_gap_mm,
+            turn_rate_deg_s: (o.turn_rate_deg_s != DEFAULT_TURN_RATE_DEG_S)
+                .then_some(o.turn_rate_deg_s),
         }
     }
 }
@@ -278,6 +304,7 @@ impl TryFrom<&FunnelJson> for FunnelOptions {
             from_crease_mm: j.from_crease_mm,
             palm1_past_crease_mm: j.palm1_past_crease_mm,
             wall_gap_mm: j.wall_gap_mm,
+            turn_rate_deg_s: j.turn_rate_deg_s.unwrap_or(DEFAULT_TURN_RATE_DEG_S),
         })
     }
 }

@@ -21,6 +21,8 @@ pub(super) struct Builder {
     /// keeps how they lie to each other and to gravity: a turn about any point becomes the
     /// same turn about palm 1's centre.
     pub(super) pin_palm1: bool,
+    /// How fast the corner and the cradle turn, °/s ([`FunnelOptions::turn_rate_deg_s`]).
+    pub(super) turn_rate_deg_s: f64,
 }
 
 /// The world pose of a palm given in the part's frame (its surface centre and outward

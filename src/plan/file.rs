@@ -356,6 +356,9 @@ pub struct FunnelJson {
     pub palm1_past_crease_mm: f64,
     /// How far up the wall palm 2's end lies, mm.
     pub wall_gap_mm: f64,
+    /// How fast the corner and the cradle turn, °/s; absent at the default, 10.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turn_rate_deg_s: Option<f64>,
 }
 
 impl TaskJson {

@@ -94,6 +94,14 @@ impl PerturbationModel {
         Ok(())
     }
 
+    /// The world of trial `index` of a study seeded `seed`: drawn from the seed's ChaCha8
+    /// stream `index`, so a trial's world does not depend on which others run.
+    pub fn world(&self, seed: u64, index: u64) -> Perturbation {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(index);
+        self.sample(&mut rng)
+    }
+
     /// Draws one world.
     pub fn sample(&self, rng: &mut impl Rng) -> Perturbation {
         // Zero deviations give the exact nominal value, never NaN.
@@ -276,9 +284,7 @@ pub fn monte_carlo(
     let results = (0..trials as u64)
         .into_par_iter()
         .map(|index| {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
-            rng.set_stream(index);
-            let w = model.sample(&mut rng);
+            let w = model.world(seed, index);
             let _span = tracing::debug_span!("trial", index).entered();
             let e = execute(plan, &w, options)?;
             progress();
