@@ -15,7 +15,8 @@
 //!
 //! `plan/NAME/default` times what `twopalm plan` does by default for the paper tasks: it tries
 //! funnel corners, each built and run nominally in both engines and judged by 10 perturbed
-//! runs in each, and keeps the first that always ends on the goal edge ([`search_funnel`]);
+//! runs in each, at 30°/s and, where that lands but fails a judging run, at 10°/s, and keeps
+//! the first that always ends on the goal edge ([`search_funnel`]);
 //! both paper tasks get one, so the certified search is not run. Targets (issue "Plans that
 //! execute"): Figure 3 under 1 s, Figure 4 under 2 s. This bench uses both cores (rayon).
 //!

@@ -208,9 +208,9 @@ pub type Accepts<'a> = dyn Fn(&PlanFile) -> bool + Sync + 'a;
 /// by `trials` perturbed runs in each engine at `verify`'s default perturbations
 /// ([`SEARCH_SEED`]). It returns the first, in the order tried, that succeeds in all of
 /// them, or else the best; `progress` hears of every candidate judged, with its successes
-/// and the runs made (`None`: it is not accepted or fails nominally). Candidates are built and run nominally
-/// a few at a time, as many as rayon has threads, so the search stops soon after the first
-/// that works. [`FunnelError::NoCorner`] when no corner gives a plan that works in the
+/// and the runs made (`None`: it is not accepted or fails nominally). Candidates are built
+/// and run nominally a few at a time, as many as rayon has threads, so the search stops soon
+/// after the first that works. [`FunnelError::NoCorner`] when no corner gives a plan that works in the
 /// nominal world.
 pub fn search_funnel(
     task: &Task,
