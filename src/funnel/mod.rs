@@ -58,15 +58,15 @@ const DT_S: f64 = 0.04;
 /// How fast the corner and the cradle turn unless asked ([`FunnelOptions::turn_rate_deg_s`]),
 /// °/s: what every funnel plan file without the option was built at.
 pub const DEFAULT_TURN_RATE_DEG_S: f64 = 10.0;
-/// The fastest turn rate accepted, °/s: beyond it a turn is no longer slow beside the part's
-/// fall, and a tumble's outcome would be the impact's.
+/// The fastest turn rate accepted, °/s: a bound on the option, not a measured limit; no rate
+/// above the search's 30°/s has been measured.
 pub const MAX_TURN_RATE_DEG_S: f64 = 90.0;
 /// Palm 1 tilts back alone at this fraction of the turn rate: there friction alone holds the
 /// part on one palm.
 const TILT_BACK_FRACTION: f64 = 0.5;
 /// How fast palm 2 moves, mm/s, and turns, °/s, when it moves round the part touching
-/// nothing: its speed there changes nothing the part feels, and the corner's and the
-/// cradle's rates, which do, stay as slow as above.
+/// nothing: its speed there changes nothing the part feels, while the corner's and the
+/// cradle's, which do, are the turn rate's ([`FunnelOptions::turn_rate_deg_s`]).
 const FREE_MOVE_MM_S: f64 = 60.0;
 /// See [`FREE_MOVE_MM_S`].
 const FREE_TURN_DEG_S: f64 = 30.0;

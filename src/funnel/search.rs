@@ -210,8 +210,8 @@ pub type Accepts<'a> = dyn Fn(&PlanFile) -> bool + Sync + 'a;
 /// them, or else the best; `progress` hears of every candidate judged, with its successes
 /// and the runs made (`None`: it is not accepted or fails nominally). Candidates are built
 /// and run nominally a few at a time, as many as rayon has threads, so the search stops soon
-/// after the first that works. [`FunnelError::NoCorner`] when no corner gives a plan that works in the
-/// nominal world.
+/// after the first that works. [`FunnelError::NoCorner`] when no corner gives a plan that
+/// works in the nominal world.
 pub fn search_funnel(
     task: &Task,
     base: &FunnelOptions,
