@@ -100,6 +100,16 @@ fn the_certified_search_is_one_flag_away() {
         "{stdout}"
     );
     assert!(stdout.contains("checked: every step holds"), "{stdout}");
+    // Then both engines replay it, and the report says what they found: Figure 3's certified
+    // plan, palms driven by position, loses the block in Box2D's nominal world.
+    assert!(
+        stdout.contains(
+            "executed: the plan FAILS in the nominal world in Box2D v3 (boxdd): the part fell \
+             away from the palms in step 25"
+        ),
+        "{stdout}"
+    );
+    assert!(!stdout.contains("in rapier2d-f64:"), "{stdout}");
     let plan: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("figure3.plan.json")).unwrap())
             .unwrap();
@@ -322,4 +332,47 @@ fn the_search_pruning_options_refuse_bad_values_naming_the_option() {
         let err = common::twopalm_fails(args, 2);
         assert!(err.contains(message), "{err}");
     }
+}
+
+/// A corpus hexagon that no funnel turns gets the certified search's plan, and both engines'
+/// nominal replays of it end on the goal edge, which the report says.
+#[test]
+fn a_search_plan_that_executes_nominally_says_so() {
+    let dir = scratch("hexagon");
+    let task = dir.join("hexagon.json");
+    std::fs::write(
+        &task,
+        r#"{"name": "hexagon-r25-0.3-0.8-e1-e2", "part": {"vertices_mm": [[-12.5, -21.65], [12.5, -21.65], [25, 0], [12.5, 21.65], [-12.5, 21.65], [-25, 0]]}, "friction": {"palm1": 0.3, "palm2": 0.8}, "start_edge": 1, "goal_edge": 2}"#,
+    )
+    .unwrap();
+    let out = run(
+        &["plan", task.to_str().unwrap(), "--strategy", "search"],
+        &dir,
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("executed: the plan ends on the goal edge in both engines' nominal worlds"),
+        "{stdout}"
+    );
+    // With --simulate none nothing is replayed, and nothing is claimed.
+    let out = run(
+        &[
+            "plan",
+            task.to_str().unwrap(),
+            "--strategy",
+            "search",
+            "--simulate",
+            "none",
+        ],
+        &dir,
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success());
+    assert!(!stdout.contains("executed:"), "{stdout}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -9,6 +9,7 @@ use twopalm::funnel::JudgedFunnel;
 use twopalm::plan::{check_plan, Lineage, PlanFile, Sample, Step, StepJudge};
 use twopalm::render::{filmstrip_svg, viewer_html};
 use twopalm::search::{plan_judged, PlanError};
+use twopalm::sim::{execute, EngineKind, ExecuteOptions, Perturbation};
 use twopalm::task::{Task, TaskError};
 
 use super::common::{beside, emit, progress, write_output, WriteError};
@@ -265,8 +266,43 @@ impl PlanArgs {
             text.push_str(&format!("  {k:2}. {step}{dynamic}\n"));
         }
         text += "checked: every step holds, replayed from its exact data by the exact checker\n";
+        if self.planner.simulate != Simulate::None {
+            text += &nominal_replay(&file);
+        }
         text += &wrote;
         emit(&text);
         Ok(())
     }
+}
+
+/// What the search's plan does when each engine replays it in the nominal world, as a line
+/// of the report. The certificates prove that each step's equilibrium is possible; they do
+/// not prove that palms driven by position cause it, so a certified plan may still fail,
+/// and the user is told so before running it anywhere.
+fn nominal_replay(file: &PlanFile) -> String {
+    let failures: Vec<String> = EngineKind::ALL
+        .iter()
+        .filter_map(|&engine| {
+            let why = match execute(
+                file,
+                &Perturbation::default(),
+                &ExecuteOptions::in_engine(engine),
+            ) {
+                Ok(e) => e.failure?.to_string(),
+                Err(e) => format!("it cannot run: {e}"),
+            };
+            Some(format!("in {}: {why}", engine.library()))
+        })
+        .collect();
+    if failures.is_empty() {
+        return "executed: the plan ends on the goal edge in both engines' nominal worlds \
+                (`twopalm verify` measures it under perturbations)\n"
+            .into();
+    }
+    format!(
+        "executed: the plan FAILS in the nominal world {}. Its certificates prove every step's \
+         equilibrium possible, not that palms driven by position cause it; `twopalm verify` \
+         shows where it leaves the plan\n",
+        failures.join("; ")
+    )
 }

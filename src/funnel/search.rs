@@ -93,14 +93,6 @@ fn candidates(task: &Task, base: &FunnelOptions) -> Vec<FunnelOptions> {
     all
 }
 
-/// The options that run a plan in `engine`, otherwise the executor's defaults.
-fn in_engine(engine: EngineKind) -> ExecuteOptions {
-    ExecuteOptions {
-        engine_kind: engine,
-        ..ExecuteOptions::default()
-    }
-}
-
 /// The candidate's plan, if it builds, `accepts` it, and its nominal run ends on the goal edge
 /// in every engine: the tumble is dynamic, and a tumble that only one contact model carries
 /// through is no funnel. A corner turning about its crease that `accepts` refuses (a device
@@ -129,7 +121,11 @@ fn nominal(task: &Task, o: &FunnelOptions, accepts: &Accepts<'_>) -> Option<Funn
         return None;
     };
     for engine in EngineKind::ALL {
-        match execute(&f.plan, &Perturbation::default(), &in_engine(engine)) {
+        match execute(
+            &f.plan,
+            &Perturbation::default(),
+            &ExecuteOptions::in_engine(engine),
+        ) {
             Ok(e) if e.succeeded() => {}
             Ok(e) => {
                 let why = e.failure.map_or_else(String::new, |f| f.to_string());
@@ -169,7 +165,7 @@ fn judge(f: &Funnel, trials: usize, stop_at_failure: bool) -> (usize, usize) {
     };
     let (mut successes, mut runs) = (0, 0);
     for engine in EngineKind::ALL {
-        let options = in_engine(engine);
+        let options = ExecuteOptions::in_engine(engine);
         for start in (0..trials).step_by(chunk) {
             let ended: Vec<bool> = (start..trials.min(start + chunk))
                 .into_par_iter()

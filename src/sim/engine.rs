@@ -103,6 +103,9 @@ impl Engine {
     /// An empty world with the given settings.
     pub fn new(settings: &EngineSettings) -> Engine {
         let mut world = PhysicsWorld::new();
+        // Rapier's pipeline times every stage of every step by default; nothing here reads
+        // those timings, and the clock reads cost about a tenth of a run.
+        world.physics_pipeline.counters.disable();
         world.gravity = Vector::new(0.0, -settings.gravity_m_s2);
         let p = &mut world.integration_parameters;
         p.dt = settings.dt_s;

@@ -96,6 +96,16 @@ impl Default for ExecuteOptions {
     }
 }
 
+impl ExecuteOptions {
+    /// The defaults, run in `engine`.
+    pub fn in_engine(engine: EngineKind) -> ExecuteOptions {
+        ExecuteOptions {
+            engine_kind: engine,
+            ..ExecuteOptions::default()
+        }
+    }
+}
+
 /// The simulated state at one trajectory sample.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimSample {
