@@ -104,7 +104,7 @@ impl Engine {
     pub fn new(settings: &EngineSettings) -> Engine {
         let mut world = PhysicsWorld::new();
         // Rapier's pipeline times every stage of every step by default; nothing here reads
-        // those timings, and the clock reads cost about a tenth of a run.
+        // those timings, and reading the clock that often costs a few percent of a run.
         world.physics_pipeline.counters.disable();
         world.gravity = Vector::new(0.0, -settings.gravity_m_s2);
         let p = &mut world.integration_parameters;
