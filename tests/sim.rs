@@ -212,3 +212,84 @@ fn a_part_carried_on_a_turning_palm_stays_flush() {
     carried(rapier(), &RAPIER);
     carried(box2d(), &BOX2D);
 }
+
+/// What a compliant palm 2 does with the block resting on it 12 mm off its centre: how far
+/// its give lies from the part's weight over its stiffness, relative, and how far the block
+/// tilts. The controller it models holds palm 2's angle; only its normal gives.
+struct Compliant {
+    /// How far the give lies from the spring's, relative.
+    give: f64,
+    /// How far the block tilts, degrees.
+    tilt_deg: f64,
+}
+
+/// rapier. Measured: the give is off by 0.060%, the block tilts 0.0010°.
+const RAPIER_COMPLIANT: Compliant = Compliant {
+    give: 0.001,
+    tilt_deg: 0.002,
+};
+
+/// Box2D. Measured: the give is off by 0.249%, the block tilts 0.0051°, with the flat's
+/// joint at 1000 Hz (`Box2dSettings::palm_joint_hertz`). At Box2D's default 60 Hz the give
+/// is off by 2.6% and the block tilts 0.29°, which the test below checks too: the setting is
+/// what holds the angle.
+const BOX2D_COMPLIANT: Compliant = Compliant {
+    give: 0.003,
+    tilt_deg: 0.006,
+};
+
+/// The give's relative error and the block's tilt, degrees, after 2 s on a compliant palm.
+fn compliant<E: PhysicsEngine>(mut e: E, name: &str) -> (f64, f64) {
+    let part = block();
+    let mass = part.mass_kg();
+    // The executor's palm 2: a flat of a fifth of the part's mass, giving 2.5 mm under the
+    // part's weight.
+    let give_mm = 2.5;
+    let stiffness = mass * G / give_mm;
+    let pose = Pose2::new(0.0, 0.0, 90.0);
+    let palm = e.add_compliant_palm(100.0, 0.81, pose, mass / 5.0, stiffness);
+    let start = Pose2::new(12.0, 5.0, 0.0);
+    let block = e.add_part(&part, start).unwrap();
+    for _ in 0..(2.0 / e.dt_s()).round() as usize {
+        e.drive_palm(palm, pose);
+        e.step();
+    }
+    let p = e.pose(block);
+    let sank = start.y_mm - p.y_mm;
+    let error = (sank - give_mm).abs() / give_mm;
+    eprintln!(
+        "{name}: gave {sank:.4} mm against {give_mm} mm (off by {:.3}%), tilted {:.4}°",
+        100.0 * error,
+        p.angle_deg
+    );
+    (error, p.angle_deg.abs())
+}
+
+fn holds(measured: (f64, f64), b: &Compliant, name: &str) {
+    let (error, tilt) = measured;
+    assert!(
+        error < b.give,
+        "{name}: the compliant palm's give is off by {:.3}%",
+        100.0 * error
+    );
+    assert!(
+        tilt < b.tilt_deg,
+        "{name}: the compliant palm let the block tilt {tilt}°"
+    );
+}
+
+#[test]
+fn a_compliant_palm_gives_along_its_normal_and_holds_its_angle() {
+    holds(compliant(rapier(), "rapier"), &RAPIER_COMPLIANT, "rapier");
+    holds(compliant(box2d(), "box2d"), &BOX2D_COMPLIANT, "box2d");
+    let soft = Box2dSettings {
+        palm_joint_hertz: 60.0,
+        ..Box2dSettings::default()
+    };
+    let (error, tilt) = compliant(Box2dEngine::new(&soft).unwrap(), "box2d at 60 Hz");
+    assert!(
+        error > 0.02 && tilt > 0.25,
+        "Box2D's default joint stiffness no longer lets the block tilt ({tilt}°): \
+         is palm_joint_hertz still needed?"
+    );
+}

@@ -39,6 +39,12 @@ pub struct Box2dSettings {
     pub contact_push_mm_s: f64,
     /// How thick a palm is, mm, as in rapier.
     pub palm_thickness_mm: f64,
+    /// The natural frequency of the joint that holds a compliant palm's flat along its
+    /// surface and in angle, Hz. Box2D's joints are soft, 60 Hz by default, and at that a
+    /// flat of a fifth of the part's mass tilts 0.29° under a part resting 12 mm off its
+    /// centre (`tests/sim.rs`), where the controller it models holds its angle; Box2D caps a
+    /// joint at a quarter of the substep rate, 1000 Hz here, and this is that cap.
+    pub palm_joint_hertz: f64,
 }
 
 impl Default for Box2dSettings {
@@ -52,6 +58,7 @@ impl Default for Box2dSettings {
             contact_damping_ratio: 1.0,
             contact_push_mm_s: 30.0,
             palm_thickness_mm: 4.0,
+            palm_joint_hertz: 1000.0,
         }
     }
 }
@@ -290,6 +297,16 @@ impl PhysicsEngine for Box2dEngine {
             .axis_world(normal)
             .spring(hertz as f32, 1.0)
             .build()
+            .expect(LIVE);
+        self.world
+            .joint(joint)
+            .and_then(|mut j| {
+                let damping = j.constraint_tuning()?.damping_ratio();
+                j.set_constraint_tuning(ConstraintTuning::new(
+                    self.settings.palm_joint_hertz as f32,
+                    damping,
+                )?)
+            })
             .expect(LIVE);
         Box2dBody {
             body: anchor,
