@@ -12,6 +12,18 @@ fn run(args: &[&str], dir: &std::path::Path) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs `twopalm` in `dir`, asserts that it succeeds (showing its stderr when not), and
+/// returns its stdout.
+fn succeeds(args: &[&str], dir: &std::path::Path) -> String {
+    let out = run(args, dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 fn scratch(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("twopalm-cli-plan-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -81,13 +93,7 @@ fn plan_without_a_task_writes_the_figure3_plan_and_filmstrip() {
 #[test]
 fn the_certified_search_is_one_flag_away() {
     let dir = scratch("search");
-    let out = run(&["plan", "--strategy", "search"], &dir);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = succeeds(&["plan", "--strategy", "search"], &dir);
     assert!(stdout.starts_with("figure3: a plan of"), "{stdout}");
     assert!(stdout.contains("0. TILT"), "{stdout}");
     // By default the dynamic steps run in the engine: here the six catches tried.
@@ -153,7 +159,7 @@ fn a_funnel_that_does_not_execute_is_not_kept() {
 fn plan_writes_where_it_is_told() {
     let dir = scratch("paths");
     let fixture = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/figure4.json");
-    let out = run(
+    succeeds(
         // Statics and geometry alone: with its gravity release simulated, the Figure 4 task
         // has no plan today.
         &[
@@ -167,11 +173,6 @@ fn plan_writes_where_it_is_told() {
             "out/f.svg",
         ],
         &dir,
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
     );
     assert!(dir.join("out/p.json").is_file());
     assert!(dir.join("out/f.svg").is_file());
@@ -345,22 +346,16 @@ fn a_search_plan_that_executes_nominally_says_so() {
         r#"{"name": "hexagon-r25-0.3-0.8-e1-e2", "part": {"vertices_mm": [[-12.5, -21.65], [12.5, -21.65], [25, 0], [12.5, 21.65], [-12.5, 21.65], [-25, 0]]}, "friction": {"palm1": 0.3, "palm2": 0.8}, "start_edge": 1, "goal_edge": 2}"#,
     )
     .unwrap();
-    let out = run(
+    let stdout = succeeds(
         &["plan", task.to_str().unwrap(), "--strategy", "search"],
         &dir,
-    );
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
     );
     assert!(
         stdout.contains("executed: the plan ends on the goal edge in both engines' nominal worlds"),
         "{stdout}"
     );
     // With --simulate none nothing is replayed, and nothing is claimed.
-    let out = run(
+    let stdout = succeeds(
         &[
             "plan",
             task.to_str().unwrap(),
@@ -371,8 +366,6 @@ fn a_search_plan_that_executes_nominally_says_so() {
         ],
         &dir,
     );
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success());
     assert!(!stdout.contains("executed:"), "{stdout}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
