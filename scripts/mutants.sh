@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Mutation testing of the modules that decide labels and certificates: runs cargo-mutants
-# (configured by .cargo/mutants.toml) on a named file set and writes docs/MUTANTS.md: the
-# command, the commit, the machine, the counts, and every mutant the tests miss, each with
-# the reason recorded for it in scripts/mutants-why.tsv ("not explained" when there is none).
+# (configured by .cargo/mutants.toml) on a named file set and writes that set's section of
+# docs/MUTANTS.md: the command, the commit, the machine, the counts, and every mutant the
+# tests miss, each with the reason recorded for it in scripts/mutants-why.tsv ("not
+# explained" when there is none). A later run of the same set replaces its section; a run
+# of another set adds one. The summary at the top lists every section's counts.
 #
 # Usage: scripts/mutants.sh [FILE ...]   (default: the file set below)
 #   JOBS=N   parallel build/test jobs (default 2)
@@ -59,46 +61,95 @@ timeout=$(count timeout.txt)
 unviable=$(count unviable.txt)
 viable=$(( caught + missed + timeout ))
 cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2 | sed 's/^ //' || true)
+pct() { awk -v c="$1" -v t="$2" -v v="$3" 'BEGIN { if (v == 0) print "–"; else printf "%.1f", 100 * (c + t) / v }'; }
+key="${files[*]}"
+# This run's section. Its first line names the file set, so that a later run of the same set
+# replaces it and a run of another set is added beside it; its table row (the only line that
+# starts with "| src/") feeds the summary.
+section=$work/section.md
 {
-    echo "# Mutation testing"
+    echo "<!-- mutants: $key -->"
+    # The heading names the commit, so that every table of the section (the counts and the
+    # missed mutants) names the commit it was measured on.
+    echo "## $key (commit $commit)"
     echo
-    echo "Written by \`scripts/mutants.sh\` on $(date -u +%Y-%m-%dT%H:%MZ), commit"
-    echo "$commit$dirty, on $(uname -sm), $(nproc) cores${cpu:+ ($cpu)}; re-run the script rather than"
-    echo "edit this file. cargo-mutants changes one operator, one return value or one match arm of"
-    echo "the library at a time, rebuilds, and runs the tests that .cargo/mutants.toml names; a"
-    echo "mutant is *caught* when a test fails, *missed* when all pass, *unviable* when it does not"
-    echo "compile (not counted). Functions that only make text for people (\`fmt\`, \`name\`,"
-    echo "\`symbol\`, \`digit\`) are excluded there."
+    echo "Run on $(date -u +%Y-%m-%dT%H:%MZ), commit $commit$dirty, on $(uname -sm), $(nproc) cores${cpu:+ ($cpu)}."
     echo
     echo "- command: \`cargo mutants ${args[*]} -j $jobs\` ($(cargo mutants --version))"
     echo "- wall time: $seconds s"
     echo
-    echo "| files | viable | caught | missed | timed out | unviable | caught, % |"
-    echo "|---|---:|---:|---:|---:|---:|---:|"
-    pct=$(awk -v c="$caught" -v t="$timeout" -v v="$viable" \
-        'BEGIN { if (v == 0) print "–"; else printf "%.1f", 100 * (c + t) / v }')
-    echo "| ${files[*]} | $viable | $caught | $missed | $timeout | $unviable | $pct |"
-    echo
-    echo "A mutant that times out (the tests run past cargo-mutants' limit) is counted as caught:"
-    echo "the change made the tests loop or slow down beyond reason."
-    echo
-    echo "## Missed mutants"
+    echo "| files | commit | viable | caught | missed | timed out | unviable | caught, % |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|"
+    echo "| $key | $commit | $viable | $caught | $missed | $timeout | $unviable | $(pct "$caught" "$timeout" "$viable") |"
     echo
     if [[ $missed -eq 0 ]]; then
-        echo "None."
+        echo "Missed mutants: none."
     else
-        echo "Each with the reason recorded in \`$why\`: why the mutant is equivalent (no input can"
-        echo "tell it from the original), or why it stays."
+        echo "Missed mutants, each with the reason recorded in \`$why\`: why the mutant is"
+        echo "equivalent (no input can tell it from the original), or why it stays."
         echo
         echo "| mutant | why it survives |"
         echo "|---|---|"
         while IFS= read -r m; do
             # The reasons file keys mutants by file, function and replacement, without line
             # and column, so that an edit elsewhere in the file does not orphan a reason.
-            key=$(sed -E 's/^([^:]+):[0-9]+:[0-9]+: /\1: /' <<< "$m")
-            reason=$(awk -F'\t' -v k="$key" '$1 == k { print $2; exit }' "$why" 2>/dev/null || true)
+            m_key=$(sed -E 's/^([^:]+):[0-9]+:[0-9]+: /\1: /' <<< "$m")
+            reason=$(awk -F'\t' -v k="$m_key" '$1 == k { print $2; exit }' "$why" 2>/dev/null || true)
             printf '| `%s` | %s |\n' "$(sed 's/|/\\|/g' <<< "$m")" "${reason:-not explained}"
         done < "$results/missed.txt"
     fi
+    echo "<!-- /mutants -->"
+} > "$section"
+
+# The sections already in the report, each in its own file, in their order; this run's
+# replaces the one of the same file set, or comes last.
+sections=$work/sections
+mkdir -p "$sections"
+if [[ -f "$out" ]]; then
+    awk -v dir="$sections" '
+        /^<!-- mutants: / { n++; f = sprintf("%s/%03d.md", dir, n) }
+        f { print > f }
+        /^<!-- \/mutants -->/ { close(f); f = "" }
+    ' "$out"
+fi
+placed=
+for f in "$sections"/*.md; do
+    [[ -e "$f" ]] || continue
+    if [[ "$(head -1 "$f")" == "<!-- mutants: $key -->" ]]; then
+        cp "$section" "$f"
+        placed=1
+    fi
+done
+[[ -n "$placed" ]] || cp "$section" "$sections/999.md"
+
+rows=$(cat "$sections"/*.md | grep '^| src/')
+{
+    echo "# Mutation testing"
+    echo
+    echo "Written by \`scripts/mutants.sh\`, one section per file set it was run on; re-run the"
+    echo "script rather than edit this file. cargo-mutants changes one operator, one return value"
+    echo "or one match arm of the library at a time, rebuilds, and runs the tests that"
+    echo ".cargo/mutants.toml names; a mutant is *caught* when a test fails, *missed* when all"
+    echo "pass, *unviable* when it does not compile (not counted). Functions that only make text"
+    echo "for people (\`fmt\`, \`name\`, \`symbol\`, \`digit\`) are excluded there. A mutant that"
+    echo "times out (the tests run past cargo-mutants' limit) is counted as caught: the change"
+    echo "made the tests loop or slow down beyond reason."
+    echo
+    echo "## Summary"
+    echo
+    echo "Each row is a section below, run on the commit it names."
+    echo
+    echo "| files | commit | viable | caught | missed | timed out | unviable | caught, % |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|"
+    echo "$rows"
+    echo
+    # The total is a sentence, not a row: its rows come from several commits.
+    awk -F'|' '{ v += $4; c += $5; m += $6; t += $7; u += $8 }
+        END { printf "In all: %d viable mutants, %d caught, %d missed, %d timed out (%s%% caught or timed out), %d unviable.\n",
+              v, c, m, t, v == 0 ? "–" : sprintf("%.1f", 100 * (c + t) / v), u }' <<< "$rows"
+    for f in "$sections"/*.md; do
+        echo
+        cat "$f"
+    done
 } > "$out"
 echo "wrote $out: $caught caught, $missed missed, $timeout timed out, $unviable unviable in $seconds s" >&2
