@@ -4,8 +4,10 @@
 use std::path::{Path, PathBuf};
 
 use twopalm::funnel::{
-    funnel_plan, search_funnel, Funnel, FunnelOptions, Pivot, Side, DEFAULT_TRIALS, SEARCH_SEED,
+    describe_deg, funnel_plan, search_funnel, Funnel, FunnelOptions, Pivot, Side, DEFAULT_TRIALS,
+    SEARCH_SEED,
 };
+use twopalm::sim::EngineKind;
 use twopalm::task::Task;
 
 use super::common::{emit, write_output};
@@ -155,7 +157,7 @@ impl FunnelArgs {
                         "  {}: no plan that works in both engines' nominal worlds",
                         o.describe()
                     ),
-                    Some((k, runs)) if runs < 2 * trials => eprintln!(
+                    Some((k, runs)) if runs < EngineKind::ALL.len() * trials => eprintln!(
                         "  {}: {k} of the first {runs} perturbed runs succeed; it is tried \
                          slower",
                         o.describe()
@@ -221,7 +223,7 @@ pub(crate) fn report(
             c.palm2_edge,
             c.pivot,
             task.goal_edge,
-            c.gravity.degrees(),
+            describe_deg(c.gravity.degrees()),
             c.margin,
             c.release_tilt_deg
         );

@@ -446,7 +446,7 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
 
 /// An angle for a step's description: to a millionth of a degree, trailing zeros dropped
 /// (the exact direction is the cradle's; the text is for reading).
-fn describe_deg(deg: f64) -> String {
+pub fn describe_deg(deg: f64) -> String {
     let text = format!("{deg:.6}");
     let text = text.trim_end_matches('0').trim_end_matches('.');
     if text == "-0" {

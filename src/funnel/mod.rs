@@ -42,7 +42,7 @@ mod trajectory;
 
 pub use build::funnel_plan;
 pub use check::check_file;
-pub use cradle::cradle_margin;
+pub use cradle::{cradle_margin, describe_deg};
 pub use search::{
     search_funnel, Accepts, JudgedFunnel, Tried, DEFAULT_TRIALS, SEARCH_CORNERS_DEG, SEARCH_SEED,
     SEARCH_TURNS_DEG, SEARCH_TURN_RATES_DEG_S,
