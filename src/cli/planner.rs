@@ -16,7 +16,8 @@ use super::parse;
 /// judges its steps must pass.
 #[derive(Clone, Debug, PartialEq, clap::Args)]
 pub(crate) struct PlannerArgs {
-    /// The most configurations the search expands before it answers "no plan".
+    /// The most configurations the search expands before it answers "no plan"; where a
+    /// second search also turns a palm beside a flush one, it has as many again.
     #[arg(long, default_value_t = PlanOptions::default().max_expansions)]
     pub(crate) max_expansions: usize,
     /// The search's wall-clock budget, seconds; past it the answer is "no plan" (exit 3).

@@ -195,6 +195,9 @@ pub struct Plan {
 /// What a search explored.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct SearchStats {
+    /// Best-first searches run: 1, or 2 when the first explored everything its motions reach
+    /// and a second also turned a palm beside a flush one. Each has its own expansion budget.
+    pub searches: usize,
     /// Catch configurations tried (palm 2 angles giving a two-palm equilibrium).
     pub catches: usize,
     /// Configurations expanded.
@@ -218,11 +221,26 @@ pub struct SearchStats {
 }
 
 impl SearchStats {
+    /// How the expansions split between searches, for a "no plan" message: nothing for one
+    /// search, else that the count is over several, each with its own budget.
+    pub fn passes(&self) -> String {
+        if self.searches > 1 {
+            format!(
+                " over {} searches, each with its own expansion budget, the second also \
+                 turning a palm while the other lies flush on an edge",
+                self.searches
+            )
+        } else {
+            String::new()
+        }
+    }
+
     /// What two searches of one task explored, `self` then `later`: the counts summed and the
     /// nearer approach to the goal; the catches and the slices are the later search's (both
     /// start from the same ones).
     pub fn then(&self, later: &SearchStats) -> SearchStats {
         SearchStats {
+            searches: self.searches + later.searches,
             catches: later.catches,
             expanded: self.expanded + later.expanded,
             reached: self.reached + later.reached,
@@ -233,5 +251,36 @@ impl SearchStats {
             ambiguous: self.ambiguous + later.ambiguous,
             closest_deg: self.closest_deg.min(later.closest_deg),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SearchStats;
+
+    /// Two searches' expansions are summed, so a "no plan" past the per-search budget says
+    /// they came from two searches; one search says nothing about it.
+    #[test]
+    fn two_searches_say_so() {
+        let one = SearchStats {
+            searches: 1,
+            expanded: 4000,
+            closest_deg: 3.0,
+            ..SearchStats::default()
+        };
+        let both = one.then(&SearchStats {
+            searches: 1,
+            expanded: 2266,
+            closest_deg: 5.0,
+            ..SearchStats::default()
+        });
+        assert_eq!(
+            (both.searches, both.expanded, both.closest_deg),
+            (2, 6266, 3.0)
+        );
+        assert_eq!(one.passes(), "");
+        assert!(both
+            .passes()
+            .starts_with(" over 2 searches, each with its own expansion budget"));
     }
 }

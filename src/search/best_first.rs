@@ -159,6 +159,7 @@ fn search(
     let stack = planner_stack(task, &theta_c, options);
     let kin = Kinematics::new(task);
     let mut stats = SearchStats {
+        searches: 1,
         slices: stack.len(),
         closest_deg: 180.0,
         ..SearchStats::default()

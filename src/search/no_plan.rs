@@ -56,9 +56,9 @@ pub enum PlanError {
     NoCatch(CatchMisses),
     /// The search ran out of configurations or of budget without reaching a release.
     #[error(
-        "no plan: the search expanded {} configurations ({} reached, {} motions certified, \
+        "no plan: the search expanded {} configurations{} ({} reached, {} motions certified, \
          {} slices, {} catches{}; the nearest came within {:.0}° of the goal orientation){}",
-        .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        .stats.expanded, .stats.passes(), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
         if .stats.judged > 0 { format!(", {} of {} judged steps rejected", .stats.rejected, .stats.judged) } else { String::new() }
             + &if .stats.ambiguous > 0 { format!(", {} ambiguous configurations passed over", .stats.ambiguous) } else { String::new() },
         .stats.closest_deg,
@@ -81,10 +81,10 @@ pub enum PlanError {
     },
     /// The search stopped at its time or memory budget before it reached a release.
     #[error(
-        "no plan: the search stopped at its {limit} after expanding {} configurations ({} reached, \
-         {} motions certified, {} slices, {} catches; the nearest came within {:.0}° of the goal \
-         orientation)",
-        .stats.expanded, .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        "no plan: the search stopped at its {limit} after expanding {} configurations{} ({} \
+         reached, {} motions certified, {} slices, {} catches; the nearest came within {:.0}° of \
+         the goal orientation)",
+        .stats.expanded, .stats.passes(), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
         .stats.closest_deg
     )]
     OverBudget {

@@ -9,7 +9,9 @@ use crate::plan::ANGLE_TOLERANCE_DEG;
 /// Planner settings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanOptions {
-    /// The most configurations the search expands before it answers "no plan".
+    /// The most configurations a search expands before it answers "no plan". The planner
+    /// may search twice (the second time also turning a palm beside a flush one), each
+    /// with this budget.
     pub max_expansions: usize,
     /// Extra slices every this many degrees of θ, besides the critical-event slices (0 for
     /// none). Rotations end on slices, so denser slices give finer rotations.
