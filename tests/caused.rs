@@ -107,19 +107,42 @@ fn a_wedged_part_squeezed_hard_may_stay_or_be_squeezed_out() {
         c.to_string(),
         "palm 1's vertex 2 slides +t, palm 2's vertex 0 sticks"
     );
-    // The part squeezed straight out, up both palms (up palm 2 is −t₂, t₂ = (−3/5, −4/5)),
-    // is consistent too.
+    // Every competitor, all at 5/2, where both frictions saturate: the turn about palm 2's
+    // corner above, its mirror image (the turn about palm 1's corner, palm 2's corner sliding
+    // up it, which is −t₂, t₂ = (−3/5, −4/5)), and the part squeezed straight out, up both
+    // palms. Nothing else: with both corners sticking the part could only turn about palm 1's,
+    // moving palm 2's corner straight up, and palm 2 gives way only along its normal, which is
+    // not vertical; separating from either palm leaves the weight unbalanced.
     let all = competing_modes(&s, &range).unwrap();
-    assert!(all.iter().any(|m| m.modes
-        == [
-            mode(0, 2, PointMode::Slips(SlipDir::Plus)),
-            mode(1, 0, PointMode::Slips(SlipDir::Minus)),
-        ]));
-    eprintln!(
-        "wedge competitors at [1, 5/2]: {:?}",
-        all.iter()
-            .map(|m| format!("{m} at {}", m.squeeze))
-            .collect::<Vec<_>>()
+    let modes: Vec<_> = all
+        .iter()
+        .map(|m| (m.modes.clone(), m.squeeze.clone()))
+        .collect();
+    assert_eq!(
+        modes,
+        [
+            (
+                vec![
+                    mode(0, 2, PointMode::Slips(SlipDir::Plus)),
+                    mode(1, 0, PointMode::Sticks),
+                ],
+                q(5, 2)
+            ),
+            (
+                vec![
+                    mode(0, 2, PointMode::Sticks),
+                    mode(1, 0, PointMode::Slips(SlipDir::Minus)),
+                ],
+                q(5, 2)
+            ),
+            (
+                vec![
+                    mode(0, 2, PointMode::Slips(SlipDir::Plus)),
+                    mode(1, 0, PointMode::Slips(SlipDir::Minus)),
+                ],
+                q(5, 2)
+            ),
+        ]
     );
     // Short of 5/2 the wedge is certified, with the whole interval.
     let ok = certify_hold(&s, &controller(q(1, 1), q(2, 1))).unwrap();
