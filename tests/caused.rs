@@ -230,6 +230,56 @@ fn a_part_loose_between_the_palms_may_lose_palm_2() {
     assert_eq!(ok.interval.max, Some(q(28700, 76753)));
 }
 
+/// (4) Where the kinematics decide. A 40 × 20 mm block flush against an upright palm 1 on its
+/// left edge (vertices 3 above, 0 below), palm 2 under its lower right corner (vertex 1)
+/// at tan(φ₂/2) = 2, so n₂ = (−3/5, 4/5), sloping 37° up to the left; μ = 1/2 on both. The
+/// one competitor, at the sticking interval's end 9/10, turns the block about palm 2's
+/// corner, its upper left corner sliding down palm 1 and its lower left one leaving it.
+/// Turning about its lower left corner instead (the upper one lifting off palm 1, ω < 0)
+/// drives the lower right corner down palm 2's slope. Palm 2's friction then points up the
+/// slope, and the torque balances only at N = 5/11, where palm 1's corner would need a
+/// tangential force of 1/2 against a normal force of 1/11, outside its cone. With the
+/// friction down the slope the forces do balance, at N = 1 on palm 1's cone edge, but that
+/// needs the corner to slide up the slope, which no turn about the lower left corner does,
+/// and palm 2 moves only along its normal. Only the velocities tell the two apart.
+#[test]
+fn a_turn_the_velocities_forbid_is_not_a_competitor() {
+    let v = |x: i64, y: i64| [q(x, 1), q(y, 1)];
+    let block = Part::from_vertices(
+        vec![v(-20, -10), v(20, -10), v(20, 10), v(-20, 10)],
+        None,
+        None,
+    )
+    .unwrap();
+    let s = scene(
+        block,
+        [Angle::zero(), Angle::from_tan_half(q(2, 1))],
+        [q(1, 2), q(1, 2)],
+    );
+    assert_eq!(
+        s.static_outcome::<ExactKernel>().contacts,
+        [ContactKind::Edge(3), ContactKind::Vertex(1)]
+    );
+    let interval = squeeze_interval(&s).unwrap().unwrap();
+    assert_eq!((interval.min, interval.max), (q(9, 10), None));
+    let all = competing_modes(&s, &controller(q(1, 20), q(8, 1))).unwrap();
+    let modes: Vec<_> = all
+        .iter()
+        .map(|m| (m.modes.clone(), m.squeeze.clone()))
+        .collect();
+    assert_eq!(
+        modes,
+        [(
+            vec![
+                mode(0, 3, PointMode::Slips(SlipDir::Minus)),
+                mode(0, 0, PointMode::Separates),
+                mode(1, 1, PointMode::Sticks),
+            ],
+            q(9, 10)
+        )]
+    );
+}
+
 /// The grips inside the robust Figure 3 plan's REGRIPs: each piece's sample of each REGRIP,
 /// with the step's number and the configuration it starts at, loaded and checked once for
 /// every test and case.
@@ -282,6 +332,10 @@ fn the_figure3_regrip_grip_is_caused_over_its_squeeze_interval() {
     let range = controller(&interval.min + &quarter, &max - &quarter);
     let certificate = certify_hold(&s, &range).unwrap();
     assert_eq!(certificate.interval, interval);
+    // Every other mode was refuted: the 4² − 1 other combinations of the two vertices'
+    // modes (stick, slide either way, separate), and all sticking while the part turns
+    // either way.
+    assert_eq!(certificate.modes_refuted, 4 * 4 - 1 + 2);
     eprintln!(
         "step {k}: squeeze interval {interval} ≈ [{:.4}, {:.4}] weights, width {:.4}, {} modes refuted",
         f(&interval.min),
