@@ -280,6 +280,52 @@ fn a_turn_the_velocities_forbid_is_not_a_competitor() {
     );
 }
 
+/// (5) A slide the velocities allow. The same block against the same upright palm 1, palm 2
+/// now above its upper right corner (vertex 2) at tan(φ₂/2) = −3, so n₂ = (−4/5, −3/5);
+/// μ = 1/2 on both. Sticking holds from a squeeze of 20/7 up. Just there the block may also
+/// slide straight down palm 1, both left corners sliding, while palm 2 gives way along its
+/// normal and the upper right corner slides along it: with friction against each slide,
+/// palm 1's force is N₁(1, 1/2) and palm 2's N(−11/10, −1/5); across, N₁ = 11N/10, and up,
+/// N₁/2 − N/5 = 1, so N = 20/7, and the torque is balanced by splitting palm 1's force 7 : 15
+/// between its upper and lower corners. It is the one competitor.
+#[test]
+fn a_slide_the_velocities_allow_is_a_competitor() {
+    let v = |x: i64, y: i64| [q(x, 1), q(y, 1)];
+    let block = Part::from_vertices(
+        vec![v(-20, -10), v(20, -10), v(20, 10), v(-20, 10)],
+        None,
+        None,
+    )
+    .unwrap();
+    let s = scene(
+        block,
+        [Angle::zero(), Angle::from_tan_half(q(-3, 1))],
+        [q(1, 2), q(1, 2)],
+    );
+    assert_eq!(
+        s.static_outcome::<ExactKernel>().contacts,
+        [ContactKind::Edge(3), ContactKind::Vertex(2)]
+    );
+    let interval = squeeze_interval(&s).unwrap().unwrap();
+    assert_eq!((interval.min, interval.max), (q(20, 7), None));
+    let all = competing_modes(&s, &controller(q(1, 20), q(8, 1))).unwrap();
+    let modes: Vec<_> = all
+        .iter()
+        .map(|m| (m.modes.clone(), m.squeeze.clone()))
+        .collect();
+    assert_eq!(
+        modes,
+        [(
+            vec![
+                mode(0, 3, PointMode::Slips(SlipDir::Minus)),
+                mode(0, 0, PointMode::Slips(SlipDir::Minus)),
+                mode(1, 2, PointMode::Slips(SlipDir::Plus)),
+            ],
+            q(20, 7)
+        )]
+    );
+}
+
 /// The grips inside the robust Figure 3 plan's REGRIPs: each piece's sample of each REGRIP,
 /// with the step's number and the configuration it starts at, loaded and checked once for
 /// every test and case.
