@@ -9,6 +9,9 @@
 # Usage: scripts/mutants.sh [FILE ...]   (default: the file set below)
 #   JOBS=N   parallel build/test jobs (default 2)
 #   OUT=FILE where the report goes (default docs/MUTANTS.md)
+#   REASONS=1 only rewrite the reasons of the missed mutants already in the report from
+#            scripts/mutants-why.tsv, running nothing: a reason is an explanation, not a
+#            measurement, and may be written after the run
 # Needs cargo-mutants: cargo install cargo-mutants --locked
 # Not part of .ci/run: it rebuilds the library once per mutant.
 set -euo pipefail
@@ -28,6 +31,34 @@ fi
 jobs=${JOBS:-2}
 out=${OUT:-docs/MUTANTS.md}
 why=scripts/mutants-why.tsv
+
+# The reasons file keys mutants by file, function and replacement, without line and column,
+# so that an edit elsewhere in the file does not orphan a reason.
+reason_of() {
+    local key
+    key=$(sed -E 's/^([^:]+):[0-9]+:[0-9]+: /\1: /' <<< "$1")
+    awk -F'\t' -v k="$key" '$1 == k { print $2; exit }' "$why" 2>/dev/null || true
+}
+missed_row() {
+    local reason
+    reason=$(reason_of "$1")
+    printf '| `%s` | %s |\n' "$(sed 's/|/\\|/g' <<< "$1")" "${reason:-not explained}"
+}
+if [[ -n "${REASONS:-}" ]]; then
+    [[ -f "$out" ]] || { echo "no report at $out" >&2; exit 2; }
+    tmp=$(mktemp)
+    while IFS= read -r line; do
+        if [[ "$line" =~ ^\|\ \`(src/[^\`]+)\`\ \| ]]; then
+            # The report escapes the table's bars (`||`); the reasons file does not.
+            missed_row "$(sed 's/\\|/|/g' <<< "${BASH_REMATCH[1]}")"
+        else
+            printf '%s\n' "$line"
+        fi
+    done < "$out" > "$tmp"
+    mv "$tmp" "$out"
+    echo "rewrote the reasons in $out" >&2
+    exit 0
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -91,11 +122,7 @@ section=$work/section.md
         echo "| mutant | why it survives |"
         echo "|---|---|"
         while IFS= read -r m; do
-            # The reasons file keys mutants by file, function and replacement, without line
-            # and column, so that an edit elsewhere in the file does not orphan a reason.
-            m_key=$(sed -E 's/^([^:]+):[0-9]+:[0-9]+: /\1: /' <<< "$m")
-            reason=$(awk -F'\t' -v k="$m_key" '$1 == k { print $2; exit }' "$why" 2>/dev/null || true)
-            printf '| `%s` | %s |\n' "$(sed 's/|/\\|/g' <<< "$m")" "${reason:-not explained}"
+            missed_row "$m"
         done < "$results/missed.txt"
     fi
     echo "<!-- /mutants -->"
