@@ -66,6 +66,27 @@ fn mode(surface: usize, vertex: usize, mode: PointMode) -> ContactMode {
     }
 }
 
+/// A 40 × 20 mm block, its centre of mass at its centre: vertices lower left, lower right,
+/// upper right, upper left (0 to 3).
+fn block() -> Part {
+    let v = |x: i64, y: i64| [q(x, 1), q(y, 1)];
+    Part::from_vertices(
+        vec![v(-20, -10), v(20, -10), v(20, 10), v(-20, 10)],
+        None,
+        None,
+    )
+    .unwrap()
+}
+
+/// Every competing mode of `s` over `range`, each with the squeeze it was found at.
+fn every_competitor(s: &Scene, range: &PalmController) -> Vec<(Vec<ContactMode>, BigRational)> {
+    competing_modes(s, range)
+        .unwrap()
+        .into_iter()
+        .map(|m| (m.modes, m.squeeze))
+        .collect()
+}
+
 fn competing(result: Result<impl std::fmt::Debug, HoldFailure>) -> CompetingMode {
     match result {
         Err(HoldFailure::Competing(c)) => c,
@@ -113,13 +134,8 @@ fn a_wedged_part_squeezed_hard_may_stay_or_be_squeezed_out() {
     // palms. Nothing else: with both corners sticking the part could only turn about palm 1's,
     // moving palm 2's corner straight up, and palm 2 gives way only along its normal, which is
     // not vertical; separating from either palm leaves the weight unbalanced.
-    let all = competing_modes(&s, &range).unwrap();
-    let modes: Vec<_> = all
-        .iter()
-        .map(|m| (m.modes.clone(), m.squeeze.clone()))
-        .collect();
     assert_eq!(
-        modes,
+        every_competitor(&s, &range),
         [
             (
                 vec![
@@ -244,15 +260,8 @@ fn a_part_loose_between_the_palms_may_lose_palm_2() {
 /// and palm 2 moves only along its normal. Only the velocities tell the two apart.
 #[test]
 fn a_turn_the_velocities_forbid_is_not_a_competitor() {
-    let v = |x: i64, y: i64| [q(x, 1), q(y, 1)];
-    let block = Part::from_vertices(
-        vec![v(-20, -10), v(20, -10), v(20, 10), v(-20, 10)],
-        None,
-        None,
-    )
-    .unwrap();
     let s = scene(
-        block,
+        block(),
         [Angle::zero(), Angle::from_tan_half(q(2, 1))],
         [q(1, 2), q(1, 2)],
     );
@@ -262,13 +271,8 @@ fn a_turn_the_velocities_forbid_is_not_a_competitor() {
     );
     let interval = squeeze_interval(&s).unwrap().unwrap();
     assert_eq!((interval.min, interval.max), (q(9, 10), None));
-    let all = competing_modes(&s, &controller(q(1, 20), q(8, 1))).unwrap();
-    let modes: Vec<_> = all
-        .iter()
-        .map(|m| (m.modes.clone(), m.squeeze.clone()))
-        .collect();
     assert_eq!(
-        modes,
+        every_competitor(&s, &controller(q(1, 20), q(8, 1))),
         [(
             vec![
                 mode(0, 3, PointMode::Slips(SlipDir::Minus)),
@@ -290,15 +294,8 @@ fn a_turn_the_velocities_forbid_is_not_a_competitor() {
 /// between its upper and lower corners. It is the one competitor.
 #[test]
 fn a_slide_the_velocities_allow_is_a_competitor() {
-    let v = |x: i64, y: i64| [q(x, 1), q(y, 1)];
-    let block = Part::from_vertices(
-        vec![v(-20, -10), v(20, -10), v(20, 10), v(-20, 10)],
-        None,
-        None,
-    )
-    .unwrap();
     let s = scene(
-        block,
+        block(),
         [Angle::zero(), Angle::from_tan_half(q(-3, 1))],
         [q(1, 2), q(1, 2)],
     );
@@ -308,13 +305,8 @@ fn a_slide_the_velocities_allow_is_a_competitor() {
     );
     let interval = squeeze_interval(&s).unwrap().unwrap();
     assert_eq!((interval.min, interval.max), (q(20, 7), None));
-    let all = competing_modes(&s, &controller(q(1, 20), q(8, 1))).unwrap();
-    let modes: Vec<_> = all
-        .iter()
-        .map(|m| (m.modes.clone(), m.squeeze.clone()))
-        .collect();
     assert_eq!(
-        modes,
+        every_competitor(&s, &controller(q(1, 20), q(8, 1))),
         [(
             vec![
                 mode(0, 3, PointMode::Slips(SlipDir::Minus)),
