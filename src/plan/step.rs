@@ -221,20 +221,6 @@ pub struct SearchStats {
 }
 
 impl SearchStats {
-    /// How the expansions split between searches, for a "no plan" message: nothing for one
-    /// search, else that the count is over several, each with its own budget.
-    pub fn passes(&self) -> String {
-        if self.searches > 1 {
-            format!(
-                " over {} searches, each with its own expansion budget, the second also \
-                 turning a palm while the other lies flush on an edge",
-                self.searches
-            )
-        } else {
-            String::new()
-        }
-    }
-
     /// What two searches of one task explored, `self` then `later`: the counts summed and the
     /// nearer approach to the goal; the catches and the slices are the later search's (both
     /// start from the same ones).
@@ -258,10 +244,10 @@ impl SearchStats {
 mod tests {
     use super::SearchStats;
 
-    /// Two searches' expansions are summed, so a "no plan" past the per-search budget says
-    /// they came from two searches; one search says nothing about it.
+    /// Two searches' expansions are summed, and so are the searches, so that a "no plan"
+    /// past the per-search budget can say it came from two.
     #[test]
-    fn two_searches_say_so() {
+    fn two_searches_are_counted() {
         let one = SearchStats {
             searches: 1,
             expanded: 4000,
@@ -278,9 +264,5 @@ mod tests {
             (both.searches, both.expanded, both.closest_deg),
             (2, 6266, 3.0)
         );
-        assert_eq!(one.passes(), "");
-        assert!(both
-            .passes()
-            .starts_with(" over 2 searches, each with its own expansion budget"));
     }
 }

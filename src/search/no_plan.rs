@@ -58,7 +58,7 @@ pub enum PlanError {
     #[error(
         "no plan: the search expanded {} configurations{} ({} reached, {} motions certified, \
          {} slices, {} catches{}; the nearest came within {:.0}° of the goal orientation){}",
-        .stats.expanded, .stats.passes(), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        .stats.expanded, passes(.stats), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
         if .stats.judged > 0 { format!(", {} of {} judged steps rejected", .stats.rejected, .stats.judged) } else { String::new() }
             + &if .stats.ambiguous > 0 { format!(", {} ambiguous configurations passed over", .stats.ambiguous) } else { String::new() },
         .stats.closest_deg,
@@ -84,7 +84,7 @@ pub enum PlanError {
         "no plan: the search stopped at its {limit} after expanding {} configurations{} ({} \
          reached, {} motions certified, {} slices, {} catches; the nearest came within {:.0}° of \
          the goal orientation)",
-        .stats.expanded, .stats.passes(), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
+        .stats.expanded, passes(.stats), .stats.reached, .stats.certified, .stats.slices, .stats.catches,
         .stats.closest_deg
     )]
     OverBudget {
@@ -265,5 +265,45 @@ impl fmt::Display for CatchMisses {
             }
         }
         Ok(())
+    }
+}
+
+/// How the expansions split between searches, for a "no plan" message: nothing for one
+/// search, else that the count is over several, each with its own budget.
+fn passes(stats: &SearchStats) -> String {
+    if stats.searches > 1 {
+        format!(
+            " over {} searches, each with its own expansion budget, the second also turning a \
+             palm while the other lies flush on an edge",
+            stats.searches
+        )
+    } else {
+        String::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{PlanError, SearchStats};
+
+    /// A count of expansions summed over two searches says so; one search's says nothing.
+    #[test]
+    fn two_searches_say_so() {
+        let message = |searches| {
+            PlanError::NotFound {
+                stats: SearchStats {
+                    searches,
+                    expanded: 6266,
+                    ..SearchStats::default()
+                },
+                exhausted: true,
+            }
+            .to_string()
+        };
+        assert!(message(2).starts_with(
+            "no plan: the search expanded 6266 configurations over 2 searches, each with its \
+             own expansion budget"
+        ));
+        assert!(message(1).starts_with("no plan: the search expanded 6266 configurations ("));
     }
 }
