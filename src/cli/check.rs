@@ -115,7 +115,8 @@ fn check_funnel_file(file: &PlanFile, json: bool) -> Result<(), TaskError> {
             file.task.name,
             file.steps.len(),
             if funnel.cradle.is_some() {
-                ", the cradle's statics confirmed exactly"
+                ", the cradle's statics confirmed exactly and its TURNs certified to hold \
+                 the part, with both palms driven by position"
             } else {
                 ""
             }

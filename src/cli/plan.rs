@@ -165,7 +165,9 @@ impl PlanArgs {
         text += &super::funnel::report(task, &judged.funnel, Some((judged.successes, judged.runs)))
             .map_err(|e| PlanCommandError::Check(e.to_string()))?;
         if judged.funnel.cradle.is_some() {
-            text += "checked: the cradle's statics, confirmed exactly at every end of its steps\n";
+            text += "checked: the cradle's statics, confirmed exactly at every end of its steps; \
+                     with both palms driven by position, staying is the only motion the contact \
+                     modes allow all along its TURNs\n";
         }
         text += "executed: the tumble is dynamic, its poses are the nominal run's, and the plan \
                  ends on the goal edge in both engines' nominal worlds\n";

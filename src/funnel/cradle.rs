@@ -338,13 +338,15 @@ pub(super) fn cradle(
 
 /// Confirms a cradle with exact arithmetic (the search above only chose it): the pivot's two
 /// ends, the TURN into the cradle from the part resting on `edge`, the TURN out to the
-/// release, the part resting on palm 1 alone there, and at the end of the TILT BACK. By the
+/// release, the part resting on palm 1 alone there, and at the end of the TILT BACK; and that
+/// the palms, driven by position, cause it: all along both TURNs staying is the only motion
+/// the contact modes allow ([`crate::mechanics::certify_rigid_hold`]). By the
 /// arcs of [`crate::mechanics::frictionless_holds`], and since the resting point and the
 /// friction needed move monotonically as palm 1 tilts back, the ends decide each step.
 /// Gravity is taken along the cradle's exact directions and the edges' exact normals, the
 /// vectors whose angles the trajectory turns to.
 pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), FunnelError> {
-    use crate::mechanics::frictionless_holds;
+    use crate::mechanics::{certify_rigid_hold, frictionless_holds, HoldContact, HoldPoint};
     use num_traits::{Signed, Zero};
     let v = task.part.vertices();
     let n = v.len();
@@ -360,16 +362,16 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
     let contact = |p: &crate::task::Point, e: usize| (p.clone(), inward(e));
     let (x, goal) = (c.palm2_edge, task.goal_edge);
     // Palm 2's contacts: the ends of its span of X, exact rational points of the edge.
+    let span = c.palm2_span.map(|t| {
+        BigRational::new(
+            num_bigint::BigInt::from((t * 1000.0).round() as i64),
+            num_bigint::BigInt::from(1000),
+        )
+    });
     let (xa, xb) = {
         let (a, b) = end(x);
-        let at = |t: f64| {
-            let t = BigRational::new(
-                num_bigint::BigInt::from((t * 1000.0).round() as i64),
-                num_bigint::BigInt::from(1000),
-            );
-            [&a[0] + &t * (&b[0] - &a[0]), &a[1] + &t * (&b[1] - &a[1])]
-        };
-        (at(c.palm2_span[0]), at(c.palm2_span[1]))
+        let at = |t: &BigRational| [&a[0] + t * (&b[0] - &a[0]), &a[1] + t * (&b[1] - &a[1])];
+        (at(&span[0]), at(&span[1]))
     };
     let (xa, xb) = (&xa, &xb);
     let w = &v[c.pivot];
@@ -440,6 +442,30 @@ pub(super) fn certify(task: &Task, edge: usize, c: &Cradle) -> Result<(), Funnel
     }
     if !rests(&outward(goal)) {
         return fail("the part resting on the goal edge at the end".into());
+    }
+    // Caused: both palms are driven by position, and all along each TURN, palm 1 flush and
+    // palm 2 on its span, no start of motion but staying is consistent at any direction of
+    // gravity the TURN passes. (The pivot between them needs no enumeration: its cradle holds
+    // strictly at both ends, so it holds along it, and every motion would raise the part.)
+    let palm2 = span.map(|at| HoldContact {
+        palm: 1,
+        at: HoldPoint::OnEdge { edge: x, at },
+        normal: inward(x),
+    });
+    let flush1 = |e: usize| {
+        [e, (e + 1) % n].map(|j| HoldContact {
+            palm: 0,
+            at: HoldPoint::Vertex(j),
+            normal: inward(e),
+        })
+    };
+    for (e, arc, what) in [
+        (edge, [&outward(edge), g], "the TURN into the cradle"),
+        (goal, [g, release], "the TURN out to the release"),
+    ] {
+        let contacts = [flush1(e), palm2.clone()].concat();
+        certify_rigid_hold(task, &contacts, arc)
+            .map_err(|f| FunnelError::NotCertified(format!("{what}: {f}")))?;
     }
     Ok(())
 }

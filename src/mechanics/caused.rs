@@ -107,13 +107,7 @@ impl fmt::Display for CompetingMode {
 /// "palm 2's vertex 1 slides −t".
 fn describe(m: &ContactMode) -> String {
     let palm = if m.surface == 0 { "palm 1" } else { "palm 2" };
-    let what = match m.mode {
-        PointMode::Sticks => "sticks",
-        PointMode::Separates => "separates",
-        PointMode::Slips(SlipDir::Plus) => "slides +t",
-        PointMode::Slips(SlipDir::Minus) => "slides −t",
-    };
-    format!("{palm}'s vertex {} {what}", m.vertex)
+    format!("{palm}'s vertex {} {}", m.vertex, m.mode)
 }
 
 /// Why a hold has no caused-motion certificate.

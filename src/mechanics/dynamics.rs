@@ -13,6 +13,7 @@ use num_traits::{One, Signed, Zero};
 use serde::Serialize;
 
 use crate::algebra::lp::{maximize, Constraint, LpOutcome, Relation};
+use crate::task::Point;
 
 use super::cone::{ConeEdge, SlipDir};
 use super::contact::ContactKind;
@@ -30,6 +31,18 @@ pub enum PointMode {
     Slips(SlipDir),
 }
 
+/// "sticks", "separates", "slides +t", "slides −t".
+impl std::fmt::Display for PointMode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            PointMode::Sticks => "sticks",
+            PointMode::Separates => "separates",
+            PointMode::Slips(SlipDir::Plus) => "slides +t",
+            PointMode::Slips(SlipDir::Minus) => "slides −t",
+        })
+    }
+}
+
 /// The relative motion at a surface's contact when the motion starts.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -41,8 +54,10 @@ pub enum InitialMotion {
     Sliding(SlipDir),
 }
 
-/// One contact point of the contact-mode analyses (this one and the caused-motion certificate),
-/// in exact normalised geometry: `|n| = |t| = 1`, so `n · e = 1` for both cone edges.
+/// One contact point of the contact-mode analyses (this one and the caused-motion
+/// certificates), in exact geometry: `t` is `n` turned a quarter left and the cone edges are
+/// `n ∓ μt`. The squeeze of [`certify_hold`](super::certify_hold) needs `|n| = |t| = 1`, so
+/// that `n · e = 1` for both cone edges; the mode enumeration here only needs `|n| = |t|`.
 #[derive(Clone, Debug)]
 pub(crate) struct ContactPoint {
     /// The surface (0 or 1).
@@ -259,57 +274,97 @@ impl Scene {
         // The offsets are s times the true ones (Scene::world_offset): so, in effect, is the
         // part, whose inertia about its centre of mass is then s² times its own.
         let inertia = self.part().inertia() * self.offset_scale_sq();
-        let options: Vec<Vec<PointMode>> = points
-            .iter()
-            .map(
-                |pt| match initial.get(pt.surface).copied().unwrap_or_default() {
-                    InitialMotion::AtRest => vec![
-                        PointMode::Separates,
-                        PointMode::Sticks,
-                        PointMode::Slips(SlipDir::Plus),
-                        PointMode::Slips(SlipDir::Minus),
-                    ],
-                    InitialMotion::Sliding(d) => vec![PointMode::Separates, PointMode::Slips(d)],
-                },
-            )
-            .collect();
-        let mut out = Vec::new();
-        let mut choice = vec![0usize; points.len()];
+        let down = [BigRational::zero(), -BigRational::one()];
+        enumerate_modes(
+            &points,
+            initial,
+            &inertia,
+            std::slice::from_ref(&down),
+            limit,
+        )
+    }
+}
+
+/// Every consistent start of motion of a part (unit mass, inertia `inertia` about its centre
+/// of mass, in the units of the points' offsets) at the contact points, each surface still or
+/// sliding as `initial` says, under gravity along one of `gravity`'s directions or, for two,
+/// along some direction of the arc between them (less than a half turn), stopping once
+/// `limit` are found. Gravity's length scales every force and acceleration alike, so it may
+/// be any.
+pub(crate) fn enumerate_modes(
+    points: &[ContactPoint],
+    initial: &[InitialMotion],
+    inertia: &BigRational,
+    gravity: &[Point],
+    limit: usize,
+) -> Vec<MotionStart> {
+    let options: Vec<Vec<PointMode>> = points
+        .iter()
+        .map(
+            |pt| match initial.get(pt.surface).copied().unwrap_or_default() {
+                InitialMotion::AtRest => vec![
+                    PointMode::Separates,
+                    PointMode::Sticks,
+                    PointMode::Slips(SlipDir::Plus),
+                    PointMode::Slips(SlipDir::Minus),
+                ],
+                InitialMotion::Sliding(d) => vec![PointMode::Separates, PointMode::Slips(d)],
+            },
+        )
+        .collect();
+    let sliding_start: Vec<bool> = points
+        .iter()
+        .map(|pt| matches!(initial.get(pt.surface), Some(InitialMotion::Sliding(_))))
+        .collect();
+    let mut out = Vec::new();
+    let mut choice = vec![0usize; points.len()];
+    loop {
+        let modes: Vec<PointMode> = choice.iter().zip(&options).map(|(&c, o)| o[c]).collect();
+        if let Some(m) = solve_mode(points, &modes, &sliding_start, inertia, gravity) {
+            out.push(m);
+            if out.len() >= limit {
+                return out;
+            }
+        }
+        // Next combination, odometer style.
+        let mut k = 0;
         loop {
-            let modes: Vec<PointMode> = choice.iter().zip(&options).map(|(&c, o)| o[c]).collect();
-            let sliding_start: Vec<bool> = points
-                .iter()
-                .map(|pt| matches!(initial.get(pt.surface), Some(InitialMotion::Sliding(_))))
-                .collect();
-            if let Some(m) = solve_mode(&points, &modes, &sliding_start, &inertia) {
-                out.push(m);
-                if out.len() >= limit {
-                    return out;
-                }
+            if k == choice.len() {
+                return out;
             }
-            // Next combination, odometer style.
-            let mut k = 0;
-            loop {
-                if k == choice.len() {
-                    return out;
-                }
-                choice[k] += 1;
-                if choice[k] < options[k].len() {
-                    break;
-                }
-                choice[k] = 0;
-                k += 1;
+            choice[k] += 1;
+            if choice[k] < options[k].len() {
+                break;
             }
+            choice[k] = 0;
+            k += 1;
         }
     }
 }
 
-/// Solves one contact mode; `Some` when it is consistent.
+/// Whether the part at the contact points can stay, every point sticking, with gravity along
+/// `gravity`: whether the weight can be balanced.
+pub(crate) fn can_stay(points: &[ContactPoint], inertia: &BigRational, gravity: &Point) -> bool {
+    let modes = vec![PointMode::Sticks; points.len()];
+    let sliding = vec![false; points.len()];
+    solve_mode(
+        points,
+        &modes,
+        &sliding,
+        inertia,
+        std::slice::from_ref(gravity),
+    )
+    .is_some()
+}
+
+/// Solves one contact mode under gravity along `gravity`'s one direction, or along some
+/// direction of the arc between its two; `Some` when it is consistent.
 fn solve_mode(
     points: &[ContactPoint],
     modes: &[PointMode],
     sliding_start: &[bool],
     inertia: &BigRational,
+    gravity: &[Point],
 ) -> Option<MotionStart> {
     // One force magnitude per generator the mode allows.
     let mut gens: Vec<(usize, [BigRational; 2])> = Vec::new();
@@ -330,14 +385,21 @@ fn solve_mode(
         }
     }
     let nv = gens.len();
-    let zero = || vec![BigRational::zero(); nv];
-    // a = (0, −1) + Σ λ d;  α = Σ λ (p × d) / I.
+    // One gravity direction is a constant; an arc's two are unknowns γ₀, γ₁ ≥ 0 after the λ,
+    // with γ₀ + γ₁ = 1: every direction strictly between them is such a sum's, up to length.
+    let (g0, arc) = match gravity {
+        [g] => (g.clone(), &[][..]),
+        _ => ([BigRational::zero(), BigRational::zero()], gravity),
+    };
+    let nc = nv + arc.len();
+    let zero = || vec![BigRational::zero(); nc];
+    // a = g + Σ λ d;  α = Σ λ (p × d) / I.
     let mut ax = Affine {
-        c0: BigRational::zero(),
+        c0: g0[0].clone(),
         c: zero(),
     };
     let mut ay = Affine {
-        c0: -BigRational::one(),
+        c0: g0[1].clone(),
         c: zero(),
     };
     let mut al = Affine {
@@ -350,12 +412,16 @@ fn solve_mode(
         ay.c[v] = d[1].clone();
         al.c[v] = (&p[0] * &d[1] - &p[1] * &d[0]) / inertia;
     }
+    for (i, g) in arc.iter().enumerate() {
+        ax.c[nv + i] = g[0].clone();
+        ay.c[nv + i] = g[1].clone();
+    }
     // The acceleration of point p along direction u: u·a + α·u·(−p_y, pₓ).
     let along = |p: &[BigRational; 2], u: &[BigRational; 2]| {
         let w = &u[1] * &p[0] - &u[0] * &p[1];
         Affine {
             c0: &u[0] * &ax.c0 + &u[1] * &ay.c0 + &w * &al.c0,
-            c: (0..nv)
+            c: (0..nc)
                 .map(|v| &u[0] * &ax.c[v] + &u[1] * &ay.c[v] + &w * &al.c[v])
                 .collect(),
         }
@@ -383,7 +449,8 @@ fn solve_mode(
             }
         }
     }
-    // Variables: λ (nv of them), then ε. Maximise ε with every strict row ≥ ε and ε ≤ 1.
+    // Variables: λ (nv of them), the arc's γ, then ε. Maximise ε with every strict row ≥ ε
+    // and ε ≤ 1.
     let row = |a: &Affine, eps: i64, rel: Relation| {
         let mut coeffs = a.c.clone();
         coeffs.push(BigRational::from_integer(eps.into()));
@@ -395,14 +462,25 @@ fn solve_mode(
     };
     let mut rows: Vec<Constraint> = eqs.iter().map(|a| row(a, 0, Relation::Eq)).collect();
     rows.extend(strict.iter().map(|a| row(a, -1, Relation::Ge)));
-    let mut cap = vec![BigRational::zero(); nv];
+    if !arc.is_empty() {
+        let mut sum = vec![BigRational::zero(); nc + 1];
+        for c in &mut sum[nv..nc] {
+            *c = BigRational::one();
+        }
+        rows.push(Constraint {
+            coeffs: sum,
+            relation: Relation::Eq,
+            rhs: BigRational::one(),
+        });
+    }
+    let mut cap = vec![BigRational::zero(); nc];
     cap.push(BigRational::one());
     rows.push(Constraint {
         coeffs: cap,
         relation: Relation::Le,
         rhs: BigRational::one(),
     });
-    let mut obj = vec![BigRational::zero(); nv];
+    let mut obj = vec![BigRational::zero(); nc];
     obj.push(BigRational::one());
     let x = match maximize(&obj, &rows) {
         LpOutcome::Optimal { value, x } if strict.is_empty() || value.is_positive() => x,

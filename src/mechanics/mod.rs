@@ -15,6 +15,9 @@
 //! - [`certify_hold`] decides, for palm 2 pressing with any squeeze of a [`PalmController`]'s
 //!   range, that the part held by both palms stays put and nothing else can happen (the
 //!   caused-motion certificate, docs/MECHANICS.md §10);
+//! - [`certify_rigid_hold`] decides, for both palms driven by position, that the part they
+//!   hold can only stay while gravity turns through an arc of its frame (the caused-motion
+//!   certificate of a TURN, docs/MECHANICS.md §11);
 //! - [`frictionless_holds`] decides whether three contacts balance the weight by normal forces
 //!   alone (a frictionless cradle, which holds whatever the friction);
 //! - [`Scene::boundary_set`] gives the polynomials whose zeros are the only places the static
@@ -63,6 +66,7 @@ mod dynamics;
 mod file;
 mod label;
 mod rest;
+mod rigid_hold;
 mod scene;
 mod statics;
 
@@ -84,6 +88,9 @@ pub use file::{load_scene, scene_from_json, LoadedScene};
 pub use label::{Classification, KeyPoint, Label, StaticLabel, VerticalCrossing};
 pub use rest::{
     edge_rest, edge_rest_by, gravity_release, gravity_release_by, EdgeRest, ReleaseFailure,
+};
+pub use rigid_hold::{
+    certify_rigid_hold, HoldContact, HoldPoint, RigidHoldCertificate, RigidHoldFailure,
 };
 pub use scene::{Scene, SceneError, Support, Surface};
 pub use statics::{SlidingModes, StaticOutcome};
