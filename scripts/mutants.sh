@@ -158,7 +158,7 @@ rows=$(cat "$sections"/*.md | grep '^| src/')
     echo "or one match arm of the library at a time, rebuilds, and runs the tests that"
     echo ".cargo/mutants.toml names; a mutant is *caught* when a test fails, *missed* when all"
     echo "pass, *unviable* when it does not compile (not counted). Functions that only make text"
-    echo "for people (\`fmt\`, \`name\`, \`symbol\`, \`digit\`) are excluded there. A mutant that"
+    echo "for people (\`fmt\`, \`name\`, \`symbol\`, \`digit\`, \`meaning\`) are excluded there. A mutant that"
     echo "times out (the tests run past cargo-mutants' limit) is counted as caught: the change"
     echo "made the tests loop or slow down beyond reason."
     echo
