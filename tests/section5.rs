@@ -98,3 +98,64 @@ fn figure16_the_palm_slips_out_and_the_block_stays() {
     assert_eq!(key.inside_other_cone, Some(true));
     assert_eq!(c.motion, Some(MotionCode::Tracks));
 }
+
+/// The heights the classification reports, in millimetres, are the true heights, also where
+/// the exact offsets carry a scale: the Figure 4 block resting on edge 1 (of length √360 mm),
+/// at an orientation whose tan-half is irrational, held by two palms at rational angles. Each
+/// cone-edge line's crossing of the centre-of-mass vertical is computed again here in f64
+/// from the block's rotated vertex and the palm's cone edge, and every key point lies on one
+/// of those crossings.
+#[test]
+fn crossing_heights_are_true_heights_at_an_irrational_orientation() {
+    use num_traits::ToPrimitive;
+    use twopalm::algebra::Angle;
+    use twopalm::mechanics::{ConeEdge, InitialMotion, Scene};
+    use twopalm::task::Task;
+    let task = Task::load("fixtures/figure4.json".as_ref()).unwrap();
+    let q = |n: i64| num_rational::BigRational::from_integer(n.into());
+    // Edge 1 runs along (6, 18): turned by −atan 3 it lies along +x.
+    let theta = Angle::from_direction(&q(6), &q(-18));
+    assert!(theta.rational_tan_half().is_none());
+    let phis = [85.0, -125.0];
+    let scene = Scene::two_palms(
+        &task,
+        theta.clone(),
+        Angle::from_degrees(phis[0]).angle,
+        Angle::from_degrees(phis[1]).angle,
+    )
+    .unwrap();
+    assert_ne!(scene.offset_scale_sq(), q(1));
+    let c = scene.classify::<ExactKernel>(&[InitialMotion::AtRest; 2]);
+    assert!(!c.crossings.is_empty());
+    let th = theta.to_radians();
+    for x in &c.crossings {
+        let v = task.part.vertices()[x.vertex]
+            .clone()
+            .map(|c| c.to_f64().unwrap());
+        let p = [
+            v[0] * th.cos() - v[1] * th.sin(),
+            v[0] * th.sin() + v[1] * th.cos(),
+        ];
+        let phi = Angle::from_degrees(phis[x.surface]).angle.to_radians();
+        let mu = task.friction[x.surface].to_f64().unwrap();
+        let k = match x.edge {
+            ConeEdge::Minus => -mu,
+            ConeEdge::Plus => mu,
+        };
+        let d = [phi.cos() - k * phi.sin(), phi.sin() + k * phi.cos()];
+        let y = p[1] - p[0] * d[1] / d[0];
+        let got = x.y_mm.expect("no cone edge here is vertical");
+        assert!((got - y).abs() < 1e-9, "{x:?}: {got} mm, not {y} mm");
+    }
+    // Two vertex contacts: the key points of their slides, each on its edge line's crossing.
+    assert!(!c.key_points.is_empty());
+    for k in &c.key_points {
+        let y = k.y_mm.unwrap();
+        assert!(
+            c.crossings
+                .iter()
+                .any(|x| x.surface == k.surface && (x.y_mm.unwrap() - y).abs() < 1e-12),
+            "{k:?}"
+        );
+    }
+}
