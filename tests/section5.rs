@@ -44,6 +44,11 @@ fn figure10_the_block_stays() {
         MotionCode::Tracks,
         "{motions:?}"
     );
+    // At rest in equilibrium the classification asks no motion of it: no motion code, and
+    // the label is equilibrium's.
+    assert_eq!(c.motion, None);
+    assert!(c.motions.is_empty());
+    assert_eq!(c.label, Label::Equilibrium(c.statics.sliding));
 }
 
 #[test]
@@ -79,9 +84,11 @@ fn figure14_dragging_succeeds() {
         .find(|k| k.surface == TABLE && k.dir == SlipDir::Minus)
         .unwrap();
     assert_eq!(key.inside_other_cone, Some(true));
-    // The block tracks the palm without rotating.
+    // The block tracks the palm without rotating; equilibrium is still possible, so that is
+    // its label.
     assert_eq!(c.motion, Some(MotionCode::Tracks));
     assert!(c.motions.iter().all(|m| m.alpha.is_zero()));
+    assert_eq!(c.label, Label::Equilibrium(c.statics.sliding));
 }
 
 #[test]
@@ -158,4 +165,35 @@ fn crossing_heights_are_true_heights_at_an_irrational_orientation() {
             "{k:?}"
         );
     }
+}
+
+/// The classification's geometry comes from the exact contacts whatever kernel decides its
+/// statics: the Figure 4 block at θ = −150° (to a rational tan-half), palm 1 flush on edge
+/// 0. In f64 palm 1 touches one end of the edge; exactly, it lies flush, and the cone-edge
+/// crossings are those of both ends.
+#[test]
+fn the_crossings_are_the_exact_contacts_whatever_the_kernel() {
+    use twopalm::algebra::{Angle, F64Kernel};
+    use twopalm::mechanics::{flush_angle, ContactKind, InitialMotion, Scene};
+    use twopalm::task::Task;
+    let task = Task::load("fixtures/figure4.json".as_ref()).unwrap();
+    let theta = Angle::from_degrees(-150.0).angle;
+    let flush = flush_angle(task.part.vertices(), &theta, 0).unwrap();
+    let scene = Scene::two_palms(&task, theta, flush, Angle::from_degrees(-125.0).angle).unwrap();
+    let exact = scene.classify::<ExactKernel>(&[InitialMotion::AtRest; 2]);
+    let f64s = scene.classify::<F64Kernel>(&[InitialMotion::AtRest; 2]);
+    assert_eq!(exact.contacts[0], ContactKind::Edge(0));
+    assert_eq!(f64s.contacts[0], ContactKind::Vertex(0));
+    let palm1 = |c: &Classification| {
+        let mut v: Vec<usize> = c
+            .crossings
+            .iter()
+            .filter(|x| x.surface == 0)
+            .map(|x| x.vertex)
+            .collect();
+        v.dedup();
+        v
+    };
+    assert_eq!(palm1(&exact), [0, 1]);
+    assert_eq!(palm1(&f64s), [0, 1]);
 }
