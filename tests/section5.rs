@@ -197,3 +197,74 @@ fn the_crossings_are_the_exact_contacts_whatever_the_kernel() {
     assert_eq!(palm1(&exact), [0, 1]);
     assert_eq!(palm1(&f64s), [0, 1]);
 }
+
+/// The paper's key-point picture, drawn again in f64: for two vertex contacts, the slipping
+/// contact's opposing cone-edge line meets the centre-of-mass vertical at the key point, and
+/// the classification says whether that point lies inside the other contact's two-sided
+/// cone. Here the offset from the other contact to the key point is taken from the vertex's
+/// f64 position and tested against that contact's f64 cone edges, on the Figure 3 and
+/// Figure 4 blocks at many orientations and palm angles (ties within rounding skipped).
+#[test]
+fn key_points_lie_in_the_other_cone_as_drawn() {
+    use num_traits::ToPrimitive;
+    use twopalm::algebra::Angle;
+    use twopalm::mechanics::{ContactKind, InitialMotion, Scene};
+    use twopalm::task::Task;
+    let (mut compared, mut inside) = (0, 0);
+    for path in ["fixtures/figure3.json", "fixtures/figure4.json"] {
+        let task = Task::load(path.as_ref()).unwrap();
+        for th in (-170..180).step_by(60) {
+            for p1 in (-170..180).step_by(30) {
+                for p2 in (-175..180).step_by(40) {
+                    let deg = [f64::from(p1), f64::from(p2)];
+                    let Ok(scene) = Scene::two_palms(
+                        &task,
+                        Angle::from_degrees(f64::from(th)).angle,
+                        Angle::from_degrees(deg[0]).angle,
+                        Angle::from_degrees(deg[1]).angle,
+                    ) else {
+                        continue;
+                    };
+                    let c = scene.classify::<ExactKernel>(&[InitialMotion::AtRest; 2]);
+                    let [ContactKind::Vertex(a), ContactKind::Vertex(b)] = c.contacts[..] else {
+                        continue;
+                    };
+                    let at = [scene.world_offset_f64(a), scene.world_offset_f64(b)];
+                    for k in &c.key_points {
+                        let (Some(y), Some(said)) = (k.y_mm, k.inside_other_cone) else {
+                            continue;
+                        };
+                        let other = 1 - k.surface;
+                        let phi = Angle::from_degrees(deg[other]).angle.to_radians();
+                        let mu = task.friction[other].to_f64().unwrap();
+                        let edge = |s: f64| {
+                            [
+                                phi.cos() - s * mu * phi.sin(),
+                                phi.sin() + s * mu * phi.cos(),
+                            ]
+                        };
+                        let off = [-at[other][0], y - at[other][1]];
+                        let cross = |e: [f64; 2]| e[0] * off[1] - e[1] * off[0];
+                        let (c0, c1) = (cross(edge(-1.0)), cross(edge(1.0)));
+                        let size = off[0].hypot(off[1]) * (1.0 + mu);
+                        if c0.abs() < 1e-9 * size || c1.abs() < 1e-9 * size {
+                            continue;
+                        }
+                        assert_eq!(
+                            said,
+                            (c0 > 0.0) != (c1 > 0.0),
+                            "{path} θ {th} φ {deg:?}: {k:?}"
+                        );
+                        compared += 1;
+                        inside += usize::from(said);
+                    }
+                }
+            }
+        }
+    }
+    // Both answers occur, often.
+    assert!(
+        compared > 200 && inside > 50 && compared - inside > 50,
+        "{compared}, {inside} inside"
+    );
+}
