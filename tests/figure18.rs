@@ -11,7 +11,7 @@ use num_rational::BigRational;
 use num_traits::One;
 use twopalm::algebra::{Angle, ExactKernel, F64Kernel};
 use twopalm::figures::{figure18_configuration, Figure18};
-use twopalm::mechanics::{BoundaryKind, ConeEdge, ContactKind, Scene};
+use twopalm::mechanics::{BoundaryKind, ConeEdge, ContactKind, Scene, SlipDir};
 
 type Q = BigRational;
 
@@ -59,6 +59,16 @@ fn exactly_on_the_critical_curve() {
             .clone()
     };
     assert_eq!(y(0, ConeEdge::Minus), y(1, ConeEdge::Plus));
+    // So the key point of each contact's slip along that edge lies exactly on the other
+    // contact's edge line, the boundary of its two-sided cone, which counts as inside.
+    for (surface, dir) in [(0, SlipDir::Plus), (1, SlipDir::Minus)] {
+        let k = exact
+            .key_points
+            .iter()
+            .find(|k| k.surface == surface && k.dir == dir)
+            .unwrap();
+        assert_eq!(k.inside_other_cone, Some(true), "{k:?}");
+    }
 
     // 10⁻¹⁵ rad either way in φ₁: dt = (1 + t²)/2 · dφ.
     let dphi = Q::new(BigInt::one(), BigInt::from(10).pow(15));
