@@ -24,6 +24,7 @@ use num_traits::{One, Zero};
 use crate::task::{Point, Task};
 
 use super::dynamics::{can_stay, enumerate_modes, ContactPoint, InitialMotion, PointMode};
+use super::scene::ExactDirections;
 
 /// Where on the part a palm touches it.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -186,17 +187,14 @@ fn contact_points(
                 }
                 other => return Err(bad(format!("{other} is not on the part's {n} edges"))),
             };
-            let nn = c.normal.clone();
-            let t = [-nn[1].clone(), nn[0].clone()];
-            let mu = &task.friction[c.palm];
-            let e = [-mu.clone(), mu.clone()].map(|k| [&nn[0] + &k * &t[0], &nn[1] + &k * &t[1]]);
+            let d = ExactDirections::of_normal(c.normal.clone(), &task.friction[c.palm]);
             Ok(ContactPoint {
                 surface: c.palm,
                 vertex,
                 p,
-                n: nn,
-                t,
-                e,
+                n: d.n,
+                t: d.t,
+                e: d.e,
             })
         })
         .collect()

@@ -346,13 +346,19 @@ pub(crate) struct ExactDirections {
     pub(crate) e: [[BigRational; 2]; 2],
 }
 
+impl ExactDirections {
+    /// The tangent `t`, `n` turned a quarter left, and the cone edges `[n − μt, n + μt]` of
+    /// the contact normal `n` (of any length; `t` and the edges are as long) and friction `mu`.
+    pub(crate) fn of_normal(n: [BigRational; 2], mu: &BigRational) -> ExactDirections {
+        let t = [-n[1].clone(), n[0].clone()];
+        let e = [-mu.clone(), mu.clone()].map(|k| [&n[0] + &k * &t[0], &n[1] + &k * &t[1]]);
+        ExactDirections { n, t, e }
+    }
+}
+
 impl Surface {
     pub(crate) fn directions(&self) -> ExactDirections {
-        let n = unit(&self.phi);
-        let t = [-n[1].clone(), n[0].clone()];
-        let e =
-            [-self.mu.clone(), self.mu.clone()].map(|k| [&n[0] + &k * &t[0], &n[1] + &k * &t[1]]);
-        ExactDirections { n, t, e }
+        ExactDirections::of_normal(unit(&self.phi), &self.mu)
     }
 
     /// The exact contact normal `n = (cos φ, sin φ)`, pointing into the part; a rational
