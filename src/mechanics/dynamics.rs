@@ -342,6 +342,33 @@ pub(crate) fn enumerate_modes(
     }
 }
 
+/// The first consistent start of motion from rest, in [`enumerate_modes`]' order, that
+/// `wanted` takes: the modes, 4ⁿ for n points, are solved in parallel.
+pub(crate) fn first_motion_from_rest(
+    points: &[ContactPoint],
+    inertia: &BigRational,
+    gravity: &[Point],
+    wanted: impl Fn(&MotionStart) -> bool + Sync,
+) -> Option<MotionStart> {
+    use rayon::prelude::*;
+    const OPTIONS: [PointMode; 4] = [
+        PointMode::Separates,
+        PointMode::Sticks,
+        PointMode::Slips(SlipDir::Plus),
+        PointMode::Slips(SlipDir::Minus),
+    ];
+    let sliding = vec![false; points.len()];
+    (0..OPTIONS.len().pow(points.len() as u32))
+        .into_par_iter()
+        .find_map_first(|k| {
+            // Point 0's mode is k's last base-4 digit: it changes fastest, as in the odometer.
+            let modes: Vec<PointMode> = (0..points.len())
+                .map(|i| OPTIONS[k / OPTIONS.len().pow(i as u32) % OPTIONS.len()])
+                .collect();
+            solve_mode(points, &modes, &sliding, inertia, gravity).filter(&wanted)
+        })
+}
+
 /// Whether the part at the contact points can stay, every point sticking, with gravity along
 /// `gravity`: whether the weight can be balanced.
 pub(crate) fn can_stay(points: &[ContactPoint], inertia: &BigRational, gravity: &Point) -> bool {

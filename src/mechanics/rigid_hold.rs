@@ -23,7 +23,7 @@ use num_traits::{One, Zero};
 
 use crate::task::{Point, Task};
 
-use super::dynamics::{can_stay, enumerate_modes, ContactPoint, InitialMotion, PointMode};
+use super::dynamics::{can_stay, first_motion_from_rest, ContactPoint, PointMode};
 use super::scene::ExactDirections;
 
 /// Where on the part a palm touches it.
@@ -135,11 +135,10 @@ pub fn certify_rigid_hold(
             return Err(RigidHoldFailure::CannotStay { end });
         }
     }
-    let at_rest = [InitialMotion::AtRest; 2];
     // Every point sticking is staying; any other consistent mode competes with it.
-    let other = enumerate_modes(&points, &at_rest, inertia, &arc, usize::MAX)
-        .into_iter()
-        .find(|m| m.modes.iter().any(|c| c.mode != PointMode::Sticks));
+    let other = first_motion_from_rest(&points, inertia, &arc, |m| {
+        m.modes.iter().any(|c| c.mode != PointMode::Sticks)
+    });
     if let Some(m) = other {
         let what: Vec<String> = m
             .modes
