@@ -285,6 +285,14 @@ impl Scene {
     }
 }
 
+/// The modes a contact point at rest may start in, in the order they are tried.
+const FROM_REST: [PointMode; 4] = [
+    PointMode::Separates,
+    PointMode::Sticks,
+    PointMode::Slips(SlipDir::Plus),
+    PointMode::Slips(SlipDir::Minus),
+];
+
 /// Every consistent start of motion of a part (unit mass, inertia `inertia` about its centre
 /// of mass, in the units of the points' offsets) at the contact points, each surface still or
 /// sliding as `initial` says, under gravity along one of `gravity`'s directions or, for two,
@@ -302,12 +310,7 @@ pub(crate) fn enumerate_modes(
         .iter()
         .map(
             |pt| match initial.get(pt.surface).copied().unwrap_or_default() {
-                InitialMotion::AtRest => vec![
-                    PointMode::Separates,
-                    PointMode::Sticks,
-                    PointMode::Slips(SlipDir::Plus),
-                    PointMode::Slips(SlipDir::Minus),
-                ],
+                InitialMotion::AtRest => FROM_REST.to_vec(),
                 InitialMotion::Sliding(d) => vec![PointMode::Separates, PointMode::Slips(d)],
             },
         )
@@ -351,19 +354,13 @@ pub(crate) fn first_motion_from_rest(
     wanted: impl Fn(&MotionStart) -> bool + Sync,
 ) -> Option<MotionStart> {
     use rayon::prelude::*;
-    const OPTIONS: [PointMode; 4] = [
-        PointMode::Separates,
-        PointMode::Sticks,
-        PointMode::Slips(SlipDir::Plus),
-        PointMode::Slips(SlipDir::Minus),
-    ];
     let sliding = vec![false; points.len()];
-    (0..OPTIONS.len().pow(points.len() as u32))
+    (0..FROM_REST.len().pow(points.len() as u32))
         .into_par_iter()
         .find_map_first(|k| {
             // Point 0's mode is k's last base-4 digit: it changes fastest, as in the odometer.
             let modes: Vec<PointMode> = (0..points.len())
-                .map(|i| OPTIONS[k / OPTIONS.len().pow(i as u32) % OPTIONS.len()])
+                .map(|i| FROM_REST[k / FROM_REST.len().pow(i as u32) % FROM_REST.len()])
                 .collect();
             solve_mode(points, &modes, &sliding, inertia, gravity).filter(&wanted)
         })
